@@ -1,0 +1,3 @@
+orchard_add_gtest(orchard_common_test
+  SOURCES path_test.cpp geodesy_test.cpp config_test.cpp image_test.cpp angles_test.cpp
+  LIBS orchard::common GeographicLib::GeographicLib)

@@ -1,0 +1,116 @@
+#include "common/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <functional>
+
+namespace orchard::common {
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kYaml =
+    "rate_hz: 50\n"
+    "pure_pursuit:\n"
+    "  lookahead_base_m: 1.0\n"
+    "  gain_kv: fast\n"
+    "  enabled: true\n"
+    "rows:\n"
+    "  - name: a\n"
+    "    spacing_m: 3.0\n"
+    "typo_key: 1\n";
+
+TEST(Config, ReadsValuesAndKeepsDefaultsForAbsentKeys) {
+  const auto cfg = ConfigReader::from_string(kYaml, "controller.yaml");
+  double ld0 = 0.0, missing = 7.5;
+  int rate = 0;
+  bool enabled = false;
+  cfg.read("pure_pursuit.lookahead_base_m", ld0);
+  cfg.read("pure_pursuit.not_there", missing);
+  cfg.read("rate_hz", rate, 1, 200);
+  cfg.read("pure_pursuit.enabled", enabled);
+  EXPECT_DOUBLE_EQ(ld0, 1.0);
+  EXPECT_DOUBLE_EQ(missing, 7.5);
+  EXPECT_EQ(rate, 50);
+  EXPECT_TRUE(enabled);
+  const auto rows = cfg.children("rows");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].require<std::string>("name"), "a");
+  EXPECT_DOUBLE_EQ(rows[0].require<double>("spacing_m"), 3.0);
+}
+
+TEST(Config, WrongTypeNamesFileLineKeyAndExpectation) {
+  const auto cfg = ConfigReader::from_string(kYaml, "controller.yaml");
+  double kv = 0.0;
+  EXPECT_EQ(error_of([&] { cfg.read("pure_pursuit.gain_kv", kv); }),
+            "controller.yaml:4: key 'pure_pursuit.gain_kv': expected a number, got 'fast'");
+  int i = 0;
+  EXPECT_EQ(error_of([&] { cfg.read("pure_pursuit.lookahead_base_m", i); }),
+            "controller.yaml:3: key 'pure_pursuit.lookahead_base_m': expected an integer, got '1.0'");
+  EXPECT_EQ(error_of([&] { cfg.read("pure_pursuit", kv); }),
+            "controller.yaml:3: key 'pure_pursuit': expected a number, got a map");
+}
+
+TEST(Config, MissingRequiredAndOutOfRange) {
+  const auto cfg = ConfigReader::from_string(kYaml, "controller.yaml");
+  EXPECT_EQ(error_of([&] { cfg.require<double>("datum.latitude_deg"); }),
+            "controller.yaml: key 'datum.latitude_deg' is missing (expected a number)");
+  int rate = 0;
+  EXPECT_EQ(error_of([&] { cfg.read("rate_hz", rate, 1, 20); }),
+            "controller.yaml:1: key 'rate_hz': value 50 is outside [1, 20]");
+  EXPECT_EQ(error_of([&] { cfg.section("rows"); }),
+            "controller.yaml:7: key 'rows': expected a map of keys");
+}
+
+TEST(Config, SyntaxErrorsAndUnreadableFiles) {
+  EXPECT_EQ(error_of([] { ConfigReader::from_file("/nonexistent/controller.yaml"); }),
+            "/nonexistent/controller.yaml: cannot open config file");
+  const std::string msg =
+      error_of([] { ConfigReader::from_string("a: 1\nb: [1, 2\nc: 3\n", "bad.yaml"); });
+  EXPECT_EQ(msg.rfind("bad.yaml:", 0), 0u) << msg;
+  EXPECT_NE(msg.find("YAML syntax error"), std::string::npos) << msg;
+  EXPECT_EQ(error_of([] { ConfigReader::from_string("- 1\n- 2\n", "list.yaml"); }),
+            "list.yaml:1: expected a map of keys at the top level");
+}
+
+TEST(Config, ReportsKeysNobodyRead) {
+  const auto cfg = ConfigReader::from_string(kYaml, "controller.yaml");
+  double d = 0;
+  int rate = 0;
+  bool b = false;
+  std::string s;
+  cfg.read("rate_hz", rate);
+  cfg.read("pure_pursuit.lookahead_base_m", d);
+  cfg.read("pure_pursuit.enabled", b);
+  cfg.children("rows");
+  const auto unused = cfg.unused_keys();
+  ASSERT_EQ(unused.size(), 2u);
+  EXPECT_EQ(unused[0], "controller.yaml:4: pure_pursuit.gain_kv");
+  EXPECT_EQ(unused[1], "controller.yaml:9: typo_key");
+}
+
+TEST(Config, ReadsFromFile) {
+  const std::string path = testing::TempDir() + "/orchard_config_test.yaml";
+  {
+    std::ofstream out(path);
+    out << "datum:\n  latitude_deg: 37.0742\n";
+  }
+  const auto cfg = ConfigReader::from_file(path);
+  EXPECT_DOUBLE_EQ(cfg.section("datum").require<double>("latitude_deg"), 37.0742);
+  std::vector<double> list{1.0};
+  cfg.read_list("nothing", list);
+  EXPECT_EQ(list.size(), 1u);
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace orchard::common

@@ -1,0 +1,42 @@
+#include "common/image.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+namespace orchard::common {
+namespace {
+
+TEST(Image, PngRoundTripKeepsEveryPixel) {
+  RgbImage img(37, 21);
+  img.draw_line(0, 0, 36, 20, {255, 0, 0});
+  img.fill_circle(10, 10, 3, {0, 0, 255});
+  img.draw_text(2, 2, "Ab1", {0, 128, 0});
+  const std::string path = testing::TempDir() + "/orchard_image_test.png";
+  write_png(path, img);
+  const RgbImage back = read_png(path);
+  ASSERT_EQ(back.width(), 37);
+  ASSERT_EQ(back.height(), 21);
+  EXPECT_EQ(back.data(), img.data());
+  EXPECT_EQ(back.get(36, 20).r, 255);  // line reaches its end point
+  EXPECT_EQ(back.get(10, 10).b, 255);
+  std::remove(path.c_str());
+}
+
+TEST(Image, UnwritableAndCorruptFilesGiveErrorsNamingThePath) {
+  RgbImage img(2, 2);
+  EXPECT_THROW(write_png("/nonexistent/dir/x.png", img), std::runtime_error);
+  const std::string path = testing::TempDir() + "/orchard_corrupt.png";
+  { std::ofstream(path) << "not a png"; }
+  try {
+    read_png(path);
+    FAIL() << "corrupt PNG accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
+  }
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace orchard::common
