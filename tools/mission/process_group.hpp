@@ -1,0 +1,60 @@
+#pragma once
+/// Child processes started by the mission runner: each in its own process group, output to a
+/// log file, all stopped (SIGTERM, then SIGKILL after a grace period) when the group ends.
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace orchard::mission {
+
+struct ChildSpec {
+  std::string name;               ///< for messages, e.g. "orchard-controller"
+  std::vector<std::string> argv;  ///< argv[0] is the executable path
+  std::string log_path;           ///< stdout and stderr go here ("" = inherit)
+};
+
+struct ChildExit {
+  bool exited = false;   ///< false: still running
+  int exit_code = -1;    ///< when exited normally
+  int signal = 0;        ///< when killed by a signal
+};
+
+class ProcessGroup {
+ public:
+  ProcessGroup() = default;
+  ~ProcessGroup();  ///< stops every child still running
+  ProcessGroup(const ProcessGroup&) = delete;
+  ProcessGroup& operator=(const ProcessGroup&) = delete;
+
+  /// Starts a child; throws std::runtime_error naming the executable when it cannot.
+  pid_t start(const ChildSpec& spec);
+  /// Non-blocking status of a child started here.
+  ChildExit poll(pid_t pid);
+  /// Waits up to `timeout` for the child to exit; nullopt on timeout.
+  std::optional<ChildExit> wait(pid_t pid, std::chrono::milliseconds timeout);
+  /// SIGTERM to the child's group, then SIGKILL after `grace`. Returns how it ended.
+  ChildExit stop(pid_t pid, std::chrono::milliseconds grace = std::chrono::milliseconds(3000));
+  /// Stops every child, newest first.
+  void stop_all(std::chrono::milliseconds grace = std::chrono::milliseconds(3000));
+  /// Name of a child for messages.
+  std::string name_of(pid_t pid) const;
+
+ private:
+  struct Child {
+    pid_t pid;
+    std::string name;
+    std::optional<ChildExit> exit;
+  };
+  Child* find(pid_t pid);
+  const Child* find(pid_t pid) const;
+  std::vector<Child> children_;
+};
+
+/// Human-readable description of how a child ended ("exit 0", "signal 9", "running").
+std::string describe(const ChildExit& e);
+
+}  // namespace orchard::mission
