@@ -1,11 +1,11 @@
 # orchard::common: geometry, Path, geodesy, config, clocks, logging, PNG raster.
 add_library(orchard_common
-  config.cpp geodesy.cpp image.cpp logging.cpp path.cpp)
+  config.cpp geodesy.cpp image.cpp logging.cpp ouster_metadata.cpp path.cpp)
 add_library(orchard::common ALIAS orchard_common)
 orchard_target_options(orchard_common)
 target_include_directories(orchard_common PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>")
 target_link_libraries(orchard_common
   PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog
-  PRIVATE GeographicLib::GeographicLib PkgConfig::libpng)
+  PRIVATE GeographicLib::GeographicLib PkgConfig::libpng nlohmann_json::nlohmann_json)
 
 add_subdirectory(tests)
