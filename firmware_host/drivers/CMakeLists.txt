@@ -1,0 +1,18 @@
+# orchard::agilex_protocol: the pure AgileX V2 frame codec (also linked by tools/sim).
+add_library(orchard_agilex_protocol agilex_protocol.cpp)
+add_library(orchard::agilex_protocol ALIAS orchard_agilex_protocol)
+orchard_target_options(orchard_agilex_protocol)
+target_include_directories(orchard_agilex_protocol PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>")
+
+# orchard::firmware_drivers: CAN transports, NMEA parser, serial port, e-stop.
+add_library(orchard_firmware_drivers
+  can_transport.cpp)
+add_library(orchard::firmware_drivers ALIAS orchard_firmware_drivers)
+orchard_target_options(orchard_firmware_drivers)
+target_link_libraries(orchard_firmware_drivers
+  PUBLIC orchard::agilex_protocol orchard::common Threads::Threads)
+
+orchard_add_gtest(firmware_agilex_protocol_test
+  SOURCES tests/agilex_protocol_test.cpp LIBS orchard::agilex_protocol)
+orchard_add_gtest(firmware_can_transport_test
+  SOURCES tests/can_transport_test.cpp LIBS orchard::firmware_drivers)
