@@ -1,0 +1,98 @@
+#pragma once
+/// Rigid registration: the paper's SVD alignment (Eqs. 5-14), ICP built on it, and the
+/// NDT-then-ICP scan-to-map matcher (PCL inside, Eigen outside).
+
+#include "mapping/core/types.hpp"
+
+#include <memory>
+#include <string>
+
+namespace orchard::mapping {
+
+/// Closed-form rigid transform between paired points (x_i = R p_i + t).
+struct SvdAlignment {
+  Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();
+  bool ok = false;                 ///< false when the pairs do not fix all six DoF
+  std::string failure;             ///< "too_few_points", "degenerate" ...
+  double rms_m = 0.0;              ///< residual RMS after alignment [m]
+};
+
+/// Eqs. (5)-(14): centroids u_x, u_p; W = sum (x_i - u_x)(p_i - u_p)^T = U S V^T; R = U V^T
+/// (reflection fixed with diag(1,1,det(U V^T))); t = u_x - R u_p. Collinear or coincident
+/// inputs (second singular value ~ 0) are reported as degenerate.
+SvdAlignment align_svd(const PointCloud& source, const PointCloud& target);
+
+/// A target cloud with a nearest-neighbour index (KD-tree), built once, queried many times.
+class PointIndex {
+ public:
+  explicit PointIndex(PointCloud points);
+  ~PointIndex();
+  PointIndex(PointIndex&&) noexcept;
+  PointIndex& operator=(PointIndex&&) noexcept;
+  /// Index of the nearest point and its squared distance; -1 when empty or beyond max_dist.
+  int nearest(const Eigen::Vector3f& q, float max_dist_m, float* dist2_m2) const;
+  /// Up to k nearest neighbours (indices into points()).
+  int knn(const Eigen::Vector3f& q, int k, int* indices, float* dist2_m2) const;
+  const PointCloud& points() const { return points_; }
+  bool empty() const { return points_.empty(); }
+
+ private:
+  struct Impl;
+  PointCloud points_;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct IcpConfig {
+  int max_iterations = 30;
+  double max_correspondence_m = 1.0;     ///< pairs further apart are ignored [m]
+  double inlier_distance_m = 0.3;        ///< pairs nearer than this count as inliers [m]
+  double converged_translation_m = 1e-4; ///< stop when the update is smaller [m]
+  double converged_rotation_rad = 1e-4;  ///< ... and [rad]
+};
+
+struct RegistrationResult {
+  Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();
+  bool converged = false;
+  int iterations = 0;
+  double fitness_m2 = 0.0;     ///< mean squared distance of pairs within max_correspondence
+  double inlier_ratio = 0.0;   ///< share of source points with a pair within inlier_distance
+  std::string failure;         ///< empty when converged
+};
+
+/// Point-to-point ICP, each step solved by align_svd.
+RegistrationResult icp_svd(const PointCloud& source, const PointIndex& target,
+                           const Eigen::Isometry3d& T_target_source_guess, const IcpConfig& cfg);
+
+struct NdtIcpConfig {
+  bool use_ndt = true;                 ///< coarse NDT before ICP (the paper's NDT-ICP)
+  double ndt_resolution_m = 1.0;       ///< NDT voxel side [m]
+  double ndt_step_size_m = 0.1;        ///< More-Thuente maximum step [m]
+  double ndt_epsilon = 0.01;           ///< transformation epsilon
+  int ndt_max_iterations = 30;
+  double source_voxel_m = 0.4;         ///< source downsampling for NDT [m]
+  double icp_source_voxel_m = 0.2;     ///< source downsampling for ICP [m]
+  IcpConfig icp;                       ///< refinement
+};
+
+/// Scan-to-map matcher: PCL NormalDistributionsTransform then icp_svd. Set the target once per
+/// local-map change, align many scans against it.
+class NdtIcpMatcher {
+ public:
+  explicit NdtIcpMatcher(NdtIcpConfig cfg = {});
+  ~NdtIcpMatcher();
+  NdtIcpMatcher(NdtIcpMatcher&&) noexcept;
+  NdtIcpMatcher& operator=(NdtIcpMatcher&&) noexcept;
+  /// Replaces the target (map frame) [m].
+  void set_target(const PointCloud& target_map);
+  bool has_target() const;
+  /// Aligns `source` (its own frame) to the target from the guess T_target_source.
+  RegistrationResult align(const PointCloud& source, const Eigen::Isometry3d& guess) const;
+  const NdtIcpConfig& config() const { return cfg_; }
+
+ private:
+  struct Impl;
+  NdtIcpConfig cfg_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace orchard::mapping

@@ -1,0 +1,118 @@
+#pragma once
+/// The whole SLAM pipeline (improved LeGO-LOAM): range image, ground and clusters, features,
+/// scan-to-scan odometry with deskew, NDT-ICP scan-to-map, keyframes, loop closure, pose graph
+/// with optional RTK factors. One scan in, one pose out; finish() gives the optimised result.
+
+#include "mapping/core/features.hpp"
+#include "mapping/core/loop_closure.hpp"
+#include "mapping/core/odometry.hpp"
+#include "mapping/core/pose_graph.hpp"
+#include "mapping/core/registration.hpp"
+#include "mapping/core/segmentation.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace orchard::mapping {
+
+struct MappingConfig {
+  bool enable_scan_to_map = true;       ///< NDT-ICP against the local map
+  int local_map_keyframes = 20;         ///< recent keyframes in the local map
+  double local_map_voxel_m = 0.3;       ///< local map downsampling [m]
+  double keyframe_distance_m = 1.0;     ///< new keyframe after this travel [m]
+  double keyframe_angle_rad = 0.1745;   ///< ... or this rotation (10 deg) [rad]
+  double keyframe_voxel_m = 0.1;        ///< stored keyframe cloud downsampling [m]
+  double global_map_voxel_m = 0.1;      ///< global map downsampling [m]
+  double max_scan_to_map_fitness_m2 = 1.0;  ///< worse matches fall back to odometry [m^2]
+  NdtIcpConfig matcher;
+};
+
+struct SlamConfig {
+  SensorModel sensor = SensorModel::kitti_hdl64e();
+  Eigen::Isometry3d T_base_lidar = Eigen::Isometry3d::Identity();  ///< LiDAR on the robot
+  Eigen::Vector3d antenna_base_m = Eigen::Vector3d::Zero();  ///< RTK antenna lever arm [m]
+  bool deskew = true;                   ///< uses Scan::time_s when present
+  SegmentationConfig segmentation;
+  FeatureConfig features;
+  OdometryConfig odometry;
+  MappingConfig mapping;
+  DescriptorConfig descriptor;
+  bool enable_loop_closure = true;
+  LoopClosureConfig loop;
+  PoseGraphConfig graph;
+  double gnss_max_time_offset_s = 0.15; ///< fix used for a keyframe within this time [s]
+  int gnss_min_quality = 4;             ///< GGA quality accepted (4 = RTK fixed)
+  /// Throws std::invalid_argument naming the bad field.
+  void validate() const;
+};
+
+/// What happened to one scan.
+struct FrameReport {
+  int frame = 0;
+  double stamp_s = 0.0;
+  bool ok = false;                      ///< false: skipped (see skip_reason)
+  std::string skip_reason;              ///< "empty_scan", "too_few_features", ...
+  Eigen::Isometry3d T_map_lidar = Eigen::Isometry3d::Identity();
+  bool keyframe = false;
+  bool loop_closed = false;
+  bool scan_to_map_used = false;
+  int input_points = 0;
+  int invalid_points = 0;               ///< NaN / inf / out of range
+  int edge_features = 0;
+  int planar_features = 0;
+  double odometry_ms = 0.0;             ///< projection + segmentation + features + odometry
+  double mapping_ms = 0.0;              ///< NDT-ICP scan-to-map
+  double loop_ms = 0.0;                 ///< loop search + graph optimisation
+  double total_ms = 0.0;
+};
+
+struct TrajectoryPose {
+  double stamp_s = 0.0;
+  Eigen::Isometry3d T_map_lidar = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_map_base = Eigen::Isometry3d::Identity();
+};
+
+struct SlamStats {
+  int frames = 0;
+  int frames_skipped = 0;
+  std::map<std::string, int> skipped;   ///< reason -> count
+  int keyframes = 0;
+  LoopStats loops;
+  int gnss_factors = 0;
+  PoseGraphReport graph;                ///< the final optimisation
+  std::vector<double> frame_total_ms;   ///< per processed frame
+  std::vector<double> frame_odometry_ms;
+};
+
+struct SlamResult {
+  std::vector<Keyframe> keyframes;           ///< optimised poses, clouds in the LiDAR frame
+  std::vector<TrajectoryPose> trajectory;    ///< every processed frame, corrected
+  PointCloud map_points;                     ///< global map, map frame, voxel-filtered [m]
+  bool georeferenced = false;                ///< map frame is the ENU datum frame (RTK)
+  SlamStats stats;
+};
+
+class SlamPipeline {
+ public:
+  explicit SlamPipeline(SlamConfig cfg);
+  ~SlamPipeline();
+  SlamPipeline(const SlamPipeline&) = delete;
+  SlamPipeline& operator=(const SlamPipeline&) = delete;
+
+  /// Processes one sweep (scans in time order). Bad input is skipped and counted.
+  FrameReport process(const Scan& scan);
+  /// An RTK fix (any order relative to scans); used as position factors in finish().
+  void add_gnss(const GnssFix& fix);
+  /// Keyframes so far (current estimates), e.g. for an online grid.
+  const std::vector<Keyframe>& keyframes() const;
+  /// Runs the final optimisation (with RTK factors when fixes exist) and builds the map.
+  SlamResult finish();
+  const SlamConfig& config() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace orchard::mapping
