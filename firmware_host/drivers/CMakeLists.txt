@@ -6,11 +6,12 @@ target_include_directories(orchard_agilex_protocol PUBLIC "$<BUILD_INTERFACE:${P
 
 # orchard::firmware_drivers: CAN transports, NMEA parser, serial port, e-stop.
 add_library(orchard_firmware_drivers
-  can_transport.cpp)
+  can_transport.cpp chassis.cpp estop.cpp gnss_fix.cpp nmea_parser.cpp serial_port.cpp)
 add_library(orchard::firmware_drivers ALIAS orchard_firmware_drivers)
 orchard_target_options(orchard_firmware_drivers)
 target_link_libraries(orchard_firmware_drivers
-  PUBLIC orchard::agilex_protocol orchard::common Threads::Threads)
+  PUBLIC orchard::agilex_protocol orchard::common Threads::Threads
+  PRIVATE PkgConfig::gpiod)
 
 orchard_add_gtest(firmware_agilex_protocol_test
   SOURCES tests/agilex_protocol_test.cpp LIBS orchard::agilex_protocol)
