@@ -1,0 +1,63 @@
+#pragma once
+/// The mapper's input: a stream of LiDAR frames (and GNSS fixes where the source has them).
+/// A frame that cannot be used is skipped, counted with its reason, and the stream goes on.
+
+#include "mapping/io/lidar_frame.hpp"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace orchard::mapping::io {
+
+/// An RTK fix as the mapper needs it (map-frame ENU from the controller's GNSS_FIX).
+struct GnssSample {
+  std::int64_t utime_us = 0;       ///< receive time [us]
+  Eigen::Vector3d p_enu_m = Eigen::Vector3d::Zero();  ///< antenna in the map frame [m]
+  Eigen::Vector3d std_enu_m{0.02, 0.02, 0.04};        ///< 1-sigma (GST) [m]
+  int fix_quality = 0;             ///< GGA quality (4 RTK fixed, 5 float)
+  bool heading_valid = false;
+  double yaw_enu_rad = 0.0;        ///< dual-antenna heading as ENU yaw [rad]
+};
+
+/// What a source has read and dropped.
+struct SourceStats {
+  std::int64_t frames = 0;                       ///< frames handed out
+  std::int64_t frames_skipped = 0;               ///< frames dropped
+  std::map<std::string, std::int64_t> skipped;   ///< reason -> count
+  std::int64_t frames_incomplete = 0;            ///< handed out with missing data (packets)
+  std::int64_t gnss_fixes = 0;
+};
+
+class ScanSource {
+ public:
+  virtual ~ScanSource() = default;
+  /// The next usable frame, or nothing at the end of the input.
+  virtual std::optional<LidarFrame> next() = 0;
+  /// Fraction of the input consumed so far, in [0, 1] (for progress and ETA).
+  virtual double progress() const = 0;
+  /// Human-readable name of the input ("KITTI /data/seq00 (4541 frames)").
+  virtual std::string describe() const = 0;
+  /// GNSS fixes read so far that the caller has not taken yet.
+  std::vector<GnssSample> take_gnss() { return std::exchange(gnss_, {}); }
+  /// Messages about problems met (truncated file, missing packets), oldest first; cleared.
+  std::vector<std::string> take_warnings() { return std::exchange(warnings_, {}); }
+  const SourceStats& stats() const { return stats_; }
+
+ protected:
+  void skip(const std::string& reason, const std::string& detail) {
+    ++stats_.frames_skipped;
+    ++stats_.skipped[reason];
+    warnings_.push_back(detail);
+  }
+  void warn(std::string message) { warnings_.push_back(std::move(message)); }
+
+  SourceStats stats_;
+  std::vector<GnssSample> gnss_;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace orchard::mapping::io

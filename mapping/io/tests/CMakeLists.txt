@@ -1,0 +1,3 @@
+orchard_add_gtest(mapping_io_test
+  SOURCES ouster_test.cpp pcap_udp_reader_test.cpp lidar_frame_test.cpp
+  LIBS orchard::mapping_io orchard::common)
