@@ -1,0 +1,123 @@
+// GNSS noise characteristics of a run and identify_plant(), which assembles the parts.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "common/angles.hpp"
+#include "tools/replay/identify.hpp"
+#include "tools/replay/signal.hpp"
+
+namespace orchard::replay {
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+/// Distinct epochs (the controller may republish one fix every cycle).
+std::vector<GnssSample> epochs(const RunLog& run) {
+  std::vector<GnssSample> out;
+  for (const GnssSample& f : run.gnss) {
+    if (f.fix_quality == 0) continue;
+    if (!out.empty() && f.east_m == out.back().east_m && f.north_m == out.back().north_m) continue;
+    out.push_back(f);
+  }
+  return out;
+}
+
+void noise_from_truth(const std::vector<GnssSample>& ep, const RunLog& run, GnssNoise& n) {
+  std::vector<double> t, x, y, c, s;
+  for (const auto& p : run.truth) {
+    t.push_back(p.t_s), x.push_back(p.x_m), y.push_back(p.y_m);
+    c.push_back(std::cos(p.yaw_rad)), s.push_back(std::sin(p.yaw_rad));
+  }
+  const Series sx = make_series(t, x), sy = make_series(t, y), sc = make_series(t, c),
+               ss = make_series(t, s);
+  // Antenna = base + R(yaw) * lever: solve the lever arm by least squares, then residuals.
+  Eigen::MatrixXd a(2 * ep.size(), 2);
+  Eigen::VectorXd b(2 * ep.size());
+  std::vector<double> heading_err;
+  for (std::size_t i = 0; i < ep.size(); ++i) {
+    const double yc = interpolate(sc, ep[i].t_s), ys = interpolate(ss, ep[i].t_s);
+    a.row(2 * i) << yc, -ys;
+    a.row(2 * i + 1) << ys, yc;
+    b(2 * i) = ep[i].east_m - interpolate(sx, ep[i].t_s);
+    b(2 * i + 1) = ep[i].north_m - interpolate(sy, ep[i].t_s);
+    if (ep[i].heading_valid) {
+      heading_err.push_back(common::wrap_angle(ep[i].yaw_enu_rad - std::atan2(ys, yc)));
+    }
+  }
+  const Eigen::Vector2d lever = a.colPivHouseholderQr().solve(b);
+  const Eigen::VectorXd r = b - a * lever;
+  n.sigma_position_m = std::sqrt(r.squaredNorm() / static_cast<double>(r.size()));
+  if (heading_err.size() > 2) {
+    double mean = 0.0, var = 0.0;
+    for (double e : heading_err) mean += e / static_cast<double>(heading_err.size());
+    for (double e : heading_err) var += (e - mean) * (e - mean);
+    n.sigma_heading_rad = std::sqrt(var / static_cast<double>(heading_err.size() - 1));
+  }
+  n.from_truth = true;
+}
+
+/// White noise on a smooth signal: var(x[k+1] - 2 x[k] + x[k-1]) = 6 sigma^2.
+double sigma_from_second_differences(const std::vector<double>& x) {
+  std::vector<double> d2;
+  for (std::size_t i = 1; i + 1 < x.size(); ++i) d2.push_back(std::abs(x[i + 1] - 2 * x[i] + x[i - 1]));
+  // Median absolute value of a normal variable is 0.6745 sigma (robust to manoeuvres).
+  return median(d2) / 0.6745 / std::sqrt(6.0);
+}
+
+void noise_from_receiver(const std::vector<GnssSample>& ep, GnssNoise& n) {
+  std::vector<double> gst, yaw, east;
+  for (const auto& f : ep) {
+    if (f.gst_valid) gst.push_back(0.5 * (f.std_east_m + f.std_north_m));
+    if (f.heading_valid) yaw.push_back(f.yaw_enu_rad);
+    east.push_back(f.east_m);
+  }
+  n.sigma_position_m = gst.size() > ep.size() / 2 ? median(gst) : sigma_from_second_differences(east);
+  for (std::size_t i = 1; i < yaw.size(); ++i) yaw[i] = yaw[i - 1] + common::wrap_angle(yaw[i] - yaw[i - 1]);
+  if (yaw.size() > 3) n.sigma_heading_rad = sigma_from_second_differences(yaw);
+}
+
+}  // namespace
+
+GnssNoise estimate_gnss_noise(const RunLog& run) {
+  GnssNoise n;
+  const std::vector<GnssSample> ep = epochs(run);
+  n.epochs = ep.size();
+  if (ep.size() < 3) return n;
+  const double span = ep.back().t_s - ep.front().t_s;
+  if (span > 0.0) n.rate_hz = static_cast<double>(ep.size() - 1) / span;
+  std::size_t fixed = 0;
+  for (const auto& f : ep) fixed += f.fix_quality == 4 ? 1 : 0;
+  n.fixed_fraction = static_cast<double>(fixed) / static_cast<double>(ep.size());
+  if (run.truth.size() >= 10) {
+    noise_from_truth(ep, run, n);
+  } else {
+    noise_from_receiver(ep, n);
+  }
+  return n;
+}
+
+PlantIdentification identify_plant(const RunLog& run, const IdentifyConfig& c) {
+  PlantIdentification id;
+  std::vector<double> ct, cv, cw, mt, mv, mw;
+  for (const auto& d : run.drive) ct.push_back(d.t_s), cv.push_back(d.v_mps), cw.push_back(d.omega_radps);
+  for (const auto& s : run.chassis) mt.push_back(s.t_s), mv.push_back(s.v_mps), mw.push_back(s.omega_radps);
+  if (ct.empty() || mt.empty()) {
+    const std::string why = ct.empty() ? "no DRIVE_CMD in the log" : "no CHASSIS_STATE in the log";
+    id.speed.message = id.yaw_rate.message = why;
+  } else {
+    id.speed = fit_first_order_delay(ct, cv, mt, mv, c);
+    id.yaw_rate = fit_first_order_delay(ct, cw, mt, mw, c);
+    if (id.speed.ok) id.speed.message = "DRIVE_CMD.v_mps -> CHASSIS_STATE.v_mps";
+    if (id.yaw_rate.ok) id.yaw_rate.message = "DRIVE_CMD.omega_radps -> CHASSIS_STATE.omega_radps";
+  }
+  id.slip = fit_slip(run, c);
+  id.gnss = estimate_gnss_noise(run);
+  return id;
+}
+
+}  // namespace orchard::replay

@@ -1,0 +1,179 @@
+#include "tools/replay/lcm_decode.hpp"
+
+#include <orchard/chassis_state_t.hpp>
+#include <orchard/controller_status_t.hpp>
+#include <orchard/drive_cmd_t.hpp>
+#include <orchard/gnss_fix_t.hpp>
+#include <orchard/path_t.hpp>
+#include <orchard/robot_pose_t.hpp>
+#include <orchard/tracking_t.hpp>
+#include <orchard_lcm/channels.hpp>
+
+#include <exception>
+#include <functional>
+#include <sstream>
+#include <unordered_map>
+
+namespace orchard::replay {
+namespace {
+
+common::SegmentKind to_kind(int8_t k) {
+  if (k == 1) return common::SegmentKind::kHeadlandTurn;
+  if (k == 2) return common::SegmentKind::kTransit;
+  return common::SegmentKind::kRow;
+}
+
+common::Path to_core(const orchard::path_t& m) {
+  std::vector<common::PathSample> samples(static_cast<std::size_t>(m.num_samples));
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    samples[i] = {m.x_m[i], m.y_m[i], m.yaw_rad[i], m.curvature_radpm[i], m.speed_mps[i],
+                  m.s_m[i], to_kind(m.segment_kind[i])};
+  }
+  return common::Path(std::move(samples));
+}
+
+PoseSample to_pose(double t, const orchard::robot_pose_t& m) {
+  return {t, m.x_m, m.y_m, m.yaw_rad, m.v_mps, m.omega_radps};
+}
+
+GnssSample to_gnss(double t, const orchard::gnss_fix_t& m) {
+  return {t, m.east_m, m.north_m, m.fix_quality, m.gst_valid != 0, m.std_east_m, m.std_north_m,
+          m.heading_valid != 0, m.yaw_enu_rad, m.velocity_valid != 0, m.speed_mps};
+}
+
+TrackingSample to_tracking(double t, const orchard::tracking_t& m) {
+  return {t, m.cycle, m.path_id, m.s_m, m.lateral_error_m, m.heading_error_rad, m.lookahead_m,
+          m.v_cmd_mps, m.omega_cmd_radps, to_kind(m.segment_kind), m.x_m, m.y_m, m.yaw_rad};
+}
+
+StatusSample to_status(double t, const orchard::controller_status_t& m) {
+  StatusSample s;
+  s.t_s = t;
+  s.state = m.state;
+  s.fault_text = m.fault_text;
+  s.cycles = m.cycles;
+  s.overruns = m.overruns;
+  s.rate_hz = m.rate_hz;
+  s.jitter_p50_us = m.jitter_p50_us;
+  s.jitter_p99_us = m.jitter_p99_us;
+  s.jitter_max_us = m.jitter_max_us;
+  s.compute_p50_us = m.compute_p50_us;
+  s.compute_p99_us = m.compute_p99_us;
+  s.compute_max_us = m.compute_max_us;
+  return s;
+}
+
+/// Decodes `ev` as T; false when the bytes are not a T.
+template <class T>
+bool decode(const EventView& ev, T& msg) {
+  return msg.decode(ev.data.data(), 0, static_cast<int>(ev.data.size())) ==
+         static_cast<int>(ev.data.size());
+}
+
+using Handler = std::function<bool(const EventView&, double, RunLog&)>;
+
+template <class T, class F>
+Handler make_handler(F store) {
+  return [store](const EventView& ev, double t, RunLog& run) {
+    T msg{};
+    try {
+      if (!decode(ev, msg)) return false;
+    } catch (const std::exception&) {  // e.g. a corrupted array length
+      return false;
+    }
+    store(t, msg, run);
+    return true;
+  };
+}
+
+std::unordered_map<std::string_view, Handler> handlers() {
+  namespace ch = orchard::channels;
+  std::unordered_map<std::string_view, Handler> h;
+  h[ch::kPath] = make_handler<orchard::path_t>(
+      [](double, const orchard::path_t& m, RunLog& r) { r.paths[m.path_id] = to_core(m); });
+  h[ch::kDriveCmd] = make_handler<orchard::drive_cmd_t>(
+      [](double t, const orchard::drive_cmd_t& m, RunLog& r) {
+        r.drive.push_back({t, m.cycle, m.v_mps, m.omega_radps, m.enabled != 0, m.reason});
+      });
+  h[ch::kSimTruth] = make_handler<orchard::robot_pose_t>(
+      [](double t, const orchard::robot_pose_t& m, RunLog& r) {
+        r.truth.push_back(to_pose(t, m));
+      });
+  h[ch::kRobotPose] = make_handler<orchard::robot_pose_t>(
+      [](double t, const orchard::robot_pose_t& m, RunLog& r) {
+        r.robot_pose.push_back(to_pose(t, m));
+      });
+  h[ch::kGnssFix] = make_handler<orchard::gnss_fix_t>(
+      [](double t, const orchard::gnss_fix_t& m, RunLog& r) { r.gnss.push_back(to_gnss(t, m)); });
+  h[ch::kChassisState] = make_handler<orchard::chassis_state_t>(
+      [](double t, const orchard::chassis_state_t& m, RunLog& r) {
+        r.chassis.push_back({t, m.v_mps, m.omega_radps, m.odom_left_m, m.odom_right_m});
+      });
+  h[ch::kTracking] = make_handler<orchard::tracking_t>(
+      [](double t, const orchard::tracking_t& m, RunLog& r) {
+        r.tracking.push_back(to_tracking(t, m));
+      });
+  h[ch::kControllerStatus] = make_handler<orchard::controller_status_t>(
+      [](double t, const orchard::controller_status_t& m, RunLog& r) {
+        r.status.push_back(to_status(t, m));
+      });
+  return h;
+}
+
+bool has_channel(const RunLog& run, const std::string& name) {
+  const auto it = run.events_per_channel.find(name);
+  return it != run.events_per_channel.end() && it->second > 0;
+}
+
+}  // namespace
+
+std::vector<std::string> required_channels(Task task) {
+  namespace ch = orchard::channels;
+  const std::string measured = std::string(ch::kSimTruth) + "|" + ch::kGnssFix;
+  switch (task) {
+    case Task::kScore:
+      return {ch::kPath, std::string(ch::kSimTruth) + "|" + ch::kTracking, ch::kControllerStatus};
+    case Task::kIdentify:
+      return {ch::kDriveCmd, std::string(ch::kSimTruth) + "|" + ch::kGnssFix + "|" +
+                                 ch::kChassisState};
+    case Task::kTune:
+      return {ch::kPath, ch::kDriveCmd, measured, ch::kChassisState};
+  }
+  return {};
+}
+
+std::vector<std::string> missing_channels(const RunLog& run, Task task) {
+  std::vector<std::string> missing;
+  for (const std::string& need : required_channels(task)) {
+    bool any = false;
+    std::stringstream alternatives(need);
+    for (std::string name; std::getline(alternatives, name, '|');) any = any || has_channel(run, name);
+    if (!any) missing.push_back(need);
+  }
+  return missing;
+}
+
+RunLog decode_run(const EventLog& log) {
+  const auto table = handlers();
+  RunLog run;
+  if (!log.events.empty()) run.t0_us = log.events.front().timestamp_us;
+  for (const EventView& ev : log.events) {
+    const auto it = table.find(ev.channel);
+    if (it == table.end()) {
+      ++run.events_per_channel[std::string(ev.channel)];
+      continue;
+    }
+    const double t_s = static_cast<double>(ev.timestamp_us - run.t0_us) * 1e-6;
+    if (it->second(ev, t_s, run)) {
+      ++run.events_per_channel[std::string(ev.channel)];
+    } else {
+      run.decode_errors.push_back("at byte " + std::to_string(ev.offset_bytes) + ": " +
+                                  std::string(ev.channel) + ": message does not decode as " +
+                                  "the channel's type (" + std::to_string(ev.data.size()) +
+                                  " bytes)");
+    }
+  }
+  return run;
+}
+
+}  // namespace orchard::replay

@@ -1,0 +1,108 @@
+#pragma once
+/// A recorded run as plain values (no LCM types): what the replay core works on. Times are
+/// seconds since the first event of the log (logger receive time, one clock for all channels).
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/path.hpp"
+
+namespace orchard::replay {
+
+/// DRIVE_CMD: the motion command the controller sent.
+struct DriveSample {
+  double t_s = 0.0;
+  int64_t cycle = 0;
+  double v_mps = 0.0;
+  double omega_radps = 0.0;
+  bool enabled = false;
+  int8_t reason = 0;
+};
+
+/// SIM_TRUTH or ROBOT_POSE: a planar pose with velocity.
+struct PoseSample {
+  double t_s = 0.0;
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+  double v_mps = 0.0;
+  double omega_radps = 0.0;
+};
+
+/// GNSS_FIX: primary antenna position in the map frame and the dual-antenna heading.
+struct GnssSample {
+  double t_s = 0.0;
+  double east_m = 0.0;
+  double north_m = 0.0;
+  int fix_quality = 0;
+  bool gst_valid = false;
+  double std_east_m = 0.0;
+  double std_north_m = 0.0;
+  bool heading_valid = false;
+  double yaw_enu_rad = 0.0;
+  bool velocity_valid = false;
+  double speed_mps = 0.0;
+};
+
+/// CHASSIS_STATE: motion reported by the chassis (track speeds, odometry).
+struct ChassisSample {
+  double t_s = 0.0;
+  double v_mps = 0.0;
+  double omega_radps = 0.0;
+  double odom_left_m = 0.0;
+  double odom_right_m = 0.0;
+};
+
+/// TRACKING: the controller's pure-pursuit state of one cycle.
+struct TrackingSample {
+  double t_s = 0.0;
+  int64_t cycle = 0;
+  int64_t path_id = 0;
+  double s_m = 0.0;
+  double lateral_error_m = 0.0;
+  double heading_error_rad = 0.0;
+  double lookahead_m = 0.0;
+  double v_cmd_mps = 0.0;
+  double omega_cmd_radps = 0.0;
+  common::SegmentKind kind = common::SegmentKind::kRow;
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+};
+
+/// CONTROLLER_STATUS: state and loop timing.
+struct StatusSample {
+  double t_s = 0.0;
+  int state = 0;
+  std::string fault_text;
+  int64_t cycles = 0;
+  int64_t overruns = 0;
+  double rate_hz = 0.0;
+  double jitter_p50_us = 0.0, jitter_p99_us = 0.0, jitter_max_us = 0.0;
+  double compute_p50_us = 0.0, compute_p99_us = 0.0, compute_max_us = 0.0;
+};
+
+/// Everything a replay needs from one log.
+struct RunLog {
+  int64_t t0_us = 0;                    ///< logger time of the first event [us]
+  std::map<int64_t, common::Path> paths;  ///< PATH messages by path_id (last one wins)
+  std::vector<DriveSample> drive;
+  std::vector<PoseSample> truth;        ///< SIM_TRUTH
+  std::vector<PoseSample> robot_pose;   ///< ROBOT_POSE (controller's RTK estimate)
+  std::vector<GnssSample> gnss;
+  std::vector<ChassisSample> chassis;
+  std::vector<TrackingSample> tracking;
+  std::vector<StatusSample> status;
+  std::map<std::string, int64_t> events_per_channel;
+  std::vector<std::string> decode_errors;  ///< "at byte N: CHANNEL: why"
+
+  /// The path the controller tracked (the id most TRACKING samples name), else the last PATH.
+  const common::Path* tracked_path() const;
+  /// Duration covered by the events [s].
+  double duration_s() const;
+};
+
+}  // namespace orchard::replay

@@ -1,0 +1,103 @@
+#include "tools/replay/score.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace orchard::replay {
+namespace {
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
+  return v[std::min(i, v.size() - 1)];
+}
+
+}  // namespace
+
+const char* to_string(TrajectorySource s) {
+  switch (s) {
+    case TrajectorySource::kSimTruth: return "SIM_TRUTH";
+    case TrajectorySource::kRobotPose: return "ROBOT_POSE";
+    case TrajectorySource::kTracking: return "TRACKING";
+    case TrajectorySource::kNone: return "none";
+  }
+  return "none";
+}
+
+const char* controller_state_name(int state) {
+  static constexpr const char* kNames[] = {"IDLE",  "FOLLOWING", "PAUSED",  "FINISHED",
+                                           "ESTOP", "FAULT",     "STOPPING"};
+  return state >= 0 && state < 7 ? kNames[state] : "UNKNOWN";
+}
+
+std::vector<eval::TrajectorySample> trajectory_of(const RunLog& run, TrajectorySource& source) {
+  std::vector<eval::TrajectorySample> out;
+  const std::vector<PoseSample>* poses = nullptr;
+  if (!run.truth.empty()) {
+    poses = &run.truth, source = TrajectorySource::kSimTruth;
+  } else if (!run.robot_pose.empty()) {
+    poses = &run.robot_pose, source = TrajectorySource::kRobotPose;
+  }
+  if (poses != nullptr) {
+    out.reserve(poses->size());
+    for (const PoseSample& p : *poses) out.push_back({p.t_s, p.x_m, p.y_m, p.yaw_rad, p.v_mps});
+    return out;
+  }
+  source = run.tracking.empty() ? TrajectorySource::kNone : TrajectorySource::kTracking;
+  for (const TrackingSample& t : run.tracking) {
+    out.push_back({t.t_s, t.x_m, t.y_m, t.yaw_rad, t.v_cmd_mps});
+  }
+  return out;
+}
+
+LoopTiming loop_timing(const RunLog& run) {
+  LoopTiming lt;
+  lt.status_messages = run.status.size();
+  std::vector<double> p50, p50c;
+  for (const StatusSample& s : run.status) {
+    p50.push_back(s.jitter_p50_us);
+    p50c.push_back(s.compute_p50_us);
+    lt.jitter_p99_us = std::max(lt.jitter_p99_us, s.jitter_p99_us);
+    lt.jitter_max_us = std::max(lt.jitter_max_us, s.jitter_max_us);
+    lt.compute_p99_us = std::max(lt.compute_p99_us, s.compute_p99_us);
+    lt.compute_max_us = std::max(lt.compute_max_us, s.compute_max_us);
+  }
+  lt.jitter_p50_us = percentile(p50, 0.5);
+  lt.compute_p50_us = percentile(p50c, 0.5);
+  if (!run.status.empty()) {
+    const StatusSample& last = run.status.back();
+    lt.rate_hz = last.rate_hz;
+    lt.cycles = last.cycles;
+    lt.overruns = last.overruns;
+    lt.final_state = controller_state_name(last.state);
+    if (!last.fault_text.empty()) lt.final_state += " (" + last.fault_text + ")";
+  }
+  lt.commands = run.drive.size();
+  std::vector<double> periods;
+  for (std::size_t i = 1; i < run.drive.size(); ++i) {
+    periods.push_back(1e3 * (run.drive[i].t_s - run.drive[i - 1].t_s));
+    const int64_t step = run.drive[i].cycle - run.drive[i - 1].cycle;
+    if (step > 1) lt.cycle_gaps += step - 1;
+  }
+  lt.command_period_p50_ms = percentile(periods, 0.5);
+  lt.command_period_p99_ms = percentile(periods, 0.99);
+  lt.command_period_max_ms = periods.empty() ? 0.0 : *std::max_element(periods.begin(), periods.end());
+  lt.ok = !run.status.empty();
+  return lt;
+}
+
+RunScore score_run(const RunLog& run, const eval::TrackingStatsConfig& config) {
+  RunScore score;
+  score.timing = loop_timing(run);
+  const common::Path* path = run.tracked_path();
+  if (path == nullptr) {
+    score.stats.message = "the log has no PATH message";
+    return score;
+  }
+  const std::vector<eval::TrajectorySample> traj = trajectory_of(run, score.source);
+  score.stats = eval::evaluate_tracking(*path, traj, config);
+  return score;
+}
+
+}  // namespace orchard::replay

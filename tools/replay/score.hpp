@@ -1,0 +1,56 @@
+#pragma once
+/// Re-scoring a recorded run: the Table 2 statistics (orchard::eval, the same function
+/// orchard-eval uses) per segment kind, and the controller's loop timing as it reported it
+/// (CONTROLLER_STATUS) and as the logger saw the commands arrive (DRIVE_CMD).
+
+#include <string>
+#include <vector>
+
+#include "tools/eval/tracking_stats.hpp"
+#include "tools/replay/run_log.hpp"
+
+namespace orchard::replay {
+
+struct LoopTiming {
+  bool ok = false;
+  std::size_t status_messages = 0;
+  double rate_hz = 0.0;              ///< configured loop rate (last report)
+  int64_t cycles = 0;                ///< last report
+  int64_t overruns = 0;              ///< last report
+  double jitter_p50_us = 0.0;        ///< median of the reported p50
+  double jitter_p99_us = 0.0;        ///< largest reported p99
+  double jitter_max_us = 0.0;        ///< largest reported max
+  double compute_p50_us = 0.0;
+  double compute_p99_us = 0.0;
+  double compute_max_us = 0.0;
+  std::size_t commands = 0;          ///< DRIVE_CMD messages
+  double command_period_p50_ms = 0.0;  ///< DRIVE_CMD inter-arrival at the logger
+  double command_period_p99_ms = 0.0;
+  double command_period_max_ms = 0.0;
+  int64_t cycle_gaps = 0;            ///< DRIVE_CMD cycles missing from the log
+  std::string final_state;           ///< last reported state name and fault text
+};
+
+/// Where the scored trajectory comes from.
+enum class TrajectorySource { kSimTruth, kRobotPose, kTracking, kNone };
+const char* to_string(TrajectorySource source);
+
+struct RunScore {
+  eval::TrackingStats stats;
+  TrajectorySource source = TrajectorySource::kNone;
+  LoopTiming timing;
+};
+
+/// The trajectory to score: SIM_TRUTH when present (the true robot), else ROBOT_POSE, else
+/// the poses the controller used in TRACKING.
+std::vector<eval::TrajectorySample> trajectory_of(const RunLog& run, TrajectorySource& source);
+
+LoopTiming loop_timing(const RunLog& run);
+
+/// Scores the run against its tracked path (stats.ok false with a message if it cannot).
+RunScore score_run(const RunLog& run, const eval::TrackingStatsConfig& config = {});
+
+/// Name of a controller_status_t STATE_* value.
+const char* controller_state_name(int state);
+
+}  // namespace orchard::replay
