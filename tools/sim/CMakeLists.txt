@@ -1,0 +1,13 @@
+# orchard::sim: the pure simulation models (vehicle plant, RTK receiver, NMEA, chassis
+# behaviour, scenario, test paths); orchard::sim_io: pseudo-terminal, unix CAN endpoint, YAML;
+# orchard-sim: the simulated robot as a process.
+add_library(orchard_sim
+  vehicle_plant.cpp rtk_receiver.cpp nmea_writer.cpp scenario.cpp test_paths.cpp)
+add_library(orchard::sim ALIAS orchard_sim)
+orchard_target_options(orchard_sim)
+target_link_libraries(orchard_sim PUBLIC orchard::common Eigen3::Eigen)
+
+orchard_add_gtest(orchard_sim_test
+  SOURCES tests/vehicle_plant_test.cpp tests/rtk_receiver_test.cpp tests/nmea_writer_test.cpp
+          tests/scenario_test.cpp tests/test_paths_test.cpp
+  LIBS orchard::sim orchard::common)
