@@ -2,10 +2,13 @@
 # re-simulation, gain sweep) on RunLog values; orchard::replay: the LCM event-log reader and
 # decoder and the report writers; orchard-replay: the executable.
 add_library(orchard_replay_core
-  run_log.cpp signal.cpp nelder_mead.cpp identify.cpp identify_slip.cpp gnss_noise.cpp)
+  run_log.cpp signal.cpp nelder_mead.cpp identify.cpp identify_slip.cpp gnss_noise.cpp
+  score.cpp resim.cpp sweep.cpp)
 add_library(orchard::replay_core ALIAS orchard_replay_core)
 orchard_target_options(orchard_replay_core)
-target_link_libraries(orchard_replay_core PUBLIC orchard::common orchard::sim Eigen3::Eigen)
+target_link_libraries(orchard_replay_core
+  PUBLIC orchard::common orchard::sim orchard::eval orchard::firmware_core Eigen3::Eigen
+  PRIVATE Threads::Threads)
 
 add_library(orchard_replay event_log.cpp lcm_decode.cpp)
 add_library(orchard::replay ALIAS orchard_replay)
@@ -13,5 +16,5 @@ orchard_target_options(orchard_replay)
 target_link_libraries(orchard_replay PUBLIC orchard::replay_core PRIVATE orchard::lcm_types)
 
 orchard_add_gtest(orchard_replay_test
-  SOURCES tests/event_log_test.cpp tests/identify_test.cpp
+  SOURCES tests/event_log_test.cpp tests/identify_test.cpp tests/resim_test.cpp
   LIBS orchard::replay orchard::replay_core orchard::sim orchard::lcm_types)

@@ -1,0 +1,103 @@
+#include "tools/replay/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <stdexcept>
+#include <thread>
+
+#include "tools/replay/nelder_mead.hpp"
+
+namespace orchard::replay {
+namespace {
+
+std::pair<double, double> range_of(const std::vector<double>& v) {
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return {*lo, *hi};
+}
+
+GainSet from_vector(const std::vector<double>& x) { return {x[0], x[1], x[2], x[3]}; }
+std::vector<double> to_vector(const GainSet& g) {
+  return {g.lookahead_base_m, g.lookahead_gain_s, g.integral_gain, g.lateral_accel_max_mps2};
+}
+
+}  // namespace
+
+std::vector<GainSet> grid_points(const SweepGrid& g) {
+  std::vector<GainSet> out;
+  out.reserve(g.size());
+  for (double ld0 : g.lookahead_base_m) {
+    for (double kv : g.lookahead_gain_s) {
+      for (double ki : g.integral_gain) {
+        for (double alat : g.lateral_accel_max_mps2) out.push_back({ld0, kv, ki, alat});
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<ResimResult> evaluate_parallel(const common::Path& path, const common::Se2& start,
+                                           const std::vector<GainSet>& candidates,
+                                           const ResimConfig& config, unsigned threads,
+                                           const SweepProgress& progress) {
+  if (threads == 0) throw std::invalid_argument("evaluate_parallel: threads must be >= 1");
+  std::vector<ResimResult> results(candidates.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < candidates.size(); i = next++) {
+      results[i] = evaluate_gains(path, start, candidates[i], config, false);
+      const std::size_t d = ++done;
+      if (progress) progress(d, candidates.size());
+    }
+  };
+  std::vector<std::thread> pool;
+  const unsigned n = std::min<unsigned>(threads, static_cast<unsigned>(candidates.size()));
+  for (unsigned t = 1; t < n; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  return results;
+}
+
+SweepResult sweep_gains(const common::Path& path, const common::Se2& start,
+                        const GainSet& baseline, const SweepGrid& grid, const ResimConfig& config,
+                        const SweepConfig& sweep, const SweepProgress& progress) {
+  std::vector<GainSet> cands = grid_points(grid);
+  if (cands.empty()) throw std::invalid_argument("sweep_gains: the grid is empty");
+  cands.push_back(baseline);
+  const std::size_t total = cands.size() + (sweep.refine ? sweep.refine_evaluations : 0);
+  std::atomic<std::size_t> reported{0};
+  auto relay = [&](std::size_t, std::size_t) {
+    if (progress) progress(++reported, total);
+  };
+  const std::vector<ResimResult> results =
+      evaluate_parallel(path, start, cands, config, sweep.threads, relay);
+  SweepResult out;
+  out.baseline = {baseline, results.back(), false};
+  for (std::size_t i = 0; i + 1 < cands.size(); ++i) out.ranked.push_back({cands[i], results[i]});
+  auto by_objective = [](const Candidate& a, const Candidate& b) {
+    return a.result.objective < b.result.objective;
+  };
+  std::sort(out.ranked.begin(), out.ranked.end(), by_objective);
+  if (sweep.refine && sweep.refine_evaluations > 0) {
+    const auto [l0, l1] = range_of(grid.lookahead_base_m);
+    const auto [k0, k1] = range_of(grid.lookahead_gain_s);
+    const auto [i0, i1] = range_of(grid.integral_gain);
+    const auto [a0, a1] = range_of(grid.lateral_accel_max_mps2);
+    const std::vector<double> lo{l0, k0, i0, a0}, hi{l1, k1, i1, a1};
+    std::vector<double> step;
+    for (std::size_t d = 0; d < 4; ++d) step.push_back(std::max(0.05, 0.25 * (hi[d] - lo[d])));
+    std::vector<Candidate> visited;
+    auto cost = [&](const std::vector<double>& x) {
+      Candidate c{from_vector(x), evaluate_gains(path, start, from_vector(x), config), true};
+      relay(0, 0);
+      visited.push_back(c);
+      return c.result.objective;
+    };
+    nelder_mead(cost, to_vector(out.ranked.front().gains), step, lo, hi,
+                {sweep.refine_evaluations, 1e-5});
+    out.ranked.insert(out.ranked.end(), visited.begin(), visited.end());
+    std::stable_sort(out.ranked.begin(), out.ranked.end(), by_objective);
+  }
+  return out;
+}
+
+}  // namespace orchard::replay

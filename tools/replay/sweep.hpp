@@ -1,0 +1,61 @@
+#pragma once
+/// Gain tuning by re-simulation: a grid over Ld0 x Kv x Ki x lateral-acceleration limit run in
+/// parallel (std::thread, thread count passed in), optionally refined by Nelder-Mead from the
+/// best grid point, every candidate ranked by the stated objective (resim.hpp).
+
+#include <functional>
+#include <vector>
+
+#include "tools/replay/resim.hpp"
+
+namespace orchard::replay {
+
+struct SweepGrid {
+  std::vector<double> lookahead_base_m{0.6, 0.8, 1.0, 1.3, 1.6};
+  std::vector<double> lookahead_gain_s{0.3, 0.6, 1.0, 1.5};
+  std::vector<double> integral_gain{0.0, 0.25, 0.5, 1.0};
+  std::vector<double> lateral_accel_max_mps2{0.5};
+  std::size_t size() const {
+    return lookahead_base_m.size() * lookahead_gain_s.size() * integral_gain.size() *
+           lateral_accel_max_mps2.size();
+  }
+};
+
+/// Every combination of the grid, Ld0 slowest-varying.
+std::vector<GainSet> grid_points(const SweepGrid& grid);
+
+struct SweepConfig {
+  unsigned threads = 2;          ///< worker threads (>= 1)
+  bool refine = true;            ///< Nelder-Mead from the best grid point
+  int refine_evaluations = 40;   ///< its budget
+};
+
+struct Candidate {
+  GainSet gains;
+  ResimResult result;            ///< without trajectory
+  bool from_refinement = false;
+};
+
+struct SweepResult {
+  Candidate baseline;               ///< the recorded run's gains, re-simulated
+  std::vector<Candidate> ranked;    ///< all candidates, best objective first
+  const Candidate& best() const { return ranked.front(); }
+};
+
+/// Called after each evaluated candidate with (done, total); may be called from any worker
+/// thread (the callee must be thread-safe).
+using SweepProgress = std::function<void(std::size_t done, std::size_t total)>;
+
+/// Evaluates `candidates` on `threads` workers; results in the same order.
+std::vector<ResimResult> evaluate_parallel(const common::Path& path, const common::Se2& start,
+                                           const std::vector<GainSet>& candidates,
+                                           const ResimConfig& config, unsigned threads,
+                                           const SweepProgress& progress = {});
+
+/// The full sweep: baseline, grid, refinement, ranking.
+SweepResult sweep_gains(const common::Path& path, const common::Se2& start,
+                        const GainSet& baseline, const SweepGrid& grid,
+                        const ResimConfig& config, const SweepConfig& sweep,
+                        const SweepProgress& progress = {});
+
+}  // namespace orchard::replay

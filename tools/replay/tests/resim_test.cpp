@@ -1,0 +1,79 @@
+#include "tools/replay/resim.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tools/replay/sweep.hpp"
+#include "tools/sim/test_paths.hpp"
+
+namespace orchard::replay {
+namespace {
+
+ResimConfig test_config() {
+  ResimConfig c;
+  c.plant.delay_s = 0.05;
+  c.rate_hz = 50.0;
+  return c;
+}
+
+common::Se2 start_of(const common::Path& p) { return {p[0].x_m, p[0].y_m, p[0].yaw_rad}; }
+
+TEST(Resim, PaperGainsFollowTheSmoothPathToTheEnd) {
+  const common::Path path = sim::make_smooth_path();
+  const ResimResult r = resimulate(path, start_of(path), GainSet{}, test_config(), 1, true);
+  EXPECT_TRUE(r.finished) << r.end_state;
+  ASSERT_TRUE(r.stats.ok) << r.stats.message;
+  // Centimetre-level on the rows; the paper's 2 m look-ahead cuts the 1.5 m radius turn.
+  EXPECT_LT(r.stats.row.mean_abs_lateral_m, 0.05);
+  EXPECT_LT(r.stats.turn.max_abs_lateral_m, 0.6);
+  EXPECT_GT(r.stats.turn.max_abs_lateral_m, 0.05);
+  EXPECT_NEAR(r.stats.progress_m, path.length_m(), 0.3);
+  // About length / speed plus the ramps.
+  EXPECT_GT(r.time_s, path.length_m() / 1.0);
+  EXPECT_FALSE(r.trajectory.empty());
+}
+
+TEST(Resim, SameSeedSameResultDifferentSeedDifferentNoise) {
+  const common::Path path = sim::make_smooth_path();
+  const ResimConfig c = test_config();
+  const ResimResult a = resimulate(path, start_of(path), GainSet{}, c, 3);
+  const ResimResult b = resimulate(path, start_of(path), GainSet{}, c, 3);
+  const ResimResult d = resimulate(path, start_of(path), GainSet{}, c, 4);
+  EXPECT_EQ(a.objective, b.objective);
+  EXPECT_NE(a.objective, d.objective);
+}
+
+TEST(Resim, ObjectivePenalisesAnUnfinishedRun) {
+  eval::TrackingStats s;
+  s.path_length_m = 10.0;
+  s.progress_m = 5.0;
+  EXPECT_DOUBLE_EQ(objective(s, false, 0.0, {}), 10.0 * 0.5);
+  EXPECT_DOUBLE_EQ(objective(s, true, 0.0, {}), 0.0);
+  s.row.mean_abs_lateral_m = 0.01;
+  s.turn.max_abs_lateral_m = 0.2;
+  EXPECT_DOUBLE_EQ(objective(s, true, 0.0, {}), 0.21);
+}
+
+TEST(Sweep, TunedGainsBeatPoorGainsAndParallelEqualsSerial) {
+  const common::Path path = sim::make_comb_path();
+  const ResimConfig c = test_config();
+  const GainSet poor{2.5, 1.5, 0.0, 0.5};
+  SweepGrid grid;
+  grid.lookahead_base_m = {0.5, 1.0, 2.5};
+  grid.lookahead_gain_s = {0.3, 1.5};
+  grid.integral_gain = {0.0, 0.5};
+  const SweepResult r = sweep_gains(path, start_of(path), poor, grid, c, {2, false, 0});
+  ASSERT_EQ(r.ranked.size(), grid.size());
+  EXPECT_LT(r.best().result.objective, 0.8 * r.baseline.result.objective);
+  for (std::size_t i = 1; i < r.ranked.size(); ++i) {
+    EXPECT_LE(r.ranked[i - 1].result.objective, r.ranked[i].result.objective);
+  }
+  const auto points = grid_points(grid);
+  const auto serial = evaluate_parallel(path, start_of(path), points, c, 1);
+  const auto parallel = evaluate_parallel(path, start_of(path), points, c, 2);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_EQ(serial[i].objective, parallel[i].objective);
+  }
+}
+
+}  // namespace
+}  // namespace orchard::replay
