@@ -9,12 +9,17 @@ add_library(orchard_mapping_io
   pcap_udp_reader.cpp
   ouster_packet.cpp
   ouster_frame.cpp
-  ouster_pcap_source.cpp)
+  ouster_pcap_source.cpp
+  atomic_file.cpp
+  kitti_source.cpp
+  pcd_io.cpp
+  lcm_convert.cpp
+  lcm_log_source.cpp
+  trajectory_io.cpp)
 add_library(orchard::mapping_io ALIAS orchard_mapping_io)
 orchard_target_options(orchard_mapping_io)
 target_link_libraries(orchard_mapping_io
-  PUBLIC orchard::common Eigen3::Eigen
-  PRIVATE orchard::lcm_types)
+  PUBLIC orchard::common orchard::lcm_types Eigen3::Eigen)
 if(TARGET PkgConfig::libpcap)
   target_link_libraries(orchard_mapping_io PRIVATE PkgConfig::libpcap)
 else()
@@ -22,6 +27,7 @@ else()
   target_link_libraries(orchard_mapping_io PRIVATE ${PCAP_LIBRARY})
 endif()
 target_include_directories(orchard_mapping_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(orchard_mapping_io PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(orchard_mapping_io PRIVATE ${PCL_LIBRARIES})
 
 if(ORCHARD_BUILD_TESTS)

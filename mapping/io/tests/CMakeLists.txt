@@ -1,3 +1,4 @@
 orchard_add_gtest(mapping_io_test
-  SOURCES ouster_test.cpp pcap_udp_reader_test.cpp lidar_frame_test.cpp
+  SOURCES ouster_test.cpp pcap_udp_reader_test.cpp lidar_frame_test.cpp kitti_pcd_test.cpp
+          lcm_log_source_test.cpp
   LIBS orchard::mapping_io orchard::common)

@@ -1,0 +1,48 @@
+#pragma once
+/// KITTI odometry sequences: `velodyne/NNNNNN.bin` (or the .bin files directly in the folder),
+/// float32 x, y, z, reflectance per point in the sensor frame; optional `times.txt` (one time
+/// per frame [s]), `poses.txt` (3x4 row-major per frame, kept as T_map_sensor) and per-point
+/// times in `point_times/NNNNNN.bin` (float32 seconds after the frame time, one per point).
+
+#include "mapping/io/scan_source.hpp"
+
+#include <string>
+#include <vector>
+
+namespace orchard::mapping::io {
+
+struct KittiConfig {
+  double frame_period_s = 0.1;  ///< frame spacing when there is no times.txt [s]
+  bool use_poses = true;        ///< attach poses.txt rows as T_map_sensor (truth) when present
+};
+
+class KittiSource final : public ScanSource {
+ public:
+  /// Lists the sequence; throws std::runtime_error naming the folder when it holds no .bin
+  /// files, or naming file and line when times.txt / poses.txt are malformed.
+  explicit KittiSource(const std::string& dir, KittiConfig cfg = {});
+
+  std::optional<LidarFrame> next() override;
+  double progress() const override;
+  std::string describe() const override;
+  std::size_t frame_count() const { return bins_.size(); }
+
+ private:
+  std::string dir_;
+  KittiConfig cfg_;
+  std::vector<std::string> bins_;
+  std::vector<double> times_s_;
+  std::vector<Eigen::Isometry3d> poses_;
+  std::string point_times_dir_;
+  std::size_t cursor_ = 0;
+};
+
+/// Reads one KITTI .bin; throws std::runtime_error naming the file when its size is not a
+/// whole number of 16-byte points or it cannot be read.
+std::vector<Eigen::Vector4f> read_kitti_bin(const std::string& path);
+/// Reads a KITTI poses file (3x4 row-major per line); throws naming file and line.
+std::vector<Eigen::Isometry3d> read_kitti_poses(const std::string& path);
+/// Reads one number per line; throws naming file and line.
+std::vector<double> read_times(const std::string& path);
+
+}  // namespace orchard::mapping::io

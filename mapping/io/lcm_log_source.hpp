@@ -1,0 +1,58 @@
+#pragma once
+/// LIDAR_POINTS frames and GNSS_FIX samples from an LCM event log (lcm-logger), plus the
+/// simulator's SIM_TRUTH poses when present (for evaluation).
+
+#include "mapping/io/scan_source.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lcm {
+class LogFile;
+}
+
+namespace orchard::mapping::io {
+
+struct LcmLogConfig {
+  std::string lidar_channel = "LIDAR_POINTS";
+  std::string gnss_channel = "GNSS_FIX";
+  std::string truth_channel = "SIM_TRUTH";
+};
+
+/// A truth pose of the base (SIM_TRUTH, planar).
+struct TruthSample {
+  std::int64_t utime_us = 0;
+  double x_m = 0.0, y_m = 0.0, z_m = 0.0, yaw_rad = 0.0;
+};
+
+class LcmLogSource final : public ScanSource {
+ public:
+  /// Opens the log; throws std::runtime_error naming the file when it cannot be opened.
+  explicit LcmLogSource(const std::string& path, LcmLogConfig cfg = {});
+  ~LcmLogSource() override;
+
+  /// The next LiDAR frame; GNSS fixes met on the way are queued for take_gnss(). A message
+  /// that does not decode is counted and skipped. At the end of a log that had no LiDAR
+  /// message at all, throws std::runtime_error naming the file and the channels it holds.
+  std::optional<LidarFrame> next() override;
+  double progress() const override;
+  std::string describe() const override;
+
+  /// Events per channel seen so far.
+  const std::map<std::string, std::int64_t>& channels() const { return channels_; }
+  /// SIM_TRUTH samples read so far (kept, not drained).
+  const std::vector<TruthSample>& truth() const { return truth_; }
+
+ private:
+  std::string path_;
+  LcmLogConfig cfg_;
+  std::unique_ptr<lcm::LogFile> log_;
+  std::int64_t file_bytes_ = 0;
+  std::map<std::string, std::int64_t> channels_;
+  std::vector<TruthSample> truth_;
+  bool ended_ = false;
+};
+
+}  // namespace orchard::mapping::io

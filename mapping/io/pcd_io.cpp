@@ -1,0 +1,127 @@
+#include "mapping/io/pcd_io.hpp"
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/conversions.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "mapping/io/atomic_file.hpp"
+#include "mapping/io/kitti_source.hpp"
+
+namespace orchard::mapping::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool has_field(const pcl::PCLPointCloud2& c, const std::string& name) {
+  return std::any_of(c.fields.begin(), c.fields.end(),
+                     [&](const pcl::PCLPointField& f) { return f.name == name; });
+}
+
+}  // namespace
+
+LidarFrame read_pcd(const std::string& path) {
+  pcl::PCLPointCloud2 blob;
+  pcl::PCDReader reader;
+  // PCL's read() dereferences a header it could not parse: check the header on its own first.
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0, data_type = 0;
+  unsigned int data_idx = 0;
+  if (reader.readHeader(path, blob, origin, orientation, version, data_type, data_idx) < 0 ||
+      blob.fields.empty()) {
+    throw std::runtime_error(path + ": not a readable PCD file (bad header)");
+  }
+  if (!has_field(blob, "x") || !has_field(blob, "y") || !has_field(blob, "z")) {
+    throw std::runtime_error(path + ": PCD has no x, y, z fields");
+  }
+  LidarFrame f;
+  f.sensor = "pcd";
+  if (static_cast<std::uint64_t>(blob.width) * blob.height == 0) return f;  // empty scan
+  if (reader.read(path, blob) < 0) throw std::runtime_error(path + ": not a readable PCD file");
+  if (has_field(blob, "intensity")) {
+    pcl::PointCloud<pcl::PointXYZI> cloud;
+    pcl::fromPCLPointCloud2(blob, cloud);
+    for (const auto& p : cloud.points) {
+      f.points_m.emplace_back(p.x, p.y, p.z);
+      f.intensity.push_back(p.intensity);
+    }
+  } else {
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    pcl::fromPCLPointCloud2(blob, cloud);
+    for (const auto& p : cloud.points) f.points_m.emplace_back(p.x, p.y, p.z);
+  }
+  return f;
+}
+
+void write_pcd(const std::string& path, const std::vector<Eigen::Vector3f>& points_m,
+               const std::vector<float>& intensity) {
+  pcl::PointCloud<pcl::PointXYZI> cloud;
+  cloud.points.resize(points_m.size());
+  const bool with_i = intensity.size() == points_m.size();
+  for (std::size_t i = 0; i < points_m.size(); ++i) {
+    auto& p = cloud.points[i];
+    p.x = points_m[i].x();
+    p.y = points_m[i].y();
+    p.z = points_m[i].z();
+    p.intensity = with_i ? intensity[i] : 0.0f;
+  }
+  cloud.width = static_cast<std::uint32_t>(cloud.points.size());
+  cloud.height = 1;
+  cloud.is_dense = true;
+  write_atomically_to_path(path, [&](const std::string& tmp) {
+    if (pcl::io::savePCDFileBinary(tmp, cloud) != 0) {
+      throw std::runtime_error(path + ": PCL could not write the PCD file");
+    }
+  });
+}
+
+PcdSource::PcdSource(const std::string& dir, PcdConfig cfg) : dir_(dir), cfg_(cfg) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    if (e.is_regular_file() && e.path().extension() == ".pcd") files_.push_back(e.path().string());
+  }
+  if (ec) throw std::runtime_error(dir + ": cannot list: " + ec.message());
+  std::sort(files_.begin(), files_.end());
+  if (files_.empty()) throw std::runtime_error(dir + ": no .pcd files");
+  const fs::path times = fs::path(dir) / "times.txt";
+  if (fs::exists(times)) times_s_ = read_times(times.string());
+}
+
+std::optional<LidarFrame> PcdSource::next() {
+  while (cursor_ < files_.size()) {
+    const std::size_t i = cursor_++;
+    LidarFrame f;
+    try {
+      f = read_pcd(files_[i]);
+    } catch (const std::runtime_error& e) {
+      skip("unreadable_frame", e.what());
+      continue;
+    }
+    if (f.empty()) {
+      skip("empty_scan", files_[i] + ": no points");
+      continue;
+    }
+    f.index = static_cast<std::int64_t>(i);
+    const double t = i < times_s_.size() ? times_s_[i] : static_cast<double>(i) * cfg_.frame_period_s;
+    f.utime_us = static_cast<std::int64_t>(std::llround(t * 1e6));
+    ++stats_.frames;
+    return f;
+  }
+  return std::nullopt;
+}
+
+double PcdSource::progress() const {
+  return static_cast<double>(cursor_) / static_cast<double>(files_.size());
+}
+
+std::string PcdSource::describe() const {
+  return "PCD " + dir_ + " (" + std::to_string(files_.size()) + " frames)";
+}
+
+}  // namespace orchard::mapping::io

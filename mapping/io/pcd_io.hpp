@@ -1,0 +1,42 @@
+#pragma once
+/// PCD files through PCL's io: a folder of frames as a ScanSource, and the global map writer.
+/// PCL types stay in the .cpp.
+
+#include "mapping/io/scan_source.hpp"
+
+#include <string>
+#include <vector>
+
+namespace orchard::mapping::io {
+
+struct PcdConfig {
+  double frame_period_s = 0.1;  ///< frame spacing when the folder has no times.txt [s]
+};
+
+/// The `*.pcd` files of a folder in name order (x, y, z and, when present, intensity; other
+/// fields are ignored); an optional times.txt gives the frame times.
+class PcdSource final : public ScanSource {
+ public:
+  /// Throws std::runtime_error naming the folder when it has no .pcd file.
+  explicit PcdSource(const std::string& dir, PcdConfig cfg = {});
+  std::optional<LidarFrame> next() override;
+  double progress() const override;
+  std::string describe() const override;
+
+ private:
+  std::string dir_;
+  PcdConfig cfg_;
+  std::vector<std::string> files_;
+  std::vector<double> times_s_;
+  std::size_t cursor_ = 0;
+};
+
+/// Reads one PCD file; throws std::runtime_error naming the file.
+LidarFrame read_pcd(const std::string& path);
+
+/// Writes points (and intensities when as many) as a binary PCD through a temporary file;
+/// throws std::runtime_error naming the file.
+void write_pcd(const std::string& path, const std::vector<Eigen::Vector3f>& points_m,
+               const std::vector<float>& intensity = {});
+
+}  // namespace orchard::mapping::io

@@ -1,0 +1,145 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "mapping/io/kitti_source.hpp"
+#include "mapping/io/pcd_io.hpp"
+#include "mapping/io/trajectory_io.hpp"
+
+namespace orchard::mapping::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("orchard_mapping_io_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write_bin(const fs::path& p, const std::vector<float>& v) {
+  std::ofstream out(p, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * 4));
+}
+
+TEST(Kitti, RealSequence00FramesReadWhole) {
+  const std::string dir = std::string(ORCHARD_TEST_DATA_DIR) + "/lidar/kitti00";
+  if (!fs::exists(dir + "/000000.bin")) GTEST_SKIP() << "KITTI frames not found in " << dir;
+  KittiSource src(dir);
+  EXPECT_EQ(src.frame_count(), 6u);
+  int n = 0;
+  while (auto f = src.next()) {
+    const auto bytes = fs::file_size(dir + "/00000" + std::to_string(n) + ".bin");
+    EXPECT_EQ(f->size() * 16, bytes);
+    EXPECT_EQ(f->utime_us, n * 100000);  // no times.txt: 10 Hz
+    // HDL-64E on a car: nearly all returns within 120 m, reflectance in [0, 1].
+    std::size_t far = 0;
+    for (std::size_t i = 0; i < f->size(); ++i) {
+      far += f->points_m[i].norm() > 120.0f;
+      ASSERT_GE(f->intensity[i], 0.0f);
+      ASSERT_LE(f->intensity[i], 1.0f);
+    }
+    EXPECT_LT(far, f->size() / 100);
+    ++n;
+  }
+  EXPECT_EQ(n, 6);
+  EXPECT_DOUBLE_EQ(src.progress(), 1.0);
+}
+
+TEST(Kitti, BadFramesAreSkippedAndCounted) {
+  const fs::path d = fresh_dir("kitti_bad");
+  fs::create_directories(d / "velodyne");
+  fs::create_directories(d / "point_times");
+  write_bin(d / "velodyne/000000.bin", {1, 2, 3, 0.5f, 4, 5, 6, 0.25f});
+  write_bin(d / "point_times/000000.bin", {0.0f, 0.05f});
+  write_bin(d / "velodyne/000001.bin", {});                       // empty scan
+  write_bin(d / "velodyne/000002.bin", {1, 2, 3});                // truncated point
+  write_bin(d / "velodyne/000003.bin", {std::numeric_limits<float>::quiet_NaN(), 0, 0, 0});
+  std::ofstream(d / "times.txt") << "0.0\n0.1\n0.2\n0.3\n";
+  std::ofstream(d / "poses.txt") << "1 0 0 5 0 1 0 6 0 0 1 7\n";
+  KittiSource src(d.string());
+  auto f0 = src.next();
+  ASSERT_TRUE(f0);
+  EXPECT_EQ(f0->size(), 2u);
+  EXPECT_FLOAT_EQ(f0->time_offset_s[1], 0.05f);
+  ASSERT_TRUE(f0->T_map_sensor);
+  EXPECT_DOUBLE_EQ(f0->T_map_sensor->translation().y(), 6.0);
+  auto f3 = src.next();  // the NaN point is kept for sanitize(); the frame is delivered
+  ASSERT_TRUE(f3);
+  EXPECT_EQ(f3->index, 3);
+  EXPECT_EQ(f3->utime_us, 300000);
+  EXPECT_FALSE(src.next());
+  EXPECT_EQ(src.stats().frames, 2);
+  EXPECT_EQ(src.stats().skipped.at("empty_scan"), 1);
+  EXPECT_EQ(src.stats().skipped.at("unreadable_frame"), 1);
+  const auto w = src.take_warnings();
+  ASSERT_FALSE(w.empty());
+  fs::remove_all(d);
+}
+
+TEST(Kitti, MalformedTimesNameTheLine) {
+  const fs::path d = fresh_dir("kitti_times");
+  write_bin(d / "000000.bin", {1, 2, 3, 0});
+  std::ofstream(d / "times.txt") << "0.0\nabc\n";
+  try {
+    KittiSource src(d.string());
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("times.txt:2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(KittiSource(fresh_dir("kitti_empty").string()), std::runtime_error);
+  fs::remove_all(d);
+}
+
+TEST(Pcd, WriteThenReadRoundTripsAndFolderSourceSkipsJunk) {
+  const fs::path d = fresh_dir("pcd");
+  const std::vector<Eigen::Vector3f> pts{{1, 2, 3}, {-4, 5.5f, 6}, {0, 0, 0.25f}};
+  write_pcd((d / "a.pcd").string(), pts, {10, 20, 30});
+  std::ofstream(d / "b.pcd") << "not a pcd\n";
+  std::ofstream(d / "b2.pcd") << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                                 "COUNT 1 1 1\nWIDTH 1000\nHEIGHT 1\nPOINTS 1000\nDATA binary\n1234";
+  std::ofstream(d / "b3.pcd") << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                                 "COUNT 1 1 1\nWIDTH 0\nHEIGHT 1\nPOINTS 0\nDATA ascii\n";
+  write_pcd((d / "c.pcd").string(), pts);
+  EXPECT_FALSE(fs::exists(d / "a.pcd.tmp"));
+  PcdSource src(d.string());
+  auto a = src.next();
+  ASSERT_TRUE(a);
+  ASSERT_EQ(a->size(), 3u);
+  EXPECT_EQ(a->points_m[1], pts[1]);
+  EXPECT_FLOAT_EQ(a->intensity[2], 30.0f);
+  auto c = src.next();
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->index, 4);  // a, b, b2, b3, c
+  EXPECT_FALSE(src.next());
+  EXPECT_EQ(src.stats().skipped.at("unreadable_frame"), 2);
+  EXPECT_EQ(src.stats().skipped.at("empty_scan"), 1);
+  fs::remove_all(d);
+}
+
+TEST(Trajectory, KittiAndTumFormats) {
+  const fs::path d = fresh_dir("traj");
+  StampedPose p;
+  p.stamp_s = 12.5;
+  p.T = Eigen::Translation3d(1, 2, 3) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+  write_kitti_trajectory((d / "k.txt").string(), {p, p});
+  write_tum_trajectory((d / "t.txt").string(), {p});
+  std::ifstream k(d / "k.txt");
+  std::vector<double> row(12);
+  for (double& v : row) k >> v;
+  EXPECT_NEAR(row[0], std::cos(0.3), 1e-8);
+  EXPECT_NEAR(row[1], -std::sin(0.3), 1e-8);
+  EXPECT_NEAR(row[3], 1.0, 1e-8);
+  EXPECT_NEAR(row[11], 3.0, 1e-8);
+  const auto back = read_tum_trajectory((d / "t.txt").string());
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_NEAR(back[0].stamp_s, 12.5, 1e-6);
+  EXPECT_TRUE(back[0].T.isApprox(p.T, 1e-6));
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace orchard::mapping::io

@@ -1,0 +1,136 @@
+#include <gtest/gtest.h>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <filesystem>
+#include <limits>
+
+#include "mapping/io/lcm_convert.hpp"
+#include "mapping/io/lcm_log_source.hpp"
+
+namespace orchard::mapping::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+template <class Msg>
+void write_event(lcm::LogFile& log, const std::string& channel, const Msg& msg, std::int64_t t) {
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(msg.getEncodedSize()));
+  msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  lcm::LogEvent ev{};
+  ev.timestamp = t;
+  ev.channel = channel;
+  ev.datalen = static_cast<std::int32_t>(buf.size());
+  ev.data = buf.data();
+  log.writeEvent(&ev);
+}
+
+void write_raw(lcm::LogFile& log, const std::string& channel, std::vector<std::uint8_t> bytes) {
+  lcm::LogEvent ev{};
+  ev.channel = channel;
+  ev.datalen = static_cast<std::int32_t>(bytes.size());
+  ev.data = bytes.data();
+  log.writeEvent(&ev);
+}
+
+LidarFrame small_frame(std::int64_t id) {
+  LidarFrame f;
+  f.index = id;
+  f.utime_us = 1000 + id;
+  f.sensor = "os1-64";
+  f.rows = 64;
+  f.points_m = {{1, 0, 0}, {0, 2, 0}, {std::numeric_limits<float>::quiet_NaN(), 0, 0}};
+  f.intensity = {1, 2, 3};
+  f.ring = {0, 1, 2};
+  f.time_offset_s = {0, 0.01f, 0.02f};
+  f.T_map_sensor = Eigen::Isometry3d(Eigen::Translation3d(3, 4, 1));
+  return f;
+}
+
+TEST(LcmLogSource, ReadsLidarGnssAndTruthAndSkipsBadMessages) {
+  const std::string path = (fs::temp_directory_path() / "orchard_mapping_io_test.lcmlog").string();
+  {
+    lcm::LogFile log(path, "w");
+    orchard::gnss_fix_t fix{};
+    fix.utime = 5;
+    fix.east_m = 10;
+    fix.north_m = 20;
+    fix.up_m = 1;
+    fix.fix_quality = 4;
+    fix.gst_valid = true;
+    fix.std_east_m = 0.01f;
+    fix.std_north_m = 0.015f;
+    fix.std_up_m = 0.03f;
+    write_event(log, "GNSS_FIX", fix, 5);
+    write_event(log, "LIDAR_POINTS", to_message(small_frame(1)), 10);
+    write_raw(log, "LIDAR_POINTS", {1, 2, 3, 4, 5});  // not a point_cloud_t
+    orchard::robot_pose_t truth{};
+    truth.x_m = 7;
+    write_event(log, "SIM_TRUTH", truth, 11);
+    orchard::point_cloud_t empty = to_message(LidarFrame{});
+    write_event(log, "LIDAR_POINTS", empty, 12);
+    write_event(log, "LIDAR_POINTS", to_message(small_frame(2)), 20);
+  }
+  LcmLogSource src(path);
+  auto f1 = src.next();
+  ASSERT_TRUE(f1);
+  EXPECT_EQ(f1->index, 1);
+  ASSERT_EQ(f1->size(), 3u);
+  EXPECT_FLOAT_EQ(f1->points_m[1].y(), 2.0f);
+  EXPECT_EQ(f1->ring[2], 2);
+  ASSERT_TRUE(f1->T_map_sensor);
+  EXPECT_DOUBLE_EQ(f1->T_map_sensor->translation().x(), 3.0);
+  const auto gnss = src.take_gnss();
+  ASSERT_EQ(gnss.size(), 1u);
+  EXPECT_DOUBLE_EQ(gnss[0].p_enu_m.y(), 20.0);
+  EXPECT_NEAR(gnss[0].std_enu_m.y(), 0.015, 1e-6);
+  auto f2 = src.next();
+  ASSERT_TRUE(f2);
+  EXPECT_EQ(f2->index, 2);
+  EXPECT_FALSE(src.next());
+  EXPECT_EQ(src.stats().skipped.at("decode_error"), 1);
+  EXPECT_EQ(src.stats().skipped.at("empty_scan"), 1);
+  ASSERT_EQ(src.truth().size(), 1u);
+  EXPECT_DOUBLE_EQ(src.truth()[0].x_m, 7.0);
+  EXPECT_DOUBLE_EQ(src.progress(), 1.0);
+  fs::remove(path);
+}
+
+TEST(LcmLogSource, LogWithoutLidarIsAClearError) {
+  const std::string path = (fs::temp_directory_path() / "orchard_mapping_io_nolidar.lcmlog").string();
+  {
+    lcm::LogFile log(path, "w");
+    orchard::gnss_fix_t fix{};
+    write_event(log, "GNSS_FIX", fix, 1);
+  }
+  LcmLogSource src(path);
+  try {
+    (void)src.next();
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no LIDAR_POINTS"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("GNSS_FIX (1)"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(LcmLogSource("/nonexistent/x.lcmlog"), std::runtime_error);
+  fs::remove(path);
+}
+
+TEST(LcmConvert, MalformedPointCloudIsRejected) {
+  orchard::point_cloud_t m = to_message(small_frame(3));
+  m.num_points = 5;  // arrays hold 3
+  EXPECT_THROW(to_frame(m), std::invalid_argument);
+}
+
+TEST(LcmConvert, GridRoundTrip) {
+  common::OccupancyGrid g(3, 2, 0.1, -1.0, 2.0, common::OccupancyGrid::kFree);
+  g.at(2, 1) = common::OccupancyGrid::kOccupied;
+  const common::OccupancyGrid back = to_grid(to_message(g, 42));
+  EXPECT_EQ(back.cells, g.cells);
+  EXPECT_DOUBLE_EQ(back.origin_x_m, -1.0);
+  orchard::grid_map_t bad = to_message(g, 1);
+  bad.width = 4;
+  EXPECT_THROW(to_grid(bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace orchard::mapping::io

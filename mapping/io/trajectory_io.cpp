@@ -1,0 +1,61 @@
+#include "mapping/io/trajectory_io.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "mapping/io/atomic_file.hpp"
+
+namespace orchard::mapping::io {
+
+void write_kitti_trajectory(const std::string& path, const std::vector<StampedPose>& poses) {
+  write_atomically(path, [&](std::ostream& out) {
+    out << std::setprecision(9);
+    for (const StampedPose& p : poses) {
+      const Eigen::Matrix4d m = p.T.matrix();
+      for (int i = 0; i < 12; ++i) out << (i ? " " : "") << m(i / 4, i % 4);
+      out << '\n';
+    }
+  });
+}
+
+void write_tum_trajectory(const std::string& path, const std::vector<StampedPose>& poses) {
+  write_atomically(path, [&](std::ostream& out) {
+    out << "# timestamp tx ty tz qx qy qz qw\n" << std::fixed;
+    for (const StampedPose& p : poses) {
+      const Eigen::Quaterniond q(p.T.linear());
+      const Eigen::Vector3d t = p.T.translation();
+      out << std::setprecision(6) << p.stamp_s << std::setprecision(6) << ' ' << t.x() << ' '
+          << t.y() << ' ' << t.z() << std::setprecision(9) << ' ' << q.x() << ' ' << q.y() << ' '
+          << q.z() << ' ' << q.w() << '\n';
+    }
+  });
+}
+
+std::vector<StampedPose> read_tum_trajectory(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::vector<StampedPose> out;
+  std::string line;
+  for (int lineno = 1; std::getline(in, line); ++lineno) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream is(line);
+    double v[8];
+    for (double& x : v) {
+      if (!(is >> x) || !std::isfinite(x)) {
+        throw std::runtime_error(path + ":" + std::to_string(lineno) +
+                                 ": expected 8 numbers (t tx ty tz qx qy qz qw)");
+      }
+    }
+    StampedPose p;
+    p.stamp_s = v[0];
+    p.T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+    p.T.linear() = Eigen::Quaterniond(v[7], v[4], v[5], v[6]).normalized().toRotationMatrix();
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace orchard::mapping::io
