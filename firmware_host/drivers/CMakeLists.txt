@@ -17,3 +17,5 @@ orchard_add_gtest(firmware_agilex_protocol_test
   SOURCES tests/agilex_protocol_test.cpp LIBS orchard::agilex_protocol)
 orchard_add_gtest(firmware_can_transport_test
   SOURCES tests/can_transport_test.cpp LIBS orchard::firmware_drivers)
+orchard_add_gtest(firmware_nmea_parser_test
+  SOURCES tests/nmea_parser_test.cpp LIBS orchard::firmware_drivers nlohmann_json::nlohmann_json)

@@ -1,0 +1,153 @@
+#include "firmware_host/core/controller.hpp"
+
+#include <cmath>
+
+namespace orchard::firmware {
+
+const char* to_string(ControllerState state) {
+  switch (state) {
+    case ControllerState::kIdle: return "idle";
+    case ControllerState::kFollowing: return "following";
+    case ControllerState::kPaused: return "paused";
+    case ControllerState::kFinished: return "finished";
+    case ControllerState::kEstop: return "estop";
+    case ControllerState::kFault: return "fault";
+    case ControllerState::kStopping: return "stopping";
+  }
+  return "unknown";
+}
+
+Controller::Controller(const ControllerConfig& config)
+    : config_(config), pursuit_(config.pure_pursuit), speed_(config.speed) {}
+
+void Controller::enter_fault(FaultReason reason) {
+  state_ = ControllerState::kFault;
+  fault_ = reason;
+}
+
+void Controller::handle_request(const ControllerInputs& in, bool estop, FaultReason loc,
+                                FaultReason chassis) {
+  switch (in.request) {
+    case Request::kNone: return;
+    case Request::kStart: {
+      if (state_ == ControllerState::kEstop || state_ == ControllerState::kFault) return;
+      const PathView& p = in.path;
+      const bool id_ok = in.request_path_id == 0 || in.request_path_id == p.path_id;
+      if (p.path == nullptr || !p.valid || !id_ok) return enter_fault(FaultReason::kInvalidPath);
+      if (loc != FaultReason::kNone) return enter_fault(loc);
+      if (chassis != FaultReason::kNone) return enter_fault(chassis);
+      path_id_ = p.path_id;
+      pursuit_.reset();
+      state_ = ControllerState::kFollowing;
+      return;
+    }
+    case Request::kPause:
+      if (state_ == ControllerState::kFollowing) state_ = ControllerState::kPaused;
+      return;
+    case Request::kResume:
+      if (state_ == ControllerState::kPaused) state_ = ControllerState::kFollowing;
+      return;
+    case Request::kStop:
+      if (state_ == ControllerState::kFollowing || state_ == ControllerState::kPaused) {
+        state_ = ControllerState::kStopping;
+      } else if (state_ == ControllerState::kFinished) {
+        state_ = ControllerState::kIdle;
+      }
+      return;
+    case Request::kResetEstop:
+      if (state_ == ControllerState::kEstop && !estop) state_ = ControllerState::kIdle;
+      return;
+    case Request::kResetFault:
+      if (state_ == ControllerState::kFault) {
+        state_ = ControllerState::kIdle;
+        fault_ = FaultReason::kNone;
+      }
+      return;
+  }
+}
+
+ControllerOutput Controller::step(const ControllerInputs& in) {
+  const SafetyInputs si{in.now_ns, in.gnss_position_time_ns, in.gnss_heading_time_ns,
+                        in.gnss_quality, in.chassis_time_ns, in.chassis_vehicle_state,
+                        in.can_write_failures};
+  // The chassis' own e-stop (vehicle state 1) counts as pressed while its report is fresh.
+  const bool chassis_fresh =
+      in.chassis_time_ns != 0 &&
+      static_cast<double>(in.now_ns - in.chassis_time_ns) * 1e-9 <= config_.safety.chassis_timeout_s;
+  const bool estop = in.estop_line || (chassis_fresh && in.chassis_vehicle_state == 1);
+  const FaultReason loc = check_localisation(si, config_.safety);
+  const bool moving_state = state_ == ControllerState::kFollowing ||
+                            state_ == ControllerState::kPaused ||
+                            state_ == ControllerState::kStopping;
+  const FaultReason chassis = check_chassis(si, config_.safety, moving_state);
+
+  if (estop) {
+    state_ = ControllerState::kEstop;  // latched; overrides everything, even FAULT
+  } else {
+    handle_request(in, estop, loc, check_chassis(si, config_.safety, true));
+    if (state_ == ControllerState::kFollowing && loc != FaultReason::kNone) enter_fault(loc);
+    if (state_ != ControllerState::kFault && state_ != ControllerState::kEstop &&
+        chassis != FaultReason::kNone) {
+      enter_fault(chassis);
+    }
+    if (state_ == ControllerState::kFollowing && (!in.path.valid || in.path.path_id != path_id_)) {
+      enter_fault(FaultReason::kInvalidPath);  // the path was replaced under us
+    }
+  }
+
+  ControllerOutput out;
+  out.path_id = path_id_;
+  if (loc == FaultReason::kNone || loc == FaultReason::kFixQuality) {
+    out.pose_valid = in.gnss_position_time_ns != 0 && in.gnss_heading_time_ns != 0;
+    out.T_map_base = base_pose_from_antenna(in.antenna_east_m, in.antenna_north_m,
+                                            in.heading_true_deg, config_.antenna);
+  }
+  if (state_ == ControllerState::kFollowing) {
+    follow(in, out);
+  } else if (state_ == ControllerState::kEstop) {
+    v_prev_mps_ = omega_prev_radps_ = 0.0;  // the chassis cuts power; command zero at once
+  } else {
+    controlled_stop(in, out);
+  }
+  out.state = state_;
+  out.fault = fault_;
+  return out;
+}
+
+void Controller::follow(const ControllerInputs& in, ControllerOutput& out) {
+  const common::Path& path = *in.path.path;
+  PurePursuitResult pp = pursuit_.step(path, out.T_map_base, v_prev_mps_, in.dt_s);
+  out.tracking_valid = true;
+  out.heading_error_rad = pp.projection.heading_error_rad(out.T_map_base.yaw_rad);
+  out.segment_kind = pp.projection.kind;
+  if (std::abs(pp.projection.lateral_error_m) > config_.safety.max_lateral_error_m) {
+    out.tracking = pp;
+    enter_fault(FaultReason::kLateralError);
+    controlled_stop(in, out);
+    return;
+  }
+  const double target = speed_.target(path, pp.projection.s_m, pp.curvature_radpm,
+                                       out.heading_error_rad, pp.remaining_m);
+  const SpeedCommand cmd =
+      speed_.command(target, pp.curvature_radpm, pp.omega_correction_radps, v_prev_mps_, in.dt_s);
+  out.tracking = pp;
+  out.speed_target_mps = target;
+  if (pp.remaining_m <= config_.goal_tolerance_m && cmd.v_mps < 0.05) {
+    state_ = ControllerState::kFinished;
+    v_prev_mps_ = omega_prev_radps_ = 0.0;
+    return;
+  }
+  out.v_mps = v_prev_mps_ = cmd.v_mps;
+  out.omega_radps = omega_prev_radps_ = cmd.omega_radps;
+  out.enabled = true;
+}
+
+void Controller::controlled_stop(const ControllerInputs& in, ControllerOutput& out) {
+  const SpeedCommand cmd = speed_.stop_step(v_prev_mps_, omega_prev_radps_, in.dt_s);
+  out.v_mps = v_prev_mps_ = cmd.v_mps;
+  out.omega_radps = omega_prev_radps_ = cmd.omega_radps;
+  out.enabled = false;
+  if (state_ == ControllerState::kStopping && cmd.v_mps == 0.0) state_ = ControllerState::kIdle;
+}
+
+}  // namespace orchard::firmware

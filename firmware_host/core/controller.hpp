@@ -1,0 +1,112 @@
+#pragma once
+/// The tracking controller: state machine, safety and pure pursuit with speed control, one
+/// step per control cycle. Pure (no I/O, no allocation in step()).
+///
+/// States: IDLE, FOLLOWING, PAUSED, FINISHED, ESTOP (latched until the line is released and a
+/// reset requested), FAULT (latched with a reason until reset), STOPPING (a controlled stop
+/// after CMD_STOP, then IDLE).
+
+#include <cstdint>
+
+#include "common/path.hpp"
+#include "common/se2.hpp"
+#include "firmware_host/core/antenna.hpp"
+#include "firmware_host/core/pure_pursuit.hpp"
+#include "firmware_host/core/safety.hpp"
+#include "firmware_host/core/speed_control.hpp"
+
+namespace orchard::firmware {
+
+/// Values equal controller_status_t STATE_*.
+enum class ControllerState : int8_t {
+  kIdle = 0, kFollowing = 1, kPaused = 2, kFinished = 3, kEstop = 4, kFault = 5, kStopping = 6
+};
+const char* to_string(ControllerState state);
+
+/// Values equal control_request_t CMD_* (0 = no request this cycle).
+enum class Request : int8_t {
+  kNone = 0, kStart = 1, kPause = 2, kResume = 3, kStop = 4, kResetEstop = 5, kResetFault = 6
+};
+
+struct ControllerConfig {
+  PurePursuitConfig pure_pursuit;
+  SpeedControlConfig speed;
+  SafetyConfig safety;
+  AntennaConfig antenna;
+  double goal_tolerance_m = 0.15;  ///< FINISHED when this close to the end (and stopped) [m]
+};
+
+/// The path the loop currently holds (a snapshot owned by the caller).
+struct PathView {
+  const common::Path* path = nullptr;  ///< nullptr: no path received
+  int64_t path_id = 0;
+  bool valid = false;                  ///< passed validate_path
+};
+
+struct ControllerInputs {
+  int64_t now_ns = 0;
+  double dt_s = 0.02;
+  // GNSS (primary antenna, map frame)
+  int64_t gnss_position_time_ns = 0;
+  int64_t gnss_heading_time_ns = 0;
+  int gnss_quality = 0;
+  double antenna_east_m = 0.0;
+  double antenna_north_m = 0.0;
+  double heading_true_deg = 0.0;
+  // chassis
+  int64_t chassis_time_ns = 0;
+  uint8_t chassis_vehicle_state = 0;
+  double chassis_v_mps = 0.0;
+  int can_write_failures = 0;
+  // e-stop line (debounced)
+  bool estop_line = false;
+  // operator
+  Request request = Request::kNone;
+  int64_t request_path_id = 0;  ///< 0: the latest
+  PathView path;
+};
+
+/// Everything decided this cycle.
+struct ControllerOutput {
+  ControllerState state = ControllerState::kIdle;
+  FaultReason fault = FaultReason::kNone;
+  double v_mps = 0.0;
+  double omega_radps = 0.0;
+  bool enabled = false;          ///< false: the command is a stop (zero or decelerating)
+  bool pose_valid = false;
+  common::Se2 T_map_base;
+  bool tracking_valid = false;   ///< the fields below come from this cycle's pure pursuit
+  PurePursuitResult tracking;
+  double heading_error_rad = 0.0;
+  double speed_target_mps = 0.0;
+  common::SegmentKind segment_kind = common::SegmentKind::kRow;
+  int64_t path_id = 0;           ///< the path being (or last) followed
+};
+
+class Controller {
+ public:
+  explicit Controller(const ControllerConfig& config = {});
+  /// One cycle. Allocation-free, never throws.
+  ControllerOutput step(const ControllerInputs& in);
+
+  ControllerState state() const { return state_; }
+  FaultReason fault() const { return fault_; }
+  const ControllerConfig& config() const { return config_; }
+
+ private:
+  void handle_request(const ControllerInputs& in, bool estop, FaultReason loc, FaultReason chassis);
+  void enter_fault(FaultReason reason);
+  void follow(const ControllerInputs& in, ControllerOutput& out);
+  void controlled_stop(const ControllerInputs& in, ControllerOutput& out);
+
+  ControllerConfig config_;
+  PurePursuit pursuit_;
+  SpeedController speed_;
+  ControllerState state_ = ControllerState::kIdle;
+  FaultReason fault_ = FaultReason::kNone;
+  int64_t path_id_ = 0;
+  double v_prev_mps_ = 0.0;
+  double omega_prev_radps_ = 0.0;
+};
+
+}  // namespace orchard::firmware

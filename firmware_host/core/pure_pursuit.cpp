@@ -1,0 +1,70 @@
+#include "firmware_host/core/pure_pursuit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace orchard::firmware {
+
+Eigen::Vector2d point_at_extended(const common::Path& path, double s_m) {
+  const double length = path.length_m();
+  if (s_m <= length) {
+    const common::PathSample p = path.at(s_m);
+    return {p.x_m, p.y_m};
+  }
+  const common::PathSample& last = path[path.size() - 1];
+  const double beyond = s_m - length;
+  return {last.x_m + beyond * std::cos(last.yaw_rad), last.y_m + beyond * std::sin(last.yaw_rad)};
+}
+
+void PurePursuit::reset(double s_hint_m) {
+  have_hint_ = s_hint_m > 0.0;
+  s_hint_m_ = s_hint_m;
+  integral_m_s_ = 0.0;
+}
+
+double PurePursuit::lookahead_for(double v_mps) const {
+  return std::clamp(config_.lookahead_base_m + config_.lookahead_gain_s * std::abs(v_mps),
+                    config_.lookahead_min_m, config_.lookahead_max_m);
+}
+
+PurePursuitResult PurePursuit::step(const common::Path& path, const common::Se2& T_map_base,
+                                    double v_mps, double dt_s) {
+  PurePursuitResult r;
+  const Eigen::Vector2d p = T_map_base.translation();
+  // Searching near the last projection keeps it on this leg of a U-turn, not the next lane.
+  r.projection = have_hint_ ? path.project_near(p, s_hint_m_, config_.projection_back_m,
+                                                config_.projection_ahead_m)
+                            : path.project(p);
+  have_hint_ = true;
+  s_hint_m_ = r.projection.s_m;
+  r.remaining_m = std::max(0.0, path.length_m() - r.projection.s_m);
+
+  // Integral of signed lateral error, reset when the segment kind changes (row -> turn), and
+  // conditional (only inside the band) plus clamped, against wind-up.
+  if (r.projection.kind != last_kind_) {
+    integral_m_s_ = 0.0;
+    last_kind_ = r.projection.kind;
+  }
+  const double e = r.projection.lateral_error_m;
+  // Crossing the path empties the integral: what it held was built on the other side and
+  // would only push the robot further past (the overshoot of a plain PI after a step).
+  if (e * integral_m_s_ < 0.0) integral_m_s_ = 0.0;
+  if (std::abs(e) < config_.integral_band_m) integral_m_s_ += e * dt_s;
+  integral_m_s_ = std::clamp(integral_m_s_, -config_.integral_limit_m_s, config_.integral_limit_m_s);
+  r.integral_m_s = integral_m_s_;
+  r.omega_correction_radps = -config_.integral_gain * integral_m_s_;
+
+  r.lookahead_m = lookahead_for(v_mps);
+  r.lookahead_point_m = point_at_extended(path, r.projection.s_m + r.lookahead_m);
+  const Eigen::Vector2d d = r.lookahead_point_m - p;
+  const double c = std::cos(T_map_base.yaw_rad), s = std::sin(T_map_base.yaw_rad);
+  const double x_base = c * d.x() + s * d.y();
+  const double y_base = -s * d.x() + c * d.y();
+  const double chord = std::hypot(x_base, y_base);
+  r.alpha_rad = std::atan2(y_base, x_base);
+  // The circle through the base origin, tangent to its heading, through the look-ahead point.
+  r.curvature_radpm = chord > 1e-6 ? 2.0 * std::sin(r.alpha_rad) / chord : 0.0;
+  return r;
+}
+
+}  // namespace orchard::firmware

@@ -1,0 +1,67 @@
+#pragma once
+/// Pure pursuit with a speed-dependent look-ahead and an integral term on lateral error, the
+/// tracking law of the paper: Ld = clamp(Ld0 + Kv |v|, Ld_min, Ld_max), kappa = 2 sin(alpha)/l,
+/// omega = v kappa - Ki * integral(e dt).
+
+#include <Eigen/Core>
+
+#include "common/path.hpp"
+#include "common/se2.hpp"
+
+namespace orchard::firmware {
+
+struct PurePursuitConfig {
+  double lookahead_base_m = 1.0;       ///< Ld0 (paper 1 m) [m]
+  double lookahead_gain_s = 1.0;       ///< Kv (paper 1) [s]
+  double lookahead_min_m = 0.5;        ///< [m]
+  double lookahead_max_m = 4.0;        ///< [m]
+  double integral_gain = 0.5;          ///< Ki (paper 0.5) [rad/s per m s]
+  double integral_limit_m_s = 0.2;     ///< anti-windup clamp on the integral [m s]
+  double integral_band_m = 0.1;        ///< integrate only while |e| is below this [m]
+  double projection_back_m = 1.0;      ///< search window behind the last projection [m]
+  double projection_ahead_m = 3.0;     ///< and ahead of it [m]
+};
+
+/// One step's geometry and command.
+struct PurePursuitResult {
+  common::PathProjection projection;
+  double lookahead_m = 0.0;          ///< Ld used [m]
+  Eigen::Vector2d lookahead_point_m{0.0, 0.0};
+  double alpha_rad = 0.0;            ///< look-ahead bearing in the base frame [rad]
+  double curvature_radpm = 0.0;      ///< 2 sin(alpha) / l [1/m]
+  double integral_m_s = 0.0;         ///< integral of lateral error after this step [m s]
+  double omega_correction_radps = 0.0;  ///< -Ki * integral [rad/s]
+  double remaining_m = 0.0;          ///< path length left from the projection [m]
+};
+
+class PurePursuit {
+ public:
+  explicit PurePursuit(const PurePursuitConfig& config = {}) : config_(config) {}
+
+  /// Forget the progress and the integral (new path). `s_hint_m`: where to search first.
+  void reset(double s_hint_m = 0.0);
+  /// Finds the projection over the whole path next time (after a large jump).
+  void relocalise() { have_hint_ = false; }
+
+  /// One control step at speed `v_mps` (for the look-ahead) over `dt_s`. Path size >= 2.
+  /// Allocation-free.
+  PurePursuitResult step(const common::Path& path, const common::Se2& T_map_base, double v_mps,
+                         double dt_s);
+
+  /// The look-ahead distance for a speed [m].
+  double lookahead_for(double v_mps) const;
+  const PurePursuitConfig& config() const { return config_; }
+
+ private:
+  PurePursuitConfig config_;
+  bool have_hint_ = false;
+  double s_hint_m_ = 0.0;
+  double integral_m_s_ = 0.0;
+  common::SegmentKind last_kind_ = common::SegmentKind::kRow;
+};
+
+/// The point at arc length s along the path, continued straight along the final tangent
+/// beyond the end (so the look-ahead stays Ld away while stopping) [m].
+Eigen::Vector2d point_at_extended(const common::Path& path, double s_m);
+
+}  // namespace orchard::firmware

@@ -1,0 +1,291 @@
+#include "firmware_host/core/controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace orchard::firmware {
+namespace {
+
+using common::Path;
+constexpr int64_t kMs = 1'000'000;
+
+Path straight_path(double length_m) {
+  std::vector<Eigen::Vector2d> pts;
+  for (double x = 0.0; x <= length_m + 1e-9; x += 0.05) pts.emplace_back(x, 0.0);
+  return Path::from_points(pts, 1.0);
+}
+
+/// A controller with healthy inputs at 50 Hz; the robot moves by the commands (unicycle).
+class Harness {
+ public:
+  explicit Harness(ControllerConfig cfg = {}) : controller(cfg), path(straight_path(20.0)) {
+    in.dt_s = 0.02;
+    in.gnss_quality = 4;
+    in.heading_true_deg = 90.0;  // east
+    in.path = {&path, 7, true};
+  }
+  ControllerOutput step(Request req = Request::kNone, int64_t path_id = 0) {
+    t_ns += 20 * kMs;
+    in.now_ns = t_ns;
+    if (gnss_ok) in.gnss_position_time_ns = t_ns;
+    if (gnss_ok && heading_ok) in.gnss_heading_time_ns = t_ns;
+    if (chassis_ok) in.chassis_time_ns = t_ns;
+    in.request = req;
+    in.request_path_id = path_id;
+    out = controller.step(in);
+    // move: x += v dt along yaw, yaw += omega dt
+    yaw += out.omega_radps * in.dt_s;
+    x += out.v_mps * in.dt_s * std::cos(yaw);
+    y += out.v_mps * in.dt_s * std::sin(yaw);
+    in.antenna_east_m = x;
+    in.antenna_north_m = y;
+    in.heading_true_deg = 90.0 - yaw * 180.0 / M_PI;
+    in.chassis_v_mps = out.v_mps;
+    return out;
+  }
+  void run(int cycles) {
+    for (int i = 0; i < cycles; ++i) step();
+  }
+  /// Steps until v reaches zero (at most n cycles); returns the cycles taken.
+  int run_until_stopped(int n = 500) {
+    for (int i = 0; i < n; ++i) {
+      if (step().v_mps == 0.0) return i + 1;
+    }
+    return -1;
+  }
+
+  Controller controller;
+  Path path;
+  ControllerInputs in;
+  ControllerOutput out;
+  int64_t t_ns = 1000 * kMs;
+  bool gnss_ok = true;
+  bool heading_ok = true;
+  bool chassis_ok = true;
+  double x = 0.0, y = 0.0, yaw = 0.0;
+};
+
+void expect_decelerates_then_zero(Harness& h, ControllerState state) {
+  const double v0 = h.out.v_mps;
+  ASSERT_GT(v0, 0.3);
+  h.step();
+  EXPECT_EQ(h.out.state, state);
+  EXPECT_FALSE(h.out.enabled);
+  EXPECT_GT(h.out.v_mps, 0.0);      // not an instant stop...
+  EXPECT_LT(h.out.v_mps, v0);       // ...but slowing
+  const int n = h.run_until_stopped();
+  EXPECT_GT(n, 0);
+  EXPECT_LE(n, static_cast<int>(v0 / (1.5 * 0.02)) + 2);  // at stop_decel
+  h.run(5);
+  EXPECT_EQ(h.out.v_mps, 0.0);
+  EXPECT_EQ(h.out.omega_radps, 0.0);
+  EXPECT_EQ(h.out.state, state);
+}
+
+/// Starts and drives until cruising.
+void cruise(Harness& h) {
+  h.step(Request::kStart, 7);
+  ASSERT_EQ(h.out.state, ControllerState::kFollowing);
+  h.run(150);
+  ASSERT_EQ(h.out.state, ControllerState::kFollowing);
+  ASSERT_GT(h.out.v_mps, 0.5);
+}
+
+TEST(Controller, IdleCommandsZero) {
+  Harness h;
+  h.run(10);
+  EXPECT_EQ(h.out.state, ControllerState::kIdle);
+  EXPECT_EQ(h.out.v_mps, 0.0);
+  EXPECT_FALSE(h.out.enabled);
+  EXPECT_TRUE(h.out.pose_valid);
+}
+
+TEST(Controller, StartFollowFinish) {
+  Harness h;
+  cruise(h);
+  EXPECT_TRUE(h.out.enabled);
+  EXPECT_EQ(h.out.path_id, 7);
+  for (int i = 0; i < 3000 && h.out.state == ControllerState::kFollowing; ++i) h.step();
+  EXPECT_EQ(h.out.state, ControllerState::kFinished);
+  EXPECT_EQ(h.out.v_mps, 0.0);
+  EXPECT_NEAR(h.x, 20.0, 0.2);
+  EXPECT_LT(std::abs(h.y), 0.01);
+  h.x = 0.0;  // carried back to the start: a new START from FINISHED
+  h.in.antenna_east_m = 0.0;
+  h.step(Request::kStart, 7);
+  EXPECT_EQ(h.out.state, ControllerState::kFollowing);
+}
+
+TEST(Controller, PauseResumeStop) {
+  Harness h;
+  cruise(h);
+  h.step(Request::kPause);
+  EXPECT_EQ(h.out.state, ControllerState::kPaused);
+  h.run_until_stopped();
+  h.run(3);
+  EXPECT_EQ(h.out.v_mps, 0.0);
+  h.step(Request::kResume);
+  EXPECT_EQ(h.out.state, ControllerState::kFollowing);
+  h.run(100);
+  EXPECT_GT(h.out.v_mps, 0.3);
+  h.step(Request::kStop);
+  EXPECT_EQ(h.out.state, ControllerState::kStopping);
+  EXPECT_GT(h.out.v_mps, 0.0);
+  h.run_until_stopped();
+  EXPECT_EQ(h.out.state, ControllerState::kIdle);
+}
+
+TEST(Controller, EstopLatchedUntilReleasedAndReset) {
+  Harness h;
+  cruise(h);
+  h.in.estop_line = true;
+  h.step();
+  EXPECT_EQ(h.out.state, ControllerState::kEstop);
+  EXPECT_EQ(h.out.v_mps, 0.0);  // immediate zero
+  EXPECT_EQ(h.out.omega_radps, 0.0);
+  h.step(Request::kResetEstop);  // still pressed: stays
+  EXPECT_EQ(h.out.state, ControllerState::kEstop);
+  h.in.estop_line = false;
+  h.run(5);
+  EXPECT_EQ(h.out.state, ControllerState::kEstop);  // released but not reset
+  h.step(Request::kStart, 7);
+  EXPECT_EQ(h.out.state, ControllerState::kEstop);  // start refused
+  h.step(Request::kResetEstop);
+  EXPECT_EQ(h.out.state, ControllerState::kIdle);
+}
+
+TEST(Controller, ChassisReportedEstopIsEstop) {
+  Harness h;
+  cruise(h);
+  h.in.chassis_vehicle_state = 1;
+  h.step();
+  EXPECT_EQ(h.out.state, ControllerState::kEstop);
+  EXPECT_EQ(h.out.v_mps, 0.0);
+  h.in.chassis_vehicle_state = 0;
+  h.step(Request::kResetEstop);
+  EXPECT_EQ(h.out.state, ControllerState::kIdle);
+}
+
+struct FaultCase {
+  const char* name;
+  FaultReason reason;
+  void (*inject)(Harness&);
+};
+
+class ControllerFault : public ::testing::TestWithParam<FaultCase> {};
+
+TEST_P(ControllerFault, ControlledStopLatchedWithReason) {
+  Harness h;
+  cruise(h);
+  GetParam().inject(h);
+  expect_decelerates_then_zero(h, ControllerState::kFault);
+  EXPECT_EQ(h.out.fault, GetParam().reason) << to_string(h.out.fault);
+  h.step(Request::kStart, 7);  // latched: start refused
+  EXPECT_EQ(h.out.state, ControllerState::kFault);
+  EXPECT_EQ(h.out.v_mps, 0.0);
+}
+
+const FaultCase kFaults[] = {
+    {"GnssStale", FaultReason::kGnssStale, [](Harness& h) { h.gnss_ok = false; h.run(15); }},
+    {"FixFloat", FaultReason::kFixQuality, [](Harness& h) { h.in.gnss_quality = 5; }},
+    {"FixNone", FaultReason::kFixQuality, [](Harness& h) { h.in.gnss_quality = 1; }},
+    {"HeadingMissing", FaultReason::kHeadingMissing,
+     [](Harness& h) { h.heading_ok = false; h.run(25); }},
+    {"ChassisLost", FaultReason::kChassisFeedbackLost,
+     [](Harness& h) { h.chassis_ok = false; h.run(25); }},
+    {"ChassisException", FaultReason::kChassisError,
+     [](Harness& h) { h.in.chassis_vehicle_state = 2; }},
+    {"CanWrites", FaultReason::kCanWriteFailed, [](Harness& h) { h.in.can_write_failures = 5; }},
+    {"PathReplacedInvalid", FaultReason::kInvalidPath, [](Harness& h) { h.in.path.valid = false; }},
+    {"PathReplacedOther", FaultReason::kInvalidPath, [](Harness& h) { h.in.path.path_id = 8; }},
+    {"LateralError", FaultReason::kLateralError,
+     [](Harness& h) { h.y += 2.0; h.in.antenna_north_m = h.y; }},
+};
+
+INSTANTIATE_TEST_SUITE_P(Faults, ControllerFault, ::testing::ValuesIn(kFaults),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Controller, StaleGnssStepsAreCountedAfterTimeoutOnly) {
+  Harness h;
+  cruise(h);
+  h.gnss_ok = false;
+  h.run(10);  // 200 ms < 300 ms timeout
+  EXPECT_EQ(h.out.state, ControllerState::kFollowing);
+  h.run(10);
+  EXPECT_EQ(h.out.state, ControllerState::kFault);
+  EXPECT_EQ(h.out.fault, FaultReason::kGnssStale);
+}
+
+TEST(Controller, RtkFloatAllowedByConfig) {
+  ControllerConfig cfg;
+  cfg.safety.allow_rtk_float = true;
+  Harness h(cfg);
+  h.in.gnss_quality = 5;
+  cruise(h);
+  h.run(20);
+  EXPECT_EQ(h.out.state, ControllerState::kFollowing);
+}
+
+TEST(Controller, StartRefusedIntoFaultWhenNotReady) {
+  {
+    Harness h;
+    h.step(Request::kStart, 99);  // unknown path id
+    EXPECT_EQ(h.out.state, ControllerState::kFault);
+    EXPECT_EQ(h.out.fault, FaultReason::kInvalidPath);
+    h.step(Request::kResetFault);
+    EXPECT_EQ(h.out.state, ControllerState::kIdle);
+    EXPECT_EQ(h.out.fault, FaultReason::kNone);
+  }
+  {
+    Harness h;
+    h.in.path = {};
+    h.step(Request::kStart, 0);
+    EXPECT_EQ(h.out.fault, FaultReason::kInvalidPath);
+  }
+  {
+    Harness h;
+    h.in.gnss_quality = 0;
+    h.step(Request::kStart, 7);
+    EXPECT_EQ(h.out.fault, FaultReason::kFixQuality);
+    EXPECT_EQ(h.out.v_mps, 0.0);
+  }
+  {
+    Harness h;
+    h.chassis_ok = false;
+    h.step(Request::kStart, 7);
+    EXPECT_EQ(h.out.fault, FaultReason::kChassisFeedbackLost);
+  }
+}
+
+TEST(Controller, IdleDoesNotFaultBeforeChassisAppears) {
+  Harness h;
+  h.chassis_ok = false;
+  h.gnss_ok = false;
+  h.in.gnss_position_time_ns = h.in.gnss_heading_time_ns = 0;
+  h.run(100);
+  EXPECT_EQ(h.out.state, ControllerState::kIdle);
+  EXPECT_FALSE(h.out.pose_valid);
+  h.chassis_ok = true;
+  h.run(2);
+  h.chassis_ok = false;
+  h.run(40);  // seen, then lost: a fault even in IDLE
+  EXPECT_EQ(h.out.state, ControllerState::kFault);
+  EXPECT_EQ(h.out.fault, FaultReason::kChassisFeedbackLost);
+}
+
+TEST(Controller, EstopOverridesFault) {
+  Harness h;
+  cruise(h);
+  h.in.can_write_failures = 10;
+  h.step();
+  EXPECT_EQ(h.out.state, ControllerState::kFault);
+  h.in.estop_line = true;
+  h.step();
+  EXPECT_EQ(h.out.state, ControllerState::kEstop);
+  EXPECT_EQ(h.out.v_mps, 0.0);
+}
+
+}  // namespace
+}  // namespace orchard::firmware
