@@ -1,0 +1,11 @@
+# orchard::firmware_rt: the fixed-rate loop, lock-free hand-offs, OS real-time set-up.
+add_library(orchard_firmware_rt control_loop.cpp rt_setup.cpp)
+add_library(orchard::firmware_rt ALIAS orchard_firmware_rt)
+orchard_target_options(orchard_firmware_rt)
+target_link_libraries(orchard_firmware_rt
+  PUBLIC orchard::firmware_core orchard::firmware_drivers Threads::Threads)
+
+orchard_add_gtest(firmware_handoff_test SOURCES tests/handoff_test.cpp LIBS orchard::firmware_rt)
+orchard_add_gtest(firmware_control_loop_test
+  SOURCES tests/control_loop_test.cpp LIBS orchard::firmware_rt)
+orchard_add_gtest(firmware_no_alloc_test SOURCES tests/no_alloc_test.cpp LIBS orchard::firmware_rt)

@@ -1,0 +1,149 @@
+#include "firmware_host/rt/control_loop.hpp"
+
+#include <time.h>
+
+#include <cmath>
+
+namespace orchard::firmware {
+namespace {
+
+int64_t mono_now_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+timespec to_timespec(int64_t ns) {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(ns / 1'000'000'000);
+  ts.tv_nsec = static_cast<long>(ns % 1'000'000'000);
+  return ts;
+}
+
+}  // namespace
+
+ControlLoop::ControlLoop(const LoopConfig& loop, const ControllerConfig& controller,
+                         CanTransport& can, const ChassisProtocol& protocol, EstopInput& estop,
+                         const common::Clock& wall)
+    : loop_(loop),
+      controller_(controller),
+      can_(can),
+      protocol_(protocol),
+      estop_(estop, loop.estop_debounce_s),
+      wall_(wall) {}
+
+void ControlLoop::cycle(int64_t now_ns, int64_t wake_latency_ns, bool shutting_down) {
+  cycle_start_ns_ = now_ns;
+  paths_.update();
+  const PathSnapshot& snap = paths_.front();
+  if (auto g = gnss_.read(4)) {
+    last_gnss_ = *g;
+    have_gnss_ = true;
+  }
+  if (auto c = chassis_.read(4)) last_chassis_ = *c;
+  const RequestMsg req = requests_.try_pop().value_or(RequestMsg{});
+
+  ControllerInputs in;
+  in.now_ns = now_ns;
+  in.dt_s = loop_.period_s();
+  if (have_gnss_) {
+    in.gnss_position_time_ns = last_gnss_.position_valid ? last_gnss_.position_time_ns : 0;
+    in.gnss_heading_time_ns = last_gnss_.heading_valid ? last_gnss_.heading_time_ns : 0;
+    in.gnss_quality = last_gnss_.quality;
+    in.antenna_east_m = last_gnss_.east_m;
+    in.antenna_north_m = last_gnss_.north_m;
+    in.heading_true_deg = last_gnss_.heading_true_deg;
+  }
+  in.chassis_time_ns = last_chassis_.latest_time_ns();
+  in.chassis_vehicle_state = last_chassis_.vehicle_state;
+  in.chassis_v_mps = last_chassis_.v_mps;
+  in.can_write_failures = can_failures_;
+  in.estop_line = estop_.pressed(now_ns);
+  estop_active_ = in.estop_line || in.chassis_vehicle_state == 1;
+  in.request = req.request;
+  in.request_path_id = req.path_id;
+  in.path = {snap.present ? &snap.path : nullptr, snap.path_id, snap.present && snap.valid};
+
+  ControllerOutput out = controller_.step(in);
+  if (shutting_down) {
+    out.v_mps = 0.0;
+    out.omega_radps = 0.0;
+    out.enabled = false;
+  }
+  const CanWriteStatus st = can_.try_write(protocol_.motion_frame(out.v_mps, out.omega_radps));
+  can_failures_ = st == CanWriteStatus::kOk ? 0 : can_failures_ + 1;
+
+  TelemetryRecord rec;
+  rec.cycle = cycle_count_;
+  rec.mono_ns = now_ns;
+  rec.wall_utime_us = wall_.now_ns() / 1000;
+  rec.out = out;
+  rec.gnss_present = have_gnss_;
+  rec.gnss = last_gnss_;
+  rec.gnss_new = have_gnss_ && last_gnss_.seq != last_gnss_seq_;
+  last_gnss_seq_ = last_gnss_.seq;
+  rec.chassis = last_chassis_;
+  rec.can_status = st;
+  telemetry_.try_push(rec);
+  last_out_ = out;
+
+  ++cycle_count_;
+  jitter_.add_ns(wake_latency_ns);
+  compute_.add_ns(mono_now_ns() - cycle_start_ns_);
+  // Percentiles scan the histogram: about 5 times a second is plenty for a 2 Hz status.
+  const int64_t every = std::max<int64_t>(1, static_cast<int64_t>(loop_.rate_hz / 5.0));
+  if (cycle_count_ % every == 0 || cycle_count_ == 1) publish_status();
+}
+
+void ControlLoop::publish_status() noexcept {
+  LoopStatus s;
+  s.stats.cycles = cycle_count_;
+  s.stats.overruns = overruns_;
+  s.stats.rate_hz = loop_.rate_hz;
+  s.stats.jitter_p50_us = jitter_.percentile_us(0.5);
+  s.stats.jitter_p99_us = jitter_.percentile_us(0.99);
+  s.stats.jitter_max_us = jitter_.max_us();
+  s.stats.compute_p50_us = compute_.percentile_us(0.5);
+  s.stats.compute_p99_us = compute_.percentile_us(0.99);
+  s.stats.compute_max_us = compute_.max_us();
+  s.state = last_out_.state;
+  s.fault = last_out_.fault;
+  s.path_id = last_out_.path_id;
+  s.estop_active = estop_active_;
+  s.telemetry_dropped = telemetry_.dropped();
+  status_.write(s);
+}
+
+void ControlLoop::run(const std::atomic<bool>& stop) {
+  const auto period_ns = static_cast<int64_t>(std::llround(1e9 / loop_.rate_hz));
+  int64_t deadline = mono_now_ns() + period_ns;
+  run_start_ns_ = deadline;
+  int64_t shutdown_start = 0;
+  while (true) {
+    const timespec ts = to_timespec(deadline);
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
+    }
+    const int64_t wake = mono_now_ns();
+    const bool stopping = stop.load(std::memory_order_acquire);
+    if (stopping && shutdown_start == 0) shutdown_start = wake;
+    cycle(wake, wake - deadline, stopping);
+    if (stopping) {
+      const bool fresh = wake - last_chassis_.motion_time_ns < 3 * period_ns + 100'000'000;
+      const bool stopped = fresh && std::abs(last_chassis_.v_mps) < loop_.stopped_speed_mps &&
+                           std::abs(last_chassis_.omega_radps) < 0.02;
+      if (stopped || static_cast<double>(wake - shutdown_start) * 1e-9 >= loop_.shutdown_timeout_s) {
+        break;
+      }
+    }
+    deadline += period_ns;
+    const int64_t end = mono_now_ns();
+    if (end > deadline) {
+      ++overruns_;
+      // Missed whole periods are skipped rather than run back to back.
+      while (deadline < end) deadline += period_ns;
+    }
+  }
+  publish_status();
+}
+
+}  // namespace orchard::firmware
