@@ -1,0 +1,21 @@
+#pragma once
+/// The grid's files: ROS map_server PGM + YAML (common/map_server_io) and the MRPT gridmap.
+
+#include <string>
+
+#include "mapping/grid/navigation_grid.hpp"
+
+namespace orchard::mapping::grid {
+
+struct GridFiles {
+  std::string yaml;     ///< map_server YAML
+  std::string pgm;      ///< its image
+  std::string gridmap;  ///< MRPT serialised COccupancyGridMap2D (gzip)
+};
+
+/// Writes `<dir>/<stem>.yaml`, `<dir>/<stem>.pgm` and `<dir>/<stem>.gridmap`, each through a
+/// temporary file. Throws std::runtime_error (common::MapIoError) naming the file.
+GridFiles write_grid_files(const NavigationGridBuilder& builder, const std::string& dir,
+                           const std::string& stem = "grid");
+
+}  // namespace orchard::mapping::grid

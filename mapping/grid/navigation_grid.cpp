@@ -1,0 +1,288 @@
+#include "mapping/grid/navigation_grid.hpp"
+
+#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <unordered_map>
+#include <vector>
+
+namespace orchard::mapping::grid {
+namespace {
+
+using Grid2D = mrpt::maps::COccupancyGridMap2D;
+using cell_t = Grid2D::cellType;
+
+void require(bool ok, const char* field, const std::string& what) {
+  if (!ok) throw std::invalid_argument(std::string("GridConfig.") + field + ": " + what);
+}
+
+/// Per-keyframe local ground: a low percentile of z per coarse cell, then a slope-limited lower
+/// envelope over the neighbours (cells under the canopy see no ground of their own).
+class LocalGround {
+ public:
+  LocalGround(const GridConfig& cfg, const std::vector<Eigen::Vector3d>& pts, double fallback_z)
+      : cell_(cfg.ground_cell_m), fallback_z_(fallback_z) {
+    std::unordered_map<std::int64_t, std::vector<double>> zs;
+    for (const Eigen::Vector3d& p : pts) zs[key(cell_of(p.x()), cell_of(p.y()))].push_back(p.z());
+    std::unordered_map<std::int64_t, double> low;
+    for (auto& [k, v] : zs) {
+      if (static_cast<int>(v.size()) < cfg.ground_min_points) continue;
+      const auto nth = static_cast<std::ptrdiff_t>(cfg.ground_percentile * (v.size() - 1));
+      std::nth_element(v.begin(), v.begin() + nth, v.end());
+      low[k] = v[static_cast<std::size_t>(nth)];
+    }
+    const int r = static_cast<int>(std::ceil(cfg.ground_search_radius_m / cell_));
+    for (const auto& [k, unused] : zs) {
+      (void)unused;
+      const int cx = static_cast<int>(k >> 32);
+      const int cy = static_cast<int>(static_cast<std::int32_t>(k & 0xffffffff));
+      double best = std::numeric_limits<double>::infinity();
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          if (dx * dx + dy * dy > r * r) continue;
+          const auto it = low.find(key(cx + dx, cy + dy));
+          if (it == low.end()) continue;
+          const double d = std::sqrt(static_cast<double>(dx * dx + dy * dy)) * cell_;
+          best = std::min(best, it->second + cfg.ground_max_slope * d);
+        }
+      }
+      if (std::isfinite(best)) ground_[k] = best;
+    }
+  }
+  /// Ground height under (x, y); `fallback` set when no ground cell was near.
+  double at(double x, double y, bool& fallback) const {
+    const auto it = ground_.find(key(cell_of(x), cell_of(y)));
+    fallback = it == ground_.end();
+    return fallback ? fallback_z_ : it->second;
+  }
+
+ private:
+  int cell_of(double v) const { return static_cast<int>(std::floor(v / cell_)); }
+  static std::int64_t key(int cx, int cy) {
+    return (static_cast<std::int64_t>(cx) << 32) | static_cast<std::uint32_t>(cy);
+  }
+  double cell_;
+  double fallback_z_;
+  std::unordered_map<std::int64_t, double> ground_;
+};
+
+}  // namespace
+
+void GridConfig::validate() const {
+  require(resolution_m > 0.0 && std::isfinite(resolution_m), "resolution_m", "must be > 0");
+  require(obstacle_min_height_m < obstacle_max_height_m, "obstacle_min_height_m",
+          "must be below obstacle_max_height_m");
+  require(ground_cell_m > 0.0, "ground_cell_m", "must be > 0");
+  require(ground_search_radius_m >= 0.0, "ground_search_radius_m", "must be >= 0");
+  require(ground_max_slope >= 0.0, "ground_max_slope", "must be >= 0");
+  require(ground_percentile >= 0.0 && ground_percentile <= 1.0, "ground_percentile",
+          "must be in [0, 1]");
+  require(ground_min_points >= 1, "ground_min_points", "must be >= 1");
+  require(max_ray_range_m > min_ray_range_m && min_ray_range_m >= 0.0, "max_ray_range_m",
+          "must exceed min_ray_range_m >= 0");
+  require(ray_bins >= 8, "ray_bins", "must be >= 8");
+  require(update_certainty > 0.5 && update_certainty < 1.0, "update_certainty",
+          "must be in (0.5, 1)");
+  require(free_threshold < occupied_threshold && free_threshold > 0.0 && occupied_threshold < 1.0,
+          "free_threshold", "need 0 < free_threshold < occupied_threshold < 1");
+  require(margin_m >= 0.0, "margin_m", "must be >= 0");
+}
+
+struct NavigationGridBuilder::Impl {
+  Grid2D map;
+  bool initialised = false;
+  cell_t logodd_free = 1;
+  cell_t logodd_occupied = 3;
+  cell_t thres_free = 0;
+  cell_t thres_occupied = 0;
+};
+
+NavigationGridBuilder::NavigationGridBuilder(GridConfig cfg)
+    : cfg_(cfg), impl_(std::make_unique<Impl>()) {
+  cfg_.validate();
+  // As MRPT's own laser insertion: occupied evidence three times the free evidence.
+  const int l = std::max<int>(1, Grid2D::p2l(static_cast<float>(cfg_.update_certainty)));
+  impl_->logodd_free = static_cast<cell_t>(l);
+  impl_->logodd_occupied = static_cast<cell_t>(std::min<int>(3 * l, Grid2D::OCCGRID_CELLTYPE_MAX));
+  impl_->thres_free = static_cast<cell_t>(Grid2D::OCCGRID_CELLTYPE_MAX - impl_->logodd_free);
+  impl_->thres_occupied =
+      static_cast<cell_t>(Grid2D::OCCGRID_CELLTYPE_MIN + impl_->logodd_occupied);
+}
+
+NavigationGridBuilder::~NavigationGridBuilder() = default;
+
+namespace {
+
+struct Bounds {
+  double xmin, xmax, ymin, ymax;
+};
+
+/// Grows (or creates) the MRPT grid so it covers `b`, keeping the cell lattice.
+void ensure_bounds(Grid2D& map, bool& initialised, Bounds b, double res) {
+  const auto snap_down = [res](double v) { return std::floor(v / res) * res; };
+  const auto snap_up = [res](double v) { return std::ceil(v / res) * res; };
+  b = {snap_down(b.xmin), snap_up(b.xmax), snap_down(b.ymin), snap_up(b.ymax)};
+  if (!initialised) {
+    map.setSize(static_cast<float>(b.xmin), static_cast<float>(b.xmax),
+                static_cast<float>(b.ymin), static_cast<float>(b.ymax), static_cast<float>(res),
+                0.5f);
+    initialised = true;
+    return;
+  }
+  const double half = 0.5 * res;
+  if (b.xmin >= map.getXMin() - half && b.xmax <= map.getXMax() + half &&
+      b.ymin >= map.getYMin() - half && b.ymax <= map.getYMax() + half) {
+    return;
+  }
+  map.resizeGrid(static_cast<float>(std::min<double>(b.xmin, map.getXMin())),
+                 static_cast<float>(std::max<double>(b.xmax, map.getXMax())),
+                 static_cast<float>(std::min<double>(b.ymin, map.getYMin())),
+                 static_cast<float>(std::max<double>(b.ymax, map.getYMax())), 0.5f, false);
+}
+
+/// Cells of the segment from cell a to cell b (Bresenham), b excluded.
+template <class F>
+void for_cells_on_line(int x0, int y0, int x1, int y1, F&& f) {
+  const int dx = std::abs(x1 - x0), sx = x0 < x1 ? 1 : -1;
+  const int dy = -std::abs(y1 - y0), sy = y0 < y1 ? 1 : -1;
+  int err = dx + dy;
+  while (x0 != x1 || y0 != y1) {
+    f(x0, y0);
+    const int e2 = 2 * err;
+    if (e2 >= dy) {
+      err += dy;
+      x0 += sx;
+    }
+    if (e2 <= dx) {
+      err += dx;
+      y0 += sy;
+    }
+  }
+}
+
+}  // namespace
+
+void NavigationGridBuilder::add_keyframe(const Eigen::Isometry3d& T_map_sensor,
+                                         std::span<const Eigen::Vector3f> points_sensor) {
+  const Eigen::Vector3d o = T_map_sensor.translation();
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<double> ranges;
+  pts.reserve(points_sensor.size());
+  ranges.reserve(points_sensor.size());
+  Bounds b{o.x(), o.x(), o.y(), o.y()};
+  for (const Eigen::Vector3f& p : points_sensor) {
+    ++stats_.points;
+    if (!p.allFinite()) {
+      ++stats_.skipped_points;
+      continue;
+    }
+    const Eigen::Vector3d q = T_map_sensor * p.cast<double>();
+    const double r = std::hypot(q.x() - o.x(), q.y() - o.y());
+    if (r < cfg_.min_ray_range_m || r > cfg_.max_ray_range_m) {
+      ++stats_.skipped_points;
+      continue;
+    }
+    pts.push_back(q);
+    ranges.push_back(r);
+    b = {std::min(b.xmin, q.x()), std::max(b.xmax, q.x()), std::min(b.ymin, q.y()),
+         std::max(b.ymax, q.y())};
+  }
+  if (pts.empty() || !o.allFinite()) return;
+  ++stats_.keyframes;
+  const double m = cfg_.margin_m + cfg_.resolution_m;
+  ensure_bounds(impl_->map, impl_->initialised, {b.xmin - m, b.xmax + m, b.ymin - m, b.ymax + m},
+                cfg_.resolution_m);
+
+  const LocalGround ground(cfg_, pts, o.z() - cfg_.sensor_height_m);
+  const int bins = cfg_.ray_bins;
+  std::vector<double> nearest_obstacle(static_cast<std::size_t>(bins),
+                                       std::numeric_limits<double>::infinity());
+  std::vector<double> farthest(static_cast<std::size_t>(bins), 0.0);
+  std::vector<std::uint32_t> hit_cells;
+  Grid2D& map = impl_->map;
+  const int size_x = static_cast<int>(map.getSizeX());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector3d& q = pts[i];
+    const double az = std::atan2(q.y() - o.y(), q.x() - o.x());
+    const auto bin = static_cast<std::size_t>(
+        std::clamp(static_cast<int>((az + std::numbers::pi) / (2 * std::numbers::pi) * bins), 0,
+                   bins - 1));
+    farthest[bin] = std::max(farthest[bin], ranges[i]);
+    bool fallback = false;
+    const double h = q.z() - ground.at(q.x(), q.y(), fallback);
+    stats_.ground_fallback_cells += fallback ? 1 : 0;
+    if (h >= cfg_.obstacle_min_height_m && h <= cfg_.obstacle_max_height_m) {
+      ++stats_.obstacle_points;
+      nearest_obstacle[bin] = std::min(nearest_obstacle[bin], ranges[i]);
+      hit_cells.push_back(static_cast<std::uint32_t>(map.x2idx(q.x()) + map.y2idx(q.y()) * size_x));
+    } else if (h < cfg_.obstacle_min_height_m) {
+      ++stats_.ground_points;
+    }
+  }
+
+  cell_t* raw = map.getRow(0);
+  const int ox = map.x2idx(o.x()), oy = map.y2idx(o.y());
+  for (int k = 0; k < bins; ++k) {
+    const double hit = nearest_obstacle[static_cast<std::size_t>(k)];
+    const double end = std::isfinite(hit) ? hit - 0.5 * cfg_.resolution_m
+                                          : farthest[static_cast<std::size_t>(k)];
+    if (end <= cfg_.resolution_m) continue;
+    const double az = -std::numbers::pi + (k + 0.5) * 2 * std::numbers::pi / bins;
+    const int ex = map.x2idx(o.x() + end * std::cos(az));
+    const int ey = map.y2idx(o.y() + end * std::sin(az));
+    ++stats_.rays;
+    for_cells_on_line(ox, oy, ex, ey, [&](int cx, int cy) {
+      Grid2D::updateCell_fast_free(static_cast<unsigned>(cx), static_cast<unsigned>(cy),
+                                   impl_->logodd_free, impl_->thres_free, raw,
+                                   static_cast<unsigned>(size_x));
+    });
+  }
+  std::sort(hit_cells.begin(), hit_cells.end());
+  hit_cells.erase(std::unique(hit_cells.begin(), hit_cells.end()), hit_cells.end());
+  for (const std::uint32_t c : hit_cells) {
+    Grid2D::updateCell_fast_occupied(raw + c, impl_->logodd_occupied, impl_->thres_occupied);
+  }
+}
+
+common::OccupancyGrid NavigationGridBuilder::grid() const {
+  if (!impl_->initialised) return {};
+  const Grid2D& map = impl_->map;
+  common::OccupancyGrid g(static_cast<int>(map.getSizeX()), static_cast<int>(map.getSizeY()),
+                          cfg_.resolution_m, map.getXMin(), map.getYMin());
+  for (int cy = 0; cy < g.height; ++cy) {
+    for (int cx = 0; cx < g.width; ++cx) {
+      const double p_occupied = 1.0 - map.getCell(cx, cy);  // MRPT stores P(free)
+      g.at(cx, cy) = p_occupied > cfg_.occupied_threshold ? common::OccupancyGrid::kOccupied
+                     : p_occupied < cfg_.free_threshold   ? common::OccupancyGrid::kFree
+                                                          : common::OccupancyGrid::kUnknown;
+    }
+  }
+  return g;
+}
+
+void NavigationGridBuilder::save_mrpt_gridmap(const std::string& path) const {
+  if (!impl_->initialised) throw std::runtime_error(path + ": no keyframe in the grid yet");
+  const std::string tmp = path + ".tmp";
+  try {
+    mrpt::io::CFileGZOutputStream out(tmp);
+    auto arch = mrpt::serialization::archiveFrom(out);
+    arch << impl_->map;
+    out.close();
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(path + ": cannot write the MRPT gridmap: " + e.what());
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path + ": cannot rename into place: " + ec.message());
+}
+
+}  // namespace orchard::mapping::grid
