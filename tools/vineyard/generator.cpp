@@ -1,0 +1,161 @@
+#include "tools/vineyard/generator.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include "common/map_server_io.hpp"
+#include "tools/vineyard/lcm_log_writer.hpp"
+#include "tools/vineyard/outputs.hpp"
+
+namespace orchard::vineyard {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string sequence_yaml(const GeneratorConfig& c, const OusterLidar& lidar, int64_t scans) {
+  const Eigen::Isometry3d T = lidar.T_base_sensor();
+  std::ostringstream os;
+  os << "# KITTI-style sequence written by orchard-vineyard (map frame: ENU at the datum)\n"
+     << "sensor: os1-" << lidar.rows() << "\n"
+     << "metadata: " << c.lidar_metadata_path << "\n"
+     << "rows: " << lidar.rows() << "\ncols: " << lidar.cols() << "\n"
+     << "sweep_period_s: " << lidar.sweep_period_s() << "\n"
+     << "scans: " << scans << "\n"
+     << "datum: {latitude_deg: " << c.world.datum.latitude_deg
+     << ", longitude_deg: " << c.world.datum.longitude_deg
+     << ", height_m: " << c.world.datum.height_m << "}\n"
+     << "T_base_sensor: [";
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 4; ++k) os << (r + k ? ", " : "") << T.matrix()(r, k);
+  }
+  os << "]\n"
+     << "velodyne: float32 x, y, z, intensity per returning point, sensor frame at the point's "
+        "time (motion distortion not removed)\n"
+     << "point_info: per point float32 time after sweep start [s], uint16 ring (0 = top beam), "
+        "uint16 destaggered column, uint8 material, 3 padding bytes\n"
+     << "times: sweep start [s] from drive start\n"
+     << "poses: T_map_sensor at sweep start, 3x4 row-major\n"
+     << "materials: [ground, grass, post, wire, trunk, foliage, bin, tractor, building, "
+        "tree_trunk, tree_crown]\n";
+  return os.str();
+}
+
+void prepare_dir(const GenerateOptions& o, fs::path& tmp) {
+  if (o.out_dir.empty()) throw std::invalid_argument("no output folder given");
+  const fs::path out(o.out_dir);
+  if (fs::exists(out) && !o.force) {
+    throw std::runtime_error(o.out_dir + " exists (use --force to replace it)");
+  }
+  tmp = out;
+  tmp += ".partial";
+  fs::remove_all(tmp);
+  fs::create_directories(tmp / "grid");
+}
+
+}  // namespace
+
+GenerateSummary generate(const GeneratorConfig& c, const GenerateOptions& o,
+                         const ProgressFn& progress) {
+  const auto t0 = Clock::now();
+  GenerateSummary sum;
+  const OusterLidar lidar(common::read_ouster_metadata(c.lidar_metadata_path), c.lidar);
+  const World world = build_world(c.world);
+  const Scene scene(world, c.scene);
+  const common::Path route = make_route(world, c.drive);
+  const Trajectory traj = drive_route(world, route, c.drive);
+  const common::LocalEnu enu(c.world.datum);
+  const std::vector<GnssFix> fixes = simulate_gnss(traj, enu, c.gnss);
+  fs::path tmp;
+  prepare_dir(o, tmp);
+
+  const common::OccupancyGrid grid = make_truth_grid(world, c.grid);
+  common::write_map_server((tmp / "grid" / "truth_grid.yaml").string(), grid);
+  write_field_yaml((tmp / "field.yaml").string(), world);
+  write_route_csv((tmp / "route.csv").string(), route);
+  write_trajectory_tum((tmp / "truth_base_tum.txt").string(), traj, c.output.truth_rate_hz);
+
+  const double period = lidar.sweep_period_s();
+  int64_t total = static_cast<int64_t>(std::floor(traj.duration_s() / period + 1e-9));
+  if (o.max_scans > 0) total = std::min(total, o.max_scans);
+  if (!o.sweeps) total = 0;
+  std::unique_ptr<KittiWriter> kitti;
+  if (c.output.kitti && total > 0) kitti = std::make_unique<KittiWriter>((tmp / "kitti").string());
+  std::unique_ptr<LcmLogWriter> log;
+  if (c.output.lcm_log && total > 0) {
+    log = std::make_unique<LcmLogWriter>((tmp / "drive.lcmlog").string(), c.output.start_utime);
+  }
+  const Eigen::Isometry3d T_base_sensor = lidar.T_base_sensor();
+  const auto pose_fn = [&](double t) { return traj.T_map_base(t) * T_base_sensor; };
+  std::size_t next_fix = 0;
+  int64_t next_truth = 0;
+  const double truth_dt = 1.0 / c.output.truth_rate_hz;
+  const std::string sensor_name = "os1-" + std::to_string(lidar.rows());
+  for (int64_t i = 0; i < total; ++i) {
+    const auto ts = Clock::now();
+    const Scan scan = lidar.scan(scene, i, i * period, pose_fn);
+    sum.sweep_wall_s += seconds_since(ts);
+    sum.returns += static_cast<int64_t>(scan.returns());
+    if (kitti) kitti->write(scan);
+    if (log) {
+      // Everything stamped up to the end of this sweep goes first, merged by time, so that
+      // the log stays in time order.
+      const int64_t end_us = log->utime(scan.t_end_s);
+      while (true) {
+        const int64_t fix_us =
+            next_fix < fixes.size() ? log->utime(fixes[next_fix].t_s) : INT64_MAX;
+        const int64_t truth_us = log->utime(next_truth * truth_dt);
+        if (std::min(fix_us, truth_us) > end_us) break;
+        if (fix_us <= truth_us) {
+          log->write_gnss(fixes[next_fix++]);
+          ++sum.gnss_fixes;
+        } else {
+          log->write_truth(traj.at(next_truth++ * truth_dt));
+        }
+      }
+      log->write_scan(scan, sensor_name);
+    }
+    ++sum.scans;
+    if (progress) progress(i + 1, total);
+  }
+  if (kitti) {
+    kitti->close();
+    write_text_atomically((tmp / "kitti" / "sequence.yaml").string(),
+                          sequence_yaml(c, lidar, sum.scans));
+  }
+  if (log) sum.lcm_events = log->events();
+  log.reset();
+
+  sum.drive_duration_s = traj.duration_s();
+  sum.drive_length_m = traj.length_m();
+  sum.primitives = scene.primitive_count();
+  sum.rows = static_cast<int>(world.rows.size());
+  int64_t occupied = 0;
+  for (int8_t v : grid.cells) occupied += v == common::OccupancyGrid::kOccupied;
+  sum.grid_occupied_fraction = static_cast<double>(occupied) / static_cast<double>(grid.size());
+  sum.total_wall_s = seconds_since(t0);
+  const nlohmann::json j = {
+      {"scans", sum.scans}, {"returns", sum.returns}, {"gnss_fixes", sum.gnss_fixes},
+      {"lcm_events", sum.lcm_events}, {"drive_duration_s", sum.drive_duration_s},
+      {"drive_length_m", sum.drive_length_m}, {"route", to_string(c.drive.route)},
+      {"rows", sum.rows}, {"primitives", sum.primitives},
+      {"grid_occupied_fraction", sum.grid_occupied_fraction},
+      {"sweep_wall_s", sum.sweep_wall_s}, {"total_wall_s", sum.total_wall_s},
+      {"scans_per_s", sum.sweep_wall_s > 0 ? sum.scans / sum.sweep_wall_s : 0.0},
+      {"start_utime", c.output.start_utime}, {"metadata", c.lidar_metadata_path}};
+  write_text_atomically((tmp / "summary.json").string(), j.dump(2) + "\n");
+  const fs::path out(o.out_dir);
+  fs::remove_all(out);
+  fs::rename(tmp, out);
+  return sum;
+}
+
+}  // namespace orchard::vineyard

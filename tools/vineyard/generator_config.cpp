@@ -1,0 +1,155 @@
+#include "tools/vineyard/generator_config.hpp"
+
+#include <filesystem>
+
+#include "common/config.hpp"
+
+namespace orchard::vineyard {
+namespace {
+
+using common::ConfigReader;
+
+void read_vec3(const ConfigReader& r, const std::string& key, Eigen::Vector3d& v) {
+  std::vector<double> values{v.x(), v.y(), v.z()};
+  r.read_list(key, values);
+  if (values.size() != 3) r.fail(key, "expected a list of 3 numbers");
+  v = {values[0], values[1], values[2]};
+}
+
+void read_world(const ConfigReader& r, WorldConfig& w) {
+  r.read("seed", w.seed);
+  r.read("datum.latitude_deg", w.datum.latitude_deg, -90.0, 90.0);
+  r.read("datum.longitude_deg", w.datum.longitude_deg, -180.0, 180.0);
+  r.read("datum.height_m", w.datum.height_m);
+  FieldConfig& f = w.field;
+  const ConfigReader s = r.section("field");
+  s.read("width_m", f.width_m, 3.0, 2000.0);
+  s.read("length_m", f.length_m, 10.0, 2000.0);
+  s.read("row_spacing_m", f.row_spacing_m, 1.0, 20.0);
+  s.read("headland_m", f.headland_m, 0.0, 100.0);
+  s.read("post_spacing_m", f.post_spacing_m, 1.0, 50.0);
+  s.read("post_radius_m", f.post_radius_m, 0.01, 0.5);
+  s.read("post_height_m", f.post_height_m, 0.5, 5.0);
+  s.read_list("wire_heights_m", f.wire_heights_m);
+  s.read("wire_radius_m", f.wire_radius_m, 0.001, 0.1);
+  s.read("trunk_spacing_m", f.trunk_spacing_m, 0.2, 10.0);
+  s.read("trunk_radius_m", f.trunk_radius_m, 0.01, 0.5);
+  s.read("trunk_height_m", f.trunk_height_m, 0.1, 3.0);
+  s.read("canopy_bottom_m", f.canopy_bottom_m, 0.0, 5.0);
+  s.read("canopy_top_m", f.canopy_top_m, 0.1, 6.0);
+  s.read("canopy_width_m", f.canopy_width_m, 0.05, 5.0);
+  s.read("foliage_clusters_per_m", f.foliage_clusters_per_m, 0.0, 100.0);
+  s.read("gap_probability", f.gap_probability, 0.0, 1.0);
+  s.read("grass_tufts_per_100m2", f.grass_tufts_per_100m2, 0.0, 1000.0);
+  s.read("bins", f.bins, 0, 1000);
+  s.read("tractor", f.tractor);
+  s.read("building", f.building);
+  s.read("tree_line", f.tree_line);
+  s.read("boundary_margin_m", f.boundary_margin_m, 5.0, 500.0);
+  const ConfigReader g = r.section("ground");
+  g.read("slope_east", w.ground.slope_east, -0.3, 0.3);
+  g.read("slope_north", w.ground.slope_north, -0.3, 0.3);
+  g.read("roughness_m", w.ground.roughness_m, 0.0, 1.0);
+  g.read("roughness_wavelength_m", w.ground.roughness_wavelength_m, 1.0, 1000.0);
+  g.read("cell_m", w.ground.cell_m, 0.05, 5.0);
+}
+
+void read_lidar(const ConfigReader& r, const std::string& config_dir, GeneratorConfig& c) {
+  const ConfigReader s = r.section("lidar");
+  std::string meta;
+  s.read("metadata", meta);
+  if (!meta.empty()) {
+    const std::filesystem::path p(meta);
+    c.lidar_metadata_path = p.is_absolute() ? meta : (config_dir / p).lexically_normal().string();
+  }
+  LidarConfig& l = c.lidar;
+  s.read("range_noise_sigma_m", l.range_noise_sigma_m, 0.0, 1.0);
+  s.read("max_range_m", l.max_range_m, 1.0, 500.0);
+  s.read("min_range_m", l.min_range_m, 0.0, 10.0);
+  s.read("dropout_probability", l.dropout_probability, 0.0, 1.0);
+  s.read("intensity_noise", l.intensity_noise, 0.0, 1.0);
+  read_vec3(s, "mount_xyz_m", l.mount_xyz_m);
+  read_vec3(s, "mount_rpy_rad", l.mount_rpy_rad);
+  s.read("seed", l.seed);
+  s.read("threads", l.threads, 1, 256);
+  s.read("scene.low_cell_m", c.scene.low_cell_m, 0.1f, 20.0f);
+  s.read("scene.tall_cell_m", c.scene.tall_cell_m, 0.1f, 50.0f);
+}
+
+void read_drive(const ConfigReader& r, DriveConfig& d) {
+  const ConfigReader s = r.section("drive");
+  std::string route = to_string(d.route);
+  s.read("route", route);
+  try {
+    d.route = route_kind_from_string(route);
+  } catch (const std::invalid_argument& e) {
+    s.fail("route", e.what());
+  }
+  s.read("first_lane", d.first_lane, -1, 10000);
+  s.read("lanes_apart", d.lanes_apart, 1, 100);
+  s.read("loop_overlap_m", d.loop_overlap_m, 0.0, 1000.0);
+  s.read("approach_m", d.approach_m, 0.1, 100.0);
+  s.read("speed_mps", d.speed_mps, 0.05, 5.0);
+  s.read("accel_mps2", d.accel_mps2, 0.01, 10.0);
+  s.read("rate_hz", d.rate_hz, 10.0, 1000.0);
+  s.read("max_duration_s", d.max_duration_s, 0.0, 1e6);
+}
+
+void read_rest(const ConfigReader& r, GeneratorConfig& c) {
+  const ConfigReader g = r.section("gnss");
+  g.read("rate_hz", c.gnss.rate_hz, 0.1, 100.0);
+  g.read("sigma_horizontal_m", c.gnss.sigma_horizontal_m, 0.0, 10.0);
+  g.read("sigma_up_m", c.gnss.sigma_up_m, 0.0, 10.0);
+  g.read("correlation_time_s", c.gnss.correlation_time_s, 0.01, 1e4);
+  g.read("heading_sigma_deg", c.gnss.heading_sigma_deg, 0.0, 10.0);
+  read_vec3(g, "primary_antenna_m", c.gnss.primary_antenna_m);
+  read_vec3(g, "secondary_antenna_m", c.gnss.secondary_antenna_m);
+  g.read("seed", c.gnss.seed);
+  const ConfigReader m = r.section("grid");
+  m.read("resolution_m", c.grid.resolution_m, 0.01, 5.0);
+  m.read("margin_m", c.grid.margin_m, 0.0, 100.0);
+  m.read("band_low_m", c.grid.band_low_m, -1.0, 5.0);
+  m.read("band_high_m", c.grid.band_high_m, 0.0, 10.0);
+  const ConfigReader o = r.section("output");
+  o.read("kitti", c.output.kitti);
+  o.read("lcm_log", c.output.lcm_log);
+  o.read("truth_rate_hz", c.output.truth_rate_hz, 1.0, 1000.0);
+  o.read("start_utime", c.output.start_utime);
+}
+
+}  // namespace
+
+GeneratorConfig default_generator_config(const std::string& default_metadata_path) {
+  GeneratorConfig c;
+  c.lidar_metadata_path = default_metadata_path;
+  return c;
+}
+
+GeneratorConfig load_generator_config(const std::string& path,
+                                      const std::string& default_metadata_path) {
+  const ConfigReader r = ConfigReader::from_file(path);
+  GeneratorConfig c = default_generator_config(default_metadata_path);
+  const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
+  read_world(r.section("world"), c.world);
+  read_lidar(r, dir.string(), c);
+  read_drive(r, c.drive);
+  read_rest(r, c);
+  c.unused_keys = r.unused_keys();
+  return c;
+}
+
+void apply_small_world(GeneratorConfig& c) {
+  FieldConfig& f = c.world.field;
+  f.width_m = 8 * f.row_spacing_m;
+  f.length_m = 42.0;
+  f.headland_m = 6.0;
+  f.bins = 2;
+  f.boundary_margin_m = 15.0;
+  c.grid.margin_m = std::min(c.grid.margin_m, 5.0);
+  c.drive.route = RouteKind::kInspectionLoop;
+  c.drive.first_lane = 2;
+  c.drive.lanes_apart = 2;
+  c.drive.loop_overlap_m = 6.0;
+}
+
+}  // namespace orchard::vineyard

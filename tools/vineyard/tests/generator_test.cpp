@@ -1,0 +1,162 @@
+#include "tools/vineyard/generator.hpp"
+
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+#include <orchard/point_cloud_t.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "common/config.hpp"
+#include "common/map_server_io.hpp"
+#include "tools/vineyard/outputs.hpp"
+#include "tools/vineyard/tests/test_util.hpp"
+
+namespace orchard::vineyard {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+class GeneratorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!testing::have_metadata()) GTEST_SKIP() << "shared data absent";
+    config_ = default_generator_config(testing::os1_64_metadata_path());
+    apply_small_world(config_);
+    dir_ = fs::path(ORCHARD_BINARY_DIR) / "vineyard_generator_test";
+    fs::remove_all(dir_);
+  }
+  GenerateSummary run(const std::string& name) {
+    GenerateOptions o;
+    o.out_dir = (dir_ / name).string();
+    o.max_scans = 6;
+    return generate(config_, o);
+  }
+  GeneratorConfig config_;
+  fs::path dir_;
+};
+
+TEST_F(GeneratorTest, WritesEveryOutputConsistently) {
+  const GenerateSummary s = run("a");
+  const fs::path out = dir_ / "a";
+  EXPECT_FALSE(fs::exists(dir_ / "a.partial"));
+  EXPECT_EQ(s.scans, 6);
+  // KITTI: one bin per sweep, times and poses consistent with the drive.
+  std::ifstream times(out / "kitti/times.txt"), poses(out / "kitti/poses.txt");
+  const Trajectory traj = drive_route(build_world(config_.world),
+                                      make_route(build_world(config_.world), config_.drive),
+                                      config_.drive);
+  const Eigen::Isometry3d T_bs =
+      OusterLidar(common::read_ouster_metadata(config_.lidar_metadata_path), config_.lidar)
+          .T_base_sensor();
+  for (int i = 0; i < 6; ++i) {
+    double t = 0;
+    times >> t;
+    EXPECT_NEAR(t, 0.1 * i, 1e-9);
+    Eigen::Matrix<double, 3, 4> T;
+    for (int k = 0; k < 12; ++k) poses >> T(k / 4, k % 4);
+    const Eigen::Isometry3d expected = traj.T_map_base(t) * T_bs;
+    EXPECT_TRUE(T.isApprox(expected.matrix().topRows<3>(), 1e-6));
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d.bin", i);
+    const auto pts = read_kitti_bin((out / "kitti/velodyne" / name).string());
+    EXPECT_GT(pts.size() / 4, 20000u);
+    EXPECT_EQ(fs::file_size(out / "kitti/point_info" / name), pts.size() / 4 * 12);
+  }
+  // LCM log: time-ordered, all three channels, organised clouds.
+  lcm::LogFile log((out / "drive.lcmlog").string(), "r");
+  ASSERT_TRUE(log.good());
+  std::map<std::string, int> count;
+  int64_t last = 0;
+  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+    EXPECT_GE(ev->timestamp, last);
+    last = ev->timestamp;
+    ++count[ev->channel];
+    if (ev->channel == "LIDAR_POINTS") {
+      orchard::point_cloud_t m;
+      ASSERT_GT(m.decode(ev->data, 0, ev->datalen), 0);
+      EXPECT_EQ(m.num_points, 64 * 1024);
+      EXPECT_TRUE(m.pose_valid);
+    }
+  }
+  EXPECT_EQ(count["LIDAR_POINTS"], 6);
+  EXPECT_EQ(count["GNSS_FIX"], 7);   // 10 Hz, t = 0 .. 0.6 s
+  EXPECT_EQ(count["SIM_TRUTH"], 31); // 50 Hz
+  // Field and grid.
+  const YAML::Node field = YAML::LoadFile((out / "field.yaml").string());
+  EXPECT_EQ(field["rows"].size(), 8u);
+  EXPECT_DOUBLE_EQ(field["datum"]["latitude_deg"].as<double>(), 37.07420);
+  EXPECT_DOUBLE_EQ(field["rows"][0]["points"][1][1].as<double>(), 42.0 - 6.0);
+  const common::OccupancyGrid g = common::read_map_server((out / "grid/truth_grid.yaml").string());
+  EXPECT_EQ(g.width, static_cast<int>(std::ceil((24.0 + 10.0) / 0.1)));
+}
+
+TEST_F(GeneratorTest, SameSeedSameBytes) {
+  run("a");
+  run("b");
+  for (const char* f : {"kitti/velodyne/000005.bin", "kitti/point_info/000003.bin",
+                        "drive.lcmlog", "grid/truth_grid.pgm", "field.yaml"}) {
+    EXPECT_EQ(slurp(dir_ / "a" / f), slurp(dir_ / "b" / f)) << f;
+  }
+  config_.world.seed += 1;
+  run("c");
+  EXPECT_NE(slurp(dir_ / "a/kitti/velodyne/000005.bin"), slurp(dir_ / "c/kitti/velodyne/000005.bin"));
+}
+
+TEST_F(GeneratorTest, RefusesToOverwriteWithoutForce) {
+  run("a");
+  EXPECT_THROW(run("a"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace orchard::vineyard
+
+namespace orchard::vineyard {
+namespace {
+
+TEST(GeneratorConfig, DefaultFileIsThePapersPlotAndFullyRead) {
+  const GeneratorConfig c = load_generator_config(
+      std::string(ORCHARD_SOURCE_DIR) + "/config/vineyard.yaml", "/default/meta.json");
+  EXPECT_TRUE(c.unused_keys.empty()) << c.unused_keys.front();
+  EXPECT_DOUBLE_EQ(c.world.field.width_m, 132.0);
+  EXPECT_DOUBLE_EQ(c.world.field.length_m, 144.0);
+  EXPECT_DOUBLE_EQ(c.world.field.row_spacing_m, 3.0);
+  EXPECT_DOUBLE_EQ(c.world.datum.latitude_deg, 37.07420);
+  EXPECT_DOUBLE_EQ(c.world.datum.longitude_deg, 117.91777);
+  EXPECT_EQ(c.lidar_metadata_path, "/default/meta.json");
+  EXPECT_EQ(c.drive.route, RouteKind::kInspectionLoop);
+}
+
+TEST(GeneratorConfig, BadValuesNameFileLineAndKey) {
+  const std::string path = std::string(ORCHARD_BINARY_DIR) + "/vineyard_bad.yaml";
+  {
+    std::ofstream out(path);
+    out << "world:\n  field:\n    row_spacing_m: -3\n";
+  }
+  try {
+    load_generator_config(path, "");
+    FAIL() << "no error";
+  } catch (const common::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("vineyard_bad.yaml:3"), std::string::npos) << what;
+    EXPECT_NE(what.find("row_spacing_m"), std::string::npos) << what;
+  }
+  {
+    std::ofstream out(path);
+    out << "drive:\n  route: zigzag\n";
+  }
+  EXPECT_THROW(load_generator_config(path, ""), common::ConfigError);
+}
+
+}  // namespace
+}  // namespace orchard::vineyard
