@@ -15,3 +15,17 @@ orchard_add_gtest(orchard_sim_test
 orchard_add_gtest(orchard_sim_contract_test
   SOURCES tests/nmea_controller_parse_test.cpp
   LIBS orchard::sim orchard::firmware_drivers)
+
+add_library(orchard_sim_io sim_config.cpp sim_world.cpp sim_io.cpp)
+add_library(orchard::sim_io ALIAS orchard_sim_io)
+orchard_target_options(orchard_sim_io)
+target_link_libraries(orchard_sim_io PUBLIC orchard::sim orchard::common PRIVATE util)
+
+add_executable(orchard-sim main.cpp)
+orchard_target_options(orchard-sim)
+target_link_libraries(orchard-sim PRIVATE orchard::sim_io orchard::lcm_types CLI11::CLI11 spdlog::spdlog)
+install(TARGETS orchard-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+orchard_add_gtest(orchard_sim_io_test
+  SOURCES tests/sim_world_test.cpp tests/sim_io_test.cpp tests/sim_config_test.cpp
+  LIBS orchard::sim_io orchard::agilex_protocol orchard::firmware_drivers)
