@@ -1,0 +1,81 @@
+# orchard-controller configuration. Every key is optional (defaults shown); unknown keys are
+# errors. Override any key on the command line: --set loop.rate_hz=100 (or --gnss-device,
+# --can, --rate, --lcm-url).
+
+gnss:
+  device: /dev/ttyUSB0          # NMEA 0183 serial port of the RTK receiver
+  baud: 115200                  # 4800 .. 921600
+  reopen_interval_ms: 500       # retry period while the device is absent
+
+can:
+  endpoint: can0                # SocketCAN interface, or unix:/run/orchard/can.sock (simulator)
+  protocol: agilex_v2           # AgileX V2 (Bunker/Scout): 0x111 command, 0x211/0x221 feedback
+
+estop:
+  chip: none                    # gpiod chip (gpiochip0, /dev/gpiochip0, 0) or none
+  line: 17                      # line offset on the chip
+  active_low: true              # pressed = electrically low
+  debounce_s: 0.02              # release must be stable this long
+
+loop:
+  rate_hz: 50                   # 10 .. 500; holds 100 and 200
+  rt_priority: 80               # SCHED_FIFO where permitted (warning otherwise)
+  cpu: -1                       # pin the loop thread to a CPU; -1 = no pinning
+  lock_memory: true             # mlockall where permitted (warning otherwise)
+  shutdown_timeout_s: 1.0       # on SIGTERM: command zero, wait for the chassis to stop
+  stopped_speed_mps: 0.02
+
+pure_pursuit:                   # the paper's law: Ld = clamp(Ld0 + Kv |v|), kappa = 2 sin(a) / l
+  lookahead_base_m: 1.0         # Ld0 (paper: 1 m)
+  lookahead_gain_s: 1.0         # Kv  (paper: 1)
+  lookahead_min_m: 0.5
+  lookahead_max_m: 4.0
+  integral_gain: 0.5            # Ki  (paper: 0.5) on the signed lateral error
+  integral_limit_m_s: 0.2       # anti-windup clamp
+  integral_band_m: 0.1          # integrate only while |e| is below this
+  projection_back_m: 1.0        # projection search window around the last position
+  projection_ahead_m: 3.0
+
+speed:
+  max_speed_mps: 1.5            # chassis limits
+  max_omega_radps: 1.0
+  accel_mps2: 0.5
+  decel_mps2: 1.0
+  stop_decel_mps2: 1.5          # controlled stop (pause, stop, faults)
+  lateral_accel_max_mps2: 0.5   # v <= sqrt(a_lat / |kappa|)
+  curvature_preview_m: 2.0
+  heading_slowdown_rad: 0.8     # speed falls to min_speed at this heading error
+  min_speed_mps: 0.1
+  end_decel_mps2: 0.5           # slowing to a stop at the path end
+
+goal_tolerance_m: 0.15
+
+safety:
+  gnss_timeout_s: 0.3           # no GGA for this long -> FAULT (controlled stop)
+  heading_timeout_s: 0.5        # no HDT/THS for this long -> FAULT
+  min_fix_quality: 4            # 4 = RTK fixed
+  allow_rtk_float: false        # accept quality 5 (RTK float)
+  max_lateral_error_m: 1.5
+  chassis_timeout_s: 0.5        # no 0x211/0x221 for this long -> FAULT
+  max_can_write_failures: 5     # consecutive cycles
+
+antenna:                        # primary antenna in the base frame (x forward, y left)
+  primary_x_m: -0.5
+  primary_y_m: 0.0
+  heading_offset_deg: 0.0       # baseline direction minus the chassis axis (CCW)
+
+datum:                          # map frame origin (ENU); the paper's vineyard
+  latitude_deg: 37.07420
+  longitude_deg: 117.91777
+  height_m: 0.0
+
+path_limits:
+  max_samples: 200000
+  max_step_m: 1.0
+  max_speed_mps: 5.0
+
+lcm:
+  url: udpm://239.255.76.67:7667?ttl=0
+  status_rate_hz: 4
+
+log_level: info

@@ -1,0 +1,160 @@
+#include "firmware_host/app/controller_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+
+namespace orchard::firmware {
+namespace {
+
+using common::ConfigReader;
+
+void read_devices(const ConfigReader& r, AppConfig& c) {
+  r.read("gnss.device", c.gnss.device);
+  r.read("gnss.baud", c.gnss.baud);
+  r.read("gnss.reopen_interval_ms", c.gnss.reopen_interval_ms, 10, 60000);
+  if (r.has("gnss.baud")) {
+    try {
+      baud_to_speed(c.gnss.baud);
+    } catch (const std::invalid_argument& e) {
+      r.fail("gnss.baud", e.what());
+    }
+  }
+  r.read("can.endpoint", c.can_endpoint);
+  r.read("can.protocol", c.chassis_protocol);
+  if (r.has("can.protocol") && c.chassis_protocol != "agilex_v2") {
+    r.fail("can.protocol", "expected 'agilex_v2'");
+  }
+  r.read("estop.chip", c.estop.chip);
+  r.read("estop.line", c.estop.line_offset, 0u, 1023u);
+  r.read("estop.active_low", c.estop.active_low);
+  r.read("estop.debounce_s", c.estop.debounce_s, 0.0, 1.0);
+  c.loop.estop_debounce_s = c.estop.debounce_s;
+}
+
+void read_loop(const ConfigReader& r, AppConfig& c) {
+  r.read("loop.rate_hz", c.loop.rate_hz, 10.0, 500.0);
+  r.read("loop.rt_priority", c.loop.rt_priority, 1, 99);
+  r.read("loop.cpu", c.loop.cpu, -1, 1023);
+  r.read("loop.lock_memory", c.loop.lock_memory);
+  r.read("loop.shutdown_timeout_s", c.loop.shutdown_timeout_s, 0.0, 10.0);
+  r.read("loop.stopped_speed_mps", c.loop.stopped_speed_mps, 0.0, 1.0);
+}
+
+void read_tracking(const ConfigReader& r, AppConfig& c) {
+  PurePursuitConfig& p = c.controller.pure_pursuit;
+  r.read("pure_pursuit.lookahead_base_m", p.lookahead_base_m, 0.05, 20.0);
+  r.read("pure_pursuit.lookahead_gain_s", p.lookahead_gain_s, 0.0, 20.0);
+  r.read("pure_pursuit.lookahead_min_m", p.lookahead_min_m, 0.05, 20.0);
+  r.read("pure_pursuit.lookahead_max_m", p.lookahead_max_m, 0.05, 50.0);
+  if (p.lookahead_min_m > p.lookahead_max_m) {
+    r.fail("pure_pursuit.lookahead_min_m", "must not exceed pure_pursuit.lookahead_max_m");
+  }
+  r.read("pure_pursuit.integral_gain", p.integral_gain, 0.0, 20.0);
+  r.read("pure_pursuit.integral_limit_m_s", p.integral_limit_m_s, 0.0, 100.0);
+  r.read("pure_pursuit.integral_band_m", p.integral_band_m, 0.0, 10.0);
+  r.read("pure_pursuit.projection_back_m", p.projection_back_m, 0.0, 100.0);
+  r.read("pure_pursuit.projection_ahead_m", p.projection_ahead_m, 0.1, 100.0);
+  SpeedControlConfig& s = c.controller.speed;
+  r.read("speed.max_speed_mps", s.max_speed_mps, 0.0, 10.0);
+  r.read("speed.max_omega_radps", s.max_omega_radps, 0.01, 10.0);
+  r.read("speed.accel_mps2", s.accel_mps2, 0.01, 20.0);
+  r.read("speed.decel_mps2", s.decel_mps2, 0.01, 20.0);
+  r.read("speed.stop_decel_mps2", s.stop_decel_mps2, 0.01, 20.0);
+  r.read("speed.lateral_accel_max_mps2", s.lateral_accel_max_mps2, 0.01, 20.0);
+  r.read("speed.curvature_preview_m", s.curvature_preview_m, 0.0, 50.0);
+  r.read("speed.heading_slowdown_rad", s.heading_slowdown_rad, 0.01, 3.2);
+  r.read("speed.min_speed_mps", s.min_speed_mps, 0.0, 5.0);
+  r.read("speed.end_decel_mps2", s.end_decel_mps2, 0.01, 20.0);
+  r.read("goal_tolerance_m", c.controller.goal_tolerance_m, 0.0, 10.0);
+}
+
+void read_safety(const ConfigReader& r, AppConfig& c) {
+  SafetyConfig& s = c.controller.safety;
+  r.read("safety.gnss_timeout_s", s.gnss_timeout_s, 0.01, 10.0);
+  r.read("safety.heading_timeout_s", s.heading_timeout_s, 0.01, 10.0);
+  r.read("safety.min_fix_quality", s.min_fix_quality, 1, 5);
+  r.read("safety.allow_rtk_float", s.allow_rtk_float);
+  r.read("safety.max_lateral_error_m", s.max_lateral_error_m, 0.01, 100.0);
+  r.read("safety.chassis_timeout_s", s.chassis_timeout_s, 0.01, 10.0);
+  r.read("safety.max_can_write_failures", s.max_can_write_failures, 1, 1000);
+  AntennaConfig& a = c.controller.antenna;
+  r.read("antenna.primary_x_m", a.primary_x_m, -10.0, 10.0);
+  r.read("antenna.primary_y_m", a.primary_y_m, -10.0, 10.0);
+  double offset_deg = a.heading_offset_rad * 180.0 / M_PI;
+  r.read("antenna.heading_offset_deg", offset_deg, -360.0, 360.0);
+  a.heading_offset_rad = offset_deg * M_PI / 180.0;
+  r.read("datum.latitude_deg", c.datum.latitude_deg, -90.0, 90.0);
+  r.read("datum.longitude_deg", c.datum.longitude_deg, -180.0, 180.0);
+  r.read("datum.height_m", c.datum.height_m, -1000.0, 10000.0);
+  int max_samples = static_cast<int>(c.path_limits.max_samples);
+  r.read("path_limits.max_samples", max_samples, 2, 10'000'000);
+  c.path_limits.max_samples = static_cast<std::size_t>(max_samples);
+  r.read("path_limits.max_step_m", c.path_limits.max_step_m, 0.001, 100.0);
+  r.read("path_limits.max_speed_mps", c.path_limits.max_speed_mps, 0.0, 20.0);
+}
+
+void reject_unknown(const ConfigReader& r) {
+  const auto unused = r.unused_keys();
+  if (!unused.empty()) {
+    throw common::ConfigError(unused.front() + ": unknown key (typo?)");
+  }
+}
+
+}  // namespace
+
+void read_config(const ConfigReader& r, AppConfig& c) {
+  read_devices(r, c);
+  read_loop(r, c);
+  read_tracking(r, c);
+  read_safety(r, c);
+  r.read("lcm.url", c.lcm_url);
+  r.read("lcm.status_rate_hz", c.status_rate_hz, 2.0, 100.0);
+  r.read("log_level", c.log_level);
+}
+
+std::string overrides_to_yaml(const std::vector<std::string>& overrides) {
+  YAML::Node root(YAML::NodeType::Map);
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw common::ConfigError("--set '" + o + "': expected key=value");
+    }
+    const std::string key = o.substr(0, eq);
+    std::size_t start = 0;
+    YAML::Node node;
+    node.reset(root);
+    while (true) {
+      const auto dot = key.find('.', start);
+      const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+      if (dot == std::string::npos) {
+        node[part] = YAML::Load(o.substr(eq + 1));
+        break;
+      }
+      if (!node[part] || !node[part].IsMap()) node[part] = YAML::Node(YAML::NodeType::Map);
+      node.reset(node[part]);  // re-point (operator= would overwrite the node's content)
+      start = dot + 1;
+    }
+  }
+  YAML::Emitter out;
+  out << root;
+  return out.c_str();
+}
+
+AppConfig load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  AppConfig cfg;
+  if (!path.empty()) {
+    const ConfigReader file = ConfigReader::from_file(path);
+    read_config(file, cfg);
+    reject_unknown(file);
+  }
+  if (!overrides.empty()) {
+    const ConfigReader set = ConfigReader::from_string(overrides_to_yaml(overrides), "--set");
+    read_config(set, cfg);
+    reject_unknown(set);
+  }
+  common::validate_datum(cfg.datum);
+  return cfg;
+}
+
+}  // namespace orchard::firmware

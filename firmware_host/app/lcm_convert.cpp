@@ -1,0 +1,158 @@
+#include "firmware_host/app/lcm_convert.hpp"
+
+#include <cmath>
+
+#include "common/angles.hpp"
+
+namespace orchard::firmware {
+
+std::optional<common::Path> to_core(const orchard::path_t& m, std::string& error) {
+  const auto n = static_cast<std::size_t>(m.num_samples < 0 ? 0 : m.num_samples);
+  if (m.num_samples < 0 || m.x_m.size() != n || m.y_m.size() != n || m.yaw_rad.size() != n ||
+      m.curvature_radpm.size() != n || m.speed_mps.size() != n || m.s_m.size() != n ||
+      m.segment_kind.size() != n) {
+    error = "path_t arrays do not match num_samples";
+    return std::nullopt;
+  }
+  if (!m.frame.empty() && m.frame != "map") {
+    error = "path_t frame '" + m.frame + "' is not 'map'";
+    return std::nullopt;
+  }
+  std::vector<common::PathSample> samples(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    common::PathSample& s = samples[i];
+    s.x_m = m.x_m[i];
+    s.y_m = m.y_m[i];
+    s.yaw_rad = m.yaw_rad[i];
+    s.curvature_radpm = m.curvature_radpm[i];
+    s.speed_mps = m.speed_mps[i];
+    s.s_m = m.s_m[i];
+    const int8_t k = m.segment_kind[i];
+    if (k < 0 || k > 2) {
+      error = "path_t segment_kind[" + std::to_string(i) + "] = " + std::to_string(k);
+      return std::nullopt;
+    }
+    s.kind = static_cast<common::SegmentKind>(k);
+  }
+  return common::Path(std::move(samples));
+}
+
+orchard::gnss_fix_t to_gnss_fix(const GnssFix& f, const ClockPair& clocks) {
+  orchard::gnss_fix_t m{};
+  m.utime = f.position_time_ns != 0 ? clocks.to_utime(f.position_time_ns) : 0;
+  m.gnss_utime = f.gnss_utime_us;
+  m.latitude_deg = f.latitude_deg;
+  m.longitude_deg = f.longitude_deg;
+  m.height_m = f.height_m;
+  m.east_m = f.east_m;
+  m.north_m = f.north_m;
+  m.up_m = f.up_m;
+  m.fix_quality = static_cast<int8_t>(f.position_valid ? f.quality : 0);
+  m.satellites = static_cast<int16_t>(f.satellites);
+  m.hdop = static_cast<float>(f.hdop);
+  m.age_of_corrections_s = static_cast<float>(f.age_of_corrections_s);
+  m.gst_valid = f.gst_valid;
+  m.std_east_m = static_cast<float>(f.std_east_m);
+  m.std_north_m = static_cast<float>(f.std_north_m);
+  m.std_up_m = static_cast<float>(f.std_up_m);
+  m.heading_valid = f.heading_valid;
+  m.heading_true_deg = f.heading_true_deg;
+  m.yaw_enu_rad = common::heading_deg_to_enu_yaw(f.heading_true_deg);
+  m.velocity_valid = f.velocity_valid;
+  m.speed_mps = f.speed_mps;
+  m.course_true_deg = f.course_true_deg;
+  return m;
+}
+
+orchard::robot_pose_t to_robot_pose(const TelemetryRecord& r) {
+  orchard::robot_pose_t m{};
+  m.utime = r.wall_utime_us;
+  m.x_m = r.out.T_map_base.x_m;
+  m.y_m = r.out.T_map_base.y_m;
+  m.z_m = r.gnss.up_m;
+  m.yaw_rad = r.out.T_map_base.yaw_rad;
+  m.v_mps = r.chassis.v_mps;
+  m.omega_radps = r.chassis.omega_radps;
+  m.std_x_m = r.gnss.gst_valid ? r.gnss.std_east_m : -1.0;
+  m.std_y_m = r.gnss.gst_valid ? r.gnss.std_north_m : -1.0;
+  m.std_yaw_rad = -1.0;  // the receiver does not report a heading sigma in NMEA
+  m.source = orchard::robot_pose_t::SOURCE_RTK;
+  return m;
+}
+
+orchard::drive_cmd_t to_drive_cmd(const TelemetryRecord& r) {
+  orchard::drive_cmd_t m{};
+  m.utime = r.wall_utime_us;
+  m.cycle = r.cycle;
+  m.v_mps = r.out.v_mps;
+  m.omega_radps = r.out.omega_radps;
+  m.enabled = r.out.enabled;
+  m.reason = static_cast<int8_t>(r.out.state);
+  return m;
+}
+
+orchard::tracking_t to_tracking(const TelemetryRecord& r) {
+  orchard::tracking_t m{};
+  const PurePursuitResult& t = r.out.tracking;
+  m.utime = r.wall_utime_us;
+  m.cycle = r.cycle;
+  m.path_id = r.out.path_id;
+  m.s_m = t.projection.s_m;
+  m.lateral_error_m = t.projection.lateral_error_m;
+  m.heading_error_rad = r.out.heading_error_rad;
+  m.lookahead_m = t.lookahead_m;
+  m.lookahead_x_m = t.lookahead_point_m.x();
+  m.lookahead_y_m = t.lookahead_point_m.y();
+  m.curvature_cmd_radpm = t.curvature_radpm;
+  m.integral_m_s = t.integral_m_s;
+  m.v_cmd_mps = r.out.v_mps;
+  m.omega_cmd_radps = r.out.omega_radps;
+  m.segment_kind = static_cast<int8_t>(r.out.segment_kind);
+  m.x_m = r.out.T_map_base.x_m;
+  m.y_m = r.out.T_map_base.y_m;
+  m.yaw_rad = r.out.T_map_base.yaw_rad;
+  return m;
+}
+
+orchard::chassis_state_t to_chassis_state(const ChassisFeedback& fb, int64_t utime_us) {
+  orchard::chassis_state_t m{};
+  m.utime = utime_us;
+  m.v_mps = fb.v_mps;
+  m.omega_radps = fb.omega_radps;
+  m.odom_left_m = fb.odom_left_m;
+  m.odom_right_m = fb.odom_right_m;
+  m.battery_v = fb.battery_v;
+  m.vehicle_state = static_cast<int8_t>(fb.vehicle_state);
+  m.control_mode = static_cast<int8_t>(fb.control_mode);
+  m.error_bits = fb.error_bits;
+  m.frames_received = static_cast<int32_t>(fb.frames_received);
+  m.frames_rejected = static_cast<int32_t>(fb.frames_rejected);
+  return m;
+}
+
+orchard::controller_status_t to_status(const LoopStatus& s, const StatusCounters& c,
+                                       int64_t utime_us) {
+  orchard::controller_status_t m{};
+  m.utime = utime_us;
+  m.state = static_cast<int8_t>(s.state);
+  m.fault_text = to_string(s.fault);
+  m.path_id = s.path_id;
+  m.cycles = s.stats.cycles;
+  m.overruns = s.stats.overruns;
+  m.rate_hz = s.stats.rate_hz;
+  m.jitter_p50_us = s.stats.jitter_p50_us;
+  m.jitter_p99_us = s.stats.jitter_p99_us;
+  m.jitter_max_us = s.stats.jitter_max_us;
+  m.compute_p50_us = s.stats.compute_p50_us;
+  m.compute_p99_us = s.stats.compute_p99_us;
+  m.compute_max_us = s.stats.compute_max_us;
+  m.gnss_sentences_ok = c.gnss_ok;
+  m.gnss_sentences_bad = c.gnss_bad;
+  m.can_frames_tx = c.can_tx;
+  m.can_tx_errors = c.can_tx_errors;
+  m.can_frames_rx = c.can_rx;
+  m.estop_active = s.estop_active;
+  return m;
+}
+
+}  // namespace orchard::firmware

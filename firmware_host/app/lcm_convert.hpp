@@ -1,0 +1,50 @@
+#pragma once
+/// Converters between LCM messages and the controller's values. Free functions, tested alone.
+
+#include <orchard/chassis_state_t.hpp>
+#include <orchard/controller_status_t.hpp>
+#include <orchard/drive_cmd_t.hpp>
+#include <orchard/gnss_fix_t.hpp>
+#include <orchard/path_t.hpp>
+#include <orchard/robot_pose_t.hpp>
+#include <orchard/tracking_t.hpp>
+
+#include <optional>
+#include <string>
+
+#include "common/path.hpp"
+#include "firmware_host/rt/control_loop.hpp"
+
+namespace orchard::firmware {
+
+/// A path_t as a core Path; nullopt with `error` set when arrays are inconsistent or the frame
+/// is not the map frame ("map" or empty).
+std::optional<common::Path> to_core(const orchard::path_t& msg, std::string& error);
+
+/// Monotonic [ns] to wall-clock microseconds, given one simultaneous reading of both clocks.
+struct ClockPair {
+  int64_t mono_ns = 0;
+  int64_t wall_utime_us = 0;
+  int64_t to_utime(int64_t t_mono_ns) const {
+    return wall_utime_us - (mono_ns - t_mono_ns) / 1000;
+  }
+};
+
+orchard::gnss_fix_t to_gnss_fix(const GnssFix& fix, const ClockPair& clocks);
+orchard::robot_pose_t to_robot_pose(const TelemetryRecord& rec);
+orchard::drive_cmd_t to_drive_cmd(const TelemetryRecord& rec);
+orchard::tracking_t to_tracking(const TelemetryRecord& rec);
+orchard::chassis_state_t to_chassis_state(const ChassisFeedback& fb, int64_t utime_us);
+
+/// Counters the status adds to the loop's own summary.
+struct StatusCounters {
+  int64_t gnss_ok = 0;
+  int64_t gnss_bad = 0;
+  int64_t can_tx = 0;
+  int64_t can_tx_errors = 0;
+  int64_t can_rx = 0;
+};
+orchard::controller_status_t to_status(const LoopStatus& s, const StatusCounters& c,
+                                       int64_t utime_us);
+
+}  // namespace orchard::firmware

@@ -1,0 +1,155 @@
+// orchard-controller: the hard loop that follows a PATH on RTK-GNSS and drives the chassis.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <csignal>
+#include <thread>
+
+#ifdef ORCHARD_HAVE_SYSTEMD
+#include <systemd/sd-daemon.h>
+#endif
+
+#include "common/logging.hpp"
+#include "firmware_host/app/controller_config.hpp"
+#include "firmware_host/app/io_threads.hpp"
+#include "firmware_host/app/lcm_bridge.hpp"
+#include "firmware_host/rt/rt_setup.hpp"
+
+using namespace orchard::firmware;
+
+namespace {
+
+void notify(const char* state) {
+#ifdef ORCHARD_HAVE_SYSTEMD
+  sd_notify(0, state);
+#else
+  (void)state;
+#endif
+}
+
+void log_setup(const RtSetupResult& r) {
+  if (r.ok) spdlog::info("{}", r.message);
+  else spdlog::warn("{}", r.message);
+}
+
+/// Blocks until SIGINT/SIGTERM, sending the systemd watchdog while the loop makes progress.
+void wait_for_signal(const ControlLoop& loop) {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  uint64_t watchdog_us = 0;
+#ifdef ORCHARD_HAVE_SYSTEMD
+  if (sd_watchdog_enabled(0, &watchdog_us) <= 0) watchdog_us = 0;
+#endif
+  int64_t last_cycles = -1;
+  const timespec tick{0, 100'000'000};
+  while (true) {
+    const int sig = sigtimedwait(&set, nullptr, &tick);
+    if (sig == SIGINT || sig == SIGTERM) {
+      spdlog::info("signal {}: stopping (commanding zero)", sig);
+      return;
+    }
+    if (watchdog_us > 0 && loop.cycles() != last_cycles) {
+      last_cycles = loop.cycles();
+      notify("WATCHDOG=1");
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"orchard-controller: pure pursuit on RTK-GNSS, AgileX chassis over CAN, LCM telemetry"};
+  std::string config_path, lcm_url, gnss_device, can_endpoint, log_level;
+  std::vector<std::string> overrides;
+  double rate_hz = 0.0;
+  bool check_only = false;
+  cli.add_option("-c,--config", config_path, "YAML config (see config/controller.yaml)");
+  cli.add_option("--lcm-url", lcm_url, "LCM URL (overrides lcm.url)");
+  cli.add_option("--gnss-device", gnss_device, "NMEA serial device (overrides gnss.device)");
+  cli.add_option("--can", can_endpoint, "CAN endpoint: can0 or unix:PATH (overrides can.endpoint)");
+  cli.add_option("--rate", rate_hz, "control rate [Hz] (overrides loop.rate_hz)");
+  cli.add_option("--set", overrides, "override any config key: --set safety.allow_rtk_float=true");
+  cli.add_option("--log-level", log_level, "trace, debug, info, warn, error");
+  cli.add_flag("--check-config", check_only, "validate the configuration and exit");
+  CLI11_PARSE(cli, argc, argv);
+
+  if (!gnss_device.empty()) overrides.push_back("gnss.device=" + gnss_device);
+  if (!can_endpoint.empty()) overrides.push_back("can.endpoint=" + can_endpoint);
+  if (rate_hz > 0.0) overrides.push_back("loop.rate_hz=" + std::to_string(rate_hz));
+  if (!lcm_url.empty()) overrides.push_back("lcm.url=" + lcm_url);
+  if (!log_level.empty()) overrides.push_back("log_level=" + log_level);
+  AppConfig cfg;
+  try {
+    cfg = load_config(config_path, overrides);
+    orchard::common::setup_logging("orchard-controller", cfg.log_level);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orchard-controller: configuration error: %s\n", e.what());
+    return 2;
+  }
+  if (check_only) {
+    spdlog::info("configuration OK");
+    return 0;
+  }
+
+  // Signals go to sigtimedwait in main only: block them before any thread starts.
+  sigset_t sigs;
+  sigemptyset(&sigs);
+  sigaddset(&sigs, SIGINT);
+  sigaddset(&sigs, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &sigs, nullptr);
+  if (cfg.loop.lock_memory) log_setup(lock_memory());
+
+  try {
+    auto can = open_can_endpoint(cfg.can_endpoint);
+    auto protocol = make_chassis_protocol(cfg.chassis_protocol);
+    auto estop = open_estop(cfg.estop);
+    if (cfg.estop.chip == "none") spdlog::warn("e-stop: none configured (simulation/bench only)");
+    lcm::LCM lcm(cfg.lcm_url);
+    if (!lcm.good()) throw std::runtime_error("LCM: cannot open '" + cfg.lcm_url + "'");
+    orchard::common::WallClock wall;
+    ControlLoop loop(cfg.loop, cfg.controller, *can, *protocol, *estop, wall);
+    GnssReader gnss(cfg.gnss, cfg.datum, loop.gnss());
+    if (!gnss.port().is_open()) {
+      spdlog::warn("GNSS {}: {} (retrying)", cfg.gnss.device, gnss.port().last_error());
+    }
+    ChassisReceiver chassis(*can, *protocol, loop.chassis());
+    LcmBridge bridge(lcm, loop, {cfg.status_rate_hz, cfg.path_limits},
+                     [&] {
+                       const CanCounters c = can->counters();
+                       return StatusCounters{gnss.sentences_ok(), gnss.sentences_bad(),
+                                             c.frames_tx, c.tx_errors, c.frames_rx};
+                     },
+                     [](const std::string& line) { spdlog::info("{}", line); });
+
+    std::atomic<bool> stop_loop{false}, stop_io{false};
+    std::thread rt([&] {
+      log_setup(set_fifo_priority(cfg.loop.rt_priority));
+      log_setup(set_cpu_affinity(cfg.loop.cpu));
+      prefault_stack();
+      loop.run(stop_loop);
+    });
+    std::thread gnss_thread([&] { gnss.run(stop_io); });
+    std::thread can_thread([&] { chassis.run(stop_io); });
+    std::thread lcm_thread([&] { bridge.run(stop_io); });
+    spdlog::info("running at {} Hz: GNSS {} @ {} baud, CAN {}, e-stop {}, LCM {}", cfg.loop.rate_hz,
+                 cfg.gnss.device, cfg.gnss.baud, can->describe(), estop->describe(), cfg.lcm_url);
+    notify("READY=1");
+
+    wait_for_signal(loop);
+    notify("STOPPING=1");
+    stop_loop = true;
+    rt.join();  // the loop commands zero until the chassis reports stopped (at most 1 s)
+    stop_io = true;
+    gnss_thread.join();
+    can_thread.join();
+    lcm_thread.join();
+    const auto s = loop.status().read();
+    spdlog::info("stopped after {} cycles ({} overruns)", loop.cycles(), s ? s->stats.overruns : 0);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}

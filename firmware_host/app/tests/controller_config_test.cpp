@@ -1,0 +1,72 @@
+#include "firmware_host/app/controller_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace orchard::firmware {
+namespace {
+
+const std::string kDefaultConfig = std::string(ORCHARD_SOURCE_DIR) + "/config/controller.yaml";
+
+TEST(ControllerConfig, ShippedFileLoadsWithPaperGains) {
+  const AppConfig c = load_config(kDefaultConfig, {});
+  EXPECT_DOUBLE_EQ(c.controller.pure_pursuit.lookahead_base_m, 1.0);
+  EXPECT_DOUBLE_EQ(c.controller.pure_pursuit.lookahead_gain_s, 1.0);
+  EXPECT_DOUBLE_EQ(c.controller.pure_pursuit.integral_gain, 0.5);
+  EXPECT_DOUBLE_EQ(c.loop.rate_hz, 50.0);
+  EXPECT_EQ(c.can_endpoint, "can0");
+  EXPECT_EQ(c.estop.chip, "none");
+  EXPECT_DOUBLE_EQ(c.datum.latitude_deg, 37.07420);
+  EXPECT_DOUBLE_EQ(c.controller.antenna.primary_x_m, -0.5);
+}
+
+TEST(ControllerConfig, OverridesApply) {
+  const AppConfig c = load_config(kDefaultConfig, {"gnss.device=/dev/pts/7", "loop.rate_hz=200",
+                                                   "can.endpoint=unix:/tmp/bus.sock",
+                                                   "safety.allow_rtk_float=true",
+                                                   "antenna.heading_offset_deg=90"});
+  EXPECT_EQ(c.gnss.device, "/dev/pts/7");
+  EXPECT_DOUBLE_EQ(c.loop.rate_hz, 200.0);
+  EXPECT_EQ(c.can_endpoint, "unix:/tmp/bus.sock");
+  EXPECT_TRUE(c.controller.safety.allow_rtk_float);
+  EXPECT_NEAR(c.controller.antenna.heading_offset_rad, M_PI / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(c.controller.pure_pursuit.integral_gain, 0.5);  // untouched
+}
+
+TEST(ControllerConfig, ErrorsNameSourceLineAndKey) {
+  try {
+    load_config(kDefaultConfig, {"loop.rate_hz=5000"});
+    FAIL() << "expected ConfigError";
+  } catch (const common::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("--set"), std::string::npos) << what;
+    EXPECT_NE(what.find("loop.rate_hz"), std::string::npos) << what;
+  }
+  try {
+    load_config(kDefaultConfig, {"gnss.baud=12345"});
+    FAIL() << "expected ConfigError";
+  } catch (const common::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("gnss.baud"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_config(kDefaultConfig, {"pure_pursuit.lookahed_base_m=1"}), common::ConfigError);
+  EXPECT_THROW(load_config(kDefaultConfig, {"nonsense"}), common::ConfigError);
+  EXPECT_THROW(load_config(kDefaultConfig, {"safety.min_fix_quality=fixed"}), common::ConfigError);
+}
+
+TEST(ControllerConfig, FileErrorNamesLine) {
+  const auto reader = common::ConfigReader::from_string(
+      "loop:\n  rate_hz: 50\npure_pursuit:\n  integral_gain: -1\n", "test.yaml");
+  AppConfig c;
+  try {
+    read_config(reader, c);
+    FAIL() << "expected ConfigError";
+  } catch (const common::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("test.yaml:4"), std::string::npos) << what;
+    EXPECT_NE(what.find("pure_pursuit.integral_gain"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace orchard::firmware
