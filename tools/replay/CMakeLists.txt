@@ -3,18 +3,26 @@
 # decoder and the report writers; orchard-replay: the executable.
 add_library(orchard_replay_core
   run_log.cpp signal.cpp nelder_mead.cpp identify.cpp identify_slip.cpp gnss_noise.cpp
-  score.cpp resim.cpp sweep.cpp)
+  score.cpp resim.cpp sweep.cpp infer_gains.cpp)
 add_library(orchard::replay_core ALIAS orchard_replay_core)
 orchard_target_options(orchard_replay_core)
 target_link_libraries(orchard_replay_core
   PUBLIC orchard::common orchard::sim orchard::eval orchard::firmware_core Eigen3::Eigen
   PRIVATE Threads::Threads)
 
-add_library(orchard_replay event_log.cpp lcm_decode.cpp)
+add_library(orchard_replay event_log.cpp lcm_decode.cpp report.cpp plots.cpp replay_config.cpp)
 add_library(orchard::replay ALIAS orchard_replay)
 orchard_target_options(orchard_replay)
 target_link_libraries(orchard_replay PUBLIC orchard::replay_core PRIVATE orchard::lcm_types)
 
 orchard_add_gtest(orchard_replay_test
   SOURCES tests/event_log_test.cpp tests/identify_test.cpp tests/resim_test.cpp
+          tests/pipeline_test.cpp tests/synthetic_run.cpp
   LIBS orchard::replay orchard::replay_core orchard::sim orchard::lcm_types)
+
+add_executable(orchard-replay app/main.cpp app/commands.cpp)
+orchard_target_options(orchard-replay)
+target_link_libraries(orchard-replay PRIVATE orchard::replay CLI11::CLI11 spdlog::spdlog)
+install(TARGETS orchard-replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/../record.sh DESTINATION ${CMAKE_INSTALL_BINDIR}
+        RENAME orchard-record)

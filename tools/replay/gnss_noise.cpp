@@ -27,31 +27,51 @@ std::vector<GnssSample> epochs(const RunLog& run) {
   return out;
 }
 
-void noise_from_truth(const std::vector<GnssSample>& ep, const RunLog& run, GnssNoise& n) {
+struct TruthSeries {
+  Series x, y, c, s;
+};
+
+TruthSeries truth_series(const RunLog& run) {
   std::vector<double> t, x, y, c, s;
   for (const auto& p : run.truth) {
     t.push_back(p.t_s), x.push_back(p.x_m), y.push_back(p.y_m);
     c.push_back(std::cos(p.yaw_rad)), s.push_back(std::sin(p.yaw_rad));
   }
-  const Series sx = make_series(t, x), sy = make_series(t, y), sc = make_series(t, c),
-               ss = make_series(t, s);
-  // Antenna = base + R(yaw) * lever: solve the lever arm by least squares, then residuals.
+  return {make_series(t, x), make_series(t, y), make_series(t, c), make_series(t, s)};
+}
+
+/// Residuals of the fixes against the truth `latency` earlier, with the lever arm fitted out:
+/// antenna = base + R(yaw) * lever. Returns the per-axis RMS; fills the heading errors.
+double residual_rms(const std::vector<GnssSample>& ep, const TruthSeries& tr, double latency,
+                    std::vector<double>* heading_err) {
   Eigen::MatrixXd a(2 * ep.size(), 2);
   Eigen::VectorXd b(2 * ep.size());
-  std::vector<double> heading_err;
   for (std::size_t i = 0; i < ep.size(); ++i) {
-    const double yc = interpolate(sc, ep[i].t_s), ys = interpolate(ss, ep[i].t_s);
+    const double t = ep[i].t_s - latency;
+    const double yc = interpolate(tr.c, t), ys = interpolate(tr.s, t);
     a.row(2 * i) << yc, -ys;
     a.row(2 * i + 1) << ys, yc;
-    b(2 * i) = ep[i].east_m - interpolate(sx, ep[i].t_s);
-    b(2 * i + 1) = ep[i].north_m - interpolate(sy, ep[i].t_s);
-    if (ep[i].heading_valid) {
-      heading_err.push_back(common::wrap_angle(ep[i].yaw_enu_rad - std::atan2(ys, yc)));
+    b(2 * i) = ep[i].east_m - interpolate(tr.x, t);
+    b(2 * i + 1) = ep[i].north_m - interpolate(tr.y, t);
+    if (heading_err != nullptr && ep[i].heading_valid) {
+      heading_err->push_back(common::wrap_angle(ep[i].yaw_enu_rad - std::atan2(ys, yc)));
     }
   }
   const Eigen::Vector2d lever = a.colPivHouseholderQr().solve(b);
   const Eigen::VectorXd r = b - a * lever;
-  n.sigma_position_m = std::sqrt(r.squaredNorm() / static_cast<double>(r.size()));
+  return std::sqrt(r.squaredNorm() / static_cast<double>(r.size()));
+}
+
+void noise_from_truth(const std::vector<GnssSample>& ep, const RunLog& run, GnssNoise& n) {
+  const TruthSeries tr = truth_series(run);
+  // GNSS_FIX carries the time it was received: find the latency that explains it best.
+  double best = 1e300;
+  for (double latency = 0.0; latency <= 0.3 + 1e-9; latency += 0.002) {
+    const double rms = residual_rms(ep, tr, latency, nullptr);
+    if (rms < best) best = rms, n.latency_s = latency;
+  }
+  std::vector<double> heading_err;
+  n.sigma_position_m = residual_rms(ep, tr, n.latency_s, &heading_err);
   if (heading_err.size() > 2) {
     double mean = 0.0, var = 0.0;
     for (double e : heading_err) mean += e / static_cast<double>(heading_err.size());

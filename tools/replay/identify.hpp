@@ -14,7 +14,7 @@
 namespace orchard::replay {
 
 struct IdentifyConfig {
-  double resample_dt_s = 0.005;        ///< model simulation step [s]
+  double resample_dt_s = 0.002;        ///< model simulation step [s]
   double max_delay_s = 0.5;            ///< delay search range [0, max] [s]
   double max_lag_s = 2.0;              ///< lag search range [0, max] [s]
   double max_rate_limit = 1000.0;      ///< upper bound of the fitted ramp limit [unit/s]
@@ -59,6 +59,7 @@ struct GnssNoise {
   double sigma_position_m = 0.01;  ///< horizontal 1-sigma per axis [m]
   double sigma_heading_rad = 0.0035;
   double fixed_fraction = 1.0;     ///< epochs with RTK fixed (quality 4)
+  double latency_s = 0.0;          ///< receive time minus epoch time (from truth only) [s]
   std::size_t epochs = 0;
 };
 

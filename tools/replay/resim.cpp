@@ -47,6 +47,7 @@ class SimulatedRobot {
 
   /// Fills the controller's GNSS and chassis inputs as of time t.
   void inputs(double t_s, firmware::ControllerInputs& in) {
+    delivered_.clear();
     while (!pending_.empty() && pending_.front().available_s <= t_s) {
       const sim::RtkEpoch& e = pending_.front().epoch;
       in.gnss_position_time_ns = in.gnss_heading_time_ns = to_ns(pending_.front().available_s);
@@ -54,6 +55,7 @@ class SimulatedRobot {
       in.antenna_east_m = e.enu_m.x();
       in.antenna_north_m = e.enu_m.y();
       in.heading_true_deg = e.heading_deg;
+      delivered_.push_back(e);
       pending_.pop_front();
     }
     if (chassis_time_s_ >= 0.0) in.chassis_time_ns = to_ns(chassis_time_s_);
@@ -61,6 +63,7 @@ class SimulatedRobot {
   }
 
   sim::VehiclePlant& plant() { return plant_; }
+  const std::vector<sim::RtkEpoch>& delivered() const { return delivered_; }
 
  private:
   static sim::VehiclePlantConfig seeded_plant(sim::VehiclePlantConfig c, uint64_t seed) {
@@ -75,6 +78,7 @@ class SimulatedRobot {
   sim::VehiclePlant plant_;
   sim::RtkReceiver receiver_;
   std::deque<PendingFix> pending_;
+  std::vector<sim::RtkEpoch> delivered_;
   double epoch_period_s_, chassis_period_s_;
   double next_epoch_s_ = 0.0, next_chassis_s_ = 0.0;
   double chassis_time_s_ = -1.0, chassis_v_mps_ = 0.0;
@@ -108,6 +112,7 @@ sim::RtkReceiverConfig receiver_for(const GnssNoise& n, sim::RtkReceiverConfig b
   }
   f.heading_sigma_deg = n.sigma_heading_rad * 180.0 / M_PI;
   base.rate_hz = std::clamp(n.rate_hz, 1.0, 20.0);
+  if (n.from_truth) base.latency_s = std::clamp(n.latency_s, 0.0, 0.5);
   return base;
 }
 
@@ -124,7 +129,8 @@ double objective(const eval::TrackingStats& s, bool finished, double time_s,
 }
 
 ResimResult resimulate(const common::Path& path, const common::Se2& start, const GainSet& gains,
-                       const ResimConfig& c, uint64_t seed, bool keep_trajectory) {
+                       const ResimConfig& c, uint64_t seed, bool keep_trajectory,
+                       const ResimObserver& observer) {
   firmware::Controller controller(with_gains(c.controller, gains));
   SimulatedRobot robot(c, start, seed);
   const double dt = 1.0 / c.rate_hz;
@@ -151,6 +157,10 @@ ResimResult resimulate(const common::Path& path, const common::Se2& start, const
     robot.advance(dt);
     const sim::PlantState& s = robot.plant().state();
     traj.push_back({s.t_s, s.pose.x_m, s.pose.y_m, s.pose.yaw_rad, s.v_mps});
+    if (observer) {
+      observer({t, &out, &s, robot.plant().measured_v_mps(), robot.plant().measured_omega_radps(),
+                &robot.delivered()});
+    }
     const bool done = out.state == firmware::ControllerState::kFinished ||
                       out.state == firmware::ControllerState::kFault;
     if (started && done && std::abs(s.v_mps) < 0.01) break;

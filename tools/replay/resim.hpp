@@ -7,6 +7,7 @@
 /// for a seed; one call is independent of any other, so candidates run in parallel.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,7 @@ struct ResimConfig {
   double rate_hz = 50.0;                    ///< control rate of the recorded run [Hz]
   double chassis_feedback_hz = 50.0;        ///< chassis motion reports [Hz]
   double timeout_factor = 2.0;              ///< give up after factor * length / speed + 20 s
-  int noise_seeds = 1;                      ///< noise realisations averaged per candidate
+  int noise_seeds = 2;                      ///< noise realisations averaged per candidate
   uint64_t seed = 1;                        ///< first seed (same for every candidate)
   eval::TrackingStatsConfig stats{};
   ObjectiveWeights weights{};
@@ -64,6 +65,17 @@ struct ResimResult {
   std::vector<eval::TrajectorySample> trajectory;  ///< true poses (when asked for)
 };
 
+/// What one control cycle of a re-simulation did (for recording it as a log).
+struct ResimCycle {
+  double t_s = 0.0;                            ///< cycle time [s]
+  const firmware::ControllerOutput* output = nullptr;
+  const sim::PlantState* plant = nullptr;      ///< after the cycle's step
+  double chassis_v_mps = 0.0;                  ///< encoder view (track motion)
+  double chassis_omega_radps = 0.0;
+  const std::vector<sim::RtkEpoch>* epochs = nullptr;  ///< fixes delivered this cycle
+};
+using ResimObserver = std::function<void(const ResimCycle&)>;
+
 /// Controller config with the gains of `g` put in.
 firmware::ControllerConfig with_gains(firmware::ControllerConfig config, const GainSet& g);
 
@@ -76,7 +88,8 @@ double objective(const eval::TrackingStats& stats, bool finished, double time_s,
 
 /// One closed-loop run from `start` with noise seed `seed`.
 ResimResult resimulate(const common::Path& path, const common::Se2& start, const GainSet& gains,
-                       const ResimConfig& config, uint64_t seed, bool keep_trajectory = false);
+                       const ResimConfig& config, uint64_t seed, bool keep_trajectory = false,
+                       const ResimObserver& observer = {});
 
 /// The mean objective over config.noise_seeds runs (seeds seed, seed+1, ...), and the first
 /// run's result.

@@ -65,6 +65,8 @@ struct TrackingSample {
   double lateral_error_m = 0.0;
   double heading_error_rad = 0.0;
   double lookahead_m = 0.0;
+  double curvature_cmd_radpm = 0.0;
+  double integral_m_s = 0.0;
   double v_cmd_mps = 0.0;
   double omega_cmd_radps = 0.0;
   common::SegmentKind kind = common::SegmentKind::kRow;

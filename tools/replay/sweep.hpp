@@ -27,7 +27,7 @@ std::vector<GainSet> grid_points(const SweepGrid& grid);
 struct SweepConfig {
   unsigned threads = 2;          ///< worker threads (>= 1)
   bool refine = true;            ///< Nelder-Mead from the best grid point
-  int refine_evaluations = 40;   ///< its budget
+  int refine_evaluations = 20;   ///< its budget
 };
 
 struct Candidate {

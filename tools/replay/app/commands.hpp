@@ -1,0 +1,24 @@
+#pragma once
+/// The orchard-replay subcommands; each returns the process exit code.
+
+#include <string>
+
+namespace orchard::replay::app {
+
+struct Options {
+  std::string log_path;
+  std::string config_path;
+  std::string out_dir;       ///< "" = print only
+  unsigned threads = 0;      ///< 0 = all cores
+};
+
+/// Exit codes: 0 ok, 2 log damaged (results of the good part still given), 3 channels
+/// missing, 1 other errors.
+inline constexpr int kExitOk = 0, kExitError = 1, kExitDamaged = 2, kExitMissing = 3;
+
+int run_check(const Options& o);
+int run_score(const Options& o);
+int run_identify(const Options& o);
+int run_tune(const Options& o);
+
+}  // namespace orchard::replay::app

@@ -1,0 +1,56 @@
+// orchard-replay: LCM log playback for tuning gains (check, score, identify, tune).
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+
+#include "common/config.hpp"
+#include "common/logging.hpp"
+#include "tools/replay/app/commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace orchard::replay::app;
+  CLI::App cli{
+      "orchard-replay: read an lcm-logger log of a run (deterministically, faster than real "
+      "time), re-score it (Table 2, loop timing), identify the chassis (delay, lag, slip) and "
+      "tune Ld0/Kv/Ki/a_lat by closed-loop re-simulation with the controller core.\n"
+      "Exit codes: 0 ok, 1 error, 2 damaged log (good part used), 3 channels missing."};
+  Options o;
+  std::string level = "info";
+  cli.add_option("--log-level", level, "trace, debug, info, warn, error, off");
+  cli.require_subcommand(1);
+  auto add_log = [&o](CLI::App* c) {
+    c->add_option("log", o.log_path, "LCM event log (lcm-logger / tools/record.sh)")
+        ->required()
+        ->check(CLI::ExistingFile);
+  };
+  CLI::App* check = cli.add_subcommand("check", "Read the log: damage, channels, replay speed");
+  add_log(check);
+  CLI::App* score = cli.add_subcommand("score", "Table 2 statistics and controller loop timing");
+  add_log(score);
+  score->add_option("--out", o.out_dir, "Write score.md and PNG plots into this folder");
+  CLI::App* ident = cli.add_subcommand("identify", "Identify delay, lag and slip of the chassis");
+  add_log(ident);
+  ident->add_option("--out", o.out_dir, "Write identification.md and plant.yaml here");
+  ident->add_option("--config", o.config_path, "replay.yaml")->check(CLI::ExistingFile);
+  CLI::App* tune = cli.add_subcommand("tune", "Identify, re-simulate and sweep the gains");
+  add_log(tune);
+  tune->add_option("--out", o.out_dir, "Write report.md, sweep.csv, best_gains.yaml, PNGs here");
+  tune->add_option("--config", o.config_path, "replay.yaml (default: the built-in values)")
+      ->check(CLI::ExistingFile);
+  tune->add_option("--threads", o.threads, "Worker threads (0 = all cores)");
+  CLI11_PARSE(cli, argc, argv);
+  try {
+    orchard::common::setup_logging("orchard-replay", level);
+    if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
+    if (check->parsed()) return run_check(o);
+    if (score->parsed()) return run_score(o);
+    if (ident->parsed()) return run_identify(o);
+    return run_tune(o);
+  } catch (const orchard::common::ConfigError& e) {
+    spdlog::error("{}", e.what());
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+  }
+  return kExitError;
+}
