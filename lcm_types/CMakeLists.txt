@@ -29,6 +29,10 @@ add_dependencies(orchard_lcm_types orchard_lcm_gen)
 target_include_directories(orchard_lcm_types SYSTEM INTERFACE
   "$<BUILD_INTERFACE:${gen_dir}>" "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 target_link_libraries(orchard_lcm_types INTERFACE PkgConfig::lcm)
+# lcm_coretypes.h reads and writes double/float fields through int64_t*/int32_t* casts; with
+# strict aliasing g++ 12 -O2 may drop those accesses (decoded doubles came back as their initial
+# value in tools/eval). Every target that encodes or decodes messages therefore gets:
+target_compile_options(orchard_lcm_types INTERFACE -fno-strict-aliasing)
 
 set(ORCHARD_LCM_JAR "" CACHE INTERNAL "jar of the orchard LCM types")
 set(lcm_system_jar /usr/share/java/lcm.jar)
