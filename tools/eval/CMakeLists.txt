@@ -1,9 +1,20 @@
-# orchard::eval: the Table 2 statistics (pure), and orchard-eval (LCM log -> table + PNG plots).
-add_library(orchard_eval tracking_stats.cpp)
+# orchard::eval: the Table 2 statistics (pure); orchard::eval_io: the report, path CSV, PNG
+# plots and LCM log reading; orchard-eval: LCM log -> Table 2 + plots.
+add_library(orchard_eval tracking_stats.cpp table2_report.cpp)
 add_library(orchard::eval ALIAS orchard_eval)
 orchard_target_options(orchard_eval)
 target_link_libraries(orchard_eval PUBLIC orchard::common)
 
+add_library(orchard_eval_io path_csv.cpp tracking_plots.cpp lcm_run_log.cpp)
+add_library(orchard::eval_io ALIAS orchard_eval_io)
+orchard_target_options(orchard_eval_io)
+target_link_libraries(orchard_eval_io PUBLIC orchard::eval orchard::common PRIVATE orchard::lcm_types)
+
+add_executable(orchard-eval main.cpp)
+orchard_target_options(orchard-eval)
+target_link_libraries(orchard-eval PRIVATE orchard::eval_io CLI11::CLI11 spdlog::spdlog)
+install(TARGETS orchard-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
 orchard_add_gtest(orchard_eval_test
-  SOURCES tests/tracking_stats_test.cpp
-  LIBS orchard::eval)
+  SOURCES tests/tracking_stats_test.cpp tests/table2_report_test.cpp tests/eval_io_test.cpp
+  LIBS orchard::eval_io orchard::lcm_types)

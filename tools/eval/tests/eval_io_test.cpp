@@ -1,0 +1,117 @@
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+#include <orchard/path_t.hpp>
+#include <orchard/robot_pose_t.hpp>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "common/image.hpp"
+#include "tools/eval/lcm_run_log.hpp"
+#include "tools/eval/path_csv.hpp"
+#include "tools/eval/tracking_plots.hpp"
+
+using namespace orchard::eval;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path tmp(const std::string& name) {
+  return fs::temp_directory_path() / ("orchard_eval_" + std::to_string(getpid()) + "_" + name);
+}
+
+orchard::common::Path straight(double length, double y = 0.0) {
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i <= static_cast<int>(length * 10); ++i) pts.emplace_back(0.1 * i, y);
+  return orchard::common::Path::from_points(pts, 1.0);
+}
+
+void write_event(lcm::LogFile& log, int64_t t, const std::string& ch, const auto& msg) {
+  std::vector<uint8_t> buf(msg.getEncodedSize());
+  msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  lcm::LogEvent ev{};
+  ev.timestamp = t;
+  ev.channel = ch;
+  ev.datalen = static_cast<int32_t>(buf.size());
+  ev.data = buf.data();
+  log.writeEvent(&ev);
+}
+
+}  // namespace
+
+TEST(PathCsv, RoundTripAndErrorsNameTheLine) {
+  const fs::path f = tmp("path.csv");
+  orchard::common::Path p = straight(3.0);
+  p.mutable_samples()[5].kind = orchard::common::SegmentKind::kHeadlandTurn;
+  write_path_csv(f, p);
+  const orchard::common::Path q = read_path_csv(f);
+  ASSERT_EQ(q.size(), p.size());
+  EXPECT_NEAR(q[7].x_m, p[7].x_m, 1e-4);
+  EXPECT_EQ(q[5].kind, orchard::common::SegmentKind::kHeadlandTurn);
+  {
+    std::ofstream out(f);
+    out << "s,x,y,yaw,kappa,v,segment\n0,0,0,0,0,1,row\n0.1,0.1,zz,0,0,1,row\n";
+  }
+  try {
+    read_path_csv(f);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(":3: column 'y'"), std::string::npos) << e.what();
+  }
+  fs::remove(f);
+}
+
+TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
+  const fs::path f = tmp("run.lcmlog");
+  {
+    lcm::LogFile log(f, "w");
+    ASSERT_TRUE(log.good());
+    orchard::robot_pose_t before{};
+    before.utime = 1;
+    write_event(log, 1, "SIM_TRUTH", before);  // before the PATH: ignored
+    const orchard::common::Path p = straight(5.0);
+    orchard::path_t m{};
+    m.path_id = 42;
+    m.num_samples = static_cast<int32_t>(p.size());
+    for (const auto& s : p.samples()) {
+      m.x_m.push_back(s.x_m);
+      m.y_m.push_back(s.y_m);
+      m.yaw_rad.push_back(s.yaw_rad);
+      m.curvature_radpm.push_back(s.curvature_radpm);
+      m.speed_mps.push_back(s.speed_mps);
+      m.s_m.push_back(s.s_m);
+      m.segment_kind.push_back(0);
+    }
+    write_event(log, 10, "PATH", m);
+    for (int i = 0; i < 40; ++i) {
+      orchard::robot_pose_t t{};
+      t.utime = 1'000'000 + i * 100'000;
+      t.x_m = 0.1 * i;
+      t.y_m = 0.03;
+      t.v_mps = 1.0;
+      t.source = orchard::robot_pose_t::SOURCE_SIM_TRUTH;
+      write_event(log, 20 + i, "SIM_TRUTH", t);
+    }
+  }
+  const RunLog run = read_run_log(f);
+  EXPECT_EQ(run.path_id, 42);
+  EXPECT_EQ(run.truth.size(), 40u);
+  EXPECT_NEAR(run.truth.back().t_s, 3.9, 1e-9);
+  const TrackingStats st = evaluate_tracking(run.path, run.truth);
+  ASSERT_TRUE(st.ok) << st.message;
+  // Also guards against the LCM type-punning miscompile (doubles decoding as zero).
+  EXPECT_NEAR(run.truth[3].x_m, 0.3, 1e-12);
+  EXPECT_NEAR(st.row.mean_abs_lateral_m, 0.03, 1e-9);
+
+  const fs::path png = tmp("lat.png"), xy = tmp("xy.png");
+  plot_lateral_deviation(png, st, "test");
+  plot_trajectory(xy, run.path, run.truth, "test");
+  EXPECT_EQ(orchard::common::read_png(png).width(), 900);
+  EXPECT_GT(orchard::common::read_png(xy).width(), 0);
+  fs::remove(f);
+  fs::remove(png);
+  fs::remove(xy);
+  EXPECT_THROW(read_run_log("/nonexistent.lcmlog"), std::runtime_error);
+}
