@@ -34,3 +34,10 @@ orchard_add_gtest(orchard_vineyard_test
 
 orchard_add_benchmark(orchard_vineyard_bench
   SOURCES bench/vineyard_bench.cpp LIBS orchard::vineyard)
+
+# The field YAML against the planner's reader, when the planner is part of the build.
+if(TARGET orchard::planner_io)
+  orchard_add_gtest(orchard_vineyard_planner_contract_test
+    SOURCES tests/planner_contract_test.cpp
+    LIBS orchard::vineyard orchard::vineyard_io orchard::planner_io)
+endif()

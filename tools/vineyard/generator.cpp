@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <future>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -49,6 +50,39 @@ std::string sequence_yaml(const GeneratorConfig& c, const OusterLidar& lidar, in
   return os.str();
 }
 
+/// Where finished sweeps go, with the GNSS and truth messages due before each.
+struct Sinks {
+  const Trajectory& traj;
+  const std::vector<GnssFix>& fixes;
+  double truth_dt_s;
+  std::string sensor_name;
+  std::unique_ptr<KittiWriter> kitti;
+  std::unique_ptr<LcmLogWriter> log;
+  std::size_t next_fix = 0;
+  int64_t next_truth = 0;
+  int64_t gnss_fixes = 0;
+
+  void write(const Scan& scan) {
+    if (kitti) kitti->write(scan);
+    if (!log) return;
+    // Everything stamped up to the end of this sweep goes first, merged by time, so that the
+    // log stays in time order.
+    const int64_t end_us = log->utime(scan.t_end_s);
+    while (true) {
+      const int64_t fix_us = next_fix < fixes.size() ? log->utime(fixes[next_fix].t_s) : INT64_MAX;
+      const int64_t truth_us = log->utime(static_cast<double>(next_truth) * truth_dt_s);
+      if (std::min(fix_us, truth_us) > end_us) break;
+      if (fix_us <= truth_us) {
+        log->write_gnss(fixes[next_fix++]);
+        ++gnss_fixes;
+      } else {
+        log->write_truth(traj.at(static_cast<double>(next_truth++) * truth_dt_s));
+      }
+    }
+    log->write_scan(scan, sensor_name);
+  }
+};
+
 void prepare_dir(const GenerateOptions& o, fs::path& tmp) {
   if (o.out_dir.empty()) throw std::invalid_argument("no output folder given");
   const fs::path out(o.out_dir);
@@ -87,52 +121,38 @@ GenerateSummary generate(const GeneratorConfig& c, const GenerateOptions& o,
   int64_t total = static_cast<int64_t>(std::floor(traj.duration_s() / period + 1e-9));
   if (o.max_scans > 0) total = std::min(total, o.max_scans);
   if (!o.sweeps) total = 0;
-  std::unique_ptr<KittiWriter> kitti;
-  if (c.output.kitti && total > 0) kitti = std::make_unique<KittiWriter>((tmp / "kitti").string());
-  std::unique_ptr<LcmLogWriter> log;
+  Sinks sinks{traj, fixes, 1.0 / c.output.truth_rate_hz, "os1-" + std::to_string(lidar.rows()),
+              nullptr, nullptr};
+  if (c.output.kitti && total > 0) {
+    sinks.kitti = std::make_unique<KittiWriter>((tmp / "kitti").string());
+  }
   if (c.output.lcm_log && total > 0) {
-    log = std::make_unique<LcmLogWriter>((tmp / "drive.lcmlog").string(), c.output.start_utime);
+    sinks.log = std::make_unique<LcmLogWriter>((tmp / "drive.lcmlog").string(),
+                                               c.output.start_utime);
   }
   const Eigen::Isometry3d T_base_sensor = lidar.T_base_sensor();
   const auto pose_fn = [&](double t) { return traj.T_map_base(t) * T_base_sensor; };
-  std::size_t next_fix = 0;
-  int64_t next_truth = 0;
-  const double truth_dt = 1.0 / c.output.truth_rate_hz;
-  const std::string sensor_name = "os1-" + std::to_string(lidar.rows());
+  // Sweep i + 1 is cast while sweep i is written.
+  std::future<void> writing;
   for (int64_t i = 0; i < total; ++i) {
     const auto ts = Clock::now();
-    const Scan scan = lidar.scan(scene, i, i * period, pose_fn);
+    auto scan = std::make_shared<const Scan>(lidar.scan(scene, i, i * period, pose_fn));
     sum.sweep_wall_s += seconds_since(ts);
-    sum.returns += static_cast<int64_t>(scan.returns());
-    if (kitti) kitti->write(scan);
-    if (log) {
-      // Everything stamped up to the end of this sweep goes first, merged by time, so that
-      // the log stays in time order.
-      const int64_t end_us = log->utime(scan.t_end_s);
-      while (true) {
-        const int64_t fix_us =
-            next_fix < fixes.size() ? log->utime(fixes[next_fix].t_s) : INT64_MAX;
-        const int64_t truth_us = log->utime(next_truth * truth_dt);
-        if (std::min(fix_us, truth_us) > end_us) break;
-        if (fix_us <= truth_us) {
-          log->write_gnss(fixes[next_fix++]);
-          ++sum.gnss_fixes;
-        } else {
-          log->write_truth(traj.at(next_truth++ * truth_dt));
-        }
-      }
-      log->write_scan(scan, sensor_name);
-    }
+    sum.returns += static_cast<int64_t>(scan->returns());
+    if (writing.valid()) writing.get();
+    writing = std::async(std::launch::async, [&sinks, scan] { sinks.write(*scan); });
     ++sum.scans;
     if (progress) progress(i + 1, total);
   }
-  if (kitti) {
-    kitti->close();
+  if (writing.valid()) writing.get();
+  if (sinks.kitti) {
+    sinks.kitti->close();
     write_text_atomically((tmp / "kitti" / "sequence.yaml").string(),
                           sequence_yaml(c, lidar, sum.scans));
   }
-  if (log) sum.lcm_events = log->events();
-  log.reset();
+  sum.gnss_fixes = sinks.gnss_fixes;
+  if (sinks.log) sum.lcm_events = sinks.log->events();
+  sinks.log.reset();
 
   sum.drive_duration_s = traj.duration_s();
   sum.drive_length_m = traj.length_m();

@@ -114,18 +114,21 @@ void write_field_yaml(const std::string& path, const World& w) {
   e << YAML::Key << "headland_m" << YAML::Value << w.config.field.headland_m;
   e << YAML::Key << "canopy_width_m" << YAML::Value << w.config.field.canopy_width_m;
   const double fw = w.config.field.width_m, fl = w.config.field.length_m;
+  auto point = [&e](double x, double y) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "x" << YAML::Value << x << YAML::Key << "y"
+      << YAML::Value << y << YAML::EndMap;
+  };
   e << YAML::Key << "boundary" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (const auto& [x, y] : {std::pair{0.0, 0.0}, {fw, 0.0}, {fw, fl}, {0.0, fl}}) {
-    e << YAML::Flow << YAML::BeginSeq << x << y << YAML::EndSeq;
-  }
+  for (const auto& [x, y] : {std::pair{0.0, 0.0}, {fw, 0.0}, {fw, fl}, {0.0, fl}}) point(x, y);
   e << YAML::EndSeq;
   e << YAML::Key << "rows" << YAML::Value << YAML::BeginSeq;
   for (const Row& r : w.rows) {
-    e << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << r.id
-      << YAML::Key << "points" << YAML::Value << YAML::BeginSeq
-      << YAML::Flow << YAML::BeginSeq << r.start_m.x() << r.start_m.y() << YAML::EndSeq
-      << YAML::Flow << YAML::BeginSeq << r.end_m.x() << r.end_m.y() << YAML::EndSeq
-      << YAML::EndSeq << YAML::EndMap;
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value
+      << "r" + std::to_string(r.id) << YAML::Key << "id" << YAML::Value << r.id << YAML::Key
+      << "points" << YAML::Value << YAML::BeginSeq;
+    point(r.start_m.x(), r.start_m.y());
+    point(r.end_m.x(), r.end_m.y());
+    e << YAML::EndSeq << YAML::EndMap;
   }
   e << YAML::EndSeq << YAML::EndMap;
   write_text_atomically(path, std::string(e.c_str()) + "\n");

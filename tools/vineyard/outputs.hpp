@@ -39,8 +39,9 @@ class KittiWriter {
 /// Reads a velodyne .bin back (x, y, z, intensity per point); throws on a bad size.
 std::vector<float> read_kitti_bin(const std::string& path);
 
-/// The field description: datum, row spacing, plot boundary and the rows as centreline
-/// polylines (south end first) in ENU [m].
+/// The field description in the planner's format (planner/io/field_io.hpp): frame enu, the
+/// datum, rows as centreline polylines `{name: rK, id: K, points: [{x, y}, {x, y}]}` (south
+/// end first) in ENU [m]; plus row_spacing_m, headland_m, canopy_width_m and the plot boundary.
 void write_field_yaml(const std::string& path, const World& world);
 
 /// The route as CSV (s_m, x_m, y_m, yaw_rad, curvature_radpm, kind).

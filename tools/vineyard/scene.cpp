@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "tools/vineyard/intersect_inl.hpp"
 #include "tools/vineyard/raycast.hpp"
 
 namespace orchard::vineyard {
@@ -153,7 +154,7 @@ void Scene::cast_grid(const Grid& g, const Eigen::Vector3f& o, const Eigen::Vect
       uint32_t hit_index = UINT32_MAX;
       for (uint32_t k = g.start[c]; k < g.start[c + 1]; ++k) {
         const uint32_t i = g.items[k];
-        const float t = intersect_t(prims_[i], o, d, 1e-4f, t_best);
+        const float t = detail::intersect_t(prims_[i], o, d, 1e-4f, t_best);
         if (t > 0.0f && t < t_best) {
           t_best = t;
           hit_index = i;
@@ -205,7 +206,7 @@ void Scene::ground_hit(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float
         float tb = std::min(ta + step, t1);
         float fb = f(tb);
         if (fb <= 0.0f) {
-          for (int it = 0; it < 5; ++it) {  // regula falsi
+          for (int it = 0; it < 3; ++it) {  // regula falsi
             const float tm = ta + (tb - ta) * fa / (fa - fb);
             const float fm = f(tm);
             if (fm > 0.0f) {

@@ -47,6 +47,24 @@ void BM_ScanDefaultWorld(benchmark::State& state) {
 }
 BENCHMARK(BM_ScanDefaultWorld)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Cell size of the low grid [cm] against scan cost (one thread).
+void BM_ScanLowCell(benchmark::State& state) {
+  Fixture& f = fixture();
+  SceneConfig sc;
+  sc.low_cell_m = static_cast<float>(state.range(0)) / 100.0f;
+  const Scene scene(f.world, sc);
+  LidarConfig c;
+  c.threads = 1;
+  const OusterLidar lidar(f.meta, c);
+  int64_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(lidar.scan(scene, i, 0.1 * i, lane_pose));
+    ++i;
+  }
+  state.counters["scans_per_s"] = benchmark::Counter(static_cast<double>(i), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ScanLowCell)->Arg(50)->Arg(75)->Arg(100)->Arg(150)->Unit(benchmark::kMillisecond);
+
 std::vector<std::pair<Eigen::Vector3f, Eigen::Vector3f>> rays(int n) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<float> a(-3.14f, 3.14f), e(-0.29f, 0.29f);

@@ -96,7 +96,10 @@ TEST_F(GeneratorTest, WritesEveryOutputConsistently) {
   const YAML::Node field = YAML::LoadFile((out / "field.yaml").string());
   EXPECT_EQ(field["rows"].size(), 8u);
   EXPECT_DOUBLE_EQ(field["datum"]["latitude_deg"].as<double>(), 37.07420);
-  EXPECT_DOUBLE_EQ(field["rows"][0]["points"][1][1].as<double>(), 42.0 - 6.0);
+  EXPECT_DOUBLE_EQ(field["rows"][0]["points"][1]["y"].as<double>(), 42.0 - 6.0);
+  EXPECT_DOUBLE_EQ(field["rows"][1]["points"][0]["x"].as<double>(), 4.5);
+  EXPECT_EQ(field["rows"][1]["name"].as<std::string>(), "r1");
+  EXPECT_EQ(field["frame"].as<std::string>(), "enu");
   const common::OccupancyGrid g = common::read_map_server((out / "grid/truth_grid.yaml").string());
   EXPECT_EQ(g.width, static_cast<int>(std::ceil((24.0 + 10.0) / 0.1)));
 }
