@@ -12,7 +12,7 @@ struct DescriptorConfig {
   int rings = 20;                  ///< radial bins
   int sectors = 60;                ///< azimuth bins
   double max_radius_m = 40.0;      ///< outer radius [m]
-  double ground_offset_m = 1.0;    ///< added to z (gravity-aligned sensor frame) so ground ~ 0 [m]
+  double ground_offset_m = 0.0;    ///< added to z so the ground is ~0 (pipeline: base frame) [m]
 };
 
 struct PlaceDescriptor {
@@ -31,7 +31,7 @@ double cosine_similarity(const std::vector<float>& a, const std::vector<float>& 
 struct DescriptorMatch {
   double similarity = 0.0;  ///< best cosine over sector shifts (Eq. 4 on the flattened grid)
   int sector_shift = 0;     ///< b shifted by this many sectors matches a
-  double yaw_rad = 0.0;     ///< yaw of a relative to b implied by the shift [rad]
+  double yaw_rad = 0.0;     ///< yaw of frame a in frame b implied by the shift [rad]
 };
 
 /// Best cosine similarity over all sector shifts of `b` against `a`.

@@ -24,14 +24,16 @@ OrderedCloud make_ordered_cloud(const RangeImage& image, const Segmentation& seg
 struct FeatureConfig {
   int neighbours = 5;              ///< points each side in Eq. (1)
   int sectors = 6;                 ///< sub-images per row
-  double edge_threshold = 0.02;    ///< c above this may be an edge (Eq. 1, unitless)
-  double planar_threshold = 0.01;  ///< c below this may be planar
+  double edge_threshold = 0.005;   ///< c above this may be an edge (Eq. 1, unitless; a 90 deg
+                                   ///< corner gives ~2 x column step in rad)
+  double planar_threshold = 0.002; ///< c below this may be planar
   int sharp_per_sector = 2;        ///< strongest edges per sector (scan-to-scan source)
   int less_sharp_per_sector = 20;  ///< edges per sector kept as targets
   int flat_per_sector = 4;         ///< flattest planar points per sector
   double occlusion_gap_m = 0.3;    ///< range jump that marks the far side as occluded [m]
   double parallel_ratio = 0.02;    ///< |dr| > ratio*r on both sides: beam parallel to surface
   int max_column_gap = 10;         ///< neighbours further apart in columns do not count
+  double less_flat_voxel_m = 0.2;  ///< less_flat downsampling (0 = keep all) [m]
 };
 
 struct FeatureSet {

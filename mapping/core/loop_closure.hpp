@@ -60,7 +60,7 @@ class LoopDetector {
  public:
   explicit LoopDetector(LoopClosureConfig cfg = {});
   /// Searches loops for keyframes.back() against the older ones; returns the constraints of
-  /// the accepted loop (empty if none). `gravity_R_lidar` levels the descriptor frame.
+  /// the accepted loop (empty if none).
   std::vector<LoopConstraint> detect(const std::vector<Keyframe>& keyframes);
   const LoopStats& stats() const { return stats_; }
   const LoopClosureConfig& config() const { return cfg_; }

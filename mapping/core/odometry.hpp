@@ -3,13 +3,15 @@
 /// (Eq. 3) residuals solved jointly by Gauss-Newton; motion deskew by per-point time.
 
 #include "mapping/core/features.hpp"
+#include "mapping/core/registration.hpp"
 
 #include <memory>
 
 namespace orchard::mapping {
 
 struct OdometryConfig {
-  int max_iterations = 12;
+  int max_iterations = 12;              ///< Gauss-Newton iterations in all
+  int reassociate_every = 3;            ///< new line / plane fits every n iterations
   int knn = 5;                          ///< neighbours for the line / plane fit
   double max_neighbour_dist_m = 1.0;    ///< farthest neighbour accepted for a fit [m]
   double max_plane_fit_error_m = 0.2;   ///< plane fit rejected above this [m]

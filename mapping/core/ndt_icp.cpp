@@ -1,0 +1,107 @@
+#include "mapping/core/odometry.hpp"
+#include "mapping/core/registration.hpp"
+#include "mapping/core/voxel.hpp"
+
+#include <pcl/point_types.h>
+#include <pcl/registration/ndt.h>
+
+#include <optional>
+
+namespace orchard::mapping {
+namespace {
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const PointCloud& pts) {
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  cloud->resize(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) (*cloud)[i].getVector3fMap() = pts[i];
+  return cloud;
+}
+
+using Ndt = pcl::NormalDistributionsTransform<pcl::PointXYZ, pcl::PointXYZ>;
+
+/// One NDT pass from `guess`; the guess comes back unchanged when NDT does not converge.
+Eigen::Isometry3d run_ndt(Ndt& ndt, const pcl::PointCloud<pcl::PointXYZ>::Ptr& source,
+                          const Eigen::Isometry3d& guess) {
+  ndt.setInputSource(source);
+  pcl::PointCloud<pcl::PointXYZ> aligned;
+  ndt.align(aligned, guess.matrix().cast<float>());
+  if (!ndt.hasConverged()) return guess;
+  const Eigen::Matrix4d m = ndt.getFinalTransformation().cast<double>();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  // Re-orthonormalise: the float matrix drifts slightly from SO(3).
+  T.linear() = Eigen::Quaterniond(Eigen::Matrix3d(m.topLeftCorner<3, 3>())).normalized()
+                   .toRotationMatrix();
+  T.translation() = m.topRightCorner<3, 1>();
+  return T;
+}
+
+}  // namespace
+
+struct NdtIcpMatcher::Impl {
+  pcl::NormalDistributionsTransform<pcl::PointXYZ, pcl::PointXYZ> ndt_coarse;
+  pcl::NormalDistributionsTransform<pcl::PointXYZ, pcl::PointXYZ> ndt;
+  std::optional<PointIndex> target_index;
+  std::optional<FeatureMap> target_planes;
+};
+
+NdtIcpMatcher::NdtIcpMatcher(NdtIcpConfig cfg) : cfg_(cfg), impl_(new Impl) {
+  for (auto* ndt : {&impl_->ndt_coarse, &impl_->ndt}) {
+    ndt->setStepSize(cfg_.ndt_step_size_m);
+    ndt->setTransformationEpsilon(cfg_.ndt_epsilon);
+    ndt->setMaximumIterations(cfg_.ndt_max_iterations);
+  }
+  impl_->ndt.setResolution(static_cast<float>(cfg_.ndt_resolution_m));
+  if (cfg_.ndt_coarse_resolution_m > 0)
+    impl_->ndt_coarse.setResolution(static_cast<float>(cfg_.ndt_coarse_resolution_m));
+}
+
+NdtIcpMatcher::~NdtIcpMatcher() = default;
+NdtIcpMatcher::NdtIcpMatcher(NdtIcpMatcher&&) noexcept = default;
+NdtIcpMatcher& NdtIcpMatcher::operator=(NdtIcpMatcher&&) noexcept = default;
+
+void NdtIcpMatcher::set_target(const PointCloud& target_map) {
+  impl_->target_index.emplace(target_map);
+  if (cfg_.plane_refine_iterations > 0) impl_->target_planes.emplace(PointCloud{}, target_map);
+  if (!cfg_.use_ndt || target_map.empty()) return;
+  const auto cloud = to_pcl(target_map);
+  impl_->ndt.setInputTarget(cloud);
+  if (cfg_.ndt_coarse_resolution_m > 0) impl_->ndt_coarse.setInputTarget(cloud);
+}
+
+bool NdtIcpMatcher::has_target() const {
+  return impl_->target_index && !impl_->target_index->empty();
+}
+
+RegistrationResult NdtIcpMatcher::align(const PointCloud& source,
+                                        const Eigen::Isometry3d& guess) const {
+  if (!has_target()) {
+    RegistrationResult none;
+    none.T_target_source = guess;
+    none.failure = "no_target";
+    return none;
+  }
+  Eigen::Isometry3d start = guess;
+  if (cfg_.use_ndt) {
+    const auto coarse = to_pcl(voxel_downsample(source, cfg_.source_voxel_m));
+    if (cfg_.ndt_coarse_resolution_m > 0) start = run_ndt(impl_->ndt_coarse, coarse, start);
+    start = run_ndt(impl_->ndt, coarse, start);
+  }
+  const PointCloud fine = voxel_downsample(source, cfg_.icp_source_voxel_m);
+  RegistrationResult res = icp_svd(fine, *impl_->target_index, start, cfg_.icp);
+  if (!res.converged || cfg_.plane_refine_iterations <= 0) return res;
+  OdometryConfig pc;
+  pc.max_iterations = cfg_.plane_refine_iterations;
+  pc.reassociate_every = 2;
+  pc.max_plane_fit_error_m = 0.1;
+  pc.huber_delta_m = 0.1;
+  const OdometryResult polish =
+      match_features(PointCloud{}, voxel_downsample(source, cfg_.plane_refine_voxel_m),
+                     *impl_->target_planes, res.T_target_source, pc);
+  if (polish.failure.empty() &&
+      (polish.T_prev_curr.translation() - res.T_target_source.translation()).norm() <
+          cfg_.icp.inlier_distance_m)
+    res.T_target_source = polish.T_prev_curr;
+  return res;
+}
+
+}  // namespace orchard::mapping

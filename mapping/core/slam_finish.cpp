@@ -1,0 +1,124 @@
+#include "mapping/core/slam_internal.hpp"
+#include "mapping/core/voxel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace orchard::mapping {
+namespace {
+
+/// The fix at `t`, linearly interpolated between the two bracketing fixes (sorted by time)
+/// when both lie within `max_offset_s`; nearest fix otherwise, if within the offset.
+bool fix_at(const std::vector<GnssFix>& fixes, double t, double max_offset_s, GnssFix* out) {
+  auto it = std::lower_bound(fixes.begin(), fixes.end(), t,
+                             [](const GnssFix& f, double v) { return f.stamp_s < v; });
+  const GnssFix* after = it != fixes.end() ? &*it : nullptr;
+  const GnssFix* before = it != fixes.begin() ? &*(it - 1) : nullptr;
+  if (before && after && t - before->stamp_s <= max_offset_s &&
+      after->stamp_s - t <= max_offset_s && after->stamp_s > before->stamp_s) {
+    const double s = (t - before->stamp_s) / (after->stamp_s - before->stamp_s);
+    *out = *before;
+    out->stamp_s = t;
+    out->p_enu_m = (1 - s) * before->p_enu_m + s * after->p_enu_m;
+    out->std_enu_m = before->std_enu_m.cwiseMax(after->std_enu_m);
+    return true;
+  }
+  const GnssFix* best = nullptr;
+  if (before && t - before->stamp_s <= max_offset_s) best = before;
+  if (after && after->stamp_s - t <= max_offset_s &&
+      (!best || after->stamp_s - t < t - best->stamp_s))
+    best = after;
+  if (!best) return false;
+  *out = *best;
+  return true;
+}
+
+/// Yaw + translation taking map-frame points onto ENU points (the map frame is levelled, so
+/// four degrees of freedom suffice and a straight drive is not degenerate).
+Eigen::Isometry3d align_yaw_translation(const std::vector<Eigen::Vector3d>& map_pts,
+                                        const std::vector<Eigen::Vector3d>& enu_pts) {
+  Eigen::Vector3d cm = Eigen::Vector3d::Zero(), ce = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < map_pts.size(); ++i) {
+    cm += map_pts[i];
+    ce += enu_pts[i];
+  }
+  cm /= static_cast<double>(map_pts.size());
+  ce /= static_cast<double>(enu_pts.size());
+  double sin_sum = 0.0, cos_sum = 0.0;
+  for (size_t i = 0; i < map_pts.size(); ++i) {
+    const Eigen::Vector2d a = (map_pts[i] - cm).head<2>();
+    const Eigen::Vector2d b = (enu_pts[i] - ce).head<2>();
+    sin_sum += a.x() * b.y() - a.y() * b.x();
+    cos_sum += a.dot(b);
+  }
+  const double yaw = (sin_sum == 0.0 && cos_sum == 0.0) ? 0.0 : std::atan2(sin_sum, cos_sum);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = ce - T.linear() * cm;
+  return T;
+}
+
+}  // namespace
+
+int SlamPipeline::Impl::add_gnss_factors() {
+  std::vector<GnssFix> fixes;
+  for (const auto& f : gnss)
+    if (f.fix_quality >= cfg.gnss_min_quality && f.p_enu_m.allFinite() && f.std_enu_m.allFinite())
+      fixes.push_back(f);
+  std::sort(fixes.begin(), fixes.end(),
+            [](const GnssFix& a, const GnssFix& b) { return a.stamp_s < b.stamp_s; });
+  const Eigen::Vector3d lever_lidar = cfg.T_base_lidar.inverse() * cfg.antenna_base_m;
+  std::vector<int> nodes;
+  std::vector<Eigen::Vector3d> map_pts, enu_pts;
+  std::vector<GnssFix> used;
+  for (const auto& kf : keyframes) {
+    GnssFix f;
+    if (!fix_at(fixes, kf.stamp_s, cfg.gnss_max_time_offset_s, &f)) continue;
+    nodes.push_back(kf.id);
+    map_pts.push_back(kf.T_map_lidar * lever_lidar);
+    enu_pts.push_back(f.p_enu_m);
+    used.push_back(f);
+  }
+  if (nodes.size() < 2) return 0;
+  // Bring the whole graph into ENU first so the optimiser starts near the answer.
+  const Eigen::Isometry3d T_enu_map = align_yaw_translation(map_pts, enu_pts);
+  for (auto& kf : keyframes) {
+    kf.T_map_lidar = T_enu_map * kf.T_map_lidar;
+    graph.set_pose(kf.id, kf.T_map_lidar);
+  }
+  for (size_t i = 0; i < nodes.size(); ++i)
+    graph.add_position(nodes[i], used[i].p_enu_m, used[i].std_enu_m, lever_lidar);
+  return static_cast<int>(nodes.size());
+}
+
+SlamResult SlamPipeline::finish() {
+  Impl& s = *impl_;
+  SlamResult res;
+  s.stats.gnss_factors = s.gnss.empty() ? 0 : s.add_gnss_factors();
+  res.georeferenced = s.stats.gnss_factors > 0;
+  if (!s.keyframes.empty()) {
+    s.stats.graph = s.graph.optimize();
+    s.apply_graph();
+  }
+  s.stats.loops = s.loops.stats();
+  res.keyframes = s.keyframes;
+  const Eigen::Isometry3d T_lidar_base = s.cfg.T_base_lidar.inverse();
+  res.trajectory.reserve(s.frames.size());
+  for (const auto& f : s.frames) {
+    TrajectoryPose p;
+    p.stamp_s = f.stamp_s;
+    p.T_map_lidar = s.keyframes[static_cast<size_t>(f.keyframe)].T_map_lidar * f.T_kf_lidar;
+    p.T_map_base = p.T_map_lidar * T_lidar_base;
+    res.trajectory.push_back(p);
+  }
+  PointCloud all;
+  for (const auto& kf : s.keyframes) {
+    const PointCloud moved = transform_points(kf.points_lidar, kf.T_map_lidar);
+    all.insert(all.end(), moved.begin(), moved.end());
+  }
+  res.map_points = voxel_downsample(all, s.cfg.mapping.global_map_voxel_m);
+  res.stats = s.stats;
+  return res;
+}
+
+}  // namespace orchard::mapping
