@@ -1,0 +1,68 @@
+#pragma once
+/// Improved A* on an 8-connected grid held in flat arrays: octile heuristic, no corner cutting
+/// (a diagonal step needs both orthogonal neighbours free), step cost times (1 + clearance
+/// cost), an optional turn penalty, ties broken towards larger g, buffers reused across queries.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace orchard::planner {
+
+/// The grid A* searches: `blocked` (and optionally `cost`) are row-major, x fastest.
+struct SearchGrid {
+  int width = 0;
+  int height = 0;
+  std::span<const uint8_t> blocked;  ///< non-zero: impassable
+  std::span<const float> cost;       ///< per-cell extra cost factor (empty: none)
+};
+
+struct AStarConfig {
+  bool use_cost = true;        ///< multiply step length by (1 + cost of the entered cell)
+  double turn_penalty = 0.0;   ///< added per 45 degrees of heading change [cells]
+  double heuristic_weight = 1.0;  ///< 1 = optimal; > 1 trades optimality for speed
+};
+
+struct GridPathResult {
+  bool found = false;
+  std::string reason;                ///< why no path came back (empty on success)
+  std::vector<Eigen::Vector2i> cells;  ///< start .. goal inclusive
+  double cost = 0.0;                 ///< accumulated cost [cells]
+  double length_cells = 0.0;         ///< geometric length [cells]
+  std::size_t expansions = 0;        ///< nodes taken off the open list
+};
+
+class AStar {
+ public:
+  explicit AStar(const AStarConfig& config = {});
+  /// Plans from start to goal (cell coordinates). Never throws for unreachable or blocked
+  /// ends: the result carries the reason.
+  GridPathResult plan(const SearchGrid& grid, const Eigen::Vector2i& start,
+                      const Eigen::Vector2i& goal);
+  const AStarConfig& config() const { return config_; }
+
+ private:
+  struct HeapEntry {
+    double f;
+    double g;
+    int32_t index;
+  };
+  void prepare(std::size_t cells);
+  void push(const HeapEntry& e);
+  HeapEntry pop();
+
+  AStarConfig config_;
+  std::vector<double> g_;
+  std::vector<int32_t> parent_;
+  std::vector<uint32_t> seen_stamp_;    // == stamp_: g_/parent_ valid this query
+  std::vector<uint32_t> closed_stamp_;  // == stamp_: expanded this query
+  std::vector<HeapEntry> heap_;
+  uint32_t stamp_ = 0;
+};
+
+/// Octile distance between two cells [cells].
+double octile_distance(const Eigen::Vector2i& a, const Eigen::Vector2i& b);
+
+}  // namespace orchard::planner

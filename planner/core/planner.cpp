@@ -1,0 +1,267 @@
+#include "planner/core/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "planner/core/line_of_sight.hpp"
+#include "planner/core/polyline_repair.hpp"
+
+namespace orchard::planner {
+namespace {
+
+using common::SegmentKind;
+
+std::string xy(const Eigen::Vector2d& p) {
+  std::ostringstream os;
+  os.precision(2);
+  os << std::fixed << "(" << p.x() << ", " << p.y() << ")";
+  return os.str();
+}
+
+// Point at arc length s along a polyline, and the index of the segment it lies on.
+Eigen::Vector2d point_at(const std::vector<Eigen::Vector2d>& pts, double s, std::size_t& seg) {
+  double acc = 0.0;
+  for (seg = 0; seg + 1 < pts.size(); ++seg) {
+    const double len = (pts[seg + 1] - pts[seg]).norm();
+    if (acc + len >= s || seg + 2 == pts.size()) {
+      const double t = len > 0.0 ? std::clamp((s - acc) / len, 0.0, 1.0) : 0.0;
+      return pts[seg] + t * (pts[seg + 1] - pts[seg]);
+    }
+    acc += len;
+  }
+  seg = 0;
+  return pts.front();
+}
+
+}  // namespace
+
+void validate(const PlannerConfig& c) {
+  if (!(c.smoothing.r_min_m > 0.0)) throw std::invalid_argument("PlannerConfig: smoothing.r_min_m must be positive");
+  if (!(c.smoothing.ds_m > 0.0) || c.smoothing.ds_m > 1.0) throw std::invalid_argument("PlannerConfig: smoothing.ds_m must be in (0, 1] m");
+  if (c.smoothing.corner_slack < 1.0) throw std::invalid_argument("PlannerConfig: smoothing.corner_slack must be >= 1");
+  if (c.max_lane_skip < 1) throw std::invalid_argument("PlannerConfig: max_lane_skip must be >= 1");
+  if (!(c.lead_m >= 0.0)) throw std::invalid_argument("PlannerConfig: lead_m must be >= 0");
+  if (!(c.detour_margin_m > 0.0)) throw std::invalid_argument("PlannerConfig: detour_margin_m must be positive");
+  if (c.astar.heuristic_weight < 1.0) throw std::invalid_argument("PlannerConfig: astar.heuristic_weight must be >= 1");
+  if (c.astar.turn_penalty < 0.0) throw std::invalid_argument("PlannerConfig: astar.turn_penalty must be >= 0");
+  validate(c.speed);
+}
+
+Planner::Planner(const common::OccupancyGrid& grid, const PlannerConfig& config)
+    : config_(config), map_(grid, config.cost_map), astar_(config.astar) {
+  validate(config_);
+}
+
+Planner::Route Planner::astar_route(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                    SegmentKind kind, const CostMap& map) {
+  Route r;
+  const auto a = map.grid().world_to_cell(from.x(), from.y());
+  const auto b = map.grid().world_to_cell(to.x(), to.y());
+  if (!a || !b) {
+    r.reason = "point " + xy(a ? to : from) + " lies outside the map";
+    return r;
+  }
+  const SearchGrid sg{map.width(), map.height(), map.blocked(), map.clearance_cost()};
+  const GridPathResult g = astar_.plan(sg, *a, *b);
+  expansions_ += g.expansions;
+  if (!g.found) {
+    r.reason = "A* from " + xy(from) + " to " + xy(to) + ": " + g.reason;
+    return r;
+  }
+  std::vector<Eigen::Vector2d> pts = prune_line_of_sight(map, cells_to_points(map, g.cells));
+  pts.front() = from;
+  pts.back() = to;
+  for (const auto& p : pts) r.waypoints.push_back({p, kind});
+  r.ok = true;
+  return r;
+}
+
+std::optional<std::string> Planner::smoothable(std::vector<Waypoint>& local) {
+  const RepairResult rep = repair_for_smoothing(map_, local, config_.smoothing);
+  if (!rep.ok) return rep.reason;
+  const SmoothResult sm = smooth_polyline(rep.waypoints, config_.smoothing);
+  if (!sm.ok) return sm.reason;
+  const auto samples = sample_primitives(sm.primitives, 0.1);
+  if (const auto hit = first_collision(map_, samples)) {
+    return "the smoothed route touches an obstacle near " + xy({samples[*hit].x_m, samples[*hit].y_m});
+  }
+  local = rep.waypoints;
+  return std::nullopt;
+}
+
+Planner::Route Planner::transit(const Pose2& start, const Eigen::Vector2d& entry,
+                                const Eigen::Vector2d& entry_dir, const Eigen::Vector2d& after) {
+  Route r;
+  const Eigen::Vector2d s(start.x_m, start.y_m);
+  if (!map_.grid().contains(s.x(), s.y())) {
+    r.reason = "start " + xy(s) + " lies outside the map";
+    return r;
+  }
+  if (!map_.is_free_m(s)) {
+    r.reason = "start " + xy(s) + " lies inside an obstacle or its inflation";
+    return r;
+  }
+  const Eigen::Vector2d to_entry = entry - s;
+  const bool aligned = to_entry.norm() < 0.05 ||
+                       (to_entry.normalized().dot(entry_dir) > std::cos(M_PI / 180.0));
+  if (aligned && segment_free(map_, s, entry)) {
+    r.ok = true;
+    r.waypoints.push_back({s, SegmentKind::kTransit, true});
+    return r;
+  }
+  const Eigen::Vector2d heading(std::cos(start.yaw_rad), std::sin(start.yaw_rad));
+  const Eigen::Vector2d s1 = s + config_.lead_m * heading;
+  Eigen::Vector2d e0 = entry - config_.lead_m * entry_dir;
+  if (!segment_free(map_, e0, entry)) e0 = entry;
+  r.reason = "no transit";
+  // First honour the start heading with a straight lead; if that cannot be smoothed, let
+  // the route leave the start in any direction.
+  for (int use_lead = 1; use_lead >= 0; --use_lead) {
+    if (use_lead && !segment_free(map_, s, s1)) continue;
+    Route a = astar_route(use_lead ? s1 : s, e0, SegmentKind::kTransit, map_);
+    if (!a.ok) {
+      r.reason = a.reason;
+      continue;
+    }
+    std::vector<Waypoint> local{{s, SegmentKind::kTransit, true}};
+    local.insert(local.end(), a.waypoints.begin() + (use_lead ? 0 : 1), a.waypoints.end());
+    local.push_back({entry, SegmentKind::kRow, true});
+    if ((after - entry).norm() > 1e-9) local.push_back({after, SegmentKind::kRow, true});
+    if (const auto fail = smoothable(local)) {
+      r.reason = "transit: " + *fail;
+      continue;
+    }
+    while (!local.empty() && (local.back().p_m - entry).norm() > 1e-9) local.pop_back();
+    local.pop_back();  // the entry itself belongs to what follows
+    r.waypoints = std::move(local);
+    r.ok = true;
+    return r;
+  }
+  return r;
+}
+
+Planner::Route Planner::lane_route(const std::vector<Eigen::Vector2d>& lane, std::size_t& detours) {
+  Route r;
+  double total = 0.0;
+  for (std::size_t i = 1; i < lane.size(); ++i) total += (lane[i] - lane[i - 1]).norm();
+  const double step = 0.5 * map_.resolution_m();
+  // Blocked stretches along the lane, as arc-length intervals.
+  std::vector<std::pair<double, double>> blocked;
+  std::size_t seg = 0;
+  for (double s = 0.0; s <= total; s += step) {
+    const bool free = map_.is_free_m(point_at(lane, s, seg));
+    if (!free && (blocked.empty() || s - blocked.back().second > 2.0 * step)) blocked.push_back({s, s});
+    if (!free) blocked.back().second = s;
+  }
+  double s_cursor = 0.0;
+  std::size_t seg_cursor = 0;
+  r.waypoints.push_back({lane.front(), SegmentKind::kRow});
+  for (const auto& [sa, sb] : blocked) {
+    const double a = sa - config_.detour_margin_m, b = sb + config_.detour_margin_m;
+    if (a < s_cursor || b > total) {
+      r.reason = "lane blocked near " + xy(point_at(lane, sa, seg)) + " too close to its end to detour";
+      return r;
+    }
+    std::size_t seg_a = 0, seg_b = 0, seg_q = 0;
+    const Eigen::Vector2d pa = point_at(lane, a, seg_a), pb = point_at(lane, b, seg_b);
+    // The detour is checked from a fixed point on the straight lane before it to one after
+    // it, so its corners never meet a corner outside the check.
+    const double q = std::max(s_cursor, a - 3.0 * config_.smoothing.r_min_m);
+    const Eigen::Vector2d pq = point_at(lane, q, seg_q);
+    for (std::size_t k = seg_cursor + 1; k <= seg_q; ++k) r.waypoints.push_back({lane[k], SegmentKind::kRow});
+    r.waypoints.push_back({pq, SegmentKind::kRow, true});
+    for (std::size_t k = seg_q + 1; k <= seg_a; ++k) r.waypoints.push_back({lane[k], SegmentKind::kRow});
+    Route d;
+    d.reason = "no detour";
+    std::vector<Waypoint> local;
+    const double tail_s = std::min(total, b + 3.0 * config_.smoothing.r_min_m);
+    std::size_t seg_tail = 0;
+    for (std::size_t attempt = 0; attempt <= config_.replan_margins_m.size() && !d.ok; ++attempt) {
+      const CostMap wider = attempt == 0 ? map_ : map_.with_margin(config_.replan_margins_m[attempt - 1]);
+      d = astar_route(pa, pb, SegmentKind::kRow, wider);
+      if (!d.ok) continue;
+      local = {r.waypoints.back()};
+      local.insert(local.end(), d.waypoints.begin(), d.waypoints.end());
+      local.push_back({point_at(lane, tail_s, seg_tail), SegmentKind::kRow, true});
+      if (const auto fail = smoothable(local)) {
+        d.ok = false;
+        d.reason = *fail;
+      }
+    }
+    if (!d.ok) {
+      r.reason = "obstacle in lane near " + xy(pa) + ": " + d.reason;
+      return r;
+    }
+    r.waypoints.insert(r.waypoints.end(), local.begin() + 1, local.end());
+    ++detours;
+    s_cursor = std::min(total, tail_s);
+    seg_cursor = seg_tail;
+  }
+  for (std::size_t k = seg_cursor + 1; k < lane.size(); ++k) r.waypoints.push_back({lane[k], SegmentKind::kRow});
+  r.ok = true;
+  return r;
+}
+
+PlanResult Planner::finish(std::vector<Waypoint> polyline, bool smooth) {
+  PlanResult out;
+  out.polyline = simplify_polyline(polyline);
+  const SmoothResult sm = smooth ? smooth_polyline(out.polyline, config_.smoothing) : sharp_polyline(out.polyline);
+  if (!sm.ok) {
+    out.reason = "smoothing failed: " + sm.reason;
+    return out;
+  }
+  std::vector<common::PathSample> samples = sample_primitives(sm.primitives, config_.smoothing.ds_m);
+  if (const auto hit = first_collision(map_, samples)) {
+    const auto& p = samples[*hit];
+    out.reason = std::string("the ") + (smooth ? "smoothed" : "comb") + " path touches an obstacle at " +
+                 xy({p.x_m, p.y_m}) + " (" + common::to_string(p.kind) + ")";
+    return out;
+  }
+  apply_speed_profile(samples, config_.speed);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    out.stats.max_abs_curvature_radpm = std::max(out.stats.max_abs_curvature_radpm, std::abs(samples[i].curvature_radpm));
+    if (i > 0) {
+      const double ds = samples[i].s_m - samples[i - 1].s_m;
+      if (ds > 1e-9) {
+        out.stats.max_abs_dcurvature_ds = std::max(out.stats.max_abs_dcurvature_ds,
+            std::abs(samples[i].curvature_radpm - samples[i - 1].curvature_radpm) / ds);
+      }
+    }
+  }
+  if (smooth && out.stats.max_abs_curvature_radpm > 1.0 / config_.smoothing.r_min_m * (1.0 + 1e-3)) {
+    out.reason = "internal: curvature " + std::to_string(out.stats.max_abs_curvature_radpm) + " exceeds 1/R_min";
+    return out;
+  }
+  out.path = common::Path(std::move(samples));
+  out.stats.length_m = out.path.length_m();
+  out.stats.astar_expansions = expansions_;
+  out.ok = true;
+  return out;
+}
+
+PlanResult Planner::plan_goal(const GoalRequest& req) {
+  expansions_ = 0;
+  PlanResult out;
+  const Eigen::Vector2d g(req.goal.x_m, req.goal.y_m);
+  if (!map_.grid().contains(g.x(), g.y())) {
+    out.reason = "goal " + xy(g) + " lies outside the map";
+    return out;
+  }
+  if (!map_.is_free_m(g)) {
+    out.reason = "goal " + xy(g) + " lies inside an obstacle or its inflation";
+    return out;
+  }
+  const Eigen::Vector2d goal_dir(std::cos(req.goal.yaw_rad), std::sin(req.goal.yaw_rad));
+  Route t = transit(req.start, g, goal_dir, g);
+  if (!t.ok) {
+    out.reason = t.reason;
+    return out;
+  }
+  t.waypoints.push_back({g, SegmentKind::kTransit});
+  out = finish(std::move(t.waypoints), req.smooth);
+  return out;
+}
+
+}  // namespace orchard::planner

@@ -1,0 +1,255 @@
+#include "planner/core/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "planner/testing/synthetic_vineyard.hpp"
+
+namespace orchard::planner {
+namespace {
+
+using common::SegmentKind;
+
+PlannerConfig paper_config() {
+  PlannerConfig c;
+  c.smoothing.r_min_m = 0.9;
+  c.cost_map.robot_half_width_m = 0.35;
+  c.cost_map.robot_length_m = 1.0;
+  return c;
+}
+
+// Fraction of each lane's straight covered by row samples within 5 cm of its centreline.
+void expect_every_lane_covered(const FieldLayout& f, const common::Path& p, double ext) {
+  for (const Lane& lane : f.lanes) {
+    const Eigen::Vector2d a = lane.points_m.front(), b = lane.points_m.back();
+    const Eigen::Vector2d d = (b - a).normalized();
+    const double len = (b - a).norm();
+    std::set<int> metres;
+    for (const auto& s : p.samples()) {
+      const Eigen::Vector2d q(s.x_m, s.y_m);
+      const double along = (q - a).dot(d);
+      const double across = std::abs((q - a).x() * d.y() - (q - a).y() * d.x());
+      if (s.kind == SegmentKind::kRow && across < 0.05 && along >= ext && along <= len - ext) {
+        metres.insert(static_cast<int>(along));
+      }
+    }
+    const int needed = static_cast<int>(len - 2 * ext) - 1;
+    EXPECT_GE(static_cast<int>(metres.size()), needed) << "lane " << lane.index;
+  }
+}
+
+void expect_curvature_bounded_and_continuous(const common::Path& p, double r_min,
+                                             double sharpness = SmoothingConfig{}.max_sharpness_radpm2) {
+  double max_jump = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_LE(std::abs(p[i].curvature_radpm), 1.0 / r_min * (1 + 1e-3)) << i;
+    if (i > 0) max_jump = std::max(max_jump, std::abs(p[i].curvature_radpm - p[i - 1].curvature_radpm));
+  }
+  // Continuous curvature: between samples (ds = 0.05 m) it changes by at most the curvature
+  // rate bound times ds, never by a jump to 1/R_min as at a G1-only joint.
+  EXPECT_LE(max_jump, 1.1 * sharpness * 0.05);
+  EXPECT_LT(max_jump, 0.5 / r_min);
+}
+
+TEST(Planner, Paper30x30EveryLaneCoveredSmoothlyAndCollisionFree) {
+  const auto v = testing::make_paper_30x30_vineyard();
+  const PlannerConfig c = paper_config();
+  Planner planner(v.grid, c);
+  const FieldLayout f = make_field_layout(v.rows, c.field);
+  ASSERT_EQ(f.lanes.size(), 10u);
+  const PlanResult r = planner.plan_coverage(f, {.start = {1.5, 1.5, 0.0}});
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(r.stats.lanes_covered, 10);
+  EXPECT_EQ(r.stats.turn_mode, "u_turn");
+  std::set<int> lanes(r.lane_order.begin(), r.lane_order.end());
+  EXPECT_EQ(lanes.size(), 10u);
+  expect_every_lane_covered(f, r.path, c.field.lane_extension_m);
+  expect_curvature_bounded_and_continuous(r.path, c.smoothing.r_min_m);
+  EXPECT_FALSE(validate_path(r.path).has_value());
+  for (const auto& s : r.path.samples()) ASSERT_TRUE(planner.cost_map().footprint_free(s.x_m, s.y_m, s.yaw_rad));
+  // Segment kinds: rows, 9 headland turns, a transit at the start.
+  int turns = 0;
+  for (const auto& span : r.path.segments()) turns += span.kind == SegmentKind::kHeadlandTurn;
+  EXPECT_EQ(turns, 9);
+  EXPECT_EQ(r.path[0].kind, SegmentKind::kTransit);
+  EXPECT_DOUBLE_EQ(r.path.samples().back().speed_mps, 0.0);
+}
+
+TEST(Planner, PlainCombModeIsTheSharpBaseline) {
+  const auto v = testing::make_paper_30x30_vineyard();
+  Planner planner(v.grid, paper_config());
+  const FieldLayout f = make_field_layout(v.rows, planner.config().field);
+  const PlanResult r = planner.plan_coverage(f, {.start = {2.0, 2.0, M_PI / 2}, .smooth = false});
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(r.stats.turn_mode, "sharp");
+  EXPECT_EQ(r.stats.lanes_covered, 10);
+  EXPECT_DOUBLE_EQ(r.stats.max_abs_curvature_radpm, 0.0);
+  // The turnaround goes straight across: there are 90 degree heading changes.
+  int sharp = 0;
+  for (std::size_t i = 1; i < r.path.size(); ++i) {
+    sharp += std::abs(std::remainder(r.path[i].yaw_rad - r.path[i - 1].yaw_rad, 2 * M_PI)) > 1.5;
+  }
+  EXPECT_GE(sharp, 18);
+}
+
+TEST(Planner, LaneObstacleGivesCollisionFreeDetour) {
+  testing::SyntheticVineyardSpec s;
+  s.width_m = 24.0;
+  s.height_m = 40.0;
+  s.rows = 7;
+  s.first_row_x_m = 3.0;
+  s.headland_m = 6.0;
+  s.boxes.push_back({10.2, 18.0, 10.8, 18.6});  // a 0.6 m box in the lane at x = 10.5
+  const auto v = testing::make_synthetic_vineyard(s);
+  PlannerConfig c = paper_config();
+  c.cost_map.robot_half_width_m = 0.3;
+  c.cost_map.robot_length_m = 0.8;
+  c.cost_map.inflation_margin_m = 0.05;
+  c.smoothing.r_min_m = 0.5;
+  Planner planner(v.grid, c);
+  const FieldLayout f = make_field_layout(v.rows, c.field);
+  const PlanResult r = planner.plan_coverage(f, {.start = {1.5, 2.0, M_PI / 2}});
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(r.stats.detours, 1u);
+  EXPECT_EQ(r.stats.lanes_covered, 8);
+  expect_curvature_bounded_and_continuous(r.path, c.smoothing.r_min_m);
+  // Independent collision check: dense points of the footprint against the raw grid.
+  for (std::size_t i = 0; i < r.path.size(); i += 3) {
+    const auto& p = r.path[i];
+    for (double a = -0.4; a <= 0.4; a += 0.05) {
+      for (double b = -0.3; b <= 0.3; b += 0.05) {
+        const double x = p.x_m + a * std::cos(p.yaw_rad) - b * std::sin(p.yaw_rad);
+        const double y = p.y_m + a * std::sin(p.yaw_rad) + b * std::cos(p.yaw_rad);
+        const auto cell = v.grid.world_to_cell(x, y);
+        ASSERT_TRUE(cell && v.grid.at(cell->x(), cell->y()) == 0) << "sample " << i;
+      }
+    }
+  }
+}
+
+class NarrowRows : public ::testing::TestWithParam<TurnPolicy> {};
+
+TEST_P(NarrowRows, SkipOrBulbWhenLanesAreTooCloseForAUTurn) {
+  testing::SyntheticVineyardSpec s;
+  s.width_m = 30.0;
+  s.height_m = 40.0;
+  s.rows = 9;
+  s.spacing_m = 2.0;
+  s.first_row_x_m = 6.0;
+  s.row_width_m = 0.3;
+  s.headland_m = 9.0;
+  const auto v = testing::make_synthetic_vineyard(s);
+  PlannerConfig c = paper_config();
+  c.cost_map.robot_half_width_m = 0.3;
+  c.cost_map.robot_length_m = 0.8;
+  c.cost_map.inflation_margin_m = 0.05;
+  c.turn_policy = GetParam();
+  ASSERT_GT(u_turn_min_spacing_m(c.smoothing), 2.0);
+  Planner planner(v.grid, c);
+  const FieldLayout f = make_field_layout(v.rows, c.field);
+  const PlanResult r = planner.plan_coverage(f, {.start = {3.0, 3.0, M_PI / 2}});
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(r.stats.lanes_covered, 10);
+  if (GetParam() == TurnPolicy::kSkip) {
+    EXPECT_EQ(r.stats.turn_mode, "skip2");
+  }
+  if (GetParam() == TurnPolicy::kBulb) {
+    EXPECT_EQ(r.stats.turn_mode, "bulb");
+  }
+  if (GetParam() == TurnPolicy::kAuto) {
+    EXPECT_TRUE(r.stats.turn_mode == "skip2" || r.stats.turn_mode == "bulb");
+  }
+  expect_curvature_bounded_and_continuous(r.path, c.smoothing.r_min_m);
+  expect_every_lane_covered(f, r.path, c.field.lane_extension_m);
+}
+
+INSTANTIATE_TEST_SUITE_P(Policies, NarrowRows, ::testing::Values(TurnPolicy::kAuto, TurnPolicy::kSkip, TurnPolicy::kBulb));
+
+TEST(Planner, AutoPicksTheShorterOfSkipAndBulb) {
+  testing::SyntheticVineyardSpec s;
+  s.width_m = 30.0;
+  s.height_m = 40.0;
+  s.rows = 9;
+  s.spacing_m = 2.0;
+  s.first_row_x_m = 6.0;
+  s.row_width_m = 0.3;
+  s.headland_m = 9.0;
+  const auto v = testing::make_synthetic_vineyard(s);
+  double len[3];
+  const TurnPolicy policies[3] = {TurnPolicy::kAuto, TurnPolicy::kSkip, TurnPolicy::kBulb};
+  for (int i = 0; i < 3; ++i) {
+    PlannerConfig c = paper_config();
+    c.cost_map.robot_half_width_m = 0.3;
+    c.cost_map.robot_length_m = 0.8;
+    c.turn_policy = policies[i];
+    Planner planner(v.grid, c);
+    const PlanResult r = planner.plan_coverage(make_field_layout(v.rows, c.field), {.start = {3.0, 3.0, M_PI / 2}});
+    ASSERT_TRUE(r.ok) << r.reason;
+    len[i] = r.stats.length_m;
+  }
+  EXPECT_NEAR(len[0], std::min(len[1], len[2]), 0.5);
+}
+
+TEST(Planner, HeadlandTooShallowIsReported) {
+  testing::SyntheticVineyardSpec s;
+  s.width_m = 20.0;
+  s.height_m = 30.0;
+  s.rows = 5;
+  s.first_row_x_m = 4.0;
+  s.headland_m = 1.6;  // the turn needs more depth than this
+  const auto v = testing::make_synthetic_vineyard(s);
+  Planner planner(v.grid, paper_config());
+  const PlanResult r = planner.plan_coverage(make_field_layout(v.rows, planner.config().field), {.start = {2.0, 10.0, 0.0}});
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.reason.empty());
+  EXPECT_TRUE(r.path.empty());
+}
+
+TEST(Planner, BadInputsGiveClearReasons) {
+  const auto v = testing::make_paper_30x30_vineyard();
+  Planner planner(v.grid, paper_config());
+  const FieldLayout f = make_field_layout(v.rows, planner.config().field);
+  auto reason = [&](Pose2 start) { return planner.plan_coverage(f, {.start = start}).reason; };
+  EXPECT_NE(reason({3.5, 10.5, 0.0}).find("inside an obstacle"), std::string::npos);
+  EXPECT_NE(reason({-3.0, 10.0, 0.0}).find("outside the map"), std::string::npos);
+  // Rows beyond the map.
+  std::vector<Row> far = v.rows;
+  for (auto& r : far) for (auto& p : r.points_m) p.x() += 20.0;
+  const PlanResult out = planner.plan_coverage(make_field_layout(far), {.start = {1.5, 1.5, 0.0}});
+  EXPECT_NE(out.reason.find("do not fit the map"), std::string::npos) << out.reason;
+  EXPECT_NE(planner.plan_coverage(f, {.start = {1.5, 1.5, 0.0}, .first_lane = 4, .last_lane = 40}).reason.find("lane range"), std::string::npos);
+}
+
+TEST(Planner, GoalModeReachesGoalAndReportsUnreachable) {
+  common::OccupancyGrid g(200, 120, 0.1, 0.0, 0.0, 0);
+  g.fill_rect_m(8.0, 0.0, 9.0, 9.0, 100);           // a wall with a gap at the top
+  g.fill_rect_m(14.0, 4.0, 19.0, 4.4, 100);          // a closed box around (16.5, 6)
+  g.fill_rect_m(14.0, 8.0, 19.0, 8.4, 100);
+  g.fill_rect_m(14.0, 4.0, 14.4, 8.4, 100);
+  g.fill_rect_m(18.6, 4.0, 19.0, 8.4, 100);
+  PlannerConfig c = paper_config();
+  Planner planner(g, c);
+  const PlanResult r = planner.plan_goal({.start = {2.0, 2.0, 0.0}, .goal = {12.0, 2.0, -M_PI / 2}});
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_NEAR(r.path.samples().back().x_m, 12.0, 1e-9);
+  EXPECT_NEAR(r.path.samples().back().y_m, 2.0, 1e-9);
+  EXPECT_GT(r.stats.length_m, 18.5);  // around the wall top (straight line: 10 m)
+  expect_curvature_bounded_and_continuous(r.path, c.smoothing.r_min_m);
+  EXPECT_EQ(r.path[0].kind, SegmentKind::kTransit);
+  const PlanResult u = planner.plan_goal({.start = {2.0, 2.0, 0.0}, .goal = {16.5, 6.2, 0.0}});
+  EXPECT_FALSE(u.ok);
+  EXPECT_NE(u.reason.find("unreachable"), std::string::npos) << u.reason;
+  const PlanResult o = planner.plan_goal({.start = {2.0, 2.0, 0.0}, .goal = {8.5, 2.0, 0.0}});
+  EXPECT_NE(o.reason.find("goal"), std::string::npos) << o.reason;
+}
+
+TEST(Planner, SkipOrder) {
+  EXPECT_EQ(skip_order(0, 5, 1), (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(skip_order(0, 5, 2), (std::vector<int>{0, 2, 4, 1, 3, 5}));
+  EXPECT_EQ(skip_order(2, 8, 3), (std::vector<int>{2, 5, 8, 3, 6, 4, 7}));
+}
+
+}  // namespace
+}  // namespace orchard::planner
