@@ -30,6 +30,7 @@ pure_pursuit:                   # the paper's law: Ld = clamp(Ld0 + Kv |v|), kap
   lookahead_gain_s: 1.0         # Kv  (paper: 1)
   lookahead_min_m: 0.5
   lookahead_max_m: 4.0
+  lookahead_curvature_ratio: 0.5  # Ld <= ratio / |kappa ahead| (regulated); 0 = the paper's law
   integral_gain: 0.5            # Ki  (paper: 0.5) on the signed lateral error
   integral_limit_m_s: 0.2       # anti-windup clamp
   integral_band_m: 0.1          # integrate only while |e| is below this
@@ -49,6 +50,7 @@ speed:
   end_decel_mps2: 0.5           # slowing to a stop at the path end
 
 goal_tolerance_m: 0.15
+pose_prediction_max_s: 0.15     # dead-reckon the GNSS pose by its age (chassis v, omega); 0 = off
 
 safety:
   gnss_timeout_s: 0.3           # no GGA for this long -> FAULT (controlled stop)

@@ -50,6 +50,7 @@ void read_tracking(const ConfigReader& r, AppConfig& c) {
   if (p.lookahead_min_m > p.lookahead_max_m) {
     r.fail("pure_pursuit.lookahead_min_m", "must not exceed pure_pursuit.lookahead_max_m");
   }
+  r.read("pure_pursuit.lookahead_curvature_ratio", p.lookahead_curvature_ratio, 0.0, 10.0);
   r.read("pure_pursuit.integral_gain", p.integral_gain, 0.0, 20.0);
   r.read("pure_pursuit.integral_limit_m_s", p.integral_limit_m_s, 0.0, 100.0);
   r.read("pure_pursuit.integral_band_m", p.integral_band_m, 0.0, 10.0);
@@ -67,6 +68,7 @@ void read_tracking(const ConfigReader& r, AppConfig& c) {
   r.read("speed.min_speed_mps", s.min_speed_mps, 0.0, 5.0);
   r.read("speed.end_decel_mps2", s.end_decel_mps2, 0.01, 20.0);
   r.read("goal_tolerance_m", c.controller.goal_tolerance_m, 0.0, 10.0);
+  r.read("pose_prediction_max_s", c.controller.pose_prediction_max_s, 0.0, 1.0);
 }
 
 void read_safety(const ConfigReader& r, AppConfig& c) {

@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
   cli.add_option("-c,--config", config_path, "YAML config (see config/controller.yaml)");
   cli.add_option("--lcm-url", lcm_url, "LCM URL (overrides lcm.url)");
   cli.add_option("--gnss-device", gnss_device, "NMEA serial device (overrides gnss.device)");
-  cli.add_option("--can", can_endpoint, "CAN endpoint: can0 or unix:PATH (overrides can.endpoint)");
+  cli.add_option("--can,--can-endpoint", can_endpoint, "CAN endpoint: can0 or unix:PATH (overrides can.endpoint)");
   cli.add_option("--rate", rate_hz, "control rate [Hz] (overrides loop.rate_hz)");
   cli.add_option("--set", overrides, "override any config key: --set safety.allow_rtk_float=true");
   cli.add_option("--log-level", log_level, "trace, debug, info, warn, error");

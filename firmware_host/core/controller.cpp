@@ -1,5 +1,6 @@
 #include "firmware_host/core/controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace orchard::firmware {
@@ -15,6 +16,18 @@ const char* to_string(ControllerState state) {
     case ControllerState::kStopping: return "stopping";
   }
   return "unknown";
+}
+
+common::Se2 Controller::predict(const common::Se2& T, const ControllerInputs& in) const {
+  const double age_s = std::clamp(static_cast<double>(in.now_ns - in.gnss_position_time_ns) * 1e-9,
+                                  0.0, config_.pose_prediction_max_s);
+  if (age_s <= 0.0 || in.chassis_time_ns == 0) return T;
+  // Constant (v, omega) over the age: the exact arc, midpoint heading is close enough here.
+  const double dyaw = in.chassis_omega_radps * age_s;
+  const double yaw_mid = T.yaw_rad + 0.5 * dyaw;
+  const double d = in.chassis_v_mps * age_s;
+  return {T.x_m + d * std::cos(yaw_mid), T.y_m + d * std::sin(yaw_mid),
+          common::wrap_angle(T.yaw_rad + dyaw)};
 }
 
 Controller::Controller(const ControllerConfig& config)
@@ -101,6 +114,7 @@ ControllerOutput Controller::step(const ControllerInputs& in) {
     out.pose_valid = in.gnss_position_time_ns != 0 && in.gnss_heading_time_ns != 0;
     out.T_map_base = base_pose_from_antenna(in.antenna_east_m, in.antenna_north_m,
                                             in.heading_true_deg, config_.antenna);
+    out.T_map_base = predict(out.T_map_base, in);
   }
   if (state_ == ControllerState::kFollowing) {
     follow(in, out);

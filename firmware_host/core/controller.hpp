@@ -34,6 +34,9 @@ struct ControllerConfig {
   SafetyConfig safety;
   AntennaConfig antenna;
   double goal_tolerance_m = 0.15;  ///< FINISHED when this close to the end (and stopped) [m]
+  /// Dead-reckon the GNSS pose forward by its age with the chassis' measured (v, omega), up to
+  /// this long (0 disables) [s]: compensates the receiver's epoch spacing and latency.
+  double pose_prediction_max_s = 0.15;
 };
 
 /// The path the loop currently holds (a snapshot owned by the caller).
@@ -57,6 +60,7 @@ struct ControllerInputs {
   int64_t chassis_time_ns = 0;
   uint8_t chassis_vehicle_state = 0;
   double chassis_v_mps = 0.0;
+  double chassis_omega_radps = 0.0;
   int can_write_failures = 0;
   // e-stop line (debounced)
   bool estop_line = false;
@@ -96,6 +100,7 @@ class Controller {
  private:
   void handle_request(const ControllerInputs& in, bool estop, FaultReason loc, FaultReason chassis);
   void enter_fault(FaultReason reason);
+  common::Se2 predict(const common::Se2& T, const ControllerInputs& in) const;
   void follow(const ControllerInputs& in, ControllerOutput& out);
   void controlled_stop(const ControllerInputs& in, ControllerOutput& out);
 

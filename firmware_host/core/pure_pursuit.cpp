@@ -27,6 +27,17 @@ double PurePursuit::lookahead_for(double v_mps) const {
                     config_.lookahead_min_m, config_.lookahead_max_m);
 }
 
+double PurePursuit::regulate_lookahead(const common::Path& path, double s_m, double ld_m) const {
+  if (config_.lookahead_curvature_ratio <= 0.0) return ld_m;
+  double kappa = 0.0;
+  const std::size_t last = path.index_at(s_m + ld_m) + 1;
+  for (std::size_t i = path.index_at(s_m); i <= last && i < path.size(); ++i) {
+    kappa = std::max(kappa, std::abs(path[i].curvature_radpm));
+  }
+  if (kappa < 1e-9) return ld_m;
+  return std::clamp(config_.lookahead_curvature_ratio / kappa, config_.lookahead_min_m, ld_m);
+}
+
 PurePursuitResult PurePursuit::step(const common::Path& path, const common::Se2& T_map_base,
                                     double v_mps, double dt_s) {
   PurePursuitResult r;
@@ -54,7 +65,7 @@ PurePursuitResult PurePursuit::step(const common::Path& path, const common::Se2&
   r.integral_m_s = integral_m_s_;
   r.omega_correction_radps = -config_.integral_gain * integral_m_s_;
 
-  r.lookahead_m = lookahead_for(v_mps);
+  r.lookahead_m = regulate_lookahead(path, r.projection.s_m, lookahead_for(v_mps));
   r.lookahead_point_m = point_at_extended(path, r.projection.s_m + r.lookahead_m);
   const Eigen::Vector2d d = r.lookahead_point_m - p;
   const double c = std::cos(T_map_base.yaw_rad), s = std::sin(T_map_base.yaw_rad);

@@ -15,6 +15,9 @@ struct PurePursuitConfig {
   double lookahead_gain_s = 1.0;       ///< Kv (paper 1) [s]
   double lookahead_min_m = 0.5;        ///< [m]
   double lookahead_max_m = 4.0;        ///< [m]
+  /// Regulated look-ahead: Ld <= ratio / |kappa| for the largest path curvature within Ld
+  /// ahead, so the chord does not cut across a tight turn (0 disables) [-].
+  double lookahead_curvature_ratio = 0.5;
   double integral_gain = 0.5;          ///< Ki (paper 0.5) [rad/s per m s]
   double integral_limit_m_s = 0.2;     ///< anti-windup clamp on the integral [m s]
   double integral_band_m = 0.1;        ///< integrate only while |e| is below this [m]
@@ -53,6 +56,7 @@ class PurePursuit {
   const PurePursuitConfig& config() const { return config_; }
 
  private:
+  double regulate_lookahead(const common::Path& path, double s_m, double ld_m) const;
   PurePursuitConfig config_;
   bool have_hint_ = false;
   double s_hint_m_ = 0.0;

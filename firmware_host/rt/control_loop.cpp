@@ -57,6 +57,7 @@ void ControlLoop::cycle(int64_t now_ns, int64_t wake_latency_ns, bool shutting_d
   in.chassis_time_ns = last_chassis_.latest_time_ns();
   in.chassis_vehicle_state = last_chassis_.vehicle_state;
   in.chassis_v_mps = last_chassis_.v_mps;
+  in.chassis_omega_radps = last_chassis_.omega_radps;
   in.can_write_failures = can_failures_;
   in.estop_line = estop_.pressed(now_ns);
   estop_active_ = in.estop_line || in.chassis_vehicle_state == 1;

@@ -49,6 +49,22 @@ TEST(PurePursuit, LookaheadLaw) {
   EXPECT_DOUBLE_EQ(pp.lookahead_for(10.0), 4.0);  // clamp
 }
 
+TEST(PurePursuit, RegulatedLookaheadOnTightCurves) {
+  const Path c = circle(2.0, 0.5, 0.5);
+  PurePursuitConfig cfg;
+  cfg.lookahead_curvature_ratio = 0.5;
+  PurePursuit pp(cfg);
+  const PurePursuitResult r = pp.step(c, Se2{0.0, -2.0, 0.0}, 1.0, 0.02);
+  EXPECT_NEAR(r.lookahead_m, 0.5 * 2.0, 0.02);  // ratio * R instead of Ld0 + Kv v = 2 m
+  cfg.lookahead_curvature_ratio = 0.0;         // the paper's plain law
+  PurePursuit plain(cfg);
+  EXPECT_DOUBLE_EQ(plain.step(c, Se2{0.0, -2.0, 0.0}, 1.0, 0.02).lookahead_m, 2.0);
+  const Path line = straight(20.0, 1.0);
+  cfg.lookahead_curvature_ratio = 0.5;
+  PurePursuit on_line(cfg);
+  EXPECT_DOUBLE_EQ(on_line.step(line, Se2{1.0, 0.0, 0.0}, 1.0, 0.02).lookahead_m, 2.0);
+}
+
 TEST(PurePursuit, CurvatureIsTwoSinAlphaOverDistance) {
   const Path path = straight(20.0, 1.0);
   PurePursuitConfig cfg;

@@ -1,0 +1,280 @@
+// orchard-controller end to end: a real process, a pseudo-terminal RTK receiver, a unix-CAN
+// AgileX chassis double and LCM (a port of its own). The controller follows a path with a
+// U-turn to the end; e-stop, feedback loss and SIGTERM behave as specified.
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+#include <orchard/control_request_t.hpp>
+#include <orchard/controller_status_t.hpp>
+#include <orchard/path_t.hpp>
+#include <orchard/tracking_t.hpp>
+#include <orchard_lcm/channels.hpp>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <mutex>
+#include <thread>
+
+#include "common/path.hpp"
+#include "tests/controller/chassis_double.hpp"
+
+extern char** environ;
+
+namespace orchard::testing {
+namespace {
+
+using namespace std::chrono_literals;
+namespace ch = orchard::channels;
+
+/// Straight 8 m east, a U-turn of radius 1.5 m to the left, 8 m back west.
+common::Path u_turn_path() {
+  std::vector<Eigen::Vector2d> pts;
+  for (double x = 0.0; x < 8.0; x += 0.05) pts.emplace_back(x, 0.0);
+  const double r = 1.5;
+  for (double a = -M_PI / 2; a < M_PI / 2; a += 0.05 / r) {
+    pts.emplace_back(8.0 + r * std::cos(a), r + r * std::sin(a));
+  }
+  for (double x = 8.0; x >= 0.0; x -= 0.05) pts.emplace_back(x, 2 * r);
+  common::Path p = common::Path::from_points(pts, 1.0);
+  for (auto& s : p.mutable_samples()) {
+    if (s.y_m > 0.01 && s.y_m < 2 * r - 0.01) s.kind = common::SegmentKind::kHeadlandTurn;
+  }
+  return p;
+}
+
+orchard::path_t to_msg(const common::Path& p, int64_t id) {
+  orchard::path_t m{};
+  m.path_id = id;
+  m.frame = "map";
+  m.num_samples = static_cast<int32_t>(p.size());
+  for (const auto& s : p.samples()) {
+    m.x_m.push_back(s.x_m);
+    m.y_m.push_back(s.y_m);
+    m.yaw_rad.push_back(s.yaw_rad);
+    m.curvature_radpm.push_back(s.curvature_radpm);
+    m.speed_mps.push_back(s.speed_mps);
+    m.s_m.push_back(s.s_m);
+    m.segment_kind.push_back(static_cast<int8_t>(s.kind));
+  }
+  return m;
+}
+
+/// The controller process plus an LCM listener.
+class ControllerProcess {
+ public:
+  ControllerProcess(const World& world, const std::string& bus, int port)
+      : url_("udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"), lcm_(url_) {
+    lcm_.subscribe(ch::kControllerStatus, &ControllerProcess::on_status, this);
+    lcm_.subscribe(ch::kTracking, &ControllerProcess::on_tracking, this);
+    listener_ = std::thread([this] {
+      while (!stop_) lcm_.handleTimeout(10);
+    });
+    std::vector<std::string> args = {ORCHARD_CONTROLLER_EXE,
+                                     "--config", std::string(ORCHARD_SOURCE_DIR) + "/config/controller.yaml",
+                                     "--gnss-device", world.gnss_device(),
+                                     "--can", "unix:" + bus,
+                                     "--lcm-url", url_,
+                                     "--rate", "50",
+                                     "--set", "loop.lock_memory=false",
+                                     "--set", "log_level=warn"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
+  }
+  ~ControllerProcess() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+    stop_ = true;
+    listener_.join();
+  }
+  bool started() const { return pid_ > 0; }
+  /// SIGTERM and the exit status (-1 if it did not exit within `timeout`).
+  int terminate(std::chrono::milliseconds timeout = 3000ms) {
+    ::kill(pid_, SIGTERM);
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    int status = 0;
+    while (std::chrono::steady_clock::now() < end) {
+      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      }
+      std::this_thread::sleep_for(10ms);
+    }
+    return -1;
+  }
+  void publish_path(const orchard::path_t& m) { lcm_.publish(ch::kPath, &m); }
+  void request(int8_t cmd, int64_t path_id) {
+    orchard::control_request_t r{};
+    r.command = cmd;
+    r.path_id = path_id;
+    lcm_.publish(ch::kControlRequest, &r);
+  }
+  /// Waits until the status satisfies `pred` (true) or the timeout passes (false).
+  bool wait_status(const std::function<bool(const orchard::controller_status_t&)>& pred,
+                   std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        if (have_status_ && pred(status_)) return true;
+      }
+      std::this_thread::sleep_for(20ms);
+    }
+    return false;
+  }
+  orchard::controller_status_t status() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return status_;
+  }
+  double max_abs_lateral(common::SegmentKind kind) {
+    std::lock_guard<std::mutex> lock(mu_);
+    return max_lat_[static_cast<int>(kind)];
+  }
+  int64_t tracking_count() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return tracking_count_;
+  }
+
+ private:
+  void on_status(const lcm::ReceiveBuffer*, const std::string&, const orchard::controller_status_t* m) {
+    std::lock_guard<std::mutex> lock(mu_);
+    status_ = *m;
+    have_status_ = true;
+  }
+  void on_tracking(const lcm::ReceiveBuffer*, const std::string&, const orchard::tracking_t* m) {
+    std::lock_guard<std::mutex> lock(mu_);
+    ++tracking_count_;
+    if (m->v_cmd_mps > 0.0 && m->segment_kind >= 0 && m->segment_kind < 3) {
+      double& mx = max_lat_[m->segment_kind];
+      if (std::abs(m->lateral_error_m) > mx) {
+        mx = std::abs(m->lateral_error_m);
+        max_s_[m->segment_kind] = m->s_m;
+      }
+    }
+  }
+
+  std::string url_;
+  lcm::LCM lcm_;
+  pid_t pid_ = -1;
+  std::atomic<bool> stop_{false};
+  std::thread listener_;
+  std::mutex mu_;
+  orchard::controller_status_t status_{};
+  bool have_status_ = false;
+  double max_lat_[3] = {0, 0, 0};
+
+ public:
+  double max_s_[3] = {0, 0, 0};  ///< where the maximum happened [m]
+
+ private:
+  int64_t tracking_count_ = 0;
+};
+
+std::string bus_path(const char* tag) {
+  return "/tmp/orchard_e2e_" + std::to_string(::getpid()) + "_" + tag + ".sock";
+}
+
+using Status = orchard::controller_status_t;
+
+TEST(ControllerEndToEnd, FollowsUTurnPathToTheEnd) {
+  const std::string bus = bus_path("follow");
+  WorldConfig wc;
+  wc.bus_path = bus;
+  World world(wc);
+  ControllerProcess ctl(world, bus, 7711);
+  ASSERT_TRUE(ctl.started());
+  // Up and idle before any PATH arrives, with GNSS and chassis feedback flowing.
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) {
+    return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
+  }, 10s)) << "state " << int(ctl.status().state) << " " << ctl.status().fault_text;
+  EXPECT_TRUE(world.command_mode());  // 0x421 CAN command mode was sent
+
+  const common::Path path = u_turn_path();
+  ctl.publish_path(to_msg(path, 11));
+  std::this_thread::sleep_for(200ms);
+  ctl.request(orchard::control_request_t::CMD_START, 11);
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 3s));
+  const bool finished = ctl.wait_status(
+      [](const Status& s) { return s.state != Status::STATE_FOLLOWING; }, 60s);
+  ASSERT_TRUE(finished);
+  EXPECT_EQ(ctl.status().state, int8_t{Status::STATE_FINISHED}) << ctl.status().fault_text;
+  const common::Se2 end = world.pose();
+  EXPECT_LT(std::hypot(end.x_m - path.samples().back().x_m, end.y_m - path.samples().back().y_m), 0.3);
+  EXPECT_LT(ctl.max_abs_lateral(common::SegmentKind::kRow), 0.10) << "at s = " << ctl.max_s_[0];
+  std::printf("e2e: max |lateral| row %.3f m (s %.1f), turn %.3f m (s %.1f), overruns %lld\n",
+              ctl.max_abs_lateral(common::SegmentKind::kRow), ctl.max_s_[0],
+              ctl.max_abs_lateral(common::SegmentKind::kHeadlandTurn), ctl.max_s_[1],
+              static_cast<long long>(ctl.status().overruns));
+  EXPECT_LT(ctl.max_abs_lateral(common::SegmentKind::kHeadlandTurn), 0.10);
+  EXPECT_GT(ctl.tracking_count(), 500);
+  EXPECT_EQ(ctl.terminate(), 0);
+  EXPECT_EQ(world.last_cmd_v(), 0.0);
+}
+
+TEST(ControllerEndToEnd, EstopFeedbackLossAndSigterm) {
+  const std::string bus = bus_path("estop");
+  WorldConfig wc;
+  wc.bus_path = bus;
+  World world(wc);
+  ControllerProcess ctl(world, bus, 7712);
+  ASSERT_TRUE(ctl.started());
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) {
+    return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
+  }, 10s));
+  ctl.publish_path(to_msg(u_turn_path(), 12));
+  std::this_thread::sleep_for(200ms);
+  ctl.request(orchard::control_request_t::CMD_START, 12);
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 3s));
+  std::this_thread::sleep_for(2s);
+  EXPECT_GT(world.last_cmd_v(), 0.3);
+
+  // The chassis reports its e-stop (vehicle state 1): ESTOP, zero commanded.
+  world.estop = true;
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_ESTOP; }, 2s));
+  std::this_thread::sleep_for(100ms);
+  EXPECT_EQ(world.last_cmd_v(), 0.0);
+  EXPECT_TRUE(ctl.status().estop_active);
+  ctl.request(orchard::control_request_t::CMD_RESET_ESTOP, 0);  // still pressed: stays
+  std::this_thread::sleep_for(300ms);
+  EXPECT_EQ(ctl.status().state, int8_t{Status::STATE_ESTOP});
+  world.estop = false;
+  std::this_thread::sleep_for(200ms);
+  ctl.request(orchard::control_request_t::CMD_RESET_ESTOP, 0);
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_IDLE; }, 2s));
+
+  // Chassis feedback lost while following: FAULT with the reason, and a controlled stop.
+  ctl.request(orchard::control_request_t::CMD_START, 12);
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 3s));
+  std::this_thread::sleep_for(1500ms);
+  world.feedback_cut = true;
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_FAULT; }, 2s));
+  EXPECT_EQ(ctl.status().fault_text, "chassis feedback lost");
+  std::this_thread::sleep_for(1500ms);
+  EXPECT_EQ(world.last_cmd_v(), 0.0);
+
+  // GNSS gone after a reset: a START is refused into FAULT (gnss stale).
+  world.feedback_cut = false;
+  world.gnss_cut = true;
+  std::this_thread::sleep_for(500ms);
+  ctl.request(orchard::control_request_t::CMD_RESET_FAULT, 0);
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_IDLE; }, 2s));
+  ctl.request(orchard::control_request_t::CMD_START, 12);
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_FAULT; }, 2s));
+  EXPECT_EQ(ctl.status().fault_text, "gnss stale");
+
+  const int64_t before = world.commands();
+  EXPECT_EQ(ctl.terminate(), 0);
+  EXPECT_GT(world.commands(), before);  // it kept commanding (zero) until it stopped
+  EXPECT_EQ(world.last_cmd_v(), 0.0);
+}
+
+}  // namespace
+}  // namespace orchard::testing
