@@ -11,6 +11,12 @@
 namespace orchard::planner::io {
 namespace {
 
+// A required number whose "missing" error still names the line of the enclosing item.
+double number(const common::ConfigReader& item, const std::string& key) {
+  if (!item.has(key)) item.fail(key, "is missing (expected a number)");
+  return item.require<double>(key);
+}
+
 FieldFile parse(const common::ConfigReader& cfg) {
   FieldFile f;
   std::string frame = "enu";
@@ -35,13 +41,13 @@ FieldFile parse(const common::ConfigReader& cfg) {
     if (pts.size() < 2) rows[i].fail("points", "a row needs at least two points");
     for (const auto& p : pts) {
       if (f.latlon) {
-        const double lat = p.require<double>("lat"), lon = p.require<double>("lon");
+        const double lat = number(p, "lat"), lon = number(p, "lon");
         if (std::abs(lat) > 90.0) p.fail("lat", "must be within [-90, 90]");
         if (std::abs(lon) > 180.0) p.fail("lon", "must be within [-180, 180]");
         const Eigen::Vector3d e = enu.to_enu({lat, lon, f.datum.height_m});
         row.points_m.emplace_back(e.x(), e.y());
       } else {
-        const double x = p.require<double>("x"), y = p.require<double>("y");
+        const double x = number(p, "x"), y = number(p, "y");
         if (!std::isfinite(x)) p.fail("x", "must be finite");
         if (!std::isfinite(y)) p.fail("y", "must be finite");
         row.points_m.emplace_back(x, y);

@@ -13,14 +13,15 @@ namespace orchard::planner::io {
 mrpt::maps::COccupancyGridMap2D to_mrpt(const common::OccupancyGrid& grid) {
   common::validate_grid(grid);
   mrpt::maps::COccupancyGridMap2D m;
+  // MRPT snaps the extent to multiples of the resolution: fill each MRPT cell from the grid
+  // cell under its centre (unknown outside), so an unaligned origin shifts by < half a cell.
   const float res = static_cast<float>(grid.resolution_m);
   m.setSize(static_cast<float>(grid.origin_x_m), static_cast<float>(grid.origin_x_m + grid.width_m()),
             static_cast<float>(grid.origin_y_m), static_cast<float>(grid.origin_y_m + grid.height_m()), res, 0.5f);
-  const int w = std::min<int>(grid.width, static_cast<int>(m.getSizeX()));
-  const int h = std::min<int>(grid.height, static_cast<int>(m.getSizeY()));
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const int8_t v = grid.at(x, y);
+  for (int y = 0; y < static_cast<int>(m.getSizeY()); ++y) {
+    for (int x = 0; x < static_cast<int>(m.getSizeX()); ++x) {
+      const auto c = grid.world_to_cell(m.idx2x(x), m.idx2y(y));
+      const int8_t v = c ? grid.at(c->x(), c->y()) : common::OccupancyGrid::kUnknown;
       m.setCell(x, y, v < 0 ? 0.5f : 1.0f - static_cast<float>(v) / 100.0f);
     }
   }

@@ -10,7 +10,8 @@
 
 namespace orchard::planner::io {
 
-/// Same extent and resolution; unknown -> 0.5, occupancy o -> 1 - o/100.
+/// Same resolution and extent (MRPT snaps the origin to a multiple of the resolution);
+/// unknown -> 0.5, occupancy o -> 1 - o/100.
 mrpt::maps::COccupancyGridMap2D to_mrpt(const common::OccupancyGrid& grid);
 /// Free probability p -> occupancy round(100 (1 - p)); exactly 0.5 -> unknown.
 common::OccupancyGrid from_mrpt(const mrpt::maps::COccupancyGridMap2D& map);

@@ -1,0 +1,70 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "planner/core/astar.hpp"
+#include "planner/io/movingai.hpp"
+
+namespace orchard::planner {
+namespace {
+
+void expect_valid_path(const GridPathResult& r, const std::vector<uint8_t>& blocked, int w) {
+  for (std::size_t i = 0; i < r.cells.size(); ++i) {
+    const auto& c = r.cells[i];
+    ASSERT_FALSE(blocked[c.y() * w + c.x()]) << "through an obstacle at " << c.transpose();
+    if (i == 0) continue;
+    const Eigen::Vector2i d = c - r.cells[i - 1];
+    ASSERT_LE(d.cwiseAbs().maxCoeff(), 1);
+    if (d.x() != 0 && d.y() != 0) {  // no corner cutting
+      ASSERT_FALSE(blocked[r.cells[i - 1].y() * w + c.x()]);
+      ASSERT_FALSE(blocked[c.y() * w + r.cells[i - 1].x()]);
+    }
+  }
+}
+
+namespace fs = std::filesystem;
+
+class MovingAi : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(MovingAi, EveryScenarioOptimal) {
+  const fs::path dir = fs::path(ORCHARD_TEST_DATA_DIR) / "movingai";
+  const fs::path map_file = dir / GetParam();
+  if (!fs::exists(map_file)) GTEST_SKIP() << "no Moving AI data at " << map_file;
+  const io::MovingAiMap m = io::read_movingai_map(map_file.string());
+  const auto scen = io::read_movingai_scenarios(map_file.string() + ".scen");
+  ASSERT_FALSE(scen.empty());
+  AStar astar(AStarConfig{.use_cost = false, .turn_penalty = 0.0});
+  const SearchGrid g{m.width, m.height, m.blocked, {}};
+  int optimal = 0;
+  for (const auto& s : scen) {
+    const GridPathResult r = astar.plan(g, s.start, s.goal);
+    ASSERT_TRUE(r.found) << r.reason;
+    EXPECT_NEAR(r.length_cells, s.optimal_length, 1e-3) << s.start.transpose() << " -> " << s.goal.transpose();
+    EXPECT_NEAR(r.cost, r.length_cells, 1e-9);
+    optimal += std::abs(r.length_cells - s.optimal_length) <= 1e-3;
+    expect_valid_path(r, m.blocked, m.width);
+  }
+  EXPECT_EQ(optimal, static_cast<int>(scen.size()));
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, MovingAi,
+                         ::testing::Values("den204d.map", "maze-100-1.map", "room-100-10.map"));
+
+TEST(MovingAiFiles, BadFilesNameTheLine) {
+  const fs::path p = fs::temp_directory_path() / "orchard_bad.map";
+  {
+    std::ofstream(p) << "type octile\nheight 3\nwidth 4\nmap\n....\n..\n";
+  }
+  try {
+    io::read_movingai_map(p.string());
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(":6:"), std::string::npos) << e.what();
+  }
+  fs::remove(p);
+}
+
+}  // namespace
+}  // namespace orchard::planner
