@@ -60,6 +60,11 @@ drive:
   accel_mps2: 0.5
   rate_hz: 100.0
   max_duration_s: 0.0         # 0: the whole route
+  vehicle: plant              # plant: the simulator's tracked plant under pure pursuit;
+                              # kinematic: exactly on the route
+  surface: grass              # plant surface: concrete, grass, loose_soil, ideal
+  lookahead_m: 1.0
+  plant_seed: 3
 
 gnss:
   rate_hz: 10.0

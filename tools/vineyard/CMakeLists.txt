@@ -2,10 +2,11 @@
 # drives and the true grid (no files, no LCM); orchard::vineyard_io: config, file and LCM-log
 # outputs, the generation; orchard-vineyard: the executable.
 add_library(orchard_vineyard
-  world.cpp raycast.cpp scene.cpp lidar.cpp drive.cpp gnss.cpp truth_grid.cpp)
+  world.cpp raycast.cpp scene.cpp lidar.cpp drive.cpp drive_plant.cpp gnss.cpp truth_grid.cpp)
 add_library(orchard::vineyard ALIAS orchard_vineyard)
 orchard_target_options(orchard_vineyard)
-target_link_libraries(orchard_vineyard PUBLIC orchard::common Eigen3::Eigen PRIVATE Threads::Threads)
+target_link_libraries(orchard_vineyard PUBLIC orchard::common Eigen3::Eigen
+  PRIVATE orchard::sim Threads::Threads)
 
 add_library(orchard_vineyard_io
   generator_config.cpp outputs.cpp lcm_log_writer.cpp generator.cpp)

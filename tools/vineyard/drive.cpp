@@ -176,7 +176,28 @@ Eigen::Isometry3d Trajectory::T_map_base(double t_s) const {
   return T;
 }
 
+void place_on_terrain(const World& world, TrajectorySample& s) {
+  // The chassis rests on the terrain: height at the centre, slopes across its footprint.
+  const double half_track = 0.35, half_base = 0.45;  // terrain probes under the tracks [m]
+  const double x = s.p_map_m.x(), y = s.p_map_m.y();
+  const double cy = std::cos(s.yaw_rad), sy = std::sin(s.yaw_rad);
+  const auto h = [&](double fx, double fy) {
+    return world.ground.height(x + cy * fx - sy * fy, y + sy * fx + cy * fy);
+  };
+  s.pitch_rad = -std::atan2(h(half_base, 0) - h(-half_base, 0), 2 * half_base);
+  s.roll_rad = std::atan2(h(0, half_track) - h(0, -half_track), 2 * half_track);
+  s.p_map_m.z() = world.ground.height(x, y);
+}
+
 Trajectory drive_route(const World& world, const common::Path& route, const DriveConfig& c) {
+  if (c.vehicle == "kinematic") return drive_route_kinematic(world, route, c);
+  if (c.vehicle == "plant") return drive_route_plant(world, route, c);
+  throw std::invalid_argument("drive.vehicle: expected 'plant' or 'kinematic', got '" +
+                              c.vehicle + "'");
+}
+
+Trajectory drive_route_kinematic(const World& world, const common::Path& route,
+                                 const DriveConfig& c) {
   const double length = route.length_m();
   const double v = c.speed_mps, a = c.accel_mps2;
   const double total_s = length / v + v / a;  // trapezoid duration
@@ -184,26 +205,18 @@ Trajectory drive_route(const World& world, const common::Path& route, const Driv
   const int n = static_cast<int>(std::ceil(duration * c.rate_hz)) + 1;
   std::vector<TrajectorySample> out;
   out.reserve(static_cast<std::size_t>(n));
-  const double half_track = 0.35, half_base = 0.45;  // terrain probes under the tracks [m]
   for (int i = 0; i < n; ++i) {
     TrajectorySample s;
     s.t_s = i / c.rate_hz;
     s.s_m = distance_at(s.t_s, length, v, a);
     const common::PathSample ps = route.at(s.s_m);
-    const double dt = 1e-3;
-    s.v_mps = (distance_at(s.t_s + dt, length, v, a) - distance_at(std::max(0.0, s.t_s - dt),
-                                                                    length, v, a)) /
-              (s.t_s + dt - std::max(0.0, s.t_s - dt));
+    const double dt = 1e-3, t_lo = std::max(0.0, s.t_s - dt);
+    s.v_mps = (distance_at(s.t_s + dt, length, v, a) - distance_at(t_lo, length, v, a)) /
+              (s.t_s + dt - t_lo);
     s.yaw_rad = ps.yaw_rad;
     s.omega_radps = s.v_mps * ps.curvature_radpm;
-    // The chassis rests on the terrain: height at the centre, slopes across the footprint.
-    const double cy = std::cos(s.yaw_rad), sy = std::sin(s.yaw_rad);
-    const auto h = [&](double fx, double fy) {
-      return world.ground.height(ps.x_m + cy * fx - sy * fy, ps.y_m + sy * fx + cy * fy);
-    };
-    s.pitch_rad = -std::atan2(h(half_base, 0) - h(-half_base, 0), 2 * half_base);
-    s.roll_rad = std::atan2(h(0, half_track) - h(0, -half_track), 2 * half_track);
-    s.p_map_m = {ps.x_m, ps.y_m, world.ground.height(ps.x_m, ps.y_m)};
+    s.p_map_m = {ps.x_m, ps.y_m, 0.0};
+    place_on_terrain(world, s);
     out.push_back(s);
   }
   return Trajectory(std::move(out), c.rate_hz);

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,12 @@ struct DriveConfig {
   double sample_step_m = 0.05;  ///< spacing of the route's samples [m]
   double rate_hz = 100.0;       ///< trajectory sampling rate [Hz]
   double max_duration_s = 0.0;  ///< 0: the whole route; else stop after this long [s]
+  /// "plant": the simulator's tracked-vehicle plant (delay, lag, slip, roughness) steered
+  /// along the route by pure pursuit; "kinematic": exactly on the route.
+  std::string vehicle = "plant";
+  std::string surface = "grass";  ///< plant surface preset (sim::surface_preset)
+  double lookahead_m = 1.0;       ///< pure-pursuit look-ahead of the plant driver [m]
+  uint64_t plant_seed = 3;
 };
 
 /// The planar route as a densely sampled path in the map frame.
@@ -62,8 +69,17 @@ class Trajectory {
   double rate_hz_ = 100.0;
 };
 
-/// Drives the route with the kinematic stand-in.
+/// Drives the route with config.vehicle ("plant" or "kinematic").
 Trajectory drive_route(const World& world, const common::Path& route, const DriveConfig& config);
+/// Exactly along the route with a trapezoidal speed profile.
+Trajectory drive_route_kinematic(const World& world, const common::Path& route,
+                                 const DriveConfig& config);
+/// The simulator's vehicle plant (orchard::sim::VehiclePlant) steered by pure pursuit.
+Trajectory drive_route_plant(const World& world, const common::Path& route,
+                             const DriveConfig& config);
+
+/// Height, roll and pitch of a base standing on the terrain at (x, y) with heading yaw.
+void place_on_terrain(const World& world, TrajectorySample& sample);
 
 /// Rotation of a base with the given Euler angles (ZYX: yaw, pitch, roll).
 Eigen::Matrix3d rotation_rpy(double roll_rad, double pitch_rad, double yaw_rad);

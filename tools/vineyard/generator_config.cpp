@@ -93,6 +93,13 @@ void read_drive(const ConfigReader& r, DriveConfig& d) {
   s.read("accel_mps2", d.accel_mps2, 0.01, 10.0);
   s.read("rate_hz", d.rate_hz, 10.0, 1000.0);
   s.read("max_duration_s", d.max_duration_s, 0.0, 1e6);
+  s.read("vehicle", d.vehicle);
+  if (d.vehicle != "plant" && d.vehicle != "kinematic") {
+    s.fail("vehicle", "expected 'plant' or 'kinematic', got '" + d.vehicle + "'");
+  }
+  s.read("surface", d.surface);
+  s.read("lookahead_m", d.lookahead_m, 0.2, 10.0);
+  s.read("plant_seed", d.plant_seed);
 }
 
 void read_rest(const ConfigReader& r, GeneratorConfig& c) {

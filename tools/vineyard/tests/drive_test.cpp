@@ -40,6 +40,7 @@ TEST(Drive, InspectionLoopGoesUpOneLaneAndBackTwoRowsOver) {
 TEST(Drive, TrajectoryMovesAtTheConfiguredSpeedOnTheGround) {
   const World w = build_world(testing::small_world_config());
   DriveConfig c;
+  c.vehicle = "kinematic";
   const common::Path route = make_route(w, c);
   const Trajectory traj = drive_route(w, route, c);
   EXPECT_NEAR(traj.duration_s(), route.length_m() / c.speed_mps + c.speed_mps / c.accel_mps2,
@@ -57,6 +58,28 @@ TEST(Drive, TrajectoryMovesAtTheConfiguredSpeedOnTheGround) {
     EXPECT_LT(std::abs(s.roll_rad), 0.1);
     EXPECT_LT(std::abs(s.pitch_rad), 0.1);
   }
+}
+
+TEST(Drive, ThePlantFollowsTheRouteCloselyAndStopsAtItsEnd) {
+  const World w = build_world(testing::small_world_config());
+  DriveConfig c;
+  ASSERT_EQ(c.vehicle, "plant");
+  const common::Path route = make_route(w, c);
+  const Trajectory traj = drive_route(w, route, c);
+  EXPECT_NEAR(traj.length_m(), route.length_m(), 0.06);
+  EXPECT_LT(traj.duration_s(), route.length_m() / c.speed_mps + 10.0);
+  double max_row = 0.0, max_turn = 0.0;
+  for (const TrajectorySample& s : traj.samples()) {
+    const auto proj = route.project_near(s.p_map_m.head<2>(), s.s_m, 1.0, 1.0);
+    double& m = proj.kind == common::SegmentKind::kHeadlandTurn ? max_turn : max_row;
+    m = std::max(m, std::abs(proj.lateral_error_m));
+    EXPECT_LE(s.v_mps, c.speed_mps * 1.05);
+  }
+  EXPECT_LT(max_row, 0.15);   // slip and roughness move it, the driver brings it back
+  EXPECT_LT(max_turn, 0.4);
+  EXPECT_GT(max_row, 1e-4);   // and it is not the kinematic stand-in
+  const TrajectorySample mid = traj.at(0.5 * traj.duration_s());
+  EXPECT_NEAR(mid.v_mps, c.speed_mps, 0.1);
 }
 
 TEST(Drive, CoverageVisitsEveryLane) {
