@@ -1,0 +1,210 @@
+#include "tools/mission/mission_link.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+#include <orchard/control_request_t.hpp>
+#include <orchard/controller_status_t.hpp>
+#include <orchard/path_t.hpp>
+#include <orchard/plan_request_t.hpp>
+#include <orchard/planner_status_t.hpp>
+#include <orchard/robot_pose_t.hpp>
+#include <orchard/tracking_t.hpp>
+#include <orchard_lcm/channels.hpp>
+#include <stdexcept>
+
+#include "common/clock.hpp"
+
+namespace orchard::mission {
+namespace {
+using Clock = std::chrono::steady_clock;
+
+int64_t utime_now() { return common::WallClock().now_ns() / 1000; }
+}  // namespace
+
+struct MissionLink::Impl {
+  lcm::LCM lcm;
+  std::optional<planner_status_t> planner_status;
+  std::optional<controller_status_t> controller_status;
+  std::optional<tracking_t> tracking;
+  std::optional<path_t> path;
+  std::vector<Eigen::Vector2d> truth;
+
+  explicit Impl(const std::string& url) : lcm(url) {
+    if (!lcm.good()) throw std::runtime_error("cannot open LCM at " + url);
+    lcm.subscribe(channels::kPlannerStatus, &Impl::on_planner, this);
+    lcm.subscribe(channels::kControllerStatus, &Impl::on_controller, this);
+    lcm.subscribe(channels::kTracking, &Impl::on_tracking, this);
+    lcm.subscribe(channels::kPath, &Impl::on_path, this);
+    lcm.subscribe(channels::kSimTruth, &Impl::on_truth, this);
+  }
+  void on_truth(const lcm::ReceiveBuffer*, const std::string&, const robot_pose_t* m) {
+    const Eigen::Vector2d p(m->x_m, m->y_m);
+    if (truth.empty() || (truth.back() - p).norm() >= 0.05) truth.push_back(p);
+  }
+  void on_planner(const lcm::ReceiveBuffer*, const std::string&, const planner_status_t* m) {
+    planner_status = *m;
+  }
+  void on_controller(const lcm::ReceiveBuffer*, const std::string&,
+                     const controller_status_t* m) {
+    controller_status = *m;
+  }
+  void on_tracking(const lcm::ReceiveBuffer*, const std::string&, const tracking_t* m) {
+    tracking = *m;
+  }
+  void on_path(const lcm::ReceiveBuffer*, const std::string&, const path_t* m) { path = *m; }
+
+  // Handles messages until `done()` or the deadline.
+  bool spin_until(Clock::time_point deadline, const std::function<bool()>& done) {
+    while (!done()) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+      if (left.count() <= 0) return false;
+      lcm.handleTimeout(static_cast<int>(std::min<int64_t>(left.count(), 100)));
+    }
+    return true;
+  }
+  void send(int8_t command, int64_t path_id) {
+    control_request_t req{};
+    req.utime = utime_now();
+    req.command = command;
+    req.path_id = path_id;
+    lcm.publish(channels::kControlRequest, &req);
+  }
+};
+
+MissionLink::MissionLink(const std::string& lcm_url) : impl_(std::make_unique<Impl>(lcm_url)) {}
+MissionLink::~MissionLink() = default;
+
+bool MissionLink::wait_planner_ready(std::chrono::seconds timeout) {
+  return impl_->spin_until(Clock::now() + timeout, [&] {
+    return impl_->planner_status && impl_->planner_status->have_map;
+  });
+}
+
+bool MissionLink::wait_controller_ready(std::chrono::seconds timeout) {
+  return impl_->spin_until(Clock::now() + timeout,
+                           [&] { return impl_->controller_status.has_value(); });
+}
+
+PlanOutcome MissionLink::request_plan(const PlanRequestSpec& spec, std::chrono::seconds timeout) {
+  plan_request_t req{};
+  req.request_id = utime_now();
+  req.mode = plan_request_t::MODE_COVERAGE;
+  req.start_x_m = spec.start_x_m;
+  req.start_y_m = spec.start_y_m;
+  req.start_yaw_rad = spec.start_yaw_rad;
+  req.first_lane = spec.first_lane;
+  req.last_lane = spec.last_lane;
+  req.smooth = spec.smooth;
+  req.speed_mps = spec.speed_mps;
+  PlanOutcome out;
+  const auto deadline = Clock::now() + timeout;
+  auto answered = [&] {
+    return impl_->planner_status && impl_->planner_status->request_id == req.request_id;
+  };
+  while (!answered() && Clock::now() < deadline) {
+    req.utime = utime_now();
+    impl_->lcm.publish(channels::kPlanRequest, &req);
+    impl_->spin_until(std::min(deadline, Clock::now() + std::chrono::seconds(1)), answered);
+  }
+  if (!answered()) {
+    out.message = "no PLANNER_STATUS answered the request within " +
+                  std::to_string(timeout.count()) + " s";
+    return out;
+  }
+  const planner_status_t st = *impl_->planner_status;
+  out.success = st.success;
+  out.message = st.message;
+  out.path_id = st.path_id;
+  out.length_m = st.length_m;
+  out.lanes_covered = st.lanes_covered;
+  out.max_abs_curvature_radpm = st.max_abs_curvature_radpm;
+  out.planning_time_s = st.planning_time_s;
+  if (!st.success) return out;
+  if (!impl_->spin_until(deadline, [&] { return impl_->path && impl_->path->path_id == st.path_id; })) {
+    out.success = false;
+    out.message = "planner announced path " + std::to_string(st.path_id) + " but no PATH arrived";
+    return out;
+  }
+  out.samples = static_cast<std::size_t>(impl_->path->num_samples);
+  return out;
+}
+
+DriveOutcome MissionLink::drive(int64_t path_id, std::chrono::seconds timeout,
+                                const std::function<void(const DriveProgress&)>& progress,
+                                const std::function<bool()>& stop) {
+  DriveOutcome out;
+  const auto start = Clock::now();
+  const auto deadline = start + timeout;
+  if (impl_->path) out.last.path_length_m = impl_->path->s_m.empty() ? 0.0 : impl_->path->s_m.back();
+  bool following_seen = false;
+  auto next_report = start;
+  auto next_start = start;
+  while (Clock::now() < deadline) {
+    if (stop && stop()) {
+      out.reason = "stopped by the operator";
+      return out;
+    }
+    // CMD_START until the controller says it is following (a lost datagram must not hang us).
+    if (!following_seen && Clock::now() >= next_start) {
+      impl_->send(control_request_t::CMD_START, path_id);
+      next_start = Clock::now() + std::chrono::seconds(1);
+    }
+    impl_->lcm.handleTimeout(100);
+    if (impl_->tracking) {
+      out.last.s_m = impl_->tracking->s_m;
+      out.last.lateral_error_m = impl_->tracking->lateral_error_m;
+    }
+    out.last.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+    if (impl_->controller_status) {
+      const controller_status_t& st = *impl_->controller_status;
+      out.last.state = st.state;
+      out.last.fault_text = st.fault_text;
+      if (st.state == controller_status_t::STATE_FOLLOWING) following_seen = true;
+      if (following_seen && st.state == controller_status_t::STATE_FINISHED) {
+        out.finished = true;
+        return out;
+      }
+      if (st.state == controller_status_t::STATE_FAULT || st.state == controller_status_t::STATE_ESTOP) {
+        out.reason = std::string(st.state == controller_status_t::STATE_FAULT ? "fault: " : "e-stop: ") +
+                     st.fault_text;
+        return out;
+      }
+    }
+    if (Clock::now() >= next_report) {
+      if (progress) progress(out.last);
+      next_report = Clock::now() + std::chrono::seconds(1);
+    }
+  }
+  out.reason = "timed out after " + std::to_string(timeout.count()) + " s";
+  return out;
+}
+
+void MissionLink::stop_robot() { impl_->send(control_request_t::CMD_STOP, 0); }
+
+LoopTiming MissionLink::loop_timing() const {
+  LoopTiming t;
+  if (!impl_->controller_status) return t;
+  const controller_status_t& s = *impl_->controller_status;
+  t.rate_hz = s.rate_hz;
+  t.cycles = s.cycles;
+  t.overruns = s.overruns;
+  t.jitter_p50_us = s.jitter_p50_us;
+  t.jitter_p99_us = s.jitter_p99_us;
+  t.jitter_max_us = s.jitter_max_us;
+  t.compute_p50_us = s.compute_p50_us;
+  t.compute_p99_us = s.compute_p99_us;
+  t.compute_max_us = s.compute_max_us;
+  return t;
+}
+
+std::vector<Eigen::Vector2d> MissionLink::path_points() const {
+  std::vector<Eigen::Vector2d> out;
+  if (!impl_->path) return out;
+  for (int i = 0; i < impl_->path->num_samples; ++i) {
+    out.emplace_back(impl_->path->x_m[i], impl_->path->y_m[i]);
+  }
+  return out;
+}
+
+const std::vector<Eigen::Vector2d>& MissionLink::truth_points() const { return impl_->truth; }
+
+}  // namespace orchard::mission

@@ -1,0 +1,88 @@
+#pragma once
+/// The mission runner's side of the LCM conversation with the planner and the controller:
+/// request a plan, wait for the path, start the robot, watch it to the end.
+
+#include <Eigen/Core>
+#include <chrono>
+#include <cstdint>
+#include <vector>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace orchard::mission {
+
+struct PlanOutcome {
+  bool success = false;
+  std::string message;      ///< planner's summary or reason
+  int64_t path_id = 0;
+  double length_m = 0.0;
+  int lanes_covered = 0;
+  double max_abs_curvature_radpm = 0.0;
+  double planning_time_s = 0.0;
+  std::size_t samples = 0;  ///< samples in the PATH received
+};
+
+struct PlanRequestSpec {
+  double start_x_m = 0.0, start_y_m = 0.0, start_yaw_rad = 0.0;
+  int first_lane = 0;
+  int last_lane = -1;       ///< -1: all lanes
+  bool smooth = true;
+  double speed_mps = 1.0;
+};
+
+struct DriveProgress {
+  int state = 0;            ///< controller_status_t STATE_*
+  std::string fault_text;
+  double s_m = 0.0;         ///< latest TRACKING arc length
+  double lateral_error_m = 0.0;
+  double path_length_m = 0.0;
+  double elapsed_s = 0.0;
+};
+
+struct LoopTiming {
+  double rate_hz = 0.0;
+  int64_t cycles = 0, overruns = 0;
+  double jitter_p50_us = 0.0, jitter_p99_us = 0.0, jitter_max_us = 0.0;
+  double compute_p50_us = 0.0, compute_p99_us = 0.0, compute_max_us = 0.0;
+};
+
+struct DriveOutcome {
+  bool finished = false;    ///< reached FINISHED
+  std::string reason;       ///< why it ended otherwise
+  DriveProgress last;
+};
+
+class MissionLink {
+ public:
+  explicit MissionLink(const std::string& lcm_url);
+  ~MissionLink();
+
+  /// Waits until the planner reports that it has a map (PLANNER_STATUS.have_map).
+  bool wait_planner_ready(std::chrono::seconds timeout);
+  /// Waits until the controller publishes CONTROLLER_STATUS.
+  bool wait_controller_ready(std::chrono::seconds timeout);
+  /// Sends PLAN_REQUEST (re-sent every second until answered) and waits for the status and
+  /// the PATH with the announced id.
+  PlanOutcome request_plan(const PlanRequestSpec& spec, std::chrono::seconds timeout);
+  /// Sends CMD_START for the path and watches until FINISHED, a fault/e-stop, `stop()`
+  /// returning true, or the timeout. `progress` is called about once a second.
+  DriveOutcome drive(int64_t path_id, std::chrono::seconds timeout,
+                     const std::function<void(const DriveProgress&)>& progress,
+                     const std::function<bool()>& stop);
+  /// Sends CMD_STOP.
+  void stop_robot();
+  /// Loop timing from the latest CONTROLLER_STATUS.
+  LoopTiming loop_timing() const;
+  /// Samples of the latest PATH [m].
+  std::vector<Eigen::Vector2d> path_points() const;
+  /// True positions from SIM_TRUTH, thinned to about one per 5 cm [m].
+  const std::vector<Eigen::Vector2d>& truth_points() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace orchard::mission

@@ -1,0 +1,53 @@
+// orchard-mission: the whole simulated orchard mission in one command. Generates the
+// vineyard, records a mapping drive, maps it, then runs simulator, controller and planner as
+// separate processes over LCM, plans a coverage route on the mapped grid, drives it, records
+// everything with lcm-logger and writes a report (Markdown + PNGs).
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <unistd.h>
+
+#include "tools/mission/mission_steps.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};  // set by SIGINT/SIGTERM; the only global: signal handlers need one
+void on_signal(int) { g_stop.store(true); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  orchard::mission::MissionOptions opt;
+  CLI::App cli{"orchard-mission: the simulated orchard mission end to end (world, mapping, "
+               "planning, tracking, report)"};
+  cli.add_option("--build", opt.build_dir, "build tree with the orchard executables")
+      ->check(CLI::ExistingDirectory);
+  cli.add_option("--source", opt.source_dir, "source tree (for config/)")
+      ->check(CLI::ExistingDirectory);
+  cli.add_option("--out", opt.out_dir, "report folder (default: report)");
+  cli.add_flag("--small", opt.small_world, "a small world (8 rows, 30 m) for quick runs");
+  cli.add_flag("--whole-field", opt.whole_field, "cover every lane instead of --lanes");
+  cli.add_option("--lanes", opt.lanes, "lanes to cover from the first one")->check(CLI::Range(1, 200));
+  cli.add_option("--rate", opt.rate_hz, "controller rate [Hz]")->check(CLI::Range(10.0, 500.0));
+  cli.add_option("--speed", opt.speed_mps, "cruise speed [m/s]")->check(CLI::Range(0.1, 1.5));
+  cli.add_option("--max-scans", opt.max_scans, "limit the mapping drive to this many sweeps (0: all)");
+  cli.add_option("--drive-timeout", opt.drive_timeout_s, "give up driving after this long [s]");
+  cli.add_option("--seed", opt.seed, "simulator seed");
+  CLI11_PARSE(cli, argc, argv);
+
+  if (opt.source_dir.empty()) {
+    opt.source_dir = std::filesystem::absolute(std::filesystem::path(argv[0])).parent_path()
+                         .parent_path().parent_path().string();
+  }
+  if (opt.build_dir.empty()) opt.build_dir = opt.source_dir + "/build";
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGPIPE, SIG_IGN);
+  try {
+    return orchard::mission::run_mission(opt, [] { return g_stop.load(); });
+  } catch (const std::exception& e) {
+    std::cerr << "orchard-mission: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,148 @@
+#include "tools/mission/mission_report.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/grid_map.hpp"
+#include "common/image.hpp"
+#include "common/map_server_io.hpp"
+
+namespace orchard::mission {
+namespace {
+
+const char* state_name(int s) {
+  static const char* names[] = {"IDLE", "FOLLOWING", "PAUSED", "FINISHED", "ESTOP", "FAULT", "STOPPING"};
+  return (s >= 0 && s <= 6) ? names[s] : "?";
+}
+
+// The scalar entries of a JSON summary as Markdown table rows (nested objects flattened).
+void json_rows(const nlohmann::json& j, const std::string& prefix, std::ostringstream& md) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (it->is_object()) {
+      json_rows(*it, key, md);
+    } else if (it->is_number_float()) {
+      md << "| " << key << " | " << std::setprecision(6) << it->get<double>() << " |\n";
+    } else if (it->is_primitive()) {
+      md << "| " << key << " | " << it->dump() << " |\n";
+    }
+  }
+}
+
+void summary_section(const std::string& title, const std::string& path, std::ostringstream& md) {
+  md << "\n## " << title << "\n\n";
+  std::ifstream in(path);
+  if (!in) {
+    md << "(no summary: " << path << " is missing)\n";
+    return;
+  }
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    md << "| figure | value |\n|---|---|\n";
+    json_rows(j, "", md);
+  } catch (const nlohmann::json::exception& e) {
+    md << "(" << path << " is not valid JSON: " << e.what() << ")\n";
+  }
+}
+
+void draw_polyline(common::RgbImage& img, const common::OccupancyGrid& g, int scale,
+                   const std::vector<Eigen::Vector2d>& pts, common::Rgb c, int thickness) {
+  auto px = [&](const Eigen::Vector2d& p) {
+    const double cx = (p.x() - g.origin_x_m) / g.resolution_m * scale;
+    const double cy = (p.y() - g.origin_y_m) / g.resolution_m * scale;
+    return Eigen::Vector2i(static_cast<int>(cx), img.height() - 1 - static_cast<int>(cy));
+  };
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    const Eigen::Vector2i a = px(pts[i - 1]), b = px(pts[i]);
+    img.draw_line(a.x(), a.y(), b.x(), b.y(), c, thickness);
+  }
+}
+
+void render_map(const std::string& grid_yaml, const MissionFacts& f, const std::string& png) {
+  const common::OccupancyGrid g = common::read_map_server(grid_yaml);
+  const int scale = std::max(1, 1200 / std::max(g.width, g.height));
+  common::RgbImage img(g.width * scale, g.height * scale, {160, 160, 160});
+  for (int cy = 0; cy < g.height; ++cy) {
+    for (int cx = 0; cx < g.width; ++cx) {
+      const int8_t v = g.at(cx, cy);
+      const common::Rgb c = v < 0 ? common::Rgb{160, 160, 160}
+                            : v >= 50 ? common::Rgb{30, 30, 30} : common::Rgb{255, 255, 255};
+      const int r0 = img.height() - (cy + 1) * scale;
+      img.fill_rect(cx * scale, r0, cx * scale + scale - 1, r0 + scale - 1, c);
+    }
+  }
+  draw_polyline(img, g, scale, f.planned_m, {40, 90, 230}, std::max(1, scale));
+  draw_polyline(img, g, scale, f.driven_m, {230, 40, 40}, 1);
+  img.draw_text(6, 6, "mapped grid; blue: planned path; red: driven (truth)", {0, 0, 0}, 2);
+  common::write_png(png, img);
+}
+
+}  // namespace
+
+std::string write_report(const std::string& out_dir, const MissionFacts& f) {
+  std::ostringstream md;
+  md << std::fixed;
+  md << "# Orchard mission report\n\n";
+  md << "Simulated mission: vineyard world, mapping drive, SLAM, coverage plan on the mapped "
+        "grid, pure-pursuit tracking on simulated RTK, over LCM (" << f.lcm_url << ").\n"
+     << "Wall time " << std::setprecision(0) << f.wall_s << " s.\n";
+
+  md << "\n## Result\n\n";
+  md << "- Drive: " << (f.drive.finished ? "FINISHED" : "NOT FINISHED (" + f.drive.reason + ")")
+     << ", controller state " << state_name(f.drive.last.state) << ", s = "
+     << std::setprecision(1) << f.drive.last.s_m << " of " << f.drive.last.path_length_m
+     << " m in " << std::setprecision(0) << f.drive.last.elapsed_s << " s\n";
+  md << "- Plan: " << (f.plan.success ? "ok" : "failed") << ", path " << f.plan.path_id << ", "
+     << std::setprecision(1) << f.plan.length_m << " m, " << f.plan.lanes_covered
+     << " lanes, " << f.plan.samples << " samples, max |kappa| " << std::setprecision(3)
+     << f.plan.max_abs_curvature_radpm << " 1/m, planned in " << f.plan.planning_time_s
+     << " s; " << f.plan.message << "\n";
+  md << "- Start pose: (" << std::setprecision(2) << f.start.x_m << ", " << f.start.y_m
+     << ") m, yaw " << f.start.yaw_rad << " rad\n";
+
+  md << "\n## Tracking (the paper's Table 2 layout; truth position vs path)\n\n```\n"
+     << f.eval_text << "```\n\n![tracking](tracking_lateral.png) ![xy](tracking_xy.png)\n";
+
+  md << "\n## Controller loop timing (last CONTROLLER_STATUS)\n\n"
+     << "| rate Hz | cycles | overruns | jitter p50/p99/max us | compute p50/p99/max us |\n"
+     << "|---|---|---|---|---|\n| " << std::setprecision(0) << f.timing.rate_hz << " | "
+     << f.timing.cycles << " | " << f.timing.overruns << " | " << std::setprecision(1)
+     << f.timing.jitter_p50_us << " / " << f.timing.jitter_p99_us << " / "
+     << f.timing.jitter_max_us << " | " << f.timing.compute_p50_us << " / "
+     << f.timing.compute_p99_us << " / " << f.timing.compute_max_us << " |\n";
+
+  summary_section("Mapping (orchard-mapper summary: SLAM trajectory error and grid IoU vs truth)",
+                  f.map_dir + "/summary.json", md);
+  summary_section("World and mapping drive (orchard-vineyard summary)",
+                  f.world_dir + "/summary.json", md);
+
+  const std::string grid_yaml = f.map_dir + "/grid.yaml";
+  md << "\n## Map\n\n";
+  try {
+    render_map(grid_yaml, f, out_dir + "/map.png");
+    md << "![map](map.png)\n";
+  } catch (const std::exception& e) {
+    md << "(no map picture: " << e.what() << ")\n";
+  }
+  md << "\nFiles: world " << f.world_dir << ", map " << f.map_dir << ", LCM log " << f.mission_log
+     << " (open with tools/lcm-spy.sh or orchard-replay).\n";
+
+  const std::string text = md.str();
+  const std::string path = out_dir + "/report.md";
+  {
+    std::ofstream out(path + ".tmp");
+    out << text;
+    if (!out) throw std::runtime_error(path + ": cannot write the report");
+  }
+  std::filesystem::rename(path + ".tmp", path);
+  return text;
+}
+
+}  // namespace orchard::mission

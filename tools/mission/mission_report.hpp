@@ -1,0 +1,34 @@
+#pragma once
+/// The mission report: Markdown with the figures of every stage, and a map picture with the
+/// planned and the driven paths.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "tools/mission/mission_link.hpp"
+
+namespace orchard::mission {
+
+struct StartPose {
+  double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
+};
+
+struct MissionFacts {
+  std::string lcm_url;
+  StartPose start;
+  PlanOutcome plan;
+  DriveOutcome drive;
+  LoopTiming timing;                         ///< last CONTROLLER_STATUS
+  std::vector<Eigen::Vector2d> planned_m;    ///< PATH samples
+  std::vector<Eigen::Vector2d> driven_m;     ///< SIM_TRUTH positions
+  std::string eval_text;                     ///< orchard-eval's Table 2 output
+  std::string world_dir, map_dir, mission_log;
+  double wall_s = 0.0;
+};
+
+/// Writes OUT/report.md and OUT/map.png; returns the Markdown. Throws naming the file on I/O
+/// errors; a missing stage output is reported in the text, not fatal.
+std::string write_report(const std::string& out_dir, const MissionFacts& facts);
+
+}  // namespace orchard::mission

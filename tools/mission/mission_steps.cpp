@@ -1,0 +1,271 @@
+#include "tools/mission/mission_steps.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "common/angles.hpp"
+#include "common/config.hpp"
+#include "tools/mission/mission_link.hpp"
+#include "tools/mission/mission_report.hpp"
+#include "tools/mission/process_group.hpp"
+
+namespace fs = std::filesystem;
+
+namespace orchard::mission {
+namespace {
+
+constexpr int kSteps = 7;
+
+void banner(int step, const std::string& what) {
+  std::cout << "\n[" << step << "/" << kSteps << "] " << what << std::endl;
+}
+
+std::string last_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  // Progress bars redraw with '\r': keep the newest frame.
+  const auto cr = last.rfind('\r');
+  return cr == std::string::npos ? last : last.substr(cr + 1);
+}
+
+std::string tail(const std::string& path, int lines) {
+  std::ifstream in(path);
+  std::vector<std::string> all;
+  for (std::string l; std::getline(in, l);) all.push_back(l);
+  std::ostringstream os;
+  for (std::size_t i = all.size() > static_cast<std::size_t>(lines) ? all.size() - lines : 0;
+       i < all.size(); ++i) {
+    os << "    " << all[i] << "\n";
+  }
+  return os.str();
+}
+
+struct Context {
+  const MissionOptions& opt;
+  const std::function<bool()>& stop;
+  ProcessGroup group;
+  std::string work, logs, report;
+  std::string lcm_url;
+
+  std::string exe(const std::string& rel) const {
+    const std::string p = opt.build_dir + "/" + rel;
+    if (access(p.c_str(), X_OK) != 0) {
+      throw std::runtime_error(p + " is missing: build the project first (tools/build.sh)");
+    }
+    return p;
+  }
+  std::string config(const std::string& name) const {
+    return opt.source_dir + "/config/" + name;
+  }
+
+  // Runs a batch tool to completion, echoing its newest log line every few seconds.
+  void run_batch(const std::string& name, std::vector<std::string> argv, double timeout_s) {
+    const std::string log = logs + "/" + name + ".log";
+    const pid_t pid = group.start({name, std::move(argv), log});
+    const auto start = std::chrono::steady_clock::now();
+    std::string shown;
+    while (true) {
+      if (auto e = group.wait(pid, std::chrono::milliseconds(2000))) {
+        if (e->exit_code == 0 && e->signal == 0) return;
+        throw std::runtime_error(name + " failed (" + describe(*e) + "); last lines of " + log +
+                                 ":\n" + tail(log, 15));
+      }
+      if (stop()) {
+        group.stop(pid);
+        throw std::runtime_error("interrupted during " + name);
+      }
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (t > timeout_s) {
+        group.stop(pid);
+        throw std::runtime_error(name + " did not finish within " + std::to_string(timeout_s) + " s");
+      }
+      const std::string line = last_line(log);
+      if (!line.empty() && line != shown) {
+        std::cout << "    " << name << ": " << line.substr(0, 150) << std::endl;
+        shown = line;
+      }
+    }
+  }
+
+  pid_t start_service(const std::string& name, std::vector<std::string> argv) {
+    const std::string log = logs + "/" + name + ".log";
+    const pid_t pid = group.start({name, std::move(argv), log});
+    std::cout << "    started " << name << " (pid " << pid << ", log " << log << ")" << std::endl;
+    return pid;
+  }
+
+  void check_alive(pid_t pid) {
+    const ChildExit e = group.poll(pid);
+    if (e.exited) {
+      const std::string log = logs + "/" + group.name_of(pid) + ".log";
+      throw std::runtime_error(group.name_of(pid) + " ended early (" + describe(e) +
+                               "); last lines of " + log + ":\n" + tail(log, 15));
+    }
+  }
+};
+
+std::string wait_for_file_text(const std::string& path, double timeout_s,
+                               const std::function<bool()>& stop) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < end && !stop()) {
+    std::ifstream in(path);
+    std::string text;
+    if (in && std::getline(in, text) && !text.empty()) return text;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  throw std::runtime_error("timed out waiting for " + path);
+}
+
+// The start pose: in the headland before the first lane, facing along the rows.
+StartPose start_pose_from_field(const std::string& field_yaml) {
+  const auto cfg = common::ConfigReader::from_file(field_yaml);
+  const auto rows = cfg.children("rows");
+  if (rows.size() < 2) throw std::runtime_error(field_yaml + ": fewer than two rows");
+  double spacing = 3.0, headland = 6.0;
+  cfg.read("row_spacing_m", spacing);
+  cfg.read("headland_m", headland);
+  const auto first = rows.front().children("points");
+  if (first.size() < 2) throw std::runtime_error(field_yaml + ": row 0 has fewer than 2 points");
+  const Eigen::Vector2d a(first.front().require<double>("x"), first.front().require<double>("y"));
+  const Eigen::Vector2d b(first.back().require<double>("x"), first.back().require<double>("y"));
+  const Eigen::Vector2d dir = (b - a).normalized();
+  const Eigen::Vector2d left(-dir.y(), dir.x());
+  // Lanes lie between rows; the first inner lane is half a spacing towards row 1.
+  const auto second = rows[1].children("points");
+  const Eigen::Vector2d a1(second.front().require<double>("x"), second.front().require<double>("y"));
+  const double side = (a1 - a).dot(left) >= 0.0 ? 1.0 : -1.0;
+  const Eigen::Vector2d p = a + side * 0.5 * spacing * left - 0.5 * headland * dir;
+  return {p.x(), p.y(), std::atan2(dir.y(), dir.x())};
+}
+
+}  // namespace
+
+int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
+  Context ctx{opt, stop, {}, "", "", "", ""};
+  ctx.report = fs::absolute(opt.out_dir).string();
+  ctx.work = ctx.report + "/work";
+  ctx.logs = ctx.work + "/logs";
+  fs::create_directories(ctx.logs);
+  const int port = 7700 + static_cast<int>(getpid() % 200);
+  ctx.lcm_url = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
+  const auto t0 = std::chrono::steady_clock::now();
+  MissionFacts facts;
+  facts.lcm_url = ctx.lcm_url;
+
+  banner(1, "vineyard world and a mapping drive (simulated OS1-64 + RTK)");
+  const std::string world = ctx.work + "/world";
+  std::vector<std::string> vy{ctx.exe("tools/vineyard/orchard-vineyard"), "-o", world, "--force",
+                              "--no-kitti", "--config", ctx.config("vineyard.yaml")};
+  if (opt.small_world) vy.push_back("--small");
+  if (opt.max_scans > 0) vy.insert(vy.end(), {"--max-scans", std::to_string(opt.max_scans)});
+  ctx.run_batch("orchard-vineyard", vy, 900);
+
+  banner(2, "orchard-mapper: SLAM on the drive, 3D map and 2D grid");
+  const std::string map = ctx.work + "/map";
+  ctx.run_batch("orchard-mapper",
+                {ctx.exe("mapping/app/orchard-mapper"), "--config", ctx.config("mapper.yaml"),
+                 "map", "--lcm-log", world + "/drive.lcmlog", "--out", map, "--truth-grid",
+                 world + "/grid/truth_grid.yaml", "--quiet"},
+                900);
+
+  banner(3, "starting orchard-sim, orchard-controller, orchard-planner and lcm-logger");
+  const StartPose start = start_pose_from_field(world + "/field.yaml");
+  facts.start = start;
+  const std::string can = "unix:" + ctx.work + "/can.sock";
+  const std::string pty_file = ctx.work + "/gnss_pty";
+  fs::remove(pty_file);
+  fs::remove(ctx.work + "/can.sock");
+  const std::string mission_log = ctx.work + "/mission.lcmlog";
+  ctx.start_service("lcm-logger", {"/usr/bin/lcm-logger", "-f", "--lcm-url=" + ctx.lcm_url, mission_log});
+  const pid_t sim = ctx.start_service(
+      "orchard-sim", {ctx.exe("tools/sim/orchard-sim"), "--config", ctx.config("sim.yaml"), "--can",
+                      can, "--pty-link", pty_file, "--lcm-url", ctx.lcm_url, "--start-x",
+                      std::to_string(start.x_m), "--start-y", std::to_string(start.y_m),
+                      "--start-yaw-deg", std::to_string(common::rad_to_deg(start.yaw_rad)),
+                      "--seed", std::to_string(opt.seed)});
+  const std::string pty = wait_for_file_text(pty_file, 20, stop);
+  const pid_t controller = ctx.start_service(
+      "orchard-controller",
+      {ctx.exe("firmware_host/app/orchard-controller"), "--config", ctx.config("controller.yaml"),
+       "--lcm-url", ctx.lcm_url, "--gnss-device", pty, "--can", can, "--rate",
+       std::to_string(opt.rate_hz)});
+  const pid_t planner = ctx.start_service(
+      "orchard-planner", {ctx.exe("planner/app/orchard-planner"), "serve", "--config",
+                          ctx.config("planner.yaml"), "--map", map + "/grid.yaml", "--field",
+                          world + "/field.yaml", "--lcm-url", ctx.lcm_url});
+  MissionLink link(ctx.lcm_url);
+  if (!link.wait_controller_ready(std::chrono::seconds(20))) ctx.check_alive(controller);
+  if (!link.wait_planner_ready(std::chrono::seconds(30))) {
+    ctx.check_alive(planner);
+    throw std::runtime_error("orchard-planner did not report a map within 30 s");
+  }
+  ctx.check_alive(sim);
+
+  banner(4, "planning the coverage route on the mapped grid");
+  PlanRequestSpec req;
+  req.start_x_m = start.x_m;
+  req.start_y_m = start.y_m;
+  req.start_yaw_rad = start.yaw_rad;
+  req.first_lane = 0;
+  req.last_lane = opt.whole_field ? -1 : opt.lanes - 1;
+  req.speed_mps = opt.speed_mps;
+  facts.plan = link.request_plan(req, std::chrono::seconds(60));
+  if (!facts.plan.success) throw std::runtime_error("planning failed: " + facts.plan.message);
+  std::cout << "    path " << facts.plan.path_id << ": " << std::fixed << std::setprecision(1)
+            << facts.plan.length_m << " m, " << facts.plan.lanes_covered << " lanes, "
+            << facts.plan.samples << " samples, planned in " << std::setprecision(3)
+            << facts.plan.planning_time_s << " s" << std::endl;
+
+  banner(5, "driving the route (pure pursuit on simulated RTK, AgileX chassis over unix CAN)");
+  facts.drive = link.drive(
+      facts.plan.path_id, std::chrono::seconds(static_cast<int>(opt.drive_timeout_s)),
+      [&](const DriveProgress& p) {
+        ctx.check_alive(sim);
+        ctx.check_alive(controller);
+        const double pct = p.path_length_m > 0 ? 100.0 * p.s_m / p.path_length_m : 0.0;
+        std::cout << "\r    s = " << std::fixed << std::setprecision(1) << p.s_m << " / "
+                  << p.path_length_m << " m (" << std::setprecision(0) << pct
+                  << "%), lateral error " << std::setprecision(3) << p.lateral_error_m
+                  << " m, t = " << std::setprecision(0) << p.elapsed_s << " s   " << std::flush;
+      },
+      stop);
+  std::cout << std::endl;
+  if (!facts.drive.finished) link.stop_robot();
+  facts.timing = link.loop_timing();
+  facts.planned_m = link.path_points();
+  facts.driven_m = link.truth_points();
+
+  banner(6, "stopping the processes");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the logger catch up
+  for (pid_t pid : {planner, controller, sim}) {
+    std::cout << "    " << ctx.group.name_of(pid) << ": " << describe(ctx.group.stop(pid)) << std::endl;
+  }
+  ctx.group.stop_all();
+
+  banner(7, "evaluation and report");
+  ctx.run_batch("orchard-eval", {ctx.exe("tools/eval/orchard-eval"), mission_log, "--style",
+                                 "smooth", "--label", "mission", "--plots", ctx.report + "/tracking"},
+                300);
+  facts.eval_text = tail(ctx.logs + "/orchard-eval.log", 40);
+  facts.world_dir = world;
+  facts.map_dir = map;
+  facts.mission_log = mission_log;
+  facts.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string md = write_report(ctx.report, facts);
+  std::cout << md << "\nreport written to " << ctx.report << "/report.md" << std::endl;
+  return facts.drive.finished ? 0 : 3;
+}
+
+}  // namespace orchard::mission

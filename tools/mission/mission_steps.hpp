@@ -1,0 +1,27 @@
+#pragma once
+/// The steps of the simulated orchard mission, each running one of the project's executables.
+
+#include <functional>
+#include <string>
+
+namespace orchard::mission {
+
+struct MissionOptions {
+  std::string build_dir;          ///< build tree with the executables
+  std::string source_dir;         ///< source tree (config/)
+  std::string out_dir = "report"; ///< report folder; work files go to OUT/work
+  bool small_world = false;       ///< the vineyard tool's --small world
+  bool whole_field = false;       ///< cover every lane
+  int lanes = 4;                  ///< lanes to cover otherwise
+  double rate_hz = 50.0;          ///< controller rate [Hz]
+  double speed_mps = 1.0;         ///< cruise speed [m/s]
+  int max_scans = 0;              ///< limit the mapping drive (0 = whole drive)
+  double drive_timeout_s = 900.0; ///< give up driving after this long [s]
+  int seed = 1;                   ///< simulator seed
+};
+
+/// Runs the mission; returns the process exit code (0 = mission completed and report written).
+/// `stop_requested` is polled throughout (Ctrl-C): every child process is stopped cleanly.
+int run_mission(const MissionOptions& options, const std::function<bool()>& stop_requested);
+
+}  // namespace orchard::mission
