@@ -4,10 +4,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/install-deps.sh"
-"$root/tools/build.sh" >/dev/null
+echo "run-mission: building (first build takes several minutes on 2 cores)"
+"$root/tools/build.sh"
 build=${ORCHARD_BUILD_DIR:-$root/build}
-if [ -x "$build/tools/mission/orchard-mission" ]; then
-  exec "$build/tools/mission/orchard-mission" --source "$root" --build "$build" "$@"
-fi
-echo "run-mission: the mission runner is not built yet; showing the LCM message set instead" >&2
-exec "$build/lcm_types/tests/orchard_lcm_publish_samples" "memq://" 1
+exec "$build/tools/mission/orchard-mission" --source "$root" --build "$build" "$@"
