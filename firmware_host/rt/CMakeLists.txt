@@ -9,3 +9,10 @@ orchard_add_gtest(firmware_handoff_test SOURCES tests/handoff_test.cpp LIBS orch
 orchard_add_gtest(firmware_control_loop_test
   SOURCES tests/control_loop_test.cpp LIBS orchard::firmware_rt)
 orchard_add_gtest(firmware_no_alloc_test SOURCES tests/no_alloc_test.cpp LIBS orchard::firmware_rt)
+
+orchard_add_benchmark(firmware_cycle_bench SOURCES bench/cycle_bench.cpp LIBS orchard::firmware_rt)
+if(ORCHARD_BUILD_BENCHMARKS)
+  add_executable(firmware_jitter_bench bench/jitter_bench.cpp)
+  orchard_target_options(firmware_jitter_bench)
+  target_link_libraries(firmware_jitter_bench PRIVATE orchard::firmware_rt CLI11::CLI11)
+endif()
