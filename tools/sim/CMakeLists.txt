@@ -29,3 +29,17 @@ install(TARGETS orchard-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 orchard_add_gtest(orchard_sim_io_test
   SOURCES tests/sim_world_test.cpp tests/sim_io_test.cpp tests/sim_config_test.cpp
   LIBS orchard::sim_io orchard::agilex_protocol orchard::firmware_drivers)
+
+# The controller core in-process against the simulated robot (experiment, re-simulation).
+add_library(orchard_sim_closed_loop closed_loop.cpp)
+add_library(orchard::sim_closed_loop ALIAS orchard_sim_closed_loop)
+orchard_target_options(orchard_sim_closed_loop)
+target_link_libraries(orchard_sim_closed_loop
+  PUBLIC orchard::sim_io orchard::firmware_core orchard::eval
+  PRIVATE orchard::firmware_drivers)
+
+add_executable(orchard-sim-experiment experiment_main.cpp)
+orchard_target_options(orchard-sim-experiment)
+target_link_libraries(orchard-sim-experiment PRIVATE orchard::sim_closed_loop orchard::eval_io
+  CLI11::CLI11 spdlog::spdlog)
+install(TARGETS orchard-sim-experiment RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

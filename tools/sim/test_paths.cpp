@@ -72,6 +72,24 @@ void push(std::vector<PathSample>& out, double x, double y, double yaw, double k
   out.push_back(p);
 }
 
+// v <= sqrt(a_lat / |kappa|), then forward and backward passes with the acceleration limit.
+void apply_speed_profile(std::vector<PathSample>& s, double a_lat, double accel) {
+  if (a_lat <= 0.0 || s.size() < 2) return;
+  for (PathSample& p : s) {
+    if (std::abs(p.curvature_radpm) > 1e-9) {
+      p.speed_mps = std::min(p.speed_mps, std::sqrt(a_lat / std::abs(p.curvature_radpm)));
+    }
+  }
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const double ds = s[i].s_m - s[i - 1].s_m;
+    s[i].speed_mps = std::min(s[i].speed_mps, std::sqrt(s[i - 1].speed_mps * s[i - 1].speed_mps + 2 * accel * ds));
+  }
+  for (std::size_t i = s.size() - 1; i-- > 0;) {
+    const double ds = s[i + 1].s_m - s[i].s_m;
+    s[i].speed_mps = std::min(s[i].speed_mps, std::sqrt(s[i + 1].speed_mps * s[i + 1].speed_mps + 2 * accel * ds));
+  }
+}
+
 }  // namespace
 
 common::Path make_comb_path(const TwoRowConfig& c) {
@@ -133,6 +151,7 @@ common::Path make_smooth_path(const TwoRowConfig& c) {
     push(out, x0 + c.row_length_m * (1.0 - static_cast<double>(i) / n_row), row2_y, common::kPi,
          0.0, c.speed_mps, SegmentKind::kRow);
   }
+  apply_speed_profile(out, c.turn_lateral_accel_mps2, c.profile_accel_mps2);
   return common::Path(std::move(out));
 }
 

@@ -18,6 +18,10 @@ struct TwoRowConfig {
   /// Smooth path: fraction of the turn's length spent in the two curvature ramps (0, 1];
   /// 1 = no constant-curvature arc.
   double smooth_ramp_fraction = 0.6;
+  /// Smooth path speed profile: v <= sqrt(a_lat / |kappa|) in the turn, reached and left with
+  /// at most `profile_accel_mps2` (as a planner's speed profile would); <= 0: constant speed.
+  double turn_lateral_accel_mps2 = 0.0;
+  double profile_accel_mps2 = 0.3;
   double start_x_m = 0.0;       ///< start of the first row (heading east) [m]
   double start_y_m = 0.0;
 };
