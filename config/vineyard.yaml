@@ -85,5 +85,6 @@ grid:
 output:
   kitti: true
   lcm_log: true
+  lcm_organised: false        # true: every pixel (no return = 0,0,0); false: returns only
   truth_rate_hz: 50.0
   start_utime: 1783000000000000

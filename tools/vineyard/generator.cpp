@@ -56,6 +56,7 @@ struct Sinks {
   const std::vector<GnssFix>& fixes;
   double truth_dt_s;
   std::string sensor_name;
+  bool organised;
   std::unique_ptr<KittiWriter> kitti;
   std::unique_ptr<LcmLogWriter> log;
   std::size_t next_fix = 0;
@@ -79,7 +80,7 @@ struct Sinks {
         log->write_truth(traj.at(static_cast<double>(next_truth++) * truth_dt_s));
       }
     }
-    log->write_scan(scan, sensor_name);
+    log->write_scan(scan, sensor_name, organised);
   }
 };
 
@@ -122,7 +123,7 @@ GenerateSummary generate(const GeneratorConfig& c, const GenerateOptions& o,
   if (o.max_scans > 0) total = std::min(total, o.max_scans);
   if (!o.sweeps) total = 0;
   Sinks sinks{traj, fixes, 1.0 / c.output.truth_rate_hz, "os1-" + std::to_string(lidar.rows()),
-              nullptr, nullptr};
+              c.output.lcm_organised, nullptr, nullptr};
   if (c.output.kitti && total > 0) {
     sinks.kitti = std::make_unique<KittiWriter>((tmp / "kitti").string());
   }

@@ -120,6 +120,7 @@ void read_rest(const ConfigReader& r, GeneratorConfig& c) {
   const ConfigReader o = r.section("output");
   o.read("kitti", c.output.kitti);
   o.read("lcm_log", c.output.lcm_log);
+  o.read("lcm_organised", c.output.lcm_organised);
   o.read("truth_rate_hz", c.output.truth_rate_hz, 1.0, 1000.0);
   o.read("start_utime", c.output.start_utime);
 }

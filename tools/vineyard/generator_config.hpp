@@ -18,6 +18,7 @@ namespace orchard::vineyard {
 struct OutputConfig {
   bool kitti = true;               ///< KITTI-style sequence folder
   bool lcm_log = true;             ///< LCM event log
+  bool lcm_organised = false;      ///< LIDAR_POINTS with every pixel (true) or returns only
   double truth_rate_hz = 50.0;     ///< SIM_TRUTH rate [Hz]
   int64_t start_utime = 1'783'000'000'000'000;  ///< time of t = 0 (UTC, microseconds)
 };

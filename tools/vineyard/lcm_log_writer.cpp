@@ -45,26 +45,25 @@ static void encode(const Msg& msg, std::vector<uint8_t>& buf) {
   msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
 }
 
-void LcmLogWriter::write_scan(const Scan& scan, const std::string& sensor_name) {
+void LcmLogWriter::write_scan(const Scan& scan, const std::string& sensor_name, bool organised) {
   orchard::point_cloud_t m;
   m.utime = utime(scan.t_start_s);
   m.scan_id = scan.index;
   m.sensor = sensor_name;
   m.rows = scan.rows;
-  m.cols = scan.cols;
-  m.num_points = static_cast<int32_t>(scan.size());
-  const std::size_t n = scan.size();
-  m.x.resize(n);
-  m.y.resize(n);
-  m.z.resize(n);
-  m.intensity = scan.intensity;
-  m.ring.resize(n);
-  m.time_offset_s = scan.time_s;
-  for (std::size_t i = 0; i < n; ++i) {
-    m.x[i] = scan.xyz[3 * i];
-    m.y[i] = scan.xyz[3 * i + 1];
-    m.z[i] = scan.xyz[3 * i + 2];
-    m.ring[i] = static_cast<int16_t>(i / static_cast<std::size_t>(scan.cols));
+  m.cols = organised ? scan.cols : 0;
+  const std::size_t n = organised ? scan.size() : scan.returns();
+  m.num_points = static_cast<int32_t>(n);
+  for (auto* v : {&m.x, &m.y, &m.z, &m.intensity, &m.time_offset_s}) v->reserve(n);
+  m.ring.reserve(n);
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (!organised && scan.range_m[i] <= 0.0f) continue;
+    m.x.push_back(scan.xyz[3 * i]);
+    m.y.push_back(scan.xyz[3 * i + 1]);
+    m.z.push_back(scan.xyz[3 * i + 2]);
+    m.intensity.push_back(scan.intensity[i]);
+    m.time_offset_s.push_back(scan.time_s[i]);
+    m.ring.push_back(static_cast<int16_t>(i / static_cast<std::size_t>(scan.cols)));
   }
   m.pose_valid = true;
   const Eigen::Vector3d t = scan.T_map_sensor_start.translation();

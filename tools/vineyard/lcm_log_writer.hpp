@@ -1,6 +1,7 @@
 #pragma once
-/// The drive as an LCM event log for online runs: LIDAR_POINTS (point_cloud_t, organised
-/// rows x cols, destaggered, no-return pixels at (0, 0, 0)), GNSS_FIX (gnss_fix_t) and
+/// The drive as an LCM event log for online runs: LIDAR_POINTS (point_cloud_t: the returning
+/// points with ring and time, cols = 0; or organised rows x cols, destaggered, no-return
+/// pixels at (0, 0, 0)), GNSS_FIX (gnss_fix_t) and
 /// SIM_TRUTH (robot_pose_t), event timestamps equal to the time each message would be
 /// published (a sweep at its end), in time order.
 
@@ -21,7 +22,7 @@ class LcmLogWriter {
   LcmLogWriter(const LcmLogWriter&) = delete;
   LcmLogWriter& operator=(const LcmLogWriter&) = delete;
 
-  void write_scan(const Scan& scan, const std::string& sensor_name);
+  void write_scan(const Scan& scan, const std::string& sensor_name, bool organised);
   void write_gnss(const GnssFix& fix);
   void write_truth(const TrajectorySample& sample);
   int64_t events() const { return events_; }

@@ -85,7 +85,17 @@ TEST_F(GeneratorTest, WritesEveryOutputConsistently) {
     if (ev->channel == "LIDAR_POINTS") {
       orchard::point_cloud_t m;
       ASSERT_GT(m.decode(ev->data, 0, ev->datalen), 0);
-      EXPECT_EQ(m.num_points, 64 * 1024);
+      EXPECT_GT(m.num_points, 20000);
+      EXPECT_LT(m.num_points, 64 * 1024);
+      EXPECT_EQ(m.rows, 64);
+      EXPECT_EQ(m.cols, 0);
+      for (int k = 0; k < m.num_points; k += 97) {
+        EXPECT_GT(std::hypot(m.x[k], m.y[k], m.z[k]), 0.4);
+        EXPECT_GE(m.ring[k], 0);
+        EXPECT_LT(m.ring[k], 64);
+        EXPECT_GE(m.time_offset_s[k], 0.0f);
+        EXPECT_LT(m.time_offset_s[k], 0.1f);
+      }
       EXPECT_TRUE(m.pose_valid);
     }
   }
