@@ -1,0 +1,68 @@
+# orchard-mapper configuration. Every key is optional (the defaults are shown); an unknown key
+# is an error naming this file and its line.
+
+sensor:
+  model: os1-64          # os1-64 | kitti-hdl64e | uniform; an Ouster --meta file overrides it
+  columns: 1024          # range image columns
+  beams: 64              # uniform: beams
+  fov_up_deg: 16.6       # uniform: top beam [deg]
+  fov_down_deg: -16.6    # uniform: bottom beam [deg]
+  min_range_m: 0.5
+  max_range_m: 120.0
+
+slam:
+  T_base_lidar:          # LiDAR on the robot: 1 m above the chassis origin (the paper)
+    xyz_m: [0.0, 0.0, 1.0]
+    rpy_rad: [0.0, 0.0, 0.0]
+  antenna_base_m: [0.0, 0.0, 0.0]   # RTK primary antenna lever arm in base [m]
+  deskew: true
+  enable_loop_closure: true
+  loop:
+    mode: improved       # improved (descriptor cosine + SVD-ICP) | plain (LeGO-LOAM)
+    search_radius_m: 7.0
+    min_time_gap_s: 30.0
+    min_similarity: 0.6
+    max_fitness_m2: 0.3
+    min_inlier_ratio: 0.3
+  mapping:
+    enable_scan_to_map: true
+    local_map_keyframes: 20
+    keyframe_distance_m: 1.0
+    keyframe_angle_rad: 0.1745
+    keyframe_voxel_m: 0.1
+    local_map_voxel_m: 0.3
+  gnss_max_time_offset_s: 0.15
+  gnss_min_quality: 4    # 4 = RTK fixed
+
+use_gnss: true           # RTK position factors from GNSS_FIX (georeferences the map)
+
+grid:
+  resolution_m: 0.1
+  obstacle_min_height_m: 0.2   # obstacle band above the local ground [m]
+  obstacle_max_height_m: 1.8
+  ground_cell_m: 1.0
+  ground_search_radius_m: 2.0
+  ground_max_slope: 0.2
+  sensor_height_m: 1.0         # fallback ground below the sensor [m]
+  max_ray_range_m: 30.0
+  min_ray_range_m: 0.3
+  ray_bins: 1440
+  occupied_threshold: 0.65
+  free_threshold: 0.35
+  margin_m: 2.0
+
+output:
+  map_voxel_m: 0.1       # global map PCD voxel filter [m]
+
+input:
+  ouster:
+    lidar_port: 7502     # 0: any UDP port
+    min_column_fraction: 0.5   # frames with fewer columns are skipped (reported)
+  kitti:
+    frame_period_s: 0.1  # when there is no times.txt
+
+online:
+  lcm_url: "udpm://239.255.76.67:7667?ttl=0"
+  grid_period_s: 5.0
+  status_period_s: 1.0
+  max_queue: 4

@@ -1,0 +1,117 @@
+// orchard-mapper: LiDAR SLAM to the orchard's 3D map and 2D navigation grid.
+//   orchard-mapper map (--kitti DIR | --pcap F --meta J | --lcm-log F | --pcd DIR) --out DIR
+//   orchard-mapper online [--out DIR]
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <unistd.h>
+
+#include "common/logging.hpp"
+#include "mapping/app/mapper_config.hpp"
+#include "mapping/app/offline.hpp"
+#include "mapping/app/online.hpp"
+#include "mapping/io/kitti_source.hpp"
+#include "mapping/io/lcm_log_source.hpp"
+#include "mapping/io/ouster_pcap_source.hpp"
+#include "mapping/io/pcd_io.hpp"
+
+namespace {
+
+using namespace orchard::mapping;
+
+std::atomic<bool> g_stop{false};  // set by the signal handler only
+void on_signal(int) { g_stop.store(true); }
+
+struct Inputs {
+  std::string kitti, pcap, meta, lcm_log, pcd;
+};
+
+std::unique_ptr<io::ScanSource> open_source(const Inputs& in, app::MapperConfig& cfg) {
+  if (!in.kitti.empty()) return std::make_unique<io::KittiSource>(in.kitti, cfg.kitti);
+  if (!in.pcd.empty()) return std::make_unique<io::PcdSource>(in.pcd);
+  if (!in.lcm_log.empty()) return std::make_unique<io::LcmLogSource>(in.lcm_log);
+  const auto meta = orchard::common::read_ouster_metadata(in.meta);
+  cfg.slam.sensor = app::make_sensor_model(cfg.sensor, meta.beam_altitude_deg);
+  cfg.slam.sensor.columns = meta.columns_per_frame;
+  return std::make_unique<io::OusterPcapSource>(in.pcap, meta, cfg.ouster);
+}
+
+void print_summary(const nlohmann::json& s) {
+  std::printf("frames %ld (skipped %ld), keyframes %d, loops %d accepted / %d rejected\n",
+              s["frames"].get<long>(), s["frames_skipped"].get<long>(), s["keyframes"].get<int>(),
+              s["loops"]["accepted"].get<int>(), s["loops"]["rejected"].get<int>());
+  std::printf("frame time p50 %.1f ms, p99 %.1f ms; graph error %.4g -> %.4g\n",
+              s["frame_time_ms"]["p50"].get<double>(), s["frame_time_ms"]["p99"].get<double>(),
+              s["graph"]["initial_error"].get<double>(), s["graph"]["final_error"].get<double>());
+  if (s["grid"].contains("truth")) {
+    std::printf("grid obstacle IoU %.3f (within one cell %.3f)\n",
+                s["grid"]["truth"]["obstacle_iou"].get<double>(),
+                s["grid"]["truth"]["obstacle_iou_tol1"].get<double>());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"orchard-mapper: LiDAR SLAM to the orchard's 3D map and 2D navigation grid"};
+  cli.require_subcommand(1);
+  std::string config_path, log_level = "info";
+  cli.add_option("-c,--config", config_path, "mapper YAML (default: built-in defaults)")
+      ->check(CLI::ExistingFile);
+  cli.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
+
+  CLI::App* map = cli.add_subcommand("map", "map a recording (batch)");
+  Inputs in;
+  app::OfflineOptions off;
+  bool quiet = false;
+  auto* g = map->add_option_group("input", "one input");
+  g->add_option("--kitti", in.kitti, "KITTI folder (velodyne/*.bin, times.txt, poses.txt)");
+  auto* pcap = g->add_option("--pcap", in.pcap, "Ouster pcap capture (needs --meta)");
+  g->add_option("--lcm-log", in.lcm_log, "LCM log with LIDAR_POINTS (and GNSS_FIX)");
+  g->add_option("--pcd", in.pcd, "folder of PCD frames");
+  g->require_option(1);
+  map->add_option("--meta", in.meta, "Ouster metadata JSON")->check(CLI::ExistingFile);
+  pcap->needs(map->get_option("--meta"));
+  map->add_option("--out", off.out_dir, "output folder")->required();
+  map->add_option("--truth-grid", off.truth_grid_yaml, "true grid (map_server YAML) for IoU")
+      ->check(CLI::ExistingFile);
+  map->add_option("--max-frames", off.max_frames, "stop after N frames");
+  map->add_flag("-q,--quiet", quiet, "no progress bar");
+
+  CLI::App* online = cli.add_subcommand("online", "map live from LCM (LIDAR_POINTS, GNSS_FIX)");
+  app::OnlineOptions on;
+  std::string url;
+  online->add_option("--lcm-url", url, "LCM URL (default from config)");
+  online->add_option("--out", on.out_dir, "write the final map, trajectory and grid here");
+  online->add_option("--max-frames", on.max_frames, "stop after N frames");
+  online->add_option("--duration", on.duration_s, "stop after this many seconds");
+  CLI11_PARSE(cli, argc, argv);
+
+  try {
+    orchard::common::setup_logging("orchard-mapper", log_level);
+    app::MapperConfig cfg =
+        config_path.empty() ? app::default_mapper_config() : app::load_mapper_config(config_path);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    if (map->parsed()) {
+      off.progress = !quiet && isatty(STDERR_FILENO);
+      auto source = open_source(in, cfg);
+      spdlog::info("mapping {} into {}", source->describe(), off.out_dir);
+      print_summary(app::run_offline(*source, cfg, off));
+      return 0;
+    }
+    if (!url.empty()) cfg.online.lcm_url = url;
+    const app::OnlineResult r = app::run_online(cfg, on, g_stop);
+    spdlog::info("online: {} frames, {} dropped, {} bad, {} poses, {} grids", r.frames,
+                 r.frames_dropped, r.frames_bad, r.poses_published, r.grids_published);
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}

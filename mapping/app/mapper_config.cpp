@@ -1,0 +1,165 @@
+#include "mapping/app/mapper_config.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "common/config.hpp"
+
+namespace orchard::mapping::app {
+namespace {
+
+using common::ConfigReader;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+Eigen::Isometry3d read_pose(const ConfigReader& r, const std::string& key,
+                            const Eigen::Isometry3d& fallback) {
+  std::vector<double> xyz{fallback.translation().x(), fallback.translation().y(),
+                          fallback.translation().z()};
+  const Eigen::Vector3d ypr0 = fallback.linear().eulerAngles(2, 1, 0);
+  std::vector<double> rpy{ypr0.z(), ypr0.y(), ypr0.x()};
+  r.read_list(key + ".xyz_m", xyz);
+  r.read_list(key + ".rpy_rad", rpy);
+  if (xyz.size() != 3) r.fail(key + ".xyz_m", "expected 3 numbers [m]");
+  if (rpy.size() != 3) r.fail(key + ".rpy_rad", "expected 3 numbers [rad]");
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+  T.linear() = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  return T;
+}
+
+void read_sensor(const ConfigReader& r, SensorChoice& s) {
+  r.read("sensor.model", s.model);
+  if (s.model != "os1-64" && s.model != "kitti-hdl64e" && s.model != "uniform") {
+    r.fail("sensor.model", "expected os1-64, kitti-hdl64e or uniform, got '" + s.model + "'");
+  }
+  r.read("sensor.columns", s.columns, 16, 8192);
+  r.read("sensor.beams", s.beams, 2, 256);
+  r.read("sensor.fov_up_deg", s.fov_up_deg, -90.0, 90.0);
+  r.read("sensor.fov_down_deg", s.fov_down_deg, -90.0, 90.0);
+  r.read("sensor.min_range_m", s.min_range_m, 0.0, 1000.0);
+  r.read("sensor.max_range_m", s.max_range_m, 0.1, 1000.0);
+  if (s.fov_down_deg >= s.fov_up_deg) r.fail("sensor.fov_down_deg", "must be below fov_up_deg");
+  if (s.min_range_m >= s.max_range_m) r.fail("sensor.min_range_m", "must be below max_range_m");
+}
+
+void read_slam(const ConfigReader& r, SlamConfig& c) {
+  c.T_base_lidar = read_pose(r, "slam.T_base_lidar", c.T_base_lidar);
+  std::vector<double> arm{c.antenna_base_m.x(), c.antenna_base_m.y(), c.antenna_base_m.z()};
+  r.read_list("slam.antenna_base_m", arm);
+  if (arm.size() != 3) r.fail("slam.antenna_base_m", "expected 3 numbers [m]");
+  c.antenna_base_m = Eigen::Vector3d(arm[0], arm[1], arm[2]);
+  r.read("slam.deskew", c.deskew);
+  r.read("slam.enable_loop_closure", c.enable_loop_closure);
+  std::string mode = c.loop.mode == LoopMode::kPlain ? "plain" : "improved";
+  r.read("slam.loop.mode", mode);
+  if (mode != "plain" && mode != "improved") r.fail("slam.loop.mode", "expected plain or improved");
+  c.loop.mode = mode == "plain" ? LoopMode::kPlain : LoopMode::kImproved;
+  r.read("slam.loop.search_radius_m", c.loop.search_radius_m, 0.1, 1000.0);
+  r.read("slam.loop.min_time_gap_s", c.loop.min_time_gap_s, 0.0, 1e6);
+  r.read("slam.loop.min_similarity", c.loop.min_similarity, -1.0, 1.0);
+  r.read("slam.loop.max_fitness_m2", c.loop.max_fitness_m2, 0.0, 100.0);
+  r.read("slam.loop.min_inlier_ratio", c.loop.min_inlier_ratio, 0.0, 1.0);
+  r.read("slam.mapping.enable_scan_to_map", c.mapping.enable_scan_to_map);
+  r.read("slam.mapping.local_map_keyframes", c.mapping.local_map_keyframes, 1, 1000);
+  r.read("slam.mapping.keyframe_distance_m", c.mapping.keyframe_distance_m, 0.0, 100.0);
+  r.read("slam.mapping.keyframe_angle_rad", c.mapping.keyframe_angle_rad, 0.0, 3.2);
+  r.read("slam.mapping.keyframe_voxel_m", c.mapping.keyframe_voxel_m, 0.0, 10.0);
+  r.read("slam.mapping.local_map_voxel_m", c.mapping.local_map_voxel_m, 0.0, 10.0);
+  r.read("slam.segmentation.min_cluster_points", c.segmentation.min_cluster_points, 1, 100000);
+  r.read("slam.segmentation.sensor_mount_angle_rad", c.segmentation.sensor_mount_angle_rad,
+         -1.6, 1.6);
+  r.read("slam.features.edge_threshold", c.features.edge_threshold, 0.0, 10.0);
+  r.read("slam.features.planar_threshold", c.features.planar_threshold, 0.0, 10.0);
+  r.read("slam.graph.odom_sigma_translation_m", c.graph.odom_sigma_translation_m, 1e-6, 100.0);
+  r.read("slam.graph.odom_sigma_rotation_rad", c.graph.odom_sigma_rotation_rad, 1e-7, 10.0);
+  r.read("slam.gnss_max_time_offset_s", c.gnss_max_time_offset_s, 0.0, 10.0);
+  r.read("slam.gnss_min_quality", c.gnss_min_quality, 0, 9);
+}
+
+void read_grid(const ConfigReader& r, grid::GridConfig& g) {
+  r.read("grid.resolution_m", g.resolution_m, 0.01, 10.0);
+  r.read("grid.obstacle_min_height_m", g.obstacle_min_height_m, -10.0, 10.0);
+  r.read("grid.obstacle_max_height_m", g.obstacle_max_height_m, -10.0, 50.0);
+  r.read("grid.ground_cell_m", g.ground_cell_m, 0.05, 50.0);
+  r.read("grid.ground_search_radius_m", g.ground_search_radius_m, 0.0, 50.0);
+  r.read("grid.ground_max_slope", g.ground_max_slope, 0.0, 5.0);
+  r.read("grid.sensor_height_m", g.sensor_height_m, -10.0, 10.0);
+  r.read("grid.max_ray_range_m", g.max_ray_range_m, 0.5, 500.0);
+  r.read("grid.min_ray_range_m", g.min_ray_range_m, 0.0, 50.0);
+  r.read("grid.ray_bins", g.ray_bins, 8, 100000);
+  r.read("grid.occupied_threshold", g.occupied_threshold, 0.0, 1.0);
+  r.read("grid.free_threshold", g.free_threshold, 0.0, 1.0);
+  r.read("grid.margin_m", g.margin_m, 0.0, 100.0);
+  try {
+    g.validate();
+  } catch (const std::invalid_argument& e) {
+    r.fail("grid", e.what());
+  }
+}
+
+}  // namespace
+
+SensorModel make_sensor_model(const SensorChoice& c, const std::vector<double>& meta_alt_deg) {
+  SensorModel m;
+  if (!meta_alt_deg.empty()) {
+    m.columns = c.columns;
+    for (double a : meta_alt_deg) m.beam_altitudes_rad.push_back(a * kDeg);
+  } else if (c.model == "kitti-hdl64e") {
+    m = SensorModel::kitti_hdl64e();
+  } else if (c.model == "uniform") {
+    m = SensorModel::uniform(c.beams, c.fov_up_deg * kDeg, c.fov_down_deg * kDeg, c.columns);
+  } else {
+    m = SensorModel::os1_64(c.columns);
+  }
+  if (c.model != "kitti-hdl64e" || !meta_alt_deg.empty()) {
+    m.min_range_m = c.min_range_m;
+    m.max_range_m = c.max_range_m;
+  }
+  m.validate();
+  return m;
+}
+
+MapperConfig default_mapper_config() {
+  MapperConfig c;
+  c.source = "defaults";
+  c.slam.sensor = make_sensor_model(c.sensor);
+  c.slam.T_base_lidar.translation() = Eigen::Vector3d(0, 0, 1.0);  // the paper's 1 m mount
+  c.slam.validate();
+  c.grid.validate();
+  return c;
+}
+
+MapperConfig load_mapper_config(const std::string& path) {
+  const ConfigReader r = ConfigReader::from_file(path);
+  MapperConfig c = default_mapper_config();
+  c.source = path;
+  read_sensor(r, c.sensor);
+  read_slam(r, c.slam);
+  read_grid(r, c.grid);
+  r.read("input.ouster.lidar_port", c.ouster.lidar_port, 0, 65535);
+  r.read("input.ouster.min_column_fraction", c.ouster.min_column_fraction, 0.0, 1.0);
+  r.read("input.kitti.frame_period_s", c.kitti.frame_period_s, 1e-3, 10.0);
+  r.read("output.map_voxel_m", c.map_voxel_m, 0.0, 10.0);
+  r.read("use_gnss", c.use_gnss);
+  r.read("online.lcm_url", c.online.lcm_url);
+  r.read("online.grid_period_s", c.online.grid_period_s, 0.1, 3600.0);
+  r.read("online.status_period_s", c.online.status_period_s, 0.05, 3600.0);
+  r.read("online.max_queue", c.online.max_queue, 1, 1000);
+  const std::vector<std::string> unknown = r.unused_keys();
+  if (!unknown.empty()) {
+    throw common::ConfigError(unknown.front() + ": unknown key (misspelt?)");
+  }
+  c.slam.sensor = make_sensor_model(c.sensor);
+  try {
+    c.slam.validate();
+  } catch (const std::invalid_argument& e) {
+    throw common::ConfigError(path + ": " + e.what());
+  }
+  return c;
+}
+
+}  // namespace orchard::mapping::app

@@ -1,0 +1,199 @@
+#include "mapping/app/offline.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+
+#include "common/map_server_io.hpp"
+#include "mapping/app/frame_convert.hpp"
+#include "mapping/app/progress.hpp"
+#include "mapping/app/trajectory_eval.hpp"
+#include "mapping/core/slam_pipeline.hpp"
+#include "mapping/core/voxel.hpp"
+#include "mapping/grid/grid_files.hpp"
+#include "mapping/io/atomic_file.hpp"
+#include "mapping/io/pcd_io.hpp"
+#include "mapping/io/trajectory_io.hpp"
+
+namespace orchard::mapping::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct RunState {
+  long frames_in = 0;
+  long frames_skipped_app = 0;
+  std::map<std::string, long> skipped_app;
+  std::int64_t invalid_points = 0;
+  std::vector<StampedTruth> truth;
+  double first_stamp_s = 0.0, last_stamp_s = 0.0;
+};
+
+void drain(io::ScanSource& src, SlamPipeline& slam, bool use_gnss) {
+  for (const std::string& w : src.take_warnings()) spdlog::warn("{}", w);
+  for (const io::GnssSample& g : src.take_gnss()) {
+    if (use_gnss) slam.add_gnss(to_core(g));
+  }
+}
+
+/// Feeds every frame of the source to the pipeline.
+void process_all(io::ScanSource& src, SlamPipeline& slam, const MapperConfig& cfg,
+                 const OfflineOptions& opt, RunState& st) {
+  ProgressBar bar(opt.progress);
+  const int beams = static_cast<int>(cfg.slam.sensor.beam_altitudes_rad.size());
+  for (;;) {
+    std::optional<io::LidarFrame> f = src.next();
+    drain(src, slam, cfg.use_gnss);
+    if (!f) break;
+    ++st.frames_in;
+    const io::SanitizeReport s =
+        io::sanitize(*f, cfg.slam.sensor.min_range_m, cfg.slam.sensor.max_range_m);
+    st.invalid_points += static_cast<std::int64_t>(s.non_finite);
+    if (f->empty()) {
+      ++st.frames_skipped_app;
+      ++st.skipped_app["empty_after_filtering"];
+      spdlog::warn("{}: frame {}: no valid point after filtering; skipped", src.describe(),
+                   f->index);
+      continue;
+    }
+    const Scan scan = to_core(*f, beams);
+    if (st.frames_in == 1) st.first_stamp_s = scan.stamp_s;
+    st.last_stamp_s = scan.stamp_s;
+    if (f->T_map_sensor) st.truth.push_back({scan.stamp_s, *f->T_map_sensor});
+    const FrameReport r = slam.process(scan);
+    if (!r.ok) spdlog::debug("frame {} skipped by SLAM: {}", f->index, r.skip_reason);
+    bar.update(src.progress(), st.frames_in);
+    if (opt.max_frames > 0 && st.frames_in >= opt.max_frames) break;
+  }
+  bar.finish(st.frames_in);
+}
+
+json grid_outputs(const SlamResult& res, const MapperConfig& cfg, const OfflineOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  grid::NavigationGridBuilder builder(cfg.grid);
+  for (const Keyframe& k : res.keyframes) builder.add_keyframe(k.T_map_lidar, k.points_lidar);
+  const grid::GridFiles files = grid::write_grid_files(builder, opt.out_dir, "grid");
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const common::OccupancyGrid g = builder.grid();
+  json j = {{"yaml", files.yaml},      {"pgm", files.pgm},
+            {"gridmap", files.gridmap}, {"width", g.width},
+            {"height", g.height},       {"resolution_m", g.resolution_m},
+            {"origin_m", {g.origin_x_m, g.origin_y_m}},
+            {"keyframes", builder.stats().keyframes},
+            {"obstacle_points", builder.stats().obstacle_points},
+            {"build_ms", ms}};
+  if (!opt.truth_grid_yaml.empty()) {
+    const common::OccupancyGrid truth = common::read_map_server(opt.truth_grid_yaml);
+    const grid::GridComparison c0 = grid::compare_obstacles(g, truth, 0);
+    const grid::GridComparison c1 = grid::compare_obstacles(g, truth, 1);
+    j["truth"] = {{"file", opt.truth_grid_yaml},
+                  {"obstacle_iou", c0.iou},
+                  {"obstacle_iou_tol1", c1.iou},
+                  {"precision", c0.precision},
+                  {"recall", c0.recall},
+                  {"estimate_occupied", c0.estimate_occupied},
+                  {"truth_occupied", c0.truth_occupied}};
+  }
+  return j;
+}
+
+std::vector<io::StampedPose> poses_of(const SlamResult& res, bool base) {
+  std::vector<io::StampedPose> out;
+  for (const TrajectoryPose& p : res.trajectory) {
+    out.push_back({p.stamp_s, base ? p.T_map_base : p.T_map_lidar});
+  }
+  return out;
+}
+
+json summary_json(const SlamResult& res, const RunState& st, const io::ScanSource& src,
+                  const MapperConfig& cfg, double wall_s) {
+  const SlamStats& s = res.stats;
+  json skipped = json::object();
+  for (const auto& [k, v] : src.stats().skipped) skipped["source:" + k] = v;
+  for (const auto& [k, v] : st.skipped_app) skipped["filter:" + k] = v;
+  for (const auto& [k, v] : s.skipped) skipped["slam:" + k] = v;
+  json rejected = json::object();
+  int rejected_total = 0;
+  for (const auto& [k, v] : s.loops.rejected) {
+    rejected[k] = v;
+    rejected_total += v;
+  }
+  const double data_s = st.last_stamp_s - st.first_stamp_s;
+  return {{"source", src.describe()},
+          {"config", cfg.source},
+          {"frames", st.frames_in},
+          {"frames_processed", s.frames - s.frames_skipped},
+          {"frames_skipped", src.stats().frames_skipped + st.frames_skipped_app + s.frames_skipped},
+          {"skipped", skipped},
+          {"frames_incomplete", src.stats().frames_incomplete},
+          {"invalid_points", st.invalid_points},
+          {"frame_time_ms", {{"p50", percentile(s.frame_total_ms, 0.5)},
+                             {"p99", percentile(s.frame_total_ms, 0.99)}}},
+          {"odometry_time_ms", {{"p50", percentile(s.frame_odometry_ms, 0.5)},
+                                {"p99", percentile(s.frame_odometry_ms, 0.99)}}},
+          {"keyframes", s.keyframes},
+          {"loops", {{"queries", s.loops.queries},
+                     {"candidates", s.loops.candidates},
+                     {"accepted", s.loops.accepted},
+                     {"rejected", rejected_total},
+                     {"rejected_reasons", rejected}}},
+          {"graph", {{"ok", s.graph.ok},
+                     {"iterations", s.graph.iterations},
+                     {"initial_error", s.graph.initial_error},
+                     {"final_error", s.graph.final_error},
+                     {"nodes", s.graph.nodes},
+                     {"edges", s.graph.edges}}},
+          {"gnss_fixes", src.stats().gnss_fixes},
+          {"gnss_factors", s.gnss_factors},
+          {"georeferenced", res.georeferenced},
+          {"map_points", res.map_points.size()},
+          {"wall_time_s", wall_s},
+          {"data_duration_s", data_s},
+          {"realtime_factor", wall_s > 0 ? data_s / wall_s : 0.0}};
+}
+
+}  // namespace
+
+json write_products(const SlamResult& res, const MapperConfig& cfg, const OfflineOptions& opt) {
+  fs::create_directories(opt.out_dir);
+  const fs::path out(opt.out_dir);
+  io::write_pcd((out / "map.pcd").string(), res.map_points);
+  io::write_kitti_trajectory((out / "trajectory_kitti.txt").string(), poses_of(res, false));
+  io::write_tum_trajectory((out / "trajectory_tum.txt").string(), poses_of(res, false));
+  io::write_tum_trajectory((out / "trajectory_base_tum.txt").string(), poses_of(res, true));
+  json j;
+  j["grid"] = grid_outputs(res, cfg, opt);
+  j["outputs"] = {{"map", (out / "map.pcd").string()},
+                  {"trajectory_kitti", (out / "trajectory_kitti.txt").string()},
+                  {"trajectory_tum", (out / "trajectory_tum.txt").string()},
+                  {"trajectory_base_tum", (out / "trajectory_base_tum.txt").string()}};
+  return j;
+}
+
+json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const OfflineOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  MapperConfig cfg = cfg_in;
+  cfg.slam.mapping.global_map_voxel_m = cfg.map_voxel_m;
+  fs::create_directories(opt.out_dir);
+  SlamPipeline slam(cfg.slam);
+  RunState st;
+  process_all(source, slam, cfg, opt, st);
+  if (st.frames_in == 0) {
+    throw std::runtime_error(source.describe() + ": no usable LiDAR frame (" +
+                             std::to_string(source.stats().frames_skipped) + " skipped)");
+  }
+  const SlamResult res = slam.finish();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  json summary = summary_json(res, st, source, cfg, wall_s);
+  summary.update(write_products(res, cfg, opt));
+  if (!st.truth.empty()) summary["trajectory_error"] = trajectory_error(res.trajectory, st.truth);
+  const fs::path out(opt.out_dir);
+  io::write_atomically((out / "summary.json").string(),
+                       [&](std::ostream& os) { os << summary.dump(2) << '\n'; });
+  return summary;
+}
+
+}  // namespace orchard::mapping::app

@@ -1,0 +1,34 @@
+#pragma once
+/// Batch mapping: a source of frames through the SLAM pipeline to the map, trajectories, grid
+/// and a summary JSON.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "mapping/app/mapper_config.hpp"
+#include "mapping/io/scan_source.hpp"
+
+namespace orchard::mapping::app {
+
+struct OfflineOptions {
+  std::string out_dir;            ///< created if absent
+  std::string truth_grid_yaml;    ///< optional map_server YAML of the true grid (IoU)
+  bool progress = true;           ///< progress bar on stderr
+  long max_frames = 0;            ///< stop after this many frames (0: all)
+};
+
+/// Writes map.pcd, the trajectories and the grid files of a finished run into out_dir and
+/// returns their description {"grid": ..., "outputs": ...} (with the IoU when a truth grid is
+/// given).
+nlohmann::json write_products(const SlamResult& result, const MapperConfig& cfg,
+                              const OfflineOptions& options);
+
+/// Runs the mapping and writes into out_dir: map.pcd, trajectory_kitti.txt,
+/// trajectory_tum.txt (LiDAR poses), trajectory_base_tum.txt, grid.yaml/.pgm/.gridmap and
+/// summary.json (each through a temporary file). Returns the summary. Throws
+/// std::runtime_error when the source holds no usable frame or an output cannot be written.
+nlohmann::json run_offline(io::ScanSource& source, const MapperConfig& cfg,
+                           const OfflineOptions& options);
+
+}  // namespace orchard::mapping::app

@@ -1,0 +1,193 @@
+#include "mapping/app/online.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+#include <orchard/gnss_fix_t.hpp>
+#include <orchard/mapper_status_t.hpp>
+#include <orchard/point_cloud_t.hpp>
+#include <orchard/robot_pose_t.hpp>
+#include <orchard_lcm/channels.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <deque>
+
+#include "mapping/app/frame_convert.hpp"
+#include "mapping/app/offline.hpp"
+#include "mapping/grid/navigation_grid.hpp"
+#include "mapping/io/lcm_convert.hpp"
+
+namespace orchard::mapping::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::int64_t now_utime() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+class OnlineMapper {
+ public:
+  OnlineMapper(const MapperConfig& cfg, lcm::LCM& lcm)
+      : cfg_(cfg), lcm_(lcm), slam_(cfg.slam) {
+    lcm_.subscribe(channels::kLidarPoints, &OnlineMapper::on_points, this);
+    lcm_.subscribe(channels::kGnssFix, &OnlineMapper::on_gnss, this);
+  }
+
+  /// Handles pending messages, then processes at most one frame.
+  void step(OnlineResult& r) {
+    lcm_.handleTimeout(20);
+    while (lcm_.handleTimeout(0) > 0) {
+    }
+    r.frames_bad = bad_;
+    r.frames_dropped = dropped_;
+    if (queue_.empty()) return;
+    io::LidarFrame f = std::move(queue_.front());
+    queue_.pop_front();
+    io::sanitize(f, cfg_.slam.sensor.min_range_m, cfg_.slam.sensor.max_range_m);
+    if (f.empty()) {
+      ++bad_;
+      return;
+    }
+    const FrameReport rep =
+        slam_.process(to_core(f, static_cast<int>(cfg_.slam.sensor.beam_altitudes_rad.size())));
+    ++r.frames;
+    if (!rep.ok) {
+      ++skipped_;
+      return;
+    }
+    times_ms_.push_back(rep.total_ms);
+    publish_pose(rep, f.utime_us);
+    ++r.poses_published;
+    if (rep.loop_closed) rebuild_grid_ = true;
+  }
+
+  void publish_status(const std::string& message) {
+    orchard::mapper_status_t s{};
+    s.utime = now_utime();
+    s.frames = static_cast<std::int64_t>(times_ms_.size()) + skipped_;
+    s.frames_skipped = skipped_ + bad_ + dropped_;
+    s.keyframes = static_cast<std::int32_t>(slam_.keyframes().size());
+    s.frame_time_p50_ms = percentile(times_ms_, 0.5);
+    s.frame_time_p99_ms = percentile(times_ms_, 0.99);
+    s.distance_m = distance_m_;
+    s.georeferenced = cfg_.use_gnss && gnss_ > 0;
+    s.message = message;
+    lcm_.publish(channels::kMapperStatus, &s);
+  }
+
+  bool publish_grid() {
+    const std::vector<Keyframe>& kfs = slam_.keyframes();
+    if (rebuild_grid_) {
+      grid_ = std::make_unique<grid::NavigationGridBuilder>(cfg_.grid);
+      in_grid_ = 0;
+      rebuild_grid_ = false;
+    }
+    if (in_grid_ == kfs.size()) return false;
+    for (; in_grid_ < kfs.size(); ++in_grid_) {
+      grid_->add_keyframe(kfs[in_grid_].T_map_lidar, kfs[in_grid_].points_lidar);
+    }
+    const orchard::grid_map_t msg = io::to_message(grid_->grid(), now_utime());
+    lcm_.publish(channels::kGridMap, &msg);
+    return true;
+  }
+
+  SlamPipeline& slam() { return slam_; }
+
+ private:
+  void on_points(const lcm::ReceiveBuffer*, const std::string&, const orchard::point_cloud_t* m) {
+    try {
+      queue_.push_back(io::to_frame(*m));
+    } catch (const std::invalid_argument& e) {
+      ++bad_;
+      spdlog::warn("LIDAR_POINTS: {}", e.what());
+      return;
+    }
+    while (static_cast<int>(queue_.size()) > cfg_.online.max_queue) {
+      queue_.pop_front();
+      ++dropped_;
+    }
+  }
+  void on_gnss(const lcm::ReceiveBuffer*, const std::string&, const orchard::gnss_fix_t* m) {
+    ++gnss_;
+    if (cfg_.use_gnss) slam_.add_gnss(to_core(io::to_gnss(*m)));
+  }
+  void publish_pose(const FrameReport& rep, std::int64_t utime) {
+    const Eigen::Isometry3d T_map_base = rep.T_map_lidar * cfg_.slam.T_base_lidar.inverse();
+    orchard::robot_pose_t p = io::to_pose_message(T_map_base, utime, orchard::robot_pose_t::SOURCE_SLAM);
+    if (have_last_) {
+      const double dt = rep.stamp_s - last_stamp_s_;
+      const Eigen::Vector3d d = T_map_base.translation() - last_T_.translation();
+      distance_m_ += d.head<2>().norm();
+      if (dt > 1e-6) {
+        const Eigen::Vector3d fwd = T_map_base.linear().col(0);
+        p.v_mps = d.dot(fwd) / dt;
+        const Eigen::Vector3d f0 = last_T_.linear().col(0);
+        p.omega_radps = std::atan2(f0.x() * fwd.y() - f0.y() * fwd.x(), f0.dot(fwd)) / dt;
+      }
+    }
+    last_T_ = T_map_base;
+    last_stamp_s_ = rep.stamp_s;
+    have_last_ = true;
+    lcm_.publish(channels::kSlamPose, &p);
+  }
+
+  const MapperConfig& cfg_;
+  lcm::LCM& lcm_;
+  SlamPipeline slam_;
+  std::unique_ptr<grid::NavigationGridBuilder> grid_ =
+      std::make_unique<grid::NavigationGridBuilder>(cfg_.grid);
+  std::deque<io::LidarFrame> queue_;
+  std::vector<double> times_ms_;
+  std::size_t in_grid_ = 0;
+  bool rebuild_grid_ = false;
+  long bad_ = 0, dropped_ = 0, skipped_ = 0, gnss_ = 0;
+  double distance_m_ = 0.0;
+  Eigen::Isometry3d last_T_ = Eigen::Isometry3d::Identity();
+  double last_stamp_s_ = 0.0;
+  bool have_last_ = false;
+};
+
+}  // namespace
+
+OnlineResult run_online(const MapperConfig& cfg, const OnlineOptions& opt,
+                        const std::atomic<bool>& stop) {
+  lcm::LCM lcm(cfg.online.lcm_url);
+  if (!lcm.good()) throw std::runtime_error("cannot open LCM on '" + cfg.online.lcm_url + "'");
+  OnlineMapper mapper(cfg, lcm);
+  OnlineResult r;
+  const auto start = Clock::now();
+  auto next_status = start, next_grid = start + std::chrono::duration_cast<Clock::duration>(
+                                                    std::chrono::duration<double>(cfg.online.grid_period_s));
+  const auto period = [](double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  };
+  spdlog::info("online: listening on {} ({})", cfg.online.lcm_url, channels::kLidarPoints);
+  while (!stop.load()) {
+    mapper.step(r);
+    const auto now = Clock::now();
+    if (now >= next_status) {
+      mapper.publish_status("running");
+      next_status = now + period(cfg.online.status_period_s);
+    }
+    if (now >= next_grid) {
+      r.grids_published += mapper.publish_grid() ? 1 : 0;
+      next_grid = now + period(cfg.online.grid_period_s);
+    }
+    if (opt.max_frames > 0 && r.frames >= opt.max_frames) break;
+    if (opt.duration_s > 0 && now - start >= period(opt.duration_s)) break;
+  }
+  r.grids_published += mapper.publish_grid() ? 1 : 0;
+  mapper.publish_status("stopping");
+  if (!opt.out_dir.empty() && r.frames > 0) {
+    OfflineOptions o;
+    o.out_dir = opt.out_dir;
+    const SlamResult res = mapper.slam().finish();
+    const nlohmann::json j = write_products(res, cfg, o);
+    spdlog::info("online: wrote {}", j["outputs"]["map"].get<std::string>());
+  }
+  return r;
+}
+
+}  // namespace orchard::mapping::app

@@ -1,0 +1,31 @@
+#pragma once
+/// Online mapping over LCM: LIDAR_POINTS and GNSS_FIX in; SLAM_POSE per frame, MAPPER_STATUS
+/// and GRID_MAP periodically out. Stops on the stop flag, after max_frames or duration.
+
+#include <atomic>
+#include <string>
+
+#include "mapping/app/mapper_config.hpp"
+
+namespace orchard::mapping::app {
+
+struct OnlineOptions {
+  std::string out_dir;          ///< when set, the final map, trajectories and grid go here
+  long max_frames = 0;          ///< stop after this many frames (0: no limit)
+  double duration_s = 0.0;      ///< stop after this long (0: no limit) [s]
+};
+
+struct OnlineResult {
+  long frames = 0;
+  long frames_dropped = 0;      ///< queue overflow
+  long frames_bad = 0;          ///< malformed or empty messages
+  long poses_published = 0;
+  long grids_published = 0;
+};
+
+/// Runs until `stop` becomes true (signal handler), or a limit is reached. Throws
+/// std::runtime_error when LCM cannot be initialised on the configured URL.
+OnlineResult run_online(const MapperConfig& cfg, const OnlineOptions& options,
+                        const std::atomic<bool>& stop);
+
+}  // namespace orchard::mapping::app

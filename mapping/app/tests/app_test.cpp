@@ -1,0 +1,137 @@
+// orchard-mapper end to end on the real recordings and on bad input (separate processes).
+#include <gtest/gtest.h>
+
+#include <lcm/lcm-cpp.hpp>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kMapper = std::string(ORCHARD_BINARY_DIR) + "/mapping/app/orchard-mapper";
+const std::string kData = std::string(ORCHARD_TEST_DATA_DIR) + "/lidar/";
+
+struct RunResult {
+  int code = -1;
+  std::string output;
+};
+
+RunResult run(const std::string& args) {
+  RunResult r;
+  const std::string cmd = kMapper + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int status = p ? pclose(p) : -1;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("orchard_mapper_app_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+nlohmann::json summary(const fs::path& out) {
+  std::ifstream in(out / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+TEST(OrchardMapper, HelpListsTheInputs) {
+  const RunResult r = run("map --help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* opt : {"--kitti", "--pcap", "--meta", "--lcm-log", "--pcd", "--out"}) {
+    EXPECT_NE(r.output.find(opt), std::string::npos) << opt;
+  }
+}
+
+TEST(OrchardMapper, MapsTheRealOusterFrame) {
+  if (!fs::exists(kData + "ouster")) GTEST_SKIP() << "no Ouster captures";
+  const fs::path out = fresh("ouster");
+  const RunResult r = run("map --pcap " + kData + "ouster/OS-1-64_1024x10_fw20.pcap --meta " + kData +
+                    "ouster/OS-1-64_sensor_config_reduced.json --out " + out.string() + " -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto s = summary(out);
+  EXPECT_EQ(s["frames"], 1);
+  EXPECT_EQ(s["frames_incomplete"], 0);
+  for (const char* f : {"map.pcd", "trajectory_kitti.txt", "trajectory_tum.txt", "grid.yaml",
+                        "grid.pgm", "grid.gridmap", "summary.json"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  fs::remove_all(out);
+}
+
+TEST(OrchardMapper, MapsKittiFramesAndWritesEveryProduct) {
+  if (!fs::exists(kData + "kitti00/000000.bin")) GTEST_SKIP() << "no KITTI frames";
+  const fs::path out = fresh("kitti");
+  const fs::path cfg = fs::temp_directory_path() / "orchard_mapper_app_kitti.yaml";
+  std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\nslam:\n  T_base_lidar:\n"
+                        "    xyz_m: [0, 0, 1.73]\ngrid:\n  sensor_height_m: 1.73\n";
+  const RunResult r = run("-c " + cfg.string() + " map --kitti " + kData + "kitti00 --out " +
+                    out.string() + " -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto s = summary(out);
+  EXPECT_EQ(s["frames"], 6);
+  EXPECT_GT(s["keyframes"].get<int>(), 0);
+  EXPECT_GT(s["frame_time_ms"]["p50"].get<double>(), 0.0);
+  EXPECT_GT(s["map_points"].get<long>(), 1000);
+  std::ifstream k(out / "trajectory_kitti.txt");
+  int lines = 0;
+  for (std::string l; std::getline(k, l);) ++lines;
+  EXPECT_EQ(lines, s["frames_processed"].get<int>());
+  EXPECT_GT(s["grid"]["obstacle_points"].get<long>(), 0);
+  fs::remove_all(out);
+}
+
+TEST(OrchardMapper, TruncatedPcapStillMapsThePartialFrame) {
+  if (!fs::exists(kData + "ouster")) GTEST_SKIP() << "no Ouster captures";
+  const fs::path cut = fs::temp_directory_path() / "orchard_mapper_app_cut.pcap";
+  {
+    std::ifstream in(kData + "ouster/OS-1-64_1024x10_fw20.pcap", std::ios::binary);
+    std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(cut, std::ios::binary) << all.substr(0, all.size() * 2 / 3);
+  }
+  const fs::path out = fresh("cut");
+  const RunResult r = run("map --pcap " + cut.string() + " --meta " + kData +
+                    "ouster/OS-1-64_sensor_config_reduced.json --out " + out.string() + " -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
+  EXPECT_EQ(summary(out)["frames_incomplete"], 1);
+  fs::remove_all(out);
+}
+
+TEST(OrchardMapper, BadInputsAreClearErrors) {
+  const fs::path out = fresh("bad");
+  if (fs::exists(kData + "ouster")) {
+    const RunResult mismatch = run("map --pcap " + kData + "ouster/OS-1-64_1024x10_fw20.pcap --meta " +
+                             kData + "ouster/OS-1-32-G_v2.1.1_1024x10.json --out " + out.string());
+    EXPECT_EQ(mismatch.code, 1);
+    EXPECT_NE(mismatch.output.find("does not match"), std::string::npos) << mismatch.output;
+  }
+  const fs::path log = fs::temp_directory_path() / "orchard_mapper_app_nolidar.lcmlog";
+  {
+    lcm::LogFile f(log.string(), "w");
+    std::vector<std::uint8_t> data(8, 0);
+    lcm::LogEvent ev{};
+    ev.channel = "GNSS_FIX";
+    ev.datalen = 8;
+    ev.data = data.data();
+    f.writeEvent(&ev);
+  }
+  const RunResult nolidar = run("map --lcm-log " + log.string() + " --out " + out.string());
+  EXPECT_EQ(nolidar.code, 1);
+  EXPECT_NE(nolidar.output.find("no LIDAR_POINTS"), std::string::npos) << nolidar.output;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  const RunResult none = run("map --out " + out.string());
+  EXPECT_NE(none.code, 0);
+  fs::remove(log);
+  fs::remove_all(out);
+}
+
+}  // namespace

@@ -1,0 +1,85 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/config.hpp"
+#include "mapping/app/frame_convert.hpp"
+#include "mapping/app/mapper_config.hpp"
+#include "mapping/app/progress.hpp"
+
+namespace orchard::mapping::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string write_yaml(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("orchard_mapper_" + name + ".yaml");
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+TEST(MapperConfig, ShippedConfigLoads) {
+  const MapperConfig c = load_mapper_config(std::string(ORCHARD_SOURCE_DIR) + "/config/mapper.yaml");
+  EXPECT_DOUBLE_EQ(c.grid.obstacle_min_height_m, 0.2);
+  EXPECT_DOUBLE_EQ(c.grid.obstacle_max_height_m, 1.8);
+  EXPECT_DOUBLE_EQ(c.grid.resolution_m, 0.1);
+  EXPECT_EQ(c.slam.sensor.beam_altitudes_rad.size(), 64u);
+  EXPECT_NEAR(c.slam.T_base_lidar.translation().z(), 1.0, 1e-12);
+}
+
+TEST(MapperConfig, ErrorsNameFileLineAndKey) {
+  const std::string p = write_yaml("bad", "grid:\n  resolution_m: -1\n");
+  try {
+    load_mapper_config(p);
+    FAIL();
+  } catch (const common::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(p), std::string::npos) << m;
+    EXPECT_NE(m.find(":2"), std::string::npos) << m;
+    EXPECT_NE(m.find("grid.resolution_m"), std::string::npos) << m;
+  }
+  const std::string typo = write_yaml("typo", "grid:\n  resolutoin_m: 0.2\n");
+  try {
+    load_mapper_config(typo);
+    FAIL();
+  } catch (const common::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("resolutoin_m"), std::string::npos) << e.what();
+  }
+  const std::string model = write_yaml("model", "sensor:\n  model: velodyne\n");
+  EXPECT_THROW(load_mapper_config(model), common::ConfigError);
+  const std::string band = write_yaml("band", "grid:\n  obstacle_min_height_m: 2.0\n");
+  EXPECT_THROW(load_mapper_config(band), common::ConfigError);
+}
+
+TEST(MapperConfig, SensorFromMetadataAltitudes) {
+  SensorChoice c;
+  const SensorModel m = make_sensor_model(c, {10.0, 0.0, -10.0});
+  ASSERT_EQ(m.beam_altitudes_rad.size(), 3u);
+  EXPECT_NEAR(m.beam_altitudes_rad[0], 10.0 * M_PI / 180.0, 1e-12);
+}
+
+TEST(FrameConvert, PercentileAndRings) {
+  EXPECT_DOUBLE_EQ(percentile({}, 0.5), 0.0);
+  EXPECT_DOUBLE_EQ(percentile({3, 1, 2}, 0.5), 2.0);
+  EXPECT_DOUBLE_EQ(percentile({0, 10}, 0.99), 9.9);
+  io::LidarFrame f;
+  f.utime_us = 1500000;
+  f.points_m = {{1, 0, 0}, {2, 0, 0}};
+  f.ring = {0, 70};  // 70 is not a beam of a 64-beam model: rings dropped
+  const Scan s = to_core(f, 64);
+  EXPECT_DOUBLE_EQ(s.stamp_s, 1.5);
+  EXPECT_TRUE(s.ring.empty());
+  f.ring = {0, 63};
+  EXPECT_EQ(to_core(f, 64).ring.size(), 2u);
+}
+
+TEST(Progress, RendersRateAndEta) {
+  const std::string s = ProgressBar::render(0.25, 50, 10.0, "");
+  EXPECT_NE(s.find("25.0%"), std::string::npos) << s;
+  EXPECT_NE(s.find("5.0 frames/s"), std::string::npos) << s;
+  EXPECT_NE(s.find("ETA 00:30"), std::string::npos) << s;
+}
+
+}  // namespace
+}  // namespace orchard::mapping::app
