@@ -111,7 +111,9 @@ RowDetectionResult detect_rows(const common::OccupancyGrid& grid, const RowDetec
     }
     sq_n += clusters[ci].size();
     std::sort(along.begin(), along.end());
-    const double a0 = along[along.size() / 200], a1 = along[along.size() - 1 - along.size() / 200];
+    // Cell centres lie half a cell inside the row's ends.
+    const double a0 = along[along.size() / 200] - 0.5 * bin;
+    const double a1 = along[along.size() - 1 - along.size() / 200] + 0.5 * bin;
     Row row;
     row.name = "detected_" + std::to_string(r.rows.size());
     row.points_m = {off * n + a0 * d, off * n + a1 * d};

@@ -1,0 +1,46 @@
+# orchard-planner defaults (every key optional; units in the names).
+robot:
+  half_width_m: 0.35          # half the crawler's width
+  length_m: 1.0               # footprint length
+cost_map:
+  occupied_threshold: 50      # cells >= this are obstacles
+  unknown_is_obstacle: true
+  inflation_margin_m: 0.15    # beyond the half-width
+  clearance_weight: 1.0       # A* step cost factor 1 + weight * exp(-d / decay)
+  clearance_decay_m: 0.8
+astar:
+  use_clearance_cost: true
+  turn_penalty: 0.0           # per 45 degrees of heading change [cells]
+  heuristic_weight: 1.0       # 1 = optimal
+field:
+  lane_extension_m: 0.8       # lanes continue past the row ends into the headland
+smoothing:
+  r_min_m: 0.9                # minimum turning radius: a smooth U-turn fits 3 m rows
+  ds_m: 0.05                  # sample spacing
+  corner_slack: 1.0           # G2 tangent length / minimal
+  max_sharpness_radpm2: 4.0   # |dkappa/ds| bound
+speed:
+  cruise_speed_mps: 1.0
+  turn_speed_mps: 0.6
+  transit_speed_mps: 1.0
+  lateral_accel_mps2: 0.5
+  accel_mps2: 0.5
+  decel_mps2: 0.5
+  start_speed_mps: 0.2
+coverage:
+  turn_policy: auto           # auto | u_turn | skip | bulb
+  max_lane_skip: 4
+  lead_m: 1.5                 # straight after the start and before the first lane
+  detour_margin_m: 1.0        # detours leave the lane this far before an obstacle
+  replan_margins_m: [0.3, 0.5]
+rows:                         # row detection when no field file is given
+  occupied_threshold: 50
+  min_row_length_m: 5.0
+  max_row_width_m: 1.5
+datum:
+  latitude_deg: 37.07420
+  longitude_deg: 117.91777
+  height_m: 0.0
+service:
+  lcm_url: "udpm://239.255.76.67:7667?ttl=0"
+  republish_period_s: 2.0

@@ -1,0 +1,111 @@
+#include "planner/app/commands.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "planner/core/row_detection.hpp"
+#include "planner/io/field_io.hpp"
+#include "planner/io/grid_io.hpp"
+#include "planner/io/path_io.hpp"
+
+namespace orchard::planner::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::optional<std::vector<Row>> rows_for(const AppConfig& config, const std::string& field_path,
+                                         const common::OccupancyGrid& grid) {
+  if (!field_path.empty()) {
+    const io::FieldFile f = io::read_field_yaml(field_path);
+    spdlog::info("field {}: {} rows ({})", field_path, f.rows.size(), f.latlon ? "lat/lon" : "ENU");
+    return f.rows;
+  }
+  const RowDetectionResult det = detect_rows(grid, config.rows);
+  if (!det.ok) {
+    spdlog::error("row detection: {}", det.reason);
+    return std::nullopt;
+  }
+  spdlog::info("detected {} rows at {:.2f} deg, spacing {:.3f} m (sd {:.3f}), fit rms {:.3f} m",
+               det.rows.size(), det.direction_rad * 180.0 / M_PI, det.spacing_m, det.spacing_stddev_m,
+               det.fit_rms_m);
+  return det.rows;
+}
+
+void write_outputs(const AppConfig& config, const std::string& dir, const common::OccupancyGrid& grid,
+                   const PlanResult& r, const std::vector<Row>& rows) {
+  fs::create_directories(dir);
+  io::write_path_csv((fs::path(dir) / "path.csv").string(), r.path);
+  io::write_path_geojson((fs::path(dir) / "path.geojson").string(), r.path, config.datum);
+  io::write_plan_png((fs::path(dir) / "plan.png").string(), grid, r.path, rows,
+                     {.title = "orchard-planner " + r.stats.turn_mode});
+  spdlog::info("wrote {}/path.csv, path.geojson, plan.png", dir);
+}
+
+void print_summary(const PlanResult& r, double seconds) {
+  std::printf("length_m: %.3f\nlanes_covered: %d\nturns: %s\nmax_abs_curvature_radpm: %.4f\n"
+              "max_abs_dcurvature_ds: %.4f\nsamples: %zu\ndetours: %zu\nastar_expansions: %zu\n"
+              "planning_time_s: %.4f\n",
+              r.stats.length_m, r.stats.lanes_covered, r.stats.turn_mode.c_str(),
+              r.stats.max_abs_curvature_radpm, r.stats.max_abs_dcurvature_ds, r.path.size(),
+              r.stats.detours, r.stats.astar_expansions, seconds);
+}
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int run_plan(const AppConfig& config, const PlanArgs& args) {
+  const Pose2 start = parse_pose(args.start, "--start");
+  spdlog::info("loading map {}", args.map_path);
+  const common::OccupancyGrid grid = io::load_grid(args.map_path);
+  spdlog::info("map {}x{} cells at {} m", grid.width, grid.height, grid.resolution_m);
+  const auto rows = rows_for(config, args.field_path, grid);
+  if (!rows) return 1;
+  const auto t0 = std::chrono::steady_clock::now();
+  Planner planner(grid, config.planner);
+  const FieldLayout field = make_field_layout(*rows, config.planner.field);
+  spdlog::info("{} lanes, spacing {:.3f} m; planning {} coverage", field.lanes.size(), field.spacing_m,
+               args.comb ? "plain comb" : "smooth");
+  const PlanResult r = planner.plan_coverage(field, {.start = start, .first_lane = args.first_lane,
+                                                     .last_lane = args.last_lane, .smooth = !args.comb});
+  const double seconds = since(t0);
+  if (!r.ok) {
+    spdlog::error("planning failed: {}", r.reason);
+    return 1;
+  }
+  write_outputs(config, args.out_dir, grid, r, *rows);
+  print_summary(r, seconds);
+  return 0;
+}
+
+int run_goal(const AppConfig& config, const PlanArgs& args) {
+  const Pose2 start = parse_pose(args.start, "--start");
+  const Pose2 goal = parse_pose(args.goal, "--goal");
+  const common::OccupancyGrid grid = io::load_grid(args.map_path);
+  const auto t0 = std::chrono::steady_clock::now();
+  Planner planner(grid, config.planner);
+  const PlanResult r = planner.plan_goal({.start = start, .goal = goal, .smooth = !args.comb});
+  const double seconds = since(t0);
+  if (!r.ok) {
+    spdlog::error("planning failed: {}", r.reason);
+    return 1;
+  }
+  write_outputs(config, args.out_dir, grid, r, {});
+  print_summary(r, seconds);
+  return 0;
+}
+
+int run_rows(const AppConfig& config, const std::string& map_path, const std::string& out_path) {
+  const common::OccupancyGrid grid = io::load_grid(map_path);
+  const auto rows = rows_for(config, "", grid);
+  if (!rows) return 1;
+  io::write_field_yaml(out_path, *rows, config.datum);
+  spdlog::info("wrote {} rows to {}", rows->size(), out_path);
+  return 0;
+}
+
+}  // namespace orchard::planner::app

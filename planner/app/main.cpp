@@ -1,0 +1,92 @@
+// orchard-planner: full-coverage and point-to-point planning over the orchard grid, as a CLI
+// (plan, goal, rows) or as an LCM service (serve).
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <thread>
+
+#include "common/config.hpp"
+#include "common/logging.hpp"
+#include "planner/app/commands.hpp"
+#include "planner/app/service.hpp"
+#include "planner/io/field_io.hpp"
+#include "planner/io/grid_io.hpp"
+
+using namespace orchard::planner;
+
+namespace {
+
+int serve(const app::AppConfig& config, const std::string& map_path, const std::string& field_path,
+          const std::string& url) {
+  std::vector<Row> rows;
+  if (!field_path.empty()) rows = io::read_field_yaml(field_path).rows;
+  app::PlannerService service(config, rows);
+  if (!map_path.empty()) {
+    if (const auto err = service.set_map(io::load_grid(map_path))) {
+      spdlog::error("{}: {}", map_path, *err);
+      return 1;
+    }
+    spdlog::info("map {} loaded; {}", map_path, service.field_report());
+  }
+  // Signals are taken synchronously by a waiter thread: no global flag.
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  std::atomic<bool> stop{false};
+  std::thread waiter([&] {
+    int sig = 0;
+    sigwait(&set, &sig);
+    stop = true;
+  });
+  const int rc = app::run_service(service, url.empty() ? config.service.lcm_url : url,
+                                  config.service.republish_period_s, stop);
+  if (!stop) pthread_kill(waiter.native_handle(), SIGTERM);
+  waiter.join();
+  spdlog::info("stopped");
+  return rc;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"orchard-planner: comb-type full coverage with smooth headland turns over a grid map"};
+  cli.require_subcommand(1);
+  std::string config_path, log_level = "info";
+  cli.add_option("--config", config_path, "planner YAML (default: built-in defaults)")->check(CLI::ExistingFile);
+  cli.add_option("--log-level", log_level, "trace, debug, info, warn, error");
+  app::PlanArgs args;
+  std::string url, rows_out;
+  auto* plan = cli.add_subcommand("plan", "full coverage of the field's lanes from a start pose");
+  auto* goal = cli.add_subcommand("goal", "point-to-point plan from a start pose to a goal pose");
+  auto* rows = cli.add_subcommand("rows", "detect rows in a grid and write them as a field YAML");
+  auto* srv = cli.add_subcommand("serve", "LCM service: GRID_MAP, PLAN_REQUEST in; PATH, PLANNER_STATUS out");
+  for (auto* sc : {plan, goal, rows}) sc->add_option("--map", args.map_path, "grid: map_server .yaml or MRPT .gridmap")->required()->check(CLI::ExistingFile);
+  srv->add_option("--map", args.map_path, "initial grid (else wait for GRID_MAP)")->check(CLI::ExistingFile);
+  for (auto* sc : {plan, srv}) sc->add_option("--field", args.field_path, "field YAML with the rows (default: detect rows)")->check(CLI::ExistingFile);
+  for (auto* sc : {plan, goal}) {
+    sc->add_option("--start", args.start, "start pose x,y,yaw (m, m, rad)")->required();
+    sc->add_option("--out", args.out_dir, "output folder for path.csv, path.geojson, plan.png")->required();
+    sc->add_flag("--comb", args.comb, "plain comb path: straight lanes, sharp turns, no smoothing");
+  }
+  plan->add_option("--first-lane", args.first_lane, "first lane to cover (default all)");
+  plan->add_option("--last-lane", args.last_lane, "last lane to cover (default all)");
+  goal->add_option("--goal", args.goal, "goal pose x,y,yaw (m, m, rad)")->required();
+  rows->add_option("--out", rows_out, "field YAML to write")->required();
+  srv->add_option("--lcm-url", url, "LCM URL (default from config)");
+  CLI11_PARSE(cli, argc, argv);
+  orchard::common::setup_logging("orchard-planner", log_level);
+  try {
+    const app::AppConfig config = config_path.empty() ? app::AppConfig{} : app::load_app_config(config_path);
+    if (plan->parsed()) return app::run_plan(config, args);
+    if (goal->parsed()) return app::run_goal(config, args);
+    if (rows->parsed()) return app::run_rows(config, args.map_path, rows_out);
+    return serve(config, args.map_path, args.field_path, url);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,92 @@
+// Runs the orchard-planner executable on generated files.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/map_server_io.hpp"
+#include "planner/io/field_io.hpp"
+#include "planner/io/path_io.hpp"
+#include "planner/testing/synthetic_vineyard.hpp"
+
+namespace orchard::planner::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("orchard_planner_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const auto v = testing::make_paper_30x30_vineyard();
+    common::write_map_server((dir_ / "grid.yaml").string(), v.grid);
+    io::write_field_yaml((dir_ / "field.yaml").string(), v.rows);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  int run(const std::string& args, std::string* output = nullptr) {
+    const std::string log = (dir_ / "out.txt").string();
+    const std::string cmd = std::string(ORCHARD_BINARY_DIR) + "/planner/app/orchard-planner " + args + " > " + log + " 2>&1";
+    const int rc = std::system(cmd.c_str());
+    std::ifstream in(log);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    if (output) *output = ss.str();
+    return WEXITSTATUS(rc);
+  }
+  std::string p(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(Cli, HelpListsCommands) {
+  std::string out;
+  EXPECT_EQ(run("--help", &out), 0);
+  for (const char* c : {"plan", "goal", "rows", "serve"}) EXPECT_NE(out.find(c), std::string::npos) << c;
+}
+
+TEST_F(Cli, PlanWritesCsvGeoJsonPngAndSummary) {
+  std::string out;
+  ASSERT_EQ(run("plan --map " + p("grid.yaml") + " --field " + p("field.yaml") + " --start 1.5,1.5,0 --out " + p("out"), &out), 0) << out;
+  EXPECT_NE(out.find("lanes_covered: 10"), std::string::npos) << out;
+  EXPECT_NE(out.find("max_abs_curvature_radpm"), std::string::npos);
+  EXPECT_NE(out.find("planning_time_s"), std::string::npos);
+  for (const char* f : {"out/path.csv", "out/path.geojson", "out/plan.png"}) EXPECT_TRUE(fs::exists(p(f))) << f;
+  const common::Path path = io::read_path_csv(p("out/path.csv"));
+  EXPECT_GT(path.size(), 1000u);
+  // Rows detected from the grid when no field is given; the plain comb mode.
+  ASSERT_EQ(run("plan --map " + p("grid.yaml") + " --start 1.5,1.5,0 --comb --out " + p("comb"), &out), 0) << out;
+  EXPECT_NE(out.find("turns: sharp"), std::string::npos) << out;
+}
+
+TEST_F(Cli, BadInputsFailClearlyWithoutOutputs) {
+  std::string out;
+  EXPECT_NE(run("plan --map " + p("grid.yaml") + " --field " + p("field.yaml") + " --start 3.5,10.5,0 --out " + p("o1"), &out), 0);
+  EXPECT_NE(out.find("inside an obstacle"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(p("o1/path.csv")));
+  EXPECT_NE(run("plan --map " + p("grid.yaml") + " --field " + p("field.yaml") + " --start 1,2 --out " + p("o2"), &out), 0);
+  EXPECT_NE(out.find("--start"), std::string::npos) << out;
+  { std::ofstream(p("grid.pgm"), std::ios::trunc) << "P5\n30 30\n255\nshort"; }
+  EXPECT_NE(run("plan --map " + p("grid.yaml") + " --field " + p("field.yaml") + " --start 1.5,1.5,0 --out " + p("o3"), &out), 0);
+  EXPECT_NE(out.find("grid.pgm"), std::string::npos) << out;
+  EXPECT_NE(out.find("truncated"), std::string::npos) << out;
+  { std::ofstream(p("f2.yaml")) << "rows:\n  - points: [{x: 1, y: 2}, {x: 1, y: 3}]\n  - points: [{x: 1}]\n"; }
+  common::write_map_server(p("grid.yaml"), testing::make_paper_30x30_vineyard().grid);
+  EXPECT_NE(run("plan --map " + p("grid.yaml") + " --field " + p("f2.yaml") + " --start 1.5,1.5,0 --out " + p("o4"), &out), 0);
+  EXPECT_NE(out.find("f2.yaml:3"), std::string::npos) << out;
+}
+
+TEST_F(Cli, GoalAndRows) {
+  std::string out;
+  ASSERT_EQ(run("goal --map " + p("grid.yaml") + " --start 1.5,1.5,0 --goal 29,28,1.57 --out " + p("g"), &out), 0) << out;
+  EXPECT_TRUE(fs::exists(p("g/path.csv")));
+  EXPECT_NE(run("goal --map " + p("grid.yaml") + " --start 1.5,1.5,0 --goal 3.5,10.5,0 --out " + p("g2"), &out), 0);
+  EXPECT_NE(out.find("goal"), std::string::npos) << out;
+  ASSERT_EQ(run("rows --map " + p("grid.yaml") + " --out " + p("rows.yaml"), &out), 0) << out;
+  EXPECT_EQ(io::read_field_yaml(p("rows.yaml")).rows.size(), 9u);
+}
+
+}  // namespace
+}  // namespace orchard::planner::app

@@ -1,0 +1,112 @@
+#include "planner/app/service.hpp"
+
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+
+#include <chrono>
+#include <orchard_lcm/channels.hpp>
+#include <thread>
+
+#include "planner/app/lcm_convert.hpp"
+#include "planner/testing/synthetic_vineyard.hpp"
+
+namespace orchard::planner::app {
+namespace {
+
+orchard::plan_request_t coverage_request(int64_t id) {
+  orchard::plan_request_t r{};
+  r.request_id = id;
+  r.mode = orchard::plan_request_t::MODE_COVERAGE;
+  r.start_x_m = 1.5;
+  r.start_y_m = 1.5;
+  r.first_lane = -1;
+  r.last_lane = -1;
+  r.smooth = true;
+  return r;
+}
+
+TEST(PlannerService, NoMapThenMapThenPlan) {
+  const auto v = testing::make_paper_30x30_vineyard();
+  PlannerService s(AppConfig{}, v.rows);
+  auto reply = s.on_request(coverage_request(1), 10);
+  EXPECT_FALSE(reply.status.success);
+  EXPECT_FALSE(reply.status.have_map);
+  EXPECT_FALSE(reply.path);
+  ASSERT_FALSE(s.on_grid(to_lcm(v.grid, 5)));
+  reply = s.on_request(coverage_request(2), 11);
+  ASSERT_TRUE(reply.status.success) << reply.status.message;
+  ASSERT_TRUE(reply.path);
+  EXPECT_EQ(reply.status.request_id, 2);
+  EXPECT_EQ(reply.status.path_id, reply.path->path_id);
+  EXPECT_EQ(reply.status.lanes_covered, 10);
+  EXPECT_GT(reply.path->num_samples, 1000);
+  std::string err;
+  EXPECT_TRUE(to_core(*reply.path, err)) << err;
+  ASSERT_TRUE(s.latest_path());
+  EXPECT_EQ(s.latest_path()->path_id, reply.path->path_id);
+}
+
+TEST(PlannerService, BadRequestsAndMessagesAreReportedNotFatal) {
+  const auto v = testing::make_paper_30x30_vineyard();
+  PlannerService s(AppConfig{}, {});  // rows detected from the map
+  ASSERT_FALSE(s.set_map(v.grid));
+  EXPECT_NE(s.field_report().find("detected 9 rows"), std::string::npos) << s.field_report();
+  auto req = coverage_request(3);
+  req.start_x_m = 3.5;  // inside a row
+  req.start_y_m = 10.5;
+  auto reply = s.on_request(req, 0);
+  EXPECT_FALSE(reply.status.success) << reply.status.message;
+  EXPECT_NE(reply.status.message.find("obstacle"), std::string::npos);
+  req.mode = 7;
+  EXPECT_NE(s.on_request(req, 0).status.message.find("mode"), std::string::npos);
+  orchard::grid_map_t bad = to_lcm(v.grid, 0);
+  bad.cells.pop_back();
+  EXPECT_TRUE(s.on_grid(bad));
+  EXPECT_EQ(s.rejected_messages(), 1u);
+  EXPECT_TRUE(s.have_map());  // the old map stays
+  req = coverage_request(4);
+  req.mode = orchard::plan_request_t::MODE_GOAL;
+  req.goal_x_m = 29.0;
+  req.goal_y_m = 28.0;
+  req.goal_yaw_rad = 0.0;
+  reply = s.on_request(req, 0);
+  EXPECT_TRUE(reply.status.success) << reply.status.message;
+}
+
+TEST(PlannerService, OverLcmRequestGivesPathAndStatusAndRepublishes) {
+  const std::string url = "udpm://239.255.76.67:7791?ttl=0";
+  const auto v = testing::make_paper_30x30_vineyard();
+  PlannerService service(AppConfig{}, v.rows);
+  std::atomic<bool> stop{false};
+  std::thread server([&] { run_service(service, url, 0.3, stop); });
+  lcm::LCM client(url);
+  ASSERT_TRUE(client.good());
+  struct Sink {
+    int paths = 0, statuses = 0;
+    orchard::planner_status_t last;
+    void path(const lcm::ReceiveBuffer*, const std::string&, const orchard::path_t*) { ++paths; }
+    void status(const lcm::ReceiveBuffer*, const std::string&, const orchard::planner_status_t* m) {
+      ++statuses;
+      last = *m;
+    }
+  } sink;
+  client.subscribe(orchard::channels::kPath, &Sink::path, &sink);
+  client.subscribe(orchard::channels::kPlannerStatus, &Sink::status, &sink);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const orchard::grid_map_t grid = to_lcm(v.grid, 1);
+  client.publish(orchard::channels::kGridMap, &grid);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const orchard::plan_request_t req = coverage_request(77);
+  client.publish(orchard::channels::kPlanRequest, &req);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while ((sink.statuses == 0 || sink.paths < 2) && std::chrono::steady_clock::now() < deadline) client.handleTimeout(100);
+  stop = true;
+  server.join();
+  ASSERT_EQ(sink.statuses, 1);
+  EXPECT_TRUE(sink.last.success) << sink.last.message;
+  EXPECT_EQ(sink.last.request_id, 77);
+  EXPECT_GE(sink.paths, 2);  // the reply and at least one re-publication
+}
+
+}  // namespace
+}  // namespace orchard::planner::app
