@@ -19,3 +19,7 @@ orchard_add_gtest(firmware_can_transport_test
   SOURCES tests/can_transport_test.cpp LIBS orchard::firmware_drivers)
 orchard_add_gtest(firmware_nmea_parser_test
   SOURCES tests/nmea_parser_test.cpp LIBS orchard::firmware_drivers nlohmann_json::nlohmann_json)
+orchard_add_gtest(firmware_serial_port_test
+  SOURCES tests/serial_port_test.cpp LIBS orchard::firmware_drivers util)
+orchard_add_gtest(firmware_estop_chassis_test
+  SOURCES tests/estop_chassis_test.cpp LIBS orchard::firmware_drivers)

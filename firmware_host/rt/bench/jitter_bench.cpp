@@ -100,25 +100,34 @@ void run_ours(double rate, double seconds, int priority, int cpu) {
               static_cast<long long>(s->stats.overruns));
 }
 
-/// Baseline: sleep_for(period) after the work; lateness accumulates as drift and jitter.
-void run_baseline(double rate, double seconds) {
-  orchard::common::SteadyClock clock;
-  LatencyHistogram jitter, compute;
-  const auto period_ns = static_cast<int64_t>(1e9 / rate);
-  const int64_t start = clock.now_ns();
-  int64_t expected = start + period_ns;
-  int64_t overruns = 0;
-  volatile double sink = 0.0;
-  while (clock.now_ns() - start < static_cast<int64_t>(seconds * 1e9)) {
-    std::this_thread::sleep_for(std::chrono::nanoseconds(period_ns));
-    const int64_t wake = clock.now_ns();
-    jitter.add_ns(wake - expected);  // lateness against the ideal schedule
-    for (int i = 0; i < 200; ++i) sink = sink + std::sqrt(static_cast<double>(i));
-    compute.add_ns(clock.now_ns() - wake);
-    expected += period_ns;
-    if (clock.now_ns() > expected) ++overruns;
-  }
-  print("baseline (relative sleep_for)", rate, jitter, compute, overruns);
+/// Baseline: sleep_for(period) after the work. Each wake is late by its own oversleep (the
+/// "jitter" printed), and the lateness accumulates against the ideal schedule (drift).
+void run_baseline(double rate, double seconds, int priority, int cpu) {
+  std::thread t([&] {
+    set_fifo_priority(priority);
+    set_cpu_affinity(cpu);
+    orchard::common::SteadyClock clock;
+    LatencyHistogram jitter, compute;
+    const auto period_ns = static_cast<int64_t>(1e9 / rate);
+    const int64_t start = clock.now_ns();
+    int64_t overruns = 0, cycles = 0, prev_end = start;
+    volatile double sink = 0.0;
+    while (clock.now_ns() - start < static_cast<int64_t>(seconds * 1e9)) {
+      std::this_thread::sleep_for(std::chrono::nanoseconds(period_ns));
+      const int64_t wake = clock.now_ns();
+      jitter.add_ns(wake - (prev_end + period_ns));  // oversleep of this sleep
+      for (int i = 0; i < 200; ++i) sink = sink + std::sqrt(static_cast<double>(i));
+      prev_end = clock.now_ns();
+      compute.add_ns(prev_end - wake);
+      ++cycles;
+      if (wake - (start + cycles * period_ns) > period_ns) ++overruns;
+    }
+    const double drift_ms = static_cast<double>(prev_end - (start + cycles * period_ns)) * 1e-6;
+    print("baseline (relative sleep_for)", rate, jitter, compute, overruns);
+    std::printf("%-34s schedule drift after %lld cycles: %.1f ms (ours: 0 by construction)\n", "",
+                static_cast<long long>(cycles), drift_ms);
+  });
+  t.join();
 }
 
 }  // namespace
@@ -134,7 +143,8 @@ int main(int argc, char** argv) {
   cli.add_option("--priority", priority, "SCHED_FIFO priority where permitted");
   cli.add_option("--cpu", cpu, "pin the loop thread to this CPU");
   CLI11_PARSE(cli, argc, argv);
-  const RtSetupResult fifo_probe = set_fifo_priority(priority);
+  RtSetupResult fifo_probe;
+  std::thread([&] { fifo_probe = set_fifo_priority(priority); }).join();  // main stays SCHED_OTHER
   std::printf("# %s; %s\n", fifo_probe.message.c_str(), lock_memory().message.c_str());
   pid_t stress_pid = -1;
   if (stress) {
@@ -151,7 +161,7 @@ int main(int argc, char** argv) {
   }
   std::printf("# %.0f s per run, %s\n", seconds, stress ? "stress-ng --cpu 1 running" : "idle");
   run_ours(rate, seconds, priority, cpu);
-  run_baseline(rate, seconds);
+  run_baseline(rate, seconds, priority, cpu);
   if (stress_pid > 0) {
     ::kill(stress_pid, SIGTERM);
     ::waitpid(stress_pid, nullptr, 0);
