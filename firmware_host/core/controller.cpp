@@ -103,8 +103,15 @@ ControllerOutput Controller::step(const ControllerInputs& in) {
         chassis != FaultReason::kNone) {
       enter_fault(chassis);
     }
-    if (state_ == ControllerState::kFollowing && (!in.path.valid || in.path.path_id != path_id_)) {
-      enter_fault(FaultReason::kInvalidPath);  // the path was replaced under us
+    const bool active = state_ == ControllerState::kFollowing || state_ == ControllerState::kPaused;
+    if (active && (!in.path.valid || in.path.path_id != path_id_)) {
+      // Replaced under us: an invalid path is a fault; a valid new one stops us to IDLE until a
+      // START names it.
+      if (!in.path.valid) {
+        enter_fault(FaultReason::kInvalidPath);
+      } else {
+        state_ = ControllerState::kStopping;
+      }
     }
   }
 

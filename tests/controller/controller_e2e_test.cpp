@@ -178,6 +178,9 @@ class ControllerProcess {
   int64_t tracking_count_ = 0;
 };
 
+/// An LCM port of this test process alone (parallel test runs in other build dirs differ).
+int lcm_port(int offset) { return 20000 + (static_cast<int>(::getpid()) % 20000) * 2 + offset; }
+
 std::string bus_path(const char* tag) {
   return "/tmp/orchard_e2e_" + std::to_string(::getpid()) + "_" + tag + ".sock";
 }
@@ -189,7 +192,7 @@ TEST(ControllerEndToEnd, FollowsUTurnPathToTheEnd) {
   WorldConfig wc;
   wc.bus_path = bus;
   World world(wc);
-  ControllerProcess ctl(world, bus, 7711);
+  ControllerProcess ctl(world, bus, lcm_port(0));
   ASSERT_TRUE(ctl.started());
   // Up and idle before any PATH arrives, with GNSS and chassis feedback flowing.
   ASSERT_TRUE(ctl.wait_status([](const Status& s) {
@@ -224,7 +227,7 @@ TEST(ControllerEndToEnd, EstopFeedbackLossAndSigterm) {
   WorldConfig wc;
   wc.bus_path = bus;
   World world(wc);
-  ControllerProcess ctl(world, bus, 7712);
+  ControllerProcess ctl(world, bus, lcm_port(1));
   ASSERT_TRUE(ctl.started());
   ASSERT_TRUE(ctl.wait_status([](const Status& s) {
     return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;

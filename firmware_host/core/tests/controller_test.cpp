@@ -199,13 +199,42 @@ const FaultCase kFaults[] = {
      [](Harness& h) { h.in.chassis_vehicle_state = 2; }},
     {"CanWrites", FaultReason::kCanWriteFailed, [](Harness& h) { h.in.can_write_failures = 5; }},
     {"PathReplacedInvalid", FaultReason::kInvalidPath, [](Harness& h) { h.in.path.valid = false; }},
-    {"PathReplacedOther", FaultReason::kInvalidPath, [](Harness& h) { h.in.path.path_id = 8; }},
     {"LateralError", FaultReason::kLateralError,
      [](Harness& h) { h.y += 2.0; h.in.antenna_north_m = h.y; }},
 };
 
 INSTANTIATE_TEST_SUITE_P(Faults, ControllerFault, ::testing::ValuesIn(kFaults),
                          [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Controller, ValidPathReplacedStopsToIdleThenStartsOnIt) {
+  Harness h;
+  cruise(h);
+  h.in.path.path_id = 8;  // a new valid path arrived
+  h.step();
+  EXPECT_EQ(h.out.state, ControllerState::kStopping);
+  EXPECT_GT(h.out.v_mps, 0.0);
+  h.run_until_stopped();
+  EXPECT_EQ(h.out.state, ControllerState::kIdle);
+  h.step(Request::kStart, 8);
+  EXPECT_EQ(h.out.state, ControllerState::kFollowing);
+  EXPECT_EQ(h.out.path_id, 8);
+}
+
+TEST(Controller, StopFromFinishedAndIgnoredRequests) {
+  Harness h;
+  h.step(Request::kPause);  // nothing to pause
+  EXPECT_EQ(h.out.state, ControllerState::kIdle);
+  h.step(Request::kResume);
+  EXPECT_EQ(h.out.state, ControllerState::kIdle);
+  h.step(Request::kResetFault);
+  EXPECT_EQ(h.out.state, ControllerState::kIdle);
+  cruise(h);
+  for (int i = 0; i < 3000 && h.out.state == ControllerState::kFollowing; ++i) h.step();
+  ASSERT_EQ(h.out.state, ControllerState::kFinished);
+  h.step(Request::kStop);
+  EXPECT_EQ(h.out.state, ControllerState::kIdle);
+  EXPECT_EQ(h.out.v_mps, 0.0);
+}
 
 TEST(Controller, StaleGnssStepsAreCountedAfterTimeoutOnly) {
   Harness h;
