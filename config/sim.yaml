@@ -33,8 +33,8 @@ plant:                      # tracked chassis (skid steer)
 rtk:                        # dual-antenna RTK receiver on the pseudo-terminal
   rate_hz: 10.0             # 1..20
   latency_s: 0.02
-  primary_antenna_base_m: [0.0, 0.0, 0.8]     # position antenna in the base frame
-  secondary_antenna_base_m: [1.0, 0.0, 0.8]   # heading antenna: 1 m baseline along x
+  primary_antenna_base_m: [-0.5, 0.0, 0.8]    # position antenna (matches controller.yaml antenna)
+  secondary_antenna_base_m: [0.5, 0.0, 0.8]   # heading antenna: 1 m baseline along the axis
   fixed:
     sigma_h_correlated_m: 0.009
     sigma_h_white_m: 0.004

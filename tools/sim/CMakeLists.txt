@@ -43,3 +43,7 @@ orchard_target_options(orchard-sim-experiment)
 target_link_libraries(orchard-sim-experiment PRIVATE orchard::sim_closed_loop orchard::eval_io
   CLI11::CLI11 spdlog::spdlog)
 install(TARGETS orchard-sim-experiment RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+orchard_add_gtest(orchard_sim_closed_loop_test
+  SOURCES tests/closed_loop_test.cpp
+  LIBS orchard::sim_closed_loop)

@@ -24,8 +24,8 @@ struct RtkNoiseConfig {
 struct RtkReceiverConfig {
   double rate_hz = 10.0;              ///< output rate, 1..20 [Hz]
   double latency_s = 0.02;            ///< from epoch time to the first byte on the wire [s]
-  Eigen::Vector3d primary_antenna_base_m{0.0, 0.0, 0.8};    ///< position antenna in base [m]
-  Eigen::Vector3d secondary_antenna_base_m{1.0, 0.0, 0.8};  ///< heading antenna in base [m]
+  Eigen::Vector3d primary_antenna_base_m{-0.5, 0.0, 0.8};   ///< position antenna in base [m]
+  Eigen::Vector3d secondary_antenna_base_m{0.5, 0.0, 0.8};  ///< heading antenna in base [m]
   RtkNoiseConfig fixed{};
   RtkNoiseConfig floating{0.25, 0.1, 0.4, 8.0, 0.8};  ///< RTK float noise
   double speed_sigma_mps = 0.01;      ///< Doppler speed noise [m/s]

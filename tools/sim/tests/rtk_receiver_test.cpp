@@ -30,6 +30,8 @@ Moments moments(const std::vector<double>& v) {
 TEST(RtkReceiver, FixedNoiseHasTheConfiguredSpread) {
   RtkReceiverConfig c;
   c.fixed.correlation_s = 0.05;  // nearly white so that a short run estimates the spread
+  c.primary_antenna_base_m = {0.0, 0.0, 0.8};
+  c.secondary_antenna_base_m = {1.0, 0.0, 0.8};
   RtkReceiver rx(c, Datum{});
   RtkTruth truth;
   truth.pose = {10.0, -5.0, 0.3};
