@@ -77,6 +77,12 @@ Scene::Scene(const World& world, const SceneConfig& config)
   }
   build_grid(low_, low, config_.low_cell_m);
   build_grid(tall_, tall, config_.tall_cell_m);
+  // Nothing below the ground surface can be seen: rays stop searching primitives once they
+  // are below the lowest ground (post and trunk feet are buried).
+  const float floor_m = -static_cast<float>(world.ground.roughness_bound_m()) - 0.01f;
+  for (Grid* g : {&low_, &tall_}) {
+    if (config_.include_ground) g->zlo_all = std::max(g->zlo_all, floor_m);
+  }
 }
 
 void Scene::build_grid(Grid& g, const std::vector<uint32_t>& members, float cell) const {
@@ -206,7 +212,7 @@ void Scene::ground_hit(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float
         float tb = std::min(ta + step, t1);
         float fb = f(tb);
         if (fb <= 0.0f) {
-          for (int it = 0; it < 3; ++it) {  // regula falsi
+          for (int it = 0; it < 2; ++it) {  // regula falsi
             const float tm = ta + (tb - ta) * fa / (fa - fb);
             const float fm = f(tm);
             if (fm > 0.0f) {
