@@ -1,11 +1,14 @@
 #include "mapping/io/kitti_source.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "common/config.hpp"
 
 namespace orchard::mapping::io {
 namespace {
@@ -108,7 +111,60 @@ KittiSource::KittiSource(const std::string& dir, KittiConfig cfg) : dir_(dir), c
          std::to_string(bins_.size()) + " frames; later frames are spaced by the frame period");
   }
   if (fs::is_directory(root / "point_times")) point_times_dir_ = (root / "point_times").string();
+  if (fs::is_directory(root / "point_info")) point_info_dir_ = (root / "point_info").string();
+  if (fs::exists(root / "sequence.yaml")) sequence_ = read_sequence_yaml((root / "sequence.yaml").string());
 }
+
+KittiSequenceInfo read_sequence_yaml(const std::string& path) {
+  KittiSequenceInfo info;
+  try {
+    const common::ConfigReader r = common::ConfigReader::from_file(path);
+    r.read("metadata", info.metadata_path);
+    r.read("rows", info.rows, 0, 4096);
+    r.read("cols", info.cols, 0, 65536);
+    std::vector<double> m;
+    r.read_list("T_base_sensor", m);
+    if (!m.empty()) {
+      if (m.size() != 12) r.fail("T_base_sensor", "expected 12 numbers (3x4 row-major)");
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      for (int i = 0; i < 12; ++i) T.matrix()(i / 4, i % 4) = m[static_cast<std::size_t>(i)];
+      info.T_base_sensor = T;
+    }
+  } catch (const common::ConfigError& e) {
+    throw std::runtime_error(e.what());
+  }
+  return info;
+}
+
+namespace {
+
+/// orchard-vineyard's per-point record: time, ring, column (and material, ignored).
+void read_point_info(const std::string& path, LidarFrame& f) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  const auto bytes = static_cast<std::size_t>(in.tellg());
+  if (bytes != 12 * f.size()) {
+    throw std::runtime_error(path + ": " + std::to_string(bytes) + " bytes for " +
+                             std::to_string(f.size()) + " points (12 bytes each expected)");
+  }
+  std::vector<char> buf(bytes);
+  in.seekg(0);
+  in.read(buf.data(), static_cast<std::streamsize>(bytes));
+  f.time_offset_s.resize(f.size());
+  f.ring.resize(f.size());
+  f.col.resize(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const char* rec = buf.data() + 12 * i;
+    std::uint16_t ring = 0, col = 0;
+    std::memcpy(&f.time_offset_s[i], rec, 4);
+    std::memcpy(&ring, rec + 4, 2);
+    std::memcpy(&col, rec + 6, 2);
+    f.ring[i] = static_cast<std::int16_t>(ring);
+    f.col[i] = col;
+  }
+}
+
+}  // namespace
 
 std::optional<LidarFrame> KittiSource::next() {
   while (cursor_ < bins_.size()) {
@@ -127,7 +183,19 @@ std::optional<LidarFrame> KittiSource::next() {
         f.points_m.emplace_back(p.head<3>());
         f.intensity.push_back(p.w());
       }
-      if (!point_times_dir_.empty()) {
+      const std::string info = point_info_dir_ + "/" + fs::path(bins_[i]).filename().string();
+      if (!point_info_dir_.empty() && fs::exists(info)) {
+        try {
+          read_point_info(info, f);
+          f.rows = sequence_.rows;
+          f.cols = sequence_.cols;
+        } catch (const std::runtime_error& e) {
+          warn(std::string(e.what()) + "; per-point data ignored");
+          f.time_offset_s.clear();
+          f.ring.clear();
+          f.col.clear();
+        }
+      } else if (!point_times_dir_.empty()) {
         const std::string tp = point_times_dir_ + "/" + fs::path(bins_[i]).filename().string();
         if (fs::exists(tp)) f.time_offset_s = read_floats(tp, 1);
         if (!f.time_offset_s.empty() && f.time_offset_s.size() != f.points_m.size()) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -77,6 +78,47 @@ TEST(Kitti, BadFramesAreSkippedAndCounted) {
   EXPECT_EQ(src.stats().skipped.at("unreadable_frame"), 1);
   const auto w = src.take_warnings();
   ASSERT_FALSE(w.empty());
+  fs::remove_all(d);
+}
+
+TEST(Kitti, VineyardPointInfoAndSequenceYaml) {
+  const fs::path d = fresh_dir("kitti_vineyard");
+  fs::create_directories(d / "velodyne");
+  fs::create_directories(d / "point_info");
+  write_bin(d / "velodyne/000000.bin", {1, 2, 3, 0.5f, 4, 5, 6, 0.25f});
+  {
+    std::ofstream out(d / "point_info/000000.bin", std::ios::binary);
+    const float t[2] = {0.001f, 0.05f};
+    const std::uint16_t ring[2] = {3, 63}, col[2] = {10, 1023};
+    for (int i = 0; i < 2; ++i) {
+      char rec[12] = {};
+      std::memcpy(rec, &t[i], 4);
+      std::memcpy(rec + 4, &ring[i], 2);
+      std::memcpy(rec + 6, &col[i], 2);
+      rec[8] = 5;  // material
+      out.write(rec, 12);
+    }
+  }
+  write_bin(d / "velodyne/000001.bin", {1, 2, 3, 0.5f});
+  write_bin(d / "point_info/000001.bin", {0.0f});  // 4 bytes for 1 point: ignored with a warning
+  std::ofstream(d / "sequence.yaml")
+      << "sensor: os1-64\nmetadata: /x/meta.json\nrows: 64\ncols: 1024\nsweep_period_s: 0.1\n"
+         "T_base_sensor: [1, 0, 0, 0.2, 0, 1, 0, 0, 0, 0, 1, 1.1]\nvelodyne: text\n";
+  KittiSource src(d.string());
+  EXPECT_EQ(src.sequence().metadata_path, "/x/meta.json");
+  ASSERT_TRUE(src.sequence().T_base_sensor);
+  EXPECT_DOUBLE_EQ(src.sequence().T_base_sensor->translation().z(), 1.1);
+  auto f = src.next();
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->rows, 64);
+  EXPECT_EQ(f->cols, 1024);
+  EXPECT_EQ(f->ring, (std::vector<std::int16_t>{3, 63}));
+  EXPECT_EQ(f->col, (std::vector<std::int32_t>{10, 1023}));
+  EXPECT_FLOAT_EQ(f->time_offset_s[1], 0.05f);
+  auto g = src.next();
+  ASSERT_TRUE(g);
+  EXPECT_TRUE(g->ring.empty());
+  EXPECT_FALSE(src.take_warnings().empty());
   fs::remove_all(d);
 }
 
