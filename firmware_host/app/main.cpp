@@ -59,40 +59,8 @@ void wait_for_signal(const ControlLoop& loop) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App cli{"orchard-controller: pure pursuit on RTK-GNSS, AgileX chassis over CAN, LCM telemetry"};
-  std::string config_path, lcm_url, gnss_device, can_endpoint, log_level;
-  std::vector<std::string> overrides;
-  double rate_hz = 0.0;
-  bool check_only = false;
-  cli.add_option("-c,--config", config_path, "YAML config (see config/controller.yaml)");
-  cli.add_option("--lcm-url", lcm_url, "LCM URL (overrides lcm.url)");
-  cli.add_option("--gnss-device", gnss_device, "NMEA serial device (overrides gnss.device)");
-  cli.add_option("--can,--can-endpoint", can_endpoint, "CAN endpoint: can0 or unix:PATH (overrides can.endpoint)");
-  cli.add_option("--rate", rate_hz, "control rate [Hz] (overrides loop.rate_hz)");
-  cli.add_option("--set", overrides, "override any config key: --set safety.allow_rtk_float=true");
-  cli.add_option("--log-level", log_level, "trace, debug, info, warn, error");
-  cli.add_flag("--check-config", check_only, "validate the configuration and exit");
-  CLI11_PARSE(cli, argc, argv);
-
-  if (!gnss_device.empty()) overrides.push_back("gnss.device=" + gnss_device);
-  if (!can_endpoint.empty()) overrides.push_back("can.endpoint=" + can_endpoint);
-  if (rate_hz > 0.0) overrides.push_back("loop.rate_hz=" + std::to_string(rate_hz));
-  if (!lcm_url.empty()) overrides.push_back("lcm.url=" + lcm_url);
-  if (!log_level.empty()) overrides.push_back("log_level=" + log_level);
-  AppConfig cfg;
-  try {
-    cfg = load_config(config_path, overrides);
-    orchard::common::setup_logging("orchard-controller", cfg.log_level);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "orchard-controller: configuration error: %s\n", e.what());
-    return 2;
-  }
-  if (check_only) {
-    spdlog::info("configuration OK");
-    return 0;
-  }
-
+/// Opens the devices, starts the threads, waits for a signal, stops in order.
+static int run(const AppConfig& cfg) {
   // Signals go to sigtimedwait in main only: block them before any thread starts.
   sigset_t sigs;
   sigemptyset(&sigs);
@@ -152,4 +120,41 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  CLI::App cli{"orchard-controller: pure pursuit on RTK-GNSS, AgileX chassis over CAN, LCM telemetry"};
+  std::string config_path, lcm_url, gnss_device, can_endpoint, log_level;
+  std::vector<std::string> overrides;
+  double rate_hz = 0.0;
+  bool check_only = false;
+  cli.add_option("-c,--config", config_path, "YAML config (see config/controller.yaml)");
+  cli.add_option("--lcm-url", lcm_url, "LCM URL (overrides lcm.url)");
+  cli.add_option("--gnss-device", gnss_device, "NMEA serial device (overrides gnss.device)");
+  cli.add_option("--can,--can-endpoint", can_endpoint, "CAN endpoint: can0 or unix:PATH (overrides can.endpoint)");
+  cli.add_option("--rate", rate_hz, "control rate [Hz] (overrides loop.rate_hz)");
+  cli.add_option("--set", overrides, "override any config key: --set safety.allow_rtk_float=true");
+  cli.add_option("--log-level", log_level, "trace, debug, info, warn, error");
+  cli.add_flag("--check-config", check_only, "validate the configuration and exit");
+  CLI11_PARSE(cli, argc, argv);
+
+  if (!gnss_device.empty()) overrides.push_back("gnss.device=" + gnss_device);
+  if (!can_endpoint.empty()) overrides.push_back("can.endpoint=" + can_endpoint);
+  if (rate_hz > 0.0) overrides.push_back("loop.rate_hz=" + std::to_string(rate_hz));
+  if (!lcm_url.empty()) overrides.push_back("lcm.url=" + lcm_url);
+  if (!log_level.empty()) overrides.push_back("log_level=" + log_level);
+  AppConfig cfg;
+  try {
+    cfg = load_config(config_path, overrides);
+    orchard::common::setup_logging("orchard-controller", cfg.log_level);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orchard-controller: configuration error: %s\n", e.what());
+    return 2;
+  }
+  if (check_only) {
+    spdlog::info("configuration OK");
+    return 0;
+  }
+
+  return run(cfg);
 }
