@@ -63,20 +63,22 @@ struct RegistrationResult {
 RegistrationResult icp_svd(const PointCloud& source, const PointIndex& target,
                            const Eigen::Isometry3d& T_target_source_guess, const IcpConfig& cfg);
 
+/// Defaults are for per-scan matching against a local map from a good odometry guess (fast);
+/// raise the iterations and set a coarse pass for large initial errors.
 struct NdtIcpConfig {
   bool use_ndt = true;                 ///< coarse NDT before ICP (the paper's NDT-ICP)
-  double ndt_coarse_resolution_m = 2.0;  ///< first NDT pass voxel side (0 = single pass) [m]
+  double ndt_coarse_resolution_m = 0.0;  ///< first NDT pass voxel side (0 = single pass) [m]
   double ndt_resolution_m = 1.0;       ///< (second) NDT pass voxel side [m]
   double ndt_step_size_m = 0.1;        ///< More-Thuente maximum step [m]
-  double ndt_epsilon = 1e-4;           ///< stop when the step is shorter (PCL compares the step)
-  int ndt_max_iterations = 30;
-  double source_voxel_m = 0.4;         ///< source downsampling for NDT [m]
-  double icp_source_voxel_m = 0.2;     ///< source downsampling for ICP [m]
-  IcpConfig icp;                       ///< refinement (point-to-point, SVD steps)
+  double ndt_epsilon = 1e-3;           ///< stop when the step is shorter (PCL compares the step)
+  int ndt_max_iterations = 10;
+  double source_voxel_m = 1.0;         ///< source downsampling for NDT [m]
+  double icp_source_voxel_m = 0.6;     ///< source downsampling for ICP [m]
+  IcpConfig icp{10, 1.0, 0.3, 1e-3, 1e-3};  ///< refinement (point-to-point, SVD steps)
   /// Final point-to-plane Gauss-Newton polish (removes point-to-point ICP's bias on sparse
   /// LiDAR rings); 0 iterations disables it.
-  int plane_refine_iterations = 8;
-  double plane_refine_voxel_m = 0.3;   ///< source downsampling for the polish [m]
+  int plane_refine_iterations = 4;
+  double plane_refine_voxel_m = 0.6;   ///< source downsampling for the polish [m]
 };
 
 /// Scan-to-map matcher: PCL NormalDistributionsTransform then icp_svd. Set the target once per

@@ -26,6 +26,12 @@ TEST(NdtIcpReal, Hdl32PairFromPerturbedGuesses) {
   cfg.icp_source_voxel_m = 0.5;
   cfg.icp.max_correspondence_m = 1.0;
   cfg.icp.max_iterations = 30;
+  cfg.icp.converged_translation_m = 1e-4;
+  cfg.icp.converged_rotation_rad = 1e-4;
+  cfg.ndt_epsilon = 1e-4;
+  cfg.ndt_max_iterations = 30;
+  cfg.plane_refine_iterations = 8;
+  cfg.plane_refine_voxel_m = 0.3;
   NdtIcpMatcher matcher(cfg);
   matcher.set_target(voxel_downsample(target, 0.1));
 
