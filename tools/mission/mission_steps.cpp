@@ -202,8 +202,8 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
        "--lcm-url", ctx.lcm_url, "--gnss-device", pty, "--can", can, "--rate",
        std::to_string(opt.rate_hz)});
   const pid_t planner = ctx.start_service(
-      "orchard-planner", {ctx.exe("planner/app/orchard-planner"), "serve", "--config",
-                          ctx.config("planner.yaml"), "--map", map + "/grid.yaml", "--field",
+      "orchard-planner", {ctx.exe("planner/app/orchard-planner"), "--config",
+                          ctx.config("planner.yaml"), "serve", "--map", map + "/grid.yaml", "--field",
                           world + "/field.yaml", "--lcm-url", ctx.lcm_url});
   MissionLink link(ctx.lcm_url);
   if (!link.wait_controller_ready(std::chrono::seconds(20))) ctx.check_alive(controller);
