@@ -44,7 +44,8 @@ lidar:
   min_range_m: 0.5
   dropout_probability: 0.005
   intensity_noise: 0.05
-  mount_xyz_m: [0.2, 0.0, 1.0]   # sensor frame in the base frame (base origin on the ground)
+  mount_xyz_m: [0.0, 0.0, 1.0]   # sensor frame in the base frame (base origin on the ground);
+                                 # matches mapper.yaml slam.T_base_lidar
   mount_rpy_rad: [0.0, 0.0, 0.0]
   seed: 7
   threads: 2
@@ -72,8 +73,8 @@ gnss:
   sigma_up_m: 0.02
   correlation_time_s: 5.0
   heading_sigma_deg: 0.2
-  primary_antenna_m: [-0.5, 0.0, 1.3]
-  secondary_antenna_m: [0.5, 0.0, 1.3]
+  primary_antenna_m: [-0.5, 0.0, 0.8]     # as sim.yaml and controller.yaml antenna
+  secondary_antenna_m: [0.5, 0.0, 0.8]
   seed: 11
 
 grid:

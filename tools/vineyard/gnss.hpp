@@ -21,8 +21,8 @@ struct GnssConfig {
   double correlation_time_s = 5.0;    ///< Gauss-Markov time constant [s]
   double heading_sigma_deg = 0.2;     ///< dual-antenna heading noise (1 m baseline) [deg]
   /// Antennas in the base frame, 1 m apart on the chassis axis; the primary is the rear one.
-  Eigen::Vector3d primary_antenna_m{-0.5, 0.0, 1.3};
-  Eigen::Vector3d secondary_antenna_m{0.5, 0.0, 1.3};
+  Eigen::Vector3d primary_antenna_m{-0.5, 0.0, 0.8};
+  Eigen::Vector3d secondary_antenna_m{0.5, 0.0, 0.8};
   uint64_t seed = 11;
 };
 

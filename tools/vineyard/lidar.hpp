@@ -23,7 +23,7 @@ struct LidarConfig {
   double dropout_probability = 0.005;  ///< chance that a return is lost
   double intensity_noise = 0.05;       ///< relative intensity noise
   /// Sensor frame (Ouster "sensor" frame) in the base frame: 1 m above the ground.
-  Eigen::Vector3d mount_xyz_m{0.2, 0.0, 1.0};
+  Eigen::Vector3d mount_xyz_m{0.0, 0.0, 1.0};
   Eigen::Vector3d mount_rpy_rad{0.0, 0.0, 0.0};
   uint64_t seed = 7;
   int threads = 2;                     ///< worker threads per scan
