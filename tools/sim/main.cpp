@@ -125,12 +125,20 @@ int main(int argc, char** argv) {
     int64_t deadline = t0_ns, steps = 0;
     double next_truth_s = 0.0, next_status_s = 5.0;
     bool was_lost = false;
+    double max_late_s = 0.0;
+    int64_t late_loops = 0;
     while (!g_stop && (cfg.duration_s <= 0.0 || world.t_s() < cfg.duration_s)) {
       deadline += period_ns;
       sleep_until(deadline);
       bus.poll([&](const can_frame& f) { world.receive(f); });
       // Real time: catch up if we overslept, at most 50 steps at once.
       const double target_s = static_cast<double>(steady.now_ns() - t0_ns) * 1e-9;
+      const double late_s = target_s - world.t_s();
+      if (late_s > 0.05) {  // starved of CPU: NMEA and feedback leave late (as logged)
+        ++late_loops;
+        if (late_s > max_late_s + 0.05) spdlog::warn("simulation {:.0f} ms behind real time at t={:.2f}s", late_s * 1e3, world.t_s());
+      }
+      max_late_s = std::max(max_late_s, late_s);
       for (int i = 0; i < 50 && world.t_s() + 0.5 * cfg.physics_step_s < target_s; ++i, ++steps) {
         const orchard::sim::StepOutput out = world.step(cfg.physics_step_s);
         pty.write(out.serial_bytes);
@@ -154,7 +162,8 @@ int main(int argc, char** argv) {
                      bus.accepts(), pty.bytes_dropped());
       }
     }
-    spdlog::info("stopped at t={:.1f}s after {} steps", world.t_s(), steps);
+    spdlog::info("stopped at t={:.1f}s after {} steps; {} loops over 50 ms late (worst {:.0f} ms)",
+                 world.t_s(), steps, late_loops, max_late_s * 1e3);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

@@ -1,0 +1,12 @@
+# Cross-process: orchard-sim and orchard-controller as separate processes over LCM (loopback,
+# a port per test), a pseudo-terminal (NMEA) and a unix CAN endpoint (AgileX frames).
+if(TARGET orchard-sim AND TARGET orchard-controller)
+  orchard_add_gtest(sim_controller_test
+    SOURCES process_group.cpp sim_controller_test.cpp
+    LIBS orchard::eval orchard::sim orchard::lcm_types Threads::Threads
+    TIMEOUT 240)
+  target_compile_definitions(sim_controller_test PRIVATE
+    ORCHARD_SIM_EXE="$<TARGET_FILE:orchard-sim>"
+    ORCHARD_CONTROLLER_EXE="$<TARGET_FILE:orchard-controller>")
+  add_dependencies(sim_controller_test orchard-sim orchard-controller)
+endif()

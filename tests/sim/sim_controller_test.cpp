@@ -1,0 +1,301 @@
+// orchard-sim and orchard-controller as separate processes: NMEA over a pseudo-terminal, AgileX
+// frames over a unix CAN endpoint, LCM on loopback (a port per test). The robot follows a path
+// to the end and stops; an e-stop mid-path stops it; RTK loss gives a controlled stop; chassis
+// link loss gives a fault; nothing is left running afterwards.
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+#include <orchard/control_request_t.hpp>
+#include <orchard/controller_status_t.hpp>
+#include <orchard/path_t.hpp>
+#include <orchard/robot_pose_t.hpp>
+#include <orchard_lcm/channels.hpp>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "tests/sim/process_group.hpp"
+#include "tools/eval/tracking_stats.hpp"
+#include "tools/sim/test_paths.hpp"
+
+namespace orchard::testing {
+namespace {
+
+using namespace std::chrono_literals;
+using Status = orchard::controller_status_t;
+namespace ch = orchard::channels;
+
+common::Path two_rows() {
+  sim::TwoRowConfig c;
+  c.row_length_m = 8.0;
+  return sim::make_smooth_path(c);
+}
+
+orchard::path_t to_msg(const common::Path& p, int64_t id) {
+  orchard::path_t m{};
+  m.path_id = id;
+  m.frame = "map";
+  m.num_samples = static_cast<int32_t>(p.size());
+  for (const auto& s : p.samples()) {
+    m.x_m.push_back(s.x_m);
+    m.y_m.push_back(s.y_m);
+    m.yaw_rad.push_back(s.yaw_rad);
+    m.curvature_radpm.push_back(s.curvature_radpm);
+    m.speed_mps.push_back(s.speed_mps);
+    m.s_m.push_back(s.s_m);
+    m.segment_kind.push_back(static_cast<int8_t>(s.kind));
+  }
+  return m;
+}
+
+/// Simulator + controller + an LCM listener; everything torn down in the destructor.
+class Rig {
+ public:
+  Rig(const std::string& tag, int port, const std::vector<std::string>& events)
+      : dir_(std::filesystem::temp_directory_path() /
+             ("orchard_simit_" + std::to_string(::getpid()) + "_" + tag)),
+        url_("udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"),
+        lcm_(url_) {
+    std::filesystem::create_directories(dir_);
+    lcm_.subscribe(ch::kControllerStatus, &Rig::on_status, this);
+    lcm_.subscribe(ch::kSimTruth, &Rig::on_truth, this);
+    listener_ = std::thread([this] {
+      while (!stop_) lcm_.handleTimeout(10);
+    });
+    const std::string src = ORCHARD_SOURCE_DIR, bus = "unix:" + (dir_ / "can.sock").string();
+    std::vector<std::string> sim_args = {ORCHARD_SIM_EXE, "--config", src + "/config/sim.yaml",
+                                         "--can", bus, "--pty-link", (dir_ / "pty").string(),
+                                         "--lcm-url", url_, "--duration", "200", "--log-level", "warn"};
+    for (const auto& e : events) {
+      sim_args.push_back("--event");
+      sim_args.push_back(e);
+    }
+    sim_ = std::make_unique<ProcessGroup>(sim_args, (dir_ / "sim.log").string());
+    for (int i = 0; i < 500 && !std::filesystem::exists(dir_ / "pty"); ++i) std::this_thread::sleep_for(10ms);
+    std::string pty;
+    std::ifstream(dir_ / "pty") >> pty;
+    if (pty.empty()) return;
+    ctl_ = std::make_unique<ProcessGroup>(
+        std::vector<std::string>{ORCHARD_CONTROLLER_EXE, "--config", src + "/config/controller.yaml",
+                                 "--gnss-device", pty, "--can", bus, "--lcm-url", url_, "--rate", "50",
+                                 "--set", "loop.lock_memory=false", "--set", "log_level=warn",
+                                 // The machine is shared by parallel builds: a starved process
+                                 // must not look like a sensor fault. The default timeouts are
+                                 // tested deterministically in tools/sim closed_loop_test.
+                                 "--set", "safety.gnss_timeout_s=0.8",
+                                 "--set", "safety.heading_timeout_s=1.0",
+                                 "--set", "safety.chassis_timeout_s=1.0"},
+        (dir_ / "controller.log").string());
+  }
+  ~Rig() {
+    if (ctl_) ctl_->stop();
+    if (sim_) sim_->stop();
+    stop_ = true;
+    listener_.join();
+    std::error_code ec;
+    if (!::testing::Test::HasFailure()) std::filesystem::remove_all(dir_, ec);
+  }
+  bool started() const { return sim_ && sim_->started() && ctl_ && ctl_->started(); }
+  /// Both process groups stopped and gone; the exit codes of the controller and simulator.
+  std::pair<int, int> shut_down() {
+    const int c = ctl_->stop(), s = sim_->stop();
+    EXPECT_TRUE(ctl_->group_gone());
+    EXPECT_TRUE(sim_->group_gone());
+    return {c, s};
+  }
+  std::string logs() const {
+    std::string out;
+    for (const char* f : {"sim.log", "controller.log"}) {
+      std::ifstream in(dir_ / f);
+      out += std::string("--- ") + f + "\n" + std::string(std::istreambuf_iterator<char>(in), {});
+    }
+    return out;
+  }
+
+  /// Waits until IDLE with GNSS and chassis flowing, publishes the path and starts it.
+  bool start(const common::Path& path) {
+    if (!wait_status([](const Status& s) {
+          return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
+        }, 15s)) {
+      return false;
+    }
+    const auto msg = to_msg(path, 7);
+    lcm_.publish(ch::kPath, &msg);
+    std::this_thread::sleep_for(200ms);
+    request(orchard::control_request_t::CMD_START);
+    return wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 3s);
+  }
+  void request(int8_t cmd) {
+    orchard::control_request_t r{};
+    r.command = cmd;
+    lcm_.publish(ch::kControlRequest, &r);
+  }
+  bool wait_status(const std::function<bool(const Status&)>& pred, std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        if (have_status_ && pred(status_)) return true;
+      }
+      std::this_thread::sleep_for(20ms);
+    }
+    return false;
+  }
+  Status status() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return status_;
+  }
+  std::vector<eval::TrajectorySample> truth() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return truth_;
+  }
+  /// Simulated time at which `state` was first reported [s]; -1 never.
+  double state_time(int state) {
+    std::lock_guard<std::mutex> lock(mu_);
+    const auto it = state_time_.find(state);
+    return it == state_time_.end() ? -1.0 : it->second;
+  }
+  /// Simulated time of the latest truth sample [s] (the simulator publishes from t = 0).
+  double sim_time() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return truth_.empty() ? 0.0 : truth_.back().t_s;
+  }
+
+ private:
+  void on_status(const lcm::ReceiveBuffer*, const std::string&, const Status* s) {
+    std::lock_guard<std::mutex> lock(mu_);
+    status_ = *s;
+    have_status_ = true;
+    if (!truth_.empty() && !state_time_.count(s->state)) state_time_[s->state] = truth_.back().t_s;
+  }
+  void on_truth(const lcm::ReceiveBuffer*, const std::string&, const orchard::robot_pose_t* m) {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (truth_.empty()) first_utime_ = m->utime;
+    truth_.push_back({static_cast<double>(m->utime - first_utime_) * 1e-6, m->x_m, m->y_m, m->yaw_rad, m->v_mps});
+  }
+
+  std::filesystem::path dir_;
+  std::string url_;
+  lcm::LCM lcm_;
+  std::unique_ptr<ProcessGroup> sim_, ctl_;
+  std::thread listener_;
+  std::atomic<bool> stop_{false};
+  std::mutex mu_;
+  Status status_{};
+  bool have_status_ = false;
+  std::vector<eval::TrajectorySample> truth_;
+  int64_t first_utime_ = 0;
+  std::map<int, double> state_time_;  ///< simulated time a state was first reported [s]
+};
+
+/// A port of this test's own: unique per test in a run, and apart for runs in parallel.
+/// ORCHARD_SIMIT_PORT (e.g. to record a run with lcm-logger) fixes the base instead.
+int lcm_port(int test_index) {
+  if (const char* base = std::getenv("ORCHARD_SIMIT_PORT")) return std::atoi(base) + test_index;
+  return 7600 + static_cast<int>(::getpid() % 40) * 5 + test_index;
+}
+
+double speed_at(const std::vector<eval::TrajectorySample>& tr, double t) {
+  for (const auto& s : tr) {
+    if (s.t_s >= t) return s.v_mps;
+  }
+  return tr.empty() ? 0.0 : tr.back().v_mps;
+}
+
+double max_speed_before(const std::vector<eval::TrajectorySample>& tr, double t) {
+  double v = 0.0;
+  for (const auto& s : tr) {
+    if (s.t_s < t) v = std::max(v, s.v_mps);
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST(SimController, FollowsThePathToTheEndAndStops) {
+  Rig rig("follow", lcm_port(0), {});
+  ASSERT_TRUE(rig.started());
+  const common::Path path = two_rows();
+  ASSERT_TRUE(rig.start(path)) << rig.logs();
+  ASSERT_TRUE(rig.wait_status([](const Status& s) { return s.state != Status::STATE_FOLLOWING; }, 60s));
+  EXPECT_EQ(rig.status().state, int8_t{Status::STATE_FINISHED}) << rig.status().fault_text;
+  std::this_thread::sleep_for(1s);
+  const auto tr = rig.truth();
+  ASSERT_FALSE(tr.empty());
+  EXPECT_NEAR(tr.back().v_mps, 0.0, 0.02);  // stopped, and stays stopped
+  const eval::TrackingStats st = eval::evaluate_tracking(path, tr);
+  ASSERT_TRUE(st.ok) << st.message;
+  EXPECT_LT(st.end_distance_m, 0.25);
+  EXPECT_GT(st.progress_m, path.length_m() - 0.25);
+  std::printf("cross-process: row %.4f / %.4f m, U-turn %.4f / %.4f m, overall max %.4f m\n",
+              st.row.mean_abs_lateral_m, st.row.max_abs_lateral_m, st.turn.mean_abs_lateral_m,
+              st.turn.max_abs_lateral_m, st.overall.max_abs_lateral_m);
+  EXPECT_LT(st.row.mean_abs_lateral_m, 0.05);
+  EXPECT_LT(st.overall.max_abs_lateral_m, 0.3);
+  const auto [ctl_exit, sim_exit] = rig.shut_down();
+  EXPECT_EQ(ctl_exit, 0);
+  EXPECT_EQ(sim_exit, 0);
+}
+
+TEST(SimController, EstopMidPathStopsTheRobot) {
+  Rig rig("estop", lcm_port(1), {"estop@9+3"});
+  ASSERT_TRUE(rig.started());
+  ASSERT_TRUE(rig.start(two_rows())) << rig.logs();
+  ASSERT_TRUE(rig.wait_status([](const Status& s) { return s.state == Status::STATE_ESTOP; }, 15s))
+      << "state " << int(rig.status().state) << "\n" << rig.logs();
+  EXPECT_TRUE(rig.status().estop_active);
+  std::this_thread::sleep_for(500ms);
+  const auto tr = rig.truth();
+  EXPECT_GT(max_speed_before(tr, 9.0), 0.5);  // it was driving
+  EXPECT_LT(std::abs(speed_at(tr, 9.3)), 0.02);  // and stopped at once
+  // Released at 12 s: a reset brings it back to IDLE, standing.
+  while (rig.sim_time() < 12.3) std::this_thread::sleep_for(50ms);
+  rig.request(orchard::control_request_t::CMD_RESET_ESTOP);
+  EXPECT_TRUE(rig.wait_status([](const Status& s) { return s.state == Status::STATE_IDLE; }, 3s));
+  EXPECT_LT(std::abs(rig.truth().back().v_mps), 0.02);
+  rig.shut_down();
+}
+
+TEST(SimController, RtkLossGivesAControlledStop) {
+  Rig rig("rtk", lcm_port(2), {"rtk_silence@9+60"});
+  ASSERT_TRUE(rig.started());
+  ASSERT_TRUE(rig.start(two_rows())) << rig.logs();
+  ASSERT_TRUE(rig.wait_status([](const Status& s) { return s.state == Status::STATE_FAULT; }, 15s))
+      << rig.logs();
+  EXPECT_NE(rig.status().fault_text.find("gnss"), std::string::npos) << rig.status().fault_text;
+  std::this_thread::sleep_for(3000ms);
+  const auto tr = rig.truth();
+  const double t_fault = rig.state_time(Status::STATE_FAULT);
+  EXPECT_GT(t_fault, 9.0);
+  EXPECT_GT(max_speed_before(tr, 9.0), 0.5);
+  // Controlled: still rolling just after the fault (a ramp, not a brake), then stopped.
+  EXPECT_GT(std::abs(speed_at(tr, t_fault + 0.2)), 0.1) << "fault at " << t_fault;
+  EXPECT_LT(std::abs(speed_at(tr, t_fault + 2.5)), 0.02) << "fault at " << t_fault;
+  rig.shut_down();
+}
+
+TEST(SimController, ChassisLinkLossGivesAFault) {
+  Rig rig("link", lcm_port(3), {"chassis_link_loss@9+30"});
+  ASSERT_TRUE(rig.started());
+  ASSERT_TRUE(rig.start(two_rows())) << rig.logs();
+  ASSERT_TRUE(rig.wait_status([](const Status& s) { return s.state == Status::STATE_FAULT; }, 15s))
+      << rig.logs();
+  EXPECT_NE(rig.status().fault_text.find("chassis"), std::string::npos) << rig.status().fault_text;
+  std::this_thread::sleep_for(2500ms);
+  const auto tr = rig.truth();
+  EXPECT_GT(max_speed_before(tr, 9.0), 0.5);
+  EXPECT_LT(std::abs(tr.back().v_mps), 0.02);  // the chassis's own 500 ms timeout stopped it
+  rig.shut_down();
+}
+
+}  // namespace orchard::testing
