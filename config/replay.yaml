@@ -8,6 +8,7 @@ replay:
     min_speed_mps: 0.2          # slip fit uses samples at least this fast [m/s]
     max_align_offset_s: 0.1     # track vs ground motion time alignment search [s]
     max_evaluations: 300        # Nelder-Mead budget per fit
+    shared_delay: true          # one pure delay for speed and yaw rate (fitted jointly)
   resim:
     rate_hz: 0                  # control rate; 0 = the recorded run's (CONTROLLER_STATUS)
     chassis_feedback_hz: 50     # chassis motion reports [Hz]
@@ -43,10 +44,12 @@ replay:
     lookahead_gain_s: 1.0
     integral_gain: 0.5
     lateral_accel_max_mps2: 0.5
-  sweep:                        # grid (5 x 4 x 4 x 1 = 80), then Nelder-Mead from the best
+    lookahead_curvature_ratio: 0.5  # Ld <= ratio / |kappa| (0 = the paper's law)
+  sweep:                        # grid (5 x 4 x 4 x 1 x 1 = 80), then Nelder-Mead from the best
     lookahead_base_m: [0.6, 0.8, 1.0, 1.3, 1.6]
     lookahead_gain_s: [0.3, 0.6, 1.0, 1.5]
     integral_gain: [0.0, 0.25, 0.5, 1.0]
     lateral_accel_max_mps2: [0.5]
+    lookahead_curvature_ratio: [0.5]
     refine: true
     refine_evaluations: 20

@@ -22,7 +22,8 @@ orchard_add_gtest(orchard_replay_test
 
 add_executable(orchard-replay app/main.cpp app/commands.cpp)
 orchard_target_options(orchard-replay)
-target_link_libraries(orchard-replay PRIVATE orchard::replay CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(orchard-replay
+  PRIVATE orchard::replay orchard::firmware_app CLI11::CLI11 spdlog::spdlog)
 install(TARGETS orchard-replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/../record.sh DESTINATION ${CMAKE_INSTALL_BINDIR}
         RENAME orchard-record)

@@ -134,6 +134,7 @@ PlantIdentification identify_plant(const RunLog& run, const IdentifyConfig& c) {
     id.yaw_rate = fit_first_order_delay(ct, cw, mt, mw, c);
     if (id.speed.ok) id.speed.message = "DRIVE_CMD.v_mps -> CHASSIS_STATE.v_mps";
     if (id.yaw_rate.ok) id.yaw_rate.message = "DRIVE_CMD.omega_radps -> CHASSIS_STATE.omega_radps";
+    if (c.shared_delay) refit_shared_delay(ct, cv, cw, mt, mv, mw, c, id.speed, id.yaw_rate);
   }
   id.slip = fit_slip(run, c);
   id.gnss = estimate_gnss_noise(run);

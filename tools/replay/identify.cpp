@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "tools/replay/nelder_mead.hpp"
 #include "tools/replay/signal.hpp"
@@ -16,6 +17,7 @@ struct FitProblem {
   std::vector<double> y_t, y;
   double t0 = 0.0, dt = 0.0;
   std::size_t steps = 0;
+  double sst = 0.0;  ///< total sum of squares of the measurement
 };
 
 double ramp(double from, double to, double max_change) {
@@ -71,19 +73,17 @@ double variance_sum(const std::vector<double>& y) {
   return sst;
 }
 
-}  // namespace
-
-LagFit fit_first_order_delay(const std::vector<double>& u_t, const std::vector<double>& u,
-                             const std::vector<double>& y_t, const std::vector<double>& y,
-                             const IdentifyConfig& c) {
-  LagFit fit;
+/// The measurement on the model's grid, or a message saying why there is nothing to fit.
+std::optional<FitProblem> make_problem(const std::vector<double>& u_t, const std::vector<double>& u,
+                                       const std::vector<double>& y_t, const std::vector<double>& y,
+                                       const IdentifyConfig& c, std::string& why) {
   FitProblem p;
   p.u = make_series(u_t, u);
   const Series ys = make_series(y_t, y);
   if (p.u.size() < 10 || ys.size() < 10) {
-    fit.message = "too few samples (" + std::to_string(p.u.size()) + " commands, " +
-                  std::to_string(ys.size()) + " measurements)";
-    return fit;
+    why = "too few samples (" + std::to_string(p.u.size()) + " commands, " +
+          std::to_string(ys.size()) + " measurements)";
+    return std::nullopt;
   }
   p.t0 = p.u.t_s.front();
   p.dt = c.resample_dt_s;
@@ -94,15 +94,43 @@ LagFit fit_first_order_delay(const std::vector<double>& u_t, const std::vector<d
     p.y.push_back(ys.value[i]);
   }
   p.steps = static_cast<std::size_t>((t_end - p.t0) / p.dt) + 2;
-  const double sst = p.y.empty() ? 0.0 : variance_sum(p.y);
-  if (p.y.size() < 10 || sst < 1e-9 * static_cast<double>(p.y.size())) {
-    fit.message = "the measurement never changes: nothing to identify";
-    return fit;
+  p.sst = p.y.empty() ? 0.0 : variance_sum(p.y);
+  if (p.y.size() < 10 || p.sst < 1e-9 * static_cast<double>(p.y.size())) {
+    why = "the measurement never changes: nothing to identify";
+    return std::nullopt;
   }
+  return p;
+}
+
+double sse_of(const FitProblem& p, double delay, double lag, double log_rate) {
+  return score(simulate(p, delay, lag, std::exp(log_rate)), p.y).sse;
+}
+
+LagFit finish(const FitProblem& p, double delay, double lag, double log_rate) {
+  const Scored s = score(simulate(p, delay, lag, std::exp(log_rate)), p.y);
+  LagFit fit;
+  fit.ok = true;
+  fit.delay_s = delay;
+  fit.lag_s = lag;
+  fit.rate_limit = std::exp(log_rate);
+  fit.gain = s.gain;
+  fit.samples = p.y.size();
+  fit.rmse = std::sqrt(s.sse / static_cast<double>(p.y.size()));
+  fit.r2 = 1.0 - s.sse / p.sst;
+  return fit;
+}
+
+}  // namespace
+
+LagFit fit_first_order_delay(const std::vector<double>& u_t, const std::vector<double>& u,
+                             const std::vector<double>& y_t, const std::vector<double>& y,
+                             const IdentifyConfig& c) {
+  LagFit fit;
+  const std::optional<FitProblem> prob = make_problem(u_t, u, y_t, y, c, fit.message);
+  if (!prob) return fit;
+  const FitProblem& p = *prob;
   const double log_rate_max = std::log(c.max_rate_limit);
-  auto cost = [&](const std::vector<double>& x) {
-    return score(simulate(p, x[0], x[1], std::exp(x[2])), p.y).sse;
-  };
+  auto cost = [&](const std::vector<double>& x) { return sse_of(p, x[0], x[1], x[2]); };
   std::vector<double> best{0.0, 0.1, log_rate_max};
   double best_cost = std::numeric_limits<double>::infinity();
   // Coarse grid over delay x lag x ramp limit, then Nelder-Mead restarted from its own result
@@ -124,16 +152,39 @@ LagFit fit_first_order_delay(const std::vector<double>& u_t, const std::vector<d
                      {0.0, 0.0, std::log(0.05)}, {c.max_delay_s, c.max_lag_s, log_rate_max},
                      {c.max_evaluations, 1e-12});
   }
-  const Scored s = score(simulate(p, nm.x[0], nm.x[1], std::exp(nm.x[2])), p.y);
-  fit.ok = true;
-  fit.delay_s = nm.x[0];
-  fit.lag_s = nm.x[1];
-  fit.rate_limit = std::exp(nm.x[2]);
-  fit.gain = s.gain;
-  fit.samples = p.y.size();
-  fit.rmse = std::sqrt(s.sse / static_cast<double>(p.y.size()));
-  fit.r2 = 1.0 - s.sse / sst;
-  return fit;
+  return finish(p, nm.x[0], nm.x[1], nm.x[2]);
+}
+
+void refit_shared_delay(const std::vector<double>& u_t, const std::vector<double>& v_cmd,
+                        const std::vector<double>& w_cmd, const std::vector<double>& y_t,
+                        const std::vector<double>& v, const std::vector<double>& w,
+                        const IdentifyConfig& c, LagFit& speed, LagFit& yaw_rate) {
+  if (!speed.ok || !yaw_rate.ok) return;
+  std::string why;
+  const auto pv = make_problem(u_t, v_cmd, y_t, v, c, why);
+  const auto pw = make_problem(u_t, w_cmd, y_t, w, c, why);
+  if (!pv || !pw) return;
+  // Each channel's error relative to its own variance, so neither dominates.
+  auto cost = [&](const std::vector<double>& x) {
+    return sse_of(*pv, x[0], x[1], x[2]) / pv->sst + sse_of(*pw, x[0], x[3], x[4]) / pw->sst;
+  };
+  const double log_rate_max = std::log(c.max_rate_limit);
+  NelderMeadResult nm;
+  // Start at the better-determined channel's delay (the larger R^2).
+  nm.x = {yaw_rate.r2 >= speed.r2 ? yaw_rate.delay_s : speed.delay_s, speed.lag_s,
+          std::log(speed.rate_limit), yaw_rate.lag_s, std::log(yaw_rate.rate_limit)};
+  const std::vector<double> lo{0.0, 0.0, std::log(0.05), 0.0, std::log(0.05)};
+  const std::vector<double> hi{c.max_delay_s, c.max_lag_s, log_rate_max, c.max_lag_s,
+                               log_rate_max};
+  for (int restart = 0; restart < 3; ++restart) {
+    nm = nelder_mead(cost, nm.x, {0.01, 0.3 * nm.x[1] + 0.01, 0.5, 0.3 * nm.x[3] + 0.01, 0.5}, lo,
+                     hi, {2 * c.max_evaluations, 1e-12});
+  }
+  const std::string sv = speed.message, sw = yaw_rate.message;
+  speed = finish(*pv, nm.x[0], nm.x[1], nm.x[2]);
+  yaw_rate = finish(*pw, nm.x[0], nm.x[3], nm.x[4]);
+  speed.message = sv + " (delay shared with yaw rate)";
+  yaw_rate.message = sw + " (delay shared with speed)";
 }
 
 sim::VehiclePlantConfig to_plant_config(const PlantIdentification& id,
@@ -148,8 +199,7 @@ sim::VehiclePlantConfig to_plant_config(const PlantIdentification& id,
   }
   if (id.yaw_rate.ok) {
     base.yaw_rate_lag_s = id.yaw_rate.lag_s;
-    base.delay_s = id.speed.ok ? 0.5 * (id.speed.delay_s + id.yaw_rate.delay_s)
-                               : id.yaw_rate.delay_s;
+    base.delay_s = id.yaw_rate.delay_s;  // shared with speed when both were fitted
     if (!near_bound(id.yaw_rate.rate_limit, IdentifyConfig{}.max_rate_limit)) {
       base.max_yaw_accel_radps2 = id.yaw_rate.rate_limit;
     }

@@ -22,6 +22,7 @@ struct IdentifyConfig {
   double max_align_offset_s = 0.1;     ///< time alignment search of track vs ground motion [s]
   double derivative_half_window_s = 0.1;  ///< smoothing of differentiated positions [s]
   int max_evaluations = 300;           ///< Nelder-Mead budget per fit
+  bool shared_delay = true;            ///< one delay for speed and yaw rate (refit jointly)
 };
 
 /// One first-order-plus-delay fit y = gain * lag(ramp(delay(u))).
@@ -76,6 +77,15 @@ struct PlantIdentification {
 LagFit fit_first_order_delay(const std::vector<double>& u_t_s, const std::vector<double>& u,
                              const std::vector<double>& y_t_s, const std::vector<double>& y,
                              const IdentifyConfig& config);
+
+/// Refits both channels with one pure delay (the plant has one), starting from the separate
+/// fits: in closed-loop logs the speed command is mostly ramps, which cannot tell delay from
+/// lag, while the yaw-rate command's corrections can. Leaves the fits as they are if either
+/// is not ok.
+void refit_shared_delay(const std::vector<double>& u_t_s, const std::vector<double>& v_cmd,
+                        const std::vector<double>& omega_cmd, const std::vector<double>& y_t_s,
+                        const std::vector<double>& v, const std::vector<double>& omega,
+                        const IdentifyConfig& config, LagFit& speed, LagFit& yaw_rate);
 
 /// Track slip from CHASSIS_STATE against SIM_TRUTH (else GNSS_FIX positions and heading),
 /// after aligning the two by the time offset that fits best.

@@ -54,10 +54,23 @@ InferredGains infer_gains(const RunLog& run, const GainSet& defaults) {
       ki_y.push_back(t.omega_cmd_radps - t.v_cmd_mps * t.curvature_cmd_radpm);
     }
   }
-  if (const auto x = solve(ld_rows, ld_y, 0.1)) {
+  // Cycles whose Ld the curvature regulation shortened lie below the line Ld0 + Kv |v|:
+  // drop what lies below the current fit and refit until nothing changes (upper envelope).
+  for (int iter = 0; iter < 20; ++iter) {
+    const auto x = solve(ld_rows, ld_y, 0.1);
+    if (!x) break;
     out.gains.lookahead_base_m = (*x)(0);
     out.gains.lookahead_gain_s = (*x)(1);
     out.lookahead_ok = true;
+    std::vector<std::vector<double>> keep_rows;
+    std::vector<double> keep_y;
+    for (std::size_t i = 0; i < ld_rows.size(); ++i) {
+      const double fit = (*x)(0) + (*x)(1) * ld_rows[i][1];
+      if (ld_y[i] >= fit - 1e-4) keep_rows.push_back(ld_rows[i]), keep_y.push_back(ld_y[i]);
+    }
+    if (keep_rows.size() == ld_rows.size()) break;
+    ld_rows = std::move(keep_rows);
+    ld_y = std::move(keep_y);
   }
   if (const auto x = solve(ki_rows, ki_y, 1e-3)) {
     out.gains.integral_gain = std::max(0.0, (*x)(0));

@@ -17,6 +17,7 @@ void read_identify(const ConfigReader& r, IdentifyConfig& c) {
   r.read("identify.min_speed_mps", c.min_speed_mps, 0.0, 5.0);
   r.read("identify.max_align_offset_s", c.max_align_offset_s, 0.0, 1.0);
   r.read("identify.max_evaluations", c.max_evaluations, 10, 100000);
+  r.read("identify.shared_delay", c.shared_delay);
 }
 
 void read_resim(const ConfigReader& r, ResimConfig& c) {
@@ -71,6 +72,8 @@ void read_sweep(const ConfigReader& r, ReplayConfig& c) {
   read_list_checked(r, "sweep.lookahead_gain_s", c.grid.lookahead_gain_s, 0.0, 20.0);
   read_list_checked(r, "sweep.integral_gain", c.grid.integral_gain, 0.0, 20.0);
   read_list_checked(r, "sweep.lateral_accel_max_mps2", c.grid.lateral_accel_max_mps2, 0.01, 20.0);
+  read_list_checked(r, "sweep.lookahead_curvature_ratio", c.grid.lookahead_curvature_ratio, 0.0,
+                    10.0);
   r.read("sweep.refine", c.sweep.refine);
   r.read("sweep.refine_evaluations", c.sweep.refine_evaluations, 0, 10000);
   r.read("baseline.from_log", c.baseline_from_log);
@@ -78,6 +81,7 @@ void read_sweep(const ConfigReader& r, ReplayConfig& c) {
   r.read("baseline.lookahead_gain_s", c.baseline.lookahead_gain_s, 0.0, 20.0);
   r.read("baseline.integral_gain", c.baseline.integral_gain, 0.0, 20.0);
   r.read("baseline.lateral_accel_max_mps2", c.baseline.lateral_accel_max_mps2, 0.01, 20.0);
+  r.read("baseline.lookahead_curvature_ratio", c.baseline.lookahead_curvature_ratio, 0.0, 10.0);
 }
 
 }  // namespace

@@ -26,7 +26,8 @@ std::string stats_row(const char* name, const eval::SegmentStats& s, const char*
 
 std::string gains_cells(const GainSet& g) {
   return fmt("%.3f", g.lookahead_base_m) + " | " + fmt("%.3f", g.lookahead_gain_s) + " | " +
-         fmt("%.3f", g.integral_gain) + " | " + fmt("%.3f", g.lateral_accel_max_mps2);
+         fmt("%.3f", g.integral_gain) + " | " + fmt("%.3f", g.lateral_accel_max_mps2) + " | " +
+         fmt("%.3f", g.lookahead_curvature_ratio);
 }
 
 }  // namespace
@@ -139,14 +140,15 @@ std::string plant_yaml(const PlantIdentification& id, const sim::VehiclePlantCon
 
 std::string sweep_csv(const SweepResult& sw) {
   std::ostringstream o;
-  o << "rank,lookahead_base_m,lookahead_gain_s,integral_gain,lateral_accel_max_mps2,objective,"
-       "finished,time_s,row_mean_m,row_max_m,turn_mean_m,turn_max_m,overall_mean_m,"
+  o << "rank,lookahead_base_m,lookahead_gain_s,integral_gain,lateral_accel_max_mps2,"
+       "lookahead_curvature_ratio,objective,finished,time_s,row_mean_m,row_max_m,turn_mean_m,turn_max_m,overall_mean_m,"
        "overall_max_m,refined\n";
   auto line = [&o](const std::string& rank, const Candidate& c) {
     const auto& s = c.result.stats;
     const GainSet& g = c.gains;
     o << rank << ',' << g.lookahead_base_m << ',' << g.lookahead_gain_s << ',' << g.integral_gain
-      << ',' << g.lateral_accel_max_mps2 << ',' << c.result.objective << ','
+      << ',' << g.lateral_accel_max_mps2 << ',' << g.lookahead_curvature_ratio << ','
+      << c.result.objective << ','
       << (c.result.finished ? 1 : 0) << ',' << c.result.time_s << ',' << s.row.mean_abs_lateral_m
       << ',' << s.row.max_abs_lateral_m << ',' << s.turn.mean_abs_lateral_m << ','
       << s.turn.max_abs_lateral_m << ',' << s.overall.mean_abs_lateral_m << ','
@@ -164,8 +166,9 @@ std::string sweep_markdown(const SweepResult& sw, const ObjectiveWeights& w, std
     << " max|e|turn + " << w.time_per_s << " T + " << w.unfinished_m
     << " m x (1 - progress) if unfinished; lateral deviation of the simulated true robot [m]. "
     << sw.ranked.size() << " candidates.\n\n"
-    << "| rank | Ld0 [m] | Kv [s] | Ki | a_lat max [m/s^2] | J | row mean / max [m] | U-turn "
-       "mean / max [m] | time [s] | end |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    << "| rank | Ld0 [m] | Kv [s] | Ki | a_lat max [m/s^2] | Ld curvature ratio | J | row mean / "
+       "max [m] | U-turn mean / max [m] | time [s] | end |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto row = [&o](const std::string& rank, const Candidate& c) {
     const auto& s = c.result.stats;
     o << "| " << rank << " | " << gains_cells(c.gains) << " | " << fmt("%.4f", c.result.objective)
@@ -189,6 +192,8 @@ std::string gains_yaml(const Candidate& best, const Candidate& base) {
     << "  lookahead_base_m: " << fmt("%.3f", best.gains.lookahead_base_m) << "\n"
     << "  lookahead_gain_s: " << fmt("%.3f", best.gains.lookahead_gain_s) << "\n"
     << "  integral_gain: " << fmt("%.3f", best.gains.integral_gain) << "\n"
+    << "  lookahead_curvature_ratio: " << fmt("%.3f", best.gains.lookahead_curvature_ratio)
+    << "\n"
     << "speed:\n"
     << "  lateral_accel_max_mps2: " << fmt("%.3f", best.gains.lateral_accel_max_mps2) << "\n";
   return o.str();

@@ -97,6 +97,7 @@ firmware::ControllerConfig with_gains(firmware::ControllerConfig c, const GainSe
   c.pure_pursuit.lookahead_gain_s = g.lookahead_gain_s;
   c.pure_pursuit.integral_gain = g.integral_gain;
   c.speed.lateral_accel_max_mps2 = g.lateral_accel_max_mps2;
+  c.pure_pursuit.lookahead_curvature_ratio = g.lookahead_curvature_ratio;
   return c;
 }
 

@@ -28,6 +28,7 @@ struct GainSet {
   double lookahead_gain_s = 1.0;        ///< Kv [s]
   double integral_gain = 0.5;           ///< Ki [rad/s per m s]
   double lateral_accel_max_mps2 = 0.5;  ///< speed regulation on curves [m/s^2]
+  double lookahead_curvature_ratio = 0.5;  ///< Ld <= ratio / |kappa| (0 = the paper's law)
 };
 
 /// The objective, stated: J = row_mean * mean|e|_row + row_max * max|e|_row

@@ -15,9 +15,10 @@ std::pair<double, double> range_of(const std::vector<double>& v) {
   return {*lo, *hi};
 }
 
-GainSet from_vector(const std::vector<double>& x) { return {x[0], x[1], x[2], x[3]}; }
+GainSet from_vector(const std::vector<double>& x) { return {x[0], x[1], x[2], x[3], x[4]}; }
 std::vector<double> to_vector(const GainSet& g) {
-  return {g.lookahead_base_m, g.lookahead_gain_s, g.integral_gain, g.lateral_accel_max_mps2};
+  return {g.lookahead_base_m, g.lookahead_gain_s, g.integral_gain, g.lateral_accel_max_mps2,
+          g.lookahead_curvature_ratio};
 }
 
 }  // namespace
@@ -28,7 +29,9 @@ std::vector<GainSet> grid_points(const SweepGrid& g) {
   for (double ld0 : g.lookahead_base_m) {
     for (double kv : g.lookahead_gain_s) {
       for (double ki : g.integral_gain) {
-        for (double alat : g.lateral_accel_max_mps2) out.push_back({ld0, kv, ki, alat});
+        for (double alat : g.lateral_accel_max_mps2) {
+          for (double ratio : g.lookahead_curvature_ratio) out.push_back({ld0, kv, ki, alat, ratio});
+        }
       }
     }
   }
@@ -82,9 +85,10 @@ SweepResult sweep_gains(const common::Path& path, const common::Se2& start,
     const auto [k0, k1] = range_of(grid.lookahead_gain_s);
     const auto [i0, i1] = range_of(grid.integral_gain);
     const auto [a0, a1] = range_of(grid.lateral_accel_max_mps2);
-    const std::vector<double> lo{l0, k0, i0, a0}, hi{l1, k1, i1, a1};
+    const auto [r0, r1] = range_of(grid.lookahead_curvature_ratio);
+    const std::vector<double> lo{l0, k0, i0, a0, r0}, hi{l1, k1, i1, a1, r1};
     std::vector<double> step;
-    for (std::size_t d = 0; d < 4; ++d) step.push_back(std::max(0.05, 0.25 * (hi[d] - lo[d])));
+    for (std::size_t d = 0; d < lo.size(); ++d) step.push_back(std::max(0.05, 0.25 * (hi[d] - lo[d])));
     std::vector<Candidate> visited;
     auto cost = [&](const std::vector<double>& x) {
       Candidate c{from_vector(x), evaluate_gains(path, start, from_vector(x), config), true};

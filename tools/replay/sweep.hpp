@@ -15,9 +15,10 @@ struct SweepGrid {
   std::vector<double> lookahead_gain_s{0.3, 0.6, 1.0, 1.5};
   std::vector<double> integral_gain{0.0, 0.25, 0.5, 1.0};
   std::vector<double> lateral_accel_max_mps2{0.5};
+  std::vector<double> lookahead_curvature_ratio{0.5};
   std::size_t size() const {
     return lookahead_base_m.size() * lookahead_gain_s.size() * integral_gain.size() *
-           lateral_accel_max_mps2.size();
+           lateral_accel_max_mps2.size() * lookahead_curvature_ratio.size();
   }
 };
 

@@ -3,10 +3,12 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <mutex>
 #include <thread>
 
+#include "firmware_host/app/controller_config.hpp"
 #include "tools/replay/infer_gains.hpp"
 #include "tools/replay/lcm_decode.hpp"
 #include "tools/replay/replay_config.hpp"
@@ -77,6 +79,25 @@ double recorded_rate_hz(const LoopTiming& t) {
   return 50.0;
 }
 
+/// The recorded run's controller.yaml: every controller setting, the datum, the antenna and
+/// the gains it ran with.
+void apply_controller_config(const std::string& path, ResimConfig& rc, GainSet& baseline) {
+  const firmware::AppConfig app = firmware::load_config(path, {});
+  rc.controller = app.controller;
+  rc.datum = app.datum;
+  rc.receiver.primary_antenna_base_m.x() = app.controller.antenna.primary_x_m;
+  rc.receiver.primary_antenna_base_m.y() = app.controller.antenna.primary_y_m;
+  const double yaw = app.controller.antenna.heading_offset_rad;
+  rc.receiver.secondary_antenna_base_m.x() = app.controller.antenna.primary_x_m + std::cos(yaw);
+  rc.receiver.secondary_antenna_base_m.y() = app.controller.antenna.primary_y_m + std::sin(yaw);
+  baseline.lookahead_base_m = app.controller.pure_pursuit.lookahead_base_m;
+  baseline.lookahead_gain_s = app.controller.pure_pursuit.lookahead_gain_s;
+  baseline.integral_gain = app.controller.pure_pursuit.integral_gain;
+  baseline.lateral_accel_max_mps2 = app.controller.speed.lateral_accel_max_mps2;
+  baseline.lookahead_curvature_ratio = app.controller.pure_pursuit.lookahead_curvature_ratio;
+  spdlog::info("controller settings from {}", path);
+}
+
 }  // namespace
 
 int run_check(const Options& o) {
@@ -140,12 +161,17 @@ int run_tune(const Options& o) {
   rc.receiver = receiver_for(id.gnss, cfg.resim.receiver);
   if (rc.rate_hz <= 0.0) rc.rate_hz = recorded_rate_hz(recorded.timing);
   GainSet baseline = cfg.baseline;
-  if (cfg.baseline_from_log) {
-    const InferredGains ig = infer_gains(l.run, cfg.baseline);
-    baseline = ig.gains;
-    spdlog::info("recorded gains: Ld0 {:.3f} Kv {:.3f} Ki {:.3f} ({})", baseline.lookahead_base_m,
-                 baseline.lookahead_gain_s, baseline.integral_gain, ig.message);
+  if (!o.controller_config_path.empty()) {
+    apply_controller_config(o.controller_config_path, rc, baseline);
   }
+  const InferredGains ig = infer_gains(l.run, baseline);
+  spdlog::info("gains seen in the log: Ld0 {:.3f} Kv {:.3f} Ki {:.3f} ({})",
+               ig.gains.lookahead_base_m, ig.gains.lookahead_gain_s, ig.gains.integral_gain,
+               ig.message);
+  if (cfg.baseline_from_log && o.controller_config_path.empty()) baseline = ig.gains;
+  spdlog::info("baseline gains: Ld0 {:.3f} Kv {:.3f} Ki {:.3f} a_lat {:.3f} Ld ratio {:.3f}",
+               baseline.lookahead_base_m, baseline.lookahead_gain_s, baseline.integral_gain,
+               baseline.lateral_accel_max_mps2, baseline.lookahead_curvature_ratio);
   const common::Path& path = *l.run.tracked_path();
   const common::Se2 start = start_pose(l.run, path);
   SweepConfig sc = cfg.sweep;

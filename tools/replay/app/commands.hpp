@@ -8,6 +8,7 @@ namespace orchard::replay::app {
 struct Options {
   std::string log_path;
   std::string config_path;
+  std::string controller_config_path;  ///< the recorded run's controller.yaml ("" = none)
   std::string out_dir;       ///< "" = print only
   unsigned threads = 0;      ///< 0 = all cores
 };

@@ -39,6 +39,9 @@ int main(int argc, char** argv) {
   tune->add_option("--config", o.config_path, "replay.yaml (default: the built-in values)")
       ->check(CLI::ExistingFile);
   tune->add_option("--threads", o.threads, "Worker threads (0 = all cores)");
+  tune->add_option("--controller-config", o.controller_config_path,
+                   "the recorded run's controller.yaml (settings and baseline gains)")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(cli, argc, argv);
   try {
     orchard::common::setup_logging("orchard-replay", level);

@@ -24,7 +24,7 @@ ResimConfig known_plant() {
   return c;
 }
 
-const GainSet kPoor{2.0, 1.5, 0.0, 0.5};
+const GainSet kPoor{2.0, 1.5, 0.0, 0.5, 0.0};  // the paper's law, too long a look-ahead
 
 class Pipeline : public ::testing::Test {
  protected:
@@ -86,6 +86,20 @@ TEST_F(Pipeline, IdentificationRecoversLagAndSlipOfTheClosedLoopRun) {
   // Receiver latency 20 ms plus up to one 20 ms control cycle until the fix is used.
   EXPECT_GT(id.gnss.latency_s, 0.015);
   EXPECT_LT(id.gnss.latency_s, 0.045);
+}
+
+TEST(InferGains, RegulatedLookaheadIsLeftOutOfTheFit) {
+  // Paper gains with the curvature regulation on: Ld is shortened before the U-turn.
+  const common::Path path = sim::make_smooth_path();
+  ResimConfig c = known_plant();
+  const GainSet regulated{1.2, 0.7, 0.5, 0.5, 0.5};
+  const auto rec = testing::record_synthetic_run(path, regulated, c, 4);
+  const InferredGains g = infer_gains(decode_run(parse_event_log(rec.log_bytes)), GainSet{});
+  ASSERT_TRUE(g.lookahead_ok) << g.message;
+  EXPECT_NEAR(g.gains.lookahead_base_m, 1.2, 1e-3);
+  EXPECT_NEAR(g.gains.lookahead_gain_s, 0.7, 1e-3);
+  ASSERT_TRUE(g.integral_ok) << g.message;
+  EXPECT_NEAR(g.gains.integral_gain, 0.5, 1e-3);
 }
 
 TEST_F(Pipeline, RecordedGainsAreReadBackFromTracking) {

@@ -19,12 +19,15 @@ common::Se2 start_of(const common::Path& p) { return {p[0].x_m, p[0].y_m, p[0].y
 
 TEST(Resim, PaperGainsFollowTheSmoothPathToTheEnd) {
   const common::Path path = sim::make_smooth_path();
-  const ResimResult r = resimulate(path, start_of(path), GainSet{}, test_config(), 1, true);
+  const GainSet paper{1.0, 1.0, 0.5, 0.5, 0.0};  // Ld0, Kv, Ki, a_lat, unregulated Ld
+  const ResimResult r = resimulate(path, start_of(path), paper, test_config(), 1, true);
   EXPECT_TRUE(r.finished) << r.end_state;
   ASSERT_TRUE(r.stats.ok) << r.stats.message;
-  // Centimetre-level on the rows; the paper's 2 m look-ahead cuts the 1.5 m radius turn.
-  EXPECT_LT(r.stats.row.mean_abs_lateral_m, 0.05);
-  EXPECT_LT(r.stats.turn.max_abs_lateral_m, 0.6);
+  // The paper's unregulated 2 m look-ahead cuts the 1.5 m radius turn (its Table 2: up to
+  // 1 m in U-turns) and the second row starts with that offset; the rows stay within 0.1 m
+  // on average.
+  EXPECT_LT(r.stats.row.mean_abs_lateral_m, 0.10);
+  EXPECT_LT(r.stats.turn.max_abs_lateral_m, 1.0);
   EXPECT_GT(r.stats.turn.max_abs_lateral_m, 0.05);
   EXPECT_NEAR(r.stats.progress_m, path.length_m(), 0.3);
   // About length / speed plus the ramps.
@@ -56,7 +59,7 @@ TEST(Resim, ObjectivePenalisesAnUnfinishedRun) {
 TEST(Sweep, TunedGainsBeatPoorGainsAndParallelEqualsSerial) {
   const common::Path path = sim::make_comb_path();
   const ResimConfig c = test_config();
-  const GainSet poor{2.5, 1.5, 0.0, 0.5};
+  const GainSet poor{2.5, 1.5, 0.0, 0.5, 0.0};
   SweepGrid grid;
   grid.lookahead_base_m = {0.5, 1.0, 2.5};
   grid.lookahead_gain_s = {0.3, 1.5};

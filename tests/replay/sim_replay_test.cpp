@@ -1,0 +1,318 @@
+// Cross-process: orchard-sim and orchard-controller run a two-row path with deliberately poor
+// gains while tools/record.sh (lcm-logger) records; then orchard-replay re-scores the log (same
+// statistics as measured live), identifies the simulator's plant, and tunes the gains; a fresh
+// simulator run with the tuned gains beats the poor ones. Also the bad inputs of the CLI.
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+#include <orchard/control_request_t.hpp>
+#include <orchard/controller_status_t.hpp>
+#include <orchard/path_t.hpp>
+#include <orchard/robot_pose_t.hpp>
+#include <orchard_lcm/channels.hpp>
+#include <signal.h>
+#include <yaml-cpp/yaml.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <mutex>
+#include <regex>
+#include <thread>
+
+#include "tests/replay/process.hpp"
+#include "tools/eval/tracking_stats.hpp"
+#include "tools/replay/event_log.hpp"
+#include "tools/replay/identify.hpp"
+#include "tools/replay/lcm_decode.hpp"
+#include "tools/replay/resim.hpp"
+#include "tools/replay/score.hpp"
+#include "tools/sim/test_paths.hpp"
+
+namespace orchard::testing {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+namespace ch = orchard::channels;
+const std::string kSrc = ORCHARD_SOURCE_DIR;
+
+common::Path test_path() {
+  sim::TwoRowConfig c;
+  c.row_length_m = 6.0;
+  return sim::make_smooth_path(c);
+}
+
+orchard::path_t to_msg(const common::Path& p, int64_t id) {
+  orchard::path_t m{};
+  m.path_id = id;
+  m.frame = "map";
+  m.num_samples = static_cast<int32_t>(p.size());
+  for (const auto& s : p.samples()) {
+    m.x_m.push_back(s.x_m);
+    m.y_m.push_back(s.y_m);
+    m.yaw_rad.push_back(s.yaw_rad);
+    m.curvature_radpm.push_back(s.curvature_radpm);
+    m.speed_mps.push_back(s.speed_mps);
+    m.s_m.push_back(s.s_m);
+    m.segment_kind.push_back(static_cast<int8_t>(s.kind));
+  }
+  return m;
+}
+
+/// controller.yaml with the given gains put in place of the shipped ones.
+std::string controller_yaml_with(const replay::GainSet& g) {
+  std::string text = read_text(kSrc + "/config/controller.yaml");
+  auto put = [&text](const std::string& key, double v) {
+    const std::regex re("\\n[ \\t]+" + key + ":[ \\t]*([-0-9.eE+]+)");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(text, m, re)) << key << " not in controller.yaml";
+    text.replace(static_cast<std::size_t>(m.position(1)), static_cast<std::size_t>(m.length(1)),
+                 std::to_string(v));
+  };
+  put("lookahead_base_m", g.lookahead_base_m);
+  put("lookahead_gain_s", g.lookahead_gain_s);
+  put("integral_gain", g.integral_gain);
+  put("lateral_accel_max_mps2", g.lateral_accel_max_mps2);
+  put("lookahead_curvature_ratio", g.lookahead_curvature_ratio);
+  // The machine running CI is shared and loaded: tolerate a late NMEA burst.
+  put("gnss_timeout_s", 1.0);
+  put("heading_timeout_s", 1.0);
+  return text;
+}
+
+/// One live run: simulator + controller (+ recorder), the path driven to FINISHED.
+struct LiveRun {
+  std::vector<eval::TrajectorySample> truth;  ///< SIM_TRUTH as heard live
+  bool finished = false;
+  std::string end_state;                      ///< last CONTROLLER_STATUS state / fault
+  std::string log_file;                       ///< "" when not recorded
+};
+
+LiveRun drive(const fs::path& dir, const std::string& tag, const std::string& controller_yaml,
+              int port, int seed, bool record) {
+  const std::string url = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
+  LiveRun run;
+  std::mutex m;
+  std::atomic<int> state{-1};
+  lcm::LCM lcm(url);
+  struct Handler {
+    LiveRun* run;
+    std::mutex* m;
+    std::atomic<int>* state;
+    std::string fault;
+    void truth(const lcm::ReceiveBuffer*, const std::string&, const orchard::robot_pose_t* p) {
+      std::lock_guard<std::mutex> lock(*m);
+      run->truth.push_back({p->utime * 1e-6, p->x_m, p->y_m, p->yaw_rad, p->v_mps});
+    }
+    void status(const lcm::ReceiveBuffer*, const std::string&,
+                const orchard::controller_status_t* s) {
+      std::lock_guard<std::mutex> lock(*m);
+      *state = s->state;
+      fault = s->fault_text;
+    }
+  } h{&run, &m, &state, {}};
+  lcm.subscribe(ch::kSimTruth, &Handler::truth, &h);
+  lcm.subscribe(ch::kControllerStatus, &Handler::status, &h);
+  std::atomic<bool> stop{false};
+  std::thread listener([&] {
+    while (!stop) lcm.handleTimeout(5);
+  });
+  std::unique_ptr<ChildProcess> recorder;
+  if (record) {
+    recorder = std::make_unique<ChildProcess>(
+        std::vector<std::string>{kSrc + "/tools/record.sh", "-u", url, "-d", dir.string(), "-n", tag},
+        (dir / (tag + "_record.txt")).string());
+  }
+  const fs::path yaml = dir / (tag + "_controller.yaml");
+  { std::ofstream(yaml) << controller_yaml; }
+  const fs::path pty = dir / (tag + "_pty");
+  ChildProcess simulator({ORCHARD_SIM_EXE, "--config", kSrc + "/config/sim.yaml", "--can",
+                          "unix:" + (dir / (tag + "_can.sock")).string(), "--pty-link",
+                          pty.string(), "--lcm-url", url, "--seed", std::to_string(seed),
+                          "--log-level", "warn"},
+                         (dir / (tag + "_sim.txt")).string());
+  for (int i = 0; i < 500 && !fs::exists(pty); ++i) std::this_thread::sleep_for(10ms);
+  ChildProcess controller({ORCHARD_CONTROLLER_EXE, "--config", yaml.string(), "--gnss-device",
+                           read_text(pty.string()).substr(0, read_text(pty.string()).find('\n')),
+                           "--can", "unix:" + (dir / (tag + "_can.sock")).string(), "--lcm-url",
+                           url, "--set", "loop.lock_memory=false", "--set", "log_level=warn"},
+                          (dir / (tag + "_controller.txt")).string());
+  // Wait for the controller to report, then send the path and START until it follows.
+  for (int i = 0; i < 300 && state < 0; ++i) std::this_thread::sleep_for(10ms);
+  std::this_thread::sleep_for(1500ms);  // RTK and chassis feedback flowing
+  const orchard::path_t msg = to_msg(test_path(), 42);
+  for (int i = 0; i < 50 && state != orchard::controller_status_t::STATE_FOLLOWING; ++i) {
+    lcm.publish(ch::kPath, &msg);
+    orchard::control_request_t req{};
+    req.command = orchard::control_request_t::CMD_START;
+    req.path_id = 42;
+    lcm.publish(ch::kControlRequest, &req);
+    std::this_thread::sleep_for(200ms);
+  }
+  for (int i = 0; i < 900 && state != orchard::controller_status_t::STATE_FINISHED &&
+                  state != orchard::controller_status_t::STATE_FAULT;
+       ++i) {
+    std::this_thread::sleep_for(100ms);
+  }
+  run.finished = state == orchard::controller_status_t::STATE_FINISHED;
+  {
+    std::lock_guard<std::mutex> lock(m);
+    run.end_state = replay::controller_state_name(state) + std::string(" ") + h.fault;
+  }
+  std::this_thread::sleep_for(700ms);
+  if (recorder) recorder->stop(SIGINT);
+  stop = true;
+  listener.join();
+  controller.stop(SIGTERM);
+  simulator.stop(SIGTERM);
+  if (record) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path().extension() == ".lcm" && e.path().filename().string().find(tag) != std::string::npos) {
+        run.log_file = e.path().string();
+      }
+    }
+  }
+  return run;
+}
+
+const replay::GainSet kPoor{2.0, 1.5, 0.0, 0.5, 0.0};  // the paper's unregulated Ld
+
+class SimReplay : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    char tmpl[] = "/tmp/orchard_replay_e2e_XXXXXX";
+    dir_ = new fs::path(mkdtemp(tmpl));
+    poor_ = new LiveRun(drive(*dir_, "poor", controller_yaml_with(kPoor), 7843, 3, true));
+  }
+  static void TearDownTestSuite() {
+    if (std::getenv("ORCHARD_KEEP_TEST_DIR") == nullptr) fs::remove_all(*dir_);
+    delete poor_;
+    delete dir_;
+  }
+  static fs::path* dir_;
+  static LiveRun* poor_;
+};
+fs::path* SimReplay::dir_ = nullptr;
+LiveRun* SimReplay::poor_ = nullptr;
+
+TEST_F(SimReplay, ReplayGivesTheLiveRunsTrackingStatistics) {
+  ASSERT_TRUE(poor_->finished) << poor_->end_state << " in " << *dir_;
+  ASSERT_FALSE(poor_->log_file.empty());
+  const replay::EventLog log = replay::read_event_log(poor_->log_file);
+  EXPECT_TRUE(log.ok());
+  const replay::RunLog run = replay::decode_run(log);
+  EXPECT_TRUE(replay::missing_channels(run, replay::Task::kTune).empty());
+  const replay::RunScore replayed = replay::score_run(run);
+  const eval::TrackingStats live = eval::evaluate_tracking(test_path(), poor_->truth);
+  ASSERT_TRUE(replayed.stats.ok && live.ok);
+  EXPECT_EQ(replayed.stats.overall.samples, live.overall.samples);
+  EXPECT_NEAR(replayed.stats.row.mean_abs_lateral_m, live.row.mean_abs_lateral_m, 1e-9);
+  EXPECT_NEAR(replayed.stats.row.max_abs_lateral_m, live.row.max_abs_lateral_m, 1e-9);
+  EXPECT_NEAR(replayed.stats.turn.mean_abs_lateral_m, live.turn.mean_abs_lateral_m, 1e-9);
+  EXPECT_NEAR(replayed.stats.turn.max_abs_lateral_m, live.turn.max_abs_lateral_m, 1e-9);
+  EXPECT_TRUE(replayed.timing.ok);
+  EXPECT_DOUBLE_EQ(replayed.timing.rate_hz, 50.0);
+  // And the executable prints and writes the same.
+  const fs::path out = *dir_ / "score";
+  EXPECT_EQ(run_command({ORCHARD_REPLAY_EXE, "score", poor_->log_file, "--out", out.string()},
+                        (*dir_ / "score.txt").string(), 60s),
+            0);
+  EXPECT_TRUE(fs::exists(out / "score.md"));
+  EXPECT_TRUE(fs::exists(out / "lateral_recorded.png"));
+}
+
+TEST_F(SimReplay, IdentificationRecoversTheSimulatorsLagAndSlipWithinTenPercent) {
+  const replay::RunLog run = replay::decode_run(replay::read_event_log(poor_->log_file));
+  const replay::PlantIdentification id = replay::identify_plant(run, {});
+  // config/sim.yaml: lags 0.10 s, delay 0.04 s, grass: slip 0.01, ICR 1.05 + 0.30 |w|.
+  ASSERT_TRUE(id.ok());
+  EXPECT_NEAR(id.speed.lag_s, 0.10, 0.010);
+  EXPECT_NEAR(id.yaw_rate.lag_s, 0.10, 0.010);
+  ASSERT_TRUE(id.slip.ok) << id.slip.message;
+  EXPECT_NEAR(id.slip.longitudinal_slip, 0.01, 0.001);
+  const double w_turn = 1.0 / 1.5;  // the U-turn's yaw rate at 1 m/s
+  EXPECT_NEAR(id.slip.icr_expansion_base + id.slip.icr_expansion_per_radps * w_turn,
+              1.05 + 0.30 * w_turn, 0.1 * (1.05 + 0.30 * w_turn));
+  // The measured delay includes the CAN and LCM path: at least the plant's 40 ms.
+  EXPECT_GT(id.yaw_rate.delay_s, 0.035);
+  EXPECT_LT(id.yaw_rate.delay_s, 0.10);
+}
+
+TEST_F(SimReplay, TunedGainsImproveInReSimulationAndInAFreshSimulatorRun) {
+  const fs::path out = *dir_ / "tune";
+  const fs::path cfg = *dir_ / "replay.yaml";
+  std::ofstream(cfg) << "replay:\n  resim: {noise_seeds: 2}\n  sweep:\n"
+                        "    lookahead_base_m: [0.6, 1.0, 2.0]\n"
+                        "    lookahead_gain_s: [0.3, 0.8, 1.5]\n"
+                        "    integral_gain: [0.0, 0.5]\n"
+                        "    lookahead_curvature_ratio: [0.0, 0.5]\n    refine_evaluations: 10\n";
+  const fs::path poor_yaml = *dir_ / "poor_controller.yaml";
+  ASSERT_EQ(run_command({ORCHARD_REPLAY_EXE, "tune", poor_->log_file, "--config", cfg.string(),
+                         "--controller-config", poor_yaml.string(), "--threads", "2", "--out",
+                         out.string()},
+                        (*dir_ / "tune.txt").string(), 120s),
+            0)
+      << read_text((*dir_ / "tune.txt").string());
+  for (const char* f : {"report.md", "sweep.csv", "best_gains.yaml", "plant.yaml",
+                        "lateral_deviation.png", "driven_path.png", "objective_heatmap.png"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  const YAML::Node best = YAML::LoadFile((out / "best_gains.yaml").string());
+  const replay::GainSet tuned{best["pure_pursuit"]["lookahead_base_m"].as<double>(),
+                              best["pure_pursuit"]["lookahead_gain_s"].as<double>(),
+                              best["pure_pursuit"]["integral_gain"].as<double>(),
+                              best["speed"]["lateral_accel_max_mps2"].as<double>(),
+                              best["pure_pursuit"]["lookahead_curvature_ratio"].as<double>()};
+  // Re-simulation ranked it above the recorded gains (sweep.csv: rank 1 vs baseline).
+  const std::string csv = read_text((out / "sweep.csv").string());
+  auto objective_of = [&csv](const std::string& rank) {
+    const auto at = csv.find("\n" + rank + ",");
+    std::stringstream row(csv.substr(at + 1, csv.find('\n', at + 1) - at - 1));
+    std::string cell;
+    for (int i = 0; i < 7; ++i) std::getline(row, cell, ',');
+    return std::stod(cell);
+  };
+  EXPECT_LT(objective_of("1"), 0.8 * objective_of("baseline"));
+  // A fresh simulator run (another seed) with the tuned gains.
+  const LiveRun fresh = drive(*dir_, "tuned", controller_yaml_with(tuned), 7844, 5, false);
+  ASSERT_TRUE(fresh.finished) << fresh.end_state;
+  const replay::ObjectiveWeights w;
+  const double j_poor = replay::objective(eval::evaluate_tracking(test_path(), poor_->truth),
+                                          poor_->finished, 0.0, w);
+  const double j_tuned =
+      replay::objective(eval::evaluate_tracking(test_path(), fresh.truth), fresh.finished, 0.0, w);
+  EXPECT_LT(j_tuned, 0.8 * j_poor) << "poor " << j_poor << " tuned " << j_tuned;
+}
+
+TEST_F(SimReplay, TruncatedLogNamesTheByteAndKeepsTheGoodPart) {
+  const std::string bad = (*dir_ / "truncated.lcm").string();
+  std::vector<uint8_t> bytes = replay::read_event_log(poor_->log_file).bytes;
+  bytes.resize(bytes.size() * 2 / 3);
+  replay::write_file_atomically(bad, bytes);
+  const std::string out = (*dir_ / "truncated.txt").string();
+  EXPECT_EQ(run_command({ORCHARD_REPLAY_EXE, "score", bad}, out, 60s), 2);
+  const std::string text = read_text(out);
+  EXPECT_NE(text.find("at byte "), std::string::npos) << text;
+  EXPECT_NE(text.find("truncated"), std::string::npos) << text;
+  EXPECT_NE(text.find("straight row"), std::string::npos) << text;  // the table is still there
+}
+
+TEST_F(SimReplay, LogWithoutTheNeededChannelsSaysWhichAreMissing) {
+  const replay::EventLog log = replay::read_event_log(poor_->log_file);
+  std::vector<uint8_t> bytes;
+  for (const auto& e : log.events) {
+    if (e.channel == ch::kDriveCmd || e.channel == ch::kPath) continue;
+    replay::append_event(bytes, e.event_number, e.timestamp_us, e.channel, e.data);
+  }
+  const std::string bad = (*dir_ / "no_cmd.lcm").string();
+  replay::write_file_atomically(bad, bytes);
+  const std::string out = (*dir_ / "no_cmd.txt").string();
+  EXPECT_EQ(run_command({ORCHARD_REPLAY_EXE, "tune", bad}, out, 60s), 3);
+  const std::string text = read_text(out);
+  EXPECT_NE(text.find("DRIVE_CMD"), std::string::npos) << text;
+  EXPECT_NE(text.find("PATH"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace orchard::testing
