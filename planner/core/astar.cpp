@@ -84,6 +84,7 @@ GridPathResult AStar::plan(const SearchGrid& grid, const Eigen::Vector2i& start,
 
   prepare(n);
   const bool use_cost = config_.use_cost && !grid.cost.empty();
+  if (!use_cost && config_.jump_points && config_.turn_penalty == 0.0) return plan_jps(grid, start, goal, std::move(out));
   const double w = config_.heuristic_weight;
   const int32_t s = idx(start.x(), start.y());
   const int32_t t = idx(goal.x(), goal.y());
@@ -138,6 +139,183 @@ GridPathResult AStar::plan(const SearchGrid& grid, const Eigen::Vector2i& start,
   for (std::size_t i = 1; i < out.cells.size(); ++i) {
     const Eigen::Vector2i d = out.cells[i] - out.cells[i - 1];
     out.length_cells += (d.x() != 0 && d.y() != 0) ? kSqrt2 : 1.0;
+  }
+  return out;
+}
+
+// Straight jump tables, one sweep per direction against its travel (rows stay contiguous in
+// memory for the vertical ones too). A cell is a jump point moving along `step` when a side
+// cell is free but the cell behind it is blocked (the no-corner-cutting forced neighbour).
+void AStar::build_jump_tables() {
+  const std::size_t n = padded_.size();
+  const uint8_t* b = padded_.data();
+  const int32_t steps[4] = {1, -1, pw_, -pw_};
+  for (int dir = 0; dir < 4; ++dir) {
+    std::vector<int32_t>& t = jump_table_[dir];
+    t.assign(n, -1);
+    const int32_t step = steps[dir];
+    const int32_t side = (dir < 2) ? pw_ : 1;
+    const bool backwards_x = dir == 0, backwards_y = dir == 2;  // sweep against the travel
+    for (int yy = 1; yy < ph_ - 1; ++yy) {
+      const int y = backwards_y ? ph_ - 1 - yy : yy;
+      for (int xx = 1; xx < pw_ - 1; ++xx) {
+        const int x = backwards_x ? pw_ - 1 - xx : xx;
+        const int32_t i = y * pw_ + x;
+        if (b[i]) {
+          t[i] = -1;
+        } else if ((!b[i - side] && b[i - side - step]) || (!b[i + side] && b[i + side - step])) {
+          t[i] = 0;
+        } else {
+          const int32_t next = t[i + step];
+          t[i] = next >= 0 ? next + 1 : next - 1;
+        }
+      }
+    }
+  }
+}
+
+// Straight jump from padded cell i (dir 0..3 = E, W, N, S): the jump point, the goal if it
+// lies on the way, or -1 at a wall.
+int32_t AStar::straight(int32_t i, int dir, int32_t goal) const {
+  const int32_t v = jump_table_[dir][i];
+  int32_t kg = -1;  // steps to the goal along this ray, if it is on it
+  switch (dir) {
+    case 0: if (goal / pw_ == i / pw_ && goal >= i) kg = goal - i; break;
+    case 1: if (goal / pw_ == i / pw_ && goal <= i) kg = i - goal; break;
+    case 2: if (goal % pw_ == i % pw_ && goal >= i) kg = (goal - i) / pw_; break;
+    default: if (goal % pw_ == i % pw_ && goal <= i) kg = (i - goal) / pw_; break;
+  }
+  const int32_t step = dir == 0 ? 1 : dir == 1 ? -1 : dir == 2 ? pw_ : -pw_;
+  if (v >= 0) return (kg >= 0 && kg <= v) ? goal : i + v * step;
+  return (kg >= 0 && kg < -v - 1) ? goal : -1;
+}
+
+// Successor of padded cell i in direction (dx, dy): the next jump point, or -1. Diagonal
+// steps need both orthogonal neighbours free (no corner cutting); a diagonal cell is a jump
+// point when a straight jump from it succeeds (PathFinding.js "only when no obstacles" rules).
+// The padded border is blocked, so no bounds checks are needed.
+int32_t AStar::jump(int32_t i, int dx, int dy, int32_t goal) const {
+  const uint8_t* b = padded_.data();
+  if (dx == 0 || dy == 0) return straight(i, dx > 0 ? 0 : dx < 0 ? 1 : dy > 0 ? 2 : 3, goal);
+  const int32_t sx = dx, sy = dy * pw_;
+  const int hdir = dx > 0 ? 0 : 1, vdir = dy > 0 ? 2 : 3;
+  while (true) {
+    if (b[i]) return -1;
+    if (i == goal) return i;
+    if (straight(i + sx, hdir, goal) >= 0 || straight(i + sy, vdir, goal) >= 0) return i;
+    if (b[i + sx] || b[i + sy]) return -1;
+    i += sx + sy;
+  }
+}
+
+GridPathResult AStar::plan_jps(const SearchGrid& grid, const Eigen::Vector2i& start,
+                               const Eigen::Vector2i& goal, GridPathResult out) {
+  // The padded grid and its jump tables depend only on the blocked cells: rebuild them when
+  // those differ from the last query's (a row-by-row compare is far cheaper than the tables).
+  bool same = pw_ == grid.width + 2 && ph_ == grid.height + 2;
+  for (int y = 0; same && y < grid.height; ++y) {
+    same = std::equal(grid.blocked.data() + static_cast<std::size_t>(y) * grid.width,
+                      grid.blocked.data() + static_cast<std::size_t>(y + 1) * grid.width,
+                      padded_.data() + static_cast<std::size_t>(y + 1) * pw_ + 1);
+  }
+  if (!same) {
+    pw_ = grid.width + 2;
+    ph_ = grid.height + 2;
+    padded_.assign(static_cast<std::size_t>(pw_) * ph_, 1);
+    for (int y = 0; y < grid.height; ++y) {
+      std::copy_n(grid.blocked.data() + static_cast<std::size_t>(y) * grid.width, grid.width,
+                  padded_.data() + static_cast<std::size_t>(y + 1) * pw_ + 1);
+    }
+    build_jump_tables();
+  }
+  const uint8_t* b = padded_.data();
+  const auto pad = [&](int x, int y) { return (y + 1) * pw_ + (x + 1); };
+  const auto unpad = [&](int32_t p) { return Eigen::Vector2i(p % pw_ - 1, p / pw_ - 1); };
+  const auto cell = [&](int32_t p) { return (p / pw_ - 1) * grid.width + (p % pw_ - 1); };  // search arrays
+  const int32_t s = pad(start.x(), start.y());
+  const int32_t t = pad(goal.x(), goal.y());
+  const double w = config_.heuristic_weight;
+  // g_/parent_ are indexed by unpadded cells; parent_ stores padded indices here.
+  g_[cell(s)] = 0.0;
+  parent_[cell(s)] = -1;
+  seen_stamp_[cell(s)] = stamp_;
+  push({w * octile_distance(start, goal), 0.0, s});
+  int dirs[8][2];
+  while (!heap_.empty()) {
+    const HeapEntry cur = pop();
+    const int32_t ci = cell(cur.index);
+    if (closed_stamp_[ci] == stamp_ || cur.g > g_[ci]) continue;
+    closed_stamp_[ci] = stamp_;
+    ++out.expansions;
+    if (cur.index == t) break;
+    const int32_t i = cur.index;
+    const auto free = [&](int ddx, int ddy) { return !b[i + ddx + ddy * pw_]; };
+    int nd = 0;
+    auto add = [&](int ax, int ay) { dirs[nd][0] = ax, dirs[nd++][1] = ay; };
+    if (parent_[ci] < 0) {
+      for (int d = 0; d < 8; ++d) add(kDx[d], kDy[d]);
+    } else {
+      const Eigen::Vector2i c = unpad(i), p = unpad(parent_[ci]);
+      const int dx = (c.x() > p.x()) - (c.x() < p.x()), dy = (c.y() > p.y()) - (c.y() < p.y());
+      if (dx != 0 && dy != 0) {  // pruned neighbours of a diagonal move
+        if (free(0, dy)) add(0, dy);
+        if (free(dx, 0)) add(dx, 0);
+        if (free(0, dy) && free(dx, 0)) add(dx, dy);
+      } else if (dx != 0) {
+        const bool up = free(0, 1), down = free(0, -1);
+        if (free(dx, 0)) {
+          add(dx, 0);
+          if (up) add(dx, 1);
+          if (down) add(dx, -1);
+        }
+        if (up) add(0, 1);
+        if (down) add(0, -1);
+      } else {
+        const bool right = free(1, 0), left = free(-1, 0);
+        if (free(0, dy)) {
+          add(0, dy);
+          if (right) add(1, dy);
+          if (left) add(-1, dy);
+        }
+        if (right) add(1, 0);
+        if (left) add(-1, 0);
+      }
+    }
+    const Eigen::Vector2i c = unpad(i);
+    for (int k = 0; k < nd; ++k) {
+      const int dx = dirs[k][0], dy = dirs[k][1];
+      if (dx != 0 && dy != 0 && (!free(dx, 0) || !free(0, dy))) continue;  // no corner cutting
+      const int32_t j = jump(i + dx + dy * pw_, dx, dy, t);
+      if (j < 0) continue;
+      const int32_t cj = cell(j);
+      if (closed_stamp_[cj] == stamp_) continue;
+      const Eigen::Vector2i jc = unpad(j);
+      const double g = cur.g + octile_distance(c, jc);
+      if (seen_stamp_[cj] == stamp_ && g >= g_[cj]) continue;
+      seen_stamp_[cj] = stamp_;
+      g_[cj] = g;
+      parent_[cj] = i;
+      push({g + w * octile_distance(jc, goal), g, j});
+    }
+  }
+  if (closed_stamp_[cell(t)] != stamp_) {
+    out.reason = "goal unreachable from start (" + std::to_string(out.expansions) + " jump points expanded)";
+    return out;
+  }
+  out.found = true;
+  out.cost = out.length_cells = g_[cell(t)];
+  // Unroll the jump point chain into cells (each leg is straight or diagonal).
+  std::vector<Eigen::Vector2i> jumps;
+  for (int32_t p = t; p >= 0; p = parent_[cell(p)]) jumps.push_back(unpad(p));
+  std::reverse(jumps.begin(), jumps.end());
+  out.cells.push_back(jumps.front());
+  for (std::size_t k = 1; k < jumps.size(); ++k) {
+    Eigen::Vector2i c = jumps[k - 1];
+    const Eigen::Vector2i step((jumps[k].x() > c.x()) - (jumps[k].x() < c.x()), (jumps[k].y() > c.y()) - (jumps[k].y() < c.y()));
+    while (c != jumps[k]) {
+      c += step;
+      out.cells.push_back(c);
+    }
   }
   return out;
 }

@@ -23,6 +23,9 @@ struct AStarConfig {
   bool use_cost = true;        ///< multiply step length by (1 + cost of the entered cell)
   double turn_penalty = 0.0;   ///< added per 45 degrees of heading change [cells]
   double heuristic_weight = 1.0;  ///< 1 = optimal; > 1 trades optimality for speed
+  /// Jump point search (Harabor & Grastien) when every step costs its length (no cost grid
+  /// or use_cost off, no turn penalty): the same optimal lengths, far fewer expansions.
+  bool jump_points = true;
 };
 
 struct GridPathResult {
@@ -50,6 +53,10 @@ class AStar {
     int32_t index;
   };
   void prepare(std::size_t cells);
+  GridPathResult plan_jps(const SearchGrid& grid, const Eigen::Vector2i& start,
+                          const Eigen::Vector2i& goal, GridPathResult out);
+  /// Next jump point from padded index i in direction (dx, dy), or -1 (padded indices).
+  int32_t jump(int32_t i, int dx, int dy, int32_t goal) const;
   void push(const HeapEntry& e);
   HeapEntry pop();
 
@@ -59,6 +66,15 @@ class AStar {
   std::vector<uint32_t> seen_stamp_;    // == stamp_: g_/parent_ valid this query
   std::vector<uint32_t> closed_stamp_;  // == stamp_: expanded this query
   std::vector<HeapEntry> heap_;
+  void build_jump_tables();
+  int32_t straight(int32_t i, int dir, int32_t goal) const;
+  std::vector<uint8_t> padded_;  // blocked grid with a blocked 1-cell border (jump points)
+  int pw_ = 0;                   // padded width
+  int ph_ = 0;                   // padded height
+  // Per direction (E, W, N, S): distance to the next straight jump point (>= 0) or, as
+  // -(k + 1), to the next blocked cell k steps on. Built in O(cells) when the blocked cells
+  // change, reused while they do not.
+  std::vector<int32_t> jump_table_[4];
   uint32_t stamp_ = 0;
 };
 

@@ -53,10 +53,12 @@ void expect_valid_path(const GridPathResult& r, const std::vector<uint8_t>& bloc
   }
 }
 
-TEST(AStar, RandomMapsMatchDijkstraAndNeverCrossObstacles) {
+class RandomMaps : public ::testing::TestWithParam<bool> {};
+
+TEST_P(RandomMaps, MatchDijkstraAndNeverCrossObstacles) {
   std::mt19937 rng(1234);
-  AStar astar(AStarConfig{.use_cost = false});
-  for (int trial = 0; trial < 60; ++trial) {
+  AStar astar(AStarConfig{.use_cost = false, .jump_points = GetParam()});
+  for (int trial = 0; trial < 200; ++trial) {
     const int w = 20 + trial % 17, h = 15 + trial % 11;
     std::vector<uint8_t> blocked(w * h);
     std::bernoulli_distribution occ(0.1 + 0.005 * trial);
@@ -77,6 +79,8 @@ TEST(AStar, RandomMapsMatchDijkstraAndNeverCrossObstacles) {
     expect_valid_path(r, blocked, w);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(AStarAndJumpPoints, RandomMaps, ::testing::Values(false, true));
 
 TEST(AStar, NoCornerCuttingBetweenDiagonalObstacles) {
   // 3x3 with obstacles at (1,0) and (0,1): (0,0)->(1,1) must not squeeze through.
@@ -109,7 +113,7 @@ TEST(AStar, TurnPenaltyReducesHeadingChanges) {
     for (std::size_t i = 2; i < r.cells.size(); ++i) n += (r.cells[i] - r.cells[i - 1]) != (r.cells[i - 1] - r.cells[i - 2]);
     return n;
   };
-  AStar plain(AStarConfig{.use_cost = false});
+  AStar plain(AStarConfig{.use_cost = false, .jump_points = false});
   AStar smooth(AStarConfig{.use_cost = false, .turn_penalty = 0.5});
   const auto a = plain.plan({w, h, b, {}}, {0, 0}, {29, 13});
   const auto c = smooth.plan({w, h, b, {}}, {0, 0}, {29, 13});

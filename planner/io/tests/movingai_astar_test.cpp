@@ -35,8 +35,9 @@ TEST_P(MovingAi, EveryScenarioOptimal) {
   const io::MovingAiMap m = io::read_movingai_map(map_file.string());
   const auto scen = io::read_movingai_scenarios(map_file.string() + ".scen");
   ASSERT_FALSE(scen.empty());
-  AStar astar(AStarConfig{.use_cost = false, .turn_penalty = 0.0});
   const SearchGrid g{m.width, m.height, m.blocked, {}};
+  for (bool jps : {false, true}) {
+  AStar astar(AStarConfig{.use_cost = false, .turn_penalty = 0.0, .jump_points = jps});
   int optimal = 0;
   for (const auto& s : scen) {
     const GridPathResult r = astar.plan(g, s.start, s.goal);
@@ -46,7 +47,8 @@ TEST_P(MovingAi, EveryScenarioOptimal) {
     optimal += std::abs(r.length_cells - s.optimal_length) <= 1e-3;
     expect_valid_path(r, m.blocked, m.width);
   }
-  EXPECT_EQ(optimal, static_cast<int>(scen.size()));
+  EXPECT_EQ(optimal, static_cast<int>(scen.size())) << (jps ? "jump point search" : "A*");
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, MovingAi,
