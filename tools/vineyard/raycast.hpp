@@ -50,9 +50,14 @@ class Scene {
   struct Grid {
     float x0 = 0, y0 = 0, cell = 1;
     int nx = 0, ny = 0;
-    std::vector<uint32_t> start;   ///< CSR offsets, nx*ny + 1
-    std::vector<uint32_t> items;   ///< primitive indices
-    std::vector<float> zlo, zhi;   ///< per cell band relative to the mean plane [m]
+    /// One cell: its run in `prims` and the height band of its contents relative to the
+    /// mean ground plane [m]; packed so one cache line serves the traversal's test.
+    struct Cell {
+      uint32_t begin = 0, end = 0;
+      float zlo = 0, zhi = 0;
+    };
+    std::vector<Cell> cells;       ///< nx * ny
+    std::vector<Prim> prims;       ///< copies of the primitives, cell by cell (CSR order)
     float zlo_all = 0, zhi_all = 0;
   };
   void build_grid(Grid& g, const std::vector<uint32_t>& members, float cell) const;

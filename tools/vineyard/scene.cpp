@@ -105,8 +105,7 @@ void Scene::build_grid(Grid& g, const std::vector<uint32_t>& members, float cell
   g.ny = std::max(1, static_cast<int>(std::ceil((y1 - y0) / cell)));
   const std::size_t n = static_cast<std::size_t>(g.nx) * g.ny;
   std::vector<uint32_t> count(n + 1, 0);
-  g.zlo.assign(n, kInf);
-  g.zhi.assign(n, -kInf);
+  g.cells.assign(n, Grid::Cell{0, 0, kInf, -kInf});
   auto for_cells = [&](uint32_t i, auto&& fn) {
     const int cx0 = std::clamp(static_cast<int>((prim_xy_[0][i] - x0) / cell), 0, g.nx - 1);
     const int cy0 = std::clamp(static_cast<int>((prim_xy_[1][i] - y0) / cell), 0, g.ny - 1);
@@ -118,20 +117,23 @@ void Scene::build_grid(Grid& g, const std::vector<uint32_t>& members, float cell
   };
   for (uint32_t i : members) for_cells(i, [&](std::size_t c) { ++count[c + 1]; });
   for (std::size_t c = 0; c < n; ++c) count[c + 1] += count[c];
-  g.start = count;
-  g.items.resize(count[n]);
+  for (std::size_t c = 0; c < n; ++c) {
+    g.cells[c].begin = count[c];
+    g.cells[c].end = count[c + 1];
+  }
+  g.prims.resize(count[n]);
   for (uint32_t i : members) {
     for_cells(i, [&](std::size_t c) {
-      g.items[count[c]++] = i;
-      g.zlo[c] = std::min(g.zlo[c], prim_zrel_[0][i]);
-      g.zhi[c] = std::max(g.zhi[c], prim_zrel_[1][i]);
+      g.prims[count[c]++] = prims_[i];
+      g.cells[c].zlo = std::min(g.cells[c].zlo, prim_zrel_[0][i]);
+      g.cells[c].zhi = std::max(g.cells[c].zhi, prim_zrel_[1][i]);
     });
   }
 }
 
 void Scene::cast_grid(const Grid& g, const Eigen::Vector3f& o, const Eigen::Vector3f& d,
                       float t_max, RayHit& best) const {
-  if (g.items.empty()) return;
+  if (g.prims.empty()) return;
   // Height relative to the mean plane along the ray: h(t) = a + b t.
   const float a = o.z() - (sx_ * o.x() + sy_ * o.y());
   const float b = d.z() - (sx_ * d.x() + sy_ * d.y());
@@ -151,25 +153,19 @@ void Scene::cast_grid(const Grid& g, const Eigen::Vector3f& o, const Eigen::Vect
   float t_enter = t0;
   while (true) {
     const float t_exit = std::min({tx, ty, t1});
-    const std::size_t c = static_cast<std::size_t>(cy) * g.nx + cx;
+    const Grid::Cell& cell = g.cells[static_cast<std::size_t>(cy) * g.nx + cx];
     const float ha = a + b * t_enter, hb = a + b * t_exit;
-    if (g.start[c] != g.start[c + 1] && std::max(ha, hb) >= g.zlo[c] &&
-        std::min(ha, hb) <= g.zhi[c]) {
-      const float limit = best.hit ? best.range_m : t_max;
-      float t_best = limit;
-      uint32_t hit_index = UINT32_MAX;
-      for (uint32_t k = g.start[c]; k < g.start[c + 1]; ++k) {
-        const uint32_t i = g.items[k];
-        const float t = detail::intersect_t(prims_[i], o, d, 1e-4f, t_best);
+    if (cell.begin != cell.end && std::max(ha, hb) >= cell.zlo && std::min(ha, hb) <= cell.zhi) {
+      float t_best = best.hit ? best.range_m : t_max;
+      const Prim* hit_prim = nullptr;
+      for (const Prim* p = &g.prims[cell.begin], *e = p + (cell.end - cell.begin); p != e; ++p) {
+        const float t = detail::intersect_t(*p, o, d, 1e-4f, t_best);
         if (t > 0.0f && t < t_best) {
           t_best = t;
-          hit_index = i;
+          hit_prim = p;
         }
       }
-      if (hit_index != UINT32_MAX) {
-        const Prim& p = prims_[hit_index];
-        best = {true, t_best, incidence(p, o, d, t_best), p.material};
-      }
+      if (hit_prim) best = {true, t_best, incidence(*hit_prim, o, d, t_best), hit_prim->material};
     }
     if ((best.hit && best.range_m <= t_exit) || t_exit >= t1) return;
     t_enter = t_exit;
