@@ -53,7 +53,7 @@ goal_tolerance_m: 0.15
 pose_prediction_max_s: 0.15     # dead-reckon the GNSS pose by its age (chassis v, omega); 0 = off
 
 safety:
-  gnss_timeout_s: 0.3           # no GGA for this long -> FAULT (controlled stop)
+  gnss_timeout_s: 0.5           # no GGA for this long -> FAULT (controlled stop)
   heading_timeout_s: 0.5        # no HDT/THS for this long -> FAULT
   min_fix_quality: 4            # 4 = RTK fixed
   allow_rtk_float: false        # accept quality 5 (RTK float)

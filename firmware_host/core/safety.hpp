@@ -24,7 +24,7 @@ enum class FaultReason : uint8_t {
 const char* to_string(FaultReason reason);
 
 struct SafetyConfig {
-  double gnss_timeout_s = 0.3;        ///< [s]
+  double gnss_timeout_s = 0.5;        ///< [s] (5 epochs of a 10 Hz receiver)
   double heading_timeout_s = 0.5;     ///< [s]
   int min_fix_quality = 4;            ///< 4 RTK fixed; 5 (float) accepted when allow_rtk_float
   bool allow_rtk_float = false;

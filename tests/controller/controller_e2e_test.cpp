@@ -266,7 +266,7 @@ TEST(ControllerEndToEnd, EstopFeedbackLossAndSigterm) {
   // GNSS gone after a reset: a START is refused into FAULT (gnss stale).
   world.feedback_cut = false;
   world.gnss_cut = true;
-  std::this_thread::sleep_for(500ms);
+  std::this_thread::sleep_for(1000ms);  // beyond gnss_timeout_s (0.5 s)
   ctl.request(orchard::control_request_t::CMD_RESET_FAULT, 0);
   ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_IDLE; }, 2s));
   ctl.request(orchard::control_request_t::CMD_START, 12);

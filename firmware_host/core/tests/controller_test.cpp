@@ -188,7 +188,7 @@ TEST_P(ControllerFault, ControlledStopLatchedWithReason) {
 }
 
 const FaultCase kFaults[] = {
-    {"GnssStale", FaultReason::kGnssStale, [](Harness& h) { h.gnss_ok = false; h.run(15); }},
+    {"GnssStale", FaultReason::kGnssStale, [](Harness& h) { h.gnss_ok = false; h.run(25); }},
     {"FixFloat", FaultReason::kFixQuality, [](Harness& h) { h.in.gnss_quality = 5; }},
     {"FixNone", FaultReason::kFixQuality, [](Harness& h) { h.in.gnss_quality = 1; }},
     {"HeadingMissing", FaultReason::kHeadingMissing,
@@ -240,9 +240,9 @@ TEST(Controller, StaleGnssStepsAreCountedAfterTimeoutOnly) {
   Harness h;
   cruise(h);
   h.gnss_ok = false;
-  h.run(10);  // 200 ms < 300 ms timeout
+  h.run(24);  // 480 ms < 500 ms timeout
   EXPECT_EQ(h.out.state, ControllerState::kFollowing);
-  h.run(10);
+  h.run(2);
   EXPECT_EQ(h.out.state, ControllerState::kFault);
   EXPECT_EQ(h.out.fault, FaultReason::kGnssStale);
 }
