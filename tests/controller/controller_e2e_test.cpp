@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -71,6 +72,10 @@ class ControllerProcess {
       : url_("udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"), lcm_(url_) {
     lcm_.subscribe(ch::kControllerStatus, &ControllerProcess::on_status, this);
     lcm_.subscribe(ch::kTracking, &ControllerProcess::on_tracking, this);
+    for (const char* c : {ch::kGnssFix, ch::kRobotPose, ch::kDriveCmd, ch::kChassisState,
+                          ch::kControllerStatus}) {
+      lcm_.subscribe(c, &ControllerProcess::on_any, this);
+    }
     listener_ = std::thread([this] {
       while (!stop_) lcm_.handleTimeout(10);
     });
@@ -138,6 +143,10 @@ class ControllerProcess {
     std::lock_guard<std::mutex> lock(mu_);
     return max_lat_[static_cast<int>(kind)];
   }
+  int64_t count(const std::string& channel) {
+    std::lock_guard<std::mutex> lock(mu_);
+    return counts_[channel];
+  }
   int64_t tracking_count() {
     std::lock_guard<std::mutex> lock(mu_);
     return tracking_count_;
@@ -148,6 +157,10 @@ class ControllerProcess {
     std::lock_guard<std::mutex> lock(mu_);
     status_ = *m;
     have_status_ = true;
+  }
+  void on_any(const lcm::ReceiveBuffer*, const std::string& channel) {
+    std::lock_guard<std::mutex> lock(mu_);
+    ++counts_[channel];
   }
   void on_tracking(const lcm::ReceiveBuffer*, const std::string&, const orchard::tracking_t* m) {
     std::lock_guard<std::mutex> lock(mu_);
@@ -176,6 +189,7 @@ class ControllerProcess {
 
  private:
   int64_t tracking_count_ = 0;
+  std::map<std::string, int64_t> counts_;
 };
 
 /// An LCM port of this test process alone (parallel test runs in other build dirs differ).
@@ -199,6 +213,17 @@ TEST(ControllerEndToEnd, FollowsUTurnPathToTheEnd) {
     return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
   }, 10s)) << "state " << int(ctl.status().state) << " " << ctl.status().fault_text;
   EXPECT_TRUE(world.command_mode());  // 0x421 CAN command mode was sent
+
+  // Telemetry channels flow while idle: every cycle (50 Hz), status >= 2 Hz, chassis state.
+  const auto c0 = [&](const char* c) { return ctl.count(c); };
+  const int64_t g0 = c0(ch::kGnssFix), d0 = c0(ch::kDriveCmd), p0 = c0(ch::kRobotPose),
+                s0 = c0(ch::kControllerStatus), k0 = c0(ch::kChassisState);
+  std::this_thread::sleep_for(2s);
+  EXPECT_GT(c0(ch::kGnssFix) - g0, 70);  // ~100 in 2 s at 50 Hz (loose for a busy host)
+  EXPECT_GT(c0(ch::kDriveCmd) - d0, 70);
+  EXPECT_GT(c0(ch::kRobotPose) - p0, 70);
+  EXPECT_GE(c0(ch::kControllerStatus) - s0, 4);
+  EXPECT_GT(c0(ch::kChassisState) - k0, 20);
 
   const common::Path path = u_turn_path();
   ctl.publish_path(to_msg(path, 11));
