@@ -27,3 +27,7 @@ target_link_libraries(orchard-replay
 install(TARGETS orchard-replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/../record.sh DESTINATION ${CMAKE_INSTALL_BINDIR}
         RENAME orchard-record)
+
+orchard_add_benchmark(orchard_replay_bench
+  SOURCES bench/replay_bench.cpp tests/synthetic_run.cpp
+  LIBS orchard::replay orchard::replay_core orchard::lcm_types)

@@ -129,8 +129,14 @@ LagFit fit_first_order_delay(const std::vector<double>& u_t, const std::vector<d
   const std::optional<FitProblem> prob = make_problem(u_t, u, y_t, y, c, fit.message);
   if (!prob) return fit;
   const FitProblem& p = *prob;
+  // The grid runs on a coarser model step (it only has to find the basin), Nelder-Mead on
+  // the fine one.
+  FitProblem coarse = p;
+  coarse.dt = std::max(p.dt, 0.01);
+  coarse.steps = static_cast<std::size_t>(static_cast<double>(p.steps) * p.dt / coarse.dt) + 2;
   const double log_rate_max = std::log(c.max_rate_limit);
   auto cost = [&](const std::vector<double>& x) { return sse_of(p, x[0], x[1], x[2]); };
+  auto coarse_cost = [&](const std::vector<double>& x) { return sse_of(coarse, x[0], x[1], x[2]); };
   std::vector<double> best{0.0, 0.1, log_rate_max};
   double best_cost = std::numeric_limits<double>::infinity();
   // Coarse grid over delay x lag x ramp limit, then Nelder-Mead restarted from its own result
@@ -140,7 +146,7 @@ LagFit fit_first_order_delay(const std::vector<double>& u_t, const std::vector<d
       for (double log_rate : {log_rate_max, std::log(4.0), std::log(1.5), std::log(0.5)}) {
         const std::vector<double> x{c.max_delay_s * i / 25.0, std::min(lag, c.max_lag_s),
                                     std::min(log_rate, log_rate_max)};
-        const double e = cost(x);
+        const double e = coarse_cost(x);
         if (e < best_cost) best_cost = e, best = x;
       }
     }
@@ -176,9 +182,9 @@ void refit_shared_delay(const std::vector<double>& u_t, const std::vector<double
   const std::vector<double> lo{0.0, 0.0, std::log(0.05), 0.0, std::log(0.05)};
   const std::vector<double> hi{c.max_delay_s, c.max_lag_s, log_rate_max, c.max_lag_s,
                                log_rate_max};
-  for (int restart = 0; restart < 3; ++restart) {
+  for (int restart = 0; restart < 2; ++restart) {
     nm = nelder_mead(cost, nm.x, {0.01, 0.3 * nm.x[1] + 0.01, 0.5, 0.3 * nm.x[3] + 0.01, 0.5}, lo,
-                     hi, {2 * c.max_evaluations, 1e-12});
+                     hi, {c.max_evaluations, 1e-12});
   }
   const std::string sv = speed.message, sw = yaw_rate.message;
   speed = finish(*pv, nm.x[0], nm.x[1], nm.x[2]);

@@ -98,10 +98,12 @@ void plot_heatmap(const std::string& png, const SweepResult& sweep, const SweepG
     if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   }
   const int cw = 110, chh = 70, left = 90, top = 60;
-  const int w = left + cw * static_cast<int>(kv.size()) + 40;
+  const std::string title = "Objective J over Ld0 x Kv (best over the other gains)";
+  const int w = std::max(left + cw * static_cast<int>(kv.size()) + 40,
+                         20 + 6 * static_cast<int>(title.size()));
   const int h = top + chh * static_cast<int>(ld.size()) + 70;
-  common::RgbImage img(std::max(w, 420), h);
-  img.draw_text(10, 10, "Objective J over Ld0 x Kv (best over Ki, a_lat)", {0, 0, 0}, 2);
+  common::RgbImage img(w, h);
+  img.draw_text(10, 10, title, {0, 0, 0}, 1);
   for (std::size_t i = 0; i < ld.size(); ++i) {
     const int r0 = top + chh * static_cast<int>(i);
     img.draw_text(10, r0 + chh / 2 - 4, "Ld0 " + short_num(ld[i]), {0, 0, 0}, 1);

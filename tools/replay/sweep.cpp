@@ -98,7 +98,12 @@ SweepResult sweep_gains(const common::Path& path, const common::Se2& start,
     };
     nelder_mead(cost, to_vector(out.ranked.front().gains), step, lo, hi,
                 {sweep.refine_evaluations, 1e-5});
-    out.ranked.insert(out.ranked.end(), visited.begin(), visited.end());
+    for (const Candidate& v : visited) {
+      const bool seen = std::any_of(out.ranked.begin(), out.ranked.end(), [&v](const Candidate& c) {
+        return to_vector(c.gains) == to_vector(v.gains);
+      });
+      if (!seen) out.ranked.push_back(v);  // Nelder-Mead revisits clamped points
+    }
     std::stable_sort(out.ranked.begin(), out.ranked.end(), by_objective);
   }
   return out;
