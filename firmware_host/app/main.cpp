@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <csignal>
 #include <thread>
 
@@ -43,6 +44,7 @@ void wait_for_signal(const ControlLoop& loop) {
   if (sd_watchdog_enabled(0, &watchdog_us) <= 0) watchdog_us = 0;
 #endif
   int64_t last_cycles = -1;
+  auto last_kick = std::chrono::steady_clock::now();
   const timespec tick{0, 100'000'000};
   while (true) {
     const int sig = sigtimedwait(&set, nullptr, &tick);
@@ -50,8 +52,12 @@ void wait_for_signal(const ControlLoop& loop) {
       spdlog::info("signal {}: stopping (commanding zero)", sig);
       return;
     }
-    if (watchdog_us > 0 && loop.cycles() != last_cycles) {
+    // Kick at half the watchdog period, and only while the loop is making progress.
+    const auto now = std::chrono::steady_clock::now();
+    if (watchdog_us > 0 && loop.cycles() != last_cycles &&
+        now - last_kick >= std::chrono::microseconds(watchdog_us / 2)) {
       last_cycles = loop.cycles();
+      last_kick = now;
       notify("WATCHDOG=1");
     }
   }

@@ -11,11 +11,15 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -247,16 +251,74 @@ TEST(ControllerEndToEnd, FollowsUTurnPathToTheEnd) {
   EXPECT_EQ(world.last_cmd_v(), 0.0);
 }
 
+/// A systemd notify socket stand-in: a thread collects the datagrams sd_notify sends (like
+/// systemd, it keeps the queue empty so the sender never blocks).
+class NotifySocket {
+ public:
+  NotifySocket() : path_("/tmp/orchard_notify_" + std::to_string(::getpid()) + ".sock") {
+    ::unlink(path_.c_str());
+    fd_ = ::socket(AF_UNIX, SOCK_DGRAM, 0);
+    sockaddr_un addr{};
+    addr.sun_family = AF_UNIX;
+    std::strncpy(addr.sun_path, path_.c_str(), sizeof(addr.sun_path) - 1);
+    EXPECT_EQ(::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)), 0);
+    reader_ = std::thread([this] {
+      char buf[512];
+      while (!stop_) {
+        pollfd p{fd_, POLLIN, 0};
+        if (::poll(&p, 1, 20) <= 0) continue;
+        const ssize_t n = ::recv(fd_, buf, sizeof(buf), 0);
+        if (n <= 0) continue;
+        std::lock_guard<std::mutex> lock(mu_);
+        text_ += std::string(buf, static_cast<std::size_t>(n)) + "\n";
+        if (std::string(buf, static_cast<std::size_t>(n)).find("WATCHDOG=1") != std::string::npos) {
+          ++watchdogs_;
+        }
+      }
+    });
+  }
+  ~NotifySocket() {
+    stop_ = true;
+    reader_.join();
+    ::close(fd_);
+    ::unlink(path_.c_str());
+  }
+  const std::string& path() const { return path_; }
+  std::string text() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return text_;
+  }
+  int watchdogs() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return watchdogs_;
+  }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  std::atomic<bool> stop_{false};
+  std::thread reader_;
+  std::mutex mu_;
+  std::string text_;
+  int watchdogs_ = 0;
+};
+
 TEST(ControllerEndToEnd, EstopFeedbackLossAndSigterm) {
   const std::string bus = bus_path("estop");
   WorldConfig wc;
   wc.bus_path = bus;
   World world(wc);
+  NotifySocket notify;  // as if started by systemd with WatchdogSec=1
+  ::setenv("NOTIFY_SOCKET", notify.path().c_str(), 1);
+  ::setenv("WATCHDOG_USEC", "1000000", 1);
   ControllerProcess ctl(world, bus, lcm_port(1));
+  ::unsetenv("NOTIFY_SOCKET");
+  ::unsetenv("WATCHDOG_USEC");
   ASSERT_TRUE(ctl.started());
   ASSERT_TRUE(ctl.wait_status([](const Status& s) {
     return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
   }, 10s));
+  EXPECT_NE(notify.text().find("READY=1"), std::string::npos) << notify.text();
   ctl.publish_path(to_msg(u_turn_path(), 12));
   std::this_thread::sleep_for(200ms);
   ctl.request(orchard::control_request_t::CMD_START, 12);
@@ -302,6 +364,8 @@ TEST(ControllerEndToEnd, EstopFeedbackLossAndSigterm) {
   EXPECT_EQ(ctl.terminate(), 0);
   EXPECT_GT(world.commands(), before);  // it kept commanding (zero) until it stopped
   EXPECT_EQ(world.last_cmd_v(), 0.0);
+  EXPECT_NE(notify.text().find("STOPPING=1"), std::string::npos) << notify.text();
+  EXPECT_GE(notify.watchdogs(), 10);  // about 2 a second (WATCHDOG_USEC 1 s) over ~12 s
 }
 
 }  // namespace
