@@ -37,7 +37,8 @@ world:
 
 lidar:
   # Ouster metadata JSON (absolute, or relative to this file). Empty: the build's default,
-  # ORCHARD_DEFAULT_OUSTER_METADATA (the real OS1-64 file in ../shared/data/lidar/ouster/).
+  # ORCHARD_DEFAULT_OUSTER_METADATA (the real OS1-64 file in ../shared/data/lidar/ouster/);
+  # where that is absent, or with "nominal", a generic OS1-64 beam geometry (with a warning).
   metadata: ""
   range_noise_sigma_m: 0.015
   max_range_m: 120.0          # for an 80 % reflective target; darker ones reach less

@@ -102,7 +102,10 @@ GenerateSummary generate(const GeneratorConfig& c, const GenerateOptions& o,
                          const ProgressFn& progress) {
   const auto t0 = Clock::now();
   GenerateSummary sum;
-  const OusterLidar lidar(common::read_ouster_metadata(c.lidar_metadata_path), c.lidar);
+  const OusterLidar lidar(c.lidar_metadata_path == "nominal"
+                              ? nominal_os1_64_metadata()
+                              : common::read_ouster_metadata(c.lidar_metadata_path),
+                          c.lidar);
   const World world = build_world(c.world);
   const Scene scene(world, c.scene);
   const common::Path route = make_route(world, c.drive);

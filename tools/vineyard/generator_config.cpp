@@ -58,7 +58,9 @@ void read_lidar(const ConfigReader& r, const std::string& config_dir, GeneratorC
   const ConfigReader s = r.section("lidar");
   std::string meta;
   s.read("metadata", meta);
-  if (!meta.empty()) {
+  if (meta == "nominal") {
+    c.lidar_metadata_path = meta;
+  } else if (!meta.empty()) {
     const std::filesystem::path p(meta);
     c.lidar_metadata_path = p.is_absolute() ? meta : (config_dir / p).lexically_normal().string();
   }

@@ -27,7 +27,7 @@ struct GeneratorConfig {
   WorldConfig world;
   SceneConfig scene;
   LidarConfig lidar;
-  std::string lidar_metadata_path;  ///< resolved path of the Ouster metadata JSON
+  std::string lidar_metadata_path;  ///< resolved path of the Ouster metadata JSON, or "nominal"
   DriveConfig drive;
   GnssConfig gnss;
   TruthGridConfig grid;

@@ -46,6 +46,20 @@ Eigen::Isometry3d mount(const LidarConfig& c) {
 
 }  // namespace
 
+common::OusterMetadata nominal_os1_64_metadata() {
+  common::OusterMetadata m;
+  m.source = "nominal OS1-64";
+  m.prod_line = "OS-1-64";
+  const double stagger[4] = {3.1, 1.0, -1.1, -3.2};
+  for (int i = 0; i < 64; ++i) {
+    m.beam_altitude_deg.push_back(16.6 - i * (33.2 / 63.0));
+    m.beam_azimuth_deg.push_back(stagger[i % 4]);
+    m.pixel_shift_by_row.push_back(6 * (3 - i % 4));  // Ouster's default at 1024 columns
+  }
+  m.pixels_per_column = 64;
+  return m;
+}
+
 std::size_t Scan::returns() const {
   return static_cast<std::size_t>(
       std::count_if(range_m.begin(), range_m.end(), [](float r) { return r > 0.0f; }));

@@ -49,6 +49,11 @@ struct Scan {
   std::size_t returns() const;
 };
 
+/// A nominal OS1-64 (1024 x 10, LEGACY) for machines without a real metadata file: beam
+/// altitudes evenly spaced over the OS1's +-16.6 deg, the four-column azimuth stagger of the
+/// real sensor (+3.1, +1.0, -1.1, -3.2 deg) and Ouster's default beam origin and transform.
+common::OusterMetadata nominal_os1_64_metadata();
+
 /// Sensor pose in the map frame at a time; supplied by the drive.
 using SensorPoseFn = std::function<Eigen::Isometry3d(double t_s)>;
 

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <exception>
+#include <filesystem>
 
 #include "common/config.hpp"
 #include "common/logging.hpp"
@@ -35,12 +36,23 @@ GeneratorConfig make_config(const Args& a) {
   if (a.small) apply_small_world(c);
   if (!a.route.empty()) c.drive.route = route_kind_from_string(a.route);
   if (!a.meta.empty()) c.lidar_metadata_path = a.meta;
+  if (c.lidar_metadata_path != "nominal" && !c.lidar_metadata_path.empty() &&
+      c.lidar_metadata_path != ORCHARD_DEFAULT_OUSTER_METADATA &&
+      !std::filesystem::exists(c.lidar_metadata_path)) {
+    throw std::invalid_argument("Ouster metadata " + c.lidar_metadata_path + " does not exist");
+  }
   if (a.threads > 0) c.lidar.threads = a.threads;
   if (a.max_duration_s > 0) c.drive.max_duration_s = a.max_duration_s;
   if (a.no_kitti) c.output.kitti = false;
   if (a.no_lcm) c.output.lcm_log = false;
-  if (c.lidar_metadata_path.empty()) {
-    throw std::invalid_argument("no Ouster metadata: set lidar.metadata in the config or --meta");
+  const bool is_default = c.lidar_metadata_path == ORCHARD_DEFAULT_OUSTER_METADATA;
+  if (c.lidar_metadata_path.empty() ||
+      (is_default && !std::filesystem::exists(c.lidar_metadata_path))) {
+    // The build's default points into ../shared/data, which a fresh machine may not have.
+    spdlog::warn("Ouster metadata '{}' not found: using the nominal OS1-64 beam geometry "
+                 "(set lidar.metadata or --meta for a real sensor's)",
+                 c.lidar_metadata_path);
+    c.lidar_metadata_path = "nominal";
   }
   return c;
 }
@@ -89,8 +101,8 @@ int main(int argc, char** argv) {
   app.add_flag("--small", a.small, "a small world (8 rows, 30 m) for quick end-to-end runs");
   app.add_option("--route", a.route, "inspection_loop (default) or coverage")
       ->check(CLI::IsMember({"inspection_loop", "coverage"}));
-  app.add_option("--meta", a.meta, "Ouster metadata JSON (overrides lidar.metadata)")
-      ->check(CLI::ExistingFile);
+  app.add_option("--meta", a.meta,
+                 "Ouster metadata JSON (overrides lidar.metadata); 'nominal' for a generic OS1-64");
   app.add_option("-j,--threads", a.threads, "ray-casting threads (default: lidar.threads)")
       ->check(CLI::Range(1, 256));
   app.add_option("--max-scans", a.max_scans, "stop after this many sweeps")

@@ -154,3 +154,36 @@ TEST_F(LidarTest, RangeNoiseHasTheConfiguredSigma) {
 
 }  // namespace
 }  // namespace orchard::vineyard
+
+namespace orchard::vineyard {
+namespace {
+
+// Without shared data the nominal OS1-64 still gives a 64 x 1024 sweep with the right ranges.
+TEST(NominalLidar, FlatGroundRangesWithoutMetadataFile) {
+  const common::OusterMetadata m = nominal_os1_64_metadata();
+  ASSERT_EQ(m.beam_altitude_deg.size(), 64u);
+  EXPECT_DOUBLE_EQ(m.beam_altitude_deg.front(), 16.6);
+  EXPECT_NEAR(m.beam_altitude_deg.back(), -16.6, 1e-12);
+  LidarConfig c;
+  c.range_noise_sigma_m = 0.0;
+  c.dropout_probability = 0.0;
+  const OusterLidar lidar(m, c);
+  const World w = testing::flat_world();
+  const Scene scene(w);
+  const Scan s = lidar.scan(scene, 0, 0.0, [](double) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation().z() = 1.0;
+    return T;
+  });
+  ASSERT_EQ(s.size(), 64u * 1024u);
+  int n = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.range_m[i] == 0) continue;
+    EXPECT_NEAR(s.xyz[3 * i + 2], -1.0, 2e-3);
+    ++n;
+  }
+  EXPECT_GT(n, 15000);
+}
+
+}  // namespace
+}  // namespace orchard::vineyard
