@@ -13,7 +13,7 @@ install(TARGETS orchard-planner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 orchard_add_gtest(orchard_planner_app_test
   SOURCES tests/lcm_convert_test.cpp tests/planner_config_test.cpp tests/service_test.cpp
     tests/cli_test.cpp
-  LIBS orchard::planner_app orchard::planner_testing
+  LIBS orchard::planner_app 
   TIMEOUT 300)
 if(TARGET orchard_planner_app_test)
   add_dependencies(orchard_planner_app_test orchard-planner)

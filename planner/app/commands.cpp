@@ -5,7 +5,9 @@
 #include <chrono>
 #include <filesystem>
 
+#include "common/map_server_io.hpp"
 #include "planner/core/row_detection.hpp"
+#include "planner/core/synthetic_vineyard.hpp"
 #include "planner/io/field_io.hpp"
 #include "planner/io/grid_io.hpp"
 #include "planner/io/path_io.hpp"
@@ -96,6 +98,33 @@ int run_goal(const AppConfig& config, const PlanArgs& args) {
   }
   write_outputs(config, args.out_dir, grid, r, {});
   print_summary(r, seconds);
+  return 0;
+}
+
+int run_synth(const AppConfig& config, const SynthArgs& args) {
+  if (args.rows < 2 || !(args.spacing_m > 0.0) || !(args.row_length_m > 0.0) || !(args.resolution_m > 0.0) ||
+      args.headland_m < 0.0) {
+    spdlog::error("synth: need rows >= 2 and positive spacing, row length, resolution");
+    return 1;
+  }
+  SyntheticVineyardSpec s;
+  s.rows = args.rows;
+  s.spacing_m = args.spacing_m;
+  s.first_row_x_m = 2.0 * args.spacing_m;
+  s.width_m = 2.0 * s.first_row_x_m + (args.rows - 1) * args.spacing_m;
+  s.height_m = args.row_length_m + 2.0 * args.headland_m;
+  s.headland_m = args.headland_m;
+  s.resolution_m = args.resolution_m;
+  s.row_width_m = args.row_width_m;
+  const SyntheticVineyard v = make_synthetic_vineyard(s);
+  fs::create_directories(args.out_dir);
+  common::write_map_server((fs::path(args.out_dir) / "grid.yaml").string(), v.grid);
+  io::write_field_yaml((fs::path(args.out_dir) / "field.yaml").string(), v.rows, config.datum);
+  const double lane1_x = s.first_row_x_m + 0.5 * args.spacing_m;
+  spdlog::info("wrote {}/grid.yaml, grid.pgm ({}x{} cells) and field.yaml ({} rows, {} lanes)", args.out_dir,
+               v.grid.width, v.grid.height, args.rows, args.rows + 1);
+  std::printf("start_first_inner_lane: %.3f,%.3f,%.6f\ninner_lanes: 1..%d\n", lane1_x,
+              args.headland_m - config.planner.field.lane_extension_m, M_PI / 2.0, args.rows - 1);
   return 0;
 }
 

@@ -63,6 +63,14 @@ int main(int argc, char** argv) {
   auto* plan = cli.add_subcommand("plan", "full coverage of the field's lanes from a start pose");
   auto* goal = cli.add_subcommand("goal", "point-to-point plan from a start pose to a goal pose");
   auto* rows = cli.add_subcommand("rows", "detect rows in a grid and write them as a field YAML");
+  auto* synth = cli.add_subcommand("synth", "write a synthetic vineyard grid and field (e.g. the Table 2 two-lane test)");
+  app::SynthArgs sa;
+  synth->add_option("--out", sa.out_dir, "output folder for grid.yaml, grid.pgm, field.yaml")->required();
+  synth->add_option("--rows", sa.rows, "vine rows (lanes = rows + 1)");
+  synth->add_option("--spacing", sa.spacing_m, "row spacing [m]");
+  synth->add_option("--row-length", sa.row_length_m, "row length [m]");
+  synth->add_option("--headland", sa.headland_m, "headland depth at each end [m]");
+  synth->add_option("--resolution", sa.resolution_m, "cell size [m]");
   auto* srv = cli.add_subcommand("serve", "LCM service: GRID_MAP, PLAN_REQUEST in; PATH, PLANNER_STATUS out");
   for (auto* sc : {plan, goal, rows}) sc->add_option("--map", args.map_path, "grid: map_server .yaml or MRPT .gridmap")->required()->check(CLI::ExistingFile);
   srv->add_option("--map", args.map_path, "initial grid (else wait for GRID_MAP)")->check(CLI::ExistingFile);
@@ -84,6 +92,7 @@ int main(int argc, char** argv) {
     if (plan->parsed()) return app::run_plan(config, args);
     if (goal->parsed()) return app::run_goal(config, args);
     if (rows->parsed()) return app::run_rows(config, args.map_path, rows_out);
+    if (synth->parsed()) return app::run_synth(config, sa);
     return serve(config, args.map_path, args.field_path, url);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

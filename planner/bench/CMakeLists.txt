@@ -6,6 +6,6 @@ endif()
 add_executable(orchard_planner_bench planner_bench.cpp)
 orchard_target_options(orchard_planner_bench)
 target_link_libraries(orchard_planner_bench PRIVATE orchard::planner_core orchard::planner_io
-  orchard::planner_testing mrpt::nav)
+   mrpt::nav)
 target_include_directories(orchard_planner_bench SYSTEM PRIVATE /usr/include/suitesparse)
 target_compile_definitions(orchard_planner_bench PRIVATE ORCHARD_TEST_DATA_DIR="${ORCHARD_TEST_DATA_DIR}")

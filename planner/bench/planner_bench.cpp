@@ -14,7 +14,7 @@
 #include "planner/core/planner.hpp"
 #include "planner/io/movingai.hpp"
 #include "planner/io/mrpt_grid.hpp"
-#include "planner/testing/synthetic_vineyard.hpp"
+#include "planner/core/synthetic_vineyard.hpp"
 
 using namespace orchard;
 using namespace orchard::planner;
@@ -82,12 +82,12 @@ void bench_movingai(const std::string& dir) {
   }
 }
 
-testing::SyntheticVineyard big_vineyard() {
-  testing::SyntheticVineyardSpec s;  // 132 x 144 m, 43 rows 3 m apart, 0.1 m cells, 8 m headlands
-  return testing::make_synthetic_vineyard(s);
+SyntheticVineyard big_vineyard() {
+  SyntheticVineyardSpec s;  // 132 x 144 m, 43 rows 3 m apart, 0.1 m cells, 8 m headlands
+  return make_synthetic_vineyard(s);
 }
 
-void bench_vineyard_query(const testing::SyntheticVineyard& v) {
+void bench_vineyard_query(const SyntheticVineyard& v) {
   std::printf("\n== Vineyard 132 x 144 m at 0.1 m (%d x %d cells), corner (1,1) to corner (131,143)\n", v.grid.width, v.grid.height);
   PlannerConfig c;
   const Eigen::Vector2i a(10, 10), b(v.grid.width - 10, v.grid.height - 10);
@@ -129,7 +129,7 @@ void bench_vineyard_query(const testing::SyntheticVineyard& v) {
   std::printf("%-40s %10.4f %12s %10.2f %8s  found=%d\n", "MRPT PlannerSimple2D (wavefront)", theirs, "-", mrpt_len, "1.0x", !not_found);
 }
 
-void bench_coverage(const testing::SyntheticVineyard& v) {
+void bench_coverage(const SyntheticVineyard& v) {
   std::printf("\n== Full coverage of the 132 x 144 m vineyard (start (1.5, 2, 90 deg)), smoothing + speed profile\n");
   PlannerConfig c;
   for (bool smooth : {true, false}) {

@@ -90,7 +90,7 @@ std::vector<Waypoint> simplify_polyline(const std::vector<Waypoint>& polyline) {
   std::vector<Waypoint> out;
   for (const Waypoint& w : polyline) {
     if (!out.empty() && (w.p_m - out.back().p_m).norm() < 1e-6) {
-      out.back().kind = stronger_kind(out.back().kind, w.kind);
+      out.back().kind = w.kind;  // the merged vertex leaves along the later one's segment
       out.back().fixed = out.back().fixed || w.fixed;
       continue;
     }

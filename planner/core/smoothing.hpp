@@ -42,8 +42,8 @@ struct SmoothResult {
   std::vector<Primitive> primitives;
 };
 
-/// Drops repeated and collinear vertices (the kind of a dropped vertex's outgoing segment is
-/// merged into the stronger one).
+/// Drops repeated vertices (the last one's outgoing kind is kept) and collinear vertices
+/// between segments of the same kind (never a fixed one).
 std::vector<Waypoint> simplify_polyline(const std::vector<Waypoint>& polyline);
 
 /// Replaces every corner by a G2 corner of minimal tangent length for 1/R_min; fails (with

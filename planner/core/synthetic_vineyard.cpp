@@ -1,8 +1,8 @@
-#include "planner/testing/synthetic_vineyard.hpp"
+#include "planner/core/synthetic_vineyard.hpp"
 
 #include <cmath>
 
-namespace orchard::planner::testing {
+namespace orchard::planner {
 
 SyntheticVineyard make_synthetic_vineyard(const SyntheticVineyardSpec& spec) {
   SyntheticVineyard v;
@@ -49,4 +49,4 @@ SyntheticVineyard make_paper_30x30_vineyard() {
   return make_synthetic_vineyard(s);
 }
 
-}  // namespace orchard::planner::testing
+}  // namespace orchard::planner

@@ -1,5 +1,5 @@
 #pragma once
-/// A synthetic vineyard occupancy grid for tests and benchmarks: straight vine rows of a given
+/// A synthetic vineyard occupancy grid for tests, benchmarks and `orchard-planner synth`: straight vine rows of a given
 /// width along y, headlands at both ends, optional boxes as lane obstacles, optional posts
 /// (rows as dotted trunks). Returns the grid and the row centrelines it was drawn from.
 
@@ -9,7 +9,7 @@
 #include "common/grid_map.hpp"
 #include "planner/core/field.hpp"
 
-namespace orchard::planner::testing {
+namespace orchard::planner {
 
 struct SyntheticVineyardSpec {
   double width_m = 132.0;        ///< extent along x [m]
@@ -38,4 +38,4 @@ SyntheticVineyard make_synthetic_vineyard(const SyntheticVineyardSpec& spec);
 /// apart, 5 m headlands.
 SyntheticVineyard make_paper_30x30_vineyard();
 
-}  // namespace orchard::planner::testing
+}  // namespace orchard::planner

@@ -9,7 +9,7 @@
 #include "common/map_server_io.hpp"
 #include "planner/io/field_io.hpp"
 #include "planner/io/path_io.hpp"
-#include "planner/testing/synthetic_vineyard.hpp"
+#include "planner/core/synthetic_vineyard.hpp"
 
 namespace orchard::planner::app {
 namespace {
@@ -22,7 +22,7 @@ class Cli : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("orchard_planner_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    const auto v = testing::make_paper_30x30_vineyard();
+    const auto v = make_paper_30x30_vineyard();
     common::write_map_server((dir_ / "grid.yaml").string(), v.grid);
     io::write_field_yaml((dir_ / "field.yaml").string(), v.rows);
   }
@@ -73,7 +73,7 @@ TEST_F(Cli, BadInputsFailClearlyWithoutOutputs) {
   EXPECT_NE(out.find("grid.pgm"), std::string::npos) << out;
   EXPECT_NE(out.find("truncated"), std::string::npos) << out;
   { std::ofstream(p("f2.yaml")) << "rows:\n  - points: [{x: 1, y: 2}, {x: 1, y: 3}]\n  - points: [{x: 1}]\n"; }
-  common::write_map_server(p("grid.yaml"), testing::make_paper_30x30_vineyard().grid);
+  common::write_map_server(p("grid.yaml"), make_paper_30x30_vineyard().grid);
   EXPECT_NE(run("plan --map " + p("grid.yaml") + " --field " + p("f2.yaml") + " --start 1.5,1.5,0 --out " + p("o4"), &out), 0);
   EXPECT_NE(out.find("f2.yaml:3"), std::string::npos) << out;
 }
@@ -86,6 +86,25 @@ TEST_F(Cli, GoalAndRows) {
   EXPECT_NE(out.find("goal"), std::string::npos) << out;
   ASSERT_EQ(run("rows --map " + p("grid.yaml") + " --out " + p("rows.yaml"), &out), 0) << out;
   EXPECT_EQ(io::read_field_yaml(p("rows.yaml")).rows.size(), 9u);
+}
+
+TEST_F(Cli, SynthThenTwoLaneUTurnForTable2) {
+  std::string out;
+  ASSERT_EQ(run("synth --rows 3 --spacing 3 --row-length 30 --out " + p("t2"), &out), 0) << out;
+  const auto at = out.find("start_first_inner_lane: ");
+  ASSERT_NE(at, std::string::npos) << out;
+  const std::string start = out.substr(at + 24, out.find('\n', at) - at - 24);
+  ASSERT_EQ(run("plan --map " + p("t2/grid.yaml") + " --field " + p("t2/field.yaml") + " --start " + start +
+                " --first-lane 1 --last-lane 2 --out " + p("t2/plan"), &out), 0) << out;
+  EXPECT_NE(out.find("lanes_covered: 2"), std::string::npos) << out;
+  EXPECT_NE(out.find("turns: u_turn"), std::string::npos) << out;
+  const common::Path path = io::read_path_csv(p("t2/plan/path.csv"));
+  int turns = 0;
+  for (const auto& span : path.segments()) turns += span.kind == common::SegmentKind::kHeadlandTurn;
+  EXPECT_EQ(turns, 1);
+  EXPECT_EQ(path[0].kind, common::SegmentKind::kRow);  // starts on the lane: no transit
+  EXPECT_EQ(path.segments().size(), 3u);                // row, headland turn, row
+  EXPECT_NEAR(path.length_m(), 2 * 31.6 + 3.0 + 2.0, 4.0);
 }
 
 }  // namespace

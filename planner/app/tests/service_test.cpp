@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "planner/app/lcm_convert.hpp"
-#include "planner/testing/synthetic_vineyard.hpp"
+#include "planner/core/synthetic_vineyard.hpp"
 
 namespace orchard::planner::app {
 namespace {
@@ -26,7 +26,7 @@ orchard::plan_request_t coverage_request(int64_t id) {
 }
 
 TEST(PlannerService, NoMapThenMapThenPlan) {
-  const auto v = testing::make_paper_30x30_vineyard();
+  const auto v = make_paper_30x30_vineyard();
   PlannerService s(AppConfig{}, v.rows);
   auto reply = s.on_request(coverage_request(1), 10);
   EXPECT_FALSE(reply.status.success);
@@ -47,7 +47,7 @@ TEST(PlannerService, NoMapThenMapThenPlan) {
 }
 
 TEST(PlannerService, BadRequestsAndMessagesAreReportedNotFatal) {
-  const auto v = testing::make_paper_30x30_vineyard();
+  const auto v = make_paper_30x30_vineyard();
   PlannerService s(AppConfig{}, {});  // rows detected from the map
   ASSERT_FALSE(s.set_map(v.grid));
   EXPECT_NE(s.field_report().find("detected 9 rows"), std::string::npos) << s.field_report();
@@ -75,7 +75,7 @@ TEST(PlannerService, BadRequestsAndMessagesAreReportedNotFatal) {
 
 TEST(PlannerService, OverLcmRequestGivesPathAndStatusAndRepublishes) {
   const std::string url = "udpm://239.255.76.67:7791?ttl=0";
-  const auto v = testing::make_paper_30x30_vineyard();
+  const auto v = make_paper_30x30_vineyard();
   PlannerService service(AppConfig{}, v.rows);
   std::atomic<bool> stop{false};
   std::thread server([&] { run_service(service, url, 0.3, stop); });

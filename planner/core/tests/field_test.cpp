@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "planner/core/row_detection.hpp"
-#include "planner/testing/synthetic_vineyard.hpp"
+#include "planner/core/synthetic_vineyard.hpp"
 
 namespace orchard::planner {
 namespace {
@@ -47,13 +47,13 @@ TEST(Field, BadRowsThrow) {
 }
 
 TEST(RowDetection, FindsSyntheticRowsSpacingAndDirection) {
-  testing::SyntheticVineyardSpec s;
+  SyntheticVineyardSpec s;
   s.width_m = 40.0;
   s.height_m = 50.0;
   s.rows = 12;
   s.first_row_x_m = 3.0;
   s.boxes.push_back({10.0, 20.0, 10.6, 20.6});  // an obstacle between rows: not a row
-  const auto v = testing::make_synthetic_vineyard(s);
+  const auto v = make_synthetic_vineyard(s);
   const RowDetectionResult r = detect_rows(v.grid);
   ASSERT_TRUE(r.ok) << r.reason;
   ASSERT_EQ(r.rows.size(), 12u);

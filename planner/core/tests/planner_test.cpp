@@ -5,7 +5,7 @@
 #include <cmath>
 #include <set>
 
-#include "planner/testing/synthetic_vineyard.hpp"
+#include "planner/core/synthetic_vineyard.hpp"
 
 namespace orchard::planner {
 namespace {
@@ -54,7 +54,7 @@ void expect_curvature_bounded_and_continuous(const common::Path& p, double r_min
 }
 
 TEST(Planner, Paper30x30EveryLaneCoveredSmoothlyAndCollisionFree) {
-  const auto v = testing::make_paper_30x30_vineyard();
+  const auto v = make_paper_30x30_vineyard();
   const PlannerConfig c = paper_config();
   Planner planner(v.grid, c);
   const FieldLayout f = make_field_layout(v.rows, c.field);
@@ -78,7 +78,7 @@ TEST(Planner, Paper30x30EveryLaneCoveredSmoothlyAndCollisionFree) {
 }
 
 TEST(Planner, PlainCombModeIsTheSharpBaseline) {
-  const auto v = testing::make_paper_30x30_vineyard();
+  const auto v = make_paper_30x30_vineyard();
   Planner planner(v.grid, paper_config());
   const FieldLayout f = make_field_layout(v.rows, planner.config().field);
   const PlanResult r = planner.plan_coverage(f, {.start = {2.0, 2.0, M_PI / 2}, .smooth = false});
@@ -95,14 +95,14 @@ TEST(Planner, PlainCombModeIsTheSharpBaseline) {
 }
 
 TEST(Planner, LaneObstacleGivesCollisionFreeDetour) {
-  testing::SyntheticVineyardSpec s;
+  SyntheticVineyardSpec s;
   s.width_m = 24.0;
   s.height_m = 40.0;
   s.rows = 7;
   s.first_row_x_m = 3.0;
   s.headland_m = 6.0;
   s.boxes.push_back({10.2, 18.0, 10.8, 18.6});  // a 0.6 m box in the lane at x = 10.5
-  const auto v = testing::make_synthetic_vineyard(s);
+  const auto v = make_synthetic_vineyard(s);
   PlannerConfig c = paper_config();
   c.cost_map.robot_half_width_m = 0.3;
   c.cost_map.robot_length_m = 0.8;
@@ -132,7 +132,7 @@ TEST(Planner, LaneObstacleGivesCollisionFreeDetour) {
 class NarrowRows : public ::testing::TestWithParam<TurnPolicy> {};
 
 TEST_P(NarrowRows, SkipOrBulbWhenLanesAreTooCloseForAUTurn) {
-  testing::SyntheticVineyardSpec s;
+  SyntheticVineyardSpec s;
   s.width_m = 30.0;
   s.height_m = 40.0;
   s.rows = 9;
@@ -140,7 +140,7 @@ TEST_P(NarrowRows, SkipOrBulbWhenLanesAreTooCloseForAUTurn) {
   s.first_row_x_m = 6.0;
   s.row_width_m = 0.3;
   s.headland_m = 9.0;
-  const auto v = testing::make_synthetic_vineyard(s);
+  const auto v = make_synthetic_vineyard(s);
   PlannerConfig c = paper_config();
   c.cost_map.robot_half_width_m = 0.3;
   c.cost_map.robot_length_m = 0.8;
@@ -168,7 +168,7 @@ TEST_P(NarrowRows, SkipOrBulbWhenLanesAreTooCloseForAUTurn) {
 INSTANTIATE_TEST_SUITE_P(Policies, NarrowRows, ::testing::Values(TurnPolicy::kAuto, TurnPolicy::kSkip, TurnPolicy::kBulb));
 
 TEST(Planner, AutoPicksTheShorterOfSkipAndBulb) {
-  testing::SyntheticVineyardSpec s;
+  SyntheticVineyardSpec s;
   s.width_m = 30.0;
   s.height_m = 40.0;
   s.rows = 9;
@@ -176,7 +176,7 @@ TEST(Planner, AutoPicksTheShorterOfSkipAndBulb) {
   s.first_row_x_m = 6.0;
   s.row_width_m = 0.3;
   s.headland_m = 9.0;
-  const auto v = testing::make_synthetic_vineyard(s);
+  const auto v = make_synthetic_vineyard(s);
   double len[3];
   const TurnPolicy policies[3] = {TurnPolicy::kAuto, TurnPolicy::kSkip, TurnPolicy::kBulb};
   for (int i = 0; i < 3; ++i) {
@@ -193,13 +193,13 @@ TEST(Planner, AutoPicksTheShorterOfSkipAndBulb) {
 }
 
 TEST(Planner, HeadlandTooShallowIsReported) {
-  testing::SyntheticVineyardSpec s;
+  SyntheticVineyardSpec s;
   s.width_m = 20.0;
   s.height_m = 30.0;
   s.rows = 5;
   s.first_row_x_m = 4.0;
   s.headland_m = 1.6;  // the turn needs more depth than this
-  const auto v = testing::make_synthetic_vineyard(s);
+  const auto v = make_synthetic_vineyard(s);
   Planner planner(v.grid, paper_config());
   const PlanResult r = planner.plan_coverage(make_field_layout(v.rows, planner.config().field), {.start = {2.0, 10.0, 0.0}});
   EXPECT_FALSE(r.ok);
@@ -208,7 +208,7 @@ TEST(Planner, HeadlandTooShallowIsReported) {
 }
 
 TEST(Planner, BadInputsGiveClearReasons) {
-  const auto v = testing::make_paper_30x30_vineyard();
+  const auto v = make_paper_30x30_vineyard();
   Planner planner(v.grid, paper_config());
   const FieldLayout f = make_field_layout(v.rows, planner.config().field);
   auto reason = [&](Pose2 start) { return planner.plan_coverage(f, {.start = start}).reason; };

@@ -8,7 +8,7 @@
 
 #include "common/image.hpp"
 #include "planner/core/planner.hpp"
-#include "planner/testing/synthetic_vineyard.hpp"
+#include "planner/core/synthetic_vineyard.hpp"
 
 namespace orchard::planner::io {
 namespace {
@@ -20,7 +20,7 @@ class PathIo : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("orchard_path_io_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(dir_);
-    const auto v = testing::make_paper_30x30_vineyard();
+    const auto v = make_paper_30x30_vineyard();
     grid_ = v.grid;
     rows_ = v.rows;
     Planner planner(v.grid, PlannerConfig{});
