@@ -121,7 +121,8 @@ LiveRun drive(const fs::path& dir, const std::string& tag, const std::string& co
   std::unique_ptr<ChildProcess> recorder;
   if (record) {
     recorder = std::make_unique<ChildProcess>(
-        std::vector<std::string>{kSrc + "/tools/record.sh", "-u", url, "-d", dir.string(), "-n", tag},
+        std::vector<std::string>{kSrc + "/tools/record.sh", "-u", url, "-d", dir.string(), "-n",
+                                 tag},
         (dir / (tag + "_record.txt")).string());
   }
   const fs::path yaml = dir / (tag + "_controller.yaml");
@@ -168,7 +169,8 @@ LiveRun drive(const fs::path& dir, const std::string& tag, const std::string& co
   simulator.stop(SIGTERM);
   if (record) {
     for (const auto& e : fs::directory_iterator(dir)) {
-      if (e.path().extension() == ".lcm" && e.path().filename().string().find(tag) != std::string::npos) {
+      const std::string name = e.path().filename().string();
+      if (e.path().extension() == ".lcm" && name.find(tag) != std::string::npos) {
         run.log_file = e.path().string();
       }
     }

@@ -17,8 +17,9 @@ target_link_libraries(orchard_replay PUBLIC orchard::replay_core PRIVATE orchard
 
 orchard_add_gtest(orchard_replay_test
   SOURCES tests/event_log_test.cpp tests/identify_test.cpp tests/resim_test.cpp
-          tests/pipeline_test.cpp tests/synthetic_run.cpp
-  LIBS orchard::replay orchard::replay_core orchard::sim orchard::lcm_types)
+          tests/pipeline_test.cpp tests/synthetic_run.cpp tests/report_test.cpp
+  LIBS orchard::replay orchard::replay_core orchard::sim orchard::lcm_types
+       orchard::firmware_app)
 
 add_executable(orchard-replay app/main.cpp app/commands.cpp)
 orchard_target_options(orchard-replay)

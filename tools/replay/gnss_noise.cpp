@@ -84,7 +84,9 @@ void noise_from_truth(const std::vector<GnssSample>& ep, const RunLog& run, Gnss
 /// White noise on a smooth signal: var(x[k+1] - 2 x[k] + x[k-1]) = 6 sigma^2.
 double sigma_from_second_differences(const std::vector<double>& x) {
   std::vector<double> d2;
-  for (std::size_t i = 1; i + 1 < x.size(); ++i) d2.push_back(std::abs(x[i + 1] - 2 * x[i] + x[i - 1]));
+  for (std::size_t i = 1; i + 1 < x.size(); ++i) {
+    d2.push_back(std::abs(x[i + 1] - 2 * x[i] + x[i - 1]));
+  }
   // Median absolute value of a normal variable is 0.6745 sigma (robust to manoeuvres).
   return median(d2) / 0.6745 / std::sqrt(6.0);
 }
@@ -96,8 +98,11 @@ void noise_from_receiver(const std::vector<GnssSample>& ep, GnssNoise& n) {
     if (f.heading_valid) yaw.push_back(f.yaw_enu_rad);
     east.push_back(f.east_m);
   }
-  n.sigma_position_m = gst.size() > ep.size() / 2 ? median(gst) : sigma_from_second_differences(east);
-  for (std::size_t i = 1; i < yaw.size(); ++i) yaw[i] = yaw[i - 1] + common::wrap_angle(yaw[i] - yaw[i - 1]);
+  n.sigma_position_m =
+      gst.size() > ep.size() / 2 ? median(gst) : sigma_from_second_differences(east);
+  for (std::size_t i = 1; i < yaw.size(); ++i) {
+    yaw[i] = yaw[i - 1] + common::wrap_angle(yaw[i] - yaw[i - 1]);
+  }
   if (yaw.size() > 3) n.sigma_heading_rad = sigma_from_second_differences(yaw);
 }
 
@@ -124,8 +129,12 @@ GnssNoise estimate_gnss_noise(const RunLog& run) {
 PlantIdentification identify_plant(const RunLog& run, const IdentifyConfig& c) {
   PlantIdentification id;
   std::vector<double> ct, cv, cw, mt, mv, mw;
-  for (const auto& d : run.drive) ct.push_back(d.t_s), cv.push_back(d.v_mps), cw.push_back(d.omega_radps);
-  for (const auto& s : run.chassis) mt.push_back(s.t_s), mv.push_back(s.v_mps), mw.push_back(s.omega_radps);
+  for (const auto& d : run.drive) {
+    ct.push_back(d.t_s), cv.push_back(d.v_mps), cw.push_back(d.omega_radps);
+  }
+  for (const auto& s : run.chassis) {
+    mt.push_back(s.t_s), mv.push_back(s.v_mps), mw.push_back(s.omega_radps);
+  }
   if (ct.empty() || mt.empty()) {
     const std::string why = ct.empty() ? "no DRIVE_CMD in the log" : "no CHASSIS_STATE in the log";
     id.speed.message = id.yaw_rate.message = why;

@@ -51,8 +51,9 @@ GroundMotion ground_motion(const RunLog& run, double half_window) {
         yaw.push_back(p.yaw_rad);
     g = from_positions(t, x, y, yaw, half_window);
     // The simulator publishes its true speed and yaw rate: use them over the differences.
-    const Series v = make_series(t, [&] { std::vector<double> o; for (auto& p : run.truth) o.push_back(p.v_mps); return o; }());
-    const Series w = make_series(t, [&] { std::vector<double> o; for (auto& p : run.truth) o.push_back(p.omega_radps); return o; }());
+    std::vector<double> v_true, w_true;
+    for (const auto& p : run.truth) v_true.push_back(p.v_mps), w_true.push_back(p.omega_radps);
+    const Series v = make_series(t, v_true), w = make_series(t, w_true);
     for (std::size_t i = 0; i < g.t.size(); ++i) {
       g.vx[i] = interpolate(v, g.t[i]);
       g.omega[i] = interpolate(w, g.t[i]);
@@ -110,7 +111,10 @@ Paired pair(const GroundMotion& g, const Series& v_track, const Series& w_track,
 
 double longitudinal_sse(const Paired& p, double& slip) {
   double num = 0.0, den = 0.0;
-  for (std::size_t i = 0; i < p.vx.size(); ++i) num += p.vx[i] * p.v_track[i], den += p.v_track[i] * p.v_track[i];
+  for (std::size_t i = 0; i < p.vx.size(); ++i) {
+    num += p.vx[i] * p.v_track[i];
+    den += p.v_track[i] * p.v_track[i];
+  }
   const double gain = den > 0.0 ? num / den : 1.0;
   slip = 1.0 - gain;
   double sse = 0.0;
@@ -133,7 +137,9 @@ SlipFit fit_slip(const RunLog& run, const IdentifyConfig& c) {
   }
   fit.ground_source = g.source;
   std::vector<double> t, v, w;
-  for (const auto& s : run.chassis) t.push_back(s.t_s), v.push_back(s.v_mps), w.push_back(s.omega_radps);
+  for (const auto& s : run.chassis) {
+    t.push_back(s.t_s), v.push_back(s.v_mps), w.push_back(s.omega_radps);
+  }
   const Series v_track = make_series(t, v), w_track = make_series(t, w);
   // Align the two clocks' paths through the system by the best longitudinal fit.
   double best_sse = 1e300, slip = 0.0;
@@ -156,7 +162,9 @@ SlipFit fit_slip(const RunLog& run, const IdentifyConfig& c) {
   };
   auto icr_cost = [&](const std::vector<double>& a) {
     double sse = 0.0;
-    for (std::size_t i = 0; i < p.omega.size(); ++i) sse += std::pow(p.omega[i] - omega_model(a, i), 2);
+    for (std::size_t i = 0; i < p.omega.size(); ++i) {
+      sse += std::pow(p.omega[i] - omega_model(a, i), 2);
+    }
     return sse;
   };
   const NelderMeadResult nm =

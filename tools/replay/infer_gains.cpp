@@ -17,7 +17,8 @@ std::optional<Eigen::VectorXd> solve(const std::vector<std::vector<double>>& row
   Eigen::MatrixXd x(n, k);
   Eigen::VectorXd b(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index j = 0; j < k; ++j) x(i, j) = rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+    const std::vector<double>& row = rows[static_cast<std::size_t>(i)];
+    for (Eigen::Index j = 0; j < k; ++j) x(i, j) = row[static_cast<std::size_t>(j)];
     b(i) = y[static_cast<std::size_t>(i)];
   }
   const Eigen::VectorXd last = x.col(k - 1);

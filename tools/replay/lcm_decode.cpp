@@ -43,7 +43,8 @@ GnssSample to_gnss(double t, const orchard::gnss_fix_t& m) {
 
 TrackingSample to_tracking(double t, const orchard::tracking_t& m) {
   return {t, m.cycle, m.path_id, m.s_m, m.lateral_error_m, m.heading_error_rad, m.lookahead_m,
-          m.curvature_cmd_radpm, m.integral_m_s, m.v_cmd_mps, m.omega_cmd_radps, to_kind(m.segment_kind), m.x_m, m.y_m, m.yaw_rad};
+          m.curvature_cmd_radpm, m.integral_m_s, m.v_cmd_mps, m.omega_cmd_radps,
+          to_kind(m.segment_kind), m.x_m, m.y_m, m.yaw_rad};
 }
 
 StatusSample to_status(double t, const orchard::controller_status_t& m) {
@@ -147,7 +148,9 @@ std::vector<std::string> missing_channels(const RunLog& run, Task task) {
   for (const std::string& need : required_channels(task)) {
     bool any = false;
     std::stringstream alternatives(need);
-    for (std::string name; std::getline(alternatives, name, '|');) any = any || has_channel(run, name);
+    for (std::string name; std::getline(alternatives, name, '|');) {
+      any = any || has_channel(run, name);
+    }
     if (!any) missing.push_back(need);
   }
   return missing;

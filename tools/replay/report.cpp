@@ -141,7 +141,8 @@ std::string plant_yaml(const PlantIdentification& id, const sim::VehiclePlantCon
 std::string sweep_csv(const SweepResult& sw) {
   std::ostringstream o;
   o << "rank,lookahead_base_m,lookahead_gain_s,integral_gain,lateral_accel_max_mps2,"
-       "lookahead_curvature_ratio,objective,finished,time_s,row_mean_m,row_max_m,turn_mean_m,turn_max_m,overall_mean_m,"
+       "lookahead_curvature_ratio,objective,finished,time_s,row_mean_m,row_max_m,turn_mean_m,"
+       "turn_max_m,overall_mean_m,"
        "overall_max_m,refined\n";
   auto line = [&o](const std::string& rank, const Candidate& c) {
     const auto& s = c.result.stats;
@@ -178,7 +179,9 @@ std::string sweep_markdown(const SweepResult& sw, const ObjectiveWeights& w, std
       << " | " << c.result.end_state << (c.from_refinement ? " (NM)" : "") << " |\n";
   };
   row("baseline", sw.baseline);
-  for (std::size_t i = 0; i < sw.ranked.size() && i < top; ++i) row(std::to_string(i + 1), sw.ranked[i]);
+  for (std::size_t i = 0; i < sw.ranked.size() && i < top; ++i) {
+    row(std::to_string(i + 1), sw.ranked[i]);
+  }
   o << "\n";
   return o.str();
 }

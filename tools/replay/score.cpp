@@ -82,7 +82,8 @@ LoopTiming loop_timing(const RunLog& run) {
   }
   lt.command_period_p50_ms = percentile(periods, 0.5);
   lt.command_period_p99_ms = percentile(periods, 0.99);
-  lt.command_period_max_ms = periods.empty() ? 0.0 : *std::max_element(periods.begin(), periods.end());
+  lt.command_period_max_ms =
+      periods.empty() ? 0.0 : *std::max_element(periods.begin(), periods.end());
   lt.ok = !run.status.empty();
   return lt;
 }

@@ -30,7 +30,9 @@ std::vector<GainSet> grid_points(const SweepGrid& g) {
     for (double kv : g.lookahead_gain_s) {
       for (double ki : g.integral_gain) {
         for (double alat : g.lateral_accel_max_mps2) {
-          for (double ratio : g.lookahead_curvature_ratio) out.push_back({ld0, kv, ki, alat, ratio});
+          for (double ratio : g.lookahead_curvature_ratio) {
+            out.push_back({ld0, kv, ki, alat, ratio});
+          }
         }
       }
     }
@@ -88,7 +90,9 @@ SweepResult sweep_gains(const common::Path& path, const common::Se2& start,
     const auto [r0, r1] = range_of(grid.lookahead_curvature_ratio);
     const std::vector<double> lo{l0, k0, i0, a0, r0}, hi{l1, k1, i1, a1, r1};
     std::vector<double> step;
-    for (std::size_t d = 0; d < lo.size(); ++d) step.push_back(std::max(0.05, 0.25 * (hi[d] - lo[d])));
+    for (std::size_t d = 0; d < lo.size(); ++d) {
+      step.push_back(std::max(0.05, 0.25 * (hi[d] - lo[d])));
+    }
     std::vector<Candidate> visited;
     auto cost = [&](const std::vector<double>& x) {
       Candidate c{from_vector(x), evaluate_gains(path, start, from_vector(x), config), true};

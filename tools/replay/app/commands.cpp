@@ -47,7 +47,9 @@ Loaded load(const std::string& path) {
 
 bool require_channels(const RunLog& run, Task task, const char* what) {
   const auto missing = missing_channels(run, task);
-  for (const std::string& m : missing) spdlog::error("{} needs channel {} (not in the log)", what, m);
+  for (const std::string& m : missing) {
+    spdlog::error("{} needs channel {} (not in the log)", what, m);
+  }
   return missing.empty();
 }
 
@@ -182,15 +184,15 @@ int run_tune(const Options& o) {
   std::mutex m;
   std::size_t last_decile = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  const SweepResult sw = sweep_gains(path, start, baseline, cfg.grid, rc, sc,
-                                     [&](std::size_t done, std::size_t total) {
-                                       std::lock_guard<std::mutex> lock(m);
-                                       const std::size_t decile = 10 * done / std::max<std::size_t>(total, 1);
-                                       if (decile > last_decile) {
-                                         last_decile = decile;
-                                         spdlog::info("sweep: {}/{} candidates", done, total);
-                                       }
-                                     });
+  auto progress = [&](std::size_t done, std::size_t total) {
+    std::lock_guard<std::mutex> lock(m);
+    const std::size_t decile = 10 * done / std::max<std::size_t>(total, 1);
+    if (decile > last_decile) {
+      last_decile = decile;
+      spdlog::info("sweep: {}/{} candidates", done, total);
+    }
+  };
+  const SweepResult sw = sweep_gains(path, start, baseline, cfg.grid, rc, sc, progress);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   spdlog::info("sweep: {} candidates in {:.1f} s", sw.ranked.size() + 1, secs);
   const std::string md = sweep_markdown(sw, rc.weights);

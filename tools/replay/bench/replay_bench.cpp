@@ -46,7 +46,8 @@ struct Recorded {
 const Recorded& recorded() {
   static const Recorded r = [] {
     const replay::GainSet gains{};
-    const auto run = replay::testing::record_synthetic_run(ten_minute_path(), gains, bench_config(), 1);
+    const auto run =
+        replay::testing::record_synthetic_run(ten_minute_path(), gains, bench_config(), 1);
     Recorded out;
     out.file = (std::filesystem::temp_directory_path() / "orchard_replay_bench.lcm").string();
     replay::write_file_atomically(out.file, run.log_bytes);
@@ -58,16 +59,19 @@ const Recorded& recorded() {
   return r;
 }
 
+benchmark::Counter rate(double per_iteration, const benchmark::State& state) {
+  return benchmark::Counter(per_iteration * static_cast<double>(state.iterations()),
+                            benchmark::Counter::kIsRate);
+}
+
 void BM_ReadEventLog_Ours(benchmark::State& state) {
   const Recorded& r = recorded();
   for (auto _ : state) {
     const replay::EventLog log = replay::read_event_log(r.file);
     benchmark::DoNotOptimize(log.events.data());
   }
-  state.counters["events/s"] = benchmark::Counter(static_cast<double>(r.events) * state.iterations(),
-                                                  benchmark::Counter::kIsRate);
-  state.counters["x_real_time"] = benchmark::Counter(r.duration_s * state.iterations(),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["events/s"] = rate(static_cast<double>(r.events), state);
+  state.counters["x_real_time"] = rate(r.duration_s, state);
 }
 BENCHMARK(BM_ReadEventLog_Ours)->Unit(benchmark::kMillisecond);
 
@@ -82,8 +86,7 @@ void BM_ReadEventLog_LcmLogFile(benchmark::State& state) {
     }
     if (n != r.events) state.SkipWithError("lcm::LogFile read a different number of events");
   }
-  state.counters["events/s"] = benchmark::Counter(static_cast<double>(r.events) * state.iterations(),
-                                                  benchmark::Counter::kIsRate);
+  state.counters["events/s"] = rate(static_cast<double>(r.events), state);
 }
 BENCHMARK(BM_ReadEventLog_LcmLogFile)->Unit(benchmark::kMillisecond);
 
@@ -93,10 +96,8 @@ void BM_ReadAndDecodeRun(benchmark::State& state) {
     const replay::RunLog run = replay::decode_run(replay::read_event_log(r.file));
     benchmark::DoNotOptimize(run.drive.data());
   }
-  state.counters["events/s"] = benchmark::Counter(static_cast<double>(r.events) * state.iterations(),
-                                                  benchmark::Counter::kIsRate);
-  state.counters["x_real_time"] = benchmark::Counter(r.duration_s * state.iterations(),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["events/s"] = rate(static_cast<double>(r.events), state);
+  state.counters["x_real_time"] = rate(r.duration_s, state);
 }
 BENCHMARK(BM_ReadAndDecodeRun)->Unit(benchmark::kMillisecond);
 

@@ -30,7 +30,8 @@ class Pipeline : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     path_ = new common::Path(sim::make_smooth_path());
-    run_ = new testing::SyntheticRun(testing::record_synthetic_run(*path_, kPoor, known_plant(), 9));
+    run_ = new testing::SyntheticRun(
+        testing::record_synthetic_run(*path_, kPoor, known_plant(), 9));
   }
   static void TearDownTestSuite() {
     delete run_;
