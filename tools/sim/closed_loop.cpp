@@ -31,6 +31,7 @@ firmware::ControllerInputs inputs_from(const firmware::GnssFix& fix, const firmw
   in.chassis_time_ns = fb.latest_time_ns();
   in.chassis_vehicle_state = fb.vehicle_state;
   in.chassis_v_mps = fb.v_mps;
+  in.chassis_omega_radps = fb.omega_radps;
   return in;
 }
 

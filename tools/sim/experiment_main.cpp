@@ -26,6 +26,7 @@ struct Options {
   double rtk_rate_slow = 10.0, rtk_rate_fast = 20.0;
   orchard::sim::TwoRowConfig rows;
   int64_t seed = 1;
+  int seeds = 1;
   double lat_accel = -1.0;
   std::optional<double> ki, ld0, kv;
   bool noise_free = false;
@@ -36,6 +37,31 @@ orchard::common::Path path_for(const Options& o, const std::string& style) {
   if (!csv.empty()) return orchard::eval::read_path_csv(csv);
   return style == "comb" ? orchard::sim::make_comb_path(o.rows) : orchard::sim::make_smooth_path(o.rows);
 }
+
+/// Across seeds: mean of the per-run means, max of the per-run maxima, runs meeting targets.
+struct Summary {
+  int n = 0, met = 0;
+  double row_mean = 0, row_max = 0, turn_mean = 0, turn_max = 0, all_mean = 0, all_max = 0;
+  void add(const orchard::eval::TrackingStats& s) {
+    ++n;
+    met += orchard::eval::meets_targets(s);
+    row_mean += s.row.mean_abs_lateral_m;
+    turn_mean += s.turn.mean_abs_lateral_m;
+    all_mean += s.overall.mean_abs_lateral_m;
+    row_max = std::max(row_max, s.row.max_abs_lateral_m);
+    turn_max = std::max(turn_max, s.turn.max_abs_lateral_m);
+    all_max = std::max(all_max, s.overall.max_abs_lateral_m);
+  }
+  std::string text(bool targets) const {
+    char buf[256];
+    std::snprintf(buf, sizeof(buf),
+                  "straight %.4f / %.4f, U-turn %.4f / %.4f, overall %.4f / %.4f m (mean / worst max)",
+                  row_mean / n, row_max, turn_mean / n, turn_max, all_mean / n, all_max);
+    std::string out = buf;
+    if (targets) out += ", all targets met in " + std::to_string(met) + " of " + std::to_string(n);
+    return out;
+  }
+};
 
 }  // namespace
 
@@ -56,7 +82,8 @@ int main(int argc, char** argv) {
   app.add_option("--rtk-rate-slow", o.rtk_rate_slow, "receiver rate for controller rates <= 10 Hz");
   app.add_option("--rtk-rate-fast", o.rtk_rate_fast, "receiver rate for faster controller rates");
   app.add_option("--surface", o.surface, "ideal | concrete | grass | loose_soil");
-  app.add_option("--seed", o.seed, "random seed");
+  app.add_option("--seed", o.seed, "random seed (first of --seeds)");
+  app.add_option("--seeds", o.seeds, "repeat every run with this many seeds and summarise")->check(CLI::Range(1, 100));
   app.add_option("--lat-accel", o.lat_accel, "controller lateral acceleration limit [m/s^2] (default: the controller's)");
   app.add_option("--ki", o.ki, "override the integral gain Ki (paper 0.5) for a diagnosis");
   app.add_option("--ld0", o.ld0, "override the look-ahead base Ld0 (paper 1 m)");
@@ -87,32 +114,46 @@ int main(int argc, char** argv) {
     }
     if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
     std::vector<orchard::eval::Table2Run> runs;
+    std::vector<std::string> summaries;
     for (const std::string& style : o.styles) {
       const orchard::common::Path path = path_for(o, style);
       if (!o.out_dir.empty()) orchard::eval::write_path_csv(o.out_dir + "/path_" + style + ".csv", path);
       for (double rate : o.rates) {
-        orchard::sim::ClosedLoopConfig cfg = base;
-        cfg.control_rate_hz = rate;
-        cfg.sim.rtk.rate_hz = rate <= 10.0 ? o.rtk_rate_slow : o.rtk_rate_fast;
-        spdlog::info("running {} path at {} Hz (RTK {} Hz)", style, rate, cfg.sim.rtk.rate_hz);
-        const orchard::sim::ClosedLoopResult res = orchard::sim::run_closed_loop(cfg, path);
-        std::ostringstream label;
-        label << style << " path, control " << rate << " Hz, RTK " << cfg.sim.rtk.rate_hz
-              << " Hz, in-process, " << cfg.sim.plant.surface.name << ", seed " << o.seed << "  ["
-              << orchard::firmware::to_string(res.final_state) << " at " << res.end_t_s << " s]";
-        orchard::eval::Table2Run run{label.str(), orchard::eval::path_style_from_string(style), {}};
-        run.stats = orchard::eval::evaluate_tracking(path, res.truth);
-        if (!o.out_dir.empty()) {
-          std::ostringstream stem;
-          stem << o.out_dir << "/" << style << "_" << static_cast<int>(rate) << "hz";
-          orchard::eval::plot_lateral_deviation(stem.str() + "_lateral.png", run.stats, label.str());
-          orchard::eval::plot_trajectory(stem.str() + "_xy.png", path, res.truth, label.str());
+        Summary sum;
+        for (int k = 0; k < o.seeds; ++k) {
+          orchard::sim::ClosedLoopConfig cfg = base;
+          const auto seed = static_cast<uint64_t>(o.seed + k);
+          cfg.sim.plant.seed = seed;
+          cfg.sim.rtk.seed = seed + 1;
+          cfg.sim.seed = seed;
+          cfg.control_rate_hz = rate;
+          cfg.sim.rtk.rate_hz = rate <= 10.0 ? o.rtk_rate_slow : o.rtk_rate_fast;
+          const orchard::sim::ClosedLoopResult res = orchard::sim::run_closed_loop(cfg, path);
+          std::ostringstream label;
+          label << style << " path, control " << rate << " Hz, RTK " << cfg.sim.rtk.rate_hz
+                << " Hz, in-process, " << cfg.sim.plant.surface.name << ", seed " << seed << "  ["
+                << orchard::firmware::to_string(res.final_state) << " at " << res.end_t_s << " s]";
+          orchard::eval::Table2Run run{label.str(), orchard::eval::path_style_from_string(style), {}};
+          run.stats = orchard::eval::evaluate_tracking(path, res.truth);
+          sum.add(run.stats);
+          if (!o.out_dir.empty() && k == 0) {
+            std::ostringstream stem;
+            stem << o.out_dir << "/" << style << "_" << static_cast<int>(rate) << "hz";
+            orchard::eval::plot_lateral_deviation(stem.str() + "_lateral.png", run.stats, label.str());
+            orchard::eval::plot_trajectory(stem.str() + "_xy.png", path, res.truth, label.str());
+          }
+          runs.push_back(std::move(run));
         }
-        runs.push_back(std::move(run));
+        if (o.seeds > 1) {
+          std::ostringstream line;
+          line << style << " " << rate << " Hz over " << o.seeds << " seeds: " << sum.text(style == "smooth");
+          summaries.push_back(line.str());
+        }
       }
     }
     const std::string table = orchard::eval::format_table2(runs);
     std::printf("%s", table.c_str());
+    for (const std::string& line : summaries) std::printf("%s\n", line.c_str());
     if (!o.out_dir.empty()) {
       std::ofstream(o.out_dir + "/table2.txt.tmp") << table;
       std::filesystem::rename(o.out_dir + "/table2.txt.tmp", o.out_dir + "/table2.txt");
