@@ -4,19 +4,25 @@
 
 namespace orchard::mapping {
 
-Scan deskew(const Scan& scan, const Eigen::Isometry3d& T_start_end, double period_s) {
-  if (scan.time_s.size() != scan.points_lidar.size() || period_s <= 0.0) return scan;
-  Scan out = scan;
+PointCloud deskew_points(const PointCloud& points, const std::vector<float>& time_s,
+                         const Eigen::Isometry3d& T_start_end, double period_s) {
+  if (time_s.size() != points.size() || period_s <= 0.0) return points;
+  PointCloud out(points.size());
   const Eigen::Quaterniond q_end(T_start_end.linear());
   const Eigen::Quaterniond q_id = Eigen::Quaterniond::Identity();
   const Eigen::Vector3d t_end = T_start_end.translation();
-  for (size_t i = 0; i < scan.points_lidar.size(); ++i) {
+  for (size_t i = 0; i < points.size(); ++i) {
     // Constant velocity: the pose at time t is the interpolation s = t / period of the sweep.
-    const double s = std::clamp(static_cast<double>(scan.time_s[i]) / period_s, 0.0, 1.5);
+    const double s = std::clamp(static_cast<double>(time_s[i]) / period_s, 0.0, 1.5);
     const Eigen::Quaterniond q = q_id.slerp(s, q_end);
-    const Eigen::Vector3d p = q * scan.points_lidar[i].cast<double>() + s * t_end;
-    out.points_lidar[i] = p.cast<float>();
+    out[i] = (q * points[i].cast<double>() + s * t_end).cast<float>();
   }
+  return out;
+}
+
+Scan deskew(const Scan& scan, const Eigen::Isometry3d& T_start_end, double period_s) {
+  Scan out = scan;
+  out.points_lidar = deskew_points(scan.points_lidar, scan.time_s, T_start_end, period_s);
   return out;
 }
 

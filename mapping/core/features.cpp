@@ -72,6 +72,7 @@ OrderedCloud make_ordered_cloud(const RangeImage& img, const Segmentation& seg) 
       cl.col.push_back(c);
       cl.range_m.push_back(img.range_m[k]);
       cl.ground.push_back(lab == PixelLabel::kGround ? 1 : 0);
+      if (!img.time_s.empty()) cl.time_s.push_back(img.time_s[k]);
     }
     cl.row_end[static_cast<size_t>(r)] = static_cast<int>(cl.points.size());
   }

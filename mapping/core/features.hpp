@@ -15,6 +15,7 @@ struct OrderedCloud {
   std::vector<int> col;
   std::vector<float> range_m;
   std::vector<std::uint8_t> ground;
+  std::vector<float> time_s;       ///< per point when the image has times, else empty [s]
   std::vector<int> row_start;      ///< first index of each row (size rows)
   std::vector<int> row_end;        ///< one past the last index of each row (size rows)
 };

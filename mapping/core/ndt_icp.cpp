@@ -87,20 +87,29 @@ RegistrationResult NdtIcpMatcher::align(const PointCloud& source,
     start = run_ndt(impl_->ndt, coarse, start);
   }
   const PointCloud fine = voxel_downsample(source, cfg_.icp_source_voxel_m);
+  const PointCloud polish_src = cfg_.plane_refine_voxel_m == cfg_.icp_source_voxel_m
+                                    ? fine
+                                    : voxel_downsample(source, cfg_.plane_refine_voxel_m);
   RegistrationResult res = icp_svd(fine, *impl_->target_index, start, cfg_.icp);
-  if (!res.converged || cfg_.plane_refine_iterations <= 0) return res;
+  // A capped ICP (few iterations per scan) is still a usable start for the polish.
+  const bool capped = !res.converged && res.failure == "not_converged";
+  if ((!res.converged && !capped) || cfg_.plane_refine_iterations <= 0) return res;
   OdometryConfig pc;
   pc.max_iterations = cfg_.plane_refine_iterations;
   pc.reassociate_every = 2;
   pc.max_plane_fit_error_m = 0.1;
   pc.huber_delta_m = 0.1;
   const OdometryResult polish =
-      match_features(PointCloud{}, voxel_downsample(source, cfg_.plane_refine_voxel_m),
+      match_features(PointCloud{}, polish_src,
                      *impl_->target_planes, res.T_target_source, pc);
   if (polish.failure.empty() &&
       (polish.T_prev_curr.translation() - res.T_target_source.translation()).norm() <
           cfg_.icp.inlier_distance_m)
+  {
     res.T_target_source = polish.T_prev_curr;
+    res.converged = true;
+    res.failure.clear();
+  }
   return res;
 }
 

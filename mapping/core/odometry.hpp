@@ -65,6 +65,12 @@ class FeatureOdometry {
   std::unique_ptr<FeatureMap> previous_;
 };
 
+/// Moves each point (measured time_s[i] after the sweep start) to the sensor pose at the start,
+/// the sensor having moved by T_start_end over period_s at constant velocity. Returns the input
+/// when the sizes differ (no times).
+PointCloud deskew_points(const PointCloud& points, const std::vector<float>& time_s,
+                         const Eigen::Isometry3d& T_start_end, double period_s);
+
 /// Moves every point to the sensor pose at the start of the sweep, assuming constant velocity:
 /// the sensor moved by T_start_end over `period_s`; point i was measured at time_s[i]. Returns
 /// the input unchanged when the scan has no per-point times.

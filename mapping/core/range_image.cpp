@@ -31,6 +31,7 @@ RangeImage project_to_range_image(const Scan& scan, const SensorModel& sensor) {
   if (has_ring && scan.ring.size() != n)
     throw std::invalid_argument("Scan.ring: size differs from points_lidar");
   const bool has_intensity = scan.intensity.size() == n;
+  const bool has_time = scan.time_s.size() == n;
 
   // Rows sorted by altitude ascending; ring id -> row.
   const auto beams = sensor.beam_altitudes_rad.size();
@@ -53,6 +54,7 @@ RangeImage project_to_range_image(const Scan& scan, const SensorModel& sensor) {
   img.range_m.assign(pixels, 0.f);
   img.points.assign(pixels, Eigen::Vector3f::Zero());
   img.intensity.assign(pixels, 0.f);
+  if (has_time) img.time_s.assign(pixels, 0.f);
 
   const double col_scale = img.cols / (2.0 * M_PI);
   for (size_t i = 0; i < n; ++i) {
@@ -80,6 +82,7 @@ RangeImage project_to_range_image(const Scan& scan, const SensorModel& sensor) {
     img.range_m[k] = range;
     img.points[k] = p;
     img.intensity[k] = has_intensity ? scan.intensity[i] : 0.f;
+    if (has_time) img.time_s[k] = scan.time_s[i];
   }
   return img;
 }

@@ -16,6 +16,7 @@ struct RangeImage {
   std::vector<float> range_m;            ///< rows*cols, 0 where the pixel has no return [m]
   std::vector<Eigen::Vector3f> points;   ///< rows*cols, the pixel's point (LiDAR frame) [m]
   std::vector<float> intensity;          ///< rows*cols
+  std::vector<float> time_s;             ///< rows*cols when the scan has times, else empty [s]
   std::vector<double> row_altitude_rad;  ///< beam elevation of each row, ascending [rad]
   int invalid_points = 0;                ///< NaN / infinite / out-of-range points dropped
   int valid_pixels = 0;                  ///< pixels holding a return

@@ -74,7 +74,7 @@ struct NdtIcpConfig {
   int ndt_max_iterations = 10;
   double source_voxel_m = 1.0;         ///< source downsampling for NDT [m]
   double icp_source_voxel_m = 0.6;     ///< source downsampling for ICP [m]
-  IcpConfig icp{10, 1.0, 0.3, 1e-3, 1e-3};  ///< refinement (point-to-point, SVD steps)
+  IcpConfig icp{5, 1.0, 0.3, 1e-3, 1e-3};  ///< refinement (point-to-point, SVD steps)
   /// Final point-to-plane Gauss-Newton polish (removes point-to-point ICP's bias on sparse
   /// LiDAR rings); 0 iterations disables it.
   int plane_refine_iterations = 4;

@@ -113,8 +113,10 @@ FrameReport SlamPipeline::process(const Scan& raw) {
     return skip("bad_ring_field");
   for (auto r : raw.ring)
     if (r >= s.cfg.sensor.beam_altitudes_rad.size()) return skip("bad_ring_index");
-  const bool do_deskew = s.cfg.deskew && s.started && !raw.time_s.empty();
-  const Scan scan = do_deskew ? deskew(raw, s.velocity, s.cfg.sensor.scan_period_s) : raw;
+  // Odometry runs on the raw (distorted) features of consecutive scans: under constant velocity
+  // both are distorted alike, and deskewing them with the running estimate would feed its
+  // error back (an undamped oscillation). The estimate then deskews the cloud for the map.
+  const Scan& scan = raw;
   const RangeImage img = project_to_range_image(scan, s.cfg.sensor);
   rep.invalid_points = img.invalid_points;
   if (img.valid_pixels < 100) return skip("too_few_points");
@@ -128,11 +130,16 @@ FrameReport SlamPipeline::process(const Scan& raw) {
   rep.odometry_ms = ms_since(t0);
 
   Eigen::Isometry3d T_map_curr = s.cfg.T_base_lidar;
+  const Eigen::Isometry3d motion = odo.failure.empty() ? odo.T_prev_curr : s.velocity;
+  const bool do_deskew = s.cfg.deskew && s.started && !cloud.time_s.empty();
+  const PointCloud points =
+      do_deskew ? deskew_points(cloud.points, cloud.time_s, motion, s.cfg.sensor.scan_period_s)
+                : cloud.points;
   if (s.started) {
-    T_map_curr = s.T_map_last * (odo.failure.empty() ? odo.T_prev_curr : s.velocity);
+    T_map_curr = s.T_map_last * motion;
     const auto t1 = std::chrono::steady_clock::now();
     if (s.cfg.mapping.enable_scan_to_map && s.matcher.has_target()) {
-      const RegistrationResult m = s.matcher.align(cloud.points, T_map_curr);
+      const RegistrationResult m = s.matcher.align(points, T_map_curr);
       if (m.converged && m.fitness_m2 <= s.cfg.mapping.max_scan_to_map_fitness_m2) {
         T_map_curr = m.T_target_source;
         rep.scan_to_map_used = true;
@@ -151,7 +158,7 @@ FrameReport SlamPipeline::process(const Scan& raw) {
   }
   if (first || rep.keyframe) {
     rep.keyframe = true;
-    s.add_keyframe(scan.stamp_s, cloud.points, T_map_curr);
+    s.add_keyframe(scan.stamp_s, points, T_map_curr);
     const auto t2 = std::chrono::steady_clock::now();
     bool reoptimised = false;
     if (s.cfg.enable_loop_closure && !first) reoptimised = s.close_loops();

@@ -56,7 +56,8 @@ Data simulate(double field_w, double field_l, double speed, int max_frames, int 
   wc.field.width_m = field_w;
   wc.field.length_m = field_l;
   const ov::World world = ov::build_world(wc);
-  const ov::Scene scene(world);
+  // Held for the whole run (the scans are generated up front).
+  static const ov::Scene& scene = *new ov::Scene(world);
   ov::DriveConfig dc;
   dc.speed_mps = speed;
   const auto route = ov::make_route(world, dc);
@@ -110,6 +111,10 @@ struct Row {
   std::string reasons;
 };
 
+bool g_verbose = false;
+bool g_no_deskew = false;
+bool g_no_s2m = false;
+
 Row run(const Data& d, const std::string& name, bool loops, om::LoopMode mode, bool rtk) {
   om::SlamConfig cfg;
   cfg.sensor = d.sensor;
@@ -117,11 +122,25 @@ Row run(const Data& d, const std::string& name, bool loops, om::LoopMode mode, b
   cfg.antenna_base_m = d.antenna_base_m;
   cfg.enable_loop_closure = loops;
   cfg.loop.mode = mode;
+  cfg.deskew = !g_no_deskew;
+  cfg.mapping.enable_scan_to_map = !g_no_s2m;
   om::SlamPipeline slam(cfg);
   const std::clock_t c0 = std::clock();
   const auto w0 = std::chrono::steady_clock::now();
+  Eigen::Isometry3d last = Eigen::Isometry3d::Identity();
   for (size_t i = 0; i < d.scans.size(); ++i) {
-    slam.process(d.scans[i]);
+    const om::FrameReport f = slam.process(d.scans[i]);
+    const Eigen::Isometry3d T_base = f.T_map_lidar * d.T_base_lidar.inverse();
+    if (g_verbose && i > 0) {
+      const Eigen::Isometry3d est = last.inverse() * T_base;
+      const Eigen::Isometry3d tru = d.truth_T_map_base[i - 1].inverse() * d.truth_T_map_base[i];
+      std::fprintf(stderr, "frame %zu est %.3f %.3f %.3f yaw %.2f | true %.3f %.3f %.3f yaw %.2f | s2m %d kf %d\n",
+                   i, est.translation().x(), est.translation().y(), est.translation().z(),
+                   est.linear().eulerAngles(2, 1, 0)[0] * 57.3, tru.translation().x(),
+                   tru.translation().y(), tru.translation().z(),
+                   tru.linear().eulerAngles(2, 1, 0)[0] * 57.3, f.scan_to_map_used, f.keyframe);
+    }
+    last = T_base;
     if (i % 50 == 0) std::fprintf(stderr, "\r%-10s %zu/%zu", name.c_str(), i, d.scans.size());
   }
   if (rtk)
@@ -169,6 +188,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-frames", frames, "stop after this many scans");
   app.add_option("--sim-threads", threads, "ray-casting threads (the SLAM runs on one)");
   app.add_option("--only", only, "run one set-up: odom, plain, improved, rtk");
+  app.add_flag("--verbose", g_verbose, "print estimated vs true motion per scan");
+  app.add_flag("--no-deskew", g_no_deskew, "ablation: no motion deskew");
+  app.add_flag("--no-scan-to-map", g_no_s2m, "ablation: feature odometry only");
   CLI11_PARSE(app, argc, argv);
   const Data d = simulate(width, length, speed, frames, threads);
   std::printf("vineyard drive: %zu scans, %.1f m, %.0f points/scan (65,536 pixels)\n",
