@@ -120,33 +120,46 @@ PlanResult Planner::plan_coverage(const FieldLayout& field, const CoverageReques
   bool best_fwd = true;
   std::string best_mode, last_reason = "no lane order";
   for (const Option& opt : options) {
-    std::vector<int> base = skip_order(first, last, opt.skip);
-    // Start from whichever end of the first or last lane is nearest the start pose.
+    const std::vector<int> base = skip_order(first, last, opt.skip);
+    // Orientations (order reversed or not, first lane forward or not), nearest entry first;
+    // the first one whose turns all fit is this option's plan.
+    struct Orientation {
+      std::vector<int> order;
+      bool fwd;
+      double approach_m;
+    };
+    std::vector<Orientation> orients;
     for (int reversed = 0; reversed < 2; ++reversed) {
       std::vector<int> order = base;
       if (reversed) std::reverse(order.begin(), order.end());
       for (int fwd = 0; fwd < 2; ++fwd) {
-        std::vector<TurnCandidate> turns;
-        const auto fail = turns_for_order(field, order, fwd == 1, opt.policy, req.smooth, turns);
-        if (fail) {
-          last_reason = *fail;
-          continue;
-        }
-        double cost = (travel_points(field.lanes[order[0]], fwd == 1).front() - s).norm();
-        for (const auto& t : turns) cost += t.length_m;
-        if (cost < best_cost) {
-          best_cost = cost;
-          best_order = order;
-          best_turns = std::move(turns);
-          best_fwd = fwd == 1;
-          if (!req.smooth) best_mode = "sharp";
-          else if (opt.skip > 1) best_mode = "skip" + std::to_string(opt.skip);
-          else best_mode = best_turns.empty() ? "none" : to_string(best_turns.front().shape);
-          for (const auto& t : best_turns) {
-            if (opt.skip == 1 && req.smooth && to_string(t.shape) != best_mode) best_mode = "mixed";
-          }
+        const double d = (travel_points(field.lanes[order[0]], fwd == 1).front() - s).norm();
+        orients.push_back({order, fwd == 1, d});
+      }
+    }
+    std::sort(orients.begin(), orients.end(), [](const Orientation& a, const Orientation& b) { return a.approach_m < b.approach_m; });
+    for (const Orientation& o : orients) {
+      std::vector<TurnCandidate> turns;
+      const auto fail = turns_for_order(field, o.order, o.fwd, opt.policy, req.smooth, turns);
+      if (fail) {
+        last_reason = *fail;
+        continue;
+      }
+      double cost = o.approach_m;
+      for (const auto& t : turns) cost += t.length_m;
+      if (cost < best_cost) {
+        best_cost = cost;
+        best_order = o.order;
+        best_turns = std::move(turns);
+        best_fwd = o.fwd;
+        if (!req.smooth) best_mode = "sharp";
+        else if (opt.skip > 1) best_mode = "skip" + std::to_string(opt.skip);
+        else best_mode = best_turns.empty() ? "none" : to_string(best_turns.front().shape);
+        for (const auto& t : best_turns) {
+          if (opt.skip == 1 && req.smooth && to_string(t.shape) != best_mode) best_mode = "mixed";
         }
       }
+      break;
     }
   }
   if (best_order.empty()) {

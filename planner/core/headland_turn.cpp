@@ -135,7 +135,7 @@ std::optional<std::string> check_turn(const CostMap& map, const TurnEnds& ends,
   const SmoothResult s = turn.shape == TurnShape::kSharp ? sharp_polyline(local)
                                                         : smooth_polyline(local, config);
   if (!s.ok) return s.reason;
-  const auto samples = sample_primitives(s.primitives, std::max(config.ds_m, 0.05));
+  const auto samples = sample_primitives(s.primitives, std::max(config.ds_m, 0.1));
   double len = 0.0;
   for (const auto& p : s.primitives) len += p.kind == SegmentKind::kHeadlandTurn ? p.length_m : 0.0;
   turn.length_m = len;
