@@ -1,6 +1,6 @@
 # orchard-mapper: thin executable over orchard::mapping_app (config, offline and online runs).
 add_library(orchard_mapping_app STATIC
-  mapper_config.cpp frame_convert.cpp progress.cpp trajectory_eval.cpp offline.cpp online.cpp)
+  mapper_config.cpp frame_convert.cpp progress.cpp trajectory_eval.cpp offline.cpp online.cpp grid_run.cpp)
 add_library(orchard::mapping_app ALIAS orchard_mapping_app)
 orchard_target_options(orchard_mapping_app)
 target_link_libraries(orchard_mapping_app
@@ -14,7 +14,7 @@ install(TARGETS orchard-mapper RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(ORCHARD_BUILD_TESTS)
   orchard_add_gtest(mapping_app_test
-    SOURCES tests/mapper_config_test.cpp tests/app_test.cpp
+    SOURCES tests/mapper_config_test.cpp tests/app_test.cpp tests/online_test.cpp
     LIBS orchard::mapping_app
     TIMEOUT 300)
   add_dependencies(mapping_app_test orchard-mapper)

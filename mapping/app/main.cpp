@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "common/logging.hpp"
+#include "mapping/app/grid_run.hpp"
 #include "mapping/app/mapper_config.hpp"
 #include "mapping/app/offline.hpp"
 #include "mapping/app/online.hpp"
@@ -31,8 +32,29 @@ struct Inputs {
   std::string kitti, pcap, meta, lcm_log, pcd;
 };
 
+/// A sequence written with its sensor description (orchard-vineyard) sets the beam model and
+/// the mount, unless --meta is given.
+void apply_sequence(const io::KittiSequenceInfo& seq, const std::string& meta_override,
+                    app::MapperConfig& cfg) {
+  const std::string meta = meta_override.empty() ? seq.metadata_path : meta_override;
+  if (!meta.empty()) {
+    const auto m = orchard::common::read_ouster_metadata(meta);
+    cfg.slam.sensor = app::make_sensor_model(cfg.sensor, m.beam_altitude_deg);
+    cfg.slam.sensor.columns = seq.cols > 0 ? seq.cols : m.columns_per_frame;
+    spdlog::info("sensor model from {} ({} beams)", meta, m.beam_altitude_deg.size());
+  }
+  if (seq.T_base_sensor) {
+    cfg.slam.T_base_lidar = *seq.T_base_sensor;
+    cfg.grid.sensor_height_m = seq.T_base_sensor->translation().z();
+  }
+}
+
 std::unique_ptr<io::ScanSource> open_source(const Inputs& in, app::MapperConfig& cfg) {
-  if (!in.kitti.empty()) return std::make_unique<io::KittiSource>(in.kitti, cfg.kitti);
+  if (!in.kitti.empty()) {
+    auto src = std::make_unique<io::KittiSource>(in.kitti, cfg.kitti);
+    apply_sequence(src->sequence(), in.meta, cfg);
+    return src;
+  }
   if (!in.pcd.empty()) return std::make_unique<io::PcdSource>(in.pcd);
   if (!in.lcm_log.empty()) return std::make_unique<io::LcmLogSource>(in.lcm_log);
   const auto meta = orchard::common::read_ouster_metadata(in.meta);
@@ -76,12 +98,29 @@ int main(int argc, char** argv) {
   g->add_option("--pcd", in.pcd, "folder of PCD frames");
   g->require_option(1);
   map->add_option("--meta", in.meta, "Ouster metadata JSON")->check(CLI::ExistingFile);
-  pcap->needs(map->get_option("--meta"));
+  pcap->needs(map->get_option("--meta"));  // --meta with --kitti overrides sequence.yaml's
   map->add_option("--out", off.out_dir, "output folder")->required();
   map->add_option("--truth-grid", off.truth_grid_yaml, "true grid (map_server YAML) for IoU")
       ->check(CLI::ExistingFile);
   map->add_option("--max-frames", off.max_frames, "stop after N frames");
+  map->add_flag("!--no-anchor", off.anchor_to_truth,
+                "keep the first LiDAR frame as the map origin even when frames carry truth "
+                "poses (default: place the map by the first frame's known pose)");
   map->add_flag("-q,--quiet", quiet, "no progress bar");
+
+  CLI::App* gridcmd = cli.add_subcommand(
+      "grid", "the 2D grid from frames with known poses (KITTI poses.txt, simulator truth)");
+  Inputs gin;
+  app::GridRunOptions gopt;
+  auto* gg = gridcmd->add_option_group("input", "one input");
+  gg->add_option("--kitti", gin.kitti, "KITTI folder with poses.txt");
+  gg->add_option("--lcm-log", gin.lcm_log, "LCM log whose LIDAR_POINTS carry poses");
+  gg->require_option(1);
+  gridcmd->add_option("--out", gopt.out_dir, "output folder")->required();
+  gridcmd->add_option("--truth-grid", gopt.truth_grid_yaml, "true grid (map_server YAML)")
+      ->check(CLI::ExistingFile);
+  gridcmd->add_option("--every", gopt.every, "use every n-th posed frame")
+      ->check(CLI::PositiveNumber);
 
   CLI::App* online = cli.add_subcommand("online", "map live from LCM (LIDAR_POINTS, GNSS_FIX)");
   app::OnlineOptions on;
@@ -103,6 +142,17 @@ int main(int argc, char** argv) {
       auto source = open_source(in, cfg);
       spdlog::info("mapping {} into {}", source->describe(), off.out_dir);
       print_summary(app::run_offline(*source, cfg, off));
+      return 0;
+    }
+    if (gridcmd->parsed()) {
+      gopt.progress = isatty(STDERR_FILENO);
+      auto source = open_source(gin, cfg);
+      const nlohmann::json j = app::run_grid_from_poses(*source, cfg, gopt);
+      std::printf("grid from %ld posed frames: %s\n", j["frames_used"].get<long>(),
+                  j.contains("truth") ? ("obstacle IoU " + j["truth"]["obstacle_iou"].dump() +
+                                         ", within one cell " + j["truth"]["obstacle_iou_tol1"].dump())
+                                            .c_str()
+                                      : "");
       return 0;
     }
     if (!url.empty()) cfg.online.lcm_url = url;

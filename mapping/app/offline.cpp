@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 
@@ -173,6 +174,27 @@ json write_products(const SlamResult& res, const MapperConfig& cfg, const Offlin
   return j;
 }
 
+/// Moves every output of the run by T (map frame change).
+void transform_result(SlamResult& res, const Eigen::Isometry3d& T) {
+  for (Keyframe& k : res.keyframes) k.T_map_lidar = T * k.T_map_lidar;
+  for (TrajectoryPose& p : res.trajectory) {
+    p.T_map_lidar = T * p.T_map_lidar;
+    p.T_map_base = T * p.T_map_base;
+  }
+  res.map_points = transform_points(res.map_points, T);
+}
+
+/// The change of map frame that puts the first processed frame on its known pose.
+std::optional<Eigen::Isometry3d> first_pose_anchor(const SlamResult& res,
+                                                   const std::vector<StampedTruth>& truth) {
+  if (res.trajectory.empty()) return std::nullopt;
+  const TrajectoryPose& first = res.trajectory.front();
+  for (const StampedTruth& t : truth) {
+    if (std::abs(t.stamp_s - first.stamp_s) < 1e-3) return t.T_map_sensor * first.T_map_lidar.inverse();
+  }
+  return std::nullopt;
+}
+
 json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const OfflineOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   MapperConfig cfg = cfg_in;
@@ -185,9 +207,13 @@ json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const Offli
     throw std::runtime_error(source.describe() + ": no usable LiDAR frame (" +
                              std::to_string(source.stats().frames_skipped) + " skipped)");
   }
-  const SlamResult res = slam.finish();
+  SlamResult res = slam.finish();
+  std::optional<Eigen::Isometry3d> anchor;
+  if (opt.anchor_to_truth && !res.georeferenced) anchor = first_pose_anchor(res, st.truth);
+  if (anchor) transform_result(res, *anchor);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   json summary = summary_json(res, st, source, cfg, wall_s);
+  summary["anchored_to_first_known_pose"] = anchor.has_value();
   summary.update(write_products(res, cfg, opt));
   if (!st.truth.empty()) summary["trajectory_error"] = trajectory_error(res.trajectory, st.truth);
   const fs::path out(opt.out_dir);

@@ -16,6 +16,10 @@ struct OfflineOptions {
   std::string truth_grid_yaml;    ///< optional map_server YAML of the true grid (IoU)
   bool progress = true;           ///< progress bar on stderr
   long max_frames = 0;            ///< stop after this many frames (0: all)
+  /// When the run is not georeferenced (no RTK) and frames carry known poses (KITTI
+  /// poses.txt, simulator), place the map by the first frame's pose, so map, trajectory and
+  /// grid share the truth's frame. Later poses are never used.
+  bool anchor_to_truth = true;
 };
 
 /// Writes map.pcd, the trajectories and the grid files of a finished run into out_dir and

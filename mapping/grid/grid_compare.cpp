@@ -53,14 +53,22 @@ GridComparison compare_obstacles(const common::OccupancyGrid& estimate,
   for (std::size_t i = 0; i < tru.size(); ++i) tru[i] = truth.cells[i] >= occupied_value;
   const std::vector<char> est_near = dilate(est, w, h, tolerance_cells);
   const std::vector<char> tru_near = dilate(tru, w, h, tolerance_cells);
-  std::int64_t tp = 0, fp = outside, fn = 0;
+  // The truth says nothing outside its extent or where it is unknown: those cells are not
+  // scored (they are reported as estimate_outside).
+  std::int64_t tp = 0, fp = 0, fn = 0;
   for (std::size_t i = 0; i < tru.size(); ++i) {
     c.estimate_occupied += est[i];
     c.truth_occupied += tru[i];
     if (tru[i]) (est_near[i] ? tp : fn) += 1;
-    if (est[i] && !tru_near[i]) ++fp;
+    if (est[i] && !tru_near[i] && truth.cells[i] != common::OccupancyGrid::kUnknown) ++fp;
   }
-  c.estimate_occupied += outside;
+  for (std::size_t i = 0; i < tru.size(); ++i) {
+    if (est[i] && truth.cells[i] == common::OccupancyGrid::kUnknown) {
+      --c.estimate_occupied;
+      ++outside;
+    }
+  }
+  c.estimate_outside = outside;
   c.intersection = tp;
   c.union_cells = tp + fp + fn;
   c.iou = c.union_cells > 0 ? static_cast<double>(tp) / static_cast<double>(c.union_cells) : 0.0;

@@ -93,6 +93,7 @@ void GridConfig::validate() const {
   require(free_threshold < occupied_threshold && free_threshold > 0.0 && occupied_threshold < 1.0,
           "free_threshold", "need 0 < free_threshold < occupied_threshold < 1");
   require(margin_m >= 0.0, "margin_m", "must be >= 0");
+  require(fill_enclosed_m >= 0.0, "fill_enclosed_m", "must be >= 0");
 }
 
 struct NavigationGridBuilder::Impl {
@@ -251,6 +252,36 @@ void NavigationGridBuilder::add_keyframe(const Eigen::Isometry3d& T_map_sensor,
   }
 }
 
+namespace {
+
+/// True when walking from (cx, cy) by (dx, dy) meets an obstacle before a free cell, within n.
+bool obstacle_ahead(const common::OccupancyGrid& g, int cx, int cy, int dx, int dy, int n) {
+  for (int k = 1; k <= n; ++k) {
+    const int x = cx + k * dx, y = cy + k * dy;
+    if (!g.in_bounds(x, y)) return false;
+    const std::int8_t v = g.at(x, y);
+    if (v == common::OccupancyGrid::kOccupied) return true;
+    if (v == common::OccupancyGrid::kFree) return false;
+  }
+  return false;
+}
+
+/// Marks unknown cells enclosed by obstacles along x or y (one pass on the unfilled grid).
+void fill_enclosed(common::OccupancyGrid& g, int n) {
+  if (n <= 0) return;
+  const common::OccupancyGrid in = g;
+  for (int cy = 0; cy < g.height; ++cy) {
+    for (int cx = 0; cx < g.width; ++cx) {
+      if (in.at(cx, cy) != common::OccupancyGrid::kUnknown) continue;
+      const bool along_x = obstacle_ahead(in, cx, cy, 1, 0, n) && obstacle_ahead(in, cx, cy, -1, 0, n);
+      const bool along_y = obstacle_ahead(in, cx, cy, 0, 1, n) && obstacle_ahead(in, cx, cy, 0, -1, n);
+      if (along_x || along_y) g.at(cx, cy) = common::OccupancyGrid::kOccupied;
+    }
+  }
+}
+
+}  // namespace
+
 common::OccupancyGrid NavigationGridBuilder::grid() const {
   if (!impl_->initialised) return {};
   const Grid2D& map = impl_->map;
@@ -264,6 +295,7 @@ common::OccupancyGrid NavigationGridBuilder::grid() const {
                                                           : common::OccupancyGrid::kUnknown;
     }
   }
+  fill_enclosed(g, static_cast<int>(std::floor(cfg_.fill_enclosed_m / cfg_.resolution_m + 1e-9)));
   return g;
 }
 

@@ -33,6 +33,9 @@ struct GridConfig {
   double occupied_threshold = 0.65;      ///< P(occupied) above which a cell is an obstacle
   double free_threshold = 0.35;          ///< P(occupied) below which a cell is free
   double margin_m = 2.0;                 ///< grid margin around the data [m]
+  /// Unknown cells with obstacles on both sides (along x or y) within this distance and no
+  /// free cell between are obstacles too: the unseen inside of trunks, canopy, bins [m].
+  double fill_enclosed_m = 0.6;
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
 };
@@ -82,12 +85,14 @@ struct GridComparison {
   double recall = 0.0;           ///< |A and B| / |B|
   std::int64_t intersection = 0;
   std::int64_t union_cells = 0;
-  std::int64_t estimate_occupied = 0;
+  std::int64_t estimate_occupied = 0;  ///< scored estimate obstacles
   std::int64_t truth_occupied = 0;
+  std::int64_t estimate_outside = 0;   ///< estimate obstacles where the truth is silent
 };
 
 /// Compares on the truth grid's lattice: each estimate obstacle cell marks the truth cell under
-/// its centre (estimate obstacles outside the truth grid count against the IoU);
+/// its centre; estimate obstacles outside the truth grid or on unknown truth cells are not
+/// scored (counted in estimate_outside);
 /// `tolerance_cells` > 0 lets a cell match an obstacle within that many cells (Chebyshev).
 GridComparison compare_obstacles(const common::OccupancyGrid& estimate,
                                  const common::OccupancyGrid& truth, int tolerance_cells = 0,

@@ -33,9 +33,21 @@ TEST(CompareObstacles, IdenticalShiftedAndForeignLattices) {
   fine.at(10, 20) = OccupancyGrid::kOccupied;  // x = -0.475: outside the truth grid
   const GridComparison f = compare_obstacles(fine, truth);
   EXPECT_EQ(f.intersection, 18);
-  EXPECT_GT(f.union_cells, 18);
+  EXPECT_EQ(f.union_cells, 18);  // the stray obstacle lies where the truth is silent
+  EXPECT_EQ(f.estimate_outside, 1);
   EXPECT_NEAR(f.recall, 1.0, 1e-12);
-  EXPECT_LT(f.precision, 1.0);
+  EXPECT_NEAR(f.precision, 1.0, 1e-12);
+
+  // A false obstacle inside the truth's extent counts; one on an unknown truth cell does not.
+  OccupancyGrid est = truth;
+  est.at(0, 0) = OccupancyGrid::kOccupied;
+  OccupancyGrid truth_unknown = truth;
+  truth_unknown.at(19, 9) = OccupancyGrid::kUnknown;
+  est.at(19, 9) = OccupancyGrid::kOccupied;
+  const GridComparison u = compare_obstacles(est, truth_unknown);
+  EXPECT_EQ(u.intersection, 18);
+  EXPECT_EQ(u.union_cells, 19);
+  EXPECT_EQ(u.estimate_outside, 1);
 
   OccupancyGrid empty(20, 10, 0.1, 0.0, 0.0, OccupancyGrid::kFree);
   EXPECT_DOUBLE_EQ(compare_obstacles(empty, truth).iou, 0.0);

@@ -1,0 +1,94 @@
+// orchard-mapper online as a separate process on its own LCM port: LIDAR_POINTS in (the real
+// OS1-64 frame), SLAM_POSE, MAPPER_STATUS and GRID_MAP out.
+#include <gtest/gtest.h>
+
+#include <lcm/lcm-cpp.hpp>
+#include <orchard/grid_map_t.hpp>
+#include <orchard/mapper_status_t.hpp>
+#include <orchard/robot_pose_t.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <thread>
+
+#include "mapping/io/lcm_convert.hpp"
+#include "mapping/io/ouster_pcap_source.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace orchard::mapping;
+const std::string kDir = std::string(ORCHARD_TEST_DATA_DIR) + "/lidar/ouster/";
+
+struct Received {
+  int poses = 0, statuses = 0, grids = 0;
+  orchard::mapper_status_t last_status{};
+  void pose(const lcm::ReceiveBuffer*, const std::string&, const orchard::robot_pose_t* p) {
+    poses += p->source == orchard::robot_pose_t::SOURCE_SLAM ? 1 : 0;
+  }
+  void status(const lcm::ReceiveBuffer*, const std::string&, const orchard::mapper_status_t* s) {
+    ++statuses;
+    last_status = *s;
+  }
+  void grid(const lcm::ReceiveBuffer*, const std::string&, const orchard::grid_map_t* g) {
+    grids += g->num_cells == g->width * g->height && g->num_cells > 0 ? 1 : 0;
+  }
+};
+
+TEST(OrchardMapperOnline, PublishesPoseStatusAndGrid) {
+  if (!fs::exists(kDir + "OS-1-64_1024x10_fw20.pcap")) GTEST_SKIP() << "no Ouster capture";
+  io::OusterPcapSource src(kDir + "OS-1-64_1024x10_fw20.pcap",
+                           kDir + "OS-1-64_sensor_config_reduced.json");
+  std::optional<io::LidarFrame> frame = src.next();
+  ASSERT_TRUE(frame);
+  const std::string url = "udpm://239.255.76.67:7691?ttl=0";
+  lcm::LCM lcm(url);
+  ASSERT_TRUE(lcm.good());
+  Received rx;
+  lcm.subscribe("SLAM_POSE", &Received::pose, &rx);
+  lcm.subscribe("MAPPER_STATUS", &Received::status, &rx);
+  lcm.subscribe("GRID_MAP", &Received::grid, &rx);
+
+  const std::string exe = std::string(ORCHARD_BINARY_DIR) + "/mapping/app/orchard-mapper";
+  std::vector<std::string> args{exe, "online", "--lcm-url", url, "--max-frames", "3",
+                                "--duration", "60", "--log-level", "warn"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  int sent = 0;
+  int status = 0;
+  bool exited = false;
+  while (std::chrono::steady_clock::now() < deadline && !exited) {
+    if (rx.statuses > 0 && sent < 3) {  // the mapper is listening: send the sweeps
+      frame->utime_us = 1'000'000 + 100'000 * sent;
+      frame->index = sent++;
+      const orchard::point_cloud_t msg = io::to_message(*frame);
+      lcm.publish("LIDAR_POINTS", &msg);
+    }
+    lcm.handleTimeout(200);
+    exited = waitpid(pid, &status, WNOHANG) == pid;
+  }
+  if (!exited) {
+    kill(pid, SIGTERM);
+    waitpid(pid, &status, 0);
+  }
+  while (lcm.handleTimeout(100) > 0) {
+  }
+  ASSERT_TRUE(exited) << "orchard-mapper online did not stop after 3 frames";
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_GE(rx.poses, 1);
+  EXPECT_GE(rx.statuses, 1);
+  EXPECT_GE(rx.grids, 1);
+  EXPECT_GE(rx.last_status.keyframes, 1);
+}
+
+}  // namespace
