@@ -25,6 +25,7 @@ struct Args {
   bool small = false, force = false, no_kitti = false, no_lcm = false, no_sweeps = false;
   int threads = 0;
   int64_t max_scans = 0;
+  uint64_t seed = 0;
   double max_duration_s = 0.0;
 };
 
@@ -42,6 +43,12 @@ GeneratorConfig make_config(const Args& a) {
     throw std::invalid_argument("Ouster metadata " + c.lidar_metadata_path + " does not exist");
   }
   if (a.threads > 0) c.lidar.threads = a.threads;
+  if (a.seed > 0) {  // one seed for everything random: world, sensor noise, RTK noise, plant
+    c.world.seed = a.seed;
+    c.lidar.seed = a.seed + 1;
+    c.gnss.seed = a.seed + 2;
+    c.drive.plant_seed = a.seed + 3;
+  }
   if (a.max_duration_s > 0) c.drive.max_duration_s = a.max_duration_s;
   if (a.no_kitti) c.output.kitti = false;
   if (a.no_lcm) c.output.lcm_log = false;
@@ -109,6 +116,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--max-duration", a.max_duration_s, "drive at most this long [s]")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", a.seed, "seed for world, sensor, RTK and plant (default: config)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--force", a.force, "replace OUT if it exists");
   app.add_flag("--no-kitti", a.no_kitti, "skip the KITTI-style sequence");
   app.add_flag("--no-lcm", a.no_lcm, "skip the LCM log");
