@@ -37,6 +37,8 @@ rows:                         # row detection when no field file is given
   occupied_threshold: 50
   min_row_length_m: 5.0
   max_row_width_m: 1.5
+  max_row_gap_m: 2.0          # a longer gap along a row ends it (headland objects)
+  min_bin_fraction: 0.2       # across-bins with fewer cells than this share are not rows
 datum:
   latitude_deg: 37.07420
   longitude_deg: 117.91777

@@ -64,6 +64,8 @@ AppConfig parse(const ConfigReader& cfg) {
   cfg.read("rows.occupied_threshold", a.rows.occupied_threshold, 1, 100);
   cfg.read("rows.min_row_length_m", a.rows.min_row_length_m, 0.1, 10000.0);
   cfg.read("rows.max_row_width_m", a.rows.max_row_width_m, 0.01, 100.0);
+  cfg.read("rows.max_row_gap_m", a.rows.max_row_gap_m, 0.01, 1000.0);
+  cfg.read("rows.min_bin_fraction", a.rows.min_bin_fraction, 0.0, 1.0);
   cfg.read("datum.latitude_deg", a.datum.latitude_deg, -90.0, 90.0);
   cfg.read("datum.longitude_deg", a.datum.longitude_deg, -180.0, 180.0);
   cfg.read("datum.height_m", a.datum.height_m);

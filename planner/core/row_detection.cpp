@@ -61,25 +61,46 @@ RowDetectionResult detect_rows(const common::OccupancyGrid& grid, const RowDetec
   double th = best_angle(coarse, 0.0, M_PI - step, step, bin);
   th = best_angle(pts, th - step, th + step, config.refine_step_deg * M_PI / 180.0, bin);
   Eigen::Vector2d d(std::cos(th), std::sin(th)), n(-d.y(), d.x());
-  // Cluster by offset across the rows: sort, split at gaps wider than two cells.
-  std::vector<std::pair<double, std::size_t>> proj;  // (across, point index)
-  proj.reserve(pts.size());
-  for (std::size_t i = 0; i < pts.size(); ++i) proj.emplace_back(pts[i].dot(n), i);
-  std::sort(proj.begin(), proj.end());
+  // Rows are the across-bins holding a good share of the cells (objects in the headlands or
+  // lanes add a few cells to many bins and must not bridge two rows); neighbouring row bins
+  // (one-bin gaps allowed) form one row.
+  std::unordered_map<long, int> bins;
+  for (const auto& p : pts) ++bins[static_cast<long>(std::floor(p.dot(n) / bin))];
+  int max_count = 0;
+  for (const auto& [k, c] : bins) max_count = std::max(max_count, c);
+  std::vector<long> row_bins;
+  for (const auto& [k, c] : bins) {
+    if (c >= config.min_bin_fraction * max_count) row_bins.push_back(k);
+  }
+  std::sort(row_bins.begin(), row_bins.end());
+  std::vector<std::pair<long, long>> ranges;  // [first, last] bin of each row
+  for (long k : row_bins) {
+    if (ranges.empty() || k - ranges.back().second > 2) ranges.push_back({k, k});
+    ranges.back().second = k;
+  }
   std::vector<std::vector<std::size_t>> clusters;
-  std::size_t first = 0;
-  for (std::size_t i = 1; i <= proj.size(); ++i) {
-    if (i < proj.size() && proj[i].first - proj[i - 1].first <= 2.0 * bin) continue;
-    std::vector<double> along;
-    for (std::size_t k = first; k < i; ++k) along.push_back(pts[proj[k].second].dot(d));
-    std::sort(along.begin(), along.end());
-    const double width = proj[i - 1].first - proj[first].first;
-    const double length = along[along.size() - 1 - along.size() / 200] - along[along.size() / 200];
-    if (length >= config.min_row_length_m && width <= config.max_row_width_m) {
-      clusters.emplace_back();
-      for (std::size_t k = first; k < i; ++k) clusters.back().push_back(proj[k].second);
+  for (const auto& [lo, hi] : ranges) {
+    const double width = (hi - lo + 1) * bin;
+    if (width > config.max_row_width_m) continue;
+    // Cells across-inside the row, then the longest run along it without a big gap.
+    std::vector<std::pair<double, std::size_t>> along;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const long k = static_cast<long>(std::floor(pts[i].dot(n) / bin));
+      if (k >= lo - 1 && k <= hi + 1) along.emplace_back(pts[i].dot(d), i);
     }
-    first = i;
+    std::sort(along.begin(), along.end());
+    std::size_t best_first = 0, best_last = 0, run_first = 0;
+    for (std::size_t k = 1; k <= along.size(); ++k) {
+      if (k < along.size() && along[k].first - along[k - 1].first <= config.max_row_gap_m) continue;
+      if (k - run_first > best_last - best_first) {
+        best_first = run_first;
+        best_last = k;
+      }
+      run_first = k;
+    }
+    if (best_last == 0 || along[best_last - 1].first - along[best_first].first < config.min_row_length_m) continue;
+    clusters.emplace_back();
+    for (std::size_t k = best_first; k < best_last; ++k) clusters.back().push_back(along[k].second);
   }
   // Common direction by total least squares over all rows (each centred on its own mean).
   Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
@@ -112,8 +133,8 @@ RowDetectionResult detect_rows(const common::OccupancyGrid& grid, const RowDetec
     sq_n += clusters[ci].size();
     std::sort(along.begin(), along.end());
     // Cell centres lie half a cell inside the row's ends.
-    const double a0 = along[along.size() / 200] - 0.5 * bin;
-    const double a1 = along[along.size() - 1 - along.size() / 200] + 0.5 * bin;
+    const double a0 = along.front() - 0.5 * bin;
+    const double a1 = along.back() + 0.5 * bin;
     Row row;
     row.name = "detected_" + std::to_string(r.rows.size());
     row.points_m = {off * n + a0 * d, off * n + a1 * d};

@@ -14,6 +14,8 @@ struct RowDetectionConfig {
   int occupied_threshold = 50;     ///< cells >= this are row material (0..100)
   double min_row_length_m = 5.0;   ///< shorter clusters (posts, obstacles) are ignored [m]
   double max_row_width_m = 1.5;    ///< wider clusters are not rows [m]
+  double max_row_gap_m = 2.0;      ///< a longer gap along a row ends it (headland objects) [m]
+  double min_bin_fraction = 0.2;   ///< row bins hold >= this share of the fullest bin
   double angle_step_deg = 1.0;     ///< coarse search step [deg]
   double refine_step_deg = 0.05;   ///< fine search step around the best coarse angle [deg]
 };
