@@ -35,15 +35,13 @@ double octile_distance(const Eigen::Vector2i& a, const Eigen::Vector2i& b) {
 AStar::AStar(const AStarConfig& config) : config_(config) {}
 
 void AStar::prepare(std::size_t cells) {
-  if (g_.size() != cells) {
-    g_.assign(cells, 0.0);
-    parent_.assign(cells, -1);
-    seen_stamp_.assign(cells, 0);
+  if (nodes_.size() != cells) {
+    nodes_.assign(cells, Node{});
     closed_stamp_.assign(cells, 0);
     stamp_ = 0;
   }
   if (++stamp_ == 0) {  // wrapped: clear once every 2^32 queries
-    std::fill(seen_stamp_.begin(), seen_stamp_.end(), 0);
+    for (Node& node : nodes_) node.stamp = 0;
     std::fill(closed_stamp_.begin(), closed_stamp_.end(), 0);
     stamp_ = 1;
   }
@@ -88,28 +86,30 @@ GridPathResult AStar::plan(const SearchGrid& grid, const Eigen::Vector2i& start,
   const double w = config_.heuristic_weight;
   const int32_t s = idx(start.x(), start.y());
   const int32_t t = idx(goal.x(), goal.y());
-  g_[s] = 0.0;
-  parent_[s] = -1;
-  seen_stamp_[s] = stamp_;
+  nodes_[s].g = 0.0;
+  nodes_[s].parent = -1;
+  nodes_[s].stamp = stamp_;
   push({w * octile_distance(start, goal), 0.0, s});
   while (!heap_.empty()) {
     const HeapEntry cur = pop();
-    if (closed_stamp_[cur.index] == stamp_ || cur.g > g_[cur.index]) continue;  // stale
+    if (closed_stamp_[cur.index] == stamp_ || cur.g > nodes_[cur.index].g) continue;  // stale
     closed_stamp_[cur.index] = stamp_;
     ++out.expansions;
     if (cur.index == t) break;
     const int cx = cur.index % grid.width;
     const int cy = cur.index / grid.width;
     int incoming = -1;
-    if (config_.turn_penalty > 0.0 && parent_[cur.index] >= 0) {
-      const int32_t p = parent_[cur.index];
+    if (config_.turn_penalty > 0.0 && nodes_[cur.index].parent >= 0) {
+      const int32_t p = nodes_[cur.index].parent;
       incoming = direction_of(cx - p % grid.width, cy - p / grid.width);
     }
     for (int d = 0; d < 8; ++d) {
       const int nx = cx + kDx[d], ny = cy + kDy[d];
       if (!inside(nx, ny)) continue;
       const int32_t ni = idx(nx, ny);
-      if (grid.blocked[ni] || closed_stamp_[ni] == stamp_) continue;
+      // (Closed cells need no check here: with a consistent heuristic their g is final, so
+      // the g comparison below rejects them, saving a memory access per neighbour.)
+      if (grid.blocked[ni]) continue;
       const bool diagonal = (d & 1) != 0;
       // No corner cutting: both orthogonal neighbours of a diagonal step must be free.
       if (diagonal && (grid.blocked[idx(nx, cy)] || grid.blocked[idx(cx, ny)])) continue;
@@ -120,10 +120,10 @@ GridPathResult AStar::plan(const SearchGrid& grid, const Eigen::Vector2i& start,
         step += config_.turn_penalty * std::min(turn, 8 - turn);
       }
       const double g = cur.g + step;
-      if (seen_stamp_[ni] == stamp_ && g >= g_[ni]) continue;
-      seen_stamp_[ni] = stamp_;
-      g_[ni] = g;
-      parent_[ni] = cur.index;
+      if (nodes_[ni].stamp == stamp_ && g >= nodes_[ni].g) continue;
+      nodes_[ni].stamp = stamp_;
+      nodes_[ni].g = g;
+      nodes_[ni].parent = cur.index;
       push({g + w * octile_distance({nx, ny}, goal), g, ni});
     }
   }
@@ -133,8 +133,8 @@ GridPathResult AStar::plan(const SearchGrid& grid, const Eigen::Vector2i& start,
     return out;
   }
   out.found = true;
-  out.cost = g_[t];
-  for (int32_t i = t; i >= 0; i = parent_[i]) out.cells.emplace_back(i % grid.width, i / grid.width);
+  out.cost = nodes_[t].g;
+  for (int32_t i = t; i >= 0; i = nodes_[i].parent) out.cells.emplace_back(i % grid.width, i / grid.width);
   std::reverse(out.cells.begin(), out.cells.end());
   for (std::size_t i = 1; i < out.cells.size(); ++i) {
     const Eigen::Vector2i d = out.cells[i] - out.cells[i - 1];
@@ -236,15 +236,15 @@ GridPathResult AStar::plan_jps(const SearchGrid& grid, const Eigen::Vector2i& st
   const int32_t t = pad(goal.x(), goal.y());
   const double w = config_.heuristic_weight;
   // g_/parent_ are indexed by unpadded cells; parent_ stores padded indices here.
-  g_[cell(s)] = 0.0;
-  parent_[cell(s)] = -1;
-  seen_stamp_[cell(s)] = stamp_;
+  nodes_[cell(s)].g = 0.0;
+  nodes_[cell(s)].parent = -1;
+  nodes_[cell(s)].stamp = stamp_;
   push({w * octile_distance(start, goal), 0.0, s});
   int dirs[8][2];
   while (!heap_.empty()) {
     const HeapEntry cur = pop();
     const int32_t ci = cell(cur.index);
-    if (closed_stamp_[ci] == stamp_ || cur.g > g_[ci]) continue;
+    if (closed_stamp_[ci] == stamp_ || cur.g > nodes_[ci].g) continue;
     closed_stamp_[ci] = stamp_;
     ++out.expansions;
     if (cur.index == t) break;
@@ -252,10 +252,10 @@ GridPathResult AStar::plan_jps(const SearchGrid& grid, const Eigen::Vector2i& st
     const auto free = [&](int ddx, int ddy) { return !b[i + ddx + ddy * pw_]; };
     int nd = 0;
     auto add = [&](int ax, int ay) { dirs[nd][0] = ax, dirs[nd++][1] = ay; };
-    if (parent_[ci] < 0) {
+    if (nodes_[ci].parent < 0) {
       for (int d = 0; d < 8; ++d) add(kDx[d], kDy[d]);
     } else {
-      const Eigen::Vector2i c = unpad(i), p = unpad(parent_[ci]);
+      const Eigen::Vector2i c = unpad(i), p = unpad(nodes_[ci].parent);
       const int dx = (c.x() > p.x()) - (c.x() < p.x()), dy = (c.y() > p.y()) - (c.y() < p.y());
       if (dx != 0 && dy != 0) {  // pruned neighbours of a diagonal move
         if (free(0, dy)) add(0, dy);
@@ -291,10 +291,10 @@ GridPathResult AStar::plan_jps(const SearchGrid& grid, const Eigen::Vector2i& st
       if (closed_stamp_[cj] == stamp_) continue;
       const Eigen::Vector2i jc = unpad(j);
       const double g = cur.g + octile_distance(c, jc);
-      if (seen_stamp_[cj] == stamp_ && g >= g_[cj]) continue;
-      seen_stamp_[cj] = stamp_;
-      g_[cj] = g;
-      parent_[cj] = i;
+      if (nodes_[cj].stamp == stamp_ && g >= nodes_[cj].g) continue;
+      nodes_[cj].stamp = stamp_;
+      nodes_[cj].g = g;
+      nodes_[cj].parent = i;
       push({g + w * octile_distance(jc, goal), g, j});
     }
   }
@@ -303,10 +303,10 @@ GridPathResult AStar::plan_jps(const SearchGrid& grid, const Eigen::Vector2i& st
     return out;
   }
   out.found = true;
-  out.cost = out.length_cells = g_[cell(t)];
+  out.cost = out.length_cells = nodes_[cell(t)].g;
   // Unroll the jump point chain into cells (each leg is straight or diagonal).
   std::vector<Eigen::Vector2i> jumps;
-  for (int32_t p = t; p >= 0; p = parent_[cell(p)]) jumps.push_back(unpad(p));
+  for (int32_t p = t; p >= 0; p = nodes_[cell(p)].parent) jumps.push_back(unpad(p));
   std::reverse(jumps.begin(), jumps.end());
   out.cells.push_back(jumps.front());
   for (std::size_t k = 1; k < jumps.size(); ++k) {

@@ -61,9 +61,13 @@ class AStar {
   HeapEntry pop();
 
   AStarConfig config_;
-  std::vector<double> g_;
-  std::vector<int32_t> parent_;
-  std::vector<uint32_t> seen_stamp_;    // == stamp_: g_/parent_ valid this query
+  // Per-cell search state packed together (one cache line touched per neighbour).
+  struct Node {
+    double g = 0.0;
+    int32_t parent = -1;
+    uint32_t stamp = 0;  // == stamp_: g/parent valid this query
+  };
+  std::vector<Node> nodes_;
   std::vector<uint32_t> closed_stamp_;  // == stamp_: expanded this query
   std::vector<HeapEntry> heap_;
   void build_jump_tables();
