@@ -29,6 +29,8 @@ common::Path read_path_csv(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file + ": cannot open");
   const char* names[] = {"s", "x", "y", "yaw", "kappa", "v", "segment"};
+  // The planner writes the same columns with their units: s_m, x_m, ... curvature_radpm.
+  const char* aliases[] = {"s_m", "x_m", "y_m", "yaw_rad", "curvature_radpm", "speed_mps", "segment_kind"};
   std::string line;
   int line_no = 0;
   std::vector<int> col(7, -1);
@@ -40,7 +42,7 @@ common::Path read_path_csv(const std::string& file) {
     if (col[0] < 0) {  // header
       for (std::size_t i = 0; i < f.size(); ++i) {
         for (int k = 0; k < 7; ++k) {
-          if (f[i] == names[k]) col[k] = static_cast<int>(i);
+          if (f[i] == names[k] || f[i] == aliases[k]) col[k] = static_cast<int>(i);
         }
       }
       for (int k = 0; k < 7; ++k) {

@@ -1,6 +1,7 @@
 #pragma once
 /// Path files in the planner's CSV layout: header "s,x,y,yaw,kappa,v,segment", one sample a
-/// line, segment as a name (row, headland_turn, transit) or its number (0, 1, 2).
+/// line, segment as a name (row, headland_turn, transit) or its number (0, 1, 2). The planner's
+/// spelling with units (s_m,x_m,y_m,yaw_rad,curvature_radpm,speed_mps,segment) is read too.
 
 #include <string>
 

@@ -122,6 +122,7 @@ int main(int argc, char** argv) {
         Summary sum;
         for (int k = 0; k < o.seeds; ++k) {
           orchard::sim::ClosedLoopConfig cfg = base;
+          cfg.sim.start = {path[0].x_m, path[0].y_m, path[0].yaw_rad};  // on the path's start
           const auto seed = static_cast<uint64_t>(o.seed + k);
           cfg.sim.plant.seed = seed;
           cfg.sim.rtk.seed = seed + 1;

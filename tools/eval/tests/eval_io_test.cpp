@@ -60,6 +60,15 @@ TEST(PathCsv, RoundTripAndErrorsNameTheLine) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(":3: column 'y'"), std::string::npos) << e.what();
   }
+  {
+    std::ofstream out(f);  // the planner's header
+    out << "s_m,x_m,y_m,yaw_rad,curvature_radpm,speed_mps,segment\n0,7.5,7.2,1.57,0,0.2,row\n"
+        << "0.05,7.5,7.25,1.57,0,0.3,headland_turn\n";
+  }
+  const orchard::common::Path r = read_path_csv(f);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_DOUBLE_EQ(r[1].speed_mps, 0.3);
+  EXPECT_EQ(r[1].kind, orchard::common::SegmentKind::kHeadlandTurn);
   fs::remove(f);
 }
 
