@@ -10,6 +10,7 @@
 #include <orchard_lcm/channels.hpp>
 
 #include <exception>
+#include <cstdlib>
 #include <functional>
 #include <sstream>
 #include <unordered_map>
@@ -71,18 +72,26 @@ bool decode(const EventView& ev, T& msg) {
          static_cast<int>(ev.data.size());
 }
 
-using Handler = std::function<bool(const EventView&, double, RunLog&)>;
+using Handler = std::function<bool(const EventView&, RunLog&)>;
+
+/// Seconds since the log's start: the sender's own stamp (taken where the data arose, e.g.
+/// the control cycle) when it agrees with the logger's receive time within a second (same
+/// wall clock), else the receive time (a sender on a simulated or unset clock).
+double stamp_s(int64_t utime, const EventView& ev, int64_t t0_us) {
+  const bool usable = utime > 0 && std::llabs(utime - ev.timestamp_us) < 1'000'000;
+  return static_cast<double>((usable ? utime : ev.timestamp_us) - t0_us) * 1e-6;
+}
 
 template <class T, class F>
 Handler make_handler(F store) {
-  return [store](const EventView& ev, double t, RunLog& run) {
+  return [store](const EventView& ev, RunLog& run) {
     T msg{};
     try {
       if (!decode(ev, msg)) return false;
     } catch (const std::exception&) {  // e.g. a corrupted array length
       return false;
     }
-    store(t, msg, run);
+    store(stamp_s(msg.utime, ev, run.t0_us), msg, run);
     return true;
   };
 }
@@ -108,6 +117,12 @@ std::unordered_map<std::string_view, Handler> handlers() {
       [](double t, const orchard::gnss_fix_t& m, RunLog& r) { r.gnss.push_back(to_gnss(t, m)); });
   h[ch::kChassisState] = make_handler<orchard::chassis_state_t>(
       [](double t, const orchard::chassis_state_t& m, RunLog& r) {
+        // The controller republishes on every feedback frame (0x211, 0x221, 0x311): keep a
+        // motion value at the time it first arrived, not again at later frames' times.
+        if (!r.chassis.empty() && r.chassis.back().v_mps == m.v_mps &&
+            r.chassis.back().omega_radps == m.omega_radps) {
+          return;
+        }
         r.chassis.push_back({t, m.v_mps, m.omega_radps, m.odom_left_m, m.odom_right_m});
       });
   h[ch::kTracking] = make_handler<orchard::tracking_t>(
@@ -166,8 +181,7 @@ RunLog decode_run(const EventLog& log) {
       ++run.events_per_channel[std::string(ev.channel)];
       continue;
     }
-    const double t_s = static_cast<double>(ev.timestamp_us - run.t0_us) * 1e-6;
-    if (it->second(ev, t_s, run)) {
+    if (it->second(ev, run)) {
       ++run.events_per_channel[std::string(ev.channel)];
     } else {
       run.decode_errors.push_back("at byte " + std::to_string(ev.offset_bytes) + ": " +

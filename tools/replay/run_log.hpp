@@ -1,6 +1,7 @@
 #pragma once
 /// A recorded run as plain values (no LCM types): what the replay core works on. Times are
-/// seconds since the first event of the log (logger receive time, one clock for all channels).
+/// seconds since the first event of the log: each message's own utime when it agrees with
+/// the logger's receive time within 1 s (one wall clock on one host), else the receive time.
 
 #include <cstdint>
 #include <map>
