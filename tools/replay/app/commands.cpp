@@ -175,6 +175,10 @@ int run_tune(const Options& o) {
                baseline.lookahead_base_m, baseline.lookahead_gain_s, baseline.integral_gain,
                baseline.lateral_accel_max_mps2, baseline.lookahead_curvature_ratio);
   const common::Path& path = *l.run.tracked_path();
+  if (const auto why = common::validate_path(path)) {
+    spdlog::error("tune: the recorded PATH cannot be followed: {}", *why);
+    return kExitError;
+  }
   const common::Se2 start = start_pose(l.run, path);
   SweepConfig sc = cfg.sweep;
   sc.threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
