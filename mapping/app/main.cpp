@@ -82,6 +82,7 @@ void print_summary(const nlohmann::json& s) {
 int main(int argc, char** argv) {
   CLI::App cli{"orchard-mapper: LiDAR SLAM to the orchard's 3D map and 2D navigation grid"};
   cli.require_subcommand(1);
+  cli.fallthrough();  // --config and --log-level also after the subcommand
   std::string config_path, log_level = "info";
   cli.add_option("-c,--config", config_path, "mapper YAML (default: built-in defaults)")
       ->check(CLI::ExistingFile);

@@ -67,12 +67,18 @@ TEST(OrchardMapperOnline, PublishesPoseStatusAndGrid) {
   int sent = 0;
   int status = 0;
   bool exited = false;
+  auto last_send = std::chrono::steady_clock::now() - std::chrono::seconds(10);
   while (std::chrono::steady_clock::now() < deadline && !exited) {
-    if (rx.statuses > 0 && sent < 3) {  // the mapper is listening: send the sweeps
-      frame->utime_us = 1'000'000 + 100'000 * sent;
-      frame->index = sent++;
+    // Once the mapper listens, send the next sweep after each pose, or again after 1 s: the
+    // loopback receive buffer may drop a large message.
+    const bool due = sent <= rx.poses || std::chrono::steady_clock::now() - last_send > std::chrono::seconds(1);
+    if (rx.statuses > 0 && due) {
+      frame->utime_us = 1'000'000 + 100'000 * rx.poses;
+      frame->index = rx.poses;
       const orchard::point_cloud_t msg = io::to_message(*frame);
       lcm.publish("LIDAR_POINTS", &msg);
+      sent = rx.poses + 1;
+      last_send = std::chrono::steady_clock::now();
     }
     lcm.handleTimeout(200);
     exited = waitpid(pid, &status, WNOHANG) == pid;
@@ -83,7 +89,8 @@ TEST(OrchardMapperOnline, PublishesPoseStatusAndGrid) {
   }
   while (lcm.handleTimeout(100) > 0) {
   }
-  ASSERT_TRUE(exited) << "orchard-mapper online did not stop after 3 frames";
+  ASSERT_TRUE(exited) << "orchard-mapper online did not stop after 3 frames (sent " << sent
+                      << ", statuses " << rx.statuses << ", poses " << rx.poses << ")";
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   EXPECT_GE(rx.poses, 1);
   EXPECT_GE(rx.statuses, 1);
