@@ -5,7 +5,6 @@
 
 #include <atomic>
 #include <csignal>
-#include <thread>
 
 #include "common/config.hpp"
 #include "common/logging.hpp"
@@ -17,6 +16,12 @@
 using namespace orchard::planner;
 
 namespace {
+
+// The one process-wide flag: a signal handler can reach nothing else, and libraries linked in
+// (MRPT) start threads before main, so blocking signals for a waiter thread is not reliable.
+std::atomic<bool> g_stop_requested{false};  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables)
+
+extern "C" void on_stop_signal(int) { g_stop_requested.store(true); }
 
 int serve(const app::AppConfig& config, const std::string& map_path, const std::string& field_path,
           const std::string& url) {
@@ -30,22 +35,13 @@ int serve(const app::AppConfig& config, const std::string& map_path, const std::
     }
     spdlog::info("map {} loaded; {}", map_path, service.field_report());
   }
-  // Signals are taken synchronously by a waiter thread: no global flag.
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  std::atomic<bool> stop{false};
-  std::thread waiter([&] {
-    int sig = 0;
-    sigwait(&set, &sig);
-    stop = true;
-  });
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
   const int rc = app::run_service(service, url.empty() ? config.service.lcm_url : url,
-                                  config.service.republish_period_s, stop);
-  if (!stop) pthread_kill(waiter.native_handle(), SIGTERM);
-  waiter.join();
+                                  config.service.republish_period_s, g_stop_requested);
   spdlog::info("stopped");
   return rc;
 }

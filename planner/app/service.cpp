@@ -3,6 +3,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <spdlog/spdlog.h>
 
+#include <cerrno>
 #include <chrono>
 #include <orchard_lcm/channels.hpp>
 
@@ -133,6 +134,7 @@ int run_service(PlannerService& service, const std::string& lcm_url, double repu
   auto last_publish = std::chrono::steady_clock::now();
   while (!stop.load()) {
     if (lcm.handleTimeout(100) < 0) {
+      if (stop.load() || errno == EINTR) continue;  // a stop signal interrupted the wait
       spdlog::error("LCM handle failed");
       return 3;
     }

@@ -88,6 +88,19 @@ TEST_F(Cli, GoalAndRows) {
   EXPECT_EQ(io::read_field_yaml(p("rows.yaml")).rows.size(), 9u);
 }
 
+TEST_F(Cli, ServeStopsCleanlyOnSigterm) {
+  const std::string log = p("serve.txt");
+  const std::string cmd = "timeout --preserve-status -s TERM 1 " + std::string(ORCHARD_BINARY_DIR) +
+                          "/planner/app/orchard-planner serve --map " + p("grid.yaml") + " --field " + p("field.yaml") +
+                          " --lcm-url 'udpm://239.255.76.67:7796?ttl=0' > " + log + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_EQ(WEXITSTATUS(rc), 0) << ss.str();
+  EXPECT_NE(ss.str().find("stopped"), std::string::npos) << ss.str();
+}
+
 TEST_F(Cli, SynthThenTwoLaneUTurnForTable2) {
   std::string out;
   ASSERT_EQ(run("synth --rows 3 --spacing 3 --row-length 30 --out " + p("t2"), &out), 0) << out;
