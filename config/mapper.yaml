@@ -14,7 +14,7 @@ slam:
   T_base_lidar:          # LiDAR on the robot: 1 m above the chassis origin (the paper)
     xyz_m: [0.0, 0.0, 1.0]
     rpy_rad: [0.0, 0.0, 0.0]
-  antenna_base_m: [0.0, 0.0, 0.0]   # RTK primary antenna lever arm in base [m]
+  antenna_base_m: [-0.5, 0.0, 0.8]  # RTK primary antenna in base (as controller.yaml, sim.yaml) [m]
   deskew: true
   enable_loop_closure: true
   loop:
