@@ -71,10 +71,17 @@ std::vector<LoopConstraint> LoopDetector::detect(const std::vector<Keyframe>& kf
         submap_in_frame(kfs, c, cfg_.submap_half_width, last_old, cfg_.submap_voxel_m));
     const Eigen::Isometry3d guess = cand.T_map_lidar.inverse() * cur.T_map_lidar;
     const RegistrationResult r = icp_svd(source, target, guess, cfg_.icp);
+    double travelled = 0.0;
+    for (int j = c + 1; j <= cur.id; ++j)
+      travelled += (kfs[static_cast<size_t>(j)].T_map_lidar.translation() -
+                    kfs[static_cast<size_t>(j - 1)].T_map_lidar.translation()).norm();
+    const double correction = (guess.inverse() * r.T_target_source).translation().norm();
     std::string reason;
     if (!r.converged) reason = "icp_" + r.failure;
     else if (r.fitness_m2 > cfg_.max_fitness_m2) reason = "fitness";
     else if (r.inlier_ratio < cfg_.min_inlier_ratio) reason = "inliers";
+    else if (correction > std::max(cfg_.min_correction_m, cfg_.correction_per_m * travelled))
+      reason = "implausible_correction";
     if (!reason.empty()) {
       ++stats_.rejected[reason];
       continue;

@@ -34,11 +34,16 @@ struct LoopClosureConfig {
   int max_candidates = 3;              ///< improved mode: best candidates tried in turn
   int submap_half_width = 3;           ///< target = candidate +- this many keyframes
   int previous_frames = 3;             ///< extra constraints to candidate-1..-n
-  double max_fitness_m2 = 0.3;         ///< ICP fitness gate [m^2]
-  double min_inlier_ratio = 0.3;       ///< ICP inlier gate
+  double max_fitness_m2 = 0.05;        ///< ICP fitness gate [m^2]
+  double min_inlier_ratio = 0.5;       ///< ICP inlier gate
+  /// Plausibility gate: the loop may move the current keyframe (against the graph estimate) by
+  /// at most max(min_correction_m, correction_per_m * path length since the candidate). Rows
+  /// of posts and trunks repeat along the row, so ICP can lock one spacing off.
+  double min_correction_m = 0.3;       ///< [m]
+  double correction_per_m = 0.02;      ///< [m per m travelled]
   double submap_voxel_m = 0.3;         ///< target downsampling [m]
   double source_voxel_m = 0.3;         ///< source downsampling [m]
-  IcpConfig icp{50, 2.0, 0.3, 1e-4, 1e-4};
+  IcpConfig icp{50, 1.0, 0.2, 1e-4, 1e-4};
 };
 
 struct LoopConstraint {

@@ -11,8 +11,8 @@ namespace orchard::mapping {
 struct PoseGraphConfig {
   double odom_sigma_translation_m = 0.05;   ///< between consecutive keyframes [m]
   double odom_sigma_rotation_rad = 0.005;   ///< [rad]
-  double loop_sigma_translation_m = 0.05;   ///< loop constraints [m]
-  double loop_sigma_rotation_rad = 0.005;   ///< [rad]
+  double loop_sigma_translation_m = 0.1;    ///< loop constraints [m]
+  double loop_sigma_rotation_rad = 0.01;    ///< [rad]
   double gnss_rotation_sigma_rad = 10.0;    ///< RTK factors do not constrain rotation [rad]
   int max_iterations = 100;
   int gnss_relinearisations = 3;            ///< outer passes re-deriving RTK factor rotations

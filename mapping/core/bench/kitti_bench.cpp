@@ -9,14 +9,21 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 
 namespace om = orchard::mapping;
 
 namespace {
 
 struct Times {
-  std::vector<double> odom, total, mapping;
+  std::vector<double> odom, total, mapping, cpu;
 };
+
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
 
 double pct(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
@@ -29,20 +36,24 @@ Times run(const std::vector<om::Scan>& scans, om::SlamConfig cfg, int repeats) {
   for (int r = 0; r < repeats; ++r) {
     om::SlamPipeline slam(cfg);
     for (const auto& s : scans) {
+      const double c0 = thread_cpu_ms();
       const om::FrameReport f = slam.process(s);
+      const double cpu = thread_cpu_ms() - c0;
       if (f.frame == 0) continue;  // the first frame has nothing to match
       t.odom.push_back(f.odometry_ms);
       t.total.push_back(f.total_ms);
       t.mapping.push_back(f.mapping_ms);
+      t.cpu.push_back(cpu);
     }
   }
   return t;
 }
 
 void print(const char* data, const char* setup, const Times& t) {
-  std::printf("%-22s %-24s odometry p50 %7.1f ms  whole p50 %7.1f ms  p99 %7.1f ms  (ndt-icp p50 %6.1f ms)\n",
+  std::printf("%-18s %-22s odometry p50 %6.1f ms | whole p50 %6.1f p99 %6.1f ms wall, "
+              "%6.1f ms cpu | ndt-icp p50 %6.1f ms\n",
               data, setup, pct(t.odom, 0.5), pct(t.total, 0.5), pct(t.total, 0.99),
-              pct(t.mapping, 0.5));
+              pct(t.cpu, 0.5), pct(t.mapping, 0.5));
 }
 
 std::vector<om::Scan> synthetic_os1(int frames) {

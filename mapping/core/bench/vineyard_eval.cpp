@@ -105,11 +105,17 @@ double percentile(std::vector<double> v, double p) {
 
 struct Row {
   std::string name;
-  double p50_ms, p99_ms, mean_odom_ms, cpu_pct, rmse_m, max_err_m, end_drift_pct;
+  double p50_ms, p99_ms, cpu_p50_ms, cpu_p99_ms, mean_odom_ms, cpu_pct, rmse_m, max_err_m, end_drift_pct;
   int keyframes, loops, rejected;
   double graph_error;
   std::string reasons;
 };
+
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
 
 bool g_verbose = false;
 bool g_no_deskew = false;
@@ -128,8 +134,11 @@ Row run(const Data& d, const std::string& name, bool loops, om::LoopMode mode, b
   const std::clock_t c0 = std::clock();
   const auto w0 = std::chrono::steady_clock::now();
   Eigen::Isometry3d last = Eigen::Isometry3d::Identity();
+  std::vector<double> cpu_ms;
   for (size_t i = 0; i < d.scans.size(); ++i) {
+    const double c_start = thread_cpu_ms();
     const om::FrameReport f = slam.process(d.scans[i]);
+    cpu_ms.push_back(thread_cpu_ms() - c_start);
     const Eigen::Isometry3d T_base = f.T_map_lidar * d.T_base_lidar.inverse();
     if (g_verbose && i > 0) {
       const Eigen::Isometry3d est = last.inverse() * T_base;
@@ -150,6 +159,7 @@ Row run(const Data& d, const std::string& name, bool loops, om::LoopMode mode, b
   const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   std::fprintf(stderr, "\n");
   Row row{name, percentile(res.stats.frame_total_ms, 0.5), percentile(res.stats.frame_total_ms, 0.99),
+          percentile(cpu_ms, 0.5), percentile(cpu_ms, 0.99),
           0, 100.0 * cpu / wall, 0, 0, 0, res.stats.keyframes, res.stats.loops.accepted, 0,
           res.stats.graph.final_error, ""};
   for (double v : res.stats.frame_odometry_ms) row.mean_odom_ms += v / res.stats.frame_odometry_ms.size();
@@ -201,12 +211,13 @@ int main(int argc, char** argv) {
   if (only.empty() || only == "plain") rows.push_back(run(d, "plain", true, om::LoopMode::kPlain, false));
   if (only.empty() || only == "improved") rows.push_back(run(d, "improved", true, om::LoopMode::kImproved, false));
   if (only.empty() || only == "rtk") rows.push_back(run(d, "improved+rtk", true, om::LoopMode::kImproved, true));
-  std::printf("%-13s %8s %8s %9s %6s %8s %8s %8s %5s %6s %9s  %s\n", "setup", "p50_ms", "p99_ms",
+  std::printf("%-13s %8s %8s %8s %8s %9s %6s %8s %8s %8s %5s %6s %9s  %s\n", "setup",
+              "wall_p50", "wall_p99", "cpu_p50", "cpu_p99",
               "odom_ms", "cpu%", "rmse_m", "max_m", "drift%", "kf", "loops", "graph_err",
               "rejected");
   for (const auto& r : rows)
-    std::printf("%-13s %8.1f %8.1f %9.1f %6.0f %8.3f %8.3f %8.2f %5d %6d %9.3g  %s\n",
-                r.name.c_str(), r.p50_ms, r.p99_ms, r.mean_odom_ms, r.cpu_pct, r.rmse_m,
+    std::printf("%-13s %8.1f %8.1f %8.1f %8.1f %9.1f %6.0f %8.3f %8.3f %8.2f %5d %6d %9.3g  %s\n",
+                r.name.c_str(), r.p50_ms, r.p99_ms, r.cpu_p50_ms, r.cpu_p99_ms, r.mean_odom_ms, r.cpu_pct, r.rmse_m,
                 r.max_err_m, r.end_drift_pct, r.keyframes, r.loops, r.graph_error,
                 r.reasons.c_str());
   return 0;

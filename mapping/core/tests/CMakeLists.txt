@@ -5,3 +5,12 @@ orchard_add_gtest(mapping_core_test
 
   LIBS orchard::mapping_core
   TIMEOUT 120)
+
+# The pipeline on the simulated vineyard (needs tools/vineyard; tools/ is added after mapping/,
+# so the folder is tested, not the target).
+if(EXISTS "${PROJECT_SOURCE_DIR}/tools/vineyard/CMakeLists.txt")
+  orchard_add_gtest(mapping_core_vineyard_test
+    SOURCES vineyard_slam_test.cpp
+    LIBS orchard::mapping_core orchard::vineyard
+    TIMEOUT 240)
+endif()

@@ -1,0 +1,107 @@
+// The pipeline on the simulated vineyard (tools/vineyard: OS1-64 from the real metadata,
+// motion distortion, range noise, dropouts, RTK with Gauss-Markov noise): the first 15 s of the
+// inspection loop, up the first lane. Ground truth comes from the simulator.
+#include "common/ouster_metadata.hpp"
+#include "mapping/core/slam_pipeline.hpp"
+#include "real_data.hpp"
+#include "tools/vineyard/drive.hpp"
+#include "tools/vineyard/gnss.hpp"
+#include "tools/vineyard/lidar.hpp"
+#include "tools/vineyard/raycast.hpp"
+#include "tools/vineyard/world.hpp"
+
+#include <gtest/gtest.h>
+
+namespace orchard::mapping {
+namespace {
+
+namespace ov = orchard::vineyard;
+
+struct Drive {
+  std::vector<Scan> scans;
+  std::vector<Eigen::Isometry3d> truth;
+  std::vector<GnssFix> fixes;
+  SlamConfig cfg;
+  double length_m = 0;
+};
+
+Drive simulate(int frames) {
+  Drive d;
+  ov::WorldConfig wc;
+  wc.field.width_m = 24;
+  wc.field.length_m = 30;
+  const ov::World world = ov::build_world(wc);
+  const auto scene = std::make_unique<ov::Scene>(world);
+  ov::DriveConfig dc;
+  const ov::Trajectory traj = ov::drive_route(world, ov::make_route(world, dc), dc);
+  const auto meta = common::read_ouster_metadata(testdata::data_dir() +
+                                                 "/lidar/ouster/OS-1-64_sensor_config_reduced.json");
+  const ov::OusterLidar lidar(meta, ov::LidarConfig{});
+  d.cfg.sensor.columns = lidar.cols();
+  d.cfg.sensor.beam_altitudes_rad.clear();
+  for (size_t i = 0; i < meta.beam_altitude_deg.size(); ++i)
+    d.cfg.sensor.beam_altitudes_rad.push_back(meta.altitude_rad(static_cast<int>(i)));
+  d.cfg.sensor.min_range_m = 0.5;
+  d.cfg.T_base_lidar = lidar.T_base_sensor();
+  const ov::GnssConfig gc;
+  d.cfg.antenna_base_m = gc.primary_antenna_m;
+  auto pose = [&](double t) { return traj.T_map_base(t) * lidar.T_base_sensor(); };
+  for (int k = 0; k < frames; ++k) {
+    const double t = 0.1 * k;
+    const ov::Scan s = lidar.scan(*scene, k, t, pose);
+    Scan out;
+    out.stamp_s = t;
+    for (int r = 0; r < s.rows; ++r)
+      for (int c = 0; c < s.cols; ++c) {
+        const auto i = static_cast<size_t>(r * s.cols + c);
+        if (s.range_m[i] <= 0.f) continue;
+        out.points_lidar.emplace_back(s.xyz[3 * i], s.xyz[3 * i + 1], s.xyz[3 * i + 2]);
+        out.ring.push_back(static_cast<std::uint16_t>(r));
+        out.time_s.push_back(s.time_s[i]);
+      }
+    d.scans.push_back(std::move(out));
+    d.truth.push_back(traj.T_map_base(t));
+  }
+  d.length_m = traj.at(0.1 * (frames - 1)).s_m;
+  for (const auto& f : ov::simulate_gnss(traj, common::LocalEnu(wc.datum), gc)) {
+    if (f.t_s > 0.1 * frames) break;
+    d.fixes.push_back({f.t_s, f.p_map_m, {f.std_east_m, f.std_north_m, f.std_up_m}, f.fix_quality});
+  }
+  return d;
+}
+
+TEST(VineyardSlam, LaneDriveDriftAndRtkGeoreferencing) {
+  if (!testdata::exists(testdata::data_dir() + "/lidar/ouster/OS-1-64_sensor_config_reduced.json"))
+    GTEST_SKIP() << "Ouster metadata absent under " << testdata::data_dir();
+  const Drive d = simulate(150);
+  ASSERT_GT(d.length_m, 10.0);
+  for (const bool rtk : {false, true}) {
+    SlamPipeline slam(d.cfg);
+    for (const auto& s : d.scans) ASSERT_TRUE(slam.process(s).ok);
+    if (rtk)
+      for (const auto& f : d.fixes) slam.add_gnss(f);
+    const SlamResult res = slam.finish();
+    ASSERT_EQ(res.trajectory.size(), d.truth.size());
+    EXPECT_EQ(res.georeferenced, rtk);
+    // Without RTK the map frame is the first base frame: align on the first true pose.
+    const Eigen::Isometry3d align =
+        rtk ? Eigen::Isometry3d::Identity()
+            : d.truth.front() * res.trajectory.front().T_map_base.inverse();
+    double sq = 0;
+    for (size_t i = 0; i < d.truth.size(); ++i)
+      sq += ((align * res.trajectory[i].T_map_base).translation() - d.truth[i].translation())
+                .squaredNorm();
+    const double rmse = std::sqrt(sq / static_cast<double>(d.truth.size()));
+    const double end_err = ((align * res.trajectory.back().T_map_base).translation() -
+                            d.truth.back().translation()).norm();
+    if (rtk) {
+      EXPECT_GT(res.stats.gnss_factors, 5);
+      EXPECT_LT(rmse, 0.05) << "RTK-georeferenced RMSE";
+    } else {
+      EXPECT_LT(end_err / d.length_m, 0.01) << "drift over " << d.length_m << " m";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace orchard::mapping
