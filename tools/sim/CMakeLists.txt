@@ -54,3 +54,5 @@ target_link_libraries(orchard-sim-drive PRIVATE orchard::sim orchard::eval_io or
   CLI11::CLI11 spdlog::spdlog)
 install(TARGETS orchard-sim-drive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS run-table2.sh DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME orchard-run-table2)
+
+orchard_add_benchmark(orchard_sim_bench SOURCES bench/sim_bench.cpp LIBS orchard::sim_closed_loop)
