@@ -30,6 +30,9 @@ struct RunState {
   std::map<std::string, long> skipped_app;
   std::int64_t invalid_points = 0;
   std::vector<StampedTruth> truth;
+  /// The sanitised scans of keyframes (5 cm voxels) by stamp: the grid wants every return,
+  /// the core keeps its keyframe clouds filtered for matching.
+  std::map<double, PointCloud> keyframe_scans;
   double first_stamp_s = 0.0, last_stamp_s = 0.0;
 };
 
@@ -65,6 +68,7 @@ void process_all(io::ScanSource& src, SlamPipeline& slam, const MapperConfig& cf
     st.last_stamp_s = scan.stamp_s;
     if (f->T_map_sensor) st.truth.push_back({scan.stamp_s, *f->T_map_sensor});
     const FrameReport r = slam.process(scan);
+    if (r.ok && r.keyframe) st.keyframe_scans[scan.stamp_s] = voxel_downsample(scan.points_lidar, 0.05);
     if (!r.ok) spdlog::debug("frame {} skipped by SLAM: {}", f->index, r.skip_reason);
     bar.update(src.progress(), st.frames_in);
     if (opt.max_frames > 0 && st.frames_in >= opt.max_frames) break;
@@ -72,10 +76,17 @@ void process_all(io::ScanSource& src, SlamPipeline& slam, const MapperConfig& cf
   bar.finish(st.frames_in);
 }
 
-json grid_outputs(const SlamResult& res, const MapperConfig& cfg, const OfflineOptions& opt) {
+json grid_outputs(const SlamResult& res, const MapperConfig& cfg, const OfflineOptions& opt,
+                  const std::map<double, PointCloud>& scans) {
   const auto t0 = std::chrono::steady_clock::now();
   grid::NavigationGridBuilder builder(cfg.grid);
-  for (const Keyframe& k : res.keyframes) builder.add_keyframe(k.T_map_lidar, k.points_lidar);
+  int raw = 0;
+  for (const Keyframe& k : res.keyframes) {
+    const auto it = scans.lower_bound(k.stamp_s - 1e-4);
+    const bool found = it != scans.end() && std::abs(it->first - k.stamp_s) < 1e-4;
+    raw += found ? 1 : 0;
+    builder.add_keyframe(k.T_map_lidar, found ? it->second : k.points_lidar);
+  }
   const grid::GridFiles files = grid::write_grid_files(builder, opt.out_dir, "grid");
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const common::OccupancyGrid g = builder.grid();
@@ -84,6 +95,7 @@ json grid_outputs(const SlamResult& res, const MapperConfig& cfg, const OfflineO
             {"height", g.height},       {"resolution_m", g.resolution_m},
             {"origin_m", {g.origin_x_m, g.origin_y_m}},
             {"keyframes", builder.stats().keyframes},
+            {"keyframes_with_full_scan", raw},
             {"obstacle_points", builder.stats().obstacle_points},
             {"build_ms", ms}};
   if (!opt.truth_grid_yaml.empty()) {
@@ -158,7 +170,8 @@ json summary_json(const SlamResult& res, const RunState& st, const io::ScanSourc
 
 }  // namespace
 
-json write_products(const SlamResult& res, const MapperConfig& cfg, const OfflineOptions& opt) {
+json write_products(const SlamResult& res, const MapperConfig& cfg, const OfflineOptions& opt,
+                    const std::map<double, PointCloud>& keyframe_scans) {
   fs::create_directories(opt.out_dir);
   const fs::path out(opt.out_dir);
   io::write_pcd((out / "map.pcd").string(), res.map_points);
@@ -166,7 +179,7 @@ json write_products(const SlamResult& res, const MapperConfig& cfg, const Offlin
   io::write_tum_trajectory((out / "trajectory_tum.txt").string(), poses_of(res, false));
   io::write_tum_trajectory((out / "trajectory_base_tum.txt").string(), poses_of(res, true));
   json j;
-  j["grid"] = grid_outputs(res, cfg, opt);
+  j["grid"] = grid_outputs(res, cfg, opt, keyframe_scans);
   j["outputs"] = {{"map", (out / "map.pcd").string()},
                   {"trajectory_kitti", (out / "trajectory_kitti.txt").string()},
                   {"trajectory_tum", (out / "trajectory_tum.txt").string()},
@@ -214,7 +227,7 @@ json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const Offli
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   json summary = summary_json(res, st, source, cfg, wall_s);
   summary["anchored_to_first_known_pose"] = anchor.has_value();
-  summary.update(write_products(res, cfg, opt));
+  summary.update(write_products(res, cfg, opt, st.keyframe_scans));
   if (!st.truth.empty()) summary["trajectory_error"] = trajectory_error(res.trajectory, st.truth);
   const fs::path out(opt.out_dir);
   io::write_atomically((out / "summary.json").string(),

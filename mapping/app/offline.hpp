@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <string>
 
 #include "mapping/app/mapper_config.hpp"
@@ -24,9 +25,11 @@ struct OfflineOptions {
 
 /// Writes map.pcd, the trajectories and the grid files of a finished run into out_dir and
 /// returns their description {"grid": ..., "outputs": ...} (with the IoU when a truth grid is
-/// given).
+/// given). The grid uses `keyframe_scans` (full scans by keyframe stamp) where present, else
+/// the keyframes' own (filtered) clouds.
 nlohmann::json write_products(const SlamResult& result, const MapperConfig& cfg,
-                              const OfflineOptions& options);
+                              const OfflineOptions& options,
+                              const std::map<double, PointCloud>& keyframe_scans = {});
 
 /// Runs the mapping and writes into out_dir: map.pcd, trajectory_kitti.txt,
 /// trajectory_tum.txt (LiDAR poses), trajectory_base_tum.txt, grid.yaml/.pgm/.gridmap and

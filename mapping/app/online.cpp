@@ -10,9 +10,11 @@
 
 #include <chrono>
 #include <deque>
+#include <map>
 
 #include "mapping/app/frame_convert.hpp"
 #include "mapping/app/offline.hpp"
+#include "mapping/core/voxel.hpp"
 #include "mapping/grid/navigation_grid.hpp"
 #include "mapping/io/lcm_convert.hpp"
 
@@ -50,8 +52,9 @@ class OnlineMapper {
       ++bad_;
       return;
     }
-    const FrameReport rep =
-        slam_.process(to_core(f, static_cast<int>(cfg_.slam.sensor.beam_altitudes_rad.size())));
+    const Scan scan = to_core(f, static_cast<int>(cfg_.slam.sensor.beam_altitudes_rad.size()));
+    const FrameReport rep = slam_.process(scan);
+    if (rep.ok && rep.keyframe) scans_[scan.stamp_s] = voxel_downsample(scan.points_lidar, 0.05);
     ++r.frames;
     if (!rep.ok) {
       ++skipped_;
@@ -86,7 +89,9 @@ class OnlineMapper {
     }
     if (in_grid_ == kfs.size()) return false;
     for (; in_grid_ < kfs.size(); ++in_grid_) {
-      grid_->add_keyframe(kfs[in_grid_].T_map_lidar, kfs[in_grid_].points_lidar);
+      const Keyframe& k = kfs[in_grid_];
+      const auto it = scans_.find(k.stamp_s);
+      grid_->add_keyframe(k.T_map_lidar, it != scans_.end() ? it->second : k.points_lidar);
     }
     const orchard::grid_map_t msg = io::to_message(grid_->grid(), now_utime());
     lcm_.publish(channels::kGridMap, &msg);
@@ -94,6 +99,7 @@ class OnlineMapper {
   }
 
   SlamPipeline& slam() { return slam_; }
+  const std::map<double, PointCloud>& keyframe_scans() const { return scans_; }
 
  private:
   void on_points(const lcm::ReceiveBuffer*, const std::string&, const orchard::point_cloud_t* m) {
@@ -139,6 +145,7 @@ class OnlineMapper {
   std::unique_ptr<grid::NavigationGridBuilder> grid_ =
       std::make_unique<grid::NavigationGridBuilder>(cfg_.grid);
   std::deque<io::LidarFrame> queue_;
+  std::map<double, PointCloud> scans_;  // full keyframe scans (5 cm voxels) for the grid
   std::vector<double> times_ms_;
   std::size_t in_grid_ = 0;
   bool rebuild_grid_ = false;
@@ -184,7 +191,7 @@ OnlineResult run_online(const MapperConfig& cfg, const OnlineOptions& opt,
     OfflineOptions o;
     o.out_dir = opt.out_dir;
     const SlamResult res = mapper.slam().finish();
-    const nlohmann::json j = write_products(res, cfg, o);
+    const nlohmann::json j = write_products(res, cfg, o, mapper.keyframe_scans());
     spdlog::info("online: wrote {}", j["outputs"]["map"].get<std::string>());
   }
   return r;
