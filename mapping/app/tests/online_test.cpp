@@ -46,7 +46,7 @@ TEST(OrchardMapperOnline, PublishesPoseStatusAndGrid) {
                            kDir + "OS-1-64_sensor_config_reduced.json");
   std::optional<io::LidarFrame> frame = src.next();
   ASSERT_TRUE(frame);
-  const std::string url = "udpm://239.255.76.67:7691?ttl=0";
+  const std::string url = "udpm://239.255.76.67:7743?ttl=0";
   lcm::LCM lcm(url);
   ASSERT_TRUE(lcm.good());
   Received rx;
