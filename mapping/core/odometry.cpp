@@ -136,6 +136,11 @@ OdometryResult match_features(const PointCloud& edges, const PointCloud& planes,
     ++since_association;
     const Eigen::Matrix<double, 6, 1> dx = gauss_newton_step(as, T, cfg.huber_delta_m,
                                                              &res.rms_residual_m);
+    if (!dx.allFinite() || dx.norm() > 1.0) {
+      res.failure = "diverged";  // degenerate normal equations: keep the guess
+      res.T_prev_curr = guess;
+      return res;
+    }
     const Eigen::Vector3d w = dx.head<3>();
     const Eigen::Matrix3d dR =
         w.norm() > 0 ? Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix()

@@ -32,8 +32,16 @@ struct SlamPipeline::Impl {
   Eigen::Isometry3d T_map_last = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d velocity = Eigen::Isometry3d::Identity();  ///< last T_prev_curr
   bool started = false;
+  bool velocity_known = false;  ///< a measured (not assumed) velocity exists
   int frame_counter = 0;
 
+  /// True when b is finite and within the step gate of a.
+  bool within_gate(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) const {
+    if (!b.matrix().allFinite()) return false;
+    const Eigen::Isometry3d d = a.inverse() * b;
+    return d.translation().norm() <= cfg.mapping.max_step_deviation_m &&
+           Eigen::AngleAxisd(d.linear()).angle() <= cfg.mapping.max_step_deviation_rad;
+  }
   void rebuild_local_map();
   void add_keyframe(double stamp_s, const PointCloud& points_lidar, const Eigen::Isometry3d& T);
   bool close_loops();

@@ -130,7 +130,12 @@ FrameReport SlamPipeline::process(const Scan& raw) {
   rep.odometry_ms = ms_since(t0);
 
   Eigen::Isometry3d T_map_curr = s.cfg.T_base_lidar;
-  const Eigen::Isometry3d motion = odo.failure.empty() ? odo.T_prev_curr : s.velocity;
+  // The gate needs a measured velocity: the first match (vehicle possibly already moving) is
+  // only checked for failure.
+  const bool odo_ok = odo.failure.empty() && odo.T_prev_curr.matrix().allFinite() &&
+                      (!s.velocity_known || s.within_gate(s.velocity, odo.T_prev_curr));
+  if (s.started && !odo_ok) ++s.stats.odometry_rejected;
+  const Eigen::Isometry3d motion = odo_ok ? odo.T_prev_curr : s.velocity;
   const bool do_deskew = s.cfg.deskew && s.started && !cloud.time_s.empty();
   const PointCloud points =
       do_deskew ? deskew_points(cloud.points, cloud.time_s, motion, s.cfg.sensor.scan_period_s)
@@ -140,13 +145,17 @@ FrameReport SlamPipeline::process(const Scan& raw) {
     const auto t1 = std::chrono::steady_clock::now();
     if (s.cfg.mapping.enable_scan_to_map && s.matcher.has_target()) {
       const RegistrationResult m = s.matcher.align(points, T_map_curr);
-      if (m.converged && m.fitness_m2 <= s.cfg.mapping.max_scan_to_map_fitness_m2) {
+      if (m.converged && m.fitness_m2 <= s.cfg.mapping.max_scan_to_map_fitness_m2 &&
+          s.within_gate(T_map_curr, m.T_target_source)) {
         T_map_curr = m.T_target_source;
         rep.scan_to_map_used = true;
+      } else {
+        ++s.stats.scan_to_map_rejected;
       }
     }
     rep.mapping_ms = ms_since(t1);
     s.velocity = s.T_map_last.inverse() * T_map_curr;
+    s.velocity_known = s.velocity_known || odo_ok;
   }
   s.T_map_last = T_map_curr;
 

@@ -25,6 +25,10 @@ struct MappingConfig {
   double keyframe_voxel_m = 0.1;        ///< stored keyframe cloud downsampling [m]
   double global_map_voxel_m = 0.1;      ///< global map downsampling [m]
   double max_scan_to_map_fitness_m2 = 1.0;  ///< worse matches fall back to odometry [m^2]
+  /// Gates against the prediction (per scan): odometry vs constant velocity, scan-to-map vs
+  /// odometry. Beyond them the step is taken as a slide along repetitive rows or a divergence.
+  double max_step_deviation_m = 0.25;       ///< [m]
+  double max_step_deviation_rad = 0.1;      ///< [rad]
   NdtIcpConfig matcher;
 };
 
@@ -76,6 +80,8 @@ struct TrajectoryPose {
 struct SlamStats {
   int frames = 0;
   int frames_skipped = 0;
+  int odometry_rejected = 0;            ///< odometry failed or left the gate: prediction used
+  int scan_to_map_rejected = 0;         ///< scan-to-map failed or left the gate
   std::map<std::string, int> skipped;   ///< reason -> count
   int keyframes = 0;
   LoopStats loops;
