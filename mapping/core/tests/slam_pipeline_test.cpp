@@ -1,0 +1,98 @@
+#include "mapping/core/slam_pipeline.hpp"
+#include "mapping/core/testing/synthetic_scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <random>
+
+namespace orchard::mapping {
+namespace {
+
+SlamConfig os1_config() {
+  SlamConfig cfg;
+  cfg.sensor = SensorModel::uniform(32, 0.3, -0.4, 512);
+  cfg.T_base_lidar.translation() = Eigen::Vector3d(0, 0, 1.0);
+  return cfg;
+}
+
+TEST(SlamPipeline, BadInputIsSkippedAndCounted) {
+  SlamPipeline slam(os1_config());
+  Scan empty;
+  EXPECT_EQ(slam.process(empty).skip_reason, "empty_scan");
+  Scan nan_scan;
+  nan_scan.points_lidar.assign(500, Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()));
+  const FrameReport r = slam.process(nan_scan);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.skip_reason, "too_few_points");
+  EXPECT_EQ(r.invalid_points, 500);
+  Scan bad_ring;
+  bad_ring.points_lidar.assign(3, Eigen::Vector3f(5, 0, 0));
+  bad_ring.ring = {0, 1, 99};
+  EXPECT_EQ(slam.process(bad_ring).skip_reason, "bad_ring_index");
+  Scan bad_time = bad_ring;
+  bad_time.ring.clear();
+  bad_time.time_s = {0.f};
+  EXPECT_EQ(slam.process(bad_time).skip_reason, "bad_time_field");
+  const SlamResult res = slam.finish();
+  EXPECT_EQ(res.stats.frames, 4);
+  EXPECT_EQ(res.stats.frames_skipped, 4);
+  EXPECT_EQ(res.stats.skipped.at("empty_scan"), 1);
+  EXPECT_TRUE(res.keyframes.empty());
+  EXPECT_TRUE(res.map_points.empty());
+}
+
+TEST(SlamPipeline, InvalidConfigRejectedAtConstruction) {
+  SlamConfig cfg = os1_config();
+  cfg.sensor.beam_altitudes_rad = {0.1};
+  EXPECT_THROW(SlamPipeline{cfg}, std::invalid_argument);
+  cfg = os1_config();
+  cfg.mapping.keyframe_distance_m = 0.0;
+  EXPECT_THROW(SlamPipeline{cfg}, std::invalid_argument);
+}
+
+TEST(SlamPipeline, SyntheticLaneRtkFactorsRemoveAlongRowDrift) {
+  // 3 s along a lane between two idealised vine rows (continuous canopy boxes: the along-row
+  // direction is nearly unobservable for LiDAR) at 1 m/s, distorted, 1 cm noise. RTK fixes of
+  // an antenna 0.5 m behind / 1.3 m above the base (2 cm noise) must georeference the
+  // trajectory in ENU to within 5 cm.
+  const auto scene = testing::vineyard_scene(4, 40.0);
+  SlamConfig cfg = os1_config();
+  cfg.antenna_base_m = Eigen::Vector3d(-0.5, 0.0, 1.3);
+  SlamPipeline slam(cfg);
+  std::mt19937 rng(4);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  std::vector<Eigen::Isometry3d> truth_base;
+  for (int k = 0; k < 30; ++k) {
+    Eigen::Isometry3d T_world_lidar = Eigen::Isometry3d::Identity();
+    T_world_lidar.translation() = Eigen::Vector3d(5.0 + 0.1 * k, 4.5, 1.0);
+    const Eigen::Isometry3d T_world_base = T_world_lidar * cfg.T_base_lidar.inverse();
+    truth_base.push_back(T_world_base);
+    const FrameReport r = slam.process(testing::simulate_scan(
+        scene, cfg.sensor, T_world_lidar, 0.1 * k, 0.01, 50 + static_cast<unsigned>(k),
+        Eigen::Vector3d(1.0, 0, 0)));
+    ASSERT_TRUE(r.ok) << r.skip_reason;
+    GnssFix fix;
+    fix.stamp_s = 0.1 * k;
+    fix.p_enu_m = T_world_base * cfg.antenna_base_m + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    fix.std_enu_m = Eigen::Vector3d(0.02, 0.02, 0.02);
+    slam.add_gnss(fix);
+  }
+  const SlamResult res = slam.finish();
+  ASSERT_TRUE(res.georeferenced);
+  ASSERT_EQ(res.trajectory.size(), 30u);
+  EXPECT_GT(res.stats.gnss_factors, 2);
+  // The RTK factors sit on the keyframes: those must be within 5 cm in ENU. (Frames between
+  // keyframes keep their LiDAR-relative pose, which here slides along the row.)
+  double sq = 0.0;
+  for (const auto& kf : res.keyframes) {
+    const auto k = static_cast<size_t>(std::lround(kf.stamp_s / 0.1));
+    const Eigen::Isometry3d T_base = kf.T_map_lidar * cfg.T_base_lidar.inverse();
+    sq += (T_base.translation() - truth_base[k].translation()).squaredNorm();
+  }
+  EXPECT_LT(std::sqrt(sq / static_cast<double>(res.keyframes.size())), 0.05);
+  for (const auto& kf : res.keyframes) EXPECT_FALSE(kf.points_lidar.empty());
+}
+
+}  // namespace
+}  // namespace orchard::mapping
