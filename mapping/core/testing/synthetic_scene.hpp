@@ -81,7 +81,6 @@ inline Scan simulate_scan(const Scene& scene, const SensorModel& sensor,
     const double t = sensor.scan_period_s * c / sensor.columns;
     Eigen::Isometry3d T = T_world_lidar;
     T.translation() += velocity_world * t;
-    const Eigen::Isometry3d T_lidar_start = T_world_lidar.inverse() * T;  // sensor at time t
     for (int b = 0; b < beams; ++b) {
       const double el = sensor.beam_altitudes_rad[static_cast<size_t>(b)];
       const Eigen::Vector3d d_l(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
@@ -89,7 +88,6 @@ inline Scan simulate_scan(const Scene& scene, const SensorModel& sensor,
       const double r = scene.cast(T.translation(), T.linear() * d_l);
       if (!std::isfinite(r) || r > sensor.max_range_m || r < sensor.min_range_m) continue;
       const double rn = noise_m > 0 ? r + noise(rng) : r;
-      (void)T_lidar_start;
       scan.points_lidar.push_back((d_l * rn).cast<float>());  // in the sensor frame at time t
       scan.ring.push_back(static_cast<std::uint16_t>(b));
       scan.time_s.push_back(static_cast<float>(t));
