@@ -34,6 +34,11 @@ pure_pursuit:                   # the paper's law: Ld = clamp(Ld0 + Kv |v|), kap
   integral_gain: 0.5            # Ki  (paper: 0.5) on the signed lateral error
   integral_limit_m_s: 0.2       # anti-windup clamp
   integral_band_m: 0.1          # integrate only while |e| is below this
+  integral_on_lookahead: false  # true: Ki*int(e) shifts the look-ahead point sideways [m] (loop
+                                # stable for Ki < 2v/Ld); false: the paper's omega -= Ki*int(e)
+                                # (stable for Ki < 4v^2/Ld^3). README: measured, false is better
+  integral_reset_on_crossing: true  # empty the integral when e changes sign (bounds the weave)
+  integral_leak_per_s: 0.0      # leaky integral dI/dt = e - leak*I [1/s]; 0 = pure integral
   projection_back_m: 1.0        # projection search window around the last position
   projection_ahead_m: 3.0
 

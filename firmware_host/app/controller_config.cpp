@@ -54,6 +54,9 @@ void read_tracking(const ConfigReader& r, AppConfig& c) {
   r.read("pure_pursuit.integral_gain", p.integral_gain, 0.0, 20.0);
   r.read("pure_pursuit.integral_limit_m_s", p.integral_limit_m_s, 0.0, 100.0);
   r.read("pure_pursuit.integral_band_m", p.integral_band_m, 0.0, 10.0);
+  r.read("pure_pursuit.integral_on_lookahead", p.integral_on_lookahead);
+  r.read("pure_pursuit.integral_reset_on_crossing", p.integral_reset_on_crossing);
+  r.read("pure_pursuit.integral_leak_per_s", p.integral_leak_per_s, 0.0, 100.0);
   r.read("pure_pursuit.projection_back_m", p.projection_back_m, 0.0, 100.0);
   r.read("pure_pursuit.projection_ahead_m", p.projection_ahead_m, 0.1, 100.0);
   SpeedControlConfig& s = c.controller.speed;

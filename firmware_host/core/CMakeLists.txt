@@ -5,6 +5,6 @@ orchard_target_options(orchard_firmware_core)
 target_link_libraries(orchard_firmware_core PUBLIC orchard::common Eigen3::Eigen)
 
 orchard_add_gtest(firmware_pure_pursuit_test
-  SOURCES tests/pure_pursuit_test.cpp LIBS orchard::firmware_core)
+  SOURCES tests/pure_pursuit_test.cpp tests/pure_pursuit_loop_test.cpp LIBS orchard::firmware_core)
 orchard_add_gtest(firmware_controller_test
   SOURCES tests/controller_test.cpp LIBS orchard::firmware_core)

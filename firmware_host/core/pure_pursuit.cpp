@@ -16,6 +16,35 @@ Eigen::Vector2d point_at_extended(const common::Path& path, double s_m) {
   return {last.x_m + beyond * std::cos(last.yaw_rad), last.y_m + beyond * std::sin(last.yaw_rad)};
 }
 
+double yaw_at_extended(const common::Path& path, double s_m) {
+  if (s_m <= path.length_m()) return path.at(s_m).yaw_rad;
+  return path[path.size() - 1].yaw_rad;
+}
+
+void PurePursuit::update_integral(const common::PathProjection& projection, double dt_s) {
+  // Reset when the segment kind changes (row -> turn); conditional (only inside the band) and
+  // clamped, against wind-up.
+  if (projection.kind != last_kind_) {
+    integral_m_s_ = 0.0;
+    last_kind_ = projection.kind;
+  }
+  const double e = projection.lateral_error_m;
+  // Crossing the path empties the integral (what it held was built on the other side and
+  // would only push the robot further past): with the literal law this bounds the weave.
+  if (config_.integral_reset_on_crossing && e * integral_m_s_ < 0.0) integral_m_s_ = 0.0;
+  // Leaky integral, exact for constant e over the step: I' = e - leak I.
+  if (config_.integral_leak_per_s > 0.0) {
+    const double decay = std::exp(-config_.integral_leak_per_s * dt_s);
+    integral_m_s_ *= decay;
+    if (std::abs(e) < config_.integral_band_m) {
+      integral_m_s_ += e * (1.0 - decay) / config_.integral_leak_per_s;
+    }
+  } else if (std::abs(e) < config_.integral_band_m) {
+    integral_m_s_ += e * dt_s;
+  }
+  integral_m_s_ = std::clamp(integral_m_s_, -config_.integral_limit_m_s, config_.integral_limit_m_s);
+}
+
 void PurePursuit::reset(double s_hint_m) {
   have_hint_ = s_hint_m > 0.0;
   s_hint_m_ = s_hint_m;
@@ -50,23 +79,23 @@ PurePursuitResult PurePursuit::step(const common::Path& path, const common::Se2&
   s_hint_m_ = r.projection.s_m;
   r.remaining_m = std::max(0.0, path.length_m() - r.projection.s_m);
 
-  // Integral of signed lateral error, reset when the segment kind changes (row -> turn), and
-  // conditional (only inside the band) plus clamped, against wind-up.
-  if (r.projection.kind != last_kind_) {
-    integral_m_s_ = 0.0;
-    last_kind_ = r.projection.kind;
-  }
-  const double e = r.projection.lateral_error_m;
-  // Crossing the path empties the integral: what it held was built on the other side and
-  // would only push the robot further past (the overshoot of a plain PI after a step).
-  if (e * integral_m_s_ < 0.0) integral_m_s_ = 0.0;
-  if (std::abs(e) < config_.integral_band_m) integral_m_s_ += e * dt_s;
-  integral_m_s_ = std::clamp(integral_m_s_, -config_.integral_limit_m_s, config_.integral_limit_m_s);
+  update_integral(r.projection, dt_s);
   r.integral_m_s = integral_m_s_;
-  r.omega_correction_radps = -config_.integral_gain * integral_m_s_;
+  const double correction = config_.integral_gain * integral_m_s_;
+  if (config_.integral_on_lookahead) {
+    r.lookahead_offset_m = correction;
+  } else {
+    r.omega_correction_radps = -correction;
+  }
 
   r.lookahead_m = regulate_lookahead(path, r.projection.s_m, lookahead_for(v_mps));
   r.lookahead_point_m = point_at_extended(path, r.projection.s_m + r.lookahead_m);
+  if (r.lookahead_offset_m != 0.0) {
+    // Shift the goal to the right of the path (left negative) by Ki * I: with e > 0 (robot on
+    // the left) the robot steers harder back, like the omega term but scaled by the geometry.
+    const double yaw = yaw_at_extended(path, r.projection.s_m + r.lookahead_m);
+    r.lookahead_point_m -= r.lookahead_offset_m * Eigen::Vector2d(-std::sin(yaw), std::cos(yaw));
+  }
   const Eigen::Vector2d d = r.lookahead_point_m - p;
   const double c = std::cos(T_map_base.yaw_rad), s = std::sin(T_map_base.yaw_rad);
   const double x_base = c * d.x() + s * d.y();

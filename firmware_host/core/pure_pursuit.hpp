@@ -18,7 +18,22 @@ struct PurePursuitConfig {
   /// Regulated look-ahead: Ld <= ratio / |kappa| for the largest path curvature within Ld
   /// ahead, so the chord does not cut across a tight turn (0 disables) [-].
   double lookahead_curvature_ratio = 0.5;
-  double integral_gain = 0.5;          ///< Ki (paper 0.5) [rad/s per m s]
+  /// Ki (paper 0.5) [rad/s per m s on omega; 1/s as a look-ahead offset, see below].
+  double integral_gain = 0.5;
+  /// Where the integral acts. false (default, the paper's literal law): omega += -Ki * I; its
+  /// linearised loop on a straight at speed v, s^3 + (2v/Ld) s^2 + (2v^2/Ld^2) s + v Ki, is
+  /// stable only for Ki < 4 v^2 / Ld^3 (paper gains at 1 m/s: on the boundary), which the
+  /// reset on crossings below keeps bounded. true: the look-ahead point is shifted sideways by
+  /// Ki * I [m]; the loop s^3 + (2v/Ld) s^2 + (2v^2/Ld^2) s + 2 v^2 Ki / Ld^2 is stable for
+  /// Ki < 2 v / Ld (margin 2 at the paper's gains), better without disturbances but a weaker
+  /// low-frequency gain against terrain roughness (measured worse in the simulator, README).
+  bool integral_on_lookahead = false;
+  /// Empty the integral whenever the lateral error changes sign (a colleague's anti-overshoot
+  /// rule). With the literal law it is what keeps the boundary-stable loop from weaving
+  /// (measured: straight mean 0.013 m with it, 0.031 m without) [-].
+  bool integral_reset_on_crossing = true;
+  /// Leak of the integral: dI/dt = e - leak * I (0: pure integral) [1/s].
+  double integral_leak_per_s = 0.0;
   double integral_limit_m_s = 0.2;     ///< anti-windup clamp on the integral [m s]
   double integral_band_m = 0.1;        ///< integrate only while |e| is below this [m]
   double projection_back_m = 1.0;      ///< search window behind the last projection [m]
@@ -33,7 +48,8 @@ struct PurePursuitResult {
   double alpha_rad = 0.0;            ///< look-ahead bearing in the base frame [rad]
   double curvature_radpm = 0.0;      ///< 2 sin(alpha) / l [1/m]
   double integral_m_s = 0.0;         ///< integral of lateral error after this step [m s]
-  double omega_correction_radps = 0.0;  ///< -Ki * integral [rad/s]
+  double omega_correction_radps = 0.0;  ///< -Ki * integral (integral on omega) [rad/s]
+  double lookahead_offset_m = 0.0;   ///< Ki * integral (integral on the look-ahead) [m]
   double remaining_m = 0.0;          ///< path length left from the projection [m]
 };
 
@@ -56,6 +72,7 @@ class PurePursuit {
   const PurePursuitConfig& config() const { return config_; }
 
  private:
+  void update_integral(const common::PathProjection& projection, double dt_s);
   double regulate_lookahead(const common::Path& path, double s_m, double ld_m) const;
   PurePursuitConfig config_;
   bool have_hint_ = false;
@@ -67,5 +84,7 @@ class PurePursuit {
 /// The point at arc length s along the path, continued straight along the final tangent
 /// beyond the end (so the look-ahead stays Ld away while stopping) [m].
 Eigen::Vector2d point_at_extended(const common::Path& path, double s_m);
+/// The path heading at arc length s, the final one beyond the end [rad].
+double yaw_at_extended(const common::Path& path, double s_m);
 
 }  // namespace orchard::firmware

@@ -143,12 +143,27 @@ TEST(PurePursuit, IntegralClampedAndResetOnSegmentChange) {
   PurePursuitResult r;
   for (int i = 0; i < 5000; ++i) r = pp.step(path, Se2{5.0, 0.05, 0.0}, 1.0, 0.02);
   EXPECT_DOUBLE_EQ(r.integral_m_s, cfg.integral_limit_m_s);  // anti-windup clamp
+  // Default, the paper's literal form: on omega.
   EXPECT_DOUBLE_EQ(r.omega_correction_radps, -cfg.integral_gain * cfg.integral_limit_m_s);
+  EXPECT_DOUBLE_EQ(r.lookahead_offset_m, 0.0);
   pp.relocalise();
   r = pp.step(path, Se2{11.0, 0.05, 0.0}, 1.0, 0.02);  // now on the headland turn
   EXPECT_NEAR(r.integral_m_s, 0.05 * 0.02, 1e-12);    // reset, then one step
   r = pp.step(path, Se2{11.0, -0.05, 0.0}, 1.0, 0.02);  // crossing the path empties it
   EXPECT_NEAR(r.integral_m_s, -0.05 * 0.02, 1e-12);
+  // On the look-ahead point, without the reset on crossings.
+  PurePursuitConfig shifted = cfg;
+  shifted.integral_on_lookahead = true;
+  shifted.integral_reset_on_crossing = false;
+  PurePursuit ps(shifted);
+  for (int i = 0; i < 5000; ++i) r = ps.step(path, Se2{5.0, 0.05, 0.0}, 1.0, 0.02);
+  EXPECT_DOUBLE_EQ(r.lookahead_offset_m, cfg.integral_gain * cfg.integral_limit_m_s);
+  EXPECT_DOUBLE_EQ(r.omega_correction_radps, 0.0);
+  // The goal moved right of the path (e > 0: steer back harder) by exactly the offset.
+  EXPECT_NEAR(r.lookahead_point_m.y(), -r.lookahead_offset_m, 1e-12);
+  const double before = r.integral_m_s;
+  r = ps.step(path, Se2{5.0, -0.05, 0.0}, 1.0, 0.02);  // crossing: integrates on through it
+  EXPECT_NEAR(r.integral_m_s, before - 0.05 * 0.02, 1e-12);
   // Outside the integration band nothing accumulates.
   PurePursuit pp2(cfg);
   for (int i = 0; i < 10; ++i) r = pp2.step(path, Se2{5.0, 0.3, 0.0}, 1.0, 0.02);
