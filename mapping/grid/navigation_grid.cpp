@@ -27,7 +27,8 @@ void require(bool ok, const char* field, const std::string& what) {
 /// envelope over the neighbours (cells under the canopy see no ground of their own).
 class LocalGround {
  public:
-  LocalGround(const GridConfig& cfg, const std::vector<Eigen::Vector3d>& pts, double fallback_z)
+  LocalGround(const GridConfig& cfg, const std::vector<Eigen::Vector3d>& pts,
+              const Eigen::Vector2d& sensor_xy, double fallback_z)
       : cell_(cfg.ground_cell_m), fallback_z_(fallback_z) {
     std::unordered_map<std::int64_t, std::vector<double>> zs;
     for (const Eigen::Vector3d& p : pts) zs[key(cell_of(p.x()), cell_of(p.y()))].push_back(p.z());
@@ -36,14 +37,17 @@ class LocalGround {
       if (static_cast<int>(v.size()) < cfg.ground_min_points) continue;
       const auto nth = static_cast<std::ptrdiff_t>(cfg.ground_percentile * (v.size() - 1));
       std::nth_element(v.begin(), v.begin() + nth, v.end());
-      low[k] = v[static_cast<std::size_t>(nth)];
+      // A low level above what the terrain can reach from the robot is an overhang, not ground.
+      const double level = v[static_cast<std::size_t>(nth)];
+      if (level <= seed(cfg, k, sensor_xy)) low[k] = level;
     }
     const int r = static_cast<int>(std::ceil(cfg.ground_search_radius_m / cell_));
     for (const auto& [k, unused] : zs) {
       (void)unused;
       const int cx = static_cast<int>(k >> 32);
       const int cy = static_cast<int>(static_cast<std::int32_t>(k & 0xffffffff));
-      double best = std::numeric_limits<double>::infinity();
+      // The robot stands on the ground: its footprint seeds the envelope too.
+      double best = seed(cfg, k, sensor_xy);
       for (int dy = -r; dy <= r; ++dy) {
         for (int dx = -r; dx <= r; ++dx) {
           if (dx * dx + dy * dy > r * r) continue;
@@ -53,7 +57,7 @@ class LocalGround {
           best = std::min(best, it->second + cfg.ground_max_slope * d);
         }
       }
-      if (std::isfinite(best)) ground_[k] = best;
+      ground_[k] = best;
     }
   }
   /// Ground height under (x, y); `fallback` set when no ground cell was near.
@@ -65,6 +69,14 @@ class LocalGround {
 
  private:
   int cell_of(double v) const { return static_cast<int>(std::floor(v / cell_)); }
+  /// Highest ground the cell `k` can have: the robot's ground plus the seed grade [m].
+  double seed(const GridConfig& cfg, std::int64_t k, const Eigen::Vector2d& sensor_xy) const {
+    const int cx = static_cast<int>(k >> 32);
+    const int cy = static_cast<int>(static_cast<std::int32_t>(k & 0xffffffff));
+    const double d =
+        std::hypot((cx + 0.5) * cell_ - sensor_xy.x(), (cy + 0.5) * cell_ - sensor_xy.y());
+    return fallback_z_ + cfg.ground_seed_slope * d;
+  }
   static std::int64_t key(int cx, int cy) {
     return (static_cast<std::int64_t>(cx) << 32) | static_cast<std::uint32_t>(cy);
   }
@@ -82,6 +94,7 @@ void GridConfig::validate() const {
   require(ground_cell_m > 0.0, "ground_cell_m", "must be > 0");
   require(ground_search_radius_m >= 0.0, "ground_search_radius_m", "must be >= 0");
   require(ground_max_slope >= 0.0, "ground_max_slope", "must be >= 0");
+  require(ground_seed_slope >= 0.0, "ground_seed_slope", "must be >= 0");
   require(ground_percentile >= 0.0 && ground_percentile <= 1.0, "ground_percentile",
           "must be in [0, 1]");
   require(ground_min_points >= 1, "ground_min_points", "must be >= 1");
@@ -201,7 +214,7 @@ void NavigationGridBuilder::add_keyframe(const Eigen::Isometry3d& T_map_sensor,
   ensure_bounds(impl_->map, impl_->initialised, {b.xmin - m, b.xmax + m, b.ymin - m, b.ymax + m},
                 cfg_.resolution_m);
 
-  const LocalGround ground(cfg_, pts, o.z() - cfg_.sensor_height_m);
+  const LocalGround ground(cfg_, pts, o.head<2>(), o.z() - cfg_.sensor_height_m);
   const int bins = cfg_.ray_bins;
   std::vector<double> nearest_obstacle(static_cast<std::size_t>(bins),
                                        std::numeric_limits<double>::infinity());

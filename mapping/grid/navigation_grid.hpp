@@ -23,6 +23,10 @@ struct GridConfig {
   /// Ground of a cell = min over neighbours n of (level(n) + ground_max_slope * distance):
   /// cells under the canopy take the ground next to them, slopes up to this are kept.
   double ground_max_slope = 0.2;
+  /// Steepest mean grade between the robot and a cell: the ground under the sensor plus this
+  /// slope times the distance bounds every cell's ground, so a cell that sees only an overhang
+  /// (a tree crown beyond the rows) cannot take the overhang for ground.
+  double ground_seed_slope = 0.12;
   double ground_percentile = 0.05;       ///< robust low level of a ground cell (0..1)
   int ground_min_points = 3;             ///< points a ground cell needs
   double sensor_height_m = 1.0;          ///< fallback ground: sensor z minus this [m]

@@ -100,6 +100,31 @@ TEST_P(NavigationGridTest, PostsAreObstaclesOverhangAndStonesAreNot) {
 
 INSTANTIATE_TEST_SUITE_P(Slopes, NavigationGridTest, ::testing::Values(0.0, 0.1));
 
+// A tree crown whose underside is 3 m up, beyond where the ground is seen (hidden behind a
+// row): the crown's own lowest returns must not pass for the ground under it.
+TEST(NavigationGrid, OverhangOverUnseenGroundIsNoObstacle) {
+  Cloud scan;
+  for (double r = 1.0; r < 5.0; r += 0.1) {
+    for (int k = 0; k < 720; ++k) {
+      const double a = k * std::numbers::pi / 360.0;
+      scan.emplace_back(static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a)),
+                        -1.0f);
+    }
+  }
+  for (double x = 8.0; x < 10.0; x += 0.05) {
+    for (double y = -1.0; y < 1.0; y += 0.05) {
+      for (double z = 3.0; z < 4.0; z += 0.1) {
+        scan.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z - 1.0));
+      }
+    }
+  }
+  NavigationGridBuilder b;
+  b.add_keyframe(pose_at(Scene{}, {0, 0}, 1.0), scan);
+  const common::OccupancyGrid g = b.grid();
+  for (double x = 8.05; x < 10.0; x += 0.1) EXPECT_NE(cell_at(g, x, 0.05), kOcc) << x;
+  EXPECT_EQ(b.stats().obstacle_points, 0);
+}
+
 TEST(NavigationGrid, LaterKeyframesClearAMovedObstacle) {
   Scene scene;
   std::mt19937 rng(7);
