@@ -29,7 +29,7 @@ install(TARGETS orchard-vineyard RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 orchard_add_gtest(orchard_vineyard_test
   SOURCES tests/raycast_test.cpp tests/lidar_test.cpp tests/drive_test.cpp
-          tests/truth_grid_test.cpp tests/generator_test.cpp
+          tests/truth_grid_test.cpp tests/generator_test.cpp tests/scene_lifetime_test.cpp
   LIBS orchard::vineyard orchard::vineyard_io orchard::lcm_types PkgConfig::lcm
   TIMEOUT 300)
 
