@@ -56,9 +56,7 @@ Data simulate(double field_w, double field_l, double speed, int max_frames, int 
   wc.field.width_m = field_w;
   wc.field.length_m = field_l;
   const ov::World world = ov::build_world(wc);
-  // Kept for the process lifetime on purpose: with the tools/vineyard version of 2026-12-12
-  // its destructor aborted ("munmap_chunk(): invalid pointer"); reported to its owner.
-  static const ov::Scene& scene = *new ov::Scene(world);
+  const ov::Scene scene(world);  // held for the whole run (the scans are generated up front)
   ov::DriveConfig dc;
   dc.speed_mps = speed;
   const auto route = ov::make_route(world, dc);
