@@ -36,9 +36,11 @@ RunLog read_run_log(const std::string& file, const RunLogOptions& opt) {
       }
       ++out.paths_seen;
       if (opt.path_id == 0 || m.path_id == opt.path_id) {
+        // The planner re-publishes its latest PATH periodically: the run starts when a path
+        // id first arrives, not at its latest repetition.
+        if (path_time == 0 || m.path_id != out.path_id) path_time = ev->timestamp;
         out.path = to_path(m);
         out.path_id = m.path_id;
-        path_time = ev->timestamp;
       }
     } else if (ev->channel == opt.truth_channel) {
       orchard::robot_pose_t m{};

@@ -73,12 +73,6 @@ struct MissionLink::Impl {
 MissionLink::MissionLink(const std::string& lcm_url) : impl_(std::make_unique<Impl>(lcm_url)) {}
 MissionLink::~MissionLink() = default;
 
-bool MissionLink::wait_planner_ready(std::chrono::seconds timeout) {
-  return impl_->spin_until(Clock::now() + timeout, [&] {
-    return impl_->planner_status && impl_->planner_status->have_map;
-  });
-}
-
 bool MissionLink::wait_controller_ready(std::chrono::seconds timeout) {
   return impl_->spin_until(Clock::now() + timeout,
                            [&] { return impl_->controller_status.has_value(); });

@@ -59,8 +59,6 @@ class MissionLink {
   explicit MissionLink(const std::string& lcm_url);
   ~MissionLink();
 
-  /// Waits until the planner reports that it has a map (PLANNER_STATUS.have_map).
-  bool wait_planner_ready(std::chrono::seconds timeout);
   /// Waits until the controller publishes CONTROLLER_STATUS.
   bool wait_controller_ready(std::chrono::seconds timeout);
   /// Sends PLAN_REQUEST (re-sent every second until answered) and waits for the status and

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   cli.add_option("--max-scans", opt.max_scans, "limit the mapping drive to this many sweeps (0: all)");
   cli.add_option("--drive-timeout", opt.drive_timeout_s, "give up driving after this long [s]");
   cli.add_option("--seed", opt.seed, "simulator seed");
+  cli.add_flag("--reuse", opt.reuse, "reuse the world and map already in OUT/work (skip steps 1-2)");
   CLI11_PARSE(cli, argc, argv);
 
   if (opt.source_dir.empty()) {

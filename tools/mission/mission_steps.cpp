@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -128,26 +129,88 @@ std::string wait_for_file_text(const std::string& path, double timeout_s,
   throw std::runtime_error("timed out waiting for " + path);
 }
 
-// The start pose: in the headland before the first lane, facing along the rows.
-StartPose start_pose_from_field(const std::string& field_yaml) {
+struct LaneChoice {
+  StartPose start;
+  int first_lane = 1;
+  int last_lane = 1;
+};
+
+// Reads the mapping drive's route (route.csv: s_m,x_m,y_m,yaw_rad,...) as points.
+std::vector<Eigen::Vector3d> read_route(const std::string& csv) {
+  std::ifstream in(csv);
+  if (!in) throw std::runtime_error(csv + ": cannot open the mapping route");
+  std::vector<Eigen::Vector3d> pts;
+  std::string line;
+  std::getline(in, line);  // header
+  for (int n = 2; std::getline(in, line); ++n) {
+    std::istringstream is(line);
+    std::string f[4];
+    for (auto& v : f) std::getline(is, v, ',');
+    try {
+      pts.emplace_back(std::stod(f[1]), std::stod(f[2]), std::stod(f[3]));
+    } catch (const std::exception&) {
+      throw std::runtime_error(csv + ":" + std::to_string(n) + ": malformed route sample");
+    }
+  }
+  if (pts.empty()) throw std::runtime_error(csv + ": the mapping route is empty");
+  return pts;
+}
+
+// The lanes to cover: those the mapping drive passed through (the mapped part of the field),
+// numbered the planner's way (sorted along the first row's left normal; lane 0 and lane N are
+// the outer lanes). The robot starts where the mapping drive started.
+LaneChoice choose_lanes(const std::string& field_yaml, const std::string& route_csv, int wanted,
+                        bool whole_field) {
   const auto cfg = common::ConfigReader::from_file(field_yaml);
   const auto rows = cfg.children("rows");
   if (rows.size() < 2) throw std::runtime_error(field_yaml + ": fewer than two rows");
-  double spacing = 3.0, headland = 6.0;
+  double spacing = 3.0;
   cfg.read("row_spacing_m", spacing);
-  cfg.read("headland_m", headland);
-  const auto first = rows.front().children("points");
-  if (first.size() < 2) throw std::runtime_error(field_yaml + ": row 0 has fewer than 2 points");
-  const Eigen::Vector2d a(first.front().require<double>("x"), first.front().require<double>("y"));
-  const Eigen::Vector2d b(first.back().require<double>("x"), first.back().require<double>("y"));
-  const Eigen::Vector2d dir = (b - a).normalized();
+  auto point = [&](const common::ConfigReader& r, bool last) {
+    const auto pts = r.children("points");
+    if (pts.size() < 2) throw std::runtime_error(field_yaml + ": a row has fewer than 2 points");
+    const auto& p = last ? pts.back() : pts.front();
+    return Eigen::Vector2d(p.require<double>("x"), p.require<double>("y"));
+  };
+  const Eigen::Vector2d dir = (point(rows[0], true) - point(rows[0], false)).normalized();
   const Eigen::Vector2d left(-dir.y(), dir.x());
-  // Lanes lie between rows; the first inner lane is half a spacing towards row 1.
-  const auto second = rows[1].children("points");
-  const Eigen::Vector2d a1(second.front().require<double>("x"), second.front().require<double>("y"));
-  const double side = (a1 - a).dot(left) >= 0.0 ? 1.0 : -1.0;
-  const Eigen::Vector2d p = a + side * 0.5 * spacing * left - 0.5 * headland * dir;
-  return {p.x(), p.y(), std::atan2(dir.y(), dir.x())};
+  std::vector<double> u;
+  for (const auto& r : rows) u.push_back(point(r, false).dot(left));
+  std::sort(u.begin(), u.end());
+  std::vector<double> lane_u{u.front() - 0.5 * spacing};
+  for (std::size_t i = 0; i + 1 < u.size(); ++i) lane_u.push_back(0.5 * (u[i] + u[i + 1]));
+  lane_u.push_back(u.back() + 0.5 * spacing);
+
+  const auto route = read_route(route_csv);
+  double umin = 1e18, umax = -1e18;
+  for (const auto& p : route) {
+    const double pu = p.head<2>().dot(left);
+    umin = std::min(umin, pu);
+    umax = std::max(umax, pu);
+  }
+  LaneChoice c;
+  c.start = {route.front().x(), route.front().y(), route.front().z()};
+  if (whole_field) {
+    c.first_lane = c.last_lane = -1;
+    return c;
+  }
+  // Start from the lane nearest the start and extend towards the rest of the seen lanes.
+  const double u0 = route.front().head<2>().dot(left);
+  int start_lane = 0;
+  for (int k = 0; k < static_cast<int>(lane_u.size()); ++k) {
+    if (std::abs(lane_u[k] - u0) < std::abs(lane_u[start_lane] - u0)) start_lane = k;
+  }
+  const bool seen_below = start_lane > 0 && lane_u[start_lane - 1] >= umin - 0.25 * spacing;
+  const int step = seen_below ? -1 : 1;
+  int first = start_lane, last = start_lane;
+  for (int k = start_lane + step, n = 1; n < wanted && k >= 0 &&
+                                         k < static_cast<int>(lane_u.size()); k += step, ++n) {
+    if (lane_u[k] < umin - 0.25 * spacing || lane_u[k] > umax + 0.25 * spacing) break;
+    (step < 0 ? first : last) = k;
+  }
+  c.first_lane = first;
+  c.last_lane = last;
+  return c;
 }
 
 }  // namespace
@@ -164,8 +227,13 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   MissionFacts facts;
   facts.lcm_url = ctx.lcm_url;
 
-  banner(1, "vineyard world and a mapping drive (simulated OS1-64 + RTK)");
   const std::string world = ctx.work + "/world";
+  const std::string map = ctx.work + "/map";
+  const bool reuse = opt.reuse && fs::exists(world + "/summary.json") && fs::exists(map + "/grid.yaml");
+  if (reuse) {
+    std::cout << "\n[1-2/" << kSteps << "] reusing the world in " << world << " and the map in " << map << std::endl;
+  } else {
+  banner(1, "vineyard world and a mapping drive (simulated OS1-64 + RTK)");
   std::vector<std::string> vy{ctx.exe("tools/vineyard/orchard-vineyard"), "-o", world, "--force",
                               "--no-kitti", "--config", ctx.config("vineyard.yaml")};
   if (opt.small_world) vy.push_back("--small");
@@ -173,15 +241,17 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   ctx.run_batch("orchard-vineyard", vy, 900);
 
   banner(2, "orchard-mapper: SLAM on the drive, 3D map and 2D grid");
-  const std::string map = ctx.work + "/map";
   ctx.run_batch("orchard-mapper",
                 {ctx.exe("mapping/app/orchard-mapper"), "--config", ctx.config("mapper.yaml"),
                  "map", "--lcm-log", world + "/drive.lcmlog", "--out", map, "--truth-grid",
                  world + "/grid/truth_grid.yaml", "--quiet"},
                 900);
+  }
 
   banner(3, "starting orchard-sim, orchard-controller, orchard-planner and lcm-logger");
-  const StartPose start = start_pose_from_field(world + "/field.yaml");
+  const LaneChoice lanes =
+      choose_lanes(world + "/field.yaml", world + "/route.csv", opt.lanes, opt.whole_field);
+  const StartPose start = lanes.start;
   facts.start = start;
   const std::string can = "unix:" + ctx.work + "/can.sock";
   const std::string pty_file = ctx.work + "/gnss_pty";
@@ -207,10 +277,7 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
                           world + "/field.yaml", "--lcm-url", ctx.lcm_url});
   MissionLink link(ctx.lcm_url);
   if (!link.wait_controller_ready(std::chrono::seconds(20))) ctx.check_alive(controller);
-  if (!link.wait_planner_ready(std::chrono::seconds(30))) {
-    ctx.check_alive(planner);
-    throw std::runtime_error("orchard-planner did not report a map within 30 s");
-  }
+  ctx.check_alive(planner);  // it answers PLAN_REQUEST once its map is loaded
   ctx.check_alive(sim);
 
   banner(4, "planning the coverage route on the mapped grid");
@@ -218,8 +285,10 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   req.start_x_m = start.x_m;
   req.start_y_m = start.y_m;
   req.start_yaw_rad = start.yaw_rad;
-  req.first_lane = 0;
-  req.last_lane = opt.whole_field ? -1 : opt.lanes - 1;
+  req.first_lane = lanes.first_lane;
+  req.last_lane = lanes.last_lane;
+  std::cout << "    lanes " << lanes.first_lane << ".." << lanes.last_lane
+            << " (the part of the field the mapping drive saw)" << std::endl;
   req.speed_mps = opt.speed_mps;
   facts.plan = link.request_plan(req, std::chrono::seconds(60));
   if (!facts.plan.success) throw std::runtime_error("planning failed: " + facts.plan.message);

@@ -18,6 +18,7 @@ struct MissionOptions {
   int max_scans = 0;              ///< limit the mapping drive (0 = whole drive)
   double drive_timeout_s = 900.0; ///< give up driving after this long [s]
   int seed = 1;                   ///< simulator seed
+  bool reuse = false;             ///< keep an existing world and map in OUT/work
 };
 
 /// Runs the mission; returns the process exit code (0 = mission completed and report written).

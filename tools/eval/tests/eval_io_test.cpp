@@ -102,6 +102,7 @@ TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
       t.v_mps = 1.0;
       t.source = orchard::robot_pose_t::SOURCE_SIM_TRUTH;
       write_event(log, 20 + i, "SIM_TRUTH", t);
+      if (i == 10) write_event(log, 30, "PATH", m);  // the planner's periodic re-publication
     }
   }
   const RunLog run = read_run_log(f);
