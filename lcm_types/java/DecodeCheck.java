@@ -105,6 +105,7 @@ public class DecodeCheck {
       } catch (java.io.EOFException e) {
         break;
       }
+      if (ev.channel.equals("LCM_SELF_TEST")) continue;  // lcm's own loopback probe
       try {
         Object o = decode(ev.data);
         types.put(ev.channel, o.getClass().getSimpleName());

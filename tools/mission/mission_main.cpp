@@ -26,9 +26,12 @@ int main(int argc, char** argv) {
   cli.add_option("--source", opt.source_dir, "source tree (for config/)")
       ->check(CLI::ExistingDirectory);
   cli.add_option("--out", opt.out_dir, "report folder (default: report)");
-  cli.add_flag("--small", opt.small_world, "a small world (8 rows, 30 m) for quick runs");
+  bool paper_plot = false;
+  cli.add_flag("--paper-plot", paper_plot,
+               "the paper's full 132 m x 144 m plot (default: an 8-row, 30 m world so the "
+               "mission fits in 5 minutes; the full plot takes far longer, driving in real time)");
   cli.add_flag("--whole-field", opt.whole_field, "cover every lane instead of --lanes");
-  cli.add_option("--lanes", opt.lanes, "lanes to cover from the first one")->check(CLI::Range(1, 200));
+  cli.add_option("--lanes", opt.lanes, "lanes to cover, starting at the mapping drive's start")->check(CLI::Range(1, 200));
   cli.add_option("--rate", opt.rate_hz, "controller rate [Hz]")->check(CLI::Range(10.0, 500.0));
   cli.add_option("--speed", opt.speed_mps, "cruise speed [m/s]")->check(CLI::Range(0.1, 1.5));
   cli.add_option("--max-scans", opt.max_scans, "limit the mapping drive to this many sweeps (0: all)");
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
   cli.add_flag("--reuse", opt.reuse, "reuse the world and map already in OUT/work (skip steps 1-2)");
   CLI11_PARSE(cli, argc, argv);
 
+  opt.small_world = !paper_plot;
   if (opt.source_dir.empty()) {
     opt.source_dir = std::filesystem::absolute(std::filesystem::path(argv[0])).parent_path()
                          .parent_path().parent_path().string();

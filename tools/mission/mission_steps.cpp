@@ -244,7 +244,7 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   ctx.run_batch("orchard-mapper",
                 {ctx.exe("mapping/app/orchard-mapper"), "--config", ctx.config("mapper.yaml"),
                  "map", "--lcm-log", world + "/drive.lcmlog", "--out", map, "--truth-grid",
-                 world + "/grid/truth_grid.yaml", "--quiet"},
+                 world + "/grid/truth_grid.yaml"},
                 900);
   }
 

@@ -10,9 +10,9 @@ struct MissionOptions {
   std::string build_dir;          ///< build tree with the executables
   std::string source_dir;         ///< source tree (config/)
   std::string out_dir = "report"; ///< report folder; work files go to OUT/work
-  bool small_world = false;       ///< the vineyard tool's --small world
+  bool small_world = true;        ///< the vineyard tool's --small world (8 rows, 30 m)
   bool whole_field = false;       ///< cover every lane
-  int lanes = 4;                  ///< lanes to cover otherwise
+  int lanes = 3;                  ///< lanes to cover otherwise
   double rate_hz = 50.0;          ///< controller rate [Hz]
   double speed_mps = 1.0;         ///< cruise speed [m/s]
   int max_scans = 0;              ///< limit the mapping drive (0 = whole drive)

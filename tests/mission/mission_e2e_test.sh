@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+#   mission_e2e_test.sh ORCHARD_MISSION SOURCE_DIR BUILD_DIR JAVA_CLASSPATH
+set -uo pipefail
+mission=$1 src=$2 build=$3 classpath=${4:-}
+out=$(mktemp -d /tmp/orchard_mission_e2e.XXXXXX)
+cleanup() {
+  pkill -TERM -f "$out" 2>/dev/null
+  sleep 0.5
+  pkill -KILL -f "$out" 2>/dev/null
+  rm -rf "$out"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$mission" --source "$src" --build "$build" --max-scans 250 --lanes 1 --out "$out" \
+  > "$out/mission.out" 2>&1
+rc=$?
+tail -n 60 "$out/mission.out"
+[ $rc -eq 0 ] || fail "orchard-mission exited $rc"
+[ -s "$out/report.md" ] || fail "no report.md"
+grep -q "Drive: FINISHED" "$out/report.md" || fail "the drive did not finish"
+[ -s "$out/map.png" ] || fail "no map picture"
+[ -s "$out/tracking_lateral.png" ] || fail "no tracking plot"
+
+# Tracking within bounds: overall max lateral deviation of the true position (orchard-eval).
+overall_max=$(grep -E "^ *overall " "$out/report.md" | head -1 | awk '{print $3}')
+[ -n "$overall_max" ] || fail "no overall line in the report"
+awk -v m="$overall_max" 'BEGIN { exit !(m < 0.25) }' || fail "overall max lateral deviation $overall_max m >= 0.25 m"
+echo "overall max lateral deviation: $overall_max m"
+
+# Every process of the mission ended (they were all started with paths under $out).
+sleep 0.5
+if pgrep -f "$out" > /dev/null; then
+  pgrep -af "$out"
+  fail "processes of the mission are still running"
+fi
+
+# lcm-spy's jar decodes every channel of both recorded logs.
+if [ -n "$classpath" ] && command -v java > /dev/null; then
+  java -cp "$classpath" orchard_tools.DecodeCheck log "$out/work/mission.lcmlog" \
+    GNSS_FIX ROBOT_POSE DRIVE_CMD TRACKING CONTROLLER_STATUS CHASSIS_STATE PATH \
+    CONTROL_REQUEST PLAN_REQUEST PLANNER_STATUS SIM_TRUTH || fail "jar failed on the mission log"
+  java -cp "$classpath" orchard_tools.DecodeCheck log "$out/work/world/drive.lcmlog" \
+    LIDAR_POINTS GNSS_FIX SIM_TRUTH || fail "jar failed on the mapping drive log"
+fi
+echo "mission end to end: ok"
