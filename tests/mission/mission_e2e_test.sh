@@ -12,7 +12,10 @@ cleanup() {
 trap cleanup EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
+# Relaxed GNSS timeouts: the simulated receiver shares 2 cores with the whole mission here; the
+# strict defaults are tested deterministically in the controller and closed-loop tests.
 "$mission" --source "$src" --build "$build" --max-scans 250 --lanes 1 --out "$out" \
+  --controller-set safety.gnss_timeout_s=1.0 --controller-set safety.heading_timeout_s=1.0 \
   > "$out/mission.out" 2>&1
 rc=$?
 tail -n 60 "$out/mission.out"

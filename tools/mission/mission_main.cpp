@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
   cli.add_option("--max-scans", opt.max_scans, "limit the mapping drive to this many sweeps (0: all)");
   cli.add_option("--drive-timeout", opt.drive_timeout_s, "give up driving after this long [s]");
   cli.add_option("--seed", opt.seed, "simulator seed");
+  cli.add_option("--controller-set", opt.controller_set,
+                 "extra controller overrides key=value (repeatable), e.g. "
+                 "safety.gnss_timeout_s=1.0 on a heavily loaded machine");
   cli.add_flag("--reuse", opt.reuse, "reuse the world and map already in OUT/work (skip steps 1-2)");
   CLI11_PARSE(cli, argc, argv);
 

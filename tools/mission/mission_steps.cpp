@@ -266,11 +266,14 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
                       "--start-yaw-deg", std::to_string(common::rad_to_deg(start.yaw_rad)),
                       "--seed", std::to_string(opt.seed)});
   const std::string pty = wait_for_file_text(pty_file, 20, stop);
-  const pid_t controller = ctx.start_service(
-      "orchard-controller",
-      {ctx.exe("firmware_host/app/orchard-controller"), "--config", ctx.config("controller.yaml"),
-       "--lcm-url", ctx.lcm_url, "--gnss-device", pty, "--can", can, "--rate",
-       std::to_string(opt.rate_hz)});
+  std::vector<std::string> controller_argv{
+      ctx.exe("firmware_host/app/orchard-controller"), "--config", ctx.config("controller.yaml"),
+      "--lcm-url", ctx.lcm_url, "--gnss-device", pty, "--can", can, "--rate",
+      std::to_string(opt.rate_hz)};
+  for (const std::string& kv : opt.controller_set) {
+    controller_argv.insert(controller_argv.end(), {"--set", kv});
+  }
+  const pid_t controller = ctx.start_service("orchard-controller", controller_argv);
   const pid_t planner = ctx.start_service(
       "orchard-planner", {ctx.exe("planner/app/orchard-planner"), "--config",
                           ctx.config("planner.yaml"), "serve", "--map", map + "/grid.yaml", "--field",

@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace orchard::mission {
 
@@ -18,6 +19,7 @@ struct MissionOptions {
   int max_scans = 0;              ///< limit the mapping drive (0 = whole drive)
   double drive_timeout_s = 900.0; ///< give up driving after this long [s]
   int seed = 1;                   ///< simulator seed
+  std::vector<std::string> controller_set;  ///< extra `--set key=value` for the controller
   bool reuse = false;             ///< keep an existing world and map in OUT/work
 };
 
