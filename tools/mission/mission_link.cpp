@@ -1,5 +1,6 @@
 #include "tools/mission/mission_link.hpp"
 
+#include <algorithm>
 #include <lcm/lcm-cpp.hpp>
 #include <orchard/control_request_t.hpp>
 #include <orchard/controller_status_t.hpp>
@@ -144,7 +145,8 @@ DriveOutcome MissionLink::drive(int64_t path_id, std::chrono::seconds timeout,
     }
     impl_->lcm.handleTimeout(100);
     if (impl_->tracking) {
-      out.last.s_m = impl_->tracking->s_m;
+      // Progress is the furthest arc length reached (TRACKING resets s once FINISHED).
+      out.last.s_m = std::max(out.last.s_m, impl_->tracking->s_m);
       out.last.lateral_error_m = impl_->tracking->lateral_error_m;
     }
     out.last.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();

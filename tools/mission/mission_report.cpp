@@ -78,9 +78,11 @@ void render_map(const std::string& grid_yaml, const MissionFacts& f, const std::
       img.fill_rect(cx * scale, r0, cx * scale + scale - 1, r0 + scale - 1, c);
     }
   }
-  draw_polyline(img, g, scale, f.planned_m, {40, 90, 230}, std::max(1, scale));
+  draw_polyline(img, g, scale, f.planned_m, {40, 90, 230}, std::max(3, 3 * scale));
   draw_polyline(img, g, scale, f.driven_m, {230, 40, 40}, 1);
-  img.draw_text(6, 6, "mapped grid; blue: planned path; red: driven (truth)", {0, 0, 0}, 2);
+  const std::string title = "mapped grid; blue: planned path; red: driven (truth)";
+  const int text_scale = img.width() >= static_cast<int>(title.size()) * 12 + 12 ? 2 : 1;
+  img.draw_text(6, 6, title, {0, 0, 0}, text_scale);
   common::write_png(png, img);
 }
 
