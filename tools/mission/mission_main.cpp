@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
+#include <signal.h>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -49,8 +50,11 @@ int main(int argc, char** argv) {
                          .parent_path().parent_path().string();
   }
   if (opt.build_dir.empty()) opt.build_dir = opt.source_dir + "/build";
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
   std::signal(SIGPIPE, SIG_IGN);
   try {
     return orchard::mission::run_mission(opt, [] { return g_stop.load(); });
