@@ -1,5 +1,8 @@
 #include "common/config.hpp"
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -35,10 +38,22 @@ void collect_keys(const YAML::Node& n, const std::string& prefix,
 }  // namespace
 
 ConfigReader ConfigReader::from_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open config file");
+  // An ifstream opens a directory without complaint and then reads nothing, which used to turn
+  // `-c /etc/orchard/` into "all defaults": refuse anything that is not a readable file.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) {
+    throw ConfigError(path + ": cannot open config file: " +
+                      (ec ? ec.message() : std::string("no such file")));
+  }
+  if (std::filesystem::is_directory(status)) {
+    throw ConfigError(path + ": cannot read config file: it is a directory");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open config file: " + std::strerror(errno));
   std::stringstream ss;
   ss << in.rdbuf();
+  if (in.bad()) throw ConfigError(path + ": read error");
   return from_string(ss.str(), path);
 }
 
@@ -126,6 +141,14 @@ std::vector<std::string> ConfigReader::unused_keys() const {
     if (!used) out.push_back(state_->source + ":" + line_of(node) + ": " + key);
   }
   return out;
+}
+
+void ConfigReader::reject_unknown_keys() const {
+  const std::vector<std::string> unused = unused_keys();
+  if (unused.empty()) return;
+  std::string text;
+  for (const std::string& k : unused) text += (text.empty() ? "" : "; ") + k;
+  throw ConfigError(text + ": unknown key" + (unused.size() > 1 ? "s" : "") + " (misspelt?)");
 }
 
 void ConfigReader::fail(const std::string& key, const std::string& what) const {

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <set>
@@ -34,7 +35,8 @@ constexpr const char* expected_name() {
 
 class ConfigReader {
  public:
-  /// Loads a YAML file; throws ConfigError naming the file (and line for syntax errors).
+  /// Loads a YAML file; throws ConfigError naming the file (and line for syntax errors), and
+  /// when the path is missing, a directory or unreadable.
   static ConfigReader from_file(const std::string& path);
   /// Parses YAML text; `source_name` stands in for the file name in errors.
   static ConfigReader from_string(const std::string& text, const std::string& source_name);
@@ -85,6 +87,9 @@ class ConfigReader {
 
   /// Keys present in the document that no read has asked for ("file:line: key").
   std::vector<std::string> unused_keys() const;
+  /// Throws ConfigError listing every unused key ("file:line: key: unknown key (misspelt?)"):
+  /// call once after all reads, so a misspelt safety key cannot silently fall back to a default.
+  void reject_unknown_keys() const;
 
   /// Throws ConfigError "<file>:<line>: key '<key>': <what>".
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
@@ -114,7 +119,13 @@ class ConfigReader {
           fail_type(key, n, detail::expected_name<T>());
         }
       }
-      return n.as<T>();
+      const T value = n.as<T>();
+      if constexpr (std::is_floating_point_v<T>) {
+        // NaN passes every `value < min || value > max` range check: refuse it (and +-inf,
+        // spelt .nan/.inf/-.inf in YAML) for every key, before any range check can be fooled.
+        if (!std::isfinite(value)) fail_type(key, n, "a finite number");
+      }
+      return value;
     } catch (const YAML::Exception&) {
       fail_type(key, n, detail::expected_name<T>());
     }

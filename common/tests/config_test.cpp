@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 
@@ -73,7 +76,7 @@ TEST(Config, MissingRequiredAndOutOfRange) {
 
 TEST(Config, SyntaxErrorsAndUnreadableFiles) {
   EXPECT_EQ(error_of([] { ConfigReader::from_file("/nonexistent/controller.yaml"); }),
-            "/nonexistent/controller.yaml: cannot open config file");
+            "/nonexistent/controller.yaml: cannot open config file: No such file or directory");
   const std::string msg =
       error_of([] { ConfigReader::from_string("a: 1\nb: [1, 2\nc: 3\n", "bad.yaml"); });
   EXPECT_EQ(msg.rfind("bad.yaml:", 0), 0u) << msg;
@@ -96,6 +99,73 @@ TEST(Config, ReportsKeysNobodyRead) {
   ASSERT_EQ(unused.size(), 2u);
   EXPECT_EQ(unused[0], "controller.yaml:4: pure_pursuit.gain_kv");
   EXPECT_EQ(unused[1], "controller.yaml:9: typo_key");
+}
+
+// NaN passes `v < min || v > max`; +-inf passes "v > 0". Every YAML spelling is refused for
+// every way of reading a number, before a range check can be fooled.
+TEST(Config, NonFiniteNumbersAreRefusedForEveryKeyWithFileLineAndKey) {
+  for (const char* spelling : {".nan", ".NaN", ".NAN", ".inf", ".Inf", "+.inf", "-.inf", "-.INF"}) {
+    const std::string yaml = std::string("loop:\n  rate_hz: 50\n  timeout_s: ") + spelling +
+                             "\nlist: [1, " + spelling + "]\nrows:\n  - {w: " + spelling + "}\n";
+    const auto cfg = ConfigReader::from_string(yaml, "c.yaml");
+    double v = 1.0;
+    float f = 1.0f;
+    const std::string expected =
+        std::string("c.yaml:3: key 'loop.timeout_s': expected a finite number, got '") + spelling + "'";
+    EXPECT_EQ(error_of([&] { cfg.read("loop.timeout_s", v); }), expected);
+    EXPECT_EQ(error_of([&] { cfg.read("loop.timeout_s", v, 0.0, 10.0); }), expected);
+    EXPECT_EQ(error_of([&] { cfg.read("loop.timeout_s", f); }), expected);
+    EXPECT_EQ(error_of([&] { cfg.require<double>("loop.timeout_s"); }), expected);
+    EXPECT_EQ(error_of([&] { cfg.section("loop").read("timeout_s", v); }), expected);
+    std::vector<double> list;
+    EXPECT_EQ(error_of([&] { cfg.read_list("list", list); }),
+              std::string("c.yaml:4: key 'list[1]': expected a finite number, got '") + spelling + "'");
+    EXPECT_EQ(error_of([&] { cfg.children("rows")[0].require<double>("w"); }),
+              std::string("c.yaml:6: key 'rows[0].w': expected a finite number, got '") + spelling + "'");
+    EXPECT_DOUBLE_EQ(v, 1.0);  // the default is untouched
+    std::string text;
+    cfg.read("loop.timeout_s", text);  // a string key may say "nan": it is not a number
+    EXPECT_EQ(text, spelling);
+  }
+  double huge = 0.0;
+  const auto overflow = ConfigReader::from_string("x: 1e999\n", "o.yaml");
+  EXPECT_EQ(error_of([&] { overflow.read("x", huge); }), "o.yaml:1: key 'x': expected a number, got '1e999'");
+}
+
+TEST(Config, ADirectoryOrUnreadablePathIsAnError) {
+  const std::string dir = testing::TempDir() + "/orchard_config_dir_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(error_of([&] { ConfigReader::from_file(dir); }),
+            dir + ": cannot read config file: it is a directory");
+  const std::string file = dir + "/plain.yaml";
+  std::ofstream(file) << "a: 1\n";
+  EXPECT_EQ(error_of([&] { ConfigReader::from_file(file + "/below_a_file.yaml"); }),
+            file + "/below_a_file.yaml: cannot open config file: Not a directory");
+  if (::geteuid() != 0) {  // root reads a mode-000 file anyway
+    std::filesystem::permissions(file, std::filesystem::perms::none);
+    EXPECT_EQ(error_of([&] { ConfigReader::from_file(file); }),
+              file + ": cannot open config file: Permission denied");
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Config, RejectUnknownKeysListsEveryOneWithFileAndLine) {
+  const auto cfg = ConfigReader::from_string(kYaml, "controller.yaml");
+  int rate = 0;
+  cfg.read("rate_hz", rate);
+  EXPECT_NE(error_of([&] { cfg.reject_unknown_keys(); }).find("typo_key"), std::string::npos);
+  double d = 0;
+  bool b = false;
+  cfg.read("pure_pursuit.lookahead_base_m", d);
+  cfg.read("pure_pursuit.enabled", b);
+  cfg.children("rows");
+  EXPECT_EQ(error_of([&] { cfg.reject_unknown_keys(); }),
+            "controller.yaml:4: pure_pursuit.gain_kv; controller.yaml:9: typo_key: unknown keys "
+            "(misspelt?)");
+  std::string kv;
+  cfg.read("pure_pursuit.gain_kv", kv);
+  cfg.read("typo_key", rate);
+  EXPECT_EQ(error_of([&] { cfg.reject_unknown_keys(); }), "");
 }
 
 TEST(Config, ReadsFromFile) {

@@ -17,3 +17,19 @@ install(TARGETS orchard-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 orchard_add_gtest(firmware_app_test
   SOURCES tests/controller_config_test.cpp tests/lcm_convert_test.cpp
   LIBS orchard::firmware_app)
+
+# --check-config is what an operator runs before starting the unit: it must fail on a NaN that
+# every range check would let through, and on a directory given as the config file.
+add_test(NAME controller_check_config_refuses_nan
+         COMMAND orchard-controller --check-config -c ${PROJECT_SOURCE_DIR}/config/controller.yaml
+                 --set safety.gnss_timeout_s=.nan)
+set_tests_properties(controller_check_config_refuses_nan PROPERTIES WILL_FAIL TRUE)
+add_test(NAME controller_check_config_refuses_nan_message
+         COMMAND orchard-controller --check-config -c ${PROJECT_SOURCE_DIR}/config/controller.yaml
+                 --set safety.gnss_timeout_s=.nan)
+set_tests_properties(controller_check_config_refuses_nan_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "key 'safety.gnss_timeout_s': expected a finite number")
+add_test(NAME controller_check_config_refuses_directory
+         COMMAND orchard-controller --check-config -c ${PROJECT_SOURCE_DIR}/config)
+set_tests_properties(controller_check_config_refuses_directory PROPERTIES
+  PASS_REGULAR_EXPRESSION "it is a directory")

@@ -144,7 +144,7 @@ GeneratorConfig load_generator_config(const std::string& path,
   read_lidar(r, dir.string(), c);
   read_drive(r, c.drive);
   read_rest(r, c);
-  c.unused_keys = r.unused_keys();
+  r.reject_unknown_keys();
   return c;
 }
 

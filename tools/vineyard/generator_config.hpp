@@ -32,7 +32,6 @@ struct GeneratorConfig {
   GnssConfig gnss;
   TruthGridConfig grid;
   OutputConfig output;
-  std::vector<std::string> unused_keys;  ///< "file:line: key" of keys nobody read
 };
 
 /// Reads a config file; relative metadata paths resolve against the file's folder, an empty

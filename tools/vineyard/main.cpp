@@ -33,7 +33,6 @@ GeneratorConfig make_config(const Args& a) {
   GeneratorConfig c = a.config.empty()
                           ? default_generator_config(ORCHARD_DEFAULT_OUSTER_METADATA)
                           : load_generator_config(a.config, ORCHARD_DEFAULT_OUSTER_METADATA);
-  for (const std::string& k : c.unused_keys) spdlog::warn("unknown config key (ignored): {}", k);
   if (a.small) apply_small_world(c);
   if (!a.route.empty()) c.drive.route = route_kind_from_string(a.route);
   if (!a.meta.empty()) c.lidar_metadata_path = a.meta;

@@ -68,5 +68,38 @@ TEST(ControllerConfig, FileErrorNamesLine) {
   }
 }
 
+// The probe: NaN in these keys passed every range check and --check-config said OK; with
+// NaN GNSS timeouts the robot drove 8 s without GNSS. Every key, every non-finite spelling, from
+// the file and from --set, is refused with its name.
+TEST(ControllerConfig, NonFiniteSafetyKeysAreRefused) {
+  for (const char* key : {"safety.gnss_timeout_s", "safety.heading_timeout_s",
+                          "safety.max_lateral_error_m", "loop.rate_hz"}) {
+    for (const char* value : {".nan", ".inf", "-.inf"}) {
+      try {
+        load_config(kDefaultConfig, {std::string(key) + "=" + value});
+        FAIL() << key << "=" << value << " accepted";
+      } catch (const common::ConfigError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(std::string("key '") + key + "': expected a finite number"),
+                  std::string::npos) << what;
+      }
+    }
+  }
+  const auto reader = common::ConfigReader::from_string(
+      "loop:\n  rate_hz: 50\nsafety:\n  gnss_timeout_s: .nan\n", "nan.yaml");
+  AppConfig c;
+  try {
+    read_config(reader, c);
+    FAIL() << "expected ConfigError";
+  } catch (const common::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "nan.yaml:4: key 'safety.gnss_timeout_s': expected a finite number, got '.nan'");
+  }
+}
+
+TEST(ControllerConfig, ADirectoryIsNotAConfig) {
+  EXPECT_THROW(load_config(std::string(ORCHARD_SOURCE_DIR) + "/config", {}), common::ConfigError);
+}
+
 }  // namespace
 }  // namespace orchard::firmware

@@ -140,7 +140,6 @@ namespace {
 TEST(GeneratorConfig, DefaultFileIsThePapersPlotAndFullyRead) {
   const GeneratorConfig c = load_generator_config(
       std::string(ORCHARD_SOURCE_DIR) + "/config/vineyard.yaml", "/default/meta.json");
-  EXPECT_TRUE(c.unused_keys.empty()) << c.unused_keys.front();
   EXPECT_DOUBLE_EQ(c.world.field.width_m, 132.0);
   EXPECT_DOUBLE_EQ(c.world.field.length_m, 144.0);
   EXPECT_DOUBLE_EQ(c.world.field.row_spacing_m, 3.0);
@@ -169,6 +168,18 @@ TEST(GeneratorConfig, BadValuesNameFileLineAndKey) {
     out << "drive:\n  route: zigzag\n";
   }
   EXPECT_THROW(load_generator_config(path, ""), common::ConfigError);
+  {
+    std::ofstream out(path);
+    out << "world:\n  field:\n    row_spacing_mm: 3\n";  // misspelt: used to be a warning
+  }
+  try {
+    load_generator_config(path, "");
+    FAIL() << "unknown key accepted";
+  } catch (const common::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("vineyard_bad.yaml:3: world.field.row_spacing_mm: unknown key"),
+              std::string::npos) << what;
+  }
 }
 
 }  // namespace
