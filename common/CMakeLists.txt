@@ -1,6 +1,6 @@
 # orchard::common: geometry, Path, geodesy, config, clocks, logging, PNG raster.
 add_library(orchard_common
-  config.cpp geodesy.cpp grid_map.cpp image.cpp logging.cpp map_server_io.cpp ouster_metadata.cpp path.cpp plot.cpp)
+  atomic_file.cpp config.cpp geodesy.cpp grid_map.cpp image.cpp logging.cpp map_server_io.cpp ouster_metadata.cpp path.cpp plot.cpp)
 add_library(orchard::common ALIAS orchard_common)
 orchard_target_options(orchard_common)
 target_include_directories(orchard_common PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>")

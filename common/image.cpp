@@ -1,5 +1,7 @@
 #include "common/image.hpp"
 
+#include "common/atomic_file.hpp"
+
 #include <png.h>
 
 #include <algorithm>
@@ -127,8 +129,9 @@ void RgbImage::draw_text(int col, int row, const std::string& text, Rgb c, int s
   }
 }
 
-void write_png(const std::string& path, const RgbImage& image) {
-  const std::string tmp = path + ".tmp";
+namespace {
+
+void encode_png(const std::string& tmp, const std::string& path, const RgbImage& image) {
   std::unique_ptr<FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));
   if (!f) throw std::runtime_error(path + ": cannot open for writing");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -136,7 +139,6 @@ void write_png(const std::string& path, const RgbImage& image) {
   if (!png || !info || setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
     f.reset();
-    std::remove(tmp.c_str());
     throw std::runtime_error(path + ": PNG encoding failed");
   }
   png_init_io(png, f.get());
@@ -148,10 +150,13 @@ void write_png(const std::string& path, const RgbImage& image) {
   }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(f.release()) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot write PNG");
-  }
+  if (std::fclose(f.release()) != 0) throw std::runtime_error(path + ": cannot write PNG");
+}
+
+}  // namespace
+
+void write_png(const std::string& path, const RgbImage& image) {
+  write_file_atomically_via(path, [&](const std::string& tmp) { encode_png(tmp, path, image); });
 }
 
 RgbImage read_png(const std::string& path) {

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <vector>
 
+#include "common/atomic_file.hpp"
 #include "common/config.hpp"
 #include "common/image.hpp"
 
@@ -100,14 +101,18 @@ GreyImage read_pgm(const std::string& path) {
   if (img.width <= 0 || img.height <= 0) sc.fail("width and height must be positive");
   if (img.maxval <= 0) sc.fail("maxval must be positive");
   const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+  // The header is outside input: check that the file can hold the pixels it claims before
+  // allocating them (a 30000x30000 header on a few bytes would otherwise take 3.6 GB).
+  if (magic == "P5") sc.end_binary_header();
+  const std::size_t bpp = img.maxval > 255 ? 2 : 1;
+  const std::size_t min_bytes = magic == "P5" ? n * bpp : 2 * n - 1;  // P2: digit + separator
+  if (sc.remaining() < min_bytes) {
+    sc.fail("truncated pixel data: " + std::to_string(sc.remaining()) + " bytes for the " +
+            std::to_string(img.width) + "x" + std::to_string(img.height) + " pixels the header " +
+            "claims (at least " + std::to_string(min_bytes) + " bytes)");
+  }
   img.pixels.resize(n);
   if (magic == "P5") {
-    sc.end_binary_header();
-    const std::size_t bpp = img.maxval > 255 ? 2 : 1;
-    if (sc.remaining() < n * bpp) {
-      sc.fail("truncated pixel data: " + std::to_string(sc.remaining()) + " bytes for " +
-              std::to_string(n * bpp) + " expected");
-    }
     for (std::size_t i = 0; i < n; ++i) {
       int v = sc.byte();
       if (bpp == 2) v = (v << 8) | sc.byte();
@@ -165,23 +170,10 @@ int8_t pixel_to_occupancy(int v, int maxval, const MapServerMeta& m) {
 }
 
 void write_file_atomic(const fs::path& target, const std::string& bytes) {
-  const fs::path tmp = target.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw MapIoError(tmp.string() + ": cannot open for writing");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw MapIoError(tmp.string() + ": write failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw MapIoError(target.string() + ": cannot rename temporary file into place");
+  try {
+    write_file_atomically(target.string(), bytes);
+  } catch (const std::runtime_error& e) {
+    throw MapIoError(e.what());
   }
 }
 

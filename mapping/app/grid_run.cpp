@@ -5,16 +5,17 @@
 #include <chrono>
 #include <filesystem>
 
+#include "common/atomic_file.hpp"
 #include "common/map_server_io.hpp"
+#include "mapping/app/offline.hpp"
 #include "mapping/app/progress.hpp"
 #include "mapping/grid/grid_files.hpp"
-#include "mapping/io/atomic_file.hpp"
 
 namespace orchard::mapping::app {
 
 nlohmann::json run_grid_from_poses(io::ScanSource& src, const MapperConfig& cfg,
                                    const GridRunOptions& opt) {
-  std::filesystem::create_directories(opt.out_dir);
+  common::AtomicDir dir(opt.out_dir);  // out_dir.partial, renamed into place when complete
   grid::NavigationGridBuilder builder(cfg.grid);
   ProgressBar bar(opt.progress);
   long frames = 0, with_pose = 0, used = 0;
@@ -33,7 +34,7 @@ nlohmann::json run_grid_from_poses(io::ScanSource& src, const MapperConfig& cfg,
   }
   bar.finish(frames);
   if (used == 0) throw std::runtime_error(src.describe() + ": no frame carries a known pose");
-  const grid::GridFiles files = grid::write_grid_files(builder, opt.out_dir, "grid");
+  const grid::GridFiles files = grid::write_grid_files(builder, dir.partial().string(), "grid");
   nlohmann::json j = {{"source", src.describe()},
                       {"frames", frames},
                       {"frames_with_pose", with_pose},
@@ -52,8 +53,9 @@ nlohmann::json run_grid_from_poses(io::ScanSource& src, const MapperConfig& cfg,
                   {"estimate_occupied", c0.estimate_occupied},
                   {"truth_occupied", c0.truth_occupied}};
   }
-  io::write_atomically(opt.out_dir + "/grid_summary.json",
-                       [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+  publish_paths(j, dir);
+  common::write_file_atomically(dir.path("grid_summary.json"), j.dump(2) + "\n");
+  dir.commit();
   return j;
 }
 

@@ -14,7 +14,7 @@
 #include "mapping/core/slam_pipeline.hpp"
 #include "mapping/core/voxel.hpp"
 #include "mapping/grid/grid_files.hpp"
-#include "mapping/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "mapping/io/pcd_io.hpp"
 #include "mapping/io/trajectory_io.hpp"
 
@@ -170,6 +170,14 @@ json summary_json(const SlamResult& res, const RunState& st, const io::ScanSourc
 
 }  // namespace
 
+void publish_paths(json& j, const common::AtomicDir& dir) {
+  if (j.is_string()) {
+    j = dir.published(j.get<std::string>());
+  } else if (j.is_structured()) {
+    for (auto& item : j) publish_paths(item, dir);
+  }
+}
+
 json write_products(const SlamResult& res, const MapperConfig& cfg, const OfflineOptions& opt,
                     const std::map<double, PointCloud>& keyframe_scans) {
   fs::create_directories(opt.out_dir);
@@ -212,7 +220,9 @@ json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const Offli
   const auto t0 = std::chrono::steady_clock::now();
   MapperConfig cfg = cfg_in;
   cfg.slam.mapping.global_map_voxel_m = cfg.map_voxel_m;
-  fs::create_directories(opt.out_dir);
+  common::AtomicDir dir(opt.out_dir);
+  OfflineOptions staged = opt;
+  staged.out_dir = dir.partial().string();
   SlamPipeline slam(cfg.slam);
   RunState st;
   process_all(source, slam, cfg, opt, st);
@@ -227,11 +237,11 @@ json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const Offli
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   json summary = summary_json(res, st, source, cfg, wall_s);
   summary["anchored_to_first_known_pose"] = anchor.has_value();
-  summary.update(write_products(res, cfg, opt, st.keyframe_scans));
+  summary.update(write_products(res, cfg, staged, st.keyframe_scans));
+  publish_paths(summary, dir);
   if (!st.truth.empty()) summary["trajectory_error"] = trajectory_error(res.trajectory, st.truth);
-  const fs::path out(opt.out_dir);
-  io::write_atomically((out / "summary.json").string(),
-                       [&](std::ostream& os) { os << summary.dump(2) << '\n'; });
+  common::write_file_atomically(dir.path("summary.json"), summary.dump(2) + "\n");
+  dir.commit();
   return summary;
 }
 

@@ -7,13 +7,14 @@
 #include <map>
 #include <string>
 
+#include "common/atomic_file.hpp"
 #include "mapping/app/mapper_config.hpp"
 #include "mapping/io/scan_source.hpp"
 
 namespace orchard::mapping::app {
 
 struct OfflineOptions {
-  std::string out_dir;            ///< created if absent
+  std::string out_dir;            ///< written as out_dir.partial, renamed into place at the end
   std::string truth_grid_yaml;    ///< optional map_server YAML of the true grid (IoU)
   bool progress = true;           ///< progress bar on stderr
   long max_frames = 0;            ///< stop after this many frames (0: all)
@@ -31,9 +32,13 @@ nlohmann::json write_products(const SlamResult& result, const MapperConfig& cfg,
                               const OfflineOptions& options,
                               const std::map<double, PointCloud>& keyframe_scans = {});
 
+/// Rewrites every string in `j` naming a file under dir.partial() to its final name.
+void publish_paths(nlohmann::json& j, const common::AtomicDir& dir);
+
 /// Runs the mapping and writes into out_dir: map.pcd, trajectory_kitti.txt,
 /// trajectory_tum.txt (LiDAR poses), trajectory_base_tum.txt, grid.yaml/.pgm/.gridmap and
-/// summary.json (each through a temporary file). Returns the summary. Throws
+/// summary.json. The folder is built as out_dir.partial and renamed into place only when
+/// complete, so a killed run never leaves a folder mixing two runs. Returns the summary. Throws
 /// std::runtime_error when the source holds no usable frame or an output cannot be written.
 nlohmann::json run_offline(io::ScanSource& source, const MapperConfig& cfg,
                            const OfflineOptions& options);

@@ -188,10 +188,13 @@ OnlineResult run_online(const MapperConfig& cfg, const OnlineOptions& opt,
   r.grids_published += mapper.publish_grid() ? 1 : 0;
   mapper.publish_status("stopping");
   if (!opt.out_dir.empty() && r.frames > 0) {
+    common::AtomicDir dir(opt.out_dir);  // out_dir.partial, renamed into place when complete
     OfflineOptions o;
-    o.out_dir = opt.out_dir;
+    o.out_dir = dir.partial().string();
     const SlamResult res = mapper.slam().finish();
-    const nlohmann::json j = write_products(res, cfg, o, mapper.keyframe_scans());
+    nlohmann::json j = write_products(res, cfg, o, mapper.keyframe_scans());
+    dir.commit();
+    publish_paths(j, dir);
     spdlog::info("online: wrote {}", j["outputs"]["map"].get<std::string>());
   }
   return r;

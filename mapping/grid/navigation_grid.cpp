@@ -1,5 +1,7 @@
 #include "mapping/grid/navigation_grid.hpp"
 
+#include "common/atomic_file.hpp"
+
 #include <mrpt/io/CFileGZOutputStream.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/serialization/CArchive.h>
@@ -314,20 +316,16 @@ common::OccupancyGrid NavigationGridBuilder::grid() const {
 
 void NavigationGridBuilder::save_mrpt_gridmap(const std::string& path) const {
   if (!impl_->initialised) throw std::runtime_error(path + ": no keyframe in the grid yet");
-  const std::string tmp = path + ".tmp";
-  try {
-    mrpt::io::CFileGZOutputStream out(tmp);
-    auto arch = mrpt::serialization::archiveFrom(out);
-    arch << impl_->map;
-    out.close();
-  } catch (const std::exception& e) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot write the MRPT gridmap: " + e.what());
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(path + ": cannot rename into place: " + ec.message());
+  common::write_file_atomically_via(path, [&](const std::string& tmp) {
+    try {
+      mrpt::io::CFileGZOutputStream out(tmp);
+      auto arch = mrpt::serialization::archiveFrom(out);
+      arch << impl_->map;
+      out.close();
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path + ": cannot write the MRPT gridmap: " + e.what());
+    }
+  });
 }
 
 }  // namespace orchard::mapping::grid

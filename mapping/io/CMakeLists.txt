@@ -10,7 +10,6 @@ add_library(orchard_mapping_io
   ouster_packet.cpp
   ouster_frame.cpp
   ouster_pcap_source.cpp
-  atomic_file.cpp
   kitti_source.cpp
   pcd_io.cpp
   lcm_convert.cpp
@@ -19,7 +18,7 @@ add_library(orchard_mapping_io
 add_library(orchard::mapping_io ALIAS orchard_mapping_io)
 orchard_target_options(orchard_mapping_io)
 target_link_libraries(orchard_mapping_io
-  PUBLIC orchard::common orchard::lcm_types Eigen3::Eigen)
+  PUBLIC orchard::common orchard::lcm_types Eigen3::Eigen PRIVATE orchard::lcm_log)
 if(TARGET PkgConfig::libpcap)
   target_link_libraries(orchard_mapping_io PRIVATE PkgConfig::libpcap)
 else()

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "mapping/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "mapping/io/kitti_source.hpp"
 
 namespace orchard::mapping::io {
@@ -74,7 +74,7 @@ void write_pcd(const std::string& path, const std::vector<Eigen::Vector3f>& poin
   cloud.width = static_cast<std::uint32_t>(cloud.points.size());
   cloud.height = 1;
   cloud.is_dense = true;
-  write_atomically_to_path(path, [&](const std::string& tmp) {
+  common::write_file_atomically_via(path, [&](const std::string& tmp) {
     if (pcl::io::savePCDFileBinary(tmp, cloud) != 0) {
       throw std::runtime_error(path + ": PCL could not write the PCD file");
     }

@@ -6,12 +6,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "mapping/io/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace orchard::mapping::io {
 
 void write_kitti_trajectory(const std::string& path, const std::vector<StampedPose>& poses) {
-  write_atomically(path, [&](std::ostream& out) {
+  common::write_file_atomically(path, [&](std::ostream& out) {
     out << std::setprecision(9);
     for (const StampedPose& p : poses) {
       const Eigen::Matrix4d m = p.T.matrix();
@@ -22,7 +22,7 @@ void write_kitti_trajectory(const std::string& path, const std::vector<StampedPo
 }
 
 void write_tum_trajectory(const std::string& path, const std::vector<StampedPose>& poses) {
-  write_atomically(path, [&](std::ostream& out) {
+  common::write_file_atomically(path, [&](std::ostream& out) {
     out << "# timestamp tx ty tz qx qy qz qw\n" << std::fixed;
     for (const StampedPose& p : poses) {
       const Eigen::Quaterniond q(p.T.linear());

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "common/atomic_file.hpp"
 #include "common/map_server_io.hpp"
 #include "planner/core/row_detection.hpp"
 #include "planner/core/synthetic_vineyard.hpp"
@@ -37,11 +38,12 @@ std::optional<std::vector<Row>> rows_for(const AppConfig& config, const std::str
 
 void write_outputs(const AppConfig& config, const std::string& dir, const common::OccupancyGrid& grid,
                    const PlanResult& r, const std::vector<Row>& rows) {
-  fs::create_directories(dir);
-  io::write_path_csv((fs::path(dir) / "path.csv").string(), r.path);
-  io::write_path_geojson((fs::path(dir) / "path.geojson").string(), r.path, config.datum);
-  io::write_plan_png((fs::path(dir) / "plan.png").string(), grid, r.path, rows,
+  common::AtomicDir out(dir);  // DIR.partial, renamed into place when complete
+  io::write_path_csv(out.path("path.csv"), r.path);
+  io::write_path_geojson(out.path("path.geojson"), r.path, config.datum);
+  io::write_plan_png(out.path("plan.png"), grid, r.path, rows,
                      {.title = "orchard-planner " + r.stats.turn_mode});
+  out.commit();
   spdlog::info("wrote {}/path.csv, path.geojson, plan.png", dir);
 }
 
@@ -117,9 +119,10 @@ int run_synth(const AppConfig& config, const SynthArgs& args) {
   s.resolution_m = args.resolution_m;
   s.row_width_m = args.row_width_m;
   const SyntheticVineyard v = make_synthetic_vineyard(s);
-  fs::create_directories(args.out_dir);
-  common::write_map_server((fs::path(args.out_dir) / "grid.yaml").string(), v.grid);
-  io::write_field_yaml((fs::path(args.out_dir) / "field.yaml").string(), v.rows, config.datum);
+  common::AtomicDir out(args.out_dir);  // DIR.partial, renamed into place when complete
+  common::write_map_server(out.path("grid.yaml"), v.grid);
+  io::write_field_yaml(out.path("field.yaml"), v.rows, config.datum);
+  out.commit();
   const double lane1_x = s.first_row_x_m + 0.5 * args.spacing_m;
   spdlog::info("wrote {}/grid.yaml, grid.pgm ({}x{} cells) and field.yaml ({} rows, {} lanes)", args.out_dir,
                v.grid.width, v.grid.height, args.rows, args.rows + 1);

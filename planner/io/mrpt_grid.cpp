@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
+
 namespace orchard::planner::io {
 
 mrpt::maps::COccupancyGridMap2D to_mrpt(const common::OccupancyGrid& grid) {
@@ -57,17 +59,16 @@ common::OccupancyGrid read_mrpt_gridmap(const std::string& path) {
 
 void write_mrpt_gridmap(const std::string& path, const common::OccupancyGrid& grid) {
   const mrpt::maps::COccupancyGridMap2D m = to_mrpt(grid);
-  const std::string tmp = path + ".tmp";
-  try {
-    mrpt::io::CFileGZOutputStream f(tmp);
-    auto arch = mrpt::serialization::archiveFrom(f);
-    arch << m;
-  } catch (const std::exception& e) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(tmp + ": cannot write the MRPT grid map: " + e.what());
-  }
-  std::filesystem::rename(tmp, path);
+  common::write_file_atomically_via(path, [&](const std::string& tmp) {
+    try {
+      mrpt::io::CFileGZOutputStream f(tmp);
+      auto arch = mrpt::serialization::archiveFrom(f);
+      arch << m;
+      f.close();
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path + ": cannot write the MRPT grid map: " + e.what());
+    }
+  });
 }
 
 }  // namespace orchard::planner::io

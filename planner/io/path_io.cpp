@@ -9,30 +9,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
 #include "common/image.hpp"
 
 namespace orchard::planner::io {
 namespace {
 
-void write_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc | std::ios::binary);
-    if (!out) throw std::runtime_error(tmp + ": cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw std::runtime_error(tmp + ": write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot rename the temporary file into place");
-  }
-}
 
 common::Rgb colour_of(common::SegmentKind k) {
   switch (k) {
@@ -51,7 +33,7 @@ void write_path_csv(const std::string& path, const common::Path& p) {
     os << s.s_m << ',' << s.x_m << ',' << s.y_m << ',' << s.yaw_rad << ',' << s.curvature_radpm
        << ',' << s.speed_mps << ',' << common::to_string(s.kind) << '\n';
   }
-  write_atomic(path, os.str());
+  common::write_file_atomically(path, os.str());
 }
 
 common::Path read_path_csv(const std::string& path) {
@@ -103,7 +85,7 @@ void write_path_geojson(const std::string& path, const common::Path& p, const co
                               {"features", features}};
   std::ostringstream os;
   os << std::setprecision(12) << doc.dump(1) << "\n";
-  write_atomic(path, os.str());
+  common::write_file_atomically(path, os.str());
 }
 
 void write_plan_png(const std::string& path, const common::OccupancyGrid& grid,

@@ -15,14 +15,16 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <mutex>
 #include <regex>
 #include <thread>
 
 #include "tests/replay/process.hpp"
+#include "common/atomic_file.hpp"
 #include "tools/eval/tracking_stats.hpp"
-#include "tools/replay/event_log.hpp"
+#include "lcm_log/event_log.hpp"
 #include "tools/replay/identify.hpp"
 #include "tools/replay/lcm_decode.hpp"
 #include "tools/replay/resim.hpp"
@@ -275,9 +277,10 @@ void TunedGainsImproveInReSimulationAndInAFreshSimulatorRun(const fs::path& dir,
 void TruncatedLogNamesTheByteAndKeepsTheGoodPart(const fs::path& dir,
                                                  const LiveRun& poor) {
   const std::string bad = (dir / "truncated.lcm").string();
-  std::vector<uint8_t> bytes = replay::read_event_log(poor.log_file).bytes;
+  std::ifstream in(poor.log_file, std::ios::binary);
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   bytes.resize(bytes.size() * 2 / 3);
-  replay::write_file_atomically(bad, bytes);
+  common::write_file_atomically(bad, bytes);
   const std::string out = (dir / "truncated.txt").string();
   EXPECT_EQ(run_command({ORCHARD_REPLAY_EXE, "score", bad}, out, 60s), 2);
   const std::string text = read_text(out);
@@ -295,7 +298,7 @@ void LogWithoutTheNeededChannelsSaysWhichAreMissing(const fs::path& dir,
     replay::append_event(bytes, e.event_number, e.timestamp_us, e.channel, e.data);
   }
   const std::string bad = (dir / "no_cmd.lcm").string();
-  replay::write_file_atomically(bad, bytes);
+  common::write_file_atomically(bad, bytes);
   const std::string out = (dir / "no_cmd.txt").string();
   EXPECT_EQ(run_command({ORCHARD_REPLAY_EXE, "tune", bad}, out, 60s), 3);
   const std::string text = read_text(out);

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/atomic_file.hpp"
+
 namespace orchard::eval {
 namespace {
 
@@ -79,10 +81,8 @@ common::Path read_path_csv(const std::string& file) {
 }
 
 void write_path_csv(const std::string& file, const common::Path& p) {
-  const std::string tmp = file + ".tmp";
+  std::ostringstream out;
   {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error(tmp + ": cannot open for writing");
     out << "s,x,y,yaw,kappa,v,segment\n";
     char buf[256];
     for (const auto& s : p.samples()) {
@@ -90,9 +90,8 @@ void write_path_csv(const std::string& file, const common::Path& p) {
                     s.yaw_rad, s.curvature_radpm, s.speed_mps, common::to_string(s.kind));
       out << buf;
     }
-    if (!out) throw std::runtime_error(tmp + ": write failed");
   }
-  std::filesystem::rename(tmp, file);
+  common::write_file_atomically(file, out.str());
 }
 
 }  // namespace orchard::eval

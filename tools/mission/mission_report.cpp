@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
 #include "common/grid_map.hpp"
 #include "common/image.hpp"
 #include "common/map_server_io.hpp"
@@ -138,12 +139,7 @@ std::string write_report(const std::string& out_dir, const MissionFacts& f) {
 
   const std::string text = md.str();
   const std::string path = out_dir + "/report.md";
-  {
-    std::ofstream out(path + ".tmp");
-    out << text;
-    if (!out) throw std::runtime_error(path + ": cannot write the report");
-  }
-  std::filesystem::rename(path + ".tmp", path);
+  common::write_file_atomically(path, text);
   return text;
 }
 

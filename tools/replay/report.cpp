@@ -32,16 +32,6 @@ std::string gains_cells(const GainSet& g) {
 
 }  // namespace
 
-void write_text_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
-    out << text;
-    if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 std::string score_markdown(const RunScore& sc, const std::string& title) {
   std::ostringstream o;

@@ -13,7 +13,7 @@
 
 namespace orchard::replay {
 
-/// Text written atomically (tmp + rename); throws std::runtime_error naming the path.
+throws std::runtime_error naming the path.
 void write_text_file(const std::string& path, const std::string& text);
 
 /// Table 2 layout beside the paper's numbers, plus the loop timing.

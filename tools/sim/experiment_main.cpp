@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/config.hpp"
+#include "common/atomic_file.hpp"
 #include "common/logging.hpp"
 #include "tools/eval/path_csv.hpp"
 #include "tools/eval/table2_report.hpp"
@@ -95,7 +96,9 @@ int main(int argc, char** argv) {
   try {
     orchard::sim::ClosedLoopConfig base;
     if (!o.sim_config.empty()) {
-      base.sim = orchard::sim::load_sim_config(orchard::common::ConfigReader::from_file(o.sim_config));
+      const auto reader = orchard::common::ConfigReader::from_file(o.sim_config);
+      base.sim = orchard::sim::load_sim_config(reader);
+      reader.reject_unknown_keys();
     }
     base.sim.events.clear();
     if (!o.surface.empty()) base.sim.plant.surface = orchard::sim::surface_preset(o.surface);
@@ -156,8 +159,7 @@ int main(int argc, char** argv) {
     std::printf("%s", table.c_str());
     for (const std::string& line : summaries) std::printf("%s\n", line.c_str());
     if (!o.out_dir.empty()) {
-      std::ofstream(o.out_dir + "/table2.txt.tmp") << table;
-      std::filesystem::rename(o.out_dir + "/table2.txt.tmp", o.out_dir + "/table2.txt");
+      orchard::common::write_file_atomically(o.out_dir + "/table2.txt", table);
     }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

@@ -13,6 +13,7 @@
 #include <fstream>
 
 #include "common/clock.hpp"
+#include "common/atomic_file.hpp"
 #include "common/logging.hpp"
 #include "tools/sim/sim_io.hpp"
 #include "tools/sim/sim_world.hpp"
@@ -21,16 +22,6 @@ namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
-
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text << "\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 orchard::robot_pose_t truth_message(const orchard::sim::PlantState& s, int64_t utime) {
   orchard::robot_pose_t m{};
@@ -81,7 +72,7 @@ int main(int argc, char** argv) {
                             ? orchard::common::ConfigReader::from_string("{}", "<defaults>")
                             : orchard::common::ConfigReader::from_file(config_path);
     cfg = orchard::sim::load_sim_config(reader);
-    for (const auto& k : reader.unused_keys()) spdlog::warn("unknown key {}", k);
+    reader.reject_unknown_keys();
     if (!can.empty()) cfg.can_endpoint = can;
     if (!pty_link.empty()) cfg.pty_link_file = pty_link;
     if (!lcm_url.empty()) cfg.lcm_url = lcm_url;
@@ -113,7 +104,7 @@ int main(int argc, char** argv) {
     orchard::sim::PtyPort pty;
     std::printf("orchard-sim: NMEA on %s, CAN on %s\n", pty.slave_path().c_str(), cfg.can_endpoint.c_str());
     std::fflush(stdout);
-    if (!cfg.pty_link_file.empty()) write_atomically(cfg.pty_link_file, pty.slave_path());
+    if (!cfg.pty_link_file.empty()) orchard::common::write_file_atomically(cfg.pty_link_file, pty.slave_path() + "\n");
     for (const auto& e : cfg.events) {
       spdlog::info("event {} at {:.1f} s for {:.1f} s", orchard::sim::to_string(e.kind), e.start_s, e.duration_s);
     }

@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
 #include "common/map_server_io.hpp"
 #include "tools/vineyard/lcm_log_writer.hpp"
 #include "tools/vineyard/outputs.hpp"
@@ -84,17 +85,6 @@ struct Sinks {
   }
 };
 
-void prepare_dir(const GenerateOptions& o, fs::path& tmp) {
-  if (o.out_dir.empty()) throw std::invalid_argument("no output folder given");
-  const fs::path out(o.out_dir);
-  if (fs::exists(out) && !o.force) {
-    throw std::runtime_error(o.out_dir + " exists (use --force to replace it)");
-  }
-  tmp = out;
-  tmp += ".partial";
-  fs::remove_all(tmp);
-  fs::create_directories(tmp / "grid");
-}
 
 }  // namespace
 
@@ -112,8 +102,10 @@ GenerateSummary generate(const GeneratorConfig& c, const GenerateOptions& o,
   const Trajectory traj = drive_route(world, route, c.drive);
   const common::LocalEnu enu(c.world.datum);
   const std::vector<GnssFix> fixes = simulate_gnss(traj, enu, c.gnss);
-  fs::path tmp;
-  prepare_dir(o, tmp);
+  if (o.out_dir.empty()) throw std::invalid_argument("no output folder given");
+  common::AtomicDir dir(o.out_dir, o.force);  // OUT.partial, renamed into place when complete
+  const fs::path tmp = dir.partial();
+  fs::create_directories(tmp / "grid");
 
   const common::OccupancyGrid grid = make_truth_grid(world, c.grid);
   common::write_map_server((tmp / "grid" / "truth_grid.yaml").string(), grid);
@@ -151,7 +143,7 @@ GenerateSummary generate(const GeneratorConfig& c, const GenerateOptions& o,
   if (writing.valid()) writing.get();
   if (sinks.kitti) {
     sinks.kitti->close();
-    write_text_atomically((tmp / "kitti" / "sequence.yaml").string(),
+    common::write_file_atomically((tmp / "kitti" / "sequence.yaml").string(),
                           sequence_yaml(c, lidar, sum.scans));
   }
   sum.gnss_fixes = sinks.gnss_fixes;
@@ -176,10 +168,8 @@ GenerateSummary generate(const GeneratorConfig& c, const GenerateOptions& o,
       {"sweep_wall_s", sum.sweep_wall_s}, {"total_wall_s", sum.total_wall_s},
       {"scans_per_s", sum.sweep_wall_s > 0 ? sum.scans / sum.sweep_wall_s : 0.0},
       {"start_utime", c.output.start_utime}, {"metadata", c.lidar_metadata_path}};
-  write_text_atomically((tmp / "summary.json").string(), j.dump(2) + "\n");
-  const fs::path out(o.out_dir);
-  fs::remove_all(out);
-  fs::rename(tmp, out);
+  common::write_file_atomically((tmp / "summary.json").string(), j.dump(2) + "\n");
+  dir.commit();
   return sum;
 }
 

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
+
 namespace orchard::vineyard {
 namespace {
 
@@ -33,12 +35,6 @@ void write_file(const std::string& path, const char* data, std::size_t size) {
 }
 
 }  // namespace
-
-void write_text_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  write_file(tmp, text.data(), text.size());
-  fs::rename(tmp, path);
-}
 
 KittiWriter::KittiWriter(const std::string& dir) : dir_(dir) {
   fs::create_directories(fs::path(dir) / "velodyne");
@@ -131,7 +127,7 @@ void write_field_yaml(const std::string& path, const World& w) {
     e << YAML::EndSeq << YAML::EndMap;
   }
   e << YAML::EndSeq << YAML::EndMap;
-  write_text_atomically(path, std::string(e.c_str()) + "\n");
+  common::write_file_atomically(path, std::string(e.c_str()) + "\n");
 }
 
 void write_route_csv(const std::string& path, const common::Path& route) {
@@ -141,7 +137,7 @@ void write_route_csv(const std::string& path, const common::Path& route) {
     os << s.s_m << ',' << s.x_m << ',' << s.y_m << ',' << s.yaw_rad << ',' << s.curvature_radpm
        << ',' << common::to_string(s.kind) << '\n';
   }
-  write_text_atomically(path, os.str());
+  common::write_file_atomically(path, os.str());
 }
 
 void write_trajectory_tum(const std::string& path, const Trajectory& trajectory, double rate_hz) {
@@ -157,7 +153,7 @@ void write_trajectory_tum(const std::string& path, const Trajectory& trajectory,
     os << t << ' ' << p.x() << ' ' << p.y() << ' ' << p.z() << ' ' << q.x() << ' ' << q.y()
        << ' ' << q.z() << ' ' << q.w() << '\n';
   }
-  write_text_atomically(path, os.str());
+  common::write_file_atomically(path, os.str());
 }
 
 }  // namespace orchard::vineyard

@@ -50,7 +50,5 @@ void write_route_csv(const std::string& path, const common::Path& route);
 /// Base trajectory in TUM format (t x y z qx qy qz qw) at `rate_hz`.
 void write_trajectory_tum(const std::string& path, const Trajectory& trajectory, double rate_hz);
 
-/// Writes text to path through a temporary file renamed into place.
-void write_text_atomically(const std::string& path, const std::string& text);
 
 }  // namespace orchard::vineyard

@@ -8,7 +8,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <set>
+#include <thread>
 
 namespace {
 
@@ -87,6 +93,65 @@ TEST(OrchardMapper, MapsKittiFramesAndWritesEveryProduct) {
   EXPECT_EQ(lines, s["frames_processed"].get<int>());
   EXPECT_GT(s["grid"]["obstacle_points"].get<long>(), 0);
   fs::remove_all(out);
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::set<std::string> listing(const fs::path& d) {
+  std::set<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(d)) names.insert(fs::relative(e.path(), d).string());
+  return names;
+}
+
+// The probe: a SIGKILLed mapper left a folder mixing two runs. Run A completes; run B
+// (other frames) is killed at increasing moments; after every kill the folder is exactly A's,
+// and once B completes it is exactly B's.
+TEST(OrchardMapper, AKilledRunNeverLeavesAFolderMixingTwoRuns) {
+  if (!fs::exists(kData + "kitti00/000000.bin")) GTEST_SKIP() << "no KITTI frames";
+  const fs::path out = fresh("killed");
+  const fs::path cfg = fs::temp_directory_path() / "orchard_mapper_app_killed.yaml";
+  std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\nslam:\n  T_base_lidar:\n"
+                        "    xyz_m: [0, 0, 1.73]\ngrid:\n  sensor_height_m: 1.73\n";
+  const std::string args = "-c " + cfg.string() + " map --kitti " + kData + "kitti00 --out " +
+                             out.string() + " -q --max-frames ";
+  ASSERT_EQ(run(args + "3").code, 0);
+  const std::string summary_a = slurp(out / "summary.json");
+  const std::string trajectory_a = slurp(out / "trajectory_kitti.txt");
+  const std::set<std::string> files_a = listing(out);
+  bool b_finished = false;
+  for (int delay_ms = 20; !b_finished && delay_ms < 20000; delay_ms = delay_ms * 3 / 2) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::execl("/bin/sh", "sh", "-c", ("exec " + kMapper + " " + args + "6 >/dev/null 2>&1").c_str(),
+              static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    b_finished = WIFEXITED(status);
+    if (b_finished) break;
+    ASSERT_TRUE(WIFSIGNALED(status));
+    EXPECT_EQ(slurp(out / "summary.json"), summary_a) << "after a kill at " << delay_ms << " ms";
+    EXPECT_EQ(slurp(out / "trajectory_kitti.txt"), trajectory_a) << delay_ms << " ms";
+    EXPECT_EQ(listing(out), files_a) << delay_ms << " ms";
+  }
+  ASSERT_TRUE(b_finished);
+  const auto s = summary(out);
+  EXPECT_EQ(s["frames"], 6);
+  std::ifstream k(out / "trajectory_kitti.txt");
+  int lines = 0;
+  for (std::string l; std::getline(k, l);) ++lines;
+  EXPECT_EQ(lines, s["frames_processed"].get<int>());
+  EXPECT_EQ(s["outputs"]["map"], (out / "map.pcd").string());  // final names, not .partial
+  EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+  fs::remove_all(out);
+  fs::remove(cfg);
 }
 
 TEST(OrchardMapper, TruncatedPcapStillMapsThePartialFrame) {

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "common/atomic_file.hpp"
 #include "firmware_host/app/controller_config.hpp"
 #include "tools/replay/infer_gains.hpp"
 #include "tools/replay/lcm_decode.hpp"
@@ -56,7 +57,7 @@ bool require_channels(const RunLog& run, Task task, const char* what) {
 void write(const Options& o, const std::string& name, const std::string& text) {
   if (o.out_dir.empty()) return;
   const std::string path = (std::filesystem::path(o.out_dir) / name).string();
-  write_text_file(path, text);
+  common::write_file_atomically(path, text);
   spdlog::info("wrote {}", path);
 }
 

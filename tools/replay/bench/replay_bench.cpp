@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "tools/replay/identify.hpp"
+#include "common/atomic_file.hpp"
 #include "tools/replay/lcm_decode.hpp"
 #include "tools/replay/sweep.hpp"
 #include "tools/replay/tests/synthetic_run.hpp"
@@ -50,7 +51,7 @@ const Recorded& recorded() {
         replay::testing::record_synthetic_run(ten_minute_path(), gains, bench_config(), 1);
     Recorded out;
     out.file = (std::filesystem::temp_directory_path() / "orchard_replay_bench.lcm").string();
-    replay::write_file_atomically(out.file, run.log_bytes);
+    common::write_file_atomically(out.file, run.log_bytes);
     const replay::EventLog log = replay::parse_event_log(run.log_bytes);
     out.events = log.events.size();
     out.duration_s = run.live.time_s;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/atomic_file.hpp"
 #include "common/config.hpp"
 #include "common/image.hpp"
 #include "firmware_host/app/controller_config.hpp"
@@ -36,7 +37,7 @@ TEST(Report, BestGainsYamlIsAcceptedByTheControllersOwnConfigReader) {
   Candidate best, base;
   best.gains = {0.75, 0.4, 0.3, 0.6, 0.25};
   const fs::path file = temp_dir() / "best_gains.yaml";
-  write_text_file(file.string(), gains_yaml(best, base));
+  common::write_file_atomically(file.string(), gains_yaml(best, base));
   EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
   const firmware::AppConfig app = firmware::load_config(file.string(), {});
   EXPECT_DOUBLE_EQ(app.controller.pure_pursuit.lookahead_base_m, 0.75);
