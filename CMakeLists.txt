@@ -5,6 +5,17 @@ project(orchard_nav VERSION 0.1.0 LANGUAGES C CXX)
 option(ORCHARD_BUILD_TESTS "Build the unit and cross-process tests" ON)
 option(ORCHARD_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(ORCHARD_WERROR "Treat warnings as errors (CI)" OFF)
+# libFuzzer targets in tests/fuzz (clang only, a separate build folder): every target of the
+# project is built with ASan + UBSan and the fuzzer's coverage instrumentation.
+option(ORCHARD_FUZZ "Build the libFuzzer targets (clang; ASan + UBSan)" OFF)
+if(ORCHARD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ORCHARD_FUZZ needs clang (CC=clang-14 CXX=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 set(ORCHARD_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data"
     CACHE PATH "Real recordings used by tests (skipped when absent)")
 get_filename_component(ORCHARD_TEST_DATA_DIR "${ORCHARD_TEST_DATA_DIR}" ABSOLUTE)
@@ -47,6 +58,7 @@ endif()
 
 # The design card's folders -------------------------------------------------------------------
 add_subdirectory(lcm_types)
+add_subdirectory(lcm_log)
 add_subdirectory(common)
 add_subdirectory(firmware_host)
 add_subdirectory(planner)

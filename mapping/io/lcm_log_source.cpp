@@ -1,32 +1,43 @@
 #include "mapping/io/lcm_log_source.hpp"
 
-#include <lcm/lcm-cpp.hpp>
-
-#include <cstdio>
-#include <filesystem>
+#include <algorithm>
 #include <stdexcept>
 
+#include "lcm_log/event_log.hpp"
 #include "mapping/io/lcm_convert.hpp"
 
 namespace orchard::mapping::io {
 
 LcmLogSource::LcmLogSource(const std::string& path, LcmLogConfig cfg)
     : path_(path), cfg_(std::move(cfg)) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw std::runtime_error(path + ": no such LCM log file");
-  }
-  log_ = std::make_unique<lcm::LogFile>(path, "r");
-  if (!log_->good()) throw std::runtime_error(path + ": cannot open as an LCM log");
-  std::error_code ec;
-  file_bytes_ = static_cast<std::int64_t>(std::filesystem::file_size(path, ec));
+  log_ = std::make_unique<lcm_log::EventLogReader>(path);
 }
+
+namespace {
+
+/// lcm-gen's decode returns < 0 on a short buffer and throws (length_error, bad_alloc) on a
+/// hostile array size: both mean the message does not decode.
+template <class Msg>
+bool decode(const lcm_log::EventView& ev, Msg& m) {
+  try {
+    return m.decode(ev.data.data(), 0, static_cast<int>(ev.data.size())) >= 0;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
 
 LcmLogSource::~LcmLogSource() = default;
 
 std::optional<LidarFrame> LcmLogSource::next() {
   while (!ended_) {
-    const lcm::LogEvent* ev = log_->readNextEvent();
-    if (ev == nullptr) {
+    const std::optional<lcm_log::EventView> ev = log_->next();
+    for (; errors_reported_ < log_->errors().size(); ++errors_reported_) {
+      warn(path_ + ": " + log_->errors()[errors_reported_].message);
+      ++stats_.skipped["log_damage"];
+    }
+    if (!ev) {
       ended_ = true;
       const auto it = channels_.find(cfg_.lidar_channel);
       if (it == channels_.end()) {
@@ -39,24 +50,25 @@ std::optional<LidarFrame> LcmLogSource::next() {
       }
       return std::nullopt;
     }
-    ++channels_[ev->channel];
-    const std::string where = path_ + ": event " + std::to_string(ev->eventnum) + " on " +
-                              ev->channel;
-    if (ev->channel == cfg_.gnss_channel) {
+    const std::string channel(ev->channel);
+    ++channels_[channel];
+    const std::string where = path_ + ": event " + std::to_string(ev->event_number) + " at byte " +
+                              std::to_string(ev->offset_bytes) + " on " + channel;
+    if (channel == cfg_.gnss_channel) {
       orchard::gnss_fix_t fix;
-      if (fix.decode(ev->data, 0, ev->datalen) < 0) {
+      if (!decode(*ev, fix)) {
         warn(where + ": does not decode as gnss_fix_t; skipped");
         continue;
       }
       gnss_.push_back(to_gnss(fix));
       ++stats_.gnss_fixes;
-    } else if (ev->channel == cfg_.truth_channel) {
+    } else if (channel == cfg_.truth_channel) {
       orchard::robot_pose_t p;
-      if (p.decode(ev->data, 0, ev->datalen) < 0) continue;
+      if (!decode(*ev, p)) continue;
       truth_.push_back({p.utime, p.x_m, p.y_m, p.z_m, p.yaw_rad});
-    } else if (ev->channel == cfg_.lidar_channel) {
+    } else if (channel == cfg_.lidar_channel) {
       orchard::point_cloud_t msg;
-      if (msg.decode(ev->data, 0, ev->datalen) < 0) {
+      if (!decode(*ev, msg)) {
         skip("decode_error", where + ": does not decode as point_cloud_t; skipped");
         continue;
       }
@@ -80,9 +92,9 @@ std::optional<LidarFrame> LcmLogSource::next() {
 
 double LcmLogSource::progress() const {
   if (ended_) return 1.0;
-  if (file_bytes_ <= 0) return 0.0;
-  const long pos = std::ftell(log_->getFilePtr());
-  return pos < 0 ? 0.0 : std::min(1.0, static_cast<double>(pos) / static_cast<double>(file_bytes_));
+  if (log_->file_bytes() == 0) return 0.0;
+  return std::min(1.0, static_cast<double>(log_->position_bytes()) /
+                           static_cast<double>(log_->file_bytes()));
 }
 
 std::string LcmLogSource::describe() const { return "LCM log " + path_; }

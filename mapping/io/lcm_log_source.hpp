@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-namespace lcm {
-class LogFile;
+namespace orchard::lcm_log {
+class EventLogReader;
 }
 
 namespace orchard::mapping::io {
@@ -34,7 +34,9 @@ class LcmLogSource final : public ScanSource {
   ~LcmLogSource() override;
 
   /// The next LiDAR frame; GNSS fixes met on the way are queued for take_gnss(). A message
-  /// that does not decode is counted and skipped. At the end of a log that had no LiDAR
+  /// that does not decode is counted and skipped. Damage to the log itself (corrupted header,
+  /// truncated tail) is a warning naming the byte offset, counted as skipped["log_damage"];
+  /// reading resumes at the next good event. At the end of a log that had no LiDAR
   /// message at all, throws std::runtime_error naming the file and the channels it holds.
   std::optional<LidarFrame> next() override;
   double progress() const override;
@@ -48,8 +50,8 @@ class LcmLogSource final : public ScanSource {
  private:
   std::string path_;
   LcmLogConfig cfg_;
-  std::unique_ptr<lcm::LogFile> log_;
-  std::int64_t file_bytes_ = 0;
+  std::unique_ptr<lcm_log::EventLogReader> log_;
+  std::size_t errors_reported_ = 0;
   std::map<std::string, std::int64_t> channels_;
   std::vector<TruthSample> truth_;
   bool ended_ = false;

@@ -8,7 +8,8 @@ target_link_libraries(orchard_eval PUBLIC orchard::common)
 add_library(orchard_eval_io path_csv.cpp tracking_plots.cpp lcm_run_log.cpp)
 add_library(orchard::eval_io ALIAS orchard_eval_io)
 orchard_target_options(orchard_eval_io)
-target_link_libraries(orchard_eval_io PUBLIC orchard::eval orchard::common PRIVATE orchard::lcm_types)
+target_link_libraries(orchard_eval_io PUBLIC orchard::eval orchard::common
+  PRIVATE orchard::lcm_types orchard::lcm_log)
 
 add_executable(orchard-eval main.cpp)
 orchard_target_options(orchard-eval)
@@ -18,3 +19,7 @@ install(TARGETS orchard-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 orchard_add_gtest(orchard_eval_test
   SOURCES tests/tracking_stats_test.cpp tests/table2_report_test.cpp tests/eval_io_test.cpp
   LIBS orchard::eval_io orchard::lcm_types)
+if(TARGET orchard_eval_test)
+  target_compile_definitions(orchard_eval_test PRIVATE ORCHARD_EVAL_EXE="$<TARGET_FILE:orchard-eval>")
+  add_dependencies(orchard_eval_test orchard-eval)
+endif()

@@ -1,10 +1,11 @@
 #include "tools/eval/lcm_run_log.hpp"
 
-#include <lcm/lcm-cpp.hpp>
 #include <orchard/path_t.hpp>
 #include <orchard/robot_pose_t.hpp>
 
 #include <stdexcept>
+
+#include "lcm_log/event_log.hpp"
 
 namespace orchard::eval {
 namespace {
@@ -18,19 +19,29 @@ common::Path to_path(const orchard::path_t& m) {
   return common::Path(std::move(s));
 }
 
+/// lcm-gen's decode returns < 0 on a short buffer but throws (length_error, bad_alloc) on a
+/// hostile array size: both are a message that does not decode.
+template <class Msg>
+bool decode(const lcm_log::EventView& ev, Msg& m) {
+  try {
+    return m.decode(ev.data.data(), 0, static_cast<int>(ev.data.size())) >= 0;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 RunLog read_run_log(const std::string& file, const RunLogOptions& opt) {
-  lcm::LogFile log(file, "r");
-  if (!log.good()) throw std::runtime_error(file + ": cannot open the LCM log");
+  lcm_log::EventLogReader log(file);
   RunLog out;
   int64_t path_time = 0;
   std::vector<std::pair<int64_t, TrajectorySample>> truth;
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+  while (const std::optional<lcm_log::EventView> ev = log.next()) {
     ++out.events;
     if (ev->channel == opt.path_channel) {
       orchard::path_t m{};
-      if (m.decode(ev->data, 0, ev->datalen) < 0 || m.num_samples < 0) {
+      if (!decode(*ev, m) || m.num_samples < 0) {
         ++out.decode_errors;
         continue;
       }
@@ -38,19 +49,22 @@ RunLog read_run_log(const std::string& file, const RunLogOptions& opt) {
       if (opt.path_id == 0 || m.path_id == opt.path_id) {
         // The planner re-publishes its latest PATH periodically: the run starts when a path
         // id first arrives, not at its latest repetition.
-        if (path_time == 0 || m.path_id != out.path_id) path_time = ev->timestamp;
+        if (path_time == 0 || m.path_id != out.path_id) path_time = ev->timestamp_us;
         out.path = to_path(m);
         out.path_id = m.path_id;
       }
     } else if (ev->channel == opt.truth_channel) {
       orchard::robot_pose_t m{};
-      if (m.decode(ev->data, 0, ev->datalen) < 0) {
+      if (!decode(*ev, m)) {
         ++out.decode_errors;
         continue;
       }
-      truth.push_back({ev->timestamp, {static_cast<double>(m.utime), m.x_m, m.y_m, m.yaw_rad, m.v_mps}});
+      truth.push_back({ev->timestamp_us, {static_cast<double>(m.utime), m.x_m, m.y_m, m.yaw_rad, m.v_mps}});
     }
   }
+  for (const lcm_log::LogError& e : log.errors()) out.log_errors.push_back(file + ": " + e.message);
+  out.truncated = log.truncated();
+  out.bytes_skipped = log.bytes_skipped();
   for (auto& [stamp, sample] : truth) {
     if (opt.truth_after_path && path_time != 0 && stamp < path_time) continue;
     if (out.truth.empty()) out.first_utime = static_cast<int64_t>(sample.t_s);

@@ -19,6 +19,12 @@ struct RunLog {
   int64_t first_utime = 0;                  ///< utime of the first SIM_TRUTH [us]
   int64_t events = 0;                       ///< events read in total
   int64_t decode_errors = 0;
+  /// Damage found in the log (each names its byte offset): a truncated or corrupted log is
+  /// scored on its readable part only, so the caller must flag the result.
+  std::vector<std::string> log_errors;
+  bool truncated = false;                   ///< the log ends inside an event
+  uint64_t bytes_skipped = 0;               ///< bytes not covered by a readable event
+  bool damaged() const { return !log_errors.empty(); }
 };
 
 struct RunLogOptions {
@@ -29,7 +35,9 @@ struct RunLogOptions {
   bool truth_after_path = true;
 };
 
-/// Reads the log; throws std::runtime_error naming the file when it cannot be opened.
+/// Reads the log with the project's streaming reader (lcm_log::EventLogReader); throws
+/// std::runtime_error naming the file when it cannot be opened. Damage is reported in the
+/// result (log_errors, truncated), never by a crash.
 RunLog read_run_log(const std::string& file, const RunLogOptions& options = {});
 
 }  // namespace orchard::eval

@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
   app.add_option("--plots", out_prefix, "write PREFIX_lateral.png and PREFIX_xy.png");
   app.add_option("--min-speed", min_speed, "ignore truth samples slower than this [m/s]");
   app.add_flag("--require-targets", require_targets, "exit 3 when a smooth run misses a target");
+  bool accept_damaged = false;
+  app.add_flag("--accept-damaged-log", accept_damaged,
+               "score a truncated or corrupted log's readable part and exit 0 (default: exit 2)");
   app.add_option("--log-level", log_level, "trace..off");
   CLI11_PARSE(app, argc, argv);
   orchard::common::setup_logging("orchard-eval", log_level);
@@ -34,6 +37,7 @@ int main(int argc, char** argv) {
     opt.path_id = path_id;
     opt.truth_after_path = path_csv.empty();
     orchard::eval::RunLog run = orchard::eval::read_run_log(log_file, opt);
+    for (const std::string& e : run.log_errors) spdlog::warn("{}", e);
     if (!path_csv.empty()) run.path = orchard::eval::read_path_csv(path_csv);
     if (run.path.size() < 2) throw std::runtime_error(log_file + ": no PATH in the log (give --path-csv)");
     if (run.truth.empty()) throw std::runtime_error(log_file + ": no SIM_TRUTH in the log");
@@ -46,6 +50,12 @@ int main(int argc, char** argv) {
     std::printf("  %lld events, %d PATH, %zu SIM_TRUTH, %lld undecodable\n",
                 static_cast<long long>(run.events), run.paths_seen, run.truth.size(),
                 static_cast<long long>(run.decode_errors));
+    if (run.damaged()) {
+      std::printf("  LOG DAMAGED: %zu error(s)%s, %llu bytes unreadable; the score covers the "
+                  "readable part only\n",
+                  run.log_errors.size(), run.truncated ? " (truncated)" : "",
+                  static_cast<unsigned long long>(run.bytes_skipped));
+    }
     if (!out_prefix.empty()) {
       orchard::eval::plot_lateral_deviation(out_prefix + "_lateral.png", row.stats, row.label);
       orchard::eval::plot_trajectory(out_prefix + "_xy.png", run.path, run.truth, row.label);
@@ -53,6 +63,7 @@ int main(int argc, char** argv) {
     }
     if (!row.stats.ok) return 4;
     if (require_targets && !orchard::eval::meets_targets(row.stats)) return 3;
+    if (run.damaged() && !accept_damaged) return 2;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

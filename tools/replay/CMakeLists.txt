@@ -10,13 +10,13 @@ target_link_libraries(orchard_replay_core
   PUBLIC orchard::common orchard::sim orchard::eval orchard::firmware_core Eigen3::Eigen
   PRIVATE Threads::Threads)
 
-add_library(orchard_replay event_log.cpp lcm_decode.cpp report.cpp plots.cpp replay_config.cpp)
+add_library(orchard_replay lcm_decode.cpp report.cpp plots.cpp replay_config.cpp)
 add_library(orchard::replay ALIAS orchard_replay)
 orchard_target_options(orchard_replay)
-target_link_libraries(orchard_replay PUBLIC orchard::replay_core PRIVATE orchard::lcm_types)
+target_link_libraries(orchard_replay PUBLIC orchard::replay_core orchard::lcm_log PRIVATE orchard::lcm_types)
 
 orchard_add_gtest(orchard_replay_test
-  SOURCES tests/event_log_test.cpp tests/identify_test.cpp tests/resim_test.cpp
+  SOURCES tests/lcm_decode_test.cpp tests/identify_test.cpp tests/resim_test.cpp
           tests/pipeline_test.cpp tests/synthetic_run.cpp tests/report_test.cpp
   LIBS orchard::replay orchard::replay_core orchard::sim orchard::lcm_types
        orchard::firmware_app)

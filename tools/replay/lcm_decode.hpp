@@ -5,10 +5,17 @@
 #include <string>
 #include <vector>
 
-#include "tools/replay/event_log.hpp"
+#include "lcm_log/event_log.hpp"
 #include "tools/replay/run_log.hpp"
 
 namespace orchard::replay {
+
+// The log reader is the project's one (orchard::lcm_log); replay code names it unqualified.
+using lcm_log::append_event;
+using lcm_log::EventLog;
+using lcm_log::EventView;
+using lcm_log::parse_event_log;
+using lcm_log::read_event_log;
 
 /// What the user asks the replay to do; each task needs its own channels.
 enum class Task { kScore, kIdentify, kTune };

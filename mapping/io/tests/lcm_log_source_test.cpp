@@ -2,7 +2,9 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "mapping/io/lcm_convert.hpp"
@@ -112,6 +114,44 @@ TEST(LcmLogSource, LogWithoutLidarIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("GNSS_FIX (1)"), std::string::npos) << e.what();
   }
   EXPECT_THROW(LcmLogSource("/nonexistent/x.lcmlog"), std::runtime_error);
+  fs::remove(path);
+}
+
+// The probe: a corrupted event header segfaulted `orchard-mapper --lcm-log` inside
+// liblcm (calloc(INT_MIN)); a truncated tail must be a warning, not a crash.
+TEST(LcmLogSource, DamagedLogIsAWarningNamingTheByteAndTheRestIsMapped) {
+  const std::string path = (fs::temp_directory_path() / "orchard_mapping_io_damaged.lcmlog").string();
+  std::vector<std::size_t> offsets;
+  {
+    lcm::LogFile log(path, "w");
+    for (int i = 0; i < 5; ++i) {
+      offsets.push_back(static_cast<std::size_t>(std::ftell(log.getFilePtr())));
+      write_event(log, "LIDAR_POINTS", to_message(small_frame(i)), 100 + i);
+    }
+  }
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(offsets[1] + 24));
+    const char int_min[4] = {static_cast<char>(0x80), 0, 0, 0};  // data length := INT_MIN
+    f.write(int_min, 4);
+  }
+  fs::resize_file(path, offsets[4] + 50);  // and cut inside the last event
+  LcmLogSource src(path);
+  std::vector<std::int64_t> ids;
+  std::vector<std::string> warnings;
+  while (const auto f = src.next()) {
+    ids.push_back(f->utime_us);
+    for (auto& w : src.take_warnings()) warnings.push_back(w);
+  }
+  for (auto& w : src.take_warnings()) warnings.push_back(w);
+  EXPECT_EQ(ids, (std::vector<std::int64_t>{1000, 1002, 1003}));
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_NE(warnings[0].find("at byte " + std::to_string(offsets[1]) + ": implausible data length"),
+            std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[1].find("at byte " + std::to_string(offsets[4]) + ": truncated"),
+            std::string::npos) << warnings[1];
+  EXPECT_EQ(src.stats().skipped.at("log_damage"), 2);
+  EXPECT_DOUBLE_EQ(src.progress(), 1.0);
   fs::remove(path);
 }
 

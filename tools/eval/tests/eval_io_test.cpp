@@ -2,11 +2,14 @@
 #include <lcm/lcm-cpp.hpp>
 #include <orchard/path_t.hpp>
 #include <orchard/robot_pose_t.hpp>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "common/image.hpp"
 #include "tools/eval/lcm_run_log.hpp"
@@ -124,4 +127,99 @@ TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
   fs::remove(png);
   fs::remove(xy);
   EXPECT_THROW(read_run_log("/nonexistent.lcmlog"), std::runtime_error);
+}
+
+namespace {
+
+/// A small run log (PATH then 40 SIM_TRUTH) written by liblcm's writer; returns the bytes and
+/// the byte offset of every event.
+std::vector<char> run_log_bytes(const fs::path& f, std::vector<std::size_t>& offsets) {
+  {
+    lcm::LogFile log(f, "w");
+    const orchard::common::Path p = straight(5.0);
+    orchard::path_t m{};
+    m.path_id = 7;
+    m.num_samples = static_cast<int32_t>(p.size());
+    for (const auto& s : p.samples()) {
+      m.x_m.push_back(s.x_m);
+      m.y_m.push_back(s.y_m);
+      m.yaw_rad.push_back(s.yaw_rad);
+      m.curvature_radpm.push_back(s.curvature_radpm);
+      m.speed_mps.push_back(s.speed_mps);
+      m.s_m.push_back(s.s_m);
+      m.segment_kind.push_back(0);
+    }
+    write_event(log, 10, "PATH", m);
+    for (int i = 0; i < 40; ++i) {
+      orchard::robot_pose_t t{};
+      t.utime = 1'000'000 + i * 100'000;
+      t.x_m = 0.1 * i;
+      t.y_m = 0.03;
+      t.v_mps = 1.0;
+      write_event(log, 20 + i, "SIM_TRUTH", t);
+    }
+  }
+  std::ifstream in(f, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t pos = 0; pos + 28 <= bytes.size();) {  // walk the well-formed log
+    offsets.push_back(pos);
+    auto be32 = [&](std::size_t at) {
+      uint32_t v = 0;
+      for (int k = 0; k < 4; ++k) v = (v << 8) | static_cast<uint8_t>(bytes[at + k]);
+      return v;
+    };
+    pos += 28 + be32(pos + 20) + be32(pos + 24);
+  }
+  return bytes;
+}
+
+void save(const fs::path& f, const std::vector<char>& bytes) {
+  std::ofstream(f, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+int eval_exit_code(const fs::path& log, const std::string& extra = "") {
+  const std::string cmd = std::string(ORCHARD_EVAL_EXE) + " " + log.string() + extra + " >/dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+// The probes: a corrupted header segfaulted orchard-eval inside liblcm (calloc(INT_MIN));
+// a truncated log gave exit 0 and half a score with no warning.
+TEST(RunLog, ACorruptedHeaderIsReportedWithItsByteAndTheRestIsRead) {
+  const fs::path f = tmp("corrupt.lcmlog");
+  std::vector<std::size_t> offsets;
+  std::vector<char> bytes = run_log_bytes(f, offsets);
+  ASSERT_EQ(offsets.size(), 41u);
+  bytes[offsets[5] + 24] = static_cast<char>(0x80);  // data length := INT_MIN
+  for (int k = 25; k < 28; ++k) bytes[offsets[5] + k] = 0;
+  save(f, bytes);
+  const RunLog run = read_run_log(f);
+  ASSERT_EQ(run.log_errors.size(), 1u);
+  EXPECT_NE(run.log_errors[0].find("at byte " + std::to_string(offsets[5]) +
+                                   ": implausible data length -2147483648"),
+            std::string::npos) << run.log_errors[0];
+  EXPECT_FALSE(run.truncated);
+  EXPECT_EQ(run.truth.size(), 39u);  // one SIM_TRUTH lost, the rest after resynchronisation
+  EXPECT_EQ(run.path_id, 7);
+  EXPECT_EQ(eval_exit_code(f), 2);
+  EXPECT_EQ(eval_exit_code(f, " --accept-damaged-log"), 0);
+  fs::remove(f);
+}
+
+TEST(RunLog, ATruncatedLogIsFlaggedAndEvalExitsNonZero) {
+  const fs::path f = tmp("truncated.lcmlog");
+  std::vector<std::size_t> offsets;
+  std::vector<char> bytes = run_log_bytes(f, offsets);
+  EXPECT_EQ(eval_exit_code(f), 0);  // the intact log scores cleanly
+  bytes.resize(offsets[20] + 40);
+  save(f, bytes);
+  const RunLog run = read_run_log(f);
+  EXPECT_TRUE(run.truncated);
+  ASSERT_EQ(run.log_errors.size(), 1u);
+  EXPECT_NE(run.log_errors[0].find("at byte " + std::to_string(offsets[20])), std::string::npos);
+  EXPECT_EQ(run.truth.size(), 19u);
+  EXPECT_EQ(eval_exit_code(f), 2);
+  fs::remove(f);
 }

@@ -12,7 +12,7 @@
 #include <cmath>
 
 #include "common/angles.hpp"
-#include "tools/replay/event_log.hpp"
+#include "lcm_log/event_log.hpp"
 
 namespace orchard::replay::testing {
 namespace {
@@ -25,7 +25,7 @@ class Writer {
   void add(const char* channel, double t_s, const T& msg) {
     std::vector<uint8_t> data(static_cast<std::size_t>(msg.getEncodedSize()));
     msg.encode(data.data(), 0, static_cast<int>(data.size()));
-    append_event(bytes, n_++, kT0Us + std::llround(t_s * 1e6), channel, data);
+    lcm_log::append_event(bytes, n_++, kT0Us + std::llround(t_s * 1e6), channel, data);
   }
   std::vector<uint8_t> bytes;
 

@@ -1,0 +1,73 @@
+#include "tools/replay/lcm_decode.hpp"
+
+#include <gtest/gtest.h>
+#include <orchard/drive_cmd_t.hpp>
+#include <orchard/path_t.hpp>
+#include <orchard_lcm/channels.hpp>
+
+namespace orchard::replay {
+namespace {
+
+std::vector<uint8_t> encode(const orchard::drive_cmd_t& m) {
+  std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(b.data(), 0, static_cast<int>(b.size()));
+  return b;
+}
+
+std::vector<uint8_t> make_log(int n, std::vector<std::size_t>* offsets = nullptr) {
+  std::vector<uint8_t> out;
+  for (int i = 0; i < n; ++i) {
+    orchard::drive_cmd_t m{};
+    m.utime = 1000 * i;
+    m.cycle = i;
+    m.v_mps = 0.01 * i;
+    if (offsets) offsets->push_back(out.size());
+    append_event(out, i, 1'000'000 + 20'000 * i, channels::kDriveCmd, encode(m));
+  }
+  return out;
+}
+
+TEST(Decode, MissingChannelsAreNamedAndBadMessagesCounted) {
+  std::vector<std::size_t> offsets;
+  std::vector<uint8_t> bytes = make_log(5, &offsets);
+  const std::vector<uint8_t> junk{1, 2, 3};
+  const std::size_t junk_offset = bytes.size();
+  append_event(bytes, 5, 2'000'000, channels::kPath, junk);
+  const RunLog run = decode_run(parse_event_log(bytes));
+  EXPECT_EQ(run.drive.size(), 5u);
+  EXPECT_NEAR(run.drive[2].t_s, 0.04, 1e-9);
+  EXPECT_DOUBLE_EQ(run.drive[2].v_mps, 0.02);
+  ASSERT_EQ(run.decode_errors.size(), 1u);
+  EXPECT_NE(run.decode_errors[0].find("at byte " + std::to_string(junk_offset)),
+            std::string::npos);
+  const auto missing = missing_channels(run, Task::kIdentify);
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_EQ(missing[0], "SIM_TRUTH|GNSS_FIX|CHASSIS_STATE");
+  const auto missing_score = missing_channels(run, Task::kScore);
+  EXPECT_EQ(missing_score.size(), 3u);  // PATH did not decode, so it is missing too
+}
+
+TEST(Decode, PathRoundTrip) {
+  orchard::path_t p{};
+  p.path_id = 7;
+  p.num_samples = 3;
+  p.x_m = {0, 1, 2};
+  p.y_m = {0, 0, 0};
+  p.yaw_rad = {0, 0, 0};
+  p.curvature_radpm = {0, 0, 0};
+  p.speed_mps = {1, 1, 1};
+  p.s_m = {0, 1, 2};
+  p.segment_kind = {0, 1, 1};
+  std::vector<uint8_t> b(static_cast<std::size_t>(p.getEncodedSize()));
+  p.encode(b.data(), 0, static_cast<int>(b.size()));
+  std::vector<uint8_t> bytes;
+  append_event(bytes, 0, 5, channels::kPath, b);
+  const RunLog run = decode_run(parse_event_log(bytes));
+  ASSERT_NE(run.tracked_path(), nullptr);
+  EXPECT_EQ(run.tracked_path()->size(), 3u);
+  EXPECT_EQ((*run.tracked_path())[2].kind, common::SegmentKind::kHeadlandTurn);
+  EXPECT_DOUBLE_EQ(run.tracked_path()->length_m(), 2.0);
+}
+
+}  // namespace
+}  // namespace orchard::replay
