@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -48,9 +49,16 @@ pid_t ProcessGroup::start(const ChildSpec& spec) {
                                std::strerror(errno));
     }
   }
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(spec.name + ": fork failed: " + std::strerror(errno));
   if (pid == 0) {
+    // Die with the runner, even when it is SIGKILLed and cannot stop us: the kernel sends
+    // SIGTERM when the forking thread ends (the controller then commands zero and exits, the
+    // simulator stops). If the runner died between fork() and prctl(), we were re-parented
+    // already and the signal will never come: leave now.
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(128 + SIGTERM);
     setpgid(0, 0);  // own group: a terminal Ctrl-C reaches the runner, which stops us in order
     signal(SIGINT, SIG_IGN);
     if (log_fd >= 0) {

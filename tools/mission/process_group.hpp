@@ -1,6 +1,10 @@
 #pragma once
 /// Child processes started by the mission runner: each in its own process group, output to a
 /// log file, all stopped (SIGTERM, then SIGKILL after a grace period) when the group ends.
+/// Children also die with the runner when it is killed outright (SIGKILL, OOM): each asks the
+/// kernel for SIGTERM on its parent's death (PR_SET_PDEATHSIG), so nothing is left driving.
+/// start() must be called from a thread that lives as long as the children (the main thread):
+/// the signal follows the forking thread, not the process.
 
 #include <sys/types.h>
 
