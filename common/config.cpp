@@ -29,6 +29,12 @@ void collect_keys(const YAML::Node& n, const std::string& prefix,
     const std::string key = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
     if (kv.second.IsMap()) {
       collect_keys(kv.second, key, out);
+    } else if (kv.second.IsSequence() && kv.second.size() > 0 && kv.second[0].IsMap()) {
+      // A list of maps (rows, events): every key of every item must be read too.
+      out.emplace_back(key, kv.first);
+      for (std::size_t i = 0; i < kv.second.size(); ++i) {
+        collect_keys(kv.second[i], key + "[" + std::to_string(i) + "]", out);
+      }
     } else {
       out.emplace_back(key, kv.first);
     }
@@ -135,7 +141,7 @@ std::vector<std::string> ConfigReader::unused_keys() const {
   std::vector<std::string> out;
   for (const auto& [key, node] : keys) {
     bool used = state_->used.count(key) > 0;
-    for (const std::string& u : state_->used) {  // a list read as a whole covers its items
+    for (const std::string& u : state_->whole_lists) {  // read_list covers its items
       if (!used && key.rfind(u + "[", 0) == 0) used = true;
     }
     if (!used) out.push_back(state_->source + ":" + line_of(node) + ": " + key);

@@ -74,6 +74,7 @@ class ConfigReader {
     const YAML::Node n = find(key);
     if (!n) return;
     if (!n.IsSequence()) fail(key, std::string("expected a list of ") + detail::expected_name<T>());
+    state_->whole_lists.insert(full_key(key));
     std::vector<T> out;
     for (std::size_t i = 0; i < n.size(); ++i) {
       out.push_back(convert<T>(key + "[" + std::to_string(i) + "]", n[i]));
@@ -99,6 +100,7 @@ class ConfigReader {
     std::string source;
     YAML::Node root;
     std::set<std::string> used;
+    std::set<std::string> whole_lists;  ///< lists read as a whole by read_list()
   };
   ConfigReader(std::shared_ptr<State> state, YAML::Node node, std::string prefix);
 

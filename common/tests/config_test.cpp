@@ -95,10 +95,20 @@ TEST(Config, ReportsKeysNobodyRead) {
   cfg.read("pure_pursuit.lookahead_base_m", d);
   cfg.read("pure_pursuit.enabled", b);
   cfg.children("rows");
-  const auto unused = cfg.unused_keys();
-  ASSERT_EQ(unused.size(), 2u);
+  auto unused = cfg.unused_keys();
+  ASSERT_EQ(unused.size(), 4u);
   EXPECT_EQ(unused[0], "controller.yaml:4: pure_pursuit.gain_kv");
-  EXPECT_EQ(unused[1], "controller.yaml:9: typo_key");
+  EXPECT_EQ(unused[1], "controller.yaml:7: rows[0].name");  // keys inside list items count too
+  EXPECT_EQ(unused[2], "controller.yaml:8: rows[0].spacing_m");
+  EXPECT_EQ(unused[3], "controller.yaml:9: typo_key");
+  cfg.children("rows")[0].read("name", s);
+  cfg.children("rows")[0].read("spacing_m", d);
+  unused = cfg.unused_keys();
+  ASSERT_EQ(unused.size(), 2u);
+  std::vector<double> whole;
+  const auto lists = ConfigReader::from_string("origin: [1, 2, 3]\n", "l.yaml");
+  lists.read_list("origin", whole);
+  EXPECT_TRUE(lists.unused_keys().empty());
 }
 
 // NaN passes `v < min || v > max`; +-inf passes "v > 0". Every YAML spelling is refused for
@@ -158,7 +168,9 @@ TEST(Config, RejectUnknownKeysListsEveryOneWithFileAndLine) {
   bool b = false;
   cfg.read("pure_pursuit.lookahead_base_m", d);
   cfg.read("pure_pursuit.enabled", b);
-  cfg.children("rows");
+  std::string name;
+  cfg.children("rows")[0].read("name", name);
+  cfg.children("rows")[0].read("spacing_m", d);
   EXPECT_EQ(error_of([&] { cfg.reject_unknown_keys(); }),
             "controller.yaml:4: pure_pursuit.gain_kv; controller.yaml:9: typo_key: unknown keys "
             "(misspelt?)");

@@ -1,6 +1,9 @@
 #include "common/map_server_io.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -42,6 +45,42 @@ OccupancyGrid random_trinary(int w, int h, unsigned seed) {
   std::uniform_int_distribution<int> d(0, 2);
   for (auto& c : g.cells) c = d(rng) == 0 ? -1 : d(rng) == 1 ? 100 : 0;
   return g;
+}
+
+// The probe: a PGM header claiming 30000x30000 on a few bytes made the planner allocate
+// 3.6 GB before checking the data length. Under a 512 MB address-space limit (a forked child, so
+// the limit does not touch other tests) the reader must refuse it with the byte count, not
+// throw bad_alloc.
+TEST_F(MapServerIo, AHugeHeaderOnLittleDataIsRefusedBeforeAllocating) {
+  const std::string yaml = "image: huge.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n"
+                           "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  write("huge.yaml", yaml);
+  write("ascii.yaml", "image: ascii.pgm\n" + yaml.substr(yaml.find('\n') + 1));
+  write("huge.pgm", "P5\n30000 30000\n255\n" + std::string(64, '\x7f'));
+  write("ascii.pgm", "P2\n30000 30000\n255\n0 0 0 0\n");
+  for (const char* name : {"huge.yaml", "ascii.yaml"}) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const rlimit limit{512u << 20, 512u << 20};
+      setrlimit(RLIMIT_AS, &limit);
+      try {
+        read_map_server(file(name));
+      } catch (const MapIoError& e) {
+        _exit(std::string(e.what()).find("truncated pixel data") != std::string::npos ? 0 : 2);
+      } catch (const std::bad_alloc&) {
+        _exit(3);
+      }
+      _exit(4);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << name;
+    EXPECT_EQ(WEXITSTATUS(status), 0) << name << ": 2 other error, 3 bad_alloc, 4 accepted";
+  }
+  const std::string what = error_of(file("huge.yaml"));
+  EXPECT_NE(what.find("huge.pgm: byte 19"), std::string::npos) << what;
+  EXPECT_NE(what.find("64 bytes for the 30000x30000 pixels"), std::string::npos) << what;
 }
 
 TEST_F(MapServerIo, RoundTripBinaryAndAscii) {

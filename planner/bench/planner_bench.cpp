@@ -43,7 +43,7 @@ void bench_movingai(const std::string& dir) {
       continue;
     }
     const io::MovingAiMap m = io::read_movingai_map(path);
-    const auto scen = io::read_movingai_scenarios(path + ".scen");
+    const auto scen = io::read_movingai_scenarios(path + ".scen", m);  // refuses out-of-map cells
     const SearchGrid g{m.width, m.height, m.blocked, {}};
     double ours_t[2];
     std::size_t exp_t[2], opt_t[2];

@@ -54,6 +54,48 @@ TEST(FieldIo, ErrorsNameFileLineAndKey) {
   EXPECT_NE(error_of("rows:\n  - points: [{x: one, y: 2}, {x: 1, y: 3}]\n  - points: [{x: 4, y: 2}, {x: 4, y: 9}]\n").find("number"), std::string::npos);
 }
 
+// The probe: unknown keys and duplicate row ids were accepted.
+TEST(FieldIo, UnknownKeysDuplicateRowsAndNonFiniteNumbersAreRefused) {
+  const std::string two_rows =
+      "  - {name: a, id: 1, points: [{x: 1, y: 2}, {x: 1, y: 20}]}\n"
+      "  - {name: b, id: 2, points: [{x: 4, y: 2}, {x: 4, y: 20}]}\n";
+  EXPECT_EQ(error_of("rows:\n" + two_rows + "row_spacing: 3\n"),
+            "field.yaml:4: row_spacing: unknown key (misspelt?)");
+  EXPECT_EQ(error_of("rows:\n  - {name: a, widht: 1, points: [{x: 1, y: 2}, {x: 1, y: 20}]}\n"
+                     "  - {name: b, points: [{x: 4, y: 2}, {x: 4, y: 20}]}\n"),
+            "field.yaml:2: rows[0].widht: unknown key (misspelt?)");
+  EXPECT_NE(error_of("rows:\n  - {name: a, points: [{x: 1, y: 2, z: 0}, {x: 1, y: 20}]}\n"
+                     "  - {name: b, points: [{x: 4, y: 2}, {x: 4, y: 20}]}\n")
+                .find("rows[0].points[0].z: unknown key"),
+            std::string::npos);
+  EXPECT_EQ(error_of("rows:\n  - {name: a, id: 1, points: [{x: 1, y: 2}, {x: 1, y: 20}]}\n"
+                     "  - {name: b, id: 1, points: [{x: 4, y: 2}, {x: 4, y: 20}]}\n"),
+            "field.yaml:3: key 'rows[1].id': duplicate row id '1' (also rows[0])");
+  EXPECT_EQ(error_of("rows:\n  - {name: a, points: [{x: 1, y: 2}, {x: 1, y: 20}]}\n"
+                     "  - {name: a, points: [{x: 4, y: 2}, {x: 4, y: 20}]}\n"),
+            "field.yaml:3: key 'rows[1].name': duplicate row name 'a' (also rows[0])");
+  EXPECT_NE(error_of("rows:\n  - {name: a, points: [{x: 1, y: .nan}, {x: 1, y: 20}]}\n"
+                     "  - {name: b, points: [{x: 4, y: 2}, {x: 4, y: .inf}]}\n")
+                .find("rows[0].points[0].y': expected a finite number"),
+            std::string::npos);
+}
+
+TEST(FieldIo, TheVineyardsDescriptionKeysAreRead) {
+  const FieldFile f = parse_field_yaml(
+      "datum: {latitude_deg: 37.0742, longitude_deg: 117.91777, height_m: 0}\nframe: enu\n"
+      "row_spacing_m: 3\nheadland_m: 8\ncanopy_width_m: 0.8\n"
+      "boundary: [{x: 0, y: 0}, {x: 9, y: 0}, {x: 9, y: 30}, {x: 0, y: 30}]\nrows:\n"
+      "  - {name: r0, id: 0, points: [{x: 3, y: 8}, {x: 3, y: 22}]}\n"
+      "  - {name: r1, id: 1, points: [{x: 6, y: 8}, {x: 6, y: 22}]}\n",
+      "vineyard.yaml");
+  EXPECT_DOUBLE_EQ(f.row_spacing_m, 3.0);
+  EXPECT_DOUBLE_EQ(f.headland_m, 8.0);
+  EXPECT_DOUBLE_EQ(f.canopy_width_m, 0.8);
+  ASSERT_EQ(f.boundary_m.size(), 4u);
+  EXPECT_DOUBLE_EQ(f.boundary_m[2].y(), 30.0);
+  EXPECT_EQ(f.rows.size(), 2u);
+}
+
 TEST(FieldIo, WriteThenRead) {
   const std::string p = (std::filesystem::temp_directory_path() / "orchard_field_rt.yaml").string();
   const std::vector<Row> rows = {{"r0", {{0.5, 1.25}, {0.5, 30.0}}}, {"r1", {{3.5, 1.25}, {3.5, 30.0}}}};
