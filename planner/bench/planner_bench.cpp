@@ -8,7 +8,9 @@
 #include <deque>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "planner/core/astar.hpp"
 #include "planner/core/planner.hpp"
@@ -42,8 +44,15 @@ void bench_movingai(const std::string& dir) {
       std::printf("%-18s (missing)\n", name);
       continue;
     }
-    const io::MovingAiMap m = io::read_movingai_map(path);
-    const auto scen = io::read_movingai_scenarios(path + ".scen", m);  // refuses out-of-map cells
+    io::MovingAiMap m;
+    std::vector<io::MovingAiScenario> scen;
+    try {
+      m = io::read_movingai_map(path);
+      scen = io::read_movingai_scenarios(path + ".scen", m);  // refuses out-of-map cells
+    } catch (const std::runtime_error& e) {
+      std::printf("%-18s (refused: %s)\n", name, e.what());
+      continue;
+    }
     const SearchGrid g{m.width, m.height, m.blocked, {}};
     double ours_t[2];
     std::size_t exp_t[2], opt_t[2];
