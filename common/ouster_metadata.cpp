@@ -136,8 +136,9 @@ void parse_format(const Reader& r, OusterMetadata& m) {
     m.column_window = {0, m.columns_per_frame - 1};
     m.pixel_shift_by_row = default_pixel_shift(rows, m.columns_per_frame);
   } else {
-    auto get = [&](const char* k) -> const json* {
-      return fmt->contains(k) ? &(*fmt)[k] : nullptr;
+    const json* format = fmt;  // a plain variable: clang 14 cannot capture a structured binding
+    auto get = [format](const char* k) -> const json* {
+      return format->contains(k) ? &(*format)[k] : nullptr;
     };
     const std::string p = fmt_key + ".";
     auto get_int = [&](const char* k, int& value) {
