@@ -13,8 +13,11 @@ namespace {
 struct Scratch {
   std::string dir;
   Scratch() {
-    char tmpl[] = "/tmp/orchard_fuzz_XXXXXX";
-    if (!::mkdtemp(tmpl)) throw std::runtime_error("mkdtemp failed");
+    // tmpfs when there is one: a file written per input on a disk-backed /tmp costs ~2 ms of
+    // waiting, which would cap fuzzing at a few hundred inputs per second.
+    std::string base = std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : "/tmp";
+    std::string tmpl = base + "/orchard_fuzz_XXXXXX";
+    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed in " + base);
     dir = tmpl;
   }
   ~Scratch() {

@@ -10,7 +10,8 @@
 
 namespace orchard::fuzz {
 
-/// A folder private to this process (created on first use, removed at exit).
+/// A folder private to this process (created on first use under /dev/shm, else /tmp;
+/// removed at exit).
 const std::string& scratch_dir();
 
 /// Writes bytes to scratch_dir()/name and returns the path.

@@ -49,8 +49,11 @@ for t in "${targets[@]}"; do
   [ -d "$work/derived/$t" ] && seeds+=("$work/derived/$t")
   [ "$t" = config ] && seeds+=("$root/config")
   [ "$t" = nmea ] && [ -d "$shared/nmea" ] && seeds+=("$shared/nmea")
+  case $t in  # inputs as large as a real one needs; larger only slows the search
+    ouster) max_len=65536 ;; movingai|kitti) max_len=16384 ;; map_server) max_len=8192 ;; *) max_len=4096 ;;
+  esac
   log="$dir/fuzz.log"
-  (cd "$dir" && "$exe" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=3072 \
+  (cd "$dir" && "$exe" -max_total_time="$seconds" -max_len=$max_len -rss_limit_mb=3072 \
       -malloc_limit_mb=2048 -timeout=20 -print_final_stats=1 -artifact_prefix="$dir/" \
       "$dir/corpus" "${seeds[@]}" > "$log" 2>&1)
   rc=$?
