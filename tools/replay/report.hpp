@@ -13,9 +13,6 @@
 
 namespace orchard::replay {
 
-throws std::runtime_error naming the path.
-void write_text_file(const std::string& path, const std::string& text);
-
 /// Table 2 layout beside the paper's numbers, plus the loop timing.
 std::string score_markdown(const RunScore& score, const std::string& title);
 /// The fits with their quality.

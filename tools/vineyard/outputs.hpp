@@ -50,5 +50,4 @@ void write_route_csv(const std::string& path, const common::Path& route);
 /// Base trajectory in TUM format (t x y z qx qy qz qw) at `rate_hz`.
 void write_trajectory_tum(const std::string& path, const Trajectory& trajectory, double rate_hz);
 
-
 }  // namespace orchard::vineyard
