@@ -14,6 +14,7 @@ namespace orchard::replay {
 using lcm_log::append_event;
 using lcm_log::EventLog;
 using lcm_log::EventView;
+using lcm_log::LogError;
 using lcm_log::parse_event_log;
 using lcm_log::read_event_log;
 
