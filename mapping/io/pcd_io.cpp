@@ -23,6 +23,27 @@ bool has_field(const pcl::PCLPointCloud2& c, const std::string& name) {
                      [&](const pcl::PCLPointField& f) { return f.name == name; });
 }
 
+/// PCL's reader accepts a header whose sizes do not add up (a field of SIZE 0, offsets past the
+/// point, fewer data bytes than width x height points) and fromPCLPointCloud2 then reads past
+/// the buffer (found by tests/fuzz/fuzz_pcd). Why the blob is unusable, or "" when it is fine.
+std::string layout_problem(const pcl::PCLPointCloud2& c) {
+  for (const pcl::PCLPointField& f : c.fields) {
+    if (f.name != "x" && f.name != "y" && f.name != "z" && f.name != "intensity") continue;
+    if (f.datatype != pcl::PCLPointField::FLOAT32 || f.count != 1) {
+      return "field '" + f.name + "' is not one float32";
+    }
+    if (static_cast<std::uint64_t>(f.offset) + 4 > c.point_step) {
+      return "field '" + f.name + "' lies outside the " + std::to_string(c.point_step) + "-byte point";
+    }
+  }
+  const std::uint64_t need = static_cast<std::uint64_t>(c.row_step) * c.height;
+  if (static_cast<std::uint64_t>(c.point_step) * c.width > c.row_step || c.data.size() < need) {
+    return "data holds " + std::to_string(c.data.size()) + " bytes for " + std::to_string(c.width) +
+           "x" + std::to_string(c.height) + " points of " + std::to_string(c.point_step) + " bytes";
+  }
+  return {};
+}
+
 }  // namespace
 
 LidarFrame read_pcd(const std::string& path) {
@@ -44,6 +65,9 @@ LidarFrame read_pcd(const std::string& path) {
   f.sensor = "pcd";
   if (static_cast<std::uint64_t>(blob.width) * blob.height == 0) return f;  // empty scan
   if (reader.read(path, blob) < 0) throw std::runtime_error(path + ": not a readable PCD file");
+  if (const std::string why = layout_problem(blob); !why.empty()) {
+    throw std::runtime_error(path + ": inconsistent PCD layout: " + why);
+  }
   if (has_field(blob, "intensity")) {
     pcl::PointCloud<pcl::PointXYZI> cloud;
     pcl::fromPCLPointCloud2(blob, cloud);

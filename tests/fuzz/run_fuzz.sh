@@ -45,7 +45,8 @@ for t in "${targets[@]}"; do
   fi
   dir="$work/$t"
   mkdir -p "$dir/corpus"
-  seeds=("$here/corpus/$t")
+  seeds=()
+  [ -d "$here/corpus/$t" ] && seeds+=("$here/corpus/$t")
   [ -d "$work/derived/$t" ] && seeds+=("$work/derived/$t")
   [ "$t" = config ] && seeds+=("$root/config")
   [ "$t" = nmea ] && [ -d "$shared/nmea" ] && seeds+=("$shared/nmea")

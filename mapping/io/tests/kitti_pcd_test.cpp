@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstring>
 #include <filesystem>
@@ -159,6 +160,22 @@ TEST(Pcd, WriteThenReadRoundTripsAndFolderSourceSkipsJunk) {
   EXPECT_FALSE(src.next());
   EXPECT_EQ(src.stats().skipped.at("unreadable_frame"), 2);
   EXPECT_EQ(src.stats().skipped.at("empty_scan"), 1);
+  fs::remove_all(d);
+}
+
+// Found by tests/fuzz/fuzz_pcd: fields of SIZE 0 made PCL's conversion read past its buffer.
+TEST(Pcd, AnInconsistentLayoutIsAnErrorNotAnOverflow) {
+  const fs::path d = fs::temp_directory_path() / ("orchard_pcd_layout_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  std::ofstream(d / "size0.pcd") << "VERSION 0.7\nFIELDS x y z intensity\nSIZE 4 0 0 0\n"
+                                    "TYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 3\nHEIGHT 1\nPOINTS 3\n"
+                                    "DATA ascii\n1 2 3 0.5\n4 5 6 0.1\n-1 0 0.2 1\n";
+  try {
+    read_pcd((d / "size0.pcd").string());
+    FAIL() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("size0.pcd"), std::string::npos) << e.what();
+  }
   fs::remove_all(d);
 }
 
