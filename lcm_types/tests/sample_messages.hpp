@@ -69,7 +69,9 @@ inline plan_request_t sample(plan_request_t m) {
 }
 inline planner_status_t sample(planner_status_t m) {
   m.utime = 1010; m.request_id = 3; m.path_id = 9; m.success = true; m.message = "ok";
-  m.length_m = 123.4; m.lanes_covered = 4;
+  m.length_m = 123.4; m.lanes_covered = 4; m.lanes_requested = 5; m.num_skipped = 1;
+  m.skipped_lanes = {2}; m.skipped_reasons = {"turn from lane 1: bulb turn hits an obstacle"};
+  m.turn_summary = "3 u_turn";
   return m;
 }
 inline grid_map_t sample(grid_map_t m) {

@@ -54,6 +54,11 @@ void print_summary(const PlanResult& r, double seconds) {
               r.stats.length_m, r.stats.lanes_covered, r.stats.turn_mode.c_str(),
               r.stats.max_abs_curvature_radpm, r.stats.max_abs_dcurvature_ds, r.path.size(),
               r.stats.detours, r.stats.astar_expansions, seconds);
+  if (r.stats.lanes_requested > 0) {
+    std::printf("lanes_requested: %d\nlanes_skipped: %zu\nturn_summary: %s\n", r.stats.lanes_requested,
+                r.stats.skipped.size(), turn_summary(r.stats).c_str());
+    for (const LaneSkip& k : r.stats.skipped) std::printf("skipped_lane %d: %s\n", k.lane, k.reason.c_str());
+  }
 }
 
 double since(std::chrono::steady_clock::time_point t0) {

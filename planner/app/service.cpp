@@ -78,6 +78,12 @@ PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& 
     return reply;
   }
   st.planning_time_s = seconds_since(t0);
+  st.lanes_requested = r.stats.lanes_requested;
+  st.num_skipped = static_cast<int32_t>(r.stats.skipped.size());
+  for (const LaneSkip& k : r.stats.skipped) {
+    st.skipped_lanes.push_back(k.lane);
+    st.skipped_reasons.push_back(k.reason);
+  }
   if (!r.ok) {
     st.message = r.reason;
     return reply;
@@ -95,7 +101,11 @@ PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& 
   st.length_m = r.stats.length_m;
   st.lanes_covered = r.stats.lanes_covered;
   st.max_abs_curvature_radpm = r.stats.max_abs_curvature_radpm;
+  st.turn_summary = turn_summary(r.stats);
   st.message = "ok: " + std::to_string(r.path.size()) + " samples, turns " + r.stats.turn_mode;
+  if (!r.stats.skipped.empty()) {
+    st.message += ", " + std::to_string(r.stats.skipped.size()) + " of " + std::to_string(r.stats.lanes_requested) + " lanes skipped";
+  }
   reply.path = to_lcm(r.path, st.path_id, utime);
   latest_ = reply.path;
   return reply;

@@ -1,7 +1,15 @@
 // Comb-type full coverage: lane order, headland turns, assembly (Planner::plan_coverage).
+//
+// Coverage degrades rather than fails. For each lane order tried (adjacent lanes, a lane skip
+// of k, bulb turns) the route is built greedily: from the lane just driven, the next pending
+// lane is joined by the first turn that fits (U-turn or bulb turns, checked on the map), else
+// by an A* detour through the headland; a lane that cannot be joined is deferred (a local
+// lane skip) and retried from later lanes. Lanes never joined are left out with the reason.
+// The order covering most lanes, then the shortest, is the plan.
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "planner/core/line_of_sight.hpp"
 #include "planner/core/planner.hpp"
@@ -27,10 +35,21 @@ TurnEnds ends_between(const Lane& from, bool from_forward, const Lane& to, bool 
   return e;
 }
 
-struct Option {
-  int skip = 1;
-  TurnPolicy policy = TurnPolicy::kUTurn;
-};
+std::string xy(const Eigen::Vector2d& p) {
+  std::ostringstream os;
+  os.precision(2);
+  os << std::fixed << "(" << p.x() << ", " << p.y() << ")";
+  return os.str();
+}
+
+// "u_turn" when every turn is one, "mixed" when shapes differ, "none" without turns.
+std::string summarise_turns(const std::vector<std::string>& shapes, int skip, bool smooth) {
+  if (!smooth) return "sharp";
+  if (shapes.empty()) return "none";
+  const bool same = std::all_of(shapes.begin(), shapes.end(), [&](const std::string& s) { return s == shapes.front(); });
+  if (!same) return "mixed";
+  return skip > 1 ? "skip" + std::to_string(skip) : shapes.front();
+}
 
 }  // namespace
 
@@ -42,46 +61,203 @@ std::vector<int> skip_order(int first, int last, int k) {
   return order;
 }
 
-std::optional<std::string> Planner::turns_for_order(const FieldLayout& field,
-                                                    const std::vector<int>& order, bool forward0,
-                                                    TurnPolicy policy, bool smooth,
-                                                    std::vector<TurnCandidate>& turns) {
-  turns.clear();
-  const SmoothingConfig& sc = config_.smoothing;
-  for (std::size_t i = 0; i + 1 < order.size(); ++i) {
-    const bool fwd = forward0 != (i % 2 == 1);
-    const TurnEnds ends = ends_between(field.lanes[order[i]], fwd, field.lanes[order[i + 1]], !fwd);
-    std::vector<TurnCandidate> candidates;
-    if (!smooth) {
-      candidates.push_back(make_sharp_turn(ends));
+std::string turn_summary(const PlanStats& stats) {
+  std::map<std::string, int> counts;
+  std::vector<std::string> order;
+  for (const auto& shape : stats.turn_shapes) {
+    if (counts[shape]++ == 0) order.push_back(shape);
+  }
+  std::string out;
+  for (const auto& shape : order) out += (out.empty() ? "" : ", ") + std::to_string(counts[shape]) + " " + shape;
+  return out.empty() ? "no turns" : out;
+}
+
+bool Planner::Sequence::better_than(const Sequence& other) const {
+  if (visits.size() != other.visits.size()) return visits.size() > other.visits.size();
+  return cost_m < other.cost_m;
+}
+
+std::vector<int> Planner::lanes_in_map(const FieldLayout& field, int first, int last,
+                                       std::vector<LaneSkip>& skipped) const {
+  std::vector<int> lanes;
+  for (int i = first; i <= last; ++i) {
+    const auto& pts = field.lanes[i].points_m;
+    const auto out = std::find_if(pts.begin(), pts.end(), [&](const Eigen::Vector2d& p) { return !map_.grid().contains(p.x(), p.y()); });
+    if (out == pts.end()) {
+      lanes.push_back(i);
     } else {
-      if (policy != TurnPolicy::kBulb) {
-        if (auto u = make_u_turn(ends, sc)) candidates.push_back(std::move(*u));
-      }
-      if (policy == TurnPolicy::kBulb || policy == TurnPolicy::kAuto) {
-        for (auto& b : make_bulb_turns(ends, sc)) candidates.push_back(std::move(b));
-      }
-    }
-    std::string why = "no turn shape fits R_min " + std::to_string(sc.r_min_m) + " m";
-    bool found = false;
-    for (TurnCandidate& c : candidates) {
-      const auto fail = check_turn(map_, ends, c, sc);
-      if (!fail) {
-        turns.push_back(std::move(c));
-        found = true;
-        break;
-      }
-      why = *fail;
-    }
-    if (!found) {
-      return "turn from lane " + std::to_string(order[i]) + " to lane " + std::to_string(order[i + 1]) + ": " + why;
+      skipped.push_back({i, "reaches " + xy(*out) + " outside the map: the rows do not fit the map"});
     }
   }
-  return std::nullopt;
+  return lanes;
+}
+
+std::vector<Planner::TurnOption> Planner::turn_options(const FieldLayout& field,
+                                                       const std::vector<int>& lanes,
+                                                       bool smooth) const {
+  if (!smooth) return {{1, TurnPolicy::kUTurn}};
+  std::vector<TurnOption> options;
+  double spacing = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < lanes.size(); ++i) {
+    spacing = std::min(spacing, std::abs(field.lanes[lanes[i + 1]].offset_m - field.lanes[lanes[i]].offset_m));
+  }
+  const double need = u_turn_min_spacing_m(config_.smoothing);
+  const int k = lanes.size() < 2 ? 1 : std::max(1, static_cast<int>(std::ceil(need / spacing - 1e-9)));
+  const int n = static_cast<int>(lanes.size());
+  const TurnPolicy p = config_.turn_policy;
+  if (p == TurnPolicy::kUTurn || (p == TurnPolicy::kAuto && k == 1) || n == 1) options.push_back({1, TurnPolicy::kAuto});
+  if ((p == TurnPolicy::kSkip || p == TurnPolicy::kAuto) && k > 1 && k <= config_.max_lane_skip && k < n) options.push_back({k, TurnPolicy::kUTurn});
+  if (p == TurnPolicy::kBulb || (p == TurnPolicy::kAuto && k > 1)) options.push_back({1, TurnPolicy::kBulb});
+  if (options.empty()) options.push_back({1, TurnPolicy::kAuto});
+  return options;
+}
+
+Planner::Connection Planner::headland_detour(const TurnEnds& ends, bool smooth) {
+  Connection c;
+  c.shape = "detour";
+  const Eigen::Vector2d entry_dir = -ends.exit_dir;
+  if (!smooth) {
+    const Route r = astar_route(ends.exit_m, ends.entry_m, SegmentKind::kHeadlandTurn, map_);
+    if (!r.ok) {
+      c.reason = r.reason;
+      return c;
+    }
+    c.waypoints = r.waypoints;
+  } else {
+    const Pose2 exit{ends.exit_m.x(), ends.exit_m.y(), std::atan2(ends.exit_dir.y(), ends.exit_dir.x())};
+    const Eigen::Vector2d after = ends.entry_m + (config_.lead_m + 3.0 * config_.smoothing.r_min_m) * entry_dir;
+    const Route r = transit(exit, ends.entry_m, entry_dir, after);
+    if (!r.ok) {
+      c.reason = r.reason;
+      return c;
+    }
+    c.waypoints = r.waypoints;
+    c.waypoints.push_back({ends.entry_m, SegmentKind::kHeadlandTurn, true});
+  }
+  for (auto& w : c.waypoints) w.kind = SegmentKind::kHeadlandTurn;
+  for (std::size_t i = 1; i < c.waypoints.size(); ++i) c.length_m += (c.waypoints[i].p_m - c.waypoints[i - 1].p_m).norm();
+  c.ok = true;
+  return c;
+}
+
+Planner::Connection Planner::connect(const TurnEnds& ends, TurnPolicy policy, bool smooth) {
+  const SmoothingConfig& sc = config_.smoothing;
+  std::vector<TurnCandidate> candidates;
+  if (!smooth) {
+    candidates.push_back(make_sharp_turn(ends));
+  } else {
+    if (policy != TurnPolicy::kBulb) {
+      if (auto u = make_u_turn(ends, sc)) candidates.push_back(std::move(*u));
+    }
+    if (policy == TurnPolicy::kBulb || policy == TurnPolicy::kAuto) {
+      for (auto& b : make_bulb_turns(ends, sc)) candidates.push_back(std::move(b));
+    }
+  }
+  std::string why = "no turn shape fits R_min " + std::to_string(sc.r_min_m) + " m";
+  for (TurnCandidate& t : candidates) {
+    if (const auto fail = check_turn(map_, ends, t, sc)) {
+      why = *fail;
+      continue;
+    }
+    return {true, "", to_string(t.shape), std::move(t.waypoints), t.length_m};
+  }
+  Connection d = headland_detour(ends, smooth);
+  if (!d.ok) d.reason = why + "; A* detour through the headland: " + d.reason;
+  return d;
+}
+
+const Planner::Route& Planner::lane_route_cached(const FieldLayout& field, int lane, bool forward) {
+  const auto key = std::make_pair(lane, forward);
+  auto it = lane_routes_.find(key);
+  if (it == lane_routes_.end()) {
+    std::size_t detours = 0;
+    it = lane_routes_.emplace(key, lane_route(travel_points(field.lanes[lane], forward), detours)).first;
+    lane_detours_[key] = detours;
+  }
+  return it->second;
+}
+
+Planner::Sequence Planner::build_sequence(const FieldLayout& field, std::vector<int> pending,
+                                          bool forward0, TurnPolicy policy,
+                                          const CoverageRequest& req) {
+  Sequence seq;
+  std::map<int, std::string> why;  // the latest reason each pending lane could not be joined
+  const Eigen::Vector2d s(req.start.x_m, req.start.y_m);
+  // The first lane: the first pending lane that is drivable and reachable from the start.
+  for (std::size_t j = 0; j < pending.size() && seq.visits.empty(); ++j) {
+    const int lane = pending[j];
+    if (const Route& r = lane_route_cached(field, lane, forward0); !r.ok) {
+      why[lane] = "lane blocked: " + r.reason;
+      continue;
+    }
+    const auto pts = travel_points(field.lanes[lane], forward0);
+    const Eigen::Vector2d dir0 = (pts[1] - pts[0]).normalized();
+    const double after = std::min((pts[1] - pts[0]).norm(), config_.lead_m + 3.0 * config_.smoothing.r_min_m);
+    const Route t = transit(req.start, pts.front(), dir0, pts.front() + after * dir0);
+    if (!t.ok) {
+      why[lane] = "transit from the start: " + t.reason;
+      continue;
+    }
+    seq.transit = t.waypoints;
+    seq.cost_m = (pts.front() - s).norm();
+    seq.visits.push_back({lane, forward0});
+    pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(j));
+  }
+  // Then the next lanes: the first pending lane in order that a turn reaches, trying at most
+  // max_lane_skip + 1 of them with every shape before giving up on the rest.
+  while (!seq.visits.empty() && !pending.empty()) {
+    const LaneVisit cur = seq.visits.back();
+    bool joined = false;
+    for (std::size_t j = 0; j < pending.size() && j <= static_cast<std::size_t>(config_.max_lane_skip) && !joined; ++j) {
+      const int lane = pending[j];
+      if (const Route& r = lane_route_cached(field, lane, !cur.forward); !r.ok) {
+        why[lane] = "lane blocked: " + r.reason;
+        continue;
+      }
+      Connection c = connect(ends_between(field.lanes[cur.lane], cur.forward, field.lanes[lane], !cur.forward), policy, req.smooth);
+      if (!c.ok) {
+        why[lane] = "turn from lane " + std::to_string(cur.lane) + ": " + c.reason;
+        continue;
+      }
+      seq.cost_m += c.length_m;
+      seq.turns.push_back(std::move(c));
+      seq.visits.push_back({lane, !cur.forward});
+      pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(j));
+      joined = true;
+    }
+    if (!joined) break;
+  }
+  for (int lane : pending) {
+    seq.skipped.push_back({lane, why.count(lane) ? why[lane] : "not reached from lane " + std::to_string(seq.visits.empty() ? -1 : seq.visits.back().lane)});
+  }
+  return seq;
+}
+
+PlanResult Planner::assemble(const Sequence& seq, bool smooth) {
+  std::vector<Waypoint> poly = seq.transit;
+  std::size_t detours = 0;
+  for (std::size_t i = 0; i < seq.visits.size(); ++i) {
+    const auto key = std::make_pair(seq.visits[i].lane, seq.visits[i].forward);
+    const Route& lane = lane_routes_.at(key);
+    detours += lane_detours_.at(key);
+    poly.insert(poly.end(), lane.waypoints.begin(), lane.waypoints.end());
+    if (i < seq.turns.size()) {
+      poly.back().kind = SegmentKind::kHeadlandTurn;
+      poly.insert(poly.end(), seq.turns[i].waypoints.begin() + 1, seq.turns[i].waypoints.end() - 1);
+    }
+  }
+  PlanResult out = finish(std::move(poly), smooth);
+  out.stats.detours = detours;
+  for (const LaneVisit& v : seq.visits) out.lane_order.push_back(v.lane);
+  out.stats.lanes_covered = static_cast<int>(seq.visits.size());
+  for (const Connection& c : seq.turns) out.stats.turn_shapes.push_back(c.shape);
+  return out;
 }
 
 PlanResult Planner::plan_coverage(const FieldLayout& field, const CoverageRequest& req) {
   expansions_ = 0;
+  lane_routes_.clear();
+  lane_detours_.clear();
   PlanResult out;
   const int n = static_cast<int>(field.lanes.size());
   const int first = req.first_lane < 0 ? 0 : req.first_lane;
@@ -90,39 +266,25 @@ PlanResult Planner::plan_coverage(const FieldLayout& field, const CoverageReques
     out.reason = "lane range [" + std::to_string(first) + ", " + std::to_string(last) + "] is not within the field's " + std::to_string(n) + " lanes";
     return out;
   }
-  for (int i = first; i <= last; ++i) {
-    for (const auto& p : field.lanes[i].points_m) {
-      if (!map_.grid().contains(p.x(), p.y())) {
-        out.reason = "lane " + std::to_string(i) + " reaches (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ") outside the map: the rows do not fit the map";
-        return out;
-      }
-    }
-  }
-  // Turn options: adjacent lanes when a smooth U-turn fits, else skip lanes or bulb turns.
-  std::vector<Option> options;
-  if (!req.smooth) {
-    options.push_back({1, TurnPolicy::kUTurn});
-  } else {
-    double spacing = std::numeric_limits<double>::infinity();
-    for (int i = first; i < last; ++i) spacing = std::min(spacing, std::abs(field.lanes[i + 1].offset_m - field.lanes[i].offset_m));
-    const double need = u_turn_min_spacing_m(config_.smoothing);
-    const int k = std::max(1, static_cast<int>(std::ceil(need / spacing - 1e-9)));
-    const TurnPolicy p = config_.turn_policy;
-    if (p == TurnPolicy::kUTurn || (p == TurnPolicy::kAuto && k == 1) || last == first) options.push_back({1, TurnPolicy::kAuto});
-    if ((p == TurnPolicy::kSkip || p == TurnPolicy::kAuto) && k > 1 && k <= config_.max_lane_skip && k <= last - first) options.push_back({k, TurnPolicy::kUTurn});
-    if (p == TurnPolicy::kBulb || (p == TurnPolicy::kAuto && k > 1)) options.push_back({1, TurnPolicy::kBulb});
-    if (options.empty()) options.push_back({1, TurnPolicy::kAuto});
-  }
   const Eigen::Vector2d s(req.start.x_m, req.start.y_m);
-  double best_cost = std::numeric_limits<double>::infinity();
-  std::vector<int> best_order;
-  std::vector<TurnCandidate> best_turns;
-  bool best_fwd = true;
-  std::string best_mode, last_reason = "no lane order";
-  for (const Option& opt : options) {
-    const std::vector<int> base = skip_order(first, last, opt.skip);
+  if (!map_.grid().contains(s.x(), s.y())) {
+    out.reason = "start " + xy(s) + " lies outside the map";
+    return out;
+  }
+  if (!map_.is_free_m(s)) {
+    out.reason = "start " + xy(s) + " lies inside an obstacle or its inflation";
+    return out;
+  }
+  std::vector<LaneSkip> outside;
+  const std::vector<int> lanes = lanes_in_map(field, first, last, outside);
+  Sequence best;
+  int best_skip = 1;
+  for (const TurnOption& opt : turn_options(field, lanes, req.smooth)) {
+    std::vector<int> base;
+    for (int i : skip_order(0, static_cast<int>(lanes.size()) - 1, opt.skip)) base.push_back(lanes[i]);
+    if (base.empty()) break;
     // Orientations (order reversed or not, first lane forward or not), nearest entry first;
-    // the first one whose turns all fit is this option's plan.
+    // the first that covers every lane is this option's plan, else the best of them.
     struct Orientation {
       std::vector<int> order;
       bool fwd;
@@ -133,67 +295,32 @@ PlanResult Planner::plan_coverage(const FieldLayout& field, const CoverageReques
       std::vector<int> order = base;
       if (reversed) std::reverse(order.begin(), order.end());
       for (int fwd = 0; fwd < 2; ++fwd) {
-        const double d = (travel_points(field.lanes[order[0]], fwd == 1).front() - s).norm();
-        orients.push_back({order, fwd == 1, d});
+        orients.push_back({order, fwd == 1, (travel_points(field.lanes[order[0]], fwd == 1).front() - s).norm()});
       }
     }
-    std::sort(orients.begin(), orients.end(), [](const Orientation& a, const Orientation& b) { return a.approach_m < b.approach_m; });
+    std::stable_sort(orients.begin(), orients.end(), [](const Orientation& a, const Orientation& b) { return a.approach_m < b.approach_m; });
     for (const Orientation& o : orients) {
-      std::vector<TurnCandidate> turns;
-      const auto fail = turns_for_order(field, o.order, o.fwd, opt.policy, req.smooth, turns);
-      if (fail) {
-        last_reason = *fail;
-        continue;
+      Sequence seq = build_sequence(field, o.order, o.fwd, opt.policy, req);
+      if (seq.better_than(best) || (best.visits.empty() && best.skipped.empty())) {
+        best = std::move(seq);
+        best_skip = opt.skip;
       }
-      double cost = o.approach_m;
-      for (const auto& t : turns) cost += t.length_m;
-      if (cost < best_cost) {
-        best_cost = cost;
-        best_order = o.order;
-        best_turns = std::move(turns);
-        best_fwd = o.fwd;
-        if (!req.smooth) best_mode = "sharp";
-        else if (opt.skip > 1) best_mode = "skip" + std::to_string(opt.skip);
-        else best_mode = best_turns.empty() ? "none" : to_string(best_turns.front().shape);
-        for (const auto& t : best_turns) {
-          if (opt.skip == 1 && req.smooth && to_string(t.shape) != best_mode) best_mode = "mixed";
-        }
-      }
-      break;
+      if (best.skipped.empty() && !best.visits.empty()) break;
     }
   }
-  if (best_order.empty()) {
-    out.reason = last_reason;
+  std::vector<LaneSkip> skipped = outside;
+  skipped.insert(skipped.end(), best.skipped.begin(), best.skipped.end());
+  std::sort(skipped.begin(), skipped.end(), [](const LaneSkip& a, const LaneSkip& b) { return a.lane < b.lane; });
+  if (best.visits.empty()) {
+    out.reason = "no lane can be covered";
+    for (const LaneSkip& k : skipped) out.reason += "; lane " + std::to_string(k.lane) + ": " + k.reason;
+    out.stats.skipped = skipped;
     return out;
   }
-  const auto first_pts = travel_points(field.lanes[best_order[0]], best_fwd);
-  const Eigen::Vector2d dir0 = (first_pts[1] - first_pts[0]).normalized();
-  const double after = std::min((first_pts[1] - first_pts[0]).norm(), config_.lead_m + 3.0 * config_.smoothing.r_min_m);
-  Route t = transit(req.start, first_pts.front(), dir0, first_pts.front() + after * dir0);
-  if (!t.ok) {
-    out.reason = "transit to the first lane: " + t.reason;
-    return out;
-  }
-  std::vector<Waypoint> poly = t.waypoints;
-  std::size_t detours = 0;
-  for (std::size_t i = 0; i < best_order.size(); ++i) {
-    const bool fwd = best_fwd != (i % 2 == 1);
-    Route lane = lane_route(travel_points(field.lanes[best_order[i]], fwd), detours);
-    if (!lane.ok) {
-      out.reason = "lane " + std::to_string(best_order[i]) + ": " + lane.reason;
-      return out;
-    }
-    poly.insert(poly.end(), lane.waypoints.begin(), lane.waypoints.end());
-    if (i < best_turns.size()) {
-      poly.back().kind = SegmentKind::kHeadlandTurn;
-      poly.insert(poly.end(), best_turns[i].waypoints.begin() + 1, best_turns[i].waypoints.end() - 1);
-    }
-  }
-  out = finish(std::move(poly), req.smooth);
-  out.lane_order = best_order;
-  out.stats.lanes_covered = static_cast<int>(best_order.size());
-  out.stats.turn_mode = best_mode;
-  out.stats.detours = detours;
+  out = assemble(best, req.smooth);
+  out.stats.lanes_requested = last - first + 1;
+  out.stats.skipped = std::move(skipped);
+  out.stats.turn_mode = summarise_turns(out.stats.turn_shapes, best_skip, req.smooth);
   return out;
 }
 

@@ -3,6 +3,7 @@
 /// profile, producing the common::Path the controller follows.
 
 #include <Eigen/Core>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,12 +54,21 @@ struct GoalRequest {
   bool smooth = true;
 };
 
+/// A lane the coverage plan leaves out, and why.
+struct LaneSkip {
+  int lane = 0;
+  std::string reason;
+};
+
 struct PlanStats {
   double length_m = 0.0;
   int lanes_covered = 0;
+  int lanes_requested = 0;             ///< lanes in the requested range
+  std::vector<LaneSkip> skipped;       ///< requested lanes not covered, in lane order
   double max_abs_curvature_radpm = 0.0;
   double max_abs_dcurvature_ds = 0.0;  ///< largest |dkappa/ds| between samples [1/m^2]
-  std::string turn_mode;               ///< "u_turn", "skip<k>", "bulb", "sharp", "" (goal)
+  std::string turn_mode;               ///< "u_turn", "skip<k>", "bulb", "sharp", "mixed", "" (goal)
+  std::vector<std::string> turn_shapes;  ///< per turn: "u_turn", "bulb", "sharp", "detour"
   std::size_t astar_expansions = 0;
   std::size_t detours = 0;
 };
@@ -68,7 +78,7 @@ struct PlanResult {
   std::string reason;             ///< what went wrong (empty on success)
   common::Path path;
   PlanStats stats;
-  std::vector<int> lane_order;    ///< lane indices in travel order
+  std::vector<int> lane_order;    ///< lane indices in travel order (the covered lanes)
   std::vector<Waypoint> polyline; ///< the (unsmoothed) route
 };
 
@@ -77,7 +87,10 @@ class Planner {
   /// Builds the cost map; throws std::invalid_argument for an invalid grid or config.
   Planner(const common::OccupancyGrid& grid, const PlannerConfig& config);
 
-  /// Comb-type full coverage of the field's lanes from the start pose.
+  /// Comb-type full coverage of the field's lanes from the start pose. Degrades rather than
+  /// fails: a turn that does not fit is replaced by another shape, a lane skip or an A*
+  /// detour through the headland; lanes that still cannot be reached are left out and listed
+  /// in stats.skipped with the reason. Fails only when no lane at all can be covered.
   PlanResult plan_coverage(const FieldLayout& field, const CoverageRequest& request);
   /// Point-to-point plan from start to goal.
   PlanResult plan_goal(const GoalRequest& request);
@@ -100,18 +113,59 @@ class Planner {
   /// Repairs a local polyline for smoothing, smooths it and checks the footprint.
   std::optional<std::string> smoothable(std::vector<Waypoint>& local);
   Route lane_route(const std::vector<Eigen::Vector2d>& lane, std::size_t& detours);
-  /// One turn per transition of `order` (shape by `policy`; sharp when not smoothing), or
-  /// the reason some transition does not fit.
-  std::optional<std::string> turns_for_order(const FieldLayout& field, const std::vector<int>& order,
-                                             bool forward0, TurnPolicy policy, bool smooth,
-                                             std::vector<TurnCandidate>& turns);
+  /// A way from one lane's exit to the next lane's entry (exit .. entry), or why none fits.
+  struct Connection {
+    bool ok = false;
+    std::string reason;
+    std::string shape;  ///< "u_turn", "bulb", "sharp", "detour"
+    std::vector<Waypoint> waypoints;
+    double length_m = 0.0;
+  };
+  struct LaneVisit {
+    int lane = 0;
+    bool forward = true;
+  };
+  /// A candidate coverage: lanes in travel order, the turns between them, lanes left out.
+  struct Sequence {
+    std::vector<LaneVisit> visits;
+    std::vector<Connection> turns;  ///< turns[i] joins visits[i] and visits[i + 1]
+    std::vector<Waypoint> transit;  ///< start .. before the first lane
+    std::vector<LaneSkip> skipped;
+    double cost_m = 0.0;
+    bool better_than(const Sequence& other) const;
+  };
+  struct TurnOption {
+    int skip = 1;
+    TurnPolicy policy = TurnPolicy::kUTurn;
+  };
+  /// The lanes of [first, last] that lie in the map; the others go to `skipped`.
+  std::vector<int> lanes_in_map(const FieldLayout& field, int first, int last,
+                                std::vector<LaneSkip>& skipped) const;
+  /// Lane orders to try: adjacent lanes, a lane skip of k, bulb turns (config.turn_policy).
+  std::vector<TurnOption> turn_options(const FieldLayout& field, const std::vector<int>& lanes,
+                                       bool smooth) const;
+  /// Turn shapes of `policy` checked on the map, then an A* detour through the headland.
+  Connection connect(const TurnEnds& ends, TurnPolicy policy, bool smooth);
+  Connection headland_detour(const TurnEnds& ends, bool smooth);
+  /// Greedy coverage along `order` from lane order[0] (travelled forward if `forward0`): each
+  /// next lane is the first pending one that can be joined; the rest are left out.
+  Sequence build_sequence(const FieldLayout& field, std::vector<int> order, bool forward0,
+                          TurnPolicy policy, const CoverageRequest& request);
+  /// The lane's route in one direction (with detours round obstacles), cached per plan.
+  const Route& lane_route_cached(const FieldLayout& field, int lane, bool forward);
+  PlanResult assemble(const Sequence& seq, bool smooth);
   PlanResult finish(std::vector<Waypoint> polyline, bool smooth);
 
   PlannerConfig config_;
   CostMap map_;
   AStar astar_;
   std::size_t expansions_ = 0;
+  std::map<std::pair<int, bool>, Route> lane_routes_;  ///< cache of lane_route per plan
+  std::map<std::pair<int, bool>, std::size_t> lane_detours_;
 };
+
+/// Counts of each turn shape, e.g. "40 u_turn, 2 bulb, 1 detour" ("no turns" without any).
+std::string turn_summary(const PlanStats& stats);
 
 /// Lane order for a skip of k (k = 1: 0, 1, 2, ...; k = 2: 0, 2, 4, ..., 1, 3, ...).
 std::vector<int> skip_order(int first, int last, int k);

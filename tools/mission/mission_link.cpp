@@ -113,6 +113,12 @@ PlanOutcome MissionLink::request_plan(const PlanRequestSpec& spec, std::chrono::
   out.lanes_covered = st.lanes_covered;
   out.max_abs_curvature_radpm = st.max_abs_curvature_radpm;
   out.planning_time_s = st.planning_time_s;
+  out.lanes_requested = st.lanes_requested;
+  out.turn_summary = st.turn_summary;
+  for (int i = 0; i < st.num_skipped && i < static_cast<int>(st.skipped_lanes.size()) &&
+                  i < static_cast<int>(st.skipped_reasons.size()); ++i) {
+    out.skipped.emplace_back(st.skipped_lanes[i], st.skipped_reasons[i]);
+  }
   if (!st.success) return out;
   if (!impl_->spin_until(deadline, [&] { return impl_->path && impl_->path->path_id == st.path_id; })) {
     out.success = false;

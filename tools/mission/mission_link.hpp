@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace orchard::mission {
 
@@ -22,6 +23,9 @@ struct PlanOutcome {
   double max_abs_curvature_radpm = 0.0;
   double planning_time_s = 0.0;
   std::size_t samples = 0;  ///< samples in the PATH received
+  int lanes_requested = 0;
+  std::vector<std::pair<int, std::string>> skipped;  ///< lanes left out, and why
+  std::string turn_summary;  ///< e.g. "40 u_turn, 2 bulb, 1 detour"
 };
 
 struct PlanRequestSpec {

@@ -107,6 +107,9 @@ std::string write_report(const std::string& out_dir, const MissionFacts& f) {
      << " lanes, " << f.plan.samples << " samples, max |kappa| " << std::setprecision(3)
      << f.plan.max_abs_curvature_radpm << " 1/m, planned in " << f.plan.planning_time_s
      << " s; " << f.plan.message << "\n";
+  md << "- Lanes: " << f.plan.lanes_covered << " covered of " << f.plan.lanes_requested
+     << " requested, " << f.plan.skipped.size() << " skipped; turns: " << f.plan.turn_summary << "\n";
+  for (const auto& [lane, why] : f.plan.skipped) md << "  - lane " << lane << " skipped: " << why << "\n";
   md << "- Start pose: (" << std::setprecision(2) << f.start.x_m << ", " << f.start.y_m
      << ") m, yaw " << f.start.yaw_rad << " rad\n";
 

@@ -290,8 +290,12 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   req.start_yaw_rad = start.yaw_rad;
   req.first_lane = lanes.first_lane;
   req.last_lane = lanes.last_lane;
-  std::cout << "    lanes " << lanes.first_lane << ".." << lanes.last_lane
-            << " (the part of the field the mapping drive saw)" << std::endl;
+  if (lanes.first_lane < 0) {
+    std::cout << "    every lane of the field (--whole-field)" << std::endl;
+  } else {
+    std::cout << "    lanes " << lanes.first_lane << ".." << lanes.last_lane
+              << " (the part of the field the mapping drive saw)" << std::endl;
+  }
   req.speed_mps = opt.speed_mps;
   facts.plan = link.request_plan(req, std::chrono::seconds(60));
   if (!facts.plan.success) throw std::runtime_error("planning failed: " + facts.plan.message);
@@ -299,6 +303,11 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
             << facts.plan.length_m << " m, " << facts.plan.lanes_covered << " lanes, "
             << facts.plan.samples << " samples, planned in " << std::setprecision(3)
             << facts.plan.planning_time_s << " s" << std::endl;
+  std::cout << "    lanes covered " << facts.plan.lanes_covered << " of " << facts.plan.lanes_requested
+            << ", skipped " << facts.plan.skipped.size() << "; turns: " << facts.plan.turn_summary << std::endl;
+  for (const auto& [lane, why] : facts.plan.skipped) {
+    std::cout << "    lane " << lane << " skipped: " << why << std::endl;
+  }
 
   banner(5, "driving the route (pure pursuit on simulated RTK, AgileX chassis over unix CAN)");
   facts.drive = link.drive(

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -192,19 +193,117 @@ TEST(Planner, AutoPicksTheShorterOfSkipAndBulb) {
   EXPECT_NEAR(len[0], std::min(len[1], len[2]), 0.5);
 }
 
-TEST(Planner, HeadlandTooShallowIsReported) {
+// Headlands too shallow for a U-turn or a bulb past the lane ends: every turn becomes an A*
+// detour that starts turning before the lane end, and every lane is still covered.
+TEST(Planner, ShallowHeadlandTurnsBecomeDetours) {
   SyntheticVineyardSpec s;
   s.width_m = 20.0;
   s.height_m = 30.0;
   s.rows = 5;
   s.first_row_x_m = 4.0;
-  s.headland_m = 1.6;  // the turn needs more depth than this
+  s.headland_m = 1.6;
   const auto v = make_synthetic_vineyard(s);
   Planner planner(v.grid, paper_config());
-  const PlanResult r = planner.plan_coverage(make_field_layout(v.rows, planner.config().field), {.start = {2.0, 10.0, 0.0}});
-  EXPECT_FALSE(r.ok);
-  EXPECT_FALSE(r.reason.empty());
-  EXPECT_TRUE(r.path.empty());
+  const FieldLayout f = make_field_layout(v.rows, planner.config().field);
+  const PlanResult r = planner.plan_coverage(f, {.start = {2.0, 10.0, M_PI / 2}});
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(r.stats.lanes_covered, 6);
+  EXPECT_TRUE(r.stats.skipped.empty());
+  ASSERT_EQ(r.stats.turn_shapes.size(), 5u);
+  for (const auto& shape : r.stats.turn_shapes) EXPECT_EQ(shape, "detour");
+  for (const auto& p : r.path.samples()) ASSERT_TRUE(planner.cost_map().footprint_free(p.x_m, p.y_m, p.yaw_rad));
+  expect_curvature_bounded_and_continuous(r.path, planner.config().smoothing.r_min_m);
+}
+
+// Shallower still, no turn of any kind fits: one lane is covered, every other lane is
+// listed with the reason, and the route is still returned.
+TEST(Planner, NoTurnFitsCoversOneLaneAndSaysWhyTheRestAreSkipped) {
+  SyntheticVineyardSpec s;
+  s.width_m = 20.0;
+  s.height_m = 30.0;
+  s.rows = 5;
+  s.first_row_x_m = 4.0;
+  s.headland_m = 1.4;
+  const auto v = make_synthetic_vineyard(s);
+  PlannerConfig c = paper_config();
+  c.field.lane_extension_m = 0.3;
+  Planner planner(v.grid, c);
+  const FieldLayout f = make_field_layout(v.rows, c.field);
+  const PlanResult r = planner.plan_coverage(f, {.start = {2.0, 10.0, M_PI / 2}});
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(r.stats.lanes_covered, 1);
+  EXPECT_EQ(r.stats.lanes_requested, 6);
+  ASSERT_EQ(r.stats.skipped.size(), 5u);
+  std::set<int> all{r.lane_order[0]};
+  for (const LaneSkip& k : r.stats.skipped) {
+    all.insert(k.lane);
+    EXPECT_NE(k.reason.find("turn from lane"), std::string::npos) << k.reason;
+    EXPECT_NE(k.reason.find("A* detour"), std::string::npos) << k.reason;
+  }
+  EXPECT_EQ(all.size(), 6u);  // every lane is either covered or explained
+  EXPECT_FALSE(validate_path(r.path).has_value());
+  // Shallower again, not even the first lane's ends are drivable: a failure with reasons.
+  s.headland_m = 1.0;
+  const auto w = make_synthetic_vineyard(s);
+  Planner none(w.grid, c);
+  const PlanResult n = none.plan_coverage(make_field_layout(w.rows, c.field), {.start = {2.0, 10.0, M_PI / 2}});
+  EXPECT_FALSE(n.ok);
+  EXPECT_NE(n.reason.find("no lane can be covered; lane 0: "), std::string::npos) << n.reason;
+  EXPECT_EQ(n.stats.skipped.size(), 6u);
+}
+
+// A box in the headland where the lanes at x = 9 and 12 turn: the route goes round it (a lane
+// skip or a detour) and still covers every lane, collision-free.
+TEST(Planner, BlockedHeadlandTurnDegradesToAnotherWayRound) {
+  SyntheticVineyardSpec s;
+  s.width_m = 30.0;
+  s.height_m = 40.0;
+  s.rows = 7;
+  s.first_row_x_m = 4.5;
+  s.headland_m = 8.0;
+  s.boxes.push_back({10.0, 33.3, 11.0, 34.3});  // top headland between the lanes at x = 9 and x = 12
+  const auto v = make_synthetic_vineyard(s);
+  PlannerConfig c = paper_config();
+  Planner planner(v.grid, c);
+  const FieldLayout f = make_field_layout(v.rows, c.field);
+  const PlanResult r = planner.plan_coverage(f, {.start = {1.5, 2.0, M_PI / 2}});
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(r.stats.lanes_covered, 8);
+  EXPECT_TRUE(r.stats.skipped.empty());
+  expect_every_lane_covered(f, r.path, c.field.lane_extension_m);
+  expect_curvature_bounded_and_continuous(r.path, c.smoothing.r_min_m);
+  for (const auto& p : r.path.samples()) ASSERT_TRUE(planner.cost_map().footprint_free(p.x_m, p.y_m, p.yaw_rad));
+  // Not the plain adjacent order with U-turns only.
+  const bool plain = r.stats.turn_mode == "u_turn" && std::is_sorted(r.lane_order.begin(), r.lane_order.end());
+  EXPECT_FALSE(plain) << r.stats.turn_mode;
+}
+
+// A lane walled off at both ends cannot be reached: it is skipped with the reason, every
+// other lane is covered.
+TEST(Planner, UnreachableLaneIsSkippedWithTheReason) {
+  SyntheticVineyardSpec s;
+  s.width_m = 30.0;
+  s.height_m = 40.0;
+  s.rows = 7;
+  s.first_row_x_m = 4.5;
+  s.headland_m = 8.0;
+  s.boxes.push_back({13.5, 6.5, 16.5, 7.5});    // across the lane at x = 15 below the rows
+  s.boxes.push_back({13.5, 32.5, 16.5, 33.5});  // and above them
+  const auto v = make_synthetic_vineyard(s);
+  PlannerConfig c = paper_config();
+  Planner planner(v.grid, c);
+  const FieldLayout f = make_field_layout(v.rows, c.field);
+  const PlanResult r = planner.plan_coverage(f, {.start = {1.5, 2.0, M_PI / 2}});
+  ASSERT_TRUE(r.ok) << r.reason;
+  int walled = -1;  // the lane at x = 15
+  for (const Lane& l : f.lanes) walled = std::abs(l.points_m.front().x() - 15.0) < 0.1 ? l.index : walled;
+  ASSERT_GE(walled, 0);
+  ASSERT_EQ(r.stats.skipped.size(), 1u);
+  EXPECT_EQ(r.stats.skipped[0].lane, walled);
+  EXPECT_NE(r.stats.skipped[0].reason.find("blocked"), std::string::npos) << r.stats.skipped[0].reason;
+  EXPECT_EQ(r.stats.lanes_covered, 7);
+  EXPECT_EQ(std::count(r.lane_order.begin(), r.lane_order.end(), walled), 0);
+  for (const auto& p : r.path.samples()) ASSERT_TRUE(planner.cost_map().footprint_free(p.x_m, p.y_m, p.yaw_rad));
 }
 
 TEST(Planner, BadInputsGiveClearReasons) {
@@ -218,7 +317,15 @@ TEST(Planner, BadInputsGiveClearReasons) {
   std::vector<Row> far = v.rows;
   for (auto& r : far) for (auto& p : r.points_m) p.x() += 20.0;
   const PlanResult out = planner.plan_coverage(make_field_layout(far), {.start = {1.5, 1.5, 0.0}});
-  EXPECT_NE(out.reason.find("do not fit the map"), std::string::npos) << out.reason;
+  const auto outside = std::count_if(out.stats.skipped.begin(), out.stats.skipped.end(), [](const LaneSkip& k) {
+    return k.reason.find("do not fit the map") != std::string::npos;
+  });
+  EXPECT_GE(outside, 1);
+  for (auto& r : far) for (auto& p : r.points_m) p.x() += 40.0;  // every row beyond the map
+  const PlanResult none = planner.plan_coverage(make_field_layout(far), {.start = {1.5, 1.5, 0.0}});
+  EXPECT_FALSE(none.ok);
+  EXPECT_NE(none.reason.find("no lane can be covered"), std::string::npos) << none.reason;
+  EXPECT_NE(none.reason.find("do not fit the map"), std::string::npos) << none.reason;
   EXPECT_NE(planner.plan_coverage(f, {.start = {1.5, 1.5, 0.0}, .first_lane = 4, .last_lane = 40}).reason.find("lane range"), std::string::npos);
 }
 
