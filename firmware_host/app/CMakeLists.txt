@@ -1,5 +1,6 @@
 # orchard::firmware_app: config, LCM converters and bridge, I/O threads; orchard-controller.
-add_library(orchard_firmware_app controller_config.cpp io_threads.cpp lcm_bridge.cpp lcm_convert.cpp)
+add_library(orchard_firmware_app controller_config.cpp io_threads.cpp lcm_bridge.cpp lcm_convert.cpp
+  sim_clock_link.cpp)
 add_library(orchard::firmware_app ALIAS orchard_firmware_app)
 orchard_target_options(orchard_firmware_app)
 target_link_libraries(orchard_firmware_app
@@ -15,7 +16,7 @@ endif()
 install(TARGETS orchard-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 orchard_add_gtest(firmware_app_test
-  SOURCES tests/controller_config_test.cpp tests/lcm_convert_test.cpp
+  SOURCES tests/controller_config_test.cpp tests/lcm_convert_test.cpp tests/sim_clock_link_test.cpp
   LIBS orchard::firmware_app)
 
 # --check-config is what an operator runs before starting the unit: it must fail on a NaN that

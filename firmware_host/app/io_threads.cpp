@@ -1,31 +1,32 @@
 #include "firmware_host/app/io_threads.hpp"
 
-#include "common/clock.hpp"
 
 namespace orchard::firmware {
 
 GnssReader::GnssReader(const SerialConfig& serial, const common::Datum& datum,
-                       Seqlock<GnssFix>& out)
-    : port_(serial), builder_(datum), out_(out) {}
+                       Seqlock<GnssFix>& out, LoopClock* clock)
+    : port_(serial), builder_(datum), out_(out), clock_(clock != nullptr ? *clock : monotonic_) {}
 
 void GnssReader::run(const std::atomic<bool>& stop) {
-  common::SteadyClock clock;
   char buf[512];
+  int64_t bytes_read = 0;
   while (!stop.load(std::memory_order_acquire)) {
     const std::size_t n = port_.read(buf, sizeof(buf), 50);
     if (n == 0) continue;
-    const int64_t now = clock.now_ns();
+    bytes_read += static_cast<int64_t>(n);
+    const int64_t now = clock_.receipt_ns(InputStream::kSerial, bytes_read);
     parser_.feed(std::string_view(buf, n), [&](const NmeaSentence& s) {
       if (builder_.apply(s, now)) out_.write(builder_.fix());
     });
+    clock_.consumed(InputStream::kSerial, bytes_read);
     ok_.store(parser_.counters().total_ok(), std::memory_order_relaxed);
     bad_.store(parser_.counters().total_bad(), std::memory_order_relaxed);
   }
 }
 
 ChassisReceiver::ChassisReceiver(CanTransport& can, const ChassisProtocol& protocol,
-                                 Seqlock<ChassisFeedback>& out)
-    : can_(can), protocol_(protocol), out_(out) {}
+                                 Seqlock<ChassisFeedback>& out, LoopClock* clock)
+    : can_(can), protocol_(protocol), out_(out), clock_(clock != nullptr ? *clock : monotonic_) {}
 
 void ChassisReceiver::maybe_enable(int64_t now_ns) {
   const int64_t reconnects = can_.counters().reconnects;
@@ -42,16 +43,18 @@ void ChassisReceiver::maybe_enable(int64_t now_ns) {
 }
 
 void ChassisReceiver::run(const std::atomic<bool>& stop) {
-  common::SteadyClock clock;
+  int64_t frames_read = 0;
   while (!stop.load(std::memory_order_acquire)) {
     const auto frame = can_.read(20);
-    const int64_t now = clock.now_ns();
+    if (frame) ++frames_read;
+    const int64_t now = frame ? clock_.receipt_ns(InputStream::kCan, frames_read) : clock_.now_ns();
     if (frame && protocol_.apply(*frame, now, fb_)) {
       out_.write(fb_);
     } else if (frame) {
       out_.write(fb_);  // a rejected frame still moves the counters
     }
     maybe_enable(now);
+    if (frame) clock_.consumed(InputStream::kCan, frames_read);
   }
 }
 

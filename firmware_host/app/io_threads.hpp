@@ -11,12 +11,15 @@
 #include "firmware_host/drivers/gnss_fix.hpp"
 #include "firmware_host/drivers/serial_port.hpp"
 #include "firmware_host/rt/handoff.hpp"
+#include "firmware_host/rt/loop_clock.hpp"
 
 namespace orchard::firmware {
 
 class GnssReader {
  public:
-  GnssReader(const SerialConfig& serial, const common::Datum& datum, Seqlock<GnssFix>& out);
+  /// `clock` stamps the fixes (nullptr: CLOCK_MONOTONIC) and, in lockstep, is told what was read.
+  GnssReader(const SerialConfig& serial, const common::Datum& datum, Seqlock<GnssFix>& out,
+             LoopClock* clock = nullptr);
   /// Thread body: reads until `stop`; reopens the device when it disappears.
   void run(const std::atomic<bool>& stop);
   int64_t sentences_ok() const { return ok_.load(std::memory_order_relaxed); }
@@ -28,12 +31,15 @@ class GnssReader {
   GnssFixBuilder builder_;
   NmeaStreamParser parser_;
   Seqlock<GnssFix>& out_;
+  MonotonicLoopClock monotonic_;
+  LoopClock& clock_;
   std::atomic<int64_t> ok_{0}, bad_{0};
 };
 
 class ChassisReceiver {
  public:
-  ChassisReceiver(CanTransport& can, const ChassisProtocol& protocol, Seqlock<ChassisFeedback>& out);
+  ChassisReceiver(CanTransport& can, const ChassisProtocol& protocol, Seqlock<ChassisFeedback>& out,
+                  LoopClock* clock = nullptr);
   /// Thread body: receives until `stop`; sends the enable frames on (re)connect and, at 1 Hz,
   /// while the chassis reports a control mode other than CAN command mode.
   void run(const std::atomic<bool>& stop);
@@ -43,6 +49,8 @@ class ChassisReceiver {
   CanTransport& can_;
   const ChassisProtocol& protocol_;
   Seqlock<ChassisFeedback>& out_;
+  MonotonicLoopClock monotonic_;
+  LoopClock& clock_;
   ChassisFeedback fb_;
   int64_t last_enable_ns_ = 0;
   int64_t seen_reconnects_ = -1;

@@ -10,13 +10,19 @@ namespace ch = orchard::channels;
 
 LcmBridge::LcmBridge(lcm::LCM& lcm, ControlLoop& loop, const BridgeConfig& config,
                      CountersFn counters, std::function<void(const std::string&)> log)
-    : lcm_(lcm), loop_(loop), config_(config), counters_(std::move(counters)), log_(std::move(log)) {
+    : lcm_(lcm),
+      loop_(loop),
+      config_(config),
+      counters_(std::move(counters)),
+      log_(std::move(log)),
+      wall_(config.wall != nullptr ? *config.wall : default_wall_),
+      mono_(config.mono != nullptr ? *config.mono : default_mono_) {
   lcm_.subscribe(ch::kPath, &LcmBridge::on_path, this);
   lcm_.subscribe(ch::kControlRequest, &LcmBridge::on_request, this);
 }
 
 ClockPair LcmBridge::clocks() const {
-  return {common::SteadyClock().now_ns(), common::WallClock().now_ns() / 1000};
+  return {mono_.now_ns(), wall_.now_ns() / 1000};
 }
 
 void LcmBridge::on_path(const lcm::ReceiveBuffer*, const std::string&, const orchard::path_t* msg) {
@@ -80,12 +86,12 @@ void LcmBridge::flush_telemetry() {
 void LcmBridge::publish_status() {
   const auto s = loop_.status().read();
   if (!s) return;
-  const orchard::controller_status_t m = to_status(*s, counters_(), common::WallClock().now_ns() / 1000);
+  const orchard::controller_status_t m = to_status(*s, counters_(), wall_.now_ns() / 1000);
   lcm_.publish(ch::kControllerStatus, &m);
 }
 
 void LcmBridge::run(const std::atomic<bool>& stop) {
-  common::SteadyClock clock;
+  const common::Clock& clock = mono_;
   const auto status_period_ns = static_cast<int64_t>(1e9 / config_.status_rate_hz);
   int64_t next_status = clock.now_ns();
   while (!stop.load(std::memory_order_acquire)) {
@@ -94,7 +100,7 @@ void LcmBridge::run(const std::atomic<bool>& stop) {
     if (loop_.chassis().version() != chassis_version_) {
       chassis_version_ = loop_.chassis().version();
       if (auto fb = loop_.chassis().read()) {
-        const orchard::chassis_state_t m = to_chassis_state(*fb, common::WallClock().now_ns() / 1000);
+        const orchard::chassis_state_t m = to_chassis_state(*fb, wall_.now_ns() / 1000);
         lcm_.publish(ch::kChassisState, &m);
       }
     }

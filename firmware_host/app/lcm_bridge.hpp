@@ -19,6 +19,10 @@ namespace orchard::firmware {
 struct BridgeConfig {
   double status_rate_hz = 4.0;
   common::PathLimits path_limits;
+  /// Clocks for utime stamps and the status period (nullptr: wall and monotonic); the
+  /// lockstep clock in simulation. Must outlive the bridge.
+  const common::Clock* wall = nullptr;
+  const common::Clock* mono = nullptr;
 };
 
 class LcmBridge {
@@ -45,6 +49,10 @@ class LcmBridge {
   CountersFn counters_;
   std::function<void(const std::string&)> log_;
   uint64_t chassis_version_ = 0;
+  common::WallClock default_wall_;
+  common::SteadyClock default_mono_;
+  const common::Clock& wall_;
+  const common::Clock& mono_;
 };
 
 }  // namespace orchard::firmware

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <memory>
 #include <csignal>
 #include <thread>
 
@@ -14,6 +15,7 @@
 #include "firmware_host/app/controller_config.hpp"
 #include "firmware_host/app/io_threads.hpp"
 #include "firmware_host/app/lcm_bridge.hpp"
+#include "firmware_host/app/sim_clock_link.hpp"
 #include "firmware_host/rt/rt_setup.hpp"
 
 using namespace orchard::firmware;
@@ -33,7 +35,15 @@ void log_setup(const RtSetupResult& r) {
   else spdlog::warn("{}", r.message);
 }
 
-/// Blocks until SIGINT/SIGTERM, sending the systemd watchdog while the loop makes progress.
+/// How the controller keeps time: the monotonic clock (the robot, the default), or the
+/// simulator's SIM_CLOCK in lockstep (`--sim-clock`, simulation on one host only).
+struct ClockOptions {
+  bool sim_clock = false;
+  LockstepConfig lockstep;
+};
+
+/// Blocks until SIGINT/SIGTERM or the loop's end (a stalled clock), sending the systemd
+/// watchdog while the loop makes progress.
 void wait_for_signal(const ControlLoop& loop) {
   sigset_t set;
   sigemptyset(&set);
@@ -52,6 +62,7 @@ void wait_for_signal(const ControlLoop& loop) {
       spdlog::info("signal {}: stopping (commanding zero)", sig);
       return;
     }
+    if (loop.ended()) return;
     // Kick at half the watchdog period, and only while the loop is making progress.
     const auto now = std::chrono::steady_clock::now();
     if (watchdog_us > 0 && loop.cycles() != last_cycles &&
@@ -66,7 +77,7 @@ void wait_for_signal(const ControlLoop& loop) {
 }  // namespace
 
 /// Opens the devices, starts the threads, waits for a signal, stops in order.
-static int run(const AppConfig& cfg) {
+static int run(const AppConfig& cfg, const ClockOptions& clock_opt) {
   // Signals go to sigtimedwait in main only: block them before any thread starts.
   sigset_t sigs;
   sigemptyset(&sigs);
@@ -82,14 +93,25 @@ static int run(const AppConfig& cfg) {
     if (cfg.estop.chip == "none") spdlog::warn("e-stop: none configured (simulation/bench only)");
     lcm::LCM lcm(cfg.lcm_url);
     if (!lcm.good()) throw std::runtime_error("LCM: cannot open '" + cfg.lcm_url + "'");
-    orchard::common::WallClock wall;
-    ControlLoop loop(cfg.loop, cfg.controller, *can, *protocol, *estop, wall);
-    GnssReader gnss(cfg.gnss, cfg.datum, loop.gnss());
+    orchard::common::WallClock real_wall;
+    std::unique_ptr<LockstepClock> sim_clock;
+    if (clock_opt.sim_clock) sim_clock = std::make_unique<LockstepClock>(clock_opt.lockstep);
+    const orchard::common::Clock& wall = sim_clock ? static_cast<const orchard::common::Clock&>(*sim_clock) : real_wall;
+    ControlLoop loop(cfg.loop, cfg.controller, *can, *protocol, *estop, wall, sim_clock.get());
+    GnssReader gnss(cfg.gnss, cfg.datum, loop.gnss(), sim_clock.get());
     if (!gnss.port().is_open()) {
       spdlog::warn("GNSS {}: {} (retrying)", cfg.gnss.device, gnss.port().last_error());
     }
-    ChassisReceiver chassis(*can, *protocol, loop.chassis());
-    LcmBridge bridge(lcm, loop, {cfg.status_rate_hz, cfg.path_limits},
+    ChassisReceiver chassis(*can, *protocol, loop.chassis(), sim_clock.get());
+    std::unique_ptr<SimClockLink> clock_link;
+    if (sim_clock) {
+      clock_link = std::make_unique<SimClockLink>(cfg.lcm_url, *sim_clock, [&] { return can->counters().frames_tx; });
+      clock_link->start();
+      spdlog::warn("clock: the simulator's SIM_CLOCK in lockstep (simulation only; stall timeout {} s)",
+                   clock_opt.lockstep.stall_timeout_s);
+    }
+    BridgeConfig bridge_cfg{cfg.status_rate_hz, cfg.path_limits, &wall, sim_clock.get()};
+    LcmBridge bridge(lcm, loop, bridge_cfg,
                      [&] {
                        const CanCounters c = can->counters();
                        return StatusCounters{gnss.sentences_ok(), gnss.sentences_bad(),
@@ -119,8 +141,14 @@ static int run(const AppConfig& cfg) {
     gnss_thread.join();
     can_thread.join();
     lcm_thread.join();
+    if (clock_link) clock_link->stop();
     const auto s = loop.status().read();
     spdlog::info("stopped after {} cycles ({} overruns)", loop.cycles(), s ? s->stats.overruns : 0);
+    if (s && s->fault == FaultReason::kClockStalled) {
+      spdlog::error("fault: clock stalled (no SIM_CLOCK tick for {} s): stopped",
+                    clock_opt.lockstep.stall_timeout_s);
+      return 4;
+    }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;
@@ -134,6 +162,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   double rate_hz = 0.0;
   bool check_only = false;
+  ClockOptions clock_opt;
   cli.add_option("-c,--config", config_path, "YAML config (see config/controller.yaml)");
   cli.add_option("--lcm-url", lcm_url, "LCM URL (overrides lcm.url)");
   cli.add_option("--gnss-device", gnss_device, "NMEA serial device (overrides gnss.device)");
@@ -142,6 +171,14 @@ int main(int argc, char** argv) {
   cli.add_option("--set", overrides, "override any config key: --set safety.allow_rtk_float=true");
   cli.add_option("--log-level", log_level, "trace, debug, info, warn, error");
   cli.add_flag("--check-config", check_only, "validate the configuration and exit");
+  cli.add_flag("--sim-clock", clock_opt.sim_clock,
+               "simulation only: run on the simulator's SIM_CLOCK in lockstep (orchard-sim "
+               "--lockstep) instead of the monotonic clock; refused unless the LCM URL keeps "
+               "traffic on this host (ttl=0 or memq://). Never used on the robot.");
+  cli.add_option("--clock-stall-timeout", clock_opt.lockstep.stall_timeout_s,
+                 "with --sim-clock: fault 'clock stalled' and stop after this long without a "
+                 "tick (wall) [s]")
+      ->check(CLI::Range(0.1, 60.0));
   CLI11_PARSE(cli, argc, argv);
 
   if (!gnss_device.empty()) overrides.push_back("gnss.device=" + gnss_device);
@@ -157,10 +194,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "orchard-controller: configuration error: %s\n", e.what());
     return 2;
   }
+  if (clock_opt.sim_clock) {
+    if (const auto why = sim_clock_refusal(cfg.lcm_url)) {
+      std::fprintf(stderr, "orchard-controller: --sim-clock refused: %s\n", why->c_str());
+      return 2;
+    }
+  }
   if (check_only) {
     spdlog::info("configuration OK");
     return 0;
   }
 
-  return run(cfg);
+  return run(cfg, clock_opt);
 }

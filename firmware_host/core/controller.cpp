@@ -97,6 +97,7 @@ ControllerOutput Controller::step(const ControllerInputs& in) {
   if (estop) {
     state_ = ControllerState::kEstop;  // latched; overrides everything, even FAULT
   } else {
+    if (in.clock_stalled) enter_fault(FaultReason::kClockStalled);
     handle_request(in, estop, loc, check_chassis(si, config_.safety, true));
     if (state_ == ControllerState::kFollowing && loc != FaultReason::kNone) enter_fault(loc);
     if (state_ != ControllerState::kFault && state_ != ControllerState::kEstop &&

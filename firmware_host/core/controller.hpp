@@ -68,6 +68,8 @@ struct ControllerInputs {
   Request request = Request::kNone;
   int64_t request_path_id = 0;  ///< 0: the latest
   PathView path;
+  /// The loop's clock stopped (lockstep simulation): fault and stop.
+  bool clock_stalled = false;
 };
 
 /// Everything decided this cycle.

@@ -13,6 +13,7 @@ const char* to_string(FaultReason reason) {
     case FaultReason::kChassisError: return "chassis reports exception";
     case FaultReason::kCanWriteFailed: return "can write failures";
     case FaultReason::kInvalidPath: return "invalid path";
+    case FaultReason::kClockStalled: return "clock stalled";
   }
   return "unknown";
 }

@@ -18,6 +18,7 @@ enum class FaultReason : uint8_t {
   kChassisError,         ///< chassis reports vehicle state 2 (exception)
   kCanWriteFailed,       ///< consecutive CAN write failures above the limit
   kInvalidPath,          ///< NaN, empty, too long, jumps, or unknown path id
+  kClockStalled,         ///< the loop's clock stopped moving (lockstep simulated time only)
 };
 
 /// Short human text of a fault ("gnss stale", ...).

@@ -7,33 +7,28 @@
 namespace orchard::firmware {
 namespace {
 
+// CPU time of a cycle is measured on the real clock whatever the loop's clock source.
 int64_t mono_now_ns() {
   timespec ts{};
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-timespec to_timespec(int64_t ns) {
-  timespec ts{};
-  ts.tv_sec = static_cast<time_t>(ns / 1'000'000'000);
-  ts.tv_nsec = static_cast<long>(ns % 1'000'000'000);
-  return ts;
-}
-
 }  // namespace
 
 ControlLoop::ControlLoop(const LoopConfig& loop, const ControllerConfig& controller,
                          CanTransport& can, const ChassisProtocol& protocol, EstopInput& estop,
-                         const common::Clock& wall)
+                         const common::Clock& wall, LoopClock* clock)
     : loop_(loop),
       controller_(controller),
       can_(can),
       protocol_(protocol),
       estop_(estop, loop.estop_debounce_s),
-      wall_(wall) {}
+      wall_(wall),
+      clock_(clock != nullptr ? *clock : monotonic_) {}
 
 void ControlLoop::cycle(int64_t now_ns, int64_t wake_latency_ns, bool shutting_down) {
-  cycle_start_ns_ = now_ns;
+  cycle_start_ns_ = mono_now_ns();  // CPU time on the real clock, whatever the loop runs on
   paths_.update();
   const PathSnapshot& snap = paths_.front();
   if (auto g = gnss_.read(4)) {
@@ -64,6 +59,7 @@ void ControlLoop::cycle(int64_t now_ns, int64_t wake_latency_ns, bool shutting_d
   in.request = req.request;
   in.request_path_id = req.path_id;
   in.path = {snap.present ? &snap.path : nullptr, snap.path_id, snap.present && snap.valid};
+  in.clock_stalled = clock_stalled_;
 
   ControllerOutput out = controller_.step(in);
   if (shutting_down) {
@@ -117,17 +113,35 @@ void ControlLoop::publish_status() noexcept {
 
 void ControlLoop::run(const std::atomic<bool>& stop) {
   const auto period_ns = static_cast<int64_t>(std::llround(1e9 / loop_.rate_hz));
-  int64_t deadline = mono_now_ns() + period_ns;
+  if (clock_.wait_start() == WaitResult::kStalled) {
+    clock_stalled_ = true;
+    cycle(clock_.now_ns(), 0, true);
+    publish_status();
+    ended_.store(true, std::memory_order_release);
+    return;
+  }
+  int64_t deadline = clock_.now_ns() + period_ns;
+  clock_.cycle_done(deadline);
   run_start_ns_ = deadline;
   int64_t shutdown_start = 0;
   while (true) {
-    const timespec ts = to_timespec(deadline);
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
+    if (clock_.sleep_until(deadline) == WaitResult::kStalled) {
+      clock_stalled_ = true;  // the controller faults and commands zero; the run ends
+      cycle(clock_.now_ns(), 0, true);
+      break;
     }
-    const int64_t wake = mono_now_ns();
+    const int64_t wake = clock_.now_ns();
     const bool stopping = stop.load(std::memory_order_acquire);
     if (stopping && shutdown_start == 0) shutdown_start = wake;
     cycle(wake, wake - deadline, stopping);
+    deadline += period_ns;
+    const int64_t end = clock_.now_ns();
+    if (end > deadline) {
+      ++overruns_;
+      // Missed whole periods are skipped rather than run back to back.
+      deadline += ((end - deadline) / period_ns + 1) * period_ns;
+    }
+    clock_.cycle_done(deadline);
     if (stopping) {
       const bool fresh = wake - last_chassis_.motion_time_ns < 3 * period_ns + 100'000'000;
       const bool stopped = fresh && std::abs(last_chassis_.v_mps) < loop_.stopped_speed_mps &&
@@ -136,15 +150,9 @@ void ControlLoop::run(const std::atomic<bool>& stop) {
         break;
       }
     }
-    deadline += period_ns;
-    const int64_t end = mono_now_ns();
-    if (end > deadline) {
-      ++overruns_;
-      // Missed whole periods are skipped rather than run back to back.
-      while (deadline < end) deadline += period_ns;
-    }
   }
   publish_status();
+  ended_.store(true, std::memory_order_release);
 }
 
 }  // namespace orchard::firmware

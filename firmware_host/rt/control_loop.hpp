@@ -16,6 +16,7 @@
 #include "firmware_host/drivers/estop.hpp"
 #include "firmware_host/drivers/gnss_fix.hpp"
 #include "firmware_host/rt/handoff.hpp"
+#include "firmware_host/rt/loop_clock.hpp"
 #include "firmware_host/rt/loop_stats.hpp"
 
 namespace orchard::firmware {
@@ -69,8 +70,11 @@ struct LoopStatus {
 
 class ControlLoop {
  public:
+  /// `clock`: the loop's clock source (nullptr: CLOCK_MONOTONIC, the robot's); it must outlive
+  /// the loop.
   ControlLoop(const LoopConfig& loop, const ControllerConfig& controller, CanTransport& can,
-              const ChassisProtocol& protocol, EstopInput& estop, const common::Clock& wall);
+              const ChassisProtocol& protocol, EstopInput& estop, const common::Clock& wall,
+              LoopClock* clock = nullptr);
 
   Seqlock<GnssFix>& gnss() { return gnss_; }
   Seqlock<ChassisFeedback>& chassis() { return chassis_; }
@@ -84,8 +88,12 @@ class ControlLoop {
   void cycle(int64_t now_ns, int64_t wake_latency_ns, bool shutting_down = false);
 
   /// Runs at the configured rate until `stop` is set, then commands zero until the chassis
-  /// reports stopped or shutdown_timeout_s passes. Call from the thread set up for RT.
+  /// reports stopped or shutdown_timeout_s passes. A clock that stalls faults the controller
+  /// ("clock stalled"), commands zero and ends the run. Call from the thread set up for RT.
   void run(const std::atomic<bool>& stop);
+  /// True once run() has returned (after a stop request or a stalled clock).
+  bool ended() const { return ended_.load(std::memory_order_acquire); }
+  LoopClock& clock() { return clock_; }
 
   const LoopConfig& config() const { return loop_; }
   int64_t cycles() const { return cycle_count_; }
@@ -99,6 +107,10 @@ class ControlLoop {
   const ChassisProtocol& protocol_;
   DebouncedEstop estop_;
   const common::Clock& wall_;
+  MonotonicLoopClock monotonic_;
+  LoopClock& clock_;
+  bool clock_stalled_ = false;
+  std::atomic<bool> ended_{false};
 
   Seqlock<GnssFix> gnss_;
   Seqlock<ChassisFeedback> chassis_;

@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
     pub("GRID_MAP", test::sample(grid_map_t{}));
     pub("LIDAR_POINTS", test::sample(point_cloud_t{}));
     pub("MAPPER_STATUS", test::sample(mapper_status_t{}));
+    pub("SIM_CLOCK", test::sample(sim_clock_t{}));
+    pub("SIM_CLOCK_ACK", test::sample(sim_clock_ack_t{}));
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   return 0;

@@ -14,6 +14,8 @@
 #include <orchard/planner_status_t.hpp>
 #include <orchard/point_cloud_t.hpp>
 #include <orchard/robot_pose_t.hpp>
+#include <orchard/sim_clock_ack_t.hpp>
+#include <orchard/sim_clock_t.hpp>
 #include <orchard/tracking_t.hpp>
 
 namespace orchard::test {
@@ -84,6 +86,14 @@ inline point_cloud_t sample(point_cloud_t m) {
   m.x = {1.f, 2.f}; m.y = {0.f, 1.f}; m.z = {-1.f, 0.5f}; m.intensity = {10.f, 20.f};
   m.ring = {0, 0}; m.time_offset_s = {0.f, 0.05f}; m.pose_valid = true;
   m.pose_quat_wxyz[0] = 1.0;
+  return m;
+}
+inline sim_clock_t sample(sim_clock_t m) {
+  m.utime = 1014; m.tick = 12; m.serial_bytes = 4096; m.can_frames = 30; m.period_s = 0.02;
+  return m;
+}
+inline sim_clock_ack_t sample(sim_clock_ack_t m) {
+  m.utime = 1014; m.tick = 12; m.client = "orchard-controller"; m.can_frames = 25;
   return m;
 }
 inline mapper_status_t sample(mapper_status_t m) {

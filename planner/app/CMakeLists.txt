@@ -18,3 +18,16 @@ orchard_add_gtest(orchard_planner_app_test
 if(TARGET orchard_planner_app_test)
   add_dependencies(orchard_planner_app_test orchard-planner)
 endif()
+
+# Whole-field coverage on the grid orchard-mapper made of the default world's mapping drive
+# (tests/data/default_world, regenerated with orchard-vineyard --small + orchard-mapper map).
+orchard_add_gtest(orchard_planner_whole_field_test
+  SOURCES tests/whole_field_test.cpp
+  LIBS orchard::planner_app
+  TIMEOUT 120)
+if(TARGET orchard_planner_whole_field_test)
+  target_compile_definitions(orchard_planner_whole_field_test PRIVATE
+    ORCHARD_PLANNER_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
+    ORCHARD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+    ORCHARD_FIXTURE_START_X=9.0 ORCHARD_FIXTURE_START_Y=4.0 ORCHARD_FIXTURE_START_YAW=1.57079633)
+endif()

@@ -203,17 +203,19 @@ Planner::Sequence Planner::build_sequence(const FieldLayout& field, std::vector<
     seq.visits.push_back({lane, forward0});
     pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(j));
   }
-  // Then the next lanes: the first pending lane in order that a turn reaches, trying at most
-  // max_lane_skip + 1 of them with every shape before giving up on the rest.
+  // Then the next lanes: the first pending lane in order that a turn reaches, trying turns to
+  // at most max_lane_skip + 1 drivable lanes before giving up on the rest.
   while (!seq.visits.empty() && !pending.empty()) {
     const LaneVisit cur = seq.visits.back();
     bool joined = false;
-    for (std::size_t j = 0; j < pending.size() && j <= static_cast<std::size_t>(config_.max_lane_skip) && !joined; ++j) {
+    int tried = 0;
+    for (std::size_t j = 0; j < pending.size() && tried <= config_.max_lane_skip && !joined; ++j) {
       const int lane = pending[j];
       if (const Route& r = lane_route_cached(field, lane, !cur.forward); !r.ok) {
         why[lane] = "lane blocked: " + r.reason;
         continue;
       }
+      ++tried;
       Connection c = connect(ends_between(field.lanes[cur.lane], cur.forward, field.lanes[lane], !cur.forward), policy, req.smooth);
       if (!c.ok) {
         why[lane] = "turn from lane " + std::to_string(cur.lane) + ": " + c.reason;

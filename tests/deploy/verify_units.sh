@@ -20,4 +20,10 @@ done
 for key in Type=notify WatchdogSec= Restart=on-failure CPUSchedulingPolicy=fifo LimitRTPRIO= LimitMEMLOCK=infinity; do
   grep -q "^$key" "$dir/orchard-controller.service" || { echo "controller unit lacks $key"; status=1; }
 done
+# The robot runs on the monotonic clock only: no unit may select the simulator's clock.
+for unit in "$dir"/*.service "$dir"/*.target; do
+  if grep -nE -- "--sim-clock|--lockstep|SIM_CLOCK|--fast" "$unit"; then
+    echo "$(basename "$unit") selects the simulated clock"; status=1
+  fi
+done
 exit $status

@@ -10,3 +10,9 @@ if(TARGET orchard-sim AND TARGET orchard-controller)
     ORCHARD_CONTROLLER_EXE="$<TARGET_FILE:orchard-controller>")
   add_dependencies(sim_controller_test orchard-sim orchard-controller)
 endif()
+if(TARGET orchard-sim AND TARGET orchard-controller)
+  add_test(NAME sim_clock_stall
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/clock_stall_test.sh
+                   $<TARGET_FILE:orchard-sim> $<TARGET_FILE:orchard-controller> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(sim_clock_stall PROPERTIES TIMEOUT 60)
+endif()

@@ -28,6 +28,7 @@ struct MissionLink::Impl {
   std::optional<tracking_t> tracking;
   std::optional<path_t> path;
   std::vector<Eigen::Vector2d> truth;
+  int64_t truth_utime = 0;  ///< newest SIM_TRUTH stamp [us]
 
   explicit Impl(const std::string& url) : lcm(url) {
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at " + url);
@@ -38,6 +39,7 @@ struct MissionLink::Impl {
     lcm.subscribe(channels::kSimTruth, &Impl::on_truth, this);
   }
   void on_truth(const lcm::ReceiveBuffer*, const std::string&, const robot_pose_t* m) {
+    truth_utime = std::max(truth_utime, m->utime);
     const Eigen::Vector2d p(m->x_m, m->y_m);
     if (truth.empty() || (truth.back() - p).norm() >= 0.05) truth.push_back(p);
   }
@@ -134,12 +136,18 @@ DriveOutcome MissionLink::drive(int64_t path_id, std::chrono::seconds timeout,
                                 const std::function<bool()>& stop) {
   DriveOutcome out;
   const auto start = Clock::now();
-  const auto deadline = start + timeout;
+  impl_->lcm.handleTimeout(100);
+  const int64_t sim_start_us = impl_->truth_utime;
+  // Simulated time bounds the drive; the wall clock only while no SIM_TRUTH arrives.
+  auto timed_out = [&] {
+    if (impl_->truth_utime > 0 && sim_start_us > 0) return out.last.sim_s >= static_cast<double>(timeout.count());
+    return Clock::now() >= start + timeout;
+  };
   if (impl_->path) out.last.path_length_m = impl_->path->s_m.empty() ? 0.0 : impl_->path->s_m.back();
   bool following_seen = false;
   auto next_report = start;
   auto next_start = start;
-  while (Clock::now() < deadline) {
+  while (!timed_out()) {
     if (stop && stop()) {
       out.reason = "stopped by the operator";
       return out;
@@ -156,6 +164,7 @@ DriveOutcome MissionLink::drive(int64_t path_id, std::chrono::seconds timeout,
       out.last.lateral_error_m = impl_->tracking->lateral_error_m;
     }
     out.last.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+    if (sim_start_us > 0) out.last.sim_s = static_cast<double>(impl_->truth_utime - sim_start_us) * 1e-6;
     if (impl_->controller_status) {
       const controller_status_t& st = *impl_->controller_status;
       out.last.state = st.state;

@@ -42,7 +42,8 @@ struct DriveProgress {
   double s_m = 0.0;         ///< latest TRACKING arc length
   double lateral_error_m = 0.0;
   double path_length_m = 0.0;
-  double elapsed_s = 0.0;
+  double elapsed_s = 0.0;    ///< wall time since the start [s]
+  double sim_s = 0.0;        ///< simulated time since the start (SIM_TRUTH stamps) [s]
 };
 
 struct LoopTiming {
@@ -69,7 +70,8 @@ class MissionLink {
   /// the PATH with the announced id.
   PlanOutcome request_plan(const PlanRequestSpec& spec, std::chrono::seconds timeout);
   /// Sends CMD_START for the path and watches until FINISHED, a fault/e-stop, `stop()`
-  /// returning true, or the timeout. `progress` is called about once a second.
+  /// returning true, or the timeout of simulated time (SIM_TRUTH stamps: the wall clock in
+  /// real time, SIM_CLOCK in lockstep). `progress` is called about once a second.
   DriveOutcome drive(int64_t path_id, std::chrono::seconds timeout,
                      const std::function<void(const DriveProgress&)>& progress,
                      const std::function<bool()>& stop);

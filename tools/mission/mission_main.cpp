@@ -30,18 +30,28 @@ int main(int argc, char** argv) {
   bool paper_plot = false;
   cli.add_flag("--paper-plot", paper_plot,
                "the paper's full 132 m x 144 m plot (default: an 8-row, 30 m world so the "
-               "mission fits in 5 minutes; the full plot takes far longer, driving in real time)");
+               "mission fits in 5 minutes; the full plot takes far longer: use --fast)");
   cli.add_flag("--whole-field", opt.whole_field, "cover every lane instead of --lanes");
   cli.add_option("--lanes", opt.lanes, "lanes to cover, starting at the mapping drive's start")->check(CLI::Range(1, 200));
   cli.add_option("--rate", opt.rate_hz, "controller rate [Hz]")->check(CLI::Range(10.0, 500.0));
   cli.add_option("--speed", opt.speed_mps, "cruise speed [m/s]")->check(CLI::Range(0.1, 1.5));
   cli.add_option("--max-scans", opt.max_scans, "limit the mapping drive to this many sweeps (0: all)");
-  cli.add_option("--drive-timeout", opt.drive_timeout_s, "give up driving after this long [s]");
+  cli.add_option("--drive-timeout", opt.drive_timeout_s,
+                 "give up driving after this much simulated time [s] (0: 300 s + 3x the path's "
+                 "length at --speed)");
   cli.add_option("--seed", opt.seed, "simulator seed");
   cli.add_option("--controller-set", opt.controller_set,
                  "extra controller overrides key=value (repeatable), e.g. "
                  "safety.gnss_timeout_s=1.0 on a heavily loaded machine");
   cli.add_flag("--reuse", opt.reuse, "reuse the world and map already in OUT/work (skip steps 1-2)");
+  cli.add_flag("--fast", opt.fast,
+               "lockstep simulated time: the simulator publishes SIM_CLOCK and the controller "
+               "runs on it (orchard-sim --lockstep, orchard-controller --sim-clock), as fast as "
+               "the CPU allows, with the same result as in real time");
+  cli.add_option("--lcm-recv-buf", opt.lcm_recv_buf_bytes,
+                 "recv_buf_size on the mission's LCM URL [bytes]: a stopgap for whole-field paths "
+                 "larger than the kernel's default UDP buffer (up to net.core.rmem_max)")
+      ->check(CLI::Range(0, 1 << 30));
   CLI11_PARSE(cli, argc, argv);
 
   opt.small_world = !paper_plot;

@@ -101,7 +101,10 @@ std::string write_report(const std::string& out_dir, const MissionFacts& f) {
   md << "- Drive: " << (f.drive.finished ? "FINISHED" : "NOT FINISHED (" + f.drive.reason + ")")
      << ", controller state " << state_name(f.drive.last.state) << ", s = "
      << std::setprecision(1) << f.drive.last.s_m << " of " << f.drive.last.path_length_m
-     << " m in " << std::setprecision(0) << f.drive.last.elapsed_s << " s\n";
+     << " m in " << std::setprecision(0) << f.drive.last.sim_s << " s simulated, "
+     << f.drive.last.elapsed_s << " s wall ("
+     << std::setprecision(1) << (f.drive.last.elapsed_s > 0 ? f.drive.last.sim_s / f.drive.last.elapsed_s : 0.0)
+     << "x real time; " << (f.fast ? "lockstep simulated time, --fast" : "real time") << ")\n";
   md << "- Plan: " << (f.plan.success ? "ok" : "failed") << ", path " << f.plan.path_id << ", "
      << std::setprecision(1) << f.plan.length_m << " m, " << f.plan.lanes_covered
      << " lanes, " << f.plan.samples << " samples, max |kappa| " << std::setprecision(3)

@@ -25,6 +25,7 @@ struct MissionFacts {
   std::string eval_text;                     ///< orchard-eval's Table 2 output
   std::string world_dir, map_dir, mission_log;
   double wall_s = 0.0;
+  bool fast = false;                         ///< lockstep simulated time
 };
 
 /// Writes OUT/report.md and OUT/map.png; returns the Markdown. Throws naming the file on I/O

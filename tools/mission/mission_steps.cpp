@@ -213,6 +213,144 @@ LaneChoice choose_lanes(const std::string& field_yaml, const std::string& route_
   return c;
 }
 
+// Steps 1-2: the vineyard world with its mapping drive, and the map SLAM makes of it.
+void make_world_and_map(Context& ctx, const std::string& world, const std::string& map) {
+  const MissionOptions& opt = ctx.opt;
+  if (opt.reuse && fs::exists(world + "/summary.json") && fs::exists(map + "/grid.yaml")) {
+    std::cout << "\n[1-2/" << kSteps << "] reusing the world in " << world << " and the map in " << map << std::endl;
+    return;
+  }
+  banner(1, "vineyard world and a mapping drive (simulated OS1-64 + RTK)");
+  std::vector<std::string> vy{ctx.exe("tools/vineyard/orchard-vineyard"), "-o", world, "--force",
+                              "--no-kitti", "--config", ctx.config("vineyard.yaml")};
+  if (opt.small_world) vy.push_back("--small");
+  // The whole field is planned on the map: the mapping drive then covers every lane.
+  if (opt.whole_field) vy.insert(vy.end(), {"--route", "coverage"});
+  if (opt.max_scans > 0) vy.insert(vy.end(), {"--max-scans", std::to_string(opt.max_scans)});
+  ctx.run_batch("orchard-vineyard", vy, opt.batch_timeout_s);
+
+  banner(2, "orchard-mapper: SLAM on the drive, 3D map and 2D grid");
+  ctx.run_batch("orchard-mapper",
+                {ctx.exe("mapping/app/orchard-mapper"), "--config", ctx.config("mapper.yaml"),
+                 "map", "--lcm-log", world + "/drive.lcmlog", "--out", map, "--truth-grid",
+                 world + "/grid/truth_grid.yaml"},
+                opt.batch_timeout_s);
+}
+
+struct Services {
+  pid_t sim = 0, controller = 0, planner = 0;
+  std::string mission_log;
+};
+
+// Step 3: logger, simulator, controller and planner as separate processes over LCM.
+Services start_services(Context& ctx, const StartPose& start, const std::string& world,
+                        const std::string& map) {
+  const MissionOptions& opt = ctx.opt;
+  banner(3, std::string("starting orchard-sim, orchard-controller, orchard-planner and lcm-logger") +
+                (opt.fast ? " (lockstep simulated time)" : ""));
+  const std::string can = "unix:" + ctx.work + "/can.sock";
+  const std::string pty_file = ctx.work + "/gnss_pty";
+  fs::remove(pty_file);
+  fs::remove(ctx.work + "/can.sock");
+  Services svc;
+  svc.mission_log = ctx.work + "/mission.lcmlog";
+  ctx.start_service("lcm-logger", {"/usr/bin/lcm-logger", "-f", "--lcm-url=" + ctx.lcm_url, svc.mission_log});
+  std::vector<std::string> sim_argv{
+      ctx.exe("tools/sim/orchard-sim"), "--config", ctx.config("sim.yaml"), "--can", can,
+      "--pty-link", pty_file, "--lcm-url", ctx.lcm_url, "--start-x", std::to_string(start.x_m),
+      "--start-y", std::to_string(start.y_m), "--start-yaw-deg",
+      std::to_string(common::rad_to_deg(start.yaw_rad)), "--seed", std::to_string(opt.seed)};
+  if (opt.fast) sim_argv.insert(sim_argv.end(), {"--lockstep", "--lockstep-period", std::to_string(1.0 / opt.rate_hz)});
+  svc.sim = ctx.start_service("orchard-sim", sim_argv);
+  const std::string pty = wait_for_file_text(pty_file, 20, ctx.stop);
+  std::vector<std::string> controller_argv{
+      ctx.exe("firmware_host/app/orchard-controller"), "--config", ctx.config("controller.yaml"),
+      "--lcm-url", ctx.lcm_url, "--gnss-device", pty, "--can", can, "--rate",
+      std::to_string(opt.rate_hz)};
+  if (opt.fast) controller_argv.push_back("--sim-clock");
+  for (const std::string& kv : opt.controller_set) {
+    controller_argv.insert(controller_argv.end(), {"--set", kv});
+  }
+  svc.controller = ctx.start_service("orchard-controller", controller_argv);
+  svc.planner = ctx.start_service(
+      "orchard-planner", {ctx.exe("planner/app/orchard-planner"), "--config",
+                          ctx.config("planner.yaml"), "serve", "--map", map + "/grid.yaml", "--field",
+                          world + "/field.yaml", "--lcm-url", ctx.lcm_url});
+  return svc;
+}
+
+// Step 4: the coverage route on the mapped grid, from the planner over LCM.
+PlanOutcome plan_route(MissionLink& link, const LaneChoice& lanes, double speed_mps) {
+  banner(4, "planning the coverage route on the mapped grid");
+  PlanRequestSpec req;
+  req.start_x_m = lanes.start.x_m;
+  req.start_y_m = lanes.start.y_m;
+  req.start_yaw_rad = lanes.start.yaw_rad;
+  req.first_lane = lanes.first_lane;
+  req.last_lane = lanes.last_lane;
+  if (lanes.first_lane < 0) {
+    std::cout << "    every lane of the field (--whole-field)" << std::endl;
+  } else {
+    std::cout << "    lanes " << lanes.first_lane << ".." << lanes.last_lane
+              << " (the part of the field the mapping drive saw)" << std::endl;
+  }
+  req.speed_mps = speed_mps;
+  PlanOutcome plan = link.request_plan(req, std::chrono::seconds(300));
+  if (!plan.success) throw std::runtime_error("planning failed: " + plan.message);
+  std::cout << "    path " << plan.path_id << ": " << std::fixed << std::setprecision(1)
+            << plan.length_m << " m, " << plan.lanes_covered << " lanes, " << plan.samples
+            << " samples, planned in " << std::setprecision(3) << plan.planning_time_s << " s" << std::endl;
+  std::cout << "    lanes covered " << plan.lanes_covered << " of " << plan.lanes_requested
+            << ", skipped " << plan.skipped.size() << "; turns: " << plan.turn_summary << std::endl;
+  for (const auto& [lane, why] : plan.skipped) std::cout << "    lane " << lane << " skipped: " << why << std::endl;
+  return plan;
+}
+
+// Step 5: CMD_START and watch the controller to FINISHED (or a fault, Ctrl-C, the timeout).
+void drive_route(Context& ctx, MissionLink& link, const Services& svc, MissionFacts& facts) {
+  banner(5, "driving the route (pure pursuit on simulated RTK, AgileX chassis over unix CAN)");
+  const double timeout_s = ctx.opt.drive_timeout_s > 0 ? ctx.opt.drive_timeout_s
+                                                       : 300.0 + 3.0 * facts.plan.length_m / ctx.opt.speed_mps;
+  facts.drive = link.drive(
+      facts.plan.path_id, std::chrono::seconds(static_cast<int64_t>(timeout_s)),
+      [&](const DriveProgress& p) {
+        ctx.check_alive(svc.sim);
+        ctx.check_alive(svc.controller);
+        const double pct = p.path_length_m > 0 ? 100.0 * p.s_m / p.path_length_m : 0.0;
+        std::cout << "\r    s = " << std::fixed << std::setprecision(1) << p.s_m << " / "
+                  << p.path_length_m << " m (" << std::setprecision(0) << pct
+                  << "%), lateral error " << std::setprecision(3) << p.lateral_error_m
+                  << " m, t = " << std::setprecision(0) << p.sim_s << " s simulated, " << p.elapsed_s
+                  << " s wall   " << std::flush;
+      },
+      ctx.stop);
+  std::cout << std::endl;
+  if (!facts.drive.finished) link.stop_robot();
+  facts.timing = link.loop_timing();
+  facts.planned_m = link.path_points();
+  facts.driven_m = link.truth_points();
+}
+
+// Step 6: every process, stopped in order.
+void stop_services(Context& ctx, const Services& svc) {
+  banner(6, "stopping the processes");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the logger catch up
+  for (pid_t pid : {svc.planner, svc.controller, svc.sim}) {
+    std::cout << "    " << ctx.group.name_of(pid) << ": " << describe(ctx.group.stop(pid)) << std::endl;
+  }
+  ctx.group.stop_all();
+}
+
+// Step 7: Table 2 from the mission's log, and the report.
+std::string evaluate_and_report(Context& ctx, MissionFacts& facts) {
+  banner(7, "evaluation and report");
+  ctx.run_batch("orchard-eval", {ctx.exe("tools/eval/orchard-eval"), facts.mission_log, "--style",
+                                 "smooth", "--label", "mission", "--plots", ctx.report + "/tracking"},
+                ctx.opt.batch_timeout_s);
+  facts.eval_text = tail(ctx.logs + "/orchard-eval.log", 40);
+  return write_report(ctx.report, facts);
+}
+
 }  // namespace
 
 int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
@@ -223,128 +361,30 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   fs::create_directories(ctx.logs);
   const int port = 7700 + static_cast<int>(getpid() % 200);
   ctx.lcm_url = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
+  if (opt.lcm_recv_buf_bytes > 0) ctx.lcm_url += "&recv_buf_size=" + std::to_string(opt.lcm_recv_buf_bytes);
   const auto t0 = std::chrono::steady_clock::now();
   MissionFacts facts;
   facts.lcm_url = ctx.lcm_url;
+  facts.fast = opt.fast;
+  facts.world_dir = ctx.work + "/world";
+  facts.map_dir = ctx.work + "/map";
 
-  const std::string world = ctx.work + "/world";
-  const std::string map = ctx.work + "/map";
-  const bool reuse = opt.reuse && fs::exists(world + "/summary.json") && fs::exists(map + "/grid.yaml");
-  if (reuse) {
-    std::cout << "\n[1-2/" << kSteps << "] reusing the world in " << world << " and the map in " << map << std::endl;
-  } else {
-  banner(1, "vineyard world and a mapping drive (simulated OS1-64 + RTK)");
-  std::vector<std::string> vy{ctx.exe("tools/vineyard/orchard-vineyard"), "-o", world, "--force",
-                              "--no-kitti", "--config", ctx.config("vineyard.yaml")};
-  if (opt.small_world) vy.push_back("--small");
-  if (opt.max_scans > 0) vy.insert(vy.end(), {"--max-scans", std::to_string(opt.max_scans)});
-  ctx.run_batch("orchard-vineyard", vy, 900);
-
-  banner(2, "orchard-mapper: SLAM on the drive, 3D map and 2D grid");
-  ctx.run_batch("orchard-mapper",
-                {ctx.exe("mapping/app/orchard-mapper"), "--config", ctx.config("mapper.yaml"),
-                 "map", "--lcm-log", world + "/drive.lcmlog", "--out", map, "--truth-grid",
-                 world + "/grid/truth_grid.yaml"},
-                900);
-  }
-
-  banner(3, "starting orchard-sim, orchard-controller, orchard-planner and lcm-logger");
-  const LaneChoice lanes =
-      choose_lanes(world + "/field.yaml", world + "/route.csv", opt.lanes, opt.whole_field);
-  const StartPose start = lanes.start;
-  facts.start = start;
-  const std::string can = "unix:" + ctx.work + "/can.sock";
-  const std::string pty_file = ctx.work + "/gnss_pty";
-  fs::remove(pty_file);
-  fs::remove(ctx.work + "/can.sock");
-  const std::string mission_log = ctx.work + "/mission.lcmlog";
-  ctx.start_service("lcm-logger", {"/usr/bin/lcm-logger", "-f", "--lcm-url=" + ctx.lcm_url, mission_log});
-  const pid_t sim = ctx.start_service(
-      "orchard-sim", {ctx.exe("tools/sim/orchard-sim"), "--config", ctx.config("sim.yaml"), "--can",
-                      can, "--pty-link", pty_file, "--lcm-url", ctx.lcm_url, "--start-x",
-                      std::to_string(start.x_m), "--start-y", std::to_string(start.y_m),
-                      "--start-yaw-deg", std::to_string(common::rad_to_deg(start.yaw_rad)),
-                      "--seed", std::to_string(opt.seed)});
-  const std::string pty = wait_for_file_text(pty_file, 20, stop);
-  std::vector<std::string> controller_argv{
-      ctx.exe("firmware_host/app/orchard-controller"), "--config", ctx.config("controller.yaml"),
-      "--lcm-url", ctx.lcm_url, "--gnss-device", pty, "--can", can, "--rate",
-      std::to_string(opt.rate_hz)};
-  for (const std::string& kv : opt.controller_set) {
-    controller_argv.insert(controller_argv.end(), {"--set", kv});
-  }
-  const pid_t controller = ctx.start_service("orchard-controller", controller_argv);
-  const pid_t planner = ctx.start_service(
-      "orchard-planner", {ctx.exe("planner/app/orchard-planner"), "--config",
-                          ctx.config("planner.yaml"), "serve", "--map", map + "/grid.yaml", "--field",
-                          world + "/field.yaml", "--lcm-url", ctx.lcm_url});
+  make_world_and_map(ctx, facts.world_dir, facts.map_dir);
+  const LaneChoice lanes = choose_lanes(facts.world_dir + "/field.yaml", facts.world_dir + "/route.csv",
+                                        opt.lanes, opt.whole_field);
+  facts.start = lanes.start;
+  const Services svc = start_services(ctx, lanes.start, facts.world_dir, facts.map_dir);
+  facts.mission_log = svc.mission_log;
   MissionLink link(ctx.lcm_url);
-  if (!link.wait_controller_ready(std::chrono::seconds(20))) ctx.check_alive(controller);
-  ctx.check_alive(planner);  // it answers PLAN_REQUEST once its map is loaded
-  ctx.check_alive(sim);
+  if (!link.wait_controller_ready(std::chrono::seconds(20))) ctx.check_alive(svc.controller);
+  ctx.check_alive(svc.planner);  // it answers PLAN_REQUEST once its map is loaded
+  ctx.check_alive(svc.sim);
 
-  banner(4, "planning the coverage route on the mapped grid");
-  PlanRequestSpec req;
-  req.start_x_m = start.x_m;
-  req.start_y_m = start.y_m;
-  req.start_yaw_rad = start.yaw_rad;
-  req.first_lane = lanes.first_lane;
-  req.last_lane = lanes.last_lane;
-  if (lanes.first_lane < 0) {
-    std::cout << "    every lane of the field (--whole-field)" << std::endl;
-  } else {
-    std::cout << "    lanes " << lanes.first_lane << ".." << lanes.last_lane
-              << " (the part of the field the mapping drive saw)" << std::endl;
-  }
-  req.speed_mps = opt.speed_mps;
-  facts.plan = link.request_plan(req, std::chrono::seconds(60));
-  if (!facts.plan.success) throw std::runtime_error("planning failed: " + facts.plan.message);
-  std::cout << "    path " << facts.plan.path_id << ": " << std::fixed << std::setprecision(1)
-            << facts.plan.length_m << " m, " << facts.plan.lanes_covered << " lanes, "
-            << facts.plan.samples << " samples, planned in " << std::setprecision(3)
-            << facts.plan.planning_time_s << " s" << std::endl;
-  std::cout << "    lanes covered " << facts.plan.lanes_covered << " of " << facts.plan.lanes_requested
-            << ", skipped " << facts.plan.skipped.size() << "; turns: " << facts.plan.turn_summary << std::endl;
-  for (const auto& [lane, why] : facts.plan.skipped) {
-    std::cout << "    lane " << lane << " skipped: " << why << std::endl;
-  }
-
-  banner(5, "driving the route (pure pursuit on simulated RTK, AgileX chassis over unix CAN)");
-  facts.drive = link.drive(
-      facts.plan.path_id, std::chrono::seconds(static_cast<int>(opt.drive_timeout_s)),
-      [&](const DriveProgress& p) {
-        ctx.check_alive(sim);
-        ctx.check_alive(controller);
-        const double pct = p.path_length_m > 0 ? 100.0 * p.s_m / p.path_length_m : 0.0;
-        std::cout << "\r    s = " << std::fixed << std::setprecision(1) << p.s_m << " / "
-                  << p.path_length_m << " m (" << std::setprecision(0) << pct
-                  << "%), lateral error " << std::setprecision(3) << p.lateral_error_m
-                  << " m, t = " << std::setprecision(0) << p.elapsed_s << " s   " << std::flush;
-      },
-      stop);
-  std::cout << std::endl;
-  if (!facts.drive.finished) link.stop_robot();
-  facts.timing = link.loop_timing();
-  facts.planned_m = link.path_points();
-  facts.driven_m = link.truth_points();
-
-  banner(6, "stopping the processes");
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the logger catch up
-  for (pid_t pid : {planner, controller, sim}) {
-    std::cout << "    " << ctx.group.name_of(pid) << ": " << describe(ctx.group.stop(pid)) << std::endl;
-  }
-  ctx.group.stop_all();
-
-  banner(7, "evaluation and report");
-  ctx.run_batch("orchard-eval", {ctx.exe("tools/eval/orchard-eval"), mission_log, "--style",
-                                 "smooth", "--label", "mission", "--plots", ctx.report + "/tracking"},
-                300);
-  facts.eval_text = tail(ctx.logs + "/orchard-eval.log", 40);
-  facts.world_dir = world;
-  facts.map_dir = map;
-  facts.mission_log = mission_log;
+  facts.plan = plan_route(link, lanes, opt.speed_mps);
+  drive_route(ctx, link, svc, facts);
+  stop_services(ctx, svc);
   facts.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::string md = write_report(ctx.report, facts);
+  const std::string md = evaluate_and_report(ctx, facts);
   std::cout << md << "\nreport written to " << ctx.report << "/report.md" << std::endl;
   return facts.drive.finished ? 0 : 3;
 }

@@ -17,10 +17,13 @@ struct MissionOptions {
   double rate_hz = 50.0;          ///< controller rate [Hz]
   double speed_mps = 1.0;         ///< cruise speed [m/s]
   int max_scans = 0;              ///< limit the mapping drive (0 = whole drive)
-  double drive_timeout_s = 900.0; ///< give up driving after this long [s]
+  double drive_timeout_s = 0.0;   ///< give up after this much simulated time (0: from the path length) [s]
+  double batch_timeout_s = 3600.0;///< longest world generation, mapping or evaluation [s]
   int seed = 1;                   ///< simulator seed
   std::vector<std::string> controller_set;  ///< extra `--set key=value` for the controller
   bool reuse = false;             ///< keep an existing world and map in OUT/work
+  bool fast = false;              ///< lockstep simulated time (sim clock), as fast as the CPU allows
+  int lcm_recv_buf_bytes = 0;     ///< > 0: recv_buf_size on the mission's LCM URL [bytes]
 };
 
 /// Runs the mission; returns the process exit code (0 = mission completed and report written).

@@ -21,7 +21,7 @@ add_library(orchard::sim_io ALIAS orchard_sim_io)
 orchard_target_options(orchard_sim_io)
 target_link_libraries(orchard_sim_io PUBLIC orchard::sim orchard::common PRIVATE util)
 
-add_executable(orchard-sim main.cpp)
+add_executable(orchard-sim main.cpp sim_loop.cpp)
 orchard_target_options(orchard-sim)
 target_link_libraries(orchard-sim PRIVATE orchard::sim_io orchard::lcm_types CLI11::CLI11 spdlog::spdlog)
 install(TARGETS orchard-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

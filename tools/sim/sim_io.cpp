@@ -48,10 +48,12 @@ std::size_t PtyPort::write(const std::string& bytes) {
   if (ioctl(slave_fd_, FIONREAD, &waiting) == 0 && static_cast<std::size_t>(waiting) > max_backlog_) {
     tcflush(slave_fd_, TCIFLUSH);
     ++flushes_;
+    bytes_flushed_ += waiting;
   }
   const ssize_t n = ::write(master_fd_, bytes.data(), bytes.size());
   const std::size_t written = n > 0 ? static_cast<std::size_t>(n) : 0;
   bytes_dropped_ += static_cast<int64_t>(bytes.size() - written);
+  bytes_written_ += static_cast<int64_t>(written);
   return written;
 }
 

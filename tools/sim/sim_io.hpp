@@ -27,6 +27,10 @@ class PtyPort {
   std::size_t write(const std::string& bytes);
   int64_t bytes_dropped() const { return bytes_dropped_; }
   int64_t flushes() const { return flushes_; }
+  /// Bytes accepted so far, and of those the ones flushed unread: the reader can have read at
+  /// most bytes_written() - bytes_flushed().
+  int64_t bytes_written() const { return bytes_written_; }
+  int64_t bytes_flushed() const { return bytes_flushed_; }
 
  private:
   int master_fd_ = -1;
@@ -35,6 +39,8 @@ class PtyPort {
   std::size_t max_backlog_;
   int64_t bytes_dropped_ = 0;
   int64_t flushes_ = 0;
+  int64_t bytes_written_ = 0;
+  int64_t bytes_flushed_ = 0;
 };
 
 /// The CAN bus end of the simulator: binds and listens at PATH, accepts one controller at a

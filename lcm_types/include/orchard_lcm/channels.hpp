@@ -20,5 +20,7 @@ inline constexpr const char* kLidarPoints = "LIDAR_POINTS";          ///< point_
 inline constexpr const char* kMapperStatus = "MAPPER_STATUS";        ///< mapper_status_t
 inline constexpr const char* kSlamPose = "SLAM_POSE";                ///< robot_pose_t (SLAM)
 inline constexpr const char* kSimTruth = "SIM_TRUTH";                ///< robot_pose_t (truth)
+inline constexpr const char* kSimClock = "SIM_CLOCK";                ///< sim_clock_t (lockstep only)
+inline constexpr const char* kSimClockAck = "SIM_CLOCK_ACK";         ///< sim_clock_ack_t (lockstep only)
 
 }  // namespace orchard::channels
