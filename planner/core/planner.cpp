@@ -152,7 +152,9 @@ Planner::Route Planner::lane_route(const std::vector<Eigen::Vector2d>& lane, std
   std::size_t seg = 0;
   for (double s = 0.0; s <= total; s += step) {
     const bool free = map_.is_free_m(point_at(lane, s, seg));
-    if (!free && (blocked.empty() || s - blocked.back().second > 2.0 * step)) blocked.push_back({s, s});
+    // Stretches closer than two detour margins are one: a detour ending inside the next
+    // stretch has nowhere to rejoin the lane (mapped clutter comes in clusters).
+    if (!free && (blocked.empty() || s - blocked.back().second > 2.0 * config_.detour_margin_m + 2.0 * step)) blocked.push_back({s, s});
     if (!free) blocked.back().second = s;
   }
   double s_cursor = 0.0;
