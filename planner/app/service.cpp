@@ -64,6 +64,11 @@ PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& 
     st.message = "no map yet (waiting for GRID_MAP)";
     return reply;
   }
+  if (answered_ && answered_->first == req.request_id && req.request_id != 0) {
+    Reply again = answered_->second;
+    again.status.utime = utime;
+    return again;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const Pose2 start{req.start_x_m, req.start_y_m, req.start_yaw_rad};
   PlanResult r;
@@ -108,6 +113,7 @@ PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& 
   }
   reply.path = to_lcm(r.path, st.path_id, utime);
   latest_ = reply.path;
+  answered_ = std::make_pair(req.request_id, reply);
   return reply;
 }
 

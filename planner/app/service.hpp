@@ -11,6 +11,7 @@
 #include <atomic>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,9 @@ class PlannerService {
   std::string field_report_;
   std::optional<orchard::path_t> latest_;
   int64_t next_path_id_ = 1;
+  /// The last request answered: a client re-sending it (it had not heard the answer yet) gets
+  /// the same answer and path id, not a second plan that would replace the first under it.
+  std::optional<std::pair<int64_t, Reply>> answered_;
   std::size_t rejected_ = 0;
 };
 

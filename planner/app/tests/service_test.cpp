@@ -44,6 +44,17 @@ TEST(PlannerService, NoMapThenMapThenPlan) {
   EXPECT_TRUE(to_core(*reply.path, err)) << err;
   ASSERT_TRUE(s.latest_path());
   EXPECT_EQ(s.latest_path()->path_id, reply.path->path_id);
+  EXPECT_EQ(reply.status.lanes_requested, 10);
+  EXPECT_EQ(reply.status.num_skipped, 0);
+  EXPECT_EQ(reply.status.turn_summary, "9 u_turn");
+  // A client that re-sends the request (it had not heard the answer) gets the same path, not
+  // a second one that would replace the first while the robot follows it.
+  const auto again = s.on_request(coverage_request(2), 12);
+  EXPECT_EQ(again.status.path_id, reply.status.path_id);
+  EXPECT_EQ(again.status.utime, 12);
+  ASSERT_TRUE(again.path);
+  EXPECT_EQ(again.path->path_id, reply.path->path_id);
+  EXPECT_NE(s.on_request(coverage_request(3), 13).status.path_id, reply.status.path_id);
 }
 
 TEST(PlannerService, BadRequestsAndMessagesAreReportedNotFatal) {
