@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   cli.add_flag("--fast", opt.fast,
                "lockstep simulated time: the simulator publishes SIM_CLOCK and the controller "
                "runs on it (orchard-sim --lockstep, orchard-controller --sim-clock), as fast as "
-               "the CPU allows, with the same result as in real time");
+               "the CPU allows, on the same code paths as in real time");
   cli.add_option("--lcm-recv-buf", opt.lcm_recv_buf_bytes,
                  "recv_buf_size on the mission's LCM URL [bytes]: a stopgap for whole-field paths "
                  "larger than the kernel's default UDP buffer (up to net.core.rmem_max)")
