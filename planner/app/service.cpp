@@ -64,6 +64,11 @@ PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& 
     st.message = "no map yet (waiting for GRID_MAP)";
     return reply;
   }
+  if (answered_ && answered_->first == req.request_id && req.request_id != 0) {
+    Reply again = answered_->second;
+    again.status.utime = utime;
+    return again;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const Pose2 start{req.start_x_m, req.start_y_m, req.start_yaw_rad};
   PlanResult r;
@@ -78,6 +83,12 @@ PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& 
     return reply;
   }
   st.planning_time_s = seconds_since(t0);
+  st.lanes_requested = r.stats.lanes_requested;
+  st.num_skipped = static_cast<int32_t>(r.stats.skipped.size());
+  for (const LaneSkip& k : r.stats.skipped) {
+    st.skipped_lanes.push_back(k.lane);
+    st.skipped_reasons.push_back(k.reason);
+  }
   if (!r.ok) {
     st.message = r.reason;
     return reply;
@@ -95,9 +106,14 @@ PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& 
   st.length_m = r.stats.length_m;
   st.lanes_covered = r.stats.lanes_covered;
   st.max_abs_curvature_radpm = r.stats.max_abs_curvature_radpm;
+  st.turn_summary = turn_summary(r.stats);
   st.message = "ok: " + std::to_string(r.path.size()) + " samples, turns " + r.stats.turn_mode;
+  if (!r.stats.skipped.empty()) {
+    st.message += ", " + std::to_string(r.stats.skipped.size()) + " of " + std::to_string(r.stats.lanes_requested) + " lanes skipped";
+  }
   reply.path = to_lcm(r.path, st.path_id, utime);
   latest_ = reply.path;
+  answered_ = std::make_pair(req.request_id, reply);
   return reply;
 }
 

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace orchard::mission {
 
@@ -22,6 +23,9 @@ struct PlanOutcome {
   double max_abs_curvature_radpm = 0.0;
   double planning_time_s = 0.0;
   std::size_t samples = 0;  ///< samples in the PATH received
+  int lanes_requested = 0;
+  std::vector<std::pair<int, std::string>> skipped;  ///< lanes left out, and why
+  std::string turn_summary;  ///< e.g. "40 u_turn, 2 bulb, 1 detour"
 };
 
 struct PlanRequestSpec {
@@ -38,7 +42,8 @@ struct DriveProgress {
   double s_m = 0.0;         ///< latest TRACKING arc length
   double lateral_error_m = 0.0;
   double path_length_m = 0.0;
-  double elapsed_s = 0.0;
+  double elapsed_s = 0.0;    ///< wall time since the start [s]
+  double sim_s = 0.0;        ///< simulated time since the start (SIM_TRUTH stamps) [s]
 };
 
 struct LoopTiming {
@@ -65,7 +70,8 @@ class MissionLink {
   /// the PATH with the announced id.
   PlanOutcome request_plan(const PlanRequestSpec& spec, std::chrono::seconds timeout);
   /// Sends CMD_START for the path and watches until FINISHED, a fault/e-stop, `stop()`
-  /// returning true, or the timeout. `progress` is called about once a second.
+  /// returning true, or the timeout of simulated time (SIM_TRUTH stamps: the wall clock in
+  /// real time, SIM_CLOCK in lockstep). `progress` is called about once a second.
   DriveOutcome drive(int64_t path_id, std::chrono::seconds timeout,
                      const std::function<void(const DriveProgress&)>& progress,
                      const std::function<bool()>& stop);

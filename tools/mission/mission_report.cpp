@@ -101,12 +101,18 @@ std::string write_report(const std::string& out_dir, const MissionFacts& f) {
   md << "- Drive: " << (f.drive.finished ? "FINISHED" : "NOT FINISHED (" + f.drive.reason + ")")
      << ", controller state " << state_name(f.drive.last.state) << ", s = "
      << std::setprecision(1) << f.drive.last.s_m << " of " << f.drive.last.path_length_m
-     << " m in " << std::setprecision(0) << f.drive.last.elapsed_s << " s\n";
+     << " m in " << std::setprecision(0) << f.drive.last.sim_s << " s simulated, "
+     << f.drive.last.elapsed_s << " s wall ("
+     << std::setprecision(1) << (f.drive.last.elapsed_s > 0 ? f.drive.last.sim_s / f.drive.last.elapsed_s : 0.0)
+     << "x real time; " << (f.fast ? "lockstep simulated time, --fast" : "real time") << ")\n";
   md << "- Plan: " << (f.plan.success ? "ok" : "failed") << ", path " << f.plan.path_id << ", "
      << std::setprecision(1) << f.plan.length_m << " m, " << f.plan.lanes_covered
      << " lanes, " << f.plan.samples << " samples, max |kappa| " << std::setprecision(3)
      << f.plan.max_abs_curvature_radpm << " 1/m, planned in " << f.plan.planning_time_s
      << " s; " << f.plan.message << "\n";
+  md << "- Lanes: " << f.plan.lanes_covered << " covered of " << f.plan.lanes_requested
+     << " requested, " << f.plan.skipped.size() << " skipped; turns: " << f.plan.turn_summary << "\n";
+  for (const auto& [lane, why] : f.plan.skipped) md << "  - lane " << lane << " skipped: " << why << "\n";
   md << "- Start pose: (" << std::setprecision(2) << f.start.x_m << ", " << f.start.y_m
      << ") m, yaw " << f.start.yaw_rad << " rad\n";
 
