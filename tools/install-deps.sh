@@ -12,6 +12,7 @@ PACKAGES=(
   can-utils libyaml-cpp-dev libspdlog-dev libcli11-dev nlohmann-json3-dev
   libpcap-dev libsystemd-dev libpng-dev
   default-jdk-headless stress-ng systemd
+  libnanoflann-dev
 )
 
 missing=()

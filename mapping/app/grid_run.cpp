@@ -9,7 +9,7 @@
 #include "common/map_server_io.hpp"
 #include "mapping/app/offline.hpp"
 #include "mapping/app/progress.hpp"
-#include "mapping/grid/grid_files.hpp"
+#include "mapping/io/grid_files.hpp"
 
 namespace orchard::mapping::app {
 
@@ -34,7 +34,7 @@ nlohmann::json run_grid_from_poses(io::ScanSource& src, const MapperConfig& cfg,
   }
   bar.finish(frames);
   if (used == 0) throw std::runtime_error(src.describe() + ": no frame carries a known pose");
-  const grid::GridFiles files = grid::write_grid_files(builder, dir.partial().string(), "grid");
+  const io::GridFiles files = io::write_grid_files(builder, dir.partial().string(), "grid");
   nlohmann::json j = {{"source", src.describe()},
                       {"frames", frames},
                       {"frames_with_pose", with_pose},

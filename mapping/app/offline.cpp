@@ -7,13 +7,14 @@
 #include <filesystem>
 #include <optional>
 
+#include "common/clock.hpp"
 #include "common/map_server_io.hpp"
 #include "mapping/app/frame_convert.hpp"
 #include "mapping/app/progress.hpp"
 #include "mapping/app/trajectory_eval.hpp"
 #include "mapping/core/slam_pipeline.hpp"
 #include "mapping/core/voxel.hpp"
-#include "mapping/grid/grid_files.hpp"
+#include "mapping/io/grid_files.hpp"
 #include "common/atomic_file.hpp"
 #include "mapping/io/pcd_io.hpp"
 #include "mapping/io/trajectory_io.hpp"
@@ -87,7 +88,7 @@ json grid_outputs(const SlamResult& res, const MapperConfig& cfg, const OfflineO
     raw += found ? 1 : 0;
     builder.add_keyframe(k.T_map_lidar, found ? it->second : k.points_lidar);
   }
-  const grid::GridFiles files = grid::write_grid_files(builder, opt.out_dir, "grid");
+  const io::GridFiles files = io::write_grid_files(builder, opt.out_dir, "grid");
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const common::OccupancyGrid g = builder.grid();
   json j = {{"yaml", files.yaml},      {"pgm", files.pgm},
@@ -168,6 +169,18 @@ json summary_json(const SlamResult& res, const RunState& st, const io::ScanSourc
           {"realtime_factor", wall_s > 0 ? data_s / wall_s : 0.0}};
 }
 
+/// Every frame was read but none could be mapped: the error names the reasons (no empty map
+/// or trajectory is written).
+std::string nothing_mapped(const io::ScanSource& src, const RunState& st, const SlamStats& s) {
+  std::string why;
+  for (const auto& [k, v] : src.stats().skipped) why += " source:" + k + "=" + std::to_string(v);
+  for (const auto& [k, v] : st.skipped_app) why += " filter:" + k + "=" + std::to_string(v);
+  for (const auto& [k, v] : s.skipped) why += " slam:" + k + "=" + std::to_string(v);
+  return src.describe() + ": nothing to map: " + std::to_string(st.frames_in) +
+         " frames read, none usable (" + std::to_string(st.invalid_points) +
+         " non-finite points dropped; skipped:" + (why.empty() ? " none" : why) + ")";
+}
+
 }  // namespace
 
 void publish_paths(json& j, const common::AtomicDir& dir) {
@@ -223,7 +236,8 @@ json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const Offli
   common::AtomicDir dir(opt.out_dir);
   OfflineOptions staged = opt;
   staged.out_dir = dir.partial().string();
-  SlamPipeline slam(cfg.slam);
+  const common::SteadyClock clock;
+  SlamPipeline slam(cfg.slam, clock);
   RunState st;
   process_all(source, slam, cfg, opt, st);
   if (st.frames_in == 0) {
@@ -231,6 +245,7 @@ json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const Offli
                              std::to_string(source.stats().frames_skipped) + " skipped)");
   }
   SlamResult res = slam.finish();
+  if (res.trajectory.empty()) throw std::runtime_error(nothing_mapped(source, st, res.stats));
   std::optional<Eigen::Isometry3d> anchor;
   if (opt.anchor_to_truth && !res.georeferenced) anchor = first_pose_anchor(res, st.truth);
   if (anchor) transform_result(res, *anchor);

@@ -12,6 +12,7 @@
 #include <deque>
 #include <map>
 
+#include "common/clock.hpp"
 #include "mapping/app/frame_convert.hpp"
 #include "mapping/app/offline.hpp"
 #include "mapping/core/voxel.hpp"
@@ -32,7 +33,7 @@ std::int64_t now_utime() {
 class OnlineMapper {
  public:
   OnlineMapper(const MapperConfig& cfg, lcm::LCM& lcm)
-      : cfg_(cfg), lcm_(lcm), slam_(cfg.slam) {
+      : cfg_(cfg), lcm_(lcm), slam_(cfg.slam, clock_) {
     lcm_.subscribe(channels::kLidarPoints, &OnlineMapper::on_points, this);
     lcm_.subscribe(channels::kGnssFix, &OnlineMapper::on_gnss, this);
   }
@@ -141,6 +142,7 @@ class OnlineMapper {
 
   const MapperConfig& cfg_;
   lcm::LCM& lcm_;
+  common::SteadyClock clock_;  // before slam_, which keeps a reference
   SlamPipeline slam_;
   std::unique_ptr<grid::NavigationGridBuilder> grid_ =
       std::make_unique<grid::NavigationGridBuilder>(cfg_.grid);

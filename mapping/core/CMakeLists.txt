@@ -1,6 +1,7 @@
 # orchard::mapping_core: the SLAM pipeline (PCL and MRPT stay inside the .cpp files).
 find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree registration)
 find_package(mrpt-graphslam REQUIRED)
+find_package(nanoflann REQUIRED)   # libnanoflann-dev: KD-trees over our own point vectors
 
 add_library(orchard_mapping_core
   sensor_model.cpp range_image.cpp segmentation.cpp features.cpp voxel.cpp
@@ -17,7 +18,7 @@ target_compile_definitions(orchard_mapping_core PRIVATE ${PCL_DEFINITIONS})
 set_source_files_properties(ndt_icp.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 target_link_libraries(orchard_mapping_core
   PUBLIC Eigen3::Eigen orchard::common
-  PRIVATE ${PCL_LIBRARIES} mrpt::graphslam)
+  PRIVATE ${PCL_LIBRARIES} mrpt::graphslam nanoflann::nanoflann)
 
 if(ORCHARD_BUILD_TESTS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt")
   add_subdirectory(tests)

@@ -72,8 +72,8 @@ bool NdtIcpMatcher::has_target() const {
   return impl_->target_index && !impl_->target_index->empty();
 }
 
-RegistrationResult NdtIcpMatcher::align(const PointCloud& source,
-                                        const Eigen::Isometry3d& guess) const {
+RegistrationResult NdtIcpMatcher::align(const PointCloud& source, const Eigen::Isometry3d& guess,
+                                        bool guess_is_good) const {
   if (!has_target()) {
     RegistrationResult none;
     none.T_target_source = guess;
@@ -81,12 +81,15 @@ RegistrationResult NdtIcpMatcher::align(const PointCloud& source,
     return none;
   }
   Eigen::Isometry3d start = guess;
-  if (cfg_.use_ndt) {
-    const auto coarse = to_pcl(voxel_downsample(source, cfg_.source_voxel_m));
+  // The coarser clouds are filtered from the finer one (one pass over the full scan).
+  const PointCloud fine = voxel_downsample(source, cfg_.icp_source_voxel_m);
+  if (cfg_.use_ndt && !(guess_is_good && cfg_.skip_ndt_with_good_guess)) {
+    const auto coarse = to_pcl(cfg_.source_voxel_m > cfg_.icp_source_voxel_m
+                                   ? voxel_downsample(fine, cfg_.source_voxel_m)
+                                   : voxel_downsample(source, cfg_.source_voxel_m));
     if (cfg_.ndt_coarse_resolution_m > 0) start = run_ndt(impl_->ndt_coarse, coarse, start);
     start = run_ndt(impl_->ndt, coarse, start);
   }
-  const PointCloud fine = voxel_downsample(source, cfg_.icp_source_voxel_m);
   const PointCloud polish_src = cfg_.plane_refine_voxel_m == cfg_.icp_source_voxel_m
                                     ? fine
                                     : voxel_downsample(source, cfg_.plane_refine_voxel_m);

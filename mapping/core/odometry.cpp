@@ -29,15 +29,19 @@ struct Association {
   Eigen::Matrix3d P;       ///< projector onto the residual directions
 };
 
+constexpr int kMaxKnn = 32;
+
+/// Mean and covariance of the k nearest target points of q (no allocation: ids is k long).
 bool fit_neighbourhood(const PointIndex& index, const Eigen::Vector3f& q, const OdometryConfig& cfg,
                        Eigen::Vector3d* mean, Eigen::Matrix3d* cov, std::vector<int>& ids) {
-  std::vector<float> d2(static_cast<size_t>(cfg.knn));
-  ids.resize(static_cast<size_t>(cfg.knn));
-  const int found = index.knn(q, cfg.knn, ids.data(), d2.data());
-  if (found < cfg.knn) return false;
+  float d2[kMaxKnn];
+  const int k = std::clamp(cfg.knn, 1, kMaxKnn);
+  ids.resize(static_cast<size_t>(k));
+  const int found = index.knn(q, k, ids.data(), d2);
+  if (found < k) return false;
   const float max2 = static_cast<float>(cfg.max_neighbour_dist_m * cfg.max_neighbour_dist_m);
   for (int i = 0; i < found; ++i)
-    if (d2[static_cast<size_t>(i)] > max2) return false;
+    if (d2[i] > max2) return false;
   *mean = Eigen::Vector3d::Zero();
   for (int id : ids) *mean += index.points()[static_cast<size_t>(id)].cast<double>();
   *mean /= found;
@@ -61,7 +65,8 @@ void associate(const PointCloud& edges, const PointCloud& planes, const FeatureM
   for (const auto& pf : edges) {
     const Eigen::Vector3d p = pf.cast<double>();
     if (!fit_neighbourhood(map.edges, (T * p).cast<float>(), cfg, &mean, &cov, ids)) continue;
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(cov);  // closed form for 3x3 (the iterative QR costs ~4x more)
     if (es.eigenvalues()(2) < cfg.line_eigen_ratio * es.eigenvalues()(1)) continue;
     const Eigen::Vector3d u = es.eigenvectors().col(2);
     out.push_back({p, mean, Eigen::Matrix3d::Identity() - u * u.transpose()});
@@ -70,7 +75,8 @@ void associate(const PointCloud& edges, const PointCloud& planes, const FeatureM
   for (const auto& pf : planes) {
     const Eigen::Vector3d p = pf.cast<double>();
     if (!fit_neighbourhood(map.planes, (T * p).cast<float>(), cfg, &mean, &cov, ids)) continue;
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(cov);
     const Eigen::Vector3d n = es.eigenvectors().col(0);
     bool flat = true;
     for (int id : ids)

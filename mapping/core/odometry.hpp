@@ -12,7 +12,7 @@ namespace orchard::mapping {
 struct OdometryConfig {
   int max_iterations = 12;              ///< Gauss-Newton iterations in all
   int reassociate_every = 3;            ///< new line / plane fits every n iterations
-  int knn = 5;                          ///< neighbours for the line / plane fit
+  int knn = 5;                          ///< neighbours for the line / plane fit (3..32)
   double max_neighbour_dist_m = 1.0;    ///< farthest neighbour accepted for a fit [m]
   double max_plane_fit_error_m = 0.2;   ///< plane fit rejected above this [m]
   double line_eigen_ratio = 3.0;        ///< largest / second eigenvalue for a line

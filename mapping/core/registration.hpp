@@ -22,7 +22,8 @@ struct SvdAlignment {
 /// inputs (second singular value ~ 0) are reported as degenerate.
 SvdAlignment align_svd(const PointCloud& source, const PointCloud& target);
 
-/// A target cloud with a nearest-neighbour index (KD-tree), built once, queried many times.
+/// A target cloud with a nearest-neighbour index (nanoflann KD-tree over the stored vector, no
+/// copy), built once, queried many times; queries are const and thread-safe.
 class PointIndex {
  public:
   explicit PointIndex(PointCloud points);
@@ -31,7 +32,7 @@ class PointIndex {
   PointIndex& operator=(PointIndex&&) noexcept;
   /// Index of the nearest point and its squared distance; -1 when empty or beyond max_dist.
   int nearest(const Eigen::Vector3f& q, float max_dist_m, float* dist2_m2) const;
-  /// Up to k nearest neighbours (indices into points()).
+  /// Up to k (at most 64) nearest neighbours, nearest first (indices into points()).
   int knn(const Eigen::Vector3f& q, int k, int* indices, float* dist2_m2) const;
   const PointCloud& points() const { return points_; }
   bool empty() const { return points_.empty(); }
@@ -67,6 +68,7 @@ RegistrationResult icp_svd(const PointCloud& source, const PointIndex& target,
 /// raise the iterations and set a coarse pass for large initial errors.
 struct NdtIcpConfig {
   bool use_ndt = true;                 ///< coarse NDT before ICP (the paper's NDT-ICP)
+  bool skip_ndt_with_good_guess = true;  ///< align(..., guess_is_good = true) skips NDT
   double ndt_coarse_resolution_m = 0.0;  ///< first NDT pass voxel side (0 = single pass) [m]
   double ndt_resolution_m = 1.0;       ///< (second) NDT pass voxel side [m]
   double ndt_step_size_m = 0.1;        ///< More-Thuente maximum step [m]
@@ -92,8 +94,11 @@ class NdtIcpMatcher {
   /// Replaces the target (map frame) [m].
   void set_target(const PointCloud& target_map);
   bool has_target() const;
-  /// Aligns `source` (its own frame) to the target from the guess T_target_source.
-  RegistrationResult align(const PointCloud& source, const Eigen::Isometry3d& guess) const;
+  /// Aligns `source` (its own frame) to the target from the guess T_target_source. With
+  /// `guess_is_good` (odometry agreed with the motion model) the NDT pass is skipped: ICP and
+  /// the plane polish converge from a good guess alone.
+  RegistrationResult align(const PointCloud& source, const Eigen::Isometry3d& guess,
+                           bool guess_is_good = false) const;
   const NdtIcpConfig& config() const { return cfg_; }
 
  private:

@@ -3,14 +3,15 @@
 
 #include "mapping/core/slam_pipeline.hpp"
 
+#include <string>
 #include <vector>
 
 namespace orchard::mapping {
 
 struct SlamPipeline::Impl {
-  explicit Impl(SlamConfig c)
-      : cfg(std::move(c)), odom(cfg.odometry), matcher(cfg.mapping.matcher), loops(cfg.loop),
-        graph(cfg.graph) {}
+  Impl(SlamConfig c, const common::Clock& clk)
+      : cfg(std::move(c)), clock(&clk), odom(cfg.odometry), matcher(cfg.mapping.matcher),
+        loops(cfg.loop), graph(cfg.graph) {}
 
   /// A processed frame, stored relative to its reference keyframe so that graph corrections
   /// carry over to the whole trajectory.
@@ -21,6 +22,7 @@ struct SlamPipeline::Impl {
   };
 
   SlamConfig cfg;
+  const common::Clock* clock;  ///< stage timings only (FrameReport::*_ms)
   FeatureOdometry odom;
   NdtIcpMatcher matcher;
   LoopDetector loops;
@@ -42,6 +44,24 @@ struct SlamPipeline::Impl {
     return d.translation().norm() <= cfg.mapping.max_step_deviation_m &&
            Eigen::AngleAxisd(d.linear()).angle() <= cfg.mapping.max_step_deviation_rad;
   }
+  /// The per-scan steps of process(), in order.
+  struct FrontEnd {
+    OrderedCloud cloud;
+    FeatureSet features;
+  };
+  struct Motion {
+    Eigen::Isometry3d T_prev_curr = Eigen::Isometry3d::Identity();  ///< odometry or prediction
+    bool odometry_ok = false;  ///< odometry converged within the gate
+  };
+  /// Range image, segmentation, features; a skip reason when the scan is unusable.
+  std::string front_end(const Scan& scan, FrontEnd& out, FrameReport& rep) const;
+  /// Feature odometry against the previous scan, gated by the constant-velocity prediction.
+  Motion odometry_step(const FeatureSet& features);
+  /// NDT-ICP against the local map from the predicted pose; updates the velocity.
+  Eigen::Isometry3d scan_to_map(const PointCloud& points, const Motion& motion, FrameReport& rep);
+  /// A new keyframe when far enough from the last: loop search, graph, local map.
+  void keyframe_step(double stamp_s, const PointCloud& points, const Eigen::Isometry3d& T_map_curr,
+                     FrameReport& rep);
   void rebuild_local_map();
   void add_keyframe(double stamp_s, const PointCloud& points_lidar, const Eigen::Isometry3d& T);
   bool close_loops();

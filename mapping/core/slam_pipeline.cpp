@@ -3,18 +3,22 @@
 #include "mapping/core/slam_internal.hpp"
 #include "mapping/core/voxel.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 namespace orchard::mapping {
 namespace {
 
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
 double angle_of(const Eigen::Isometry3d& T) { return Eigen::AngleAxisd(T.linear()).angle(); }
+
+/// Projects the rotation back onto SO(3). Isometry3d::inverse() takes R^T for R^-1, so a pose
+/// that is fed back every scan (velocity = T_last^-1 T_curr) amplifies any rounding away from
+/// orthonormality (about 2.4x per scan when nothing else renormalises).
+Eigen::Isometry3d orthonormalised(const Eigen::Isometry3d& T) {
+  Eigen::Isometry3d out = T;
+  out.linear() = Eigen::Quaterniond(T.linear()).normalized().toRotationMatrix();
+  return out;
+}
 
 }  // namespace
 
@@ -31,13 +35,15 @@ void SlamConfig::validate() const {
   positive(graph.odom_sigma_rotation_rad, "graph.odom_sigma_rotation_rad");
   if (mapping.local_map_keyframes < 1)
     throw std::invalid_argument("SlamConfig.mapping.local_map_keyframes: must be >= 1");
+  if (odometry.knn < 3 || odometry.knn > 32)
+    throw std::invalid_argument("SlamConfig.odometry.knn: must be in [3, 32]");
   if (features.neighbours < 1 || features.sectors < 1)
     throw std::invalid_argument("SlamConfig.features: neighbours and sectors must be >= 1");
 }
 
-SlamPipeline::SlamPipeline(SlamConfig cfg) {
+SlamPipeline::SlamPipeline(SlamConfig cfg, const common::Clock& clock) {
   cfg.validate();
-  impl_ = std::make_unique<Impl>(std::move(cfg));
+  impl_ = std::make_unique<Impl>(std::move(cfg), clock);
 }
 SlamPipeline::~SlamPipeline() = default;
 const SlamConfig& SlamPipeline::config() const { return impl_->cfg; }
@@ -91,13 +97,95 @@ bool SlamPipeline::Impl::close_loops() {
   return true;
 }
 
-FrameReport SlamPipeline::process(const Scan& raw) {
+namespace {
+
+/// The scan's fields disagree with each other or with the sensor: the skip reason, else empty.
+std::string input_problem(const Scan& scan, const SensorModel& sensor) {
+  if (scan.points_lidar.empty()) return "empty_scan";
+  if (!scan.time_s.empty() && scan.time_s.size() != scan.points_lidar.size())
+    return "bad_time_field";
+  if (!scan.ring.empty() && scan.ring.size() != scan.points_lidar.size()) return "bad_ring_field";
+  for (auto r : scan.ring)
+    if (r >= sensor.beam_altitudes_rad.size()) return "bad_ring_index";
+  return {};
+}
+
+}  // namespace
+
+std::string SlamPipeline::Impl::front_end(const Scan& scan, FrontEnd& out, FrameReport& rep) const {
+  const RangeImage img = project_to_range_image(scan, cfg.sensor);
+  rep.invalid_points = img.invalid_points;
+  if (img.valid_pixels < 100) return "too_few_points";
+  const Segmentation seg = segment(img, cfg.segmentation);
+  out.cloud = make_ordered_cloud(img, seg);
+  out.features = extract_features(out.cloud, cfg.features);
+  rep.edge_features = static_cast<int>(out.features.sharp.size());
+  rep.planar_features = static_cast<int>(out.features.flat.size());
+  if (out.features.sharp.size() + out.features.flat.size() < 20) return "too_few_features";
+  return {};
+}
+
+SlamPipeline::Impl::Motion SlamPipeline::Impl::odometry_step(const FeatureSet& features) {
+  // Odometry runs on the raw (distorted) features of consecutive scans: under constant velocity
+  // both are distorted alike, and deskewing them with the running estimate would feed its
+  // error back (an undamped oscillation). The estimate then deskews the cloud for the map.
+  const OdometryResult odo = odom.process(features, velocity);
+  // The gate needs a measured velocity: the first match (vehicle possibly already moving) is
+  // only checked for failure.
+  Motion m;
+  m.odometry_ok = odo.failure.empty() && odo.T_prev_curr.matrix().allFinite() &&
+                  (!velocity_known || within_gate(velocity, odo.T_prev_curr));
+  if (started && !m.odometry_ok) ++stats.odometry_rejected;
+  m.T_prev_curr = m.odometry_ok ? odo.T_prev_curr : velocity;
+  return m;
+}
+
+Eigen::Isometry3d SlamPipeline::Impl::scan_to_map(const PointCloud& points, const Motion& motion,
+                                                  FrameReport& rep) {
+  Eigen::Isometry3d T_map_curr = T_map_last * motion.T_prev_curr;
+  if (cfg.mapping.enable_scan_to_map && matcher.has_target()) {
+    const RegistrationResult m =
+        matcher.align(points, T_map_curr, motion.odometry_ok && velocity_known);
+    if (m.converged && m.fitness_m2 <= cfg.mapping.max_scan_to_map_fitness_m2 &&
+        within_gate(T_map_curr, m.T_target_source)) {
+      T_map_curr = orthonormalised(m.T_target_source);
+      rep.scan_to_map_used = true;
+    } else {
+      ++stats.scan_to_map_rejected;
+    }
+  }
+  T_map_curr = orthonormalised(T_map_curr);
+  velocity = orthonormalised(T_map_last.inverse() * T_map_curr);
+  velocity_known = velocity_known || motion.odometry_ok;
+  return T_map_curr;
+}
+
+void SlamPipeline::Impl::keyframe_step(double stamp_s, const PointCloud& points,
+                                       const Eigen::Isometry3d& T_map_curr, FrameReport& rep) {
+  const bool first = keyframes.empty();
+  if (!first) {
+    const Eigen::Isometry3d d = keyframes.back().T_map_lidar.inverse() * T_map_curr;
+    rep.keyframe = d.translation().norm() >= cfg.mapping.keyframe_distance_m ||
+                   angle_of(d) >= cfg.mapping.keyframe_angle_rad;
+  }
+  if (!first && !rep.keyframe) return;
+  rep.keyframe = true;
+  add_keyframe(stamp_s, points, T_map_curr);
+  const double t0 = clock->now_s();
+  const bool reoptimised = cfg.enable_loop_closure && !first && close_loops();
+  rep.loop_closed = reoptimised;
+  if (!reoptimised) rebuild_local_map();
+  rep.loop_ms = 1e3 * (clock->now_s() - t0);
+}
+
+FrameReport SlamPipeline::process(const Scan& scan) {
   Impl& s = *impl_;
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = s.clock->now_s();
+  auto ms_since = [&](double t) { return 1e3 * (s.clock->now_s() - t); };
   FrameReport rep;
   rep.frame = s.frame_counter++;
-  rep.stamp_s = raw.stamp_s;
-  rep.input_points = static_cast<int>(raw.points_lidar.size());
+  rep.stamp_s = scan.stamp_s;
+  rep.input_points = static_cast<int>(scan.points_lidar.size());
   ++s.stats.frames;
   auto skip = [&](const std::string& why) {
     rep.skip_reason = why;
@@ -106,75 +194,25 @@ FrameReport SlamPipeline::process(const Scan& raw) {
     rep.total_ms = ms_since(t0);
     return rep;
   };
-  if (raw.points_lidar.empty()) return skip("empty_scan");
-  if (!raw.time_s.empty() && raw.time_s.size() != raw.points_lidar.size())
-    return skip("bad_time_field");
-  if (!raw.ring.empty() && raw.ring.size() != raw.points_lidar.size())
-    return skip("bad_ring_field");
-  for (auto r : raw.ring)
-    if (r >= s.cfg.sensor.beam_altitudes_rad.size()) return skip("bad_ring_index");
-  // Odometry runs on the raw (distorted) features of consecutive scans: under constant velocity
-  // both are distorted alike, and deskewing them with the running estimate would feed its
-  // error back (an undamped oscillation). The estimate then deskews the cloud for the map.
-  const Scan& scan = raw;
-  const RangeImage img = project_to_range_image(scan, s.cfg.sensor);
-  rep.invalid_points = img.invalid_points;
-  if (img.valid_pixels < 100) return skip("too_few_points");
-  const Segmentation seg = segment(img, s.cfg.segmentation);
-  const OrderedCloud cloud = make_ordered_cloud(img, seg);
-  const FeatureSet feats = extract_features(cloud, s.cfg.features);
-  rep.edge_features = static_cast<int>(feats.sharp.size());
-  rep.planar_features = static_cast<int>(feats.flat.size());
-  if (feats.sharp.size() + feats.flat.size() < 20) return skip("too_few_features");
-  const OdometryResult odo = s.odom.process(feats, s.velocity);
+  if (std::string why = input_problem(scan, s.cfg.sensor); !why.empty()) return skip(why);
+  Impl::FrontEnd fe;
+  if (std::string why = s.front_end(scan, fe, rep); !why.empty()) return skip(why);
+  const Impl::Motion motion = s.odometry_step(fe.features);
   rep.odometry_ms = ms_since(t0);
 
+  const bool do_deskew = s.cfg.deskew && s.started && !fe.cloud.time_s.empty();
+  const PointCloud points = do_deskew ? deskew_points(fe.cloud.points, fe.cloud.time_s,
+                                                      motion.T_prev_curr,
+                                                      s.cfg.sensor.scan_period_s)
+                                      : fe.cloud.points;
   Eigen::Isometry3d T_map_curr = s.cfg.T_base_lidar;
-  // The gate needs a measured velocity: the first match (vehicle possibly already moving) is
-  // only checked for failure.
-  const bool odo_ok = odo.failure.empty() && odo.T_prev_curr.matrix().allFinite() &&
-                      (!s.velocity_known || s.within_gate(s.velocity, odo.T_prev_curr));
-  if (s.started && !odo_ok) ++s.stats.odometry_rejected;
-  const Eigen::Isometry3d motion = odo_ok ? odo.T_prev_curr : s.velocity;
-  const bool do_deskew = s.cfg.deskew && s.started && !cloud.time_s.empty();
-  const PointCloud points =
-      do_deskew ? deskew_points(cloud.points, cloud.time_s, motion, s.cfg.sensor.scan_period_s)
-                : cloud.points;
   if (s.started) {
-    T_map_curr = s.T_map_last * motion;
-    const auto t1 = std::chrono::steady_clock::now();
-    if (s.cfg.mapping.enable_scan_to_map && s.matcher.has_target()) {
-      const RegistrationResult m = s.matcher.align(points, T_map_curr);
-      if (m.converged && m.fitness_m2 <= s.cfg.mapping.max_scan_to_map_fitness_m2 &&
-          s.within_gate(T_map_curr, m.T_target_source)) {
-        T_map_curr = m.T_target_source;
-        rep.scan_to_map_used = true;
-      } else {
-        ++s.stats.scan_to_map_rejected;
-      }
-    }
+    const double t1 = s.clock->now_s();
+    T_map_curr = s.scan_to_map(points, motion, rep);
     rep.mapping_ms = ms_since(t1);
-    s.velocity = s.T_map_last.inverse() * T_map_curr;
-    s.velocity_known = s.velocity_known || odo_ok;
   }
   s.T_map_last = T_map_curr;
-
-  const bool first = s.keyframes.empty();
-  if (!first) {
-    const Eigen::Isometry3d d = s.keyframes.back().T_map_lidar.inverse() * T_map_curr;
-    rep.keyframe = d.translation().norm() >= s.cfg.mapping.keyframe_distance_m ||
-                   angle_of(d) >= s.cfg.mapping.keyframe_angle_rad;
-  }
-  if (first || rep.keyframe) {
-    rep.keyframe = true;
-    s.add_keyframe(scan.stamp_s, points, T_map_curr);
-    const auto t2 = std::chrono::steady_clock::now();
-    bool reoptimised = false;
-    if (s.cfg.enable_loop_closure && !first) reoptimised = s.close_loops();
-    rep.loop_closed = reoptimised;
-    if (!reoptimised) s.rebuild_local_map();
-    rep.loop_ms = ms_since(t2);
-  }
+  s.keyframe_step(scan.stamp_s, points, T_map_curr, rep);
   s.started = true;
   const Keyframe& ref = s.keyframes.back();
   s.frames.push_back({scan.stamp_s, ref.id, ref.T_map_lidar.inverse() * s.T_map_last});

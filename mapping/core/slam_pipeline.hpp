@@ -10,6 +10,8 @@
 #include "mapping/core/registration.hpp"
 #include "mapping/core/segmentation.hpp"
 
+#include "common/clock.hpp"
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -101,7 +103,9 @@ struct SlamResult {
 
 class SlamPipeline {
  public:
-  explicit SlamPipeline(SlamConfig cfg);
+  /// `clock` times the stages (FrameReport::*_ms, SlamStats::frame_*_ms); it must outlive the
+  /// pipeline. The core never reads a clock itself.
+  SlamPipeline(SlamConfig cfg, const common::Clock& clock);
   ~SlamPipeline();
   SlamPipeline(const SlamPipeline&) = delete;
   SlamPipeline& operator=(const SlamPipeline&) = delete;

@@ -1,8 +1,8 @@
 # orchard::mapping_grid: the 2D navigation grid from keyframes (MRPT COccupancyGridMap2D inside),
-# its files (map_server PGM+YAML via common, MRPT gridmap) and the comparison with a true grid.
+# the MRPT gridmap as bytes and the comparison with a true grid. No files: mapping/io writes them.
 find_package(mrpt-maps REQUIRED)
 
-add_library(orchard_mapping_grid navigation_grid.cpp grid_compare.cpp grid_files.cpp)
+add_library(orchard_mapping_grid navigation_grid.cpp grid_compare.cpp)
 add_library(orchard::mapping_grid ALIAS orchard_mapping_grid)
 orchard_target_options(orchard_mapping_grid)
 target_include_directories(orchard_mapping_grid SYSTEM PRIVATE /usr/include/suitesparse)

@@ -1,14 +1,12 @@
 #include "mapping/grid/navigation_grid.hpp"
 
-#include "common/atomic_file.hpp"
-
-#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/io/CMemoryStream.h>
+#include <mrpt/io/zip.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/serialization/CArchive.h>
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -314,18 +312,17 @@ common::OccupancyGrid NavigationGridBuilder::grid() const {
   return g;
 }
 
-void NavigationGridBuilder::save_mrpt_gridmap(const std::string& path) const {
-  if (!impl_->initialised) throw std::runtime_error(path + ": no keyframe in the grid yet");
-  common::write_file_atomically_via(path, [&](const std::string& tmp) {
-    try {
-      mrpt::io::CFileGZOutputStream out(tmp);
-      auto arch = mrpt::serialization::archiveFrom(out);
-      arch << impl_->map;
-      out.close();
-    } catch (const std::exception& e) {
-      throw std::runtime_error(path + ": cannot write the MRPT gridmap: " + e.what());
-    }
-  });
+std::vector<std::uint8_t> NavigationGridBuilder::mrpt_gridmap_gz() const {
+  if (!impl_->initialised) throw std::runtime_error("MRPT gridmap: no keyframe in the grid yet");
+  mrpt::io::CMemoryStream mem;
+  auto arch = mrpt::serialization::archiveFrom(mem);
+  arch << impl_->map;
+  const auto* raw = static_cast<const std::uint8_t*>(mem.getRawBufferData());
+  const std::vector<std::uint8_t> plain(raw, raw + mem.getTotalBytesCount());
+  std::vector<std::uint8_t> gz;
+  if (!mrpt::io::zip::compress_gz_data_block(plain, gz, 6))
+    throw std::runtime_error("MRPT gridmap: gzip compression failed");
+  return gz;
 }
 
 }  // namespace orchard::mapping::grid

@@ -9,6 +9,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "common/grid_map.hpp"
 
@@ -69,9 +70,9 @@ class NavigationGridBuilder {
 
   /// The fused grid (-1 unknown, 0 free, 100 occupied); an empty grid before any keyframe.
   common::OccupancyGrid grid() const;
-  /// Writes the MRPT grid (serialised COccupancyGridMap2D, gzip) through a temporary file;
-  /// throws std::runtime_error naming the file (or if no keyframe was added).
-  void save_mrpt_gridmap(const std::string& path) const;
+  /// The MRPT grid: a serialised COccupancyGridMap2D, gzip-compressed, in memory (mapping/io
+  /// writes it). Throws std::runtime_error if no keyframe was added.
+  std::vector<std::uint8_t> mrpt_gridmap_gz() const;
   const GridStats& stats() const { return stats_; }
   const GridConfig& config() const { return cfg_; }
 

@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <signal.h>
+#include <vector>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -196,6 +198,39 @@ TEST(OrchardMapper, BadInputsAreClearErrors) {
   const RunResult none = run("map --out " + out.string());
   EXPECT_NE(none.code, 0);
   fs::remove(log);
+  fs::remove_all(out);
+}
+
+TEST(OrchardMapper, NothingToMapIsAnErrorWithoutEmptyProducts) {
+  // Frames of NaN/Inf points only, and one with too few points: every frame is dropped and
+  // counted, and no empty map or trajectory is written.
+  const fs::path in = fresh("nan_frames");
+  const fs::path out = fresh("nan_frames_out");
+  fs::create_directories(in / "velodyne");
+  for (int k = 0; k < 3; ++k) {
+    std::vector<float> xyzi;
+    for (int i = 0; i < 2000; ++i) {
+      const float bad = (i % 2) ? std::numeric_limits<float>::quiet_NaN()
+                                : std::numeric_limits<float>::infinity();
+      xyzi.insert(xyzi.end(), {bad, 1.0f, bad, 0.5f});
+    }
+    if (k == 2) xyzi.assign({5.0f, 0.0f, 0.0f, 0.5f, 0.0f, 5.0f, 0.0f, 0.5f});
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d.bin", k);
+    std::ofstream(in / "velodyne" / name, std::ios::binary)
+        .write(reinterpret_cast<const char*>(xyzi.data()),
+               static_cast<std::streamsize>(xyzi.size() * sizeof(float)));
+  }
+  const RunResult r = run("map --kitti " + in.string() + " --out " + out.string() + " -q");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("nothing to map: 3 frames read"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("filter:empty_after_filtering=2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("slam:too_few_points=1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("4000 non-finite points dropped"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "map.pcd"));
+  EXPECT_FALSE(fs::exists(out / "trajectory_tum.txt"));
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  fs::remove_all(in);
   fs::remove_all(out);
 }
 

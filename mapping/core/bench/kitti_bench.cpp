@@ -3,7 +3,7 @@
 // segmentation, features, scan-to-scan) against the whole pipeline, plain vs improved.
 #include "mapping/core/slam_pipeline.hpp"
 #include "mapping/core/testing/synthetic_scene.hpp"
-#include "../tests/real_data.hpp"
+#include "mapping/core/testing/real_data.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -34,7 +34,8 @@ double pct(std::vector<double> v, double p) {
 Times run(const std::vector<om::Scan>& scans, om::SlamConfig cfg, int repeats) {
   Times t;
   for (int r = 0; r < repeats; ++r) {
-    om::SlamPipeline slam(cfg);
+    const orchard::common::SteadyClock clock;
+    om::SlamPipeline slam(cfg, clock);
     for (const auto& s : scans) {
       const double c0 = thread_cpu_ms();
       const om::FrameReport f = slam.process(s);

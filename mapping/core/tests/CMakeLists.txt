@@ -1,16 +1,9 @@
 orchard_add_gtest(mapping_core_test
   SOURCES svd_alignment_test.cpp segmentation_test.cpp features_test.cpp deskew_test.cpp
           descriptor_test.cpp pose_graph_test.cpp slam_pipeline_test.cpp
-          registration_real_test.cpp kitti_odometry_test.cpp
+          registration_real_test.cpp kitti_odometry_test.cpp point_index_test.cpp
 
   LIBS orchard::mapping_core
   TIMEOUT 120)
 
-# The pipeline on the simulated vineyard (needs tools/vineyard; tools/ is added after mapping/,
-# so the folder is tested, not the target).
-if(EXISTS "${PROJECT_SOURCE_DIR}/tools/vineyard/CMakeLists.txt")
-  orchard_add_gtest(mapping_core_vineyard_test
-    SOURCES vineyard_slam_test.cpp
-    LIBS orchard::mapping_core orchard::vineyard
-    TIMEOUT 240)
-endif()
+# The pipeline on the simulated vineyard (it needs tools/vineyard) is tested in tests/mapping.

@@ -1,5 +1,5 @@
 #include "mapping/core/slam_pipeline.hpp"
-#include "real_data.hpp"
+#include "mapping/core/testing/real_data.hpp"
 
 #include <gtest/gtest.h>
 
@@ -42,7 +42,8 @@ TEST(KittiOdometry, ScanToScanFeaturesOnly) {
   if (scans.empty()) GTEST_SKIP() << "KITTI frames absent under " << testdata::data_dir();
   SlamConfig cfg = kitti_config();
   cfg.mapping.enable_scan_to_map = false;
-  SlamPipeline slam(cfg);
+  const common::SimClock clock;  // timings are not under test
+  SlamPipeline slam(cfg, clock);
   std::vector<Eigen::Isometry3d> poses;
   for (const auto& s : scans) {
     const FrameReport r = slam.process(s);
@@ -57,7 +58,8 @@ TEST(KittiOdometry, ScanToScanFeaturesOnly) {
 TEST(KittiOdometry, FullPipelineWithNdtIcp) {
   const auto scans = kitti_frames();
   if (scans.empty()) GTEST_SKIP() << "KITTI frames absent under " << testdata::data_dir();
-  SlamPipeline slam(kitti_config());
+  const common::SimClock clock;  // timings are not under test
+  SlamPipeline slam(kitti_config(), clock);
   std::vector<Eigen::Isometry3d> poses;
   int matched = 0;
   for (const auto& s : scans) {

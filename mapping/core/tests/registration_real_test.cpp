@@ -1,6 +1,6 @@
 #include "mapping/core/registration.hpp"
 #include "mapping/core/voxel.hpp"
-#include "real_data.hpp"
+#include "mapping/core/testing/real_data.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <random>
 
@@ -17,7 +18,8 @@ SlamConfig os1_config() {
 }
 
 TEST(SlamPipeline, BadInputIsSkippedAndCounted) {
-  SlamPipeline slam(os1_config());
+  const common::SimClock clock;  // timings are not under test
+  SlamPipeline slam(os1_config(), clock);
   Scan empty;
   EXPECT_EQ(slam.process(empty).skip_reason, "empty_scan");
   Scan nan_scan;
@@ -43,12 +45,63 @@ TEST(SlamPipeline, BadInputIsSkippedAndCounted) {
 }
 
 TEST(SlamPipeline, InvalidConfigRejectedAtConstruction) {
+  const common::SimClock clock;
   SlamConfig cfg = os1_config();
   cfg.sensor.beam_altitudes_rad = {0.1};
-  EXPECT_THROW(SlamPipeline{cfg}, std::invalid_argument);
+  EXPECT_THROW(SlamPipeline(cfg, clock), std::invalid_argument);
   cfg = os1_config();
   cfg.mapping.keyframe_distance_m = 0.0;
-  EXPECT_THROW(SlamPipeline{cfg}, std::invalid_argument);
+  EXPECT_THROW(SlamPipeline(cfg, clock), std::invalid_argument);
+  cfg = os1_config();
+  cfg.odometry.knn = 40;
+  EXPECT_THROW(SlamPipeline(cfg, clock), std::invalid_argument);
+}
+
+/// Advances by 1 ms on every read: the stage times must be counted in this clock's ticks.
+class TickingClock final : public common::Clock {
+ public:
+  int64_t now_ns() const override { return ticks_++ * 1'000'000; }
+
+ private:
+  mutable int64_t ticks_ = 0;
+};
+
+TEST(SlamPipeline, StageTimesComeFromTheInjectedClock) {
+  const auto scene = testing::vineyard_scene(4, 40.0);
+  const SlamConfig cfg = os1_config();
+  const common::SimClock frozen;
+  const TickingClock ticking;
+  SlamPipeline still(cfg, frozen), moving(cfg, ticking);
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(0.3 * k, 1.5, 1.0);
+    const Scan scan = testing::simulate_scan(scene, cfg.sensor, T, 0.1 * k);
+    const FrameReport a = still.process(scan);
+    const FrameReport b = moving.process(scan);
+    ASSERT_TRUE(a.ok && b.ok);
+    EXPECT_EQ(a.total_ms, 0.0);  // a frozen clock: no time passes, whatever the machine
+    EXPECT_GE(b.total_ms, 1.0);  // at least one tick between the first and the last read
+    EXPECT_EQ(b.total_ms, std::round(b.total_ms));  // whole ticks only
+  }
+}
+
+TEST(SlamPipeline, PosesStayRotationsOverALongStraightDrive) {
+  // A pose fed back every scan (velocity = T_last^-1 T_curr with Isometry's transpose inverse)
+  // amplifies rounding off SO(3) geometrically; 60 scans are enough to see it explode.
+  const auto scene = testing::vineyard_scene(4, 40.0);
+  const SlamConfig cfg = os1_config();
+  const common::SimClock clock;
+  SlamPipeline slam(cfg, clock);
+  for (int k = 0; k < 60; ++k) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(5.0 + 0.1 * k, 4.5, 1.0);
+    const FrameReport r = slam.process(testing::simulate_scan(scene, cfg.sensor, T, 0.1 * k));
+    ASSERT_TRUE(r.ok) << r.skip_reason;
+    const Eigen::Matrix3d R = r.T_map_lidar.linear();
+    ASSERT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-9) << "scan " << k;
+    // Along idealised rows the slide is a known weakness (README); bounded, not exploding.
+    ASSERT_LT((r.T_map_lidar.translation() - Eigen::Vector3d(0.1 * k, 0, 1)).norm(), 2.0) << k;
+  }
 }
 
 TEST(SlamPipeline, SyntheticLaneRtkFactorsRemoveAlongRowDrift) {
@@ -59,7 +112,8 @@ TEST(SlamPipeline, SyntheticLaneRtkFactorsRemoveAlongRowDrift) {
   const auto scene = testing::vineyard_scene(4, 40.0);
   SlamConfig cfg = os1_config();
   cfg.antenna_base_m = Eigen::Vector3d(-0.5, 0.0, 1.3);
-  SlamPipeline slam(cfg);
+  const common::SimClock clock;  // timings are not under test
+  SlamPipeline slam(cfg, clock);
   std::mt19937 rng(4);
   std::normal_distribution<double> noise(0.0, 0.02);
   std::vector<Eigen::Isometry3d> truth_base;

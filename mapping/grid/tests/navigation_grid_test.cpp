@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/io/CMemoryStream.h>
+#include <mrpt/io/zip.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/serialization/CArchive.h>
 
@@ -10,8 +11,7 @@
 #include <numbers>
 #include <random>
 
-#include "common/map_server_io.hpp"
-#include "mapping/grid/grid_files.hpp"
+#include "common/grid_map.hpp"
 #include "mapping/grid/navigation_grid.hpp"
 
 namespace orchard::mapping::grid {
@@ -157,7 +157,7 @@ TEST(NavigationGrid, BadPointsAndEmptyKeyframesAreHarmless) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   b.add_keyframe(Eigen::Isometry3d::Identity(), Cloud{});
   EXPECT_EQ(b.grid().size(), 0u);
-  EXPECT_THROW(b.save_mrpt_gridmap("/tmp/never.gridmap"), std::runtime_error);
+  EXPECT_THROW(b.mrpt_gridmap_gz(), std::runtime_error);
   b.add_keyframe(Eigen::Isometry3d::Identity(), Cloud{{nan, 0, 0}, {1e9f, 0, 0}});
   EXPECT_EQ(b.stats().keyframes, 0);
   EXPECT_EQ(b.stats().skipped_points, 2);
@@ -166,26 +166,26 @@ TEST(NavigationGrid, BadPointsAndEmptyKeyframesAreHarmless) {
   EXPECT_THROW(NavigationGridBuilder{bad}, std::invalid_argument);
 }
 
-TEST(NavigationGrid, FilesRoundTripThroughMapServerAndMrpt) {
+TEST(NavigationGrid, MrptGridmapBytesDeserialiseToTheSameGrid) {
   Scene scene;
   std::mt19937 rng(5);
   NavigationGridBuilder b;
   b.add_keyframe(pose_at(scene, {0, 0}, 1.0), make_scan(scene, {0, 0}, 1.0, {{4.0, 1.0}}, rng));
-  const auto dir = std::filesystem::temp_directory_path() / "orchard_grid_files";
-  std::filesystem::create_directories(dir);
-  const GridFiles f = write_grid_files(b, dir.string());
-  const common::OccupancyGrid back = common::read_map_server(f.yaml);
-  const common::OccupancyGrid g = b.grid();
-  ASSERT_EQ(back.width, g.width);
-  ASSERT_EQ(back.height, g.height);
-  EXPECT_EQ(back.cells, g.cells);
+  const std::vector<std::uint8_t> gz = b.mrpt_gridmap_gz();
+  ASSERT_GT(gz.size(), 2u);
+  EXPECT_EQ(gz[0], 0x1f);  // gzip magic
+  EXPECT_EQ(gz[1], 0x8b);
+  std::vector<std::uint8_t> plain;
+  ASSERT_TRUE(mrpt::io::zip::decompress_gz_data_block(gz, plain));
+  mrpt::io::CMemoryStream mem;
+  mem.assignMemoryNotOwn(plain.data(), plain.size());
   mrpt::maps::COccupancyGridMap2D m;
-  mrpt::io::CFileGZInputStream in(f.gridmap);
-  auto arch = mrpt::serialization::archiveFrom(in);
+  auto arch = mrpt::serialization::archiveFrom(mem);
   arch >> m;
+  const common::OccupancyGrid g = b.grid();
   EXPECT_EQ(static_cast<int>(m.getSizeX()), g.width);
+  EXPECT_EQ(static_cast<int>(m.getSizeY()), g.height);
   EXPECT_LT(m.getPos(4.0, 1.0), 0.35f);  // MRPT keeps P(free): low at the post
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
 #pragma once
 /// The grid's files: ROS map_server PGM + YAML (common/map_server_io) and the MRPT gridmap.
+/// The grid builder (mapping/grid) computes; this adapter writes.
 
 #include <string>
 
 #include "mapping/grid/navigation_grid.hpp"
 
-namespace orchard::mapping::grid {
+namespace orchard::mapping::io {
 
 struct GridFiles {
   std::string yaml;     ///< map_server YAML
@@ -15,7 +16,7 @@ struct GridFiles {
 
 /// Writes `<dir>/<stem>.yaml`, `<dir>/<stem>.pgm` and `<dir>/<stem>.gridmap`, each through a
 /// temporary file. Throws std::runtime_error (common::MapIoError) naming the file.
-GridFiles write_grid_files(const NavigationGridBuilder& builder, const std::string& dir,
+GridFiles write_grid_files(const grid::NavigationGridBuilder& builder, const std::string& dir,
                            const std::string& stem = "grid");
 
-}  // namespace orchard::mapping::grid
+}  // namespace orchard::mapping::io

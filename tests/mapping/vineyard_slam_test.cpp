@@ -3,7 +3,7 @@
 // inspection loop, up the first lane. Ground truth comes from the simulator.
 #include "common/ouster_metadata.hpp"
 #include "mapping/core/slam_pipeline.hpp"
-#include "real_data.hpp"
+#include "mapping/core/testing/real_data.hpp"
 #include "tools/vineyard/drive.hpp"
 #include "tools/vineyard/gnss.hpp"
 #include "tools/vineyard/lidar.hpp"
@@ -76,7 +76,8 @@ TEST(VineyardSlam, LaneDriveDriftAndRtkGeoreferencing) {
   const Drive d = simulate(150);
   ASSERT_GT(d.length_m, 10.0);
   for (const bool rtk : {false, true}) {
-    SlamPipeline slam(d.cfg);
+    const common::SimClock clock;  // timings are not under test
+    SlamPipeline slam(d.cfg, clock);
     for (const auto& s : d.scans) ASSERT_TRUE(slam.process(s).ok);
     if (rtk)
       for (const auto& f : d.fixes) slam.add_gnss(f);

@@ -129,7 +129,8 @@ Row run(const Data& d, const std::string& name, bool loops, om::LoopMode mode, b
   cfg.loop.mode = mode;
   cfg.deskew = !g_no_deskew;
   cfg.mapping.enable_scan_to_map = !g_no_s2m;
-  om::SlamPipeline slam(cfg);
+  const orchard::common::SteadyClock clock;
+  om::SlamPipeline slam(cfg, clock);
   const std::clock_t c0 = std::clock();
   const auto w0 = std::chrono::steady_clock::now();
   Eigen::Isometry3d last = Eigen::Isometry3d::Identity();

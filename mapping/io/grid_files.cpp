@@ -1,0 +1,29 @@
+#include "mapping/io/grid_files.hpp"
+
+#include <filesystem>
+#include <span>
+#include <stdexcept>
+
+#include "common/map_server_io.hpp"
+#include "common/atomic_file.hpp"
+
+namespace orchard::mapping::io {
+
+GridFiles write_grid_files(const grid::NavigationGridBuilder& builder, const std::string& dir,
+                           const std::string& stem) {
+  const std::filesystem::path base = std::filesystem::path(dir) / stem;
+  GridFiles files{base.string() + ".yaml", base.string() + ".pgm", base.string() + ".gridmap"};
+  // Trinary cells with map_saver's thresholds (0.65 / 0.196), so that map_server reads
+  // unknown (205) back as unknown.
+  common::write_map_server(files.yaml, builder.grid(), common::MapWriteOptions{});
+  std::vector<std::uint8_t> gz;
+  try {
+    gz = builder.mrpt_gridmap_gz();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(files.gridmap + ": " + e.what());
+  }
+  common::write_file_atomically(files.gridmap, std::span<const std::uint8_t>(gz));
+  return files;
+}
+
+}  // namespace orchard::mapping::io

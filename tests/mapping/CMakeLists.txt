@@ -1,0 +1,20 @@
+# The mapper on the simulated vineyard (tools/vineyard): the product must not depend on its test
+# world, so what needs both lives here. The test world is generated in-process (no LCM).
+if(NOT TARGET orchard::vineyard)
+  return()
+endif()
+
+orchard_add_gtest(mapping_vineyard_test
+  SOURCES vineyard_slam_test.cpp
+  LIBS orchard::mapping_core orchard::vineyard
+  TIMEOUT 240)
+
+if(ORCHARD_BUILD_BENCHMARKS)
+  # The paper's Table 1 on the simulated inspection loop (prints; never a test).
+  add_executable(mapping_vineyard_eval vineyard_eval.cpp)
+  orchard_target_options(mapping_vineyard_eval)
+  target_link_libraries(mapping_vineyard_eval PRIVATE
+    orchard::mapping_core orchard::vineyard CLI11::CLI11)
+  target_compile_definitions(mapping_vineyard_eval PRIVATE
+    ORCHARD_TEST_DATA_DIR="${ORCHARD_TEST_DATA_DIR}")
+endif()
