@@ -5,6 +5,7 @@
 #include <pcl/point_types.h>
 #include <pcl/registration/ndt.h>
 
+#include <algorithm>
 #include <optional>
 
 namespace orchard::mapping {
@@ -42,6 +43,16 @@ struct NdtIcpMatcher::Impl {
   pcl::NormalDistributionsTransform<pcl::PointXYZ, pcl::PointXYZ> ndt;
   std::optional<PointIndex> target_index;
   std::optional<FeatureMap> target_planes;
+  /// NDT's voxel covariances are built on first use after a target change: with good
+  /// odometry NDT is skipped and most local maps never need them.
+  pcl::PointCloud<pcl::PointXYZ>::Ptr ndt_target;
+  bool ndt_target_set = false;
+  void ensure_ndt_target(bool coarse_pass) {
+    if (ndt_target_set || !ndt_target) return;
+    ndt.setInputTarget(ndt_target);
+    if (coarse_pass) ndt_coarse.setInputTarget(ndt_target);
+    ndt_target_set = true;
+  }
 };
 
 NdtIcpMatcher::NdtIcpMatcher(NdtIcpConfig cfg) : cfg_(cfg), impl_(new Impl) {
@@ -62,10 +73,10 @@ NdtIcpMatcher& NdtIcpMatcher::operator=(NdtIcpMatcher&&) noexcept = default;
 void NdtIcpMatcher::set_target(const PointCloud& target_map) {
   impl_->target_index.emplace(target_map);
   if (cfg_.plane_refine_iterations > 0) impl_->target_planes.emplace(PointCloud{}, target_map);
+  impl_->ndt_target.reset();
+  impl_->ndt_target_set = false;
   if (!cfg_.use_ndt || target_map.empty()) return;
-  const auto cloud = to_pcl(target_map);
-  impl_->ndt.setInputTarget(cloud);
-  if (cfg_.ndt_coarse_resolution_m > 0) impl_->ndt_coarse.setInputTarget(cloud);
+  impl_->ndt_target = to_pcl(target_map);
 }
 
 bool NdtIcpMatcher::has_target() const {
@@ -87,13 +98,17 @@ RegistrationResult NdtIcpMatcher::align(const PointCloud& source, const Eigen::I
     const auto coarse = to_pcl(cfg_.source_voxel_m > cfg_.icp_source_voxel_m
                                    ? voxel_downsample(fine, cfg_.source_voxel_m)
                                    : voxel_downsample(source, cfg_.source_voxel_m));
+    impl_->ensure_ndt_target(cfg_.ndt_coarse_resolution_m > 0);
     if (cfg_.ndt_coarse_resolution_m > 0) start = run_ndt(impl_->ndt_coarse, coarse, start);
     start = run_ndt(impl_->ndt, coarse, start);
   }
   const PointCloud polish_src = cfg_.plane_refine_voxel_m == cfg_.icp_source_voxel_m
                                     ? fine
                                     : voxel_downsample(source, cfg_.plane_refine_voxel_m);
-  RegistrationResult res = icp_svd(fine, *impl_->target_index, start, cfg_.icp);
+  IcpConfig icp = cfg_.icp;
+  if (guess_is_good && cfg_.skip_ndt_with_good_guess)
+    icp.max_iterations = std::max(1, std::min(icp.max_iterations, cfg_.icp_iterations_with_good_guess));
+  RegistrationResult res = icp_svd(fine, *impl_->target_index, start, icp);
   // A capped ICP (few iterations per scan) is still a usable start for the polish.
   const bool capped = !res.converged && res.failure == "not_converged";
   if ((!res.converged && !capped) || cfg_.plane_refine_iterations <= 0) return res;

@@ -69,6 +69,7 @@ RegistrationResult icp_svd(const PointCloud& source, const PointIndex& target,
 struct NdtIcpConfig {
   bool use_ndt = true;                 ///< coarse NDT before ICP (the paper's NDT-ICP)
   bool skip_ndt_with_good_guess = true;  ///< align(..., guess_is_good = true) skips NDT
+  int icp_iterations_with_good_guess = 3;  ///< ... and caps the ICP iterations at this
   double ndt_coarse_resolution_m = 0.0;  ///< first NDT pass voxel side (0 = single pass) [m]
   double ndt_resolution_m = 1.0;       ///< (second) NDT pass voxel side [m]
   double ndt_step_size_m = 0.1;        ///< More-Thuente maximum step [m]
@@ -84,7 +85,8 @@ struct NdtIcpConfig {
 };
 
 /// Scan-to-map matcher: PCL NormalDistributionsTransform then icp_svd. Set the target once per
-/// local-map change, align many scans against it.
+/// local-map change, align many scans against it. NDT's target is built on the first align()
+/// that needs NDT, so align() is not safe to call from several threads at once.
 class NdtIcpMatcher {
  public:
   explicit NdtIcpMatcher(NdtIcpConfig cfg = {});
