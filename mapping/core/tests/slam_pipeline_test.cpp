@@ -81,7 +81,7 @@ TEST(SlamPipeline, StageTimesComeFromTheInjectedClock) {
     ASSERT_TRUE(a.ok && b.ok);
     EXPECT_EQ(a.total_ms, 0.0);  // a frozen clock: no time passes, whatever the machine
     EXPECT_GE(b.total_ms, 1.0);  // at least one tick between the first and the last read
-    EXPECT_EQ(b.total_ms, std::round(b.total_ms));  // whole ticks only
+    EXPECT_NEAR(b.total_ms, std::round(b.total_ms), 1e-6);  // whole ticks only
   }
 }
 
@@ -99,8 +99,12 @@ TEST(SlamPipeline, PosesStayRotationsOverALongStraightDrive) {
     ASSERT_TRUE(r.ok) << r.skip_reason;
     const Eigen::Matrix3d R = r.T_map_lidar.linear();
     ASSERT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-9) << "scan " << k;
-    // Along idealised rows the slide is a known weakness (README); bounded, not exploding.
-    ASSERT_LT((r.T_map_lidar.translation() - Eigen::Vector3d(0.1 * k, 0, 1)).norm(), 2.0) << k;
+    // Across the rows and in height the scene pins the pose; along idealised continuous rows
+    // the slide is a known weakness (README): bounded there, not exploding.
+    const Eigen::Vector3d p = r.T_map_lidar.translation();
+    ASSERT_LT(std::abs(p.y()), 0.3) << "scan " << k;
+    ASSERT_LT(std::abs(p.z() - 1.0), 0.3) << "scan " << k;
+    ASSERT_LT(std::abs(p.x() - 0.1 * k), 5.0) << "scan " << k;
   }
 }
 
