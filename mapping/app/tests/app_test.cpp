@@ -111,8 +111,9 @@ std::set<std::string> listing(const fs::path& d) {
 // and once B completes it is exactly B's.
 TEST(OrchardMapper, AKilledRunNeverLeavesAFolderMixingTwoRuns) {
   if (!fs::exists(kData + "kitti00/000000.bin")) GTEST_SKIP() << "no KITTI frames";
-  const fs::path out = fresh("killed");
-  const fs::path cfg = fs::temp_directory_path() / "orchard_mapper_app_killed.yaml";
+  const std::string me = "killed_" + std::to_string(::getpid());  // others run this test too
+  const fs::path out = fresh(me);
+  const fs::path cfg = fs::temp_directory_path() / ("orchard_mapper_app_" + me + ".yaml");
   std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\nslam:\n  T_base_lidar:\n"
                         "    xyz_m: [0, 0, 1.73]\ngrid:\n  sensor_height_m: 1.73\n";
   const std::string args = "-c " + cfg.string() + " map --kitti " + kData + "kitti00 --out " +
