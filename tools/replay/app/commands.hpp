@@ -22,4 +22,13 @@ int run_score(const Options& o);
 int run_identify(const Options& o);
 int run_tune(const Options& o);
 
+struct ExportMcapOptions {
+  std::string log_path;
+  std::string out_path;            ///< the .mcap file
+  std::string map_yaml_path;       ///< map_server YAML added on GRID_MAP ("" = none)
+  std::string compression = "zstd";  ///< zstd, lz4 or none
+  std::size_t chunk_size_bytes = 1u << 20;
+};
+int run_export_mcap(const ExportMcapOptions& o);
+
 }  // namespace orchard::replay::app

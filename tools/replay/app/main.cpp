@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   CLI::App cli{
       "orchard-replay: read an lcm-logger log of a run (deterministically, faster than real "
       "time), re-score it (Table 2, loop timing), identify the chassis (delay, lag, slip) and "
-      "tune Ld0/Kv/Ki/a_lat by closed-loop re-simulation with the controller core.\n"
+      "tune Ld0/Kv/Ki/a_lat by closed-loop re-simulation with the controller core, and export "
+      "it as MCAP for Foxglove.\n"
       "Exit codes: 0 ok, 1 error, 2 damaged log (good part used), 3 channels missing."};
   Options o;
   std::string level = "info";
@@ -42,6 +43,20 @@ int main(int argc, char** argv) {
   tune->add_option("--controller-config", o.controller_config_path,
                    "the recorded run's controller.yaml (settings and baseline gains)")
       ->check(CLI::ExistingFile);
+  ExportMcapOptions mcap;
+  CLI::App* exp = cli.add_subcommand(
+      "export-mcap", "Write the log as MCAP for Foxglove (well-known schemas, JSON; indexed)");
+  exp->add_option("log", mcap.log_path, "LCM event log")->required()->check(CLI::ExistingFile);
+  exp->add_option("out", mcap.out_path, "output .mcap file")->required();
+  exp->add_option("--map", mcap.map_yaml_path,
+                  "map_server YAML of the grid the run used, added on GRID_MAP")
+      ->check(CLI::ExistingFile);
+  exp->add_option("--compression", mcap.compression, "chunk compression")
+      ->check(CLI::IsMember({"zstd", "lz4", "none"}))
+      ->capture_default_str();
+  exp->add_option("--chunk-size", mcap.chunk_size_bytes, "uncompressed chunk size [bytes]")
+      ->check(CLI::Range(std::size_t{4096}, std::size_t{1} << 30))
+      ->capture_default_str();
   CLI11_PARSE(cli, argc, argv);
   try {
     orchard::common::setup_logging("orchard-replay", level);
@@ -49,6 +64,7 @@ int main(int argc, char** argv) {
     if (check->parsed()) return run_check(o);
     if (score->parsed()) return run_score(o);
     if (ident->parsed()) return run_identify(o);
+    if (exp->parsed()) return run_export_mcap(mcap);
     return run_tune(o);
   } catch (const orchard::common::ConfigError& e) {
     spdlog::error("{}", e.what());

@@ -1,0 +1,111 @@
+#include "tools/replay/mcap_export.hpp"
+
+#include <orchard/grid_map_t.hpp>
+#include <orchard_lcm/channels.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "common/map_server_io.hpp"
+
+namespace orchard::replay {
+namespace {
+
+std::vector<uint8_t> encode_grid(const common::OccupancyGrid& g, int64_t utime) {
+  orchard::grid_map_t m;
+  m.utime = utime;
+  m.frame = "map";
+  m.resolution_m = g.resolution_m;
+  m.origin_x_m = g.origin_x_m;
+  m.origin_y_m = g.origin_y_m;
+  m.width = g.width;
+  m.height = g.height;
+  m.num_cells = static_cast<int32_t>(g.cells.size());
+  m.cells = g.cells;
+  std::vector<uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  return bytes;
+}
+
+uint64_t to_ns(int64_t us) { return static_cast<uint64_t>(std::max<int64_t>(0, us)) * 1000u; }
+
+}  // namespace
+
+McapExportResult export_mcap(const EventLog& log, std::ostream& out,
+                             const McapExportConfig& config,
+                             const std::optional<common::OccupancyGrid>& map) {
+  foxglove::LcmToFoxglove conv(config.converter);
+  foxglove::McapWriter writer(out, config.writer);
+  std::vector<uint16_t> channel_of_topic;
+  for (const foxglove::TopicSpec& t : conv.topics()) {
+    const uint16_t schema = writer.add_schema(t.schema.name, t.schema.encoding, t.schema.data);
+    channel_of_topic.push_back(writer.add_channel(schema, t.topic, "json",
+                                                  {{"lcm_channel", t.source_channel}}));
+  }
+  std::map<std::string, uint16_t, std::less<>> raw_channels;
+  McapExportResult res;
+  auto write = [&](const foxglove::ConvertResult& r, int64_t log_time_us) {
+    for (const foxglove::FoxgloveMessage& m : r.messages) {
+      const auto* p = reinterpret_cast<const uint8_t*>(m.json.data());
+      writer.write_message(channel_of_topic[m.topic_index], to_ns(log_time_us), m.stamp_ns,
+                           {p, m.json.size()});
+      ++res.messages_per_topic[conv.topics()[m.topic_index].topic];
+    }
+  };
+  if (map && !log.events.empty()) {
+    const int64_t t0 = log.events.front().timestamp_us;
+    const std::vector<uint8_t> bytes = encode_grid(*map, t0);
+    write(conv.convert(orchard::channels::kGridMap, bytes, t0), t0);
+  }
+  for (const EventView& ev : log.events) {
+    ++res.events_read;
+    const foxglove::ConvertResult r = conv.convert(ev.channel, ev.data, ev.timestamp_us);
+    if (!r.known_channel) {
+      if (!config.keep_unknown_channels) continue;
+      auto it = raw_channels.find(ev.channel);
+      if (it == raw_channels.end()) {
+        it = raw_channels.emplace(std::string(ev.channel),
+                                  writer.add_channel(0, std::string(ev.channel), "lcm")).first;
+      }
+      writer.write_message(it->second, to_ns(ev.timestamp_us), to_ns(ev.timestamp_us), ev.data);
+      ++res.messages_per_topic[std::string(ev.channel)];
+      continue;
+    }
+    if (!r.ok) {
+      ++res.events_skipped;
+      res.errors.push_back("at byte " + std::to_string(ev.offset_bytes) + ": " +
+                           std::string(ev.channel) + ": " + r.error);
+      continue;
+    }
+    write(r, ev.timestamp_us);
+  }
+  res.stats = writer.finish();
+  return res;
+}
+
+McapExportResult export_mcap_file(const std::string& log_path, const std::string& out_path,
+                                  const McapExportConfig& config,
+                                  const std::string& map_yaml_path) {
+  const EventLog log = read_event_log(log_path);
+  std::optional<common::OccupancyGrid> map;
+  if (!map_yaml_path.empty()) map = common::read_map_server(map_yaml_path);
+  const std::string partial = out_path + ".partial";
+  McapExportResult res;
+  try {
+    std::ofstream f(partial, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("export-mcap: cannot create " + partial);
+    res = export_mcap(log, f, config, map);
+    f.close();
+    if (!f) throw std::runtime_error("export-mcap: writing " + partial + " failed");
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);  // never leave a half file behind
+    throw;
+  }
+  std::filesystem::rename(partial, out_path);
+  for (const LogError& e : log.errors) res.errors.insert(res.errors.begin(), e.message);
+  return res;
+}
+
+}  // namespace orchard::replay
