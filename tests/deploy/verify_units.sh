@@ -5,7 +5,8 @@ set -uo pipefail
 analyze=$1
 dir=$2
 status=0
-for unit in orchard-controller.service orchard-mapper.service orchard-planner.service orchard.target; do
+for unit in orchard-controller.service orchard-mapper.service orchard-planner.service \
+            orchard-foxglove-bridge.service orchard.target; do
   [ -f "$dir/$unit" ] || { echo "missing $dir/$unit"; status=1; continue; }
   # User=orchard may not exist on the build machine; that is an install-time step.
   out=$(SYSTEMD_LOG_LEVEL=warning "$analyze" verify "$dir/$unit" 2>&1 | grep -v "Failed to resolve user\|User orchard\|unit configured to use User=orchard")
@@ -25,5 +26,9 @@ for unit in "$dir"/*.service "$dir"/*.target; do
   if grep -nE -- "--sim-clock|--lockstep|SIM_CLOCK|--fast" "$unit"; then
     echo "$(basename "$unit") selects the simulated clock"; status=1
   fi
+done
+# The bridge is a network-facing viewer: no privileges, no writable system.
+for key in NoNewPrivileges=yes ProtectSystem=strict CapabilityBoundingSet= RestrictAddressFamilies= SystemCallFilter=@system-service; do
+  grep -q "^$key" "$dir/orchard-foxglove-bridge.service" || { echo "bridge unit lacks $key"; status=1; }
 done
 exit $status

@@ -9,11 +9,15 @@ set(ORCHARD_DOCDIR "${CMAKE_INSTALL_FULL_DATADIR}/doc/orchard")
 set(ORCHARD_CONFDIR "${ORCHARD_SYSCONFDIR}")
 
 set(units orchard-controller orchard-mapper orchard-planner)
+if(TARGET orchard-foxglove-bridge)
+  list(APPEND units orchard-foxglove-bridge)
+endif()
 foreach(unit IN LISTS units)
   # Installed units point at the installed binaries.
   set(CONTROLLER_EXE "${CMAKE_INSTALL_FULL_BINDIR}/orchard-controller")
   set(MAPPER_EXE "${CMAKE_INSTALL_FULL_BINDIR}/orchard-mapper")
   set(PLANNER_EXE "${CMAKE_INSTALL_FULL_BINDIR}/orchard-planner")
+  set(BRIDGE_EXE "${CMAKE_INSTALL_FULL_BINDIR}/orchard-foxglove-bridge")
   configure_file(${unit}.service.in ${CMAKE_CURRENT_BINARY_DIR}/install/${unit}.service @ONLY)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/install/${unit}.service
           DESTINATION ${ORCHARD_SYSTEMD_UNITDIR})
@@ -22,6 +26,7 @@ foreach(unit IN LISTS units)
   set(CONTROLLER_EXE "$<TARGET_FILE:orchard-controller>")
   set(MAPPER_EXE "$<TARGET_FILE:orchard-mapper>")
   set(PLANNER_EXE "$<TARGET_FILE:orchard-planner>")
+  set(BRIDGE_EXE "$<TARGET_FILE:orchard-foxglove-bridge>")
   set(ORCHARD_CONFDIR "${PROJECT_SOURCE_DIR}/config")
   configure_file(${unit}.service.in ${CMAKE_CURRENT_BINARY_DIR}/stage/${unit}.service.gen @ONLY)
   file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/verify/${unit}.service
@@ -34,7 +39,7 @@ install(FILES orchard.target DESTINATION ${ORCHARD_SYSTEMD_UNITDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/docs/operations.md ${PROJECT_SOURCE_DIR}/docs/architecture.md
         DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/orchard OPTIONAL)
 install(CODE "
-  foreach(name controller mapper planner sim vineyard replay)
+  foreach(name controller mapper planner sim vineyard replay foxglove_bridge)
     set(src \"${PROJECT_SOURCE_DIR}/config/\${name}.yaml\")
     set(dst \"\$ENV{DESTDIR}${ORCHARD_SYSCONFDIR}/\${name}.yaml\")
     if(EXISTS \"\${src}\")

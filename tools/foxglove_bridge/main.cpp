@@ -1,0 +1,114 @@
+// orchard-foxglove-bridge: the robot's LCM traffic live in Foxglove over the Foxglove
+// WebSocket protocol. Subscribe-only: it listens to LCM and never publishes on it; clients
+// can subscribe to topics but cannot send messages, parameters or service calls.
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <signal.h>
+
+#include "common/config.hpp"
+#include "common/logging.hpp"
+#include "tools/foxglove_bridge/bridge.hpp"
+#include "tools/foxglove_bridge/ws_server.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};  // set by SIGINT/SIGTERM; signal handlers need a global
+void on_signal(int) { g_stop.store(true); }
+
+int run(const orchard::foxglove_bridge::BridgeConfig& cfg) {
+  using namespace orchard::foxglove_bridge;
+  lcm::LCM lcm(cfg.lcm_url);
+  if (!lcm.good()) throw std::runtime_error("LCM: cannot open '" + cfg.lcm_url + "'");
+  WsServerConfig ws;
+  ws.address = cfg.address;
+  ws.port = static_cast<uint16_t>(cfg.port);
+  ws.max_buffered_bytes = static_cast<std::size_t>(cfg.max_buffered_mb * 1024 * 1024);
+  std::unique_ptr<FoxgloveWsServer> server;
+  Bridge bridge(
+      cfg,
+      [&server](uint32_t id, uint64_t t_ns, std::string json, bool latch) {
+        server->publish(id, t_ns, std::move(json), latch);
+      },
+      [&server](uint32_t id) { return server->wanted(id); });
+  server = std::make_unique<FoxgloveWsServer>(
+      ws, bridge.channels(), [](int level, const std::string& m) {
+        if (level >= 2) spdlog::error("{}", m);
+        else if (level == 1) spdlog::warn("{}", m);
+        else spdlog::info("{}", m);
+      });
+  server->start();
+  spdlog::info("listening on ws://{}:{} (subprotocol {}), {} topics, LCM '{}'", cfg.address,
+               server->port(), kSubprotocol, bridge.channels().size(), cfg.lcm_url);
+  lcm.subscribeFunction(
+      ".*",
+      +[](const lcm::ReceiveBuffer* rbuf, const std::string& channel, Bridge* b) {
+        b->on_lcm(channel, {static_cast<const uint8_t*>(rbuf->data), rbuf->data_size},
+                  rbuf->recv_utime);
+      },
+      &bridge);
+  auto last_report = std::chrono::steady_clock::now();
+  while (!g_stop.load()) {
+    if (lcm.handleTimeout(200) < 0) throw std::runtime_error("LCM: receive failed");
+    if (std::chrono::steady_clock::now() - last_report > std::chrono::seconds(30)) {
+      last_report = std::chrono::steady_clock::now();
+      const WsServerStats s = server->stats();
+      const BridgeStats& b = bridge.stats();
+      spdlog::info("clients {}, LCM messages {}, forwarded {}, sent {}, dropped {} (slow "
+                   "clients), LiDAR rate-limited {}, undecodable {}{}",
+                   s.clients, b.received, b.forwarded, s.messages_sent, s.messages_dropped,
+                   b.rate_limited, b.undecodable,
+                   b.last_error.empty() ? "" : " (last: " + b.last_error + ")");
+    }
+  }
+  spdlog::info("stopping");
+  server->stop();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{
+      "orchard-foxglove-bridge: the robot's LCM channels live in Foxglove (Open connection -> "
+      "Foxglove WebSocket -> ws://ADDRESS:PORT). Same topics and schemas as `orchard-replay "
+      "export-mcap`. Subscribe-only: never publishes on LCM, accepts no client messages."};
+  std::string config_path, address, lcm_url, level;
+  int port = 0;
+  cli.add_option("-c,--config", config_path, "YAML config (see config/foxglove_bridge.yaml)")
+      ->check(CLI::ExistingFile);
+  cli.add_option("--address", address,
+                 "interface address to bind (overrides bind.address; default 127.0.0.1, "
+                 "0.0.0.0 = every interface)");
+  cli.add_option("--port", port, "TCP port (overrides bind.port; default 8765)")
+      ->check(CLI::Range(1, 65535));
+  cli.add_option("--lcm-url", lcm_url, "LCM URL (overrides lcm.url)");
+  cli.add_option("--log-level", level, "trace, debug, info, warn, error");
+  CLI11_PARSE(cli, argc, argv);
+  orchard::foxglove_bridge::BridgeConfig cfg;
+  try {
+    cfg = orchard::foxglove_bridge::load_bridge_config(config_path);
+    if (!address.empty()) cfg.address = address;
+    if (port != 0) cfg.port = port;
+    if (!lcm_url.empty()) cfg.lcm_url = lcm_url;
+    if (!level.empty()) cfg.log_level = level;
+    orchard::common::setup_logging("orchard-foxglove-bridge", cfg.log_level);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "orchard-foxglove-bridge: configuration error: %s\n", e.what());
+    return 2;
+  }
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
+  try {
+    return run(cfg);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,79 @@
+// The bridge core: converts only what someone watches (plus the latched map/path), rate-limits
+// LiDAR, counts bad bytes.
+#include "tools/foxglove_bridge/bridge.hpp"
+
+#include <gtest/gtest.h>
+#include <orchard/grid_map_t.hpp>
+#include <orchard/point_cloud_t.hpp>
+#include <orchard/robot_pose_t.hpp>
+
+#include <set>
+
+namespace orchard::foxglove_bridge {
+namespace {
+
+template <class T>
+std::vector<uint8_t> encode(const T& m) {
+  std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(b.data(), 0, static_cast<int>(b.size()));
+  return b;
+}
+
+struct Sent {
+  uint32_t id;
+  bool latch;
+};
+
+uint32_t id_of(const std::vector<WsChannel>& channels, const std::string& topic) {
+  for (const WsChannel& c : channels) {
+    if (c.topic == topic) return c.id;
+  }
+  ADD_FAILURE() << "no topic " << topic;
+  return 0;
+}
+
+TEST(Bridge, ForwardsWatchedTopicsAndLatchesTheMap) {
+  std::vector<Sent> sent;
+  std::set<uint32_t> watched;
+  Bridge b({}, [&](uint32_t id, uint64_t, std::string, bool l) { sent.push_back({id, l}); },
+           [&](uint32_t id) { return watched.count(id) > 0; });
+  const auto ch = b.channels();
+  orchard::robot_pose_t pose{};
+  pose.utime = 1;
+  b.on_lcm("ROBOT_POSE", encode(pose), 1'000'000);
+  EXPECT_TRUE(sent.empty());  // nobody watches
+  watched.insert(id_of(ch, "/tf"));
+  b.on_lcm("ROBOT_POSE", encode(pose), 1'100'000);
+  ASSERT_EQ(sent.size(), 1u);
+  EXPECT_EQ(sent[0].id, id_of(ch, "/tf"));
+
+  orchard::grid_map_t g;
+  g.frame = "map";
+  g.resolution_m = 0.1;
+  g.width = 2;
+  g.height = 1;
+  g.num_cells = 2;
+  g.cells = {0, 100};
+  b.on_lcm("GRID_MAP", encode(g), 1'200'000);
+  ASSERT_EQ(sent.size(), 2u);  // latched even when nobody watches yet
+  EXPECT_TRUE(sent[1].latch);
+}
+
+TEST(Bridge, RateLimitsLidarAndCountsBadBytes) {
+  int n = 0;
+  Bridge b({}, [&](uint32_t, uint64_t, std::string, bool) { ++n; }, [](uint32_t) { return true; });
+  orchard::point_cloud_t c{};
+  c.sensor = "os1";
+  for (int i = 0; i < 10; ++i) b.on_lcm("LIDAR_POINTS", encode(c), 1'000'000 + i * 100'000);
+  EXPECT_EQ(n, 2);  // 1 s of 10 Hz sweeps at 2 Hz
+  EXPECT_EQ(b.stats().rate_limited, 8u);
+  const std::vector<uint8_t> junk{1, 2, 3};
+  b.on_lcm("TRACKING", junk, 5);
+  b.on_lcm("NOT_OURS", junk, 5);
+  EXPECT_EQ(b.stats().undecodable, 1u);
+  EXPECT_EQ(b.stats().unknown_channel, 1u);
+  EXPECT_NE(b.stats().last_error.find("TRACKING"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace orchard::foxglove_bridge
