@@ -45,7 +45,7 @@ replay:
     integral_gain: 0.5
     lateral_accel_max_mps2: 0.5
     lookahead_curvature_ratio: 0.5  # Ld <= ratio / |kappa| (0 = the paper's law)
-  sweep:                        # grid (5 x 4 x 4 x 1 x 1 = 80), then Nelder-Mead from the best
+  sweep:                        # grid (5 x 4 x 4 x 1 x 1 = 80), then a bounded search from the best
     lookahead_base_m: [0.6, 0.8, 1.0, 1.3, 1.6]
     lookahead_gain_s: [0.3, 0.6, 1.0, 1.5]
     integral_gain: [0.0, 0.25, 0.5, 1.0]
@@ -53,3 +53,4 @@ replay:
     lookahead_curvature_ratio: [0.5]
     refine: true
     refine_evaluations: 20
+    refine_method: bobyqa       # bobyqa, sbplx (NLopt) or nelder-mead (the old clamped simplex)

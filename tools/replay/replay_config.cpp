@@ -76,6 +76,13 @@ void read_sweep(const ConfigReader& r, ReplayConfig& c) {
                     10.0);
   r.read("sweep.refine", c.sweep.refine);
   r.read("sweep.refine_evaluations", c.sweep.refine_evaluations, 0, 10000);
+  std::string method = method_name(c.sweep.refine_method);
+  r.read("sweep.refine_method", method);
+  try {
+    c.sweep.refine_method = parse_method(method);
+  } catch (const std::invalid_argument& e) {
+    throw common::ConfigError(r.source() + ": replay.sweep.refine_method: " + e.what());
+  }
   r.read("baseline.from_log", c.baseline_from_log);
   r.read("baseline.lookahead_base_m", c.baseline.lookahead_base_m, 0.05, 20.0);
   r.read("baseline.lookahead_gain_s", c.baseline.lookahead_gain_s, 0.0, 20.0);

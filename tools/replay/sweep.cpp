@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "tools/replay/nelder_mead.hpp"
+#include "tools/replay/bounded_minimize.hpp"
 
 namespace orchard::replay {
 namespace {
@@ -89,10 +89,6 @@ SweepResult sweep_gains(const common::Path& path, const common::Se2& start,
     const auto [a0, a1] = range_of(grid.lateral_accel_max_mps2);
     const auto [r0, r1] = range_of(grid.lookahead_curvature_ratio);
     const std::vector<double> lo{l0, k0, i0, a0, r0}, hi{l1, k1, i1, a1, r1};
-    std::vector<double> step;
-    for (std::size_t d = 0; d < lo.size(); ++d) {
-      step.push_back(std::max(0.05, 0.25 * (hi[d] - lo[d])));
-    }
     std::vector<Candidate> visited;
     auto cost = [&](const std::vector<double>& x) {
       Candidate c{from_vector(x), evaluate_gains(path, start, from_vector(x), config), true};
@@ -100,13 +96,18 @@ SweepResult sweep_gains(const common::Path& path, const common::Se2& start,
       visited.push_back(c);
       return c.result.objective;
     };
-    nelder_mead(cost, to_vector(out.ranked.front().gains), step, lo, hi,
-                {sweep.refine_evaluations, 1e-5});
+    BoundedMinimizeConfig bc;
+    bc.method = sweep.refine_method;
+    bc.max_evaluations = sweep.refine_evaluations;
+    const BoundedMinimizeResult br =
+        bounded_minimize(cost, to_vector(out.ranked.front().gains), lo, hi, bc);
+    out.refine_best_so_far = br.best_so_far;
+    out.refine_stop_reason = br.stop_reason;
     for (const Candidate& v : visited) {
       const bool seen = std::any_of(out.ranked.begin(), out.ranked.end(), [&v](const Candidate& c) {
         return to_vector(c.gains) == to_vector(v.gains);
       });
-      if (!seen) out.ranked.push_back(v);  // Nelder-Mead revisits clamped points
+      if (!seen) out.ranked.push_back(v);  // an optimiser may revisit a point
     }
     std::stable_sort(out.ranked.begin(), out.ranked.end(), by_objective);
   }

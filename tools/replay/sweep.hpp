@@ -1,11 +1,14 @@
 #pragma once
 /// Gain tuning by re-simulation: a grid over Ld0 x Kv x Ki x lateral-acceleration limit run in
-/// parallel (std::thread, thread count passed in), optionally refined by Nelder-Mead from the
-/// best grid point, every candidate ranked by the stated objective (resim.hpp).
+/// parallel (std::thread, thread count passed in), optionally refined inside the grid's box by
+/// a bounded optimiser (NLopt BOBYQA by default; bounded_minimize.hpp) from the best grid
+/// point, every candidate ranked by the stated objective (resim.hpp).
 
 #include <functional>
+#include <string>
 #include <vector>
 
+#include "tools/replay/bounded_minimize.hpp"
 #include "tools/replay/resim.hpp"
 
 namespace orchard::replay {
@@ -27,8 +30,9 @@ std::vector<GainSet> grid_points(const SweepGrid& grid);
 
 struct SweepConfig {
   unsigned threads = 2;          ///< worker threads (>= 1)
-  bool refine = true;            ///< Nelder-Mead from the best grid point
+  bool refine = true;            ///< bounded local search from the best grid point
   int refine_evaluations = 20;   ///< its budget
+  BoundedMethod refine_method = BoundedMethod::kBobyqa;  ///< NLopt BOBYQA/SBPLX or Nelder-Mead
 };
 
 struct Candidate {
@@ -40,6 +44,8 @@ struct Candidate {
 struct SweepResult {
   Candidate baseline;               ///< the recorded run's gains, re-simulated
   std::vector<Candidate> ranked;    ///< all candidates, best objective first
+  std::vector<double> refine_best_so_far;  ///< best objective after each refinement evaluation
+  std::string refine_stop_reason;          ///< why the refinement stopped
   const Candidate& best() const { return ranked.front(); }
 };
 

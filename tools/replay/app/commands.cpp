@@ -184,7 +184,8 @@ int run_tune(const Options& o) {
   SweepConfig sc = cfg.sweep;
   sc.threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   spdlog::info("sweep: {} grid points + baseline{} on {} threads, {} Hz, {} noise seeds",
-               cfg.grid.size(), sc.refine ? " + Nelder-Mead" : "", sc.threads, rc.rate_hz,
+               cfg.grid.size(), sc.refine ? std::string(" + ") + method_name(sc.refine_method) : "",
+               sc.threads, rc.rate_hz,
                rc.noise_seeds);
   std::mutex m;
   std::size_t last_decile = 0;
