@@ -10,6 +10,7 @@ messages in the window.
 """
 import base64
 import collections
+import inspect
 import json
 import struct
 import sys
@@ -103,7 +104,11 @@ def main(log_path, mcap_path):
     t0, t1 = all_times[len(all_times) // 3], all_times[2 * len(all_times) // 3]
     want = sum(1 for t in all_times if t0 <= t < t1)
     with open(mcap_path, "rb") as f:
-        got = sum(1 for _ in make_reader(f).iter_messages(start_time=t0, end_time=t1))
+        reader = make_reader(f)
+        params = inspect.signature(reader.iter_messages).parameters
+        window = ({"starting_at": t0, "ending_before": t1} if "starting_at" in params
+                  else {"start_time": t0, "end_time": t1})  # names of mcap < 1.2
+        got = sum(1 for _ in reader.iter_messages(**window))
     if got != want:
         fail(f"time window [{t0}, {t1}): {got} messages through the index, {want} expected")
     print(f"mcap readback: ok ({total} messages on {len(mcap_times)} topics, "

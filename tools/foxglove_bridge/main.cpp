@@ -6,6 +6,8 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <csignal>
 #include <signal.h>
 
@@ -51,7 +53,10 @@ int run(const orchard::foxglove_bridge::BridgeConfig& cfg) {
       &bridge);
   auto last_report = std::chrono::steady_clock::now();
   while (!g_stop.load()) {
-    if (lcm.handleTimeout(200) < 0) throw std::runtime_error("LCM: receive failed");
+    if (lcm.handleTimeout(200) < 0) {
+      if (g_stop.load() || errno == EINTR) continue;  // a signal, e.g. the SIGTERM to stop
+      throw std::runtime_error(std::string("LCM: receive failed: ") + std::strerror(errno));
+    }
     if (std::chrono::steady_clock::now() - last_report > std::chrono::seconds(30)) {
       last_report = std::chrono::steady_clock::now();
       const WsServerStats s = server->stats();

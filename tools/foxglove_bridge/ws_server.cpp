@@ -158,12 +158,13 @@ void FoxgloveWsServer::start() {
   s.set_open_handler([&m](Hdl h) { m.on_open(h); });
   s.set_close_handler([&m](Hdl h) { m.on_close(h); });
   s.set_message_handler([&m](Hdl h, Server::message_ptr msg) { m.on_message(h, msg); });
-  websocketpp::lib::error_code ec;
-  const auto addr = boost::asio::ip::make_address(m.config.address, ec);
-  if (ec) {
+  boost::system::error_code aec;
+  const auto addr = boost::asio::ip::make_address(m.config.address, aec);
+  if (aec) {
     throw std::runtime_error("foxglove bridge: '" + m.config.address +
-                             "' is not an IP address: " + ec.message());
+                             "' is not an IP address: " + aec.message());
   }
+  websocketpp::lib::error_code ec;
   s.listen(boost::asio::ip::tcp::endpoint(addr, m.config.port), ec);
   if (ec) {
     throw std::runtime_error("foxglove bridge: cannot listen on " + m.config.address + ":" +
