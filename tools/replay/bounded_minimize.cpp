@@ -87,9 +87,16 @@ BoundedMinimizeResult bounded_minimize(const std::function<double(const Vec&)>& 
   BoundedMinimizeResult res;
   res.x = s.fixed;
   res.cost = std::numeric_limits<double>::infinity();
+  double worst_finite = 0.0;
   auto eval = [&](const Vec& x) {
     double c = f(x);
-    if (!std::isfinite(c)) c = kBadCost;
+    // A non-finite cost becomes worse than anything seen but stays finite and of the same
+    // scale, so BOBYQA's quadratic model is not wrecked by one huge value.
+    if (std::isfinite(c)) {
+      worst_finite = std::max(worst_finite, c);
+    } else {
+      c = std::min(kBadCost, 2.0 * std::abs(worst_finite) + 1.0);
+    }
     ++res.evaluations;
     if (c < res.cost) {
       res.cost = c;

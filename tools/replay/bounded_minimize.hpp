@@ -33,8 +33,8 @@ struct BoundedMinimizeResult {
   std::string stop_reason;           ///< NLopt's result code or the Nelder-Mead outcome
 };
 
-/// Minimises f over [lower, upper] from x0 (clamped into the box). Non-finite costs count as
-/// very large. Throws std::invalid_argument on inconsistent sizes or lower > upper.
+/// Minimises f over [lower, upper] from x0 (clamped into the box). A non-finite cost counts
+/// as twice the worst finite cost seen plus one (finite, so BOBYQA's model survives it). Throws std::invalid_argument on inconsistent sizes or lower > upper.
 BoundedMinimizeResult bounded_minimize(const std::function<double(const std::vector<double>&)>& f,
                                        const std::vector<double>& x0,
                                        const std::vector<double>& lower,

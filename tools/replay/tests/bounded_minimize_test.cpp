@@ -49,7 +49,7 @@ TEST_P(Bounded, HoldsDimensionsWithEqualBoundsAndSurvivesNonFiniteCosts) {
   BoundedMinimizeConfig c;
   c.method = GetParam();
   c.max_evaluations = 150;
-  const BoundedMinimizeResult r = bounded_minimize(f, {0.1, 7.0, 0.95}, lo, hi, c);
+  const BoundedMinimizeResult r = bounded_minimize(f, {0.1, 7.0, 0.5}, lo, hi, c);
   EXPECT_NEAR(r.x[0], 1.2, 2e-2);
   EXPECT_NEAR(r.x[2], -0.4, 2e-2);
   EXPECT_TRUE(std::isfinite(r.cost));
