@@ -24,6 +24,9 @@ tail -n 60 "$out/mission.out"
 grep -q "Drive: FINISHED" "$out/report.md" || fail "the drive did not finish"
 [ -s "$out/map.png" ] || fail "no map picture"
 [ -s "$out/tracking_lateral.png" ] || fail "no tracking plot"
+for f in map.svg tracking_lateral.svg tracking_xy.svg; do [ -s "$out/$f" ] || fail "no $f beside its PNG"; done
+[ -s "$out/mission.mcap" ] || fail "no mission.mcap"
+head -c 8 "$out/mission.mcap" | od -An -tx1 | grep -q "89 4d 43 41 50 30 0d 0a" || fail "mission.mcap lacks the MCAP magic"
 
 # Tracking within bounds: overall max lateral deviation of the true position (orchard-eval).
 overall_max=$(grep -E "^ *overall " "$out/report.md" | head -1 | awk '{print $3}')

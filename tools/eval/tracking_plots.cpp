@@ -26,11 +26,11 @@ void plot_lateral_deviation(const std::string& png, const TrackingStats& stats,
   }
   plot.add_line(xr, yr, {30, 90, 200}, "straight rows");
   plot.add_line(xt, yt, {220, 60, 40}, "headland U-turn");
-  plot.add_hline(0.04, {120, 120, 120}, "row target +-0.04 m");
+  plot.add_hline(0.04, {120, 120, 120}, "row target ±0.04 m");
   plot.add_hline(-0.04, {120, 120, 120});
-  plot.add_hline(0.10, {200, 140, 40}, "turn target +-0.10 m");
+  plot.add_hline(0.10, {200, 140, 40}, "turn target ±0.10 m");
   plot.add_hline(-0.10, {200, 140, 40});
-  common::write_png(png, plot.render());
+  plot.save(png);
 }
 
 void plot_trajectory(const std::string& png, const common::Path& path,
@@ -54,7 +54,7 @@ void plot_trajectory(const std::string& png, const common::Path& path,
   }
   plot.add_line(px, py, {160, 160, 160}, "path", 3);
   plot.add_line(tx, ty, {30, 90, 200}, "driven (truth)", 1);
-  common::write_png(png, plot.render());
+  plot.save(png);
 }
 
 }  // namespace orchard::eval

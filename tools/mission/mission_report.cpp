@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +13,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/grid_map.hpp"
-#include "common/image.hpp"
+#include "common/plot.hpp"
 #include "common/map_server_io.hpp"
 
 namespace orchard::mission {
@@ -53,38 +54,35 @@ void summary_section(const std::string& title, const std::string& path, std::ost
   }
 }
 
-void draw_polyline(common::RgbImage& img, const common::OccupancyGrid& g, int scale,
-                   const std::vector<Eigen::Vector2d>& pts, common::Rgb c, int thickness) {
-  auto px = [&](const Eigen::Vector2d& p) {
-    const double cx = (p.x() - g.origin_x_m) / g.resolution_m * scale;
-    const double cy = (p.y() - g.origin_y_m) / g.resolution_m * scale;
-    return Eigen::Vector2i(static_cast<int>(cx), img.height() - 1 - static_cast<int>(cy));
-  };
-  for (std::size_t i = 1; i < pts.size(); ++i) {
-    const Eigen::Vector2i a = px(pts[i - 1]), b = px(pts[i]);
-    img.draw_line(a.x(), a.y(), b.x(), b.y(), c, thickness);
-  }
+std::string datum_caption(const MissionFacts& f, const common::OccupancyGrid& g) {
+  char b[200];
+  std::snprintf(b, sizeof b, "map frame ENU at datum %.5f N, %.5f E, h %.1f m (WGS84); grid %.2f m/cell",
+                f.datum_latitude_deg, f.datum_longitude_deg, f.datum_height_m, g.resolution_m);
+  return f.datum_known ? std::string(b)
+                       : "map frame ENU (datum unknown); grid " + std::to_string(g.resolution_m) +
+                             " m/cell";
 }
 
 void render_map(const std::string& grid_yaml, const MissionFacts& f, const std::string& png) {
   const common::OccupancyGrid g = common::read_map_server(grid_yaml);
-  const int scale = std::max(1, 1200 / std::max(g.width, g.height));
-  common::RgbImage img(g.width * scale, g.height * scale, {160, 160, 160});
-  for (int cy = 0; cy < g.height; ++cy) {
-    for (int cx = 0; cx < g.width; ++cx) {
-      const int8_t v = g.at(cx, cy);
-      const common::Rgb c = v < 0 ? common::Rgb{160, 160, 160}
-                            : v >= 50 ? common::Rgb{30, 30, 30} : common::Rgb{255, 255, 255};
-      const int r0 = img.height() - (cy + 1) * scale;
-      img.fill_rect(cx * scale, r0, cx * scale + scale - 1, r0 + scale - 1, c);
-    }
-  }
-  draw_polyline(img, g, scale, f.planned_m, {40, 90, 230}, std::max(3, 3 * scale));
-  draw_polyline(img, g, scale, f.driven_m, {230, 40, 40}, 1);
-  const std::string title = "mapped grid; blue: planned path; red: driven (truth)";
-  const int text_scale = img.width() >= static_cast<int>(title.size()) * 12 + 12 ? 2 : 1;
-  img.draw_text(6, 6, title, {0, 0, 0}, text_scale);
-  common::write_png(png, img);
+  common::PlotConfig cfg;
+  const double aspect = g.height_m() / std::max(g.width_m(), 1e-9);
+  cfg.width_px = 1100;
+  cfg.height_px = std::clamp(static_cast<int>(std::lround(900 * aspect)) + 180, 500, 1400);
+  cfg.title = "Mission: mapped grid, planned coverage path and driven track";
+  cfg.caption = {datum_caption(f, g)};
+  cfg.x_label = "east x [m]";
+  cfg.y_label = "north y [m]";
+  cfg.equal_aspect = true;
+  cfg.map_decorations = true;
+  common::Plot plot(cfg);
+  plot.add_grid(g);
+  std::vector<double> px, py, dx, dy;
+  for (const Eigen::Vector2d& p : f.planned_m) px.push_back(p.x()), py.push_back(p.y());
+  for (const Eigen::Vector2d& p : f.driven_m) dx.push_back(p.x()), dy.push_back(p.y());
+  if (!px.empty()) plot.add_line(px, py, {40, 90, 230}, "planned path", 5);
+  if (!dx.empty()) plot.add_line(dx, dy, {230, 40, 40}, "driven (truth)", 2);
+  plot.save(png);
 }
 
 }  // namespace
@@ -141,7 +139,8 @@ std::string write_report(const std::string& out_dir, const MissionFacts& f) {
     md << "(no map picture: " << e.what() << ")\n";
   }
   md << "\nFiles: world " << f.world_dir << ", map " << f.map_dir << ", LCM log " << f.mission_log
-     << " (open with tools/lcm-spy.sh or orchard-replay).\n";
+     << " (open with tools/lcm-spy.sh or orchard-replay); the same run for Foxglove: "
+     << "mission.mcap (docs/operations.md, \"Foxglove\").\n";
 
   const std::string text = md.str();
   const std::string path = out_dir + "/report.md";

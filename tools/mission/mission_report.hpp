@@ -26,10 +26,12 @@ struct MissionFacts {
   std::string world_dir, map_dir, mission_log;
   double wall_s = 0.0;
   bool fast = false;                         ///< lockstep simulated time
+  bool datum_known = false;                  ///< the map frame's datum (world config)
+  double datum_latitude_deg = 0.0, datum_longitude_deg = 0.0, datum_height_m = 0.0;
 };
 
-/// Writes OUT/report.md and OUT/map.png; returns the Markdown. Throws naming the file on I/O
-/// errors; a missing stage output is reported in the text, not fatal.
+/// Writes OUT/report.md and OUT/map.png (+ map.svg); returns the Markdown. Throws naming the
+/// file on I/O errors; a missing stage output is reported in the text, not fatal.
 std::string write_report(const std::string& out_dir, const MissionFacts& facts);
 
 }  // namespace orchard::mission

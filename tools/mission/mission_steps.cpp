@@ -1,5 +1,7 @@
 #include "tools/mission/mission_steps.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -348,6 +350,24 @@ std::string evaluate_and_report(Context& ctx, MissionFacts& facts) {
                                  "smooth", "--label", "mission", "--plots", ctx.report + "/tracking"},
                 ctx.opt.batch_timeout_s);
   facts.eval_text = tail(ctx.logs + "/orchard-eval.log", 40);
+  // The same run for Foxglove, beside the report (docs/operations.md).
+  std::vector<std::string> mcap{ctx.exe("tools/replay/orchard-replay"), "export-mcap",
+                                facts.mission_log, ctx.report + "/mission.mcap"};
+  if (fs::exists(facts.map_dir + "/grid.yaml")) {
+    mcap.insert(mcap.end(), {"--map", facts.map_dir + "/grid.yaml"});
+  }
+  ctx.run_batch("orchard-replay-mcap", mcap, ctx.opt.batch_timeout_s);
+  try {  // the map frame's datum, for the map picture's caption
+    const YAML::Node d = YAML::LoadFile(ctx.config("vineyard.yaml"))["world"]["datum"];
+    if (d) {
+      facts.datum_latitude_deg = d["latitude_deg"].as<double>();
+      facts.datum_longitude_deg = d["longitude_deg"].as<double>();
+      facts.datum_height_m = d["height_m"].as<double>(0.0);
+      facts.datum_known = true;
+    }
+  } catch (const YAML::Exception&) {
+    // the caption then says the datum is unknown
+  }
   return write_report(ctx.report, facts);
 }
 

@@ -1,4 +1,4 @@
-// PNG plots of the replay (common::Plot for lines, an RgbImage heat map for the sweep).
+// PNG + SVG plots of the replay (common::Plot: lines, trajectories and the sweep's heat map).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -28,14 +28,6 @@ void trajectory_series(common::Plot& plot, const std::vector<eval::TrajectorySam
   if (!x.empty()) plot.add_line(std::move(x), std::move(y), c, label, 2);
 }
 
-/// Blue (low) to yellow to red (high).
-common::Rgb colormap(double f) {
-  f = std::clamp(f, 0.0, 1.0);
-  const auto ch = [](double v) { return static_cast<uint8_t>(std::clamp(v, 0.0, 1.0) * 255.0); };
-  if (f < 0.5) return {ch(2 * f), ch(0.3 + 1.4 * f), ch(1.0 - 2 * f)};
-  return {ch(1.0), ch(1.0 - 2 * (f - 0.5)), ch(0.0)};
-}
-
 std::string short_num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.3g", v);
@@ -56,7 +48,7 @@ void plot_lateral(const std::string& png, const eval::TrackingStats& baseline,
   lateral_series(plot, baseline, kBaseline, "re-sim, recorded gains");
   lateral_series(plot, tuned, kTuned, "re-sim, tuned gains");
   plot.add_hline(0.0, kPath);
-  common::write_png(png, plot.render());
+  plot.save(png);
 }
 
 void plot_paths(const std::string& png, const common::Path& path,
@@ -77,7 +69,7 @@ void plot_paths(const std::string& png, const common::Path& path,
   if (recorded != nullptr) trajectory_series(plot, *recorded, kRecorded, "recorded run");
   trajectory_series(plot, baseline, kBaseline, "re-sim, recorded gains");
   trajectory_series(plot, tuned, kTuned, "re-sim, tuned gains");
-  common::write_png(png, plot.render());
+  plot.save(png);
 }
 
 void plot_heatmap(const std::string& png, const SweepResult& sweep, const SweepGrid& grid) {
@@ -93,35 +85,29 @@ void plot_heatmap(const std::string& png, const SweepResult& sweep, const SweepG
     double& v = cell[static_cast<std::size_t>(i) * kv.size() + static_cast<std::size_t>(j)];
     v = std::min(v, c.result.objective);
   }
-  double lo = inf, hi = -inf;
-  for (double v : cell) {
-    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-  }
-  const int cw = 110, chh = 70, left = 90, top = 60;
-  const std::string title = "Objective J over Ld0 x Kv (best over the other gains)";
-  const int w = std::max(left + cw * static_cast<int>(kv.size()) + 40,
-                         20 + 6 * static_cast<int>(title.size()));
-  const int h = top + chh * static_cast<int>(ld.size()) + 70;
-  common::RgbImage img(w, h);
-  img.draw_text(10, 10, title, {0, 0, 0}, 1);
+  common::PlotConfig cfg;
+  cfg.width_px = std::max(640, 140 * static_cast<int>(kv.size()) + 260);
+  cfg.height_px = std::max(420, 80 * static_cast<int>(ld.size()) + 170);
+  cfg.title = "Objective J over Ld0 x Kv";
+  cfg.caption = {"each cell: the best J over the other swept gains (lower is better)"};
+  cfg.x_label = "look-ahead speed gain Kv [s]";
+  cfg.y_label = "look-ahead base Ld0 [m]";
+  std::vector<double> x, y, v;
   for (std::size_t i = 0; i < ld.size(); ++i) {
-    const int r0 = top + chh * static_cast<int>(i);
-    img.draw_text(10, r0 + chh / 2 - 4, "Ld0 " + short_num(ld[i]), {0, 0, 0}, 1);
+    cfg.y_ticks.emplace_back(static_cast<double>(i), short_num(ld[i]));
     for (std::size_t j = 0; j < kv.size(); ++j) {
-      const int c0 = left + cw * static_cast<int>(j);
-      const double v = cell[i * kv.size() + j];
-      const double f = hi > lo ? (v - lo) / (hi - lo) : 0.0;
-      img.fill_rect(c0, r0, c0 + cw - 2, r0 + chh - 2,
-                    std::isfinite(v) ? colormap(f) : common::Rgb{200, 200, 200});
-      img.draw_text(c0 + 8, r0 + chh / 2 - 4, std::isfinite(v) ? short_num(v) : "-", {0, 0, 0}, 2);
+      x.push_back(static_cast<double>(j));
+      y.push_back(static_cast<double>(i));
+      const double c = cell[i * kv.size() + j];
+      v.push_back(std::isfinite(c) ? c : std::numeric_limits<double>::quiet_NaN());
     }
   }
   for (std::size_t j = 0; j < kv.size(); ++j) {
-    img.draw_text(left + cw * static_cast<int>(j) + 10, top + chh * static_cast<int>(ld.size()) + 8,
-                  "Kv " + short_num(kv[j]), {0, 0, 0}, 1);
+    cfg.x_ticks.emplace_back(static_cast<double>(j), short_num(kv[j]));
   }
-  img.draw_text(10, h - 24, "low J = blue, high J = red", {0, 0, 0}, 1);
-  common::write_png(png, img);
+  common::Plot plot(cfg);
+  plot.add_cells(std::move(x), std::move(y), std::move(v), 1.0, 1.0, "objective J [m]");
+  plot.save(png);
 }
 
 }  // namespace orchard::replay
