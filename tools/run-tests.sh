@@ -4,6 +4,6 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/install-deps.sh"
-ORCHARD_WERROR=${ORCHARD_WERROR:-ON} "$root/tools/build.sh" -DORCHARD_WERROR="${ORCHARD_WERROR:-ON}"
+"$root/tools/build.sh"   # same settings as tools/run-mission.sh: no rebuild after it
 cd "${ORCHARD_BUILD_DIR:-$root/build}"
 ctest --output-on-failure -j "${JOBS:-$(nproc)}" --timeout 600

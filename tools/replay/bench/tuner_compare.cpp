@@ -3,15 +3,20 @@
 // simulator's plant, recorded as an LCM log) goes through the tune pipeline (decode, plant
 // identification, grid sweep), then each optimiser refines from the best grid point inside
 // the grid's box with the same budget. Prints the objective after 10/20/40 evaluations and
-// the evaluations each needed to reach Nelder-Mead's 20-evaluation objective.
+// the evaluations each needed to reach today's Nelder-Mead's 20-evaluation objective. "Today"
+// is the refinement sweep.cpp ran before NLopt: raw units, all five gains (two of them fixed by
+// one-value grids), points clamped into the box, which flattens the simplex.
 //   orchard_tuner_compare [BUDGET]   (default 40)
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <thread>
 
+#include "tools/replay/bounded_minimize.hpp"
 #include "tools/replay/identify.hpp"
 #include "tools/replay/lcm_decode.hpp"
+#include "tools/replay/nelder_mead.hpp"
 #include "tools/replay/sweep.hpp"
 #include "tools/replay/tests/synthetic_run.hpp"
 #include "tools/sim/test_paths.hpp"
@@ -66,7 +71,7 @@ int main(int argc, char** argv) {
       {"smooth path, short look-ahead, grass", sim::make_smooth_path(), {0.6, 0.3, 1.0, 0.5, 0.5},
        "grass", 11},
   };
-  std::printf("| run | optimiser | J grid best | J@10 | J@20 | J@%d | evals to NM@20 | stop |\n",
+  std::printf("| run | optimiser | J grid best | J@10 | J@20 | J@%d | evals to today's J@20 | stop |\n",
               budget);
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const Scenario& s : runs) {
@@ -81,26 +86,68 @@ int main(int argc, char** argv) {
     rc.rate_hz = 50.0;
     const common::Path& path = *run.tracked_path();
     const common::Se2 start{run.truth[0].x_m, run.truth[0].y_m, run.truth[0].yaw_rad};
-    double nm20 = 0.0;
+    // The grid once; every optimiser refines from its best point inside its box.
+    SweepConfig grid_only;
+    grid_only.threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+    grid_only.refine = false;
+    const SweepGrid grid;
+    const SweepResult g = sweep_gains(path, start, s.recorded_gains, grid, rc, grid_only);
+    const GainSet best = g.best().gains;
+    auto range = [](const std::vector<double>& v) {
+      return std::pair{*std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
+    };
+    const std::vector<std::pair<double, double>> box{
+        range(grid.lookahead_base_m), range(grid.lookahead_gain_s), range(grid.integral_gain),
+        range(grid.lateral_accel_max_mps2), range(grid.lookahead_curvature_ratio)};
+    std::vector<double> lo, hi;
+    for (const auto& [a, b] : box) lo.push_back(a), hi.push_back(b);
+    const std::vector<double> x0{best.lookahead_base_m, best.lookahead_gain_s, best.integral_gain,
+                                 best.lateral_accel_max_mps2, best.lookahead_curvature_ratio};
+    std::vector<double> trace;
+    auto cost = [&](const std::vector<double>& x) {
+      GainSet gs = best;
+      gs.lookahead_base_m = x[0];
+      gs.lookahead_gain_s = x[1];
+      gs.integral_gain = x[2];
+      gs.lateral_accel_max_mps2 = x[3];
+      gs.lookahead_curvature_ratio = x[4];
+      const double j = evaluate_gains(path, start, gs, rc).objective;
+      trace.push_back(trace.empty() ? j : std::min(trace.back(), j));
+      return j;
+    };
+    struct Run {
+      std::string name;
+      std::vector<double> trace;
+      std::string stop;
+    };
+    std::vector<Run> out;
+    {  // today's refinement, as sweep.cpp did it: raw units, all five gains, points clamped
+      trace.clear();
+      std::vector<double> step;
+      for (std::size_t d = 0; d < lo.size(); ++d) step.push_back(std::max(0.05, 0.25 * (hi[d] - lo[d])));
+      const NelderMeadResult r = nelder_mead(cost, x0, step, lo, hi, {budget, 1e-5});
+      out.push_back({"nelder-mead, today (clamped, raw units)", trace,
+                     r.converged ? "simplex converged" : "evaluation budget used"});
+    }
     for (BoundedMethod m :
          {BoundedMethod::kNelderMead, BoundedMethod::kBobyqa, BoundedMethod::kSbplx}) {
-      SweepConfig sc;
-      sc.threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
-      sc.refine_evaluations = budget;
-      sc.refine_method = m;
-      const SweepResult r = sweep_gains(path, start, s.recorded_gains, SweepGrid{}, rc, sc);
-      double grid_best = 1e300;
-      for (const Candidate& c : r.ranked) {
-        if (!c.from_refinement) grid_best = std::min(grid_best, c.result.objective);
-      }
-      const auto& t = r.refine_best_so_far;
-      if (m == BoundedMethod::kNelderMead && !t.empty()) nm20 = t[std::min<std::size_t>(20, t.size()) - 1];
-      const int reach = evals_to_reach(t, nm20);
-      std::printf("| %s | %s | %.4f | %s | %s | %s | %s | %s |\n", s.name.c_str(), method_name(m),
-                  grid_best, at(t, 10).c_str(), at(t, 20).c_str(),
-                  at(t, static_cast<std::size_t>(budget)).c_str(),
-                  reach > 0 ? std::to_string(reach).c_str() : "not reached",
-                  r.refine_stop_reason.c_str());
+      trace.clear();
+      BoundedMinimizeConfig bc;
+      bc.method = m;
+      bc.max_evaluations = budget;
+      const BoundedMinimizeResult r = bounded_minimize(cost, x0, lo, hi, bc);
+      out.push_back({std::string(method_name(m)) +
+                         (m == BoundedMethod::kNelderMead ? " (box units, free gains)" : ""),
+                     trace, r.stop_reason});
+    }
+    const auto& today = out.front().trace;
+    const double nm20 = today.empty() ? 0.0 : today[std::min<std::size_t>(20, today.size()) - 1];
+    for (const Run& r : out) {
+      const int reach = evals_to_reach(r.trace, nm20);
+      std::printf("| %s | %s | %.4f | %s | %s | %s | %s | %s |\n", s.name.c_str(), r.name.c_str(),
+                  g.best().result.objective, at(r.trace, 10).c_str(), at(r.trace, 20).c_str(),
+                  at(r.trace, static_cast<std::size_t>(budget)).c_str(),
+                  reach > 0 ? std::to_string(reach).c_str() : "not reached", r.stop.c_str());
       std::fflush(stdout);
     }
   }
