@@ -176,7 +176,8 @@ struct PlotPainter {
     const double left = kPad + (c.y_label.empty() ? 0 : kLabelFont + kPad) + ytick_w + kTickLen + 6;
     const double top = kPad + (c.title.empty() ? 0 : kTitleFont + 8) +
                        static_cast<double>(c.caption.size()) * (kCaptionFont + 4) + kPad;
-    const double bottom = kTickLen + kTickFont + 8 + (c.x_label.empty() ? 0 : kLabelFont + 8) + kPad;
+    const double bottom =
+        kTickLen + kTickFont + 8 + (c.x_label.empty() ? 0 : kLabelFont + 8) + kPad;
     const double right = p.cells_ ? 110.0 : 24.0;  // room for the colour bar
     Layout L;
     PlotFrame& f = L.f;
@@ -219,7 +220,8 @@ struct PlotPainter {
       auto* row = reinterpret_cast<uint32_t*>(data + (g.height - 1 - cy) * stride);
       for (int cx = 0; cx < g.width; ++cx) {
         const int8_t v = g.at(cx, cy);
-        const uint32_t k = v < 0 ? 200u : static_cast<uint32_t>(255 - 230 * std::min<int>(v, 100) / 100);
+        const uint32_t k =
+            v < 0 ? 200u : static_cast<uint32_t>(255 - 230 * std::min<int>(v, 100) / 100);
         row[cx] = (k << 16) | (k << 8) | k;
       }
     }
@@ -484,7 +486,11 @@ struct PlotPainter {
     cairo_save(cr);
     cairo_rectangle(cr, f.left_px, f.top_px, f.width_px, f.height_px);
     cairo_clip(cr);
-    if (p.grid_) draw_grid_image(cr, f);
+    if (p.grid_) {  // outside the map reads as unknown
+      cairo_set_source_rgb(cr, 200 / 255.0, 200 / 255.0, 200 / 255.0);
+      cairo_paint(cr);
+      draw_grid_image(cr, f);
+    }
     if (!p.cells_) draw_tick_grid(cr, L);
     draw_series(cr, f);
     cairo_restore(cr);

@@ -1,5 +1,6 @@
 #include "tools/eval/tracking_plots.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -11,7 +12,7 @@ namespace orchard::eval {
 void plot_lateral_deviation(const std::string& png, const TrackingStats& stats,
                             const std::string& title) {
   common::PlotConfig cfg;
-  cfg.title = title;
+  cfg.title = "Lateral deviation of the true position from the path: " + title;
   cfg.x_label = "arc length s [m]";
   cfg.y_label = "lateral deviation [m] (left +)";
   common::Plot plot(cfg);
@@ -36,12 +37,20 @@ void plot_lateral_deviation(const std::string& png, const TrackingStats& stats,
 void plot_trajectory(const std::string& png, const common::Path& path,
                      std::span<const TrajectorySample> trajectory, const std::string& title) {
   common::PlotConfig cfg;
-  cfg.title = title;
+  cfg.title = "Path and driven trajectory (map frame): " + title;
   cfg.x_label = "east x [m]";
   cfg.y_label = "north y [m]";
   cfg.equal_aspect = true;
-  cfg.height_px = 500;
-  cfg.width_px = 1200;
+  cfg.map_decorations = true;
+  // Size the figure to the path's shape so the drawing fills it.
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const auto& s : path.samples()) {
+    x0 = std::min(x0, s.x_m), x1 = std::max(x1, s.x_m);
+    y0 = std::min(y0, s.y_m), y1 = std::max(y1, s.y_m);
+  }
+  const double aspect = (x1 > x0 && y1 > y0) ? (x1 - x0) / (y1 - y0) : 1.0;
+  cfg.height_px = 800;
+  cfg.width_px = std::clamp(static_cast<int>(std::lround(650 * aspect)) + 260, 560, 1400);
   common::Plot plot(cfg);
   std::vector<double> px, py, tx, ty;
   for (const auto& s : path.samples()) {
@@ -52,8 +61,8 @@ void plot_trajectory(const std::string& png, const common::Path& path,
     tx.push_back(s.x_m);
     ty.push_back(s.y_m);
   }
-  plot.add_line(px, py, {160, 160, 160}, "path", 3);
-  plot.add_line(tx, ty, {30, 90, 200}, "driven (truth)", 1);
+  plot.add_line(px, py, {170, 170, 170}, "path", 5);
+  plot.add_line(tx, ty, {30, 90, 200}, "driven (truth)", 2);
   plot.save(png);
 }
 

@@ -35,7 +35,9 @@ json vec3(double x, double y, double z) { return {{"x", x}, {"y", y}, {"z", z}};
 json quat(double x, double y, double z, double w) {
   return {{"x", x}, {"y", y}, {"z", z}, {"w", w}};
 }
-json yaw_quat(double yaw_rad) { return quat(0, 0, std::sin(0.5 * yaw_rad), std::cos(0.5 * yaw_rad)); }
+json yaw_quat(double yaw_rad) {
+  return quat(0, 0, std::sin(0.5 * yaw_rad), std::cos(0.5 * yaw_rad));
+}
 json pose(const json& position, const json& orientation) {
   return {{"position", position}, {"orientation", orientation}};
 }

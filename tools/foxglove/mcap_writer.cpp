@@ -280,7 +280,9 @@ McapStats McapWriter::finish() {
     groups.push_back({op, start, offset_ - start});
   };
   std::vector<Bytes> recs;
-  for (const SchemaRec& s : schemas_) recs.push_back(schema_record(s.id, s.name, s.encoding, s.data));
+  for (const SchemaRec& s : schemas_) {
+    recs.push_back(schema_record(s.id, s.name, s.encoding, s.data));
+  }
   emit_group(Opcode::kSchema, recs);
   recs.clear();
   for (const ChannelRec& ch : channels_) {

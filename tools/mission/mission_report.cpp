@@ -56,7 +56,8 @@ void summary_section(const std::string& title, const std::string& path, std::ost
 
 std::string datum_caption(const MissionFacts& f, const common::OccupancyGrid& g) {
   char b[200];
-  std::snprintf(b, sizeof b, "map frame ENU at datum %.5f N, %.5f E, h %.1f m (WGS84); grid %.2f m/cell",
+  std::snprintf(b, sizeof b,
+                "map frame ENU at datum %.5f N, %.5f E, h %.1f m (WGS84); grid %.2f m/cell",
                 f.datum_latitude_deg, f.datum_longitude_deg, f.datum_height_m, g.resolution_m);
   return f.datum_known ? std::string(b)
                        : "map frame ENU (datum unknown); grid " + std::to_string(g.resolution_m) +
@@ -70,7 +71,8 @@ void render_map(const std::string& grid_yaml, const MissionFacts& f, const std::
   cfg.width_px = 1100;
   cfg.height_px = std::clamp(static_cast<int>(std::lround(900 * aspect)) + 180, 500, 1400);
   cfg.title = "Mission: mapped grid, planned coverage path and driven track";
-  cfg.caption = {datum_caption(f, g)};
+  cfg.caption = {datum_caption(f, g),
+                 "grid cells: black occupied, white free, grey unknown (or outside the map)"};
   cfg.x_label = "east x [m]";
   cfg.y_label = "north y [m]";
   cfg.equal_aspect = true;

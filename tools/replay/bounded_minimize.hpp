@@ -34,7 +34,8 @@ struct BoundedMinimizeResult {
 };
 
 /// Minimises f over [lower, upper] from x0 (clamped into the box). A non-finite cost counts
-/// as twice the worst finite cost seen plus one (finite, so BOBYQA's model survives it). Throws std::invalid_argument on inconsistent sizes or lower > upper.
+/// as twice the worst finite cost seen plus one (finite, so BOBYQA's model survives it).
+/// Throws std::invalid_argument on inconsistent sizes or lower > upper.
 BoundedMinimizeResult bounded_minimize(const std::function<double(const std::vector<double>&)>& f,
                                        const std::vector<double>& x0,
                                        const std::vector<double>& lower,

@@ -34,7 +34,8 @@ std::vector<uint8_t> unbase64(const std::string& s) {  // independent decoder fo
   std::vector<uint8_t> out;
   for (std::size_t i = 0; i + 3 < s.size(); i += 4) {
     const int v = (val(s[i]) << 18) | (val(s[i + 1]) << 12) |
-                  (s[i + 2] == '=' ? 0 : val(s[i + 2]) << 6) | (s[i + 3] == '=' ? 0 : val(s[i + 3]));
+                  (s[i + 2] == '=' ? 0 : val(s[i + 2]) << 6) |
+                  (s[i + 3] == '=' ? 0 : val(s[i + 3]));
     out.push_back(static_cast<uint8_t>(v >> 16));
     if (s[i + 2] != '=') out.push_back(static_cast<uint8_t>(v >> 8));
     if (s[i + 3] != '=') out.push_back(static_cast<uint8_t>(v));

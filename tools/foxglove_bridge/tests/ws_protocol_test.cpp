@@ -71,10 +71,10 @@ TEST(WsProtocol, RefusesPublishingParametersServicesAndGarbage) {
   }
   EXPECT_TRUE(s.channel_of_subscription.empty());
   // a subscription id may not be reused while active
-  ASSERT_TRUE(apply_client_request(R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":1}]})",
-                                   kChannels, s).ok);
-  EXPECT_FALSE(apply_client_request(R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":2}]})",
-                                    kChannels, s).ok);
+  const std::string first = R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":1}]})";
+  const std::string again = R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":2}]})";
+  ASSERT_TRUE(apply_client_request(first, kChannels, s).ok);
+  EXPECT_FALSE(apply_client_request(again, kChannels, s).ok);
 }
 
 }  // namespace

@@ -71,8 +71,8 @@ int main(int argc, char** argv) {
       {"smooth path, short look-ahead, grass", sim::make_smooth_path(), {0.6, 0.3, 1.0, 0.5, 0.5},
        "grass", 11},
   };
-  std::printf("| run | optimiser | J grid best | J@10 | J@20 | J@%d | evals to today's J@20 | stop |\n",
-              budget);
+  std::printf("| run | optimiser | J grid best | J@10 | J@20 | J@%d | evals to today's J@20 "
+              "| stop |\n", budget);
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const Scenario& s : runs) {
     // The recorded run, through the tune pipeline as orchard-replay does it.
@@ -94,7 +94,8 @@ int main(int argc, char** argv) {
     const SweepResult g = sweep_gains(path, start, s.recorded_gains, grid, rc, grid_only);
     const GainSet best = g.best().gains;
     auto range = [](const std::vector<double>& v) {
-      return std::pair{*std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
+      const auto [a, b] = std::minmax_element(v.begin(), v.end());
+      return std::pair{*a, *b};
     };
     const std::vector<std::pair<double, double>> box{
         range(grid.lookahead_base_m), range(grid.lookahead_gain_s), range(grid.integral_gain),
@@ -124,7 +125,9 @@ int main(int argc, char** argv) {
     {  // today's refinement, as sweep.cpp did it: raw units, all five gains, points clamped
       trace.clear();
       std::vector<double> step;
-      for (std::size_t d = 0; d < lo.size(); ++d) step.push_back(std::max(0.05, 0.25 * (hi[d] - lo[d])));
+      for (std::size_t d = 0; d < lo.size(); ++d) {
+        step.push_back(std::max(0.05, 0.25 * (hi[d] - lo[d])));
+      }
       const NelderMeadResult r = nelder_mead(cost, x0, step, lo, hi, {budget, 1e-5});
       out.push_back({"nelder-mead, today (clamped, raw units)", trace,
                      r.converged ? "simplex converged" : "evaluation budget used"});
