@@ -53,4 +53,4 @@ replay:
     lookahead_curvature_ratio: [0.5]
     refine: true
     refine_evaluations: 20
-    refine_method: bobyqa       # bobyqa, sbplx (NLopt) or nelder-mead (the old clamped simplex)
+    refine_method: sbplx        # sbplx, bobyqa (NLopt) or nelder-mead (simplex in box units)

@@ -19,7 +19,7 @@ const char* method_name(BoundedMethod m);
 BoundedMethod parse_method(const std::string& name);
 
 struct BoundedMinimizeConfig {
-  BoundedMethod method = BoundedMethod::kBobyqa;
+  BoundedMethod method = BoundedMethod::kSbplx;  ///< best on the recorded runs (README)
   int max_evaluations = 20;
   double initial_step_fraction = 0.25;  ///< first step as a fraction of each box width
   double x_tolerance = 1e-4;            ///< stop when steps fall below this (box units)

@@ -1,7 +1,7 @@
 #pragma once
 /// Gain tuning by re-simulation: a grid over Ld0 x Kv x Ki x lateral-acceleration limit run in
 /// parallel (std::thread, thread count passed in), optionally refined inside the grid's box by
-/// a bounded optimiser (NLopt BOBYQA by default; bounded_minimize.hpp) from the best grid
+/// a bounded optimiser (NLopt SBPLX by default; bounded_minimize.hpp) from the best grid
 /// point, every candidate ranked by the stated objective (resim.hpp).
 
 #include <functional>
@@ -32,7 +32,7 @@ struct SweepConfig {
   unsigned threads = 2;          ///< worker threads (>= 1)
   bool refine = true;            ///< bounded local search from the best grid point
   int refine_evaluations = 20;   ///< its budget
-  BoundedMethod refine_method = BoundedMethod::kBobyqa;  ///< NLopt BOBYQA/SBPLX or Nelder-Mead
+  BoundedMethod refine_method = BoundedMethod::kSbplx;  ///< NLopt SBPLX/BOBYQA or Nelder-Mead
 };
 
 struct Candidate {

@@ -72,8 +72,8 @@ int main(int argc, char** argv) {
        "grass", 11},
   };
   std::printf("| run | optimiser | J grid best | J@10 | J@20 | J@%d | evals to today's J@20 "
-              "| stop |\n", budget);
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+              "| evals to today's J@%d | stop |\n", budget, budget);
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (const Scenario& s : runs) {
     // The recorded run, through the tune pipeline as orchard-replay does it.
     const auto rec = testing::record_synthetic_run(s.path, s.recorded_gains,
@@ -145,12 +145,14 @@ int main(int argc, char** argv) {
     }
     const auto& today = out.front().trace;
     const double nm20 = today.empty() ? 0.0 : today[std::min<std::size_t>(20, today.size()) - 1];
+    const double nm_end = today.empty() ? 0.0 : today.back();
+    auto reach_text = [](int n) { return n > 0 ? std::to_string(n) : std::string("not reached"); };
     for (const Run& r : out) {
-      const int reach = evals_to_reach(r.trace, nm20);
-      std::printf("| %s | %s | %.4f | %s | %s | %s | %s | %s |\n", s.name.c_str(), r.name.c_str(),
-                  g.best().result.objective, at(r.trace, 10).c_str(), at(r.trace, 20).c_str(),
-                  at(r.trace, static_cast<std::size_t>(budget)).c_str(),
-                  reach > 0 ? std::to_string(reach).c_str() : "not reached", r.stop.c_str());
+      std::printf("| %s | %s | %.4f | %s | %s | %s | %s | %s | %s |\n", s.name.c_str(),
+                  r.name.c_str(), g.best().result.objective, at(r.trace, 10).c_str(),
+                  at(r.trace, 20).c_str(), at(r.trace, static_cast<std::size_t>(budget)).c_str(),
+                  reach_text(evals_to_reach(r.trace, nm20)).c_str(),
+                  reach_text(evals_to_reach(r.trace, nm_end)).c_str(), r.stop.c_str());
       std::fflush(stdout);
     }
   }
