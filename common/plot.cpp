@@ -1,5 +1,7 @@
 #include "common/plot.hpp"
 
+#include "common/atomic_file.hpp"
+
 #include <cairo-svg.h>
 #include <cairo.h>
 
@@ -588,23 +590,19 @@ RgbImage Plot::render() const {
 std::string Plot::save(const std::string& png_path) const {
   write_png(png_path, render());
   const std::string svg = std::filesystem::path(png_path).replace_extension(".svg").string();
-  const std::string partial = svg + ".partial";
-  {
-    Surface s(cairo_svg_surface_create(partial.c_str(), config_.width_px, config_.height_px),
+  write_file_atomically_via(svg, [this](const std::string& tmp) {
+    Surface s(cairo_svg_surface_create(tmp.c_str(), config_.width_px, config_.height_px),
               cairo_surface_destroy);
-    Context cr(cairo_create(s.get()), cairo_destroy);
-    PlotPainter{*this}.paint(cr.get());
+    {
+      Context cr(cairo_create(s.get()), cairo_destroy);
+      PlotPainter{*this}.paint(cr.get());
+    }
     cairo_surface_finish(s.get());
     if (cairo_surface_status(s.get()) != CAIRO_STATUS_SUCCESS) {
-      std::error_code ignored;
-      std::filesystem::remove(partial, ignored);
-      throw std::runtime_error("cannot write " + svg + ": " +
+      throw std::runtime_error("cannot write " + tmp + ": " +
                                cairo_status_to_string(cairo_surface_status(s.get())));
     }
-  }
-  std::error_code ec;
-  std::filesystem::rename(partial, svg, ec);
-  if (ec) throw std::runtime_error("cannot write " + svg + ": " + ec.message());
+  });
   return svg;
 }
 

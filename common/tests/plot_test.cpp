@@ -154,7 +154,9 @@ TEST(Plot, MapWithGridScaleBarAndNorthArrowSavesPngAndSvg) {
   std::string why;
   EXPECT_TRUE(well_formed_xml(ss.str(), "svg", why)) << why;
   EXPECT_NE(ss.str().find("width=\"800"), std::string::npos);
-  EXPECT_FALSE(std::filesystem::exists(svg + ".partial"));
+  std::size_t files = 0;  // exactly the PNG and the SVG: no temporary left behind
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 2u);
   std::filesystem::remove_all(dir);
 }
 

@@ -9,7 +9,8 @@ if ! "$analyze" security --help 2>&1 | grep -q -- "--offline"; then
   echo "SKIP: $analyze has no --offline"; exit 77
 fi
 status=0
-for unit in orchard-controller.service orchard-mapper.service orchard-planner.service; do
+for unit in orchard-controller.service orchard-mapper.service orchard-planner.service \
+            orchard-foxglove-bridge.service; do
   [ -f "$dir/$unit" ] || { echo "missing $dir/$unit"; status=1; continue; }
   out=$(cd "$dir" && SYSTEMD_LOG_LEVEL=err "$analyze" security --offline=yes --no-pager "$unit" 2>&1)
   score=$(printf '%s\n' "$out" | sed -n 's/.*Overall exposure level for [^:]*: \([0-9.]*\).*/\1/p' | tail -1)

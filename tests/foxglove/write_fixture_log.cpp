@@ -10,7 +10,8 @@
 #include <cmath>
 #include <iostream>
 
-#include "tools/replay/event_log.hpp"
+#include "common/atomic_file.hpp"
+#include "lcm_log/event_log.hpp"
 #include "tools/replay/tests/synthetic_run.hpp"
 #include "tools/sim/test_paths.hpp"
 
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
   const common::Path path = sim::make_smooth_path();
   std::vector<uint8_t> log =
       replay::testing::record_synthetic_run(path, {1.0, 1.0, 0.5, 0.5, 0.0}, cfg, 3).log_bytes;
-  const replay::EventLog parsed = replay::parse_event_log(log);
+  const lcm_log::EventLog parsed = lcm_log::parse_event_log(log);
   int64_t t_us = parsed.events.back().timestamp_us;
   int64_t n = parsed.events.back().event_number + 1;
   for (int k = 0; k < 5; ++k) {
@@ -53,7 +54,7 @@ int main(int argc, char** argv) {
     g.num_cells = g.width * g.height;
     g.cells.assign(static_cast<std::size_t>(g.num_cells), 0);
     for (int i = 0; i < g.num_cells; i += 7) g.cells[static_cast<std::size_t>(i)] = 100;
-    replay::append_event(log, n++, t_us, "GRID_MAP", encode(g));
+    lcm_log::append_event(log, n++, t_us, "GRID_MAP", encode(g));
 
     orchard::point_cloud_t c{};
     c.utime = t_us;
@@ -72,19 +73,19 @@ int main(int argc, char** argv) {
     c.pose_valid = 1;
     c.pose_xyz_m[2] = 1.2;
     c.pose_quat_wxyz[0] = 1.0;
-    replay::append_event(log, n++, t_us, "LIDAR_POINTS", encode(c));
+    lcm_log::append_event(log, n++, t_us, "LIDAR_POINTS", encode(c));
 
     orchard::robot_pose_t p{};
     p.utime = t_us;
     p.x_m = k;
     p.yaw_rad = 0.1 * k;
     p.source = orchard::robot_pose_t::SOURCE_RTK;
-    replay::append_event(log, n++, t_us, "ROBOT_POSE", encode(p));
+    lcm_log::append_event(log, n++, t_us, "ROBOT_POSE", encode(p));
 
     const std::vector<uint8_t> foreign{0xde, 0xad, 0xbe, 0xef};
-    replay::append_event(log, n++, t_us, "SOMEONE_ELSES_CHANNEL", foreign);
+    lcm_log::append_event(log, n++, t_us, "SOMEONE_ELSES_CHANNEL", foreign);
   }
-  replay::write_file_atomically(argv[1], log);
+  common::write_file_atomically(argv[1], std::span<const uint8_t>(log));
   std::cout << "wrote " << argv[1] << ": " << log.size() << " bytes\n";
   return 0;
 }

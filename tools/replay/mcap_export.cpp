@@ -3,10 +3,9 @@
 #include <orchard/grid_map_t.hpp>
 #include <orchard_lcm/channels.hpp>
 
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
 #include "common/map_server_io.hpp"
 
 namespace orchard::replay {
@@ -32,7 +31,7 @@ uint64_t to_ns(int64_t us) { return static_cast<uint64_t>(std::max<int64_t>(0, u
 
 }  // namespace
 
-McapExportResult export_mcap(const EventLog& log, std::ostream& out,
+McapExportResult export_mcap(const EventSource& next, std::ostream& out,
                              const McapExportConfig& config,
                              const std::optional<common::OccupancyGrid>& map) {
   foxglove::LcmToFoxglove conv(config.converter);
@@ -53,12 +52,14 @@ McapExportResult export_mcap(const EventLog& log, std::ostream& out,
       ++res.messages_per_topic[conv.topics()[m.topic_index].topic];
     }
   };
-  if (map && !log.events.empty()) {
-    const int64_t t0 = log.events.front().timestamp_us;
-    const std::vector<uint8_t> bytes = encode_grid(*map, t0);
-    write(conv.convert(orchard::channels::kGridMap, bytes, t0), t0);
-  }
-  for (const EventView& ev : log.events) {
+  bool first = true;
+  for (std::optional<lcm_log::EventView> e = next(); e; e = next()) {
+    const lcm_log::EventView& ev = *e;
+    if (first && map) {
+      const std::vector<uint8_t> bytes = encode_grid(*map, ev.timestamp_us);
+      write(conv.convert(orchard::channels::kGridMap, bytes, ev.timestamp_us), ev.timestamp_us);
+    }
+    first = false;
     ++res.events_read;
     const foxglove::ConvertResult r = conv.convert(ev.channel, ev.data, ev.timestamp_us);
     if (!r.known_channel) {
@@ -87,24 +88,16 @@ McapExportResult export_mcap(const EventLog& log, std::ostream& out,
 McapExportResult export_mcap_file(const std::string& log_path, const std::string& out_path,
                                   const McapExportConfig& config,
                                   const std::string& map_yaml_path) {
-  const EventLog log = read_event_log(log_path);
   std::optional<common::OccupancyGrid> map;
   if (!map_yaml_path.empty()) map = common::read_map_server(map_yaml_path);
-  const std::string partial = out_path + ".partial";
+  lcm_log::EventLogReader reader(log_path);
   McapExportResult res;
-  try {
-    std::ofstream f(partial, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("export-mcap: cannot create " + partial);
-    res = export_mcap(log, f, config, map);
-    f.close();
-    if (!f) throw std::runtime_error("export-mcap: writing " + partial + " failed");
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(partial, ignored);  // never leave a half file behind
-    throw;
-  }
-  std::filesystem::rename(partial, out_path);
-  for (const LogError& e : log.errors) res.errors.insert(res.errors.begin(), e.message);
+  common::write_file_atomically(out_path, [&](std::ostream& f) {
+    res = export_mcap([&reader] { return reader.next(); }, f, config, map);
+  });
+  std::vector<std::string> damage;
+  for (const lcm_log::LogError& e : reader.errors()) damage.push_back(e.message);
+  res.errors.insert(res.errors.begin(), damage.begin(), damage.end());
   return res;
 }
 

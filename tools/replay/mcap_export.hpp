@@ -5,6 +5,7 @@
 /// no schema), so the per-channel message counts equal the log's.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -14,7 +15,7 @@
 #include "common/grid_map.hpp"
 #include "tools/foxglove/lcm_to_foxglove.hpp"
 #include "tools/foxglove/mcap_writer.hpp"
-#include "tools/replay/event_log.hpp"
+#include "lcm_log/event_log.hpp"
 
 namespace orchard::replay {
 
@@ -32,14 +33,19 @@ struct McapExportResult {
   std::vector<std::string> errors;      ///< each names the byte offset and the channel
 };
 
-/// Writes `log` as MCAP into `out`. `map`, when given, is added once on GRID_MAP at the log's
-/// first timestamp (a mission log has no GRID_MAP of its own: the grid came from a file).
-McapExportResult export_mcap(const EventLog& log, std::ostream& out,
+/// The events of a log in order; nullopt at the end (e.g. lcm_log::EventLogReader::next).
+using EventSource = std::function<std::optional<lcm_log::EventView>()>;
+
+/// Writes the events from `next` as MCAP into `out`, one event at a time. `map`, when given,
+/// is added once on GRID_MAP at the log's first timestamp (a mission log has no GRID_MAP of its
+/// own: the grid came from a file).
+McapExportResult export_mcap(const EventSource& next, std::ostream& out,
                              const McapExportConfig& config = {},
                              const std::optional<common::OccupancyGrid>& map = std::nullopt);
 
-/// Reads `log_path` and writes `out_path` (through `out_path`.partial, renamed when
-/// complete). Throws std::runtime_error naming the file on I/O failure.
+/// Streams `log_path` (the project's lcm_log reader: damage is reported with byte offsets in
+/// the result's errors and skipped) into `out_path`, written atomically (common/atomic_file).
+/// Throws std::runtime_error naming the file on I/O failure.
 McapExportResult export_mcap_file(const std::string& log_path, const std::string& out_path,
                                   const McapExportConfig& config = {},
                                   const std::string& map_yaml_path = "");

@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
     // The recorded run, through the tune pipeline as orchard-replay does it.
     const auto rec = testing::record_synthetic_run(s.path, s.recorded_gains,
                                                    recorded_plant(s.surface), s.seed);
-    const RunLog run = decode_run(parse_event_log(rec.log_bytes));
+    const RunLog run = decode_run(lcm_log::parse_event_log(rec.log_bytes));
     const PlantIdentification id = identify_plant(run);
     ResimConfig rc;
     rc.plant = to_plant_config(id, rc.plant);
