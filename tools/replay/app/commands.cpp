@@ -36,7 +36,7 @@ Loaded load(const std::string& path) {
                path, l.log.events.size(), l.log.bytes.size(), s,
                static_cast<double>(l.log.events.size()) / std::max(s, 1e-9),
                l.run.duration_s() / std::max(s, 1e-9), l.run.duration_s());
-  for (const LogError& e : l.log.errors) spdlog::error("{}: {}", path, e.message);
+  for (const lcm_log::LogError& e : l.log.errors) spdlog::error("{}: {}", path, e.message);
   for (const std::string& e : l.run.decode_errors) spdlog::error("{}: {}", path, e);
   l.damaged = !l.log.ok() || !l.run.decode_errors.empty();
   if (l.damaged) {
