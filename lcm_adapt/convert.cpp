@@ -1,0 +1,144 @@
+#include "lcm_adapt/convert.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace orchard::lcm_adapt {
+
+std::optional<std::string> check_frame(const std::string& frame) {
+  if (frame.empty() || frame == "map") return std::nullopt;
+  return "frame '" + frame + "' is not 'map'";
+}
+
+std::optional<std::string> check_samples(const std::vector<common::PathSample>& samples,
+                                         const Limits& limits) {
+  if (samples.size() > limits.max_path_samples) {
+    return std::to_string(samples.size()) + " samples, more than the limit " +
+           std::to_string(limits.max_path_samples);
+  }
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const common::PathSample& p = samples[i];
+    if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m) || !std::isfinite(p.yaw_rad) ||
+        !std::isfinite(p.curvature_radpm) || !std::isfinite(p.speed_mps) || !std::isfinite(p.s_m)) {
+      return "sample " + std::to_string(i) + " is not finite";
+    }
+    const auto k = static_cast<int8_t>(p.kind);
+    if (k < orchard::path_t::SEGMENT_ROW || k > orchard::path_t::SEGMENT_TRANSIT) {
+      return "sample " + std::to_string(i) + " has unknown segment kind " + std::to_string(k);
+    }
+    if (i > 0 && p.s_m < samples[i - 1].s_m) {
+      return "arc length decreases at sample " + std::to_string(i) + " (" +
+             std::to_string(samples[i - 1].s_m) + " -> " + std::to_string(p.s_m) + " m)";
+    }
+  }
+  return std::nullopt;
+}
+
+Decoded<common::Path> to_core(const orchard::path_t& m, const Limits& limits) {
+  using R = Decoded<common::Path>;
+  const auto n = static_cast<std::size_t>(m.num_samples < 0 ? 0 : m.num_samples);
+  if (m.num_samples < 0 || m.x_m.size() != n || m.y_m.size() != n || m.yaw_rad.size() != n ||
+      m.curvature_radpm.size() != n || m.speed_mps.size() != n || m.s_m.size() != n ||
+      m.segment_kind.size() != n) {
+    return R::failure("path_t " + std::to_string(m.path_id) + ": arrays disagree with num_samples " +
+                      std::to_string(m.num_samples));
+  }
+  if (auto why = check_frame(m.frame)) return R::failure("path_t: " + *why);
+  if (n > limits.max_path_samples) {
+    return R::failure("path_t: " + std::to_string(n) + " samples, more than the limit " +
+                      std::to_string(limits.max_path_samples));
+  }
+  std::vector<common::PathSample> samples(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    samples[i] = {m.x_m[i],      m.y_m[i], m.yaw_rad[i], m.curvature_radpm[i], m.speed_mps[i],
+                  m.s_m[i], static_cast<common::SegmentKind>(m.segment_kind[i])};
+  }
+  if (auto why = check_samples(samples, limits)) {
+    return R::failure("path_t " + std::to_string(m.path_id) + ": " + *why);
+  }
+  return R::success(common::Path(std::move(samples)));
+}
+
+orchard::path_t to_message(const common::Path& path, int64_t path_id, int64_t utime_us) {
+  orchard::path_t m{};
+  m.utime = utime_us;
+  m.path_id = path_id;
+  m.frame = "map";
+  const std::size_t n = path.size();
+  m.num_samples = static_cast<int32_t>(n);
+  m.x_m.resize(n);
+  m.y_m.resize(n);
+  m.yaw_rad.resize(n);
+  m.curvature_radpm.resize(n);
+  m.speed_mps.resize(n);
+  m.s_m.resize(n);
+  m.segment_kind.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const common::PathSample& s = path[i];
+    m.x_m[i] = s.x_m;
+    m.y_m[i] = s.y_m;
+    m.yaw_rad[i] = s.yaw_rad;
+    m.curvature_radpm[i] = s.curvature_radpm;
+    m.speed_mps[i] = s.speed_mps;
+    m.s_m[i] = s.s_m;
+    m.segment_kind[i] = static_cast<int8_t>(s.kind);
+  }
+  return m;
+}
+
+Decoded<common::Path> decode_path(const void* buf, std::size_t len, const Limits& limits) {
+  auto msg = decode_path_msg(buf, len, limits);
+  if (!msg) return Decoded<common::Path>::failure(msg.error);
+  return to_core(*msg.value, limits);
+}
+
+Decoded<common::OccupancyGrid> to_core(const orchard::grid_map_t& m, const Limits& limits) {
+  using R = Decoded<common::OccupancyGrid>;
+  if (auto why = check_frame(m.frame)) return R::failure("grid_map_t: " + *why);
+  if (m.width <= 0 || m.height <= 0 ||
+      static_cast<int64_t>(m.width) * m.height != static_cast<int64_t>(m.num_cells) ||
+      m.cells.size() != static_cast<std::size_t>(m.num_cells < 0 ? 0 : m.num_cells)) {
+    return R::failure("grid_map_t: " + std::to_string(m.width) + " x " + std::to_string(m.height) +
+                      " does not match num_cells " + std::to_string(m.num_cells));
+  }
+  if (m.cells.size() > limits.max_grid_cells) {
+    return R::failure("grid_map_t: " + std::to_string(m.cells.size()) +
+                      " cells, more than the limit " + std::to_string(limits.max_grid_cells));
+  }
+  common::OccupancyGrid g;
+  g.resolution_m = m.resolution_m;
+  g.origin_x_m = m.origin_x_m;
+  g.origin_y_m = m.origin_y_m;
+  g.width = m.width;
+  g.height = m.height;
+  g.cells = m.cells;
+  try {
+    common::validate_grid(g);  // resolution and origin finite and positive, values -1..100
+  } catch (const std::invalid_argument& e) {
+    return R::failure(std::string("grid_map_t: ") + e.what());
+  }
+  return R::success(std::move(g));
+}
+
+orchard::grid_map_t to_message(const common::OccupancyGrid& grid, int64_t utime_us) {
+  orchard::grid_map_t m{};
+  m.utime = utime_us;
+  m.frame = "map";
+  m.resolution_m = grid.resolution_m;
+  m.origin_x_m = grid.origin_x_m;
+  m.origin_y_m = grid.origin_y_m;
+  m.width = grid.width;
+  m.height = grid.height;
+  m.num_cells = static_cast<int32_t>(grid.cells.size());
+  m.cells = grid.cells;
+  return m;
+}
+
+Decoded<common::OccupancyGrid> decode_grid_map(const void* buf, std::size_t len,
+                                               const Limits& limits) {
+  auto msg = decode_grid_map_msg(buf, len, limits);
+  if (!msg) return Decoded<common::OccupancyGrid>::failure(msg.error);
+  return to_core(*msg.value, limits);
+}
+
+}  // namespace orchard::lcm_adapt

@@ -1,0 +1,223 @@
+#include "lcm_adapt/path_chunks.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstring>
+
+#include "lcm_adapt/convert.hpp"
+
+namespace orchard::lcm_adapt {
+namespace {
+
+constexpr std::array<uint32_t, 256> make_crc_table() {
+  std::array<uint32_t, 256> t{};
+  for (uint32_t i = 0; i < 256; ++i) {
+    uint32_t c = i;
+    for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    t[i] = c;
+  }
+  return t;
+}
+constexpr std::array<uint32_t, 256> kCrcTable = make_crc_table();
+
+void put_le_double(double v, unsigned char* out) {
+  uint64_t u = 0;
+  std::memcpy(&u, &v, 8);
+  for (int i = 0; i < 8; ++i) out[i] = static_cast<unsigned char>(u >> (8 * i));
+}
+
+}  // namespace
+
+uint32_t crc32(std::span<const unsigned char> bytes, uint32_t crc) {
+  uint32_t c = crc ^ 0xFFFFFFFFu;
+  for (const unsigned char b : bytes) c = kCrcTable[(c ^ b) & 0xFFu] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
+}
+
+uint32_t path_crc32(std::span<const common::PathSample> samples) {
+  uint32_t crc = 0;
+  std::array<unsigned char, 49> rec{};
+  for (const common::PathSample& s : samples) {
+    put_le_double(s.x_m, &rec[0]);
+    put_le_double(s.y_m, &rec[8]);
+    put_le_double(s.yaw_rad, &rec[16]);
+    put_le_double(s.curvature_radpm, &rec[24]);
+    put_le_double(s.speed_mps, &rec[32]);
+    put_le_double(s.s_m, &rec[40]);
+    rec[48] = static_cast<unsigned char>(static_cast<int8_t>(s.kind));
+    crc = crc32(rec, crc);
+  }
+  return crc;
+}
+
+std::vector<orchard::path_chunk_t> make_chunks(const common::Path& path, int64_t path_id,
+                                               int64_t utime_us, int chunk_samples) {
+  const auto n = static_cast<int32_t>(path.size());
+  const int32_t per = std::max(1, chunk_samples);
+  const int32_t count = std::max<int32_t>(1, (n + per - 1) / per);
+  const uint32_t crc = path_crc32(path.samples());
+  std::vector<orchard::path_chunk_t> out(static_cast<std::size_t>(count));
+  for (int32_t i = 0; i < count; ++i) {
+    orchard::path_chunk_t& m = out[static_cast<std::size_t>(i)];
+    m.utime = utime_us;
+    m.path_id = path_id;
+    m.frame = "map";
+    m.total_samples = n;
+    m.chunk_samples = per;
+    m.chunk_count = count;
+    m.chunk_index = i;
+    m.path_crc32 = crc;
+    const int32_t first = i * per;
+    const int32_t k = std::max(0, std::min(per, n - first));
+    m.num_samples = k;
+    for (int32_t j = 0; j < k; ++j) {
+      const common::PathSample& s = path[static_cast<std::size_t>(first + j)];
+      m.x_m.push_back(s.x_m);
+      m.y_m.push_back(s.y_m);
+      m.yaw_rad.push_back(s.yaw_rad);
+      m.curvature_radpm.push_back(s.curvature_radpm);
+      m.speed_mps.push_back(s.speed_mps);
+      m.s_m.push_back(s.s_m);
+      m.segment_kind.push_back(static_cast<int8_t>(s.kind));
+    }
+  }
+  return out;
+}
+
+PathAssembler::PathAssembler(const AssemblerConfig& config) : config_(config) {}
+
+std::optional<std::string> PathAssembler::check_header(const orchard::path_chunk_t& c) const {
+  if (auto why = check_frame(c.frame)) return *why;
+  if (c.total_samples < 2 || static_cast<std::size_t>(c.total_samples) > config_.limits.max_path_samples) {
+    return "total_samples " + std::to_string(c.total_samples) + " outside [2, " +
+           std::to_string(config_.limits.max_path_samples) + "]";
+  }
+  if (c.chunk_samples < 1 || static_cast<std::size_t>(c.chunk_samples) > config_.limits.max_chunk_samples) {
+    return "chunk_samples " + std::to_string(c.chunk_samples) + " outside [1, " +
+           std::to_string(config_.limits.max_chunk_samples) + "]";
+  }
+  const int64_t count = (int64_t{c.total_samples} + c.chunk_samples - 1) / c.chunk_samples;
+  if (c.chunk_count != count) {
+    return "chunk_count " + std::to_string(c.chunk_count) + " should be " + std::to_string(count);
+  }
+  if (c.chunk_index < 0 || c.chunk_index >= c.chunk_count) {
+    return "chunk_index " + std::to_string(c.chunk_index) + " outside [0, " +
+           std::to_string(c.chunk_count) + ")";
+  }
+  const int64_t first = int64_t{c.chunk_index} * c.chunk_samples;
+  const int64_t expect = std::min<int64_t>(c.chunk_samples, c.total_samples - first);
+  const auto n = static_cast<std::size_t>(expect);
+  if (c.num_samples != expect || c.x_m.size() != n || c.y_m.size() != n || c.yaw_rad.size() != n ||
+      c.curvature_radpm.size() != n || c.speed_mps.size() != n || c.s_m.size() != n ||
+      c.segment_kind.size() != n) {
+    return "chunk " + std::to_string(c.chunk_index) + " holds " + std::to_string(c.num_samples) +
+           " samples, expected " + std::to_string(expect);
+  }
+  if (c.path_crc32 < 0 || c.path_crc32 > 0xFFFFFFFFll) return "path_crc32 outside 32 bits";
+  return std::nullopt;
+}
+
+PathAssembler::Result PathAssembler::start(const orchard::path_chunk_t& c) {
+  state_ = AssemblyState{};
+  state_.path_id = c.path_id;
+  state_.total_samples = c.total_samples;
+  state_.chunk_count = c.chunk_count;
+  state_.crc32 = static_cast<uint32_t>(c.path_crc32);
+  chunk_samples_ = c.chunk_samples;
+  done_.reset();
+  // Storage is bounded by the header check (total_samples <= max_path_samples).
+  samples_.assign(static_cast<std::size_t>(c.total_samples), common::PathSample{});
+  have_.assign(static_cast<std::size_t>(c.chunk_count), 0);
+  return {Outcome::kAccepted, {}};
+}
+
+PathAssembler::Result PathAssembler::add(const orchard::path_chunk_t& c, int64_t now_ns) {
+  if (auto why = check_header(c)) {
+    return {Outcome::kInvalid, "path_chunk_t " + std::to_string(c.path_id) + ": " + *why};
+  }
+  const bool same = c.path_id == state_.path_id && c.total_samples == state_.total_samples &&
+                    c.chunk_count == state_.chunk_count && c.chunk_samples == chunk_samples_ &&
+                    static_cast<uint32_t>(c.path_crc32) == state_.crc32;
+  if (!same) {
+    if (assembling()) {
+      ++foreign_;
+      return {Outcome::kForeign, "chunk of path " + std::to_string(c.path_id) + " while path " +
+                                     std::to_string(state_.path_id) + " is being assembled"};
+    }
+    start(c);
+  }
+  const auto idx = static_cast<std::size_t>(c.chunk_index);
+  if (have_[idx] != 0 || state_.complete) return {Outcome::kDuplicate, {}};
+  const std::size_t first = idx * static_cast<std::size_t>(chunk_samples_);
+  for (std::size_t j = 0; j < static_cast<std::size_t>(c.num_samples); ++j) {
+    samples_[first + j] = {c.x_m[j],      c.y_m[j], c.yaw_rad[j], c.curvature_radpm[j],
+                           c.speed_mps[j], c.s_m[j], static_cast<common::SegmentKind>(c.segment_kind[j])};
+  }
+  have_[idx] = 1;
+  ++state_.chunks_received;
+  last_chunk_ns_ = now_ns;
+  if (state_.chunks_received < state_.chunk_count) return {Outcome::kAccepted, {}};
+  return finish();
+}
+
+PathAssembler::Result PathAssembler::finish() {
+  const uint32_t crc = path_crc32(samples_);
+  std::optional<std::string> why;
+  if (crc != state_.crc32) {
+    why = "checksum " + std::to_string(crc) + " does not match the announced " +
+          std::to_string(state_.crc32);
+  } else {
+    why = check_samples(samples_, config_.limits);
+  }
+  if (why) {
+    const int64_t id = state_.path_id;
+    state_ = AssemblyState{};
+    samples_.clear();
+    have_.clear();
+    return {Outcome::kCorrupt, "path " + std::to_string(id) + " dropped: " + *why};
+  }
+  state_.complete = true;
+  done_ = common::Path(std::move(samples_));
+  state_.length_m = done_->length_m();
+  samples_.clear();
+  return {Outcome::kCompleted, {}};
+}
+
+std::optional<common::Path> PathAssembler::take() {
+  std::optional<common::Path> p = std::move(done_);
+  done_.reset();
+  return p;
+}
+
+bool PathAssembler::stalled(int64_t now_ns) const {
+  return assembling() && idle_ns(now_ns) > static_cast<int64_t>(config_.stall_timeout_s * 1e9);
+}
+
+void PathAssembler::drop() {
+  if (!assembling()) return;
+  state_ = AssemblyState{};
+  samples_.clear();
+  samples_.shrink_to_fit();
+  have_.clear();
+}
+
+std::vector<int32_t> PathAssembler::missing(std::size_t max) const {
+  std::vector<int32_t> out;
+  for (std::size_t i = 0; i < have_.size() && out.size() < max; ++i) {
+    if (have_[i] == 0) out.push_back(static_cast<int32_t>(i));
+  }
+  return out;
+}
+
+orchard::path_request_t PathAssembler::request(int64_t utime_us) const {
+  orchard::path_request_t r{};
+  r.utime = utime_us;
+  r.path_id = state_.path_id;
+  r.chunk_count = state_.chunk_count;
+  r.missing = missing(config_.limits.max_missing_chunks);
+  r.num_missing = static_cast<int32_t>(r.missing.size());
+  return r;
+}
+
+}  // namespace orchard::lcm_adapt

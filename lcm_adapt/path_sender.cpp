@@ -1,0 +1,70 @@
+#include "lcm_adapt/path_sender.hpp"
+
+#include <orchard_lcm/channels.hpp>
+
+#include <thread>
+
+namespace orchard::lcm_adapt {
+
+PathSender::PathSender(lcm::LCM& lcm, const PathSenderConfig& config) : lcm_(lcm), config_(config) {}
+
+void PathSender::send(const common::Path& path, int64_t path_id, int64_t utime_us) {
+  const std::vector<orchard::path_chunk_t> chunks =
+      make_chunks(path, path_id, utime_us, config_.chunk_samples);
+  encoded_.clear();
+  encoded_.reserve(chunks.size());
+  for (const orchard::path_chunk_t& c : chunks) {
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(c.getEncodedSize()));
+    c.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    encoded_.push_back(std::move(bytes));
+  }
+  path_id_ = path_id;
+  republish();
+}
+
+void PathSender::publish(std::size_t index, std::size_t& in_burst) {
+  const std::vector<unsigned char>& b = encoded_[index];
+  lcm_.publish(channels::kPathChunk, b.data(), static_cast<unsigned int>(b.size()));
+  if (++in_burst >= static_cast<std::size_t>(std::max(1, config_.burst_chunks))) {
+    in_burst = 0;
+    if (config_.burst_pause_s > 0.0) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(config_.burst_pause_s));
+    }
+  }
+}
+
+void PathSender::republish() {
+  std::size_t in_burst = 0;
+  for (std::size_t i = 0; i < encoded_.size(); ++i) publish(i, in_burst);
+}
+
+Decoded<int> PathSender::on_request(const void* buf, std::size_t len, const Limits& limits) {
+  const auto req = decode_path_request(buf, len, limits);
+  if (!req) return Decoded<int>::failure(req.error);
+  if (req.value->path_id != path_id_ || encoded_.empty()) {
+    return Decoded<int>::failure("PATH_REQUEST for path " + std::to_string(req.value->path_id) +
+                                 ", holding " + std::to_string(path_id_));
+  }
+  int n = 0;
+  std::size_t in_burst = 0;
+  for (const int32_t i : req.value->missing) {
+    if (i < 0 || static_cast<std::size_t>(i) >= encoded_.size()) {
+      return Decoded<int>::failure("PATH_REQUEST chunk index " + std::to_string(i) + " outside [0, " +
+                                   std::to_string(encoded_.size()) + ")");
+    }
+  }
+  for (const int32_t i : req.value->missing) {
+    publish(static_cast<std::size_t>(i), in_burst);
+    ++n;
+  }
+  resent_ += n;
+  return Decoded<int>::success(n);
+}
+
+std::size_t PathSender::bytes() const {
+  std::size_t n = 0;
+  for (const auto& b : encoded_) n += b.size();
+  return n;
+}
+
+}  // namespace orchard::lcm_adapt

@@ -1,0 +1,54 @@
+#pragma once
+/// The sending side of chunked path delivery: publishes a path as PATH_CHUNK messages, paced so
+/// that a receiver's socket buffer is not overrun, keeps the encoded chunks of the latest path,
+/// and re-sends the chunks a PATH_REQUEST names. Used by the planner and every tool that
+/// publishes a path.
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/path.hpp"
+#include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/path_chunks.hpp"
+
+namespace orchard::lcm_adapt {
+
+struct PathSenderConfig {
+  int chunk_samples = kDefaultChunkSamples;  ///< samples per PATH_CHUNK
+  int burst_chunks = 2;                      ///< chunks sent back to back ...
+  double burst_pause_s = 0.001;              ///< ... then this pause [s]
+};
+
+class PathSender {
+ public:
+  PathSender(lcm::LCM& lcm, const PathSenderConfig& config);
+
+  /// Keeps and publishes the whole path (blocks for about chunks / burst x pause).
+  void send(const common::Path& path, int64_t path_id, int64_t utime_us);
+  /// Publishes every chunk of the held path again.
+  void republish();
+  /// Answers a PATH_REQUEST (raw bytes): re-sends the named chunks of the held path. Returns
+  /// the number re-sent, or the reason (bad message, another path id).
+  Decoded<int> on_request(const void* buf, std::size_t len, const Limits& limits);
+
+  int64_t path_id() const { return path_id_; }
+  std::size_t chunk_count() const { return encoded_.size(); }
+  /// Bytes of the held path on the wire (sum of its encoded chunks).
+  std::size_t bytes() const;
+  int64_t chunks_resent() const { return resent_; }
+
+ private:
+  void publish(std::size_t index, std::size_t& in_burst);
+
+  lcm::LCM& lcm_;
+  PathSenderConfig config_;
+  int64_t path_id_ = 0;
+  std::vector<std::vector<unsigned char>> encoded_;
+  int64_t resent_ = 0;
+};
+
+}  // namespace orchard::lcm_adapt

@@ -1,0 +1,244 @@
+// Hostile packets against the wire walker and decode: every one comes back as an error that
+// names the field, never as an exception, an abort or an allocation the packet cannot back.
+#include "lcm_adapt/decode.hpp"
+
+#include <gtest/gtest.h>
+
+#include <climits>
+#include <cmath>
+#include <random>
+
+#include "lcm_adapt/convert.hpp"
+#include "wire_bytes.hpp"
+
+namespace orchard::lcm_adapt {
+namespace {
+
+using test::encode;
+using test::put_be_int32;
+
+// path_t layout: fingerprint 0..7, utime 8..15, path_id 16..23, frame length at 24, "map\0"
+// at 28..31, num_samples at 32.
+constexpr std::size_t kFrameLenAt = 24;
+constexpr std::size_t kNumSamplesAt = 32;
+
+orchard::path_t straight(int n) {
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < n; ++i) pts.emplace_back(0.05 * i, 0.0);
+  return to_message(common::Path::from_points(pts, 1.0), 7, 123);
+}
+
+TEST(DecodePath, ValidPacketDecodes) {
+  const auto b = encode(straight(50));
+  const auto d = decode_path(b.data(), b.size(), Limits{});
+  ASSERT_TRUE(d) << d.error;
+  EXPECT_EQ(d.value->size(), 50u);
+  EXPECT_NEAR(d.value->length_m(), 49 * 0.05, 1e-9);
+}
+
+TEST(DecodePath, StringLengthZeroIsAnErrorNotLengthError) {
+  auto b = encode(straight(5));
+  put_be_int32(b, kFrameLenAt, 0);
+  const auto d = decode_path(b.data(), b.size(), Limits{});
+  ASSERT_FALSE(d);
+  EXPECT_NE(d.error.find("frame"), std::string::npos) << d.error;
+  EXPECT_NE(d.error.find("string length 0"), std::string::npos) << d.error;
+}
+
+TEST(DecodePath, StringLongerThanPacket) {
+  auto b = encode(straight(5));
+  put_be_int32(b, kFrameLenAt, 4000);
+  const auto d = decode_path(b.data(), b.size(), Limits{});
+  ASSERT_FALSE(d);
+  EXPECT_NE(d.error.find("overruns"), std::string::npos) << d.error;
+}
+
+class HostileCount : public ::testing::TestWithParam<int32_t> {};
+
+// The probe: num_samples -1, INT_MAX, 10^8 in a 52-byte packet.
+TEST_P(HostileCount, RefusedBeforeAllocation) {
+  auto b = encode(straight(5));
+  b.resize(52);
+  put_be_int32(b, kNumSamplesAt, GetParam());
+  const auto d = decode_path(b.data(), b.size(), Limits{});
+  ASSERT_FALSE(d);
+  EXPECT_NE(d.error.find("num_samples"), std::string::npos) << d.error;
+  // With the sample limit lifted, the packet size alone still refuses it (no 800 MB resize).
+  Limits open;
+  open.max_path_samples = INT_MAX;
+  const auto d2 = decode_path(b.data(), b.size(), open);
+  ASSERT_FALSE(d2);
+  EXPECT_NE(d2.error.find("byte"), std::string::npos) << d2.error;
+}
+INSTANTIATE_TEST_SUITE_P(Probe, HostileCount,
+                         ::testing::Values(-1, INT_MAX, 100'000'000, INT_MIN, 1'000'001));
+
+TEST(DecodePath, NanSampleIsRefused) {
+  auto m = straight(10);
+  m.y_m[3] = std::nan("");
+  const auto b = encode(m);
+  const auto d = decode_path(b.data(), b.size(), Limits{});
+  ASSERT_FALSE(d);
+  EXPECT_NE(d.error.find("sample 3 is not finite"), std::string::npos) << d.error;
+}
+
+TEST(DecodePath, NonMonotonicArcLengthIsRefused) {
+  auto m = straight(10);
+  m.s_m[6] = m.s_m[4];
+  const auto b = encode(m);
+  const auto d = decode_path(b.data(), b.size(), Limits{});
+  ASSERT_FALSE(d);
+  EXPECT_NE(d.error.find("arc length decreases at sample 6"), std::string::npos) << d.error;
+}
+
+TEST(DecodePath, WrongFrameAndKindAreRefused) {
+  auto m = straight(4);
+  m.frame = "odom";
+  auto b = encode(m);
+  EXPECT_NE(decode_path(b.data(), b.size(), Limits{}).error.find("odom"), std::string::npos);
+  m = straight(4);
+  m.segment_kind[2] = 9;
+  b = encode(m);
+  EXPECT_NE(decode_path(b.data(), b.size(), Limits{}).error.find("segment kind"), std::string::npos);
+}
+
+TEST(DecodePath, OtherTypeAndTruncationAreRefused) {
+  orchard::control_request_t r{};
+  const auto rb = encode(r);
+  EXPECT_NE(decode_path(rb.data(), rb.size(), Limits{}).error.find("fingerprint"), std::string::npos);
+  auto b = encode(straight(20));
+  for (std::size_t cut : {0ul, 7ul, 30ul, b.size() - 1}) {
+    EXPECT_FALSE(decode_path(b.data(), cut, Limits{})) << cut;
+  }
+  EXPECT_FALSE(decode_path(nullptr, 100, Limits{}));
+}
+
+// Property: no truncation or byte corruption of a valid packet throws; each decodes or fails.
+TEST(DecodeProperty, CorruptedPacketsNeverThrow) {
+  std::mt19937 rng(15);
+  const auto good = encode(straight(30));
+  int refused = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    auto b = good;
+    std::uniform_int_distribution<std::size_t> at(0, b.size() - 1);
+    const int flips = 1 + trial % 4;
+    for (int k = 0; k < flips; ++k) b[at(rng)] = static_cast<unsigned char>(rng());
+    b.resize(std::uniform_int_distribution<std::size_t>(0, b.size())(rng));
+    EXPECT_NO_THROW({
+      const auto d = decode_path(b.data(), b.size(), Limits{});
+      if (!d) ++refused;
+      EXPECT_EQ(d.ok(), d.error.empty());
+    });
+  }
+  EXPECT_GT(refused, 2000);
+}
+
+TEST(DecodeGrid, HostileCellsAndRoundTrip) {
+  common::OccupancyGrid g(20, 10, 0.1, -1.0, 2.0, 0);
+  g.at(3, 4) = 100;
+  auto b = encode(to_message(g, 5));
+  const auto d = decode_grid_map(b.data(), b.size(), Limits{});
+  ASSERT_TRUE(d) << d.error;
+  EXPECT_EQ(d.value->cells, g.cells);
+  // num_cells sits after fingerprint, utime, frame "map", resolution, origin, width, height.
+  const std::size_t at = 8 + 8 + 4 + 4 + 24 + 8;
+  for (int32_t n : {-1, INT_MAX, 100'000'000}) {
+    auto h = b;
+    put_be_int32(h, at, n);
+    const auto r = decode_grid_map(h.data(), h.size(), Limits{});
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error.find("num_cells"), std::string::npos) << r.error;
+  }
+  auto w = to_message(g, 5);
+  w.width = 21;  // disagrees with num_cells
+  b = encode(w);
+  EXPECT_FALSE(decode_grid_map(b.data(), b.size(), Limits{}));
+  w = to_message(g, 5);
+  w.resolution_m = std::nan("");
+  b = encode(w);
+  EXPECT_FALSE(decode_grid_map(b.data(), b.size(), Limits{}));
+}
+
+TEST(DecodeCloud, HostileCount) {
+  orchard::point_cloud_t m{};
+  m.sensor = "os1";
+  m.num_points = 2;
+  m.x = m.y = m.z = m.intensity = m.time_offset_s = {1.f, 2.f};
+  m.ring = {0, 1};
+  auto b = encode(m);
+  ASSERT_TRUE(decode_point_cloud(b.data(), b.size(), Limits{}));
+  const std::size_t at = 8 + 16 + 4 + 4 + 8;  // num_points
+  put_be_int32(b, at, INT_MAX);
+  const auto d = decode_point_cloud(b.data(), b.size(), Limits{});
+  ASSERT_FALSE(d);
+  EXPECT_NE(d.error.find("num_points"), std::string::npos);
+  put_be_int32(b, 8 + 16, 0);  // sensor string length 0
+  EXPECT_NE(decode_point_cloud(b.data(), b.size(), Limits{}).error.find("sensor"), std::string::npos);
+}
+
+TEST(DecodeRequests, CommandsModesAndFiniteness) {
+  orchard::control_request_t r{};
+  r.command = orchard::control_request_t::CMD_START;
+  auto b = encode(r);
+  EXPECT_TRUE(decode_control_request(b.data(), b.size(), Limits{}));
+  r.command = 42;
+  b = encode(r);
+  EXPECT_NE(decode_control_request(b.data(), b.size(), Limits{}).error.find("unknown command"),
+            std::string::npos);
+  orchard::plan_request_t p{};
+  p.mode = orchard::plan_request_t::MODE_COVERAGE;
+  b = encode(p);
+  EXPECT_TRUE(decode_plan_request(b.data(), b.size(), Limits{}));
+  p.start_x_m = INFINITY;
+  b = encode(p);
+  EXPECT_FALSE(decode_plan_request(b.data(), b.size(), Limits{}));
+  p.start_x_m = 0;
+  p.mode = 9;
+  b = encode(p);
+  EXPECT_FALSE(decode_plan_request(b.data(), b.size(), Limits{}));
+  orchard::gnss_fix_t f{};
+  f.east_m = std::nan("");
+  b = encode(f);
+  EXPECT_FALSE(decode_gnss_fix(b.data(), b.size(), Limits{}));
+}
+
+// The status walkers know the layouts: a real message passes, each string made hostile fails.
+TEST(DecodeStatus, WalkersMatchTheLayouts) {
+  orchard::controller_status_t c{};
+  c.fault_text = "gnss stale";
+  c.request_refused = "path 3 incomplete";
+  c.num_reject_channels = 2;
+  c.reject_channel = {"PATH", "CONTROL_REQUEST"};
+  c.reject_count = {3, 1};
+  c.last_reject = "PATH: x";
+  auto b = encode(c);
+  const auto d = decode_controller_status(b.data(), b.size(), Limits{});
+  ASSERT_TRUE(d) << d.error;
+  EXPECT_EQ(d.value->reject_count[0], 3);
+  put_be_int32(b, 8 + 9, 0);  // fault_text length 0
+  EXPECT_NE(decode_controller_status(b.data(), b.size(), Limits{}).error.find("fault_text"),
+            std::string::npos);
+
+  orchard::planner_status_t p{};
+  p.message = "ok";
+  p.last_reject = "";
+  b = encode(p);
+  ASSERT_TRUE(decode_planner_status(b.data(), b.size(), Limits{}))
+      << decode_planner_status(b.data(), b.size(), Limits{}).error;
+  b.resize(b.size() - 1);
+  EXPECT_FALSE(decode_planner_status(b.data(), b.size(), Limits{}));
+
+  orchard::mapper_status_t m{};
+  m.message = "mapping";
+  m.num_reject_channels = 1;
+  m.reject_channel = {"LIDAR_POINTS"};
+  m.reject_count = {4};
+  b = encode(m);
+  ASSERT_TRUE(decode_mapper_status(b.data(), b.size(), Limits{}))
+      << decode_mapper_status(b.data(), b.size(), Limits{}).error;
+  put_be_int32(b, b.size() - 1 - 4 - 8 - 17 - 4, INT_MAX);  // num_reject_channels
+  EXPECT_FALSE(decode_mapper_status(b.data(), b.size(), Limits{}));
+}
+
+}  // namespace
+}  // namespace orchard::lcm_adapt
