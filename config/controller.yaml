@@ -65,6 +65,8 @@ safety:
   max_lateral_error_m: 1.5
   chassis_timeout_s: 0.5        # no 0x211/0x221 for this long -> FAULT
   max_can_write_failures: 5     # consecutive cycles
+  commander_timeout_s: 0.0      # > 0: stop when CONTROL_REQUEST heartbeats from the commander
+                                # (mission, orchard-sim-drive) stop this long mid-path; 0 = off
 
 antenna:                        # primary antenna in the base frame (x forward, y left)
   primary_x_m: -0.5
@@ -77,9 +79,13 @@ datum:                          # map frame origin (ENU); the paper's vineyard
   height_m: 0.0
 
 path_limits:
-  max_samples: 200000
+  max_samples: 1000000          # longest path held (56 B a sample, locked memory: up to 4 copies)
   max_step_m: 1.0
   max_speed_mps: 5.0
+
+path_delivery:                  # PATH_CHUNK assembly (docs/operations.md, "Path delivery")
+  resend_after_s: 0.2           # no chunk this long while incomplete -> PATH_REQUEST (missing list)
+  stall_timeout_s: 5.0          # still incomplete this long after the last chunk -> dropped
 
 lcm:
   url: udpm://239.255.76.67:7667?ttl=0

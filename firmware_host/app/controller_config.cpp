@@ -97,6 +97,9 @@ void read_safety(const ConfigReader& r, AppConfig& c) {
   c.path_limits.max_samples = static_cast<std::size_t>(max_samples);
   r.read("path_limits.max_step_m", c.path_limits.max_step_m, 0.001, 100.0);
   r.read("path_limits.max_speed_mps", c.path_limits.max_speed_mps, 0.0, 20.0);
+  r.read("path_delivery.resend_after_s", c.path_resend_after_s, 0.01, 10.0);
+  r.read("path_delivery.stall_timeout_s", c.path_stall_timeout_s, 0.1, 600.0);
+  r.read("safety.commander_timeout_s", c.commander_timeout_s, 0.0, 60.0);
 }
 
 void reject_unknown(const ConfigReader& r) {

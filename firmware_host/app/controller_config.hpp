@@ -23,7 +23,10 @@ struct AppConfig {
   LoopConfig loop;
   ControllerConfig controller;
   common::Datum datum;
-  common::PathLimits path_limits;
+  common::PathLimits path_limits{.max_samples = 1'000'000};
+  double path_resend_after_s = 0.2;        ///< PATH_REQUEST after this long without a chunk [s]
+  double path_stall_timeout_s = 5.0;       ///< drop an incomplete path after this long [s]
+  double commander_timeout_s = 0.0;        ///< stop if CONTROL_REQUESTs stop mid-path; 0 off [s]
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   double status_rate_hz = 4.0;             ///< CONTROLLER_STATUS rate (>= 2) [Hz]
   std::string log_level = "info";

@@ -3,66 +3,169 @@
 #include <orchard_lcm/channels.hpp>
 
 #include "common/clock.hpp"
+#include "lcm_adapt/convert.hpp"
 
 namespace orchard::firmware {
 
 namespace ch = orchard::channels;
+namespace la = orchard::lcm_adapt;
+
+namespace {
+
+la::Limits limits_for(const BridgeConfig& c) {
+  la::Limits l;
+  l.max_path_samples = c.path_limits.max_samples;
+  return l;
+}
+
+}  // namespace
 
 LcmBridge::LcmBridge(lcm::LCM& lcm, ControlLoop& loop, const BridgeConfig& config,
                      CountersFn counters, std::function<void(const std::string&)> log)
     : lcm_(lcm),
       loop_(loop),
       config_(config),
+      limits_(limits_for(config)),
       counters_(std::move(counters)),
       log_(std::move(log)),
       wall_(config.wall != nullptr ? *config.wall : default_wall_),
-      mono_(config.mono != nullptr ? *config.mono : default_mono_) {
+      mono_(config.mono != nullptr ? *config.mono : default_mono_),
+      rejects_(config.log_every),
+      assembler_({limits_, config.stall_timeout_s}) {
+  // Raw subscriptions: lcm-gen's typed handler would decode (and throw) before we could check.
   lcm_.subscribe(ch::kPath, &LcmBridge::on_path, this);
+  lcm_.subscribe(ch::kPathChunk, &LcmBridge::on_chunk, this);
   lcm_.subscribe(ch::kControlRequest, &LcmBridge::on_request, this);
 }
 
-ClockPair LcmBridge::clocks() const {
-  return {mono_.now_ns(), wall_.now_ns() / 1000};
+ClockPair LcmBridge::clocks() const { return {mono_.now_ns(), wall_.now_ns() / 1000}; }
+
+void LcmBridge::reject(const std::string& channel, const std::string& why) {
+  if (rejects_.count(channel, why)) {
+    log_(channel + " rejected (" + std::to_string(rejects_.on(channel)) + " so far): " + why);
+  }
 }
 
-void LcmBridge::on_path(const lcm::ReceiveBuffer*, const std::string&, const orchard::path_t* msg) {
-  std::string error;
-  auto path = to_core(*msg, error);
-  if (path) {
+void LcmBridge::install(std::optional<common::Path> path, int64_t path_id, std::string error) {
+  if (path && error.empty()) {
     if (auto why = common::validate_path(*path, config_.path_limits)) error = *why;
   }
   // A rejected path still replaces the held one: following an older path after the operator
   // sent a new one would be wrong; the loop faults (invalid path) if it was following.
   PathSnapshot& slot = loop_.paths().back();
-  slot.path_id = msg->path_id;
+  slot.path_id = path_id;
   slot.present = true;
   slot.valid = error.empty();
-  if (path) {
-    slot.path = std::move(*path);
-  } else {
-    slot.path = common::Path();
-  }
+  slot.path = path ? std::move(*path) : common::Path();
+  const std::size_t n = slot.path.size();
+  const double length = slot.path.length_m();
   loop_.paths().publish();
+  held_path_id_ = path_id;
   if (error.empty()) {
-    log_("PATH " + std::to_string(msg->path_id) + " accepted: " +
-         std::to_string(msg->num_samples) + " samples, " + std::to_string(slot.path.length_m()) + " m");
+    log_("PATH " + std::to_string(path_id) + " accepted: " + std::to_string(n) + " samples, " +
+         std::to_string(length) + " m");
   } else {
-    log_("PATH " + std::to_string(msg->path_id) + " rejected: " + error);
+    log_("PATH " + std::to_string(path_id) + " rejected: " + error);
   }
 }
 
-void LcmBridge::on_request(const lcm::ReceiveBuffer*, const std::string&,
-                           const orchard::control_request_t* msg) {
-  if (msg->command < 1 || msg->command > 6) {
-    log_("CONTROL_REQUEST with unknown command " + std::to_string(msg->command) + " ignored");
-    return;
+void LcmBridge::on_path(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  auto msg = la::decode_path_msg(rbuf->data, rbuf->data_size, limits_);
+  if (!msg) return reject(channel, msg.error);
+  auto path = la::to_core(*msg.value, limits_);
+  if (!path) reject(channel, path.error);
+  install(std::move(path.value), msg.value->path_id, path.error);
+}
+
+void LcmBridge::on_chunk(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  const auto chunk = la::decode_path_chunk(rbuf->data, rbuf->data_size, limits_);
+  if (!chunk) return reject(channel, chunk.error);
+  using O = la::PathAssembler::Outcome;
+  const auto r = assembler_.add(*chunk.value, mono_.now_ns());
+  switch (r.outcome) {
+    case O::kAccepted:
+    case O::kDuplicate:
+      return;
+    case O::kForeign:
+      if ((assembler_.foreign_chunks() - 1) % config_.log_every == 0) log_(r.error + " (ignored)");
+      return;
+    case O::kInvalid:
+      return reject(channel, r.error);
+    case O::kCorrupt:
+      reject(channel, r.error);
+      return install(std::nullopt, chunk.value->path_id, r.error);
+    case O::kCompleted:
+      return install(assembler_.take(), assembler_.state().path_id, {});
   }
-  if (!loop_.requests().try_push({static_cast<Request>(msg->command), msg->path_id})) {
+}
+
+std::string LcmBridge::refuse_start(int64_t path_id) const {
+  const la::AssemblyState& a = assembler_.state();
+  if (assembler_.assembling() && (path_id == 0 || path_id == a.path_id)) {
+    return "START refused: path " + std::to_string(a.path_id) + " incomplete, " +
+           std::to_string(a.missing()) + " of " + std::to_string(a.chunk_count) +
+           " chunks missing";
+  }
+  if (path_id != 0 && path_id != held_path_id_) {
+    return "START refused: path " + std::to_string(path_id) + " not received (holding " +
+           std::to_string(held_path_id_) + ")";
+  }
+  return {};
+}
+
+void LcmBridge::on_request(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  const auto req = la::decode_control_request(rbuf->data, rbuf->data_size, limits_);
+  if (!req) return reject(channel, req.error);
+  const orchard::control_request_t& m = *req.value;
+  last_command_ns_ = mono_.now_ns();
+  if (m.command == orchard::control_request_t::CMD_HEARTBEAT) return;
+  if (m.command == orchard::control_request_t::CMD_START) {
+    if (std::string why = refuse_start(m.path_id); !why.empty()) {
+      if (why != request_refused_) log_(why);
+      request_refused_ = std::move(why);
+      return;
+    }
+    commander_lost_ = false;
+  }
+  request_refused_.clear();
+  if (!loop_.requests().try_push({static_cast<Request>(m.command), m.path_id})) {
     log_("CONTROL_REQUEST dropped: request queue full");
     return;
   }
-  log_("CONTROL_REQUEST command " + std::to_string(msg->command) + " path " +
-       std::to_string(msg->path_id));
+  log_("CONTROL_REQUEST command " + std::to_string(m.command) + " path " + std::to_string(m.path_id));
+}
+
+void LcmBridge::supervise(int64_t now_ns) {
+  const auto resend_ns = static_cast<int64_t>(config_.resend_after_s * 1e9);
+  if (assembler_.stalled(now_ns)) {
+    const la::AssemblyState a = assembler_.state();
+    log_("PATH_CHUNK: path " + std::to_string(a.path_id) + " dropped after " +
+         std::to_string(config_.stall_timeout_s) + " s: " + std::to_string(a.missing()) + " of " +
+         std::to_string(a.chunk_count) + " chunks never arrived");
+    reject(ch::kPathChunk, "path " + std::to_string(a.path_id) + " incomplete (stalled)");
+    assembler_.drop();
+  } else if (assembler_.assembling() && assembler_.idle_ns(now_ns) >= resend_ns &&
+             now_ns - last_request_sent_ns_ >= resend_ns) {
+    const orchard::path_request_t req = assembler_.request(wall_.now_ns() / 1000);
+    lcm_.publish(ch::kPathRequest, &req);
+    last_request_sent_ns_ = now_ns;
+    ++resend_requests_;
+    if ((resend_requests_ - 1) % 10 == 0) {
+      log_("PATH_REQUEST: path " + std::to_string(req.path_id) + ", " +
+           std::to_string(req.num_missing) + " chunks missing");
+    }
+  }
+  if (config_.commander_timeout_s <= 0.0 || commander_lost_) return;
+  const auto s = loop_.status().read();
+  const bool driving = s && (s->state == ControllerState::kFollowing);
+  const double age_s = last_command_ns_ < 0 ? 1e9 : static_cast<double>(now_ns - last_command_ns_) * 1e-9;
+  if (driving && age_s > config_.commander_timeout_s) {
+    commander_lost_ = true;
+    if (loop_.requests().try_push({Request::kStop, 0})) {
+      log_("commander lost: no CONTROL_REQUEST for " + std::to_string(age_s) +
+           " s while following: STOP");
+    }
+  }
 }
 
 void LcmBridge::flush_telemetry() {
@@ -86,16 +189,28 @@ void LcmBridge::flush_telemetry() {
 void LcmBridge::publish_status() {
   const auto s = loop_.status().read();
   if (!s) return;
-  const orchard::controller_status_t m = to_status(*s, counters_(), wall_.now_ns() / 1000);
+  BridgeStatus b;
+  b.assembly = assembler_.state();
+  b.foreign_chunks = assembler_.foreign_chunks();
+  b.resend_requests = resend_requests_;
+  b.request_refused = request_refused_;
+  b.rejects = &rejects_;
+  orchard::controller_status_t m = to_status(*s, counters_(), b, wall_.now_ns() / 1000);
+  m.commander_age_s =
+      last_command_ns_ < 0 ? -1.0 : static_cast<double>(mono_.now_ns() - last_command_ns_) * 1e-9;
+  m.commander_lost = commander_lost_;
   lcm_.publish(ch::kControllerStatus, &m);
 }
 
 void LcmBridge::run(const std::atomic<bool>& stop) {
-  const common::Clock& clock = mono_;
   const auto status_period_ns = static_cast<int64_t>(1e9 / config_.status_rate_hz);
-  int64_t next_status = clock.now_ns();
+  int64_t next_status = mono_.now_ns();
   while (!stop.load(std::memory_order_acquire)) {
-    lcm_.handleTimeout(2);
+    // Drain what is queued (a path arrives as many chunks), then the periodic work.
+    if (lcm_.handleTimeout(2) > 0) {
+      for (int i = 0; i < 64 && lcm_.handleTimeout(0) > 0; ++i) {
+      }
+    }
     flush_telemetry();
     if (loop_.chassis().version() != chassis_version_) {
       chassis_version_ = loop_.chassis().version();
@@ -104,7 +219,8 @@ void LcmBridge::run(const std::atomic<bool>& stop) {
         lcm_.publish(ch::kChassisState, &m);
       }
     }
-    const int64_t now = clock.now_ns();
+    const int64_t now = mono_.now_ns();
+    supervise(now);
     if (now >= next_status) {
       publish_status();
       next_status = now + status_period_ns;

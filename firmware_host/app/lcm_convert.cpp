@@ -6,37 +6,6 @@
 
 namespace orchard::firmware {
 
-std::optional<common::Path> to_core(const orchard::path_t& m, std::string& error) {
-  const auto n = static_cast<std::size_t>(m.num_samples < 0 ? 0 : m.num_samples);
-  if (m.num_samples < 0 || m.x_m.size() != n || m.y_m.size() != n || m.yaw_rad.size() != n ||
-      m.curvature_radpm.size() != n || m.speed_mps.size() != n || m.s_m.size() != n ||
-      m.segment_kind.size() != n) {
-    error = "path_t arrays do not match num_samples";
-    return std::nullopt;
-  }
-  if (!m.frame.empty() && m.frame != "map") {
-    error = "path_t frame '" + m.frame + "' is not 'map'";
-    return std::nullopt;
-  }
-  std::vector<common::PathSample> samples(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    common::PathSample& s = samples[i];
-    s.x_m = m.x_m[i];
-    s.y_m = m.y_m[i];
-    s.yaw_rad = m.yaw_rad[i];
-    s.curvature_radpm = m.curvature_radpm[i];
-    s.speed_mps = m.speed_mps[i];
-    s.s_m = m.s_m[i];
-    const int8_t k = m.segment_kind[i];
-    if (k < 0 || k > 2) {
-      error = "path_t segment_kind[" + std::to_string(i) + "] = " + std::to_string(k);
-      return std::nullopt;
-    }
-    s.kind = static_cast<common::SegmentKind>(k);
-  }
-  return common::Path(std::move(samples));
-}
-
 orchard::gnss_fix_t to_gnss_fix(const GnssFix& f, const ClockPair& clocks) {
   orchard::gnss_fix_t m{};
   m.utime = f.position_time_ns != 0 ? clocks.to_utime(f.position_time_ns) : 0;
@@ -131,7 +100,7 @@ orchard::chassis_state_t to_chassis_state(const ChassisFeedback& fb, int64_t uti
 }
 
 orchard::controller_status_t to_status(const LoopStatus& s, const StatusCounters& c,
-                                       int64_t utime_us) {
+                                       const BridgeStatus& b, int64_t utime_us) {
   orchard::controller_status_t m{};
   m.utime = utime_us;
   m.state = static_cast<int8_t>(s.state);
@@ -152,6 +121,16 @@ orchard::controller_status_t to_status(const LoopStatus& s, const StatusCounters
   m.can_tx_errors = c.can_tx_errors;
   m.can_frames_rx = c.can_rx;
   m.estop_active = s.estop_active;
+  m.rx_path_id = b.assembly.path_id;
+  m.rx_path_samples = b.assembly.total_samples;
+  m.rx_path_length_m = b.assembly.length_m;
+  m.rx_path_crc32 = b.assembly.crc32;
+  m.rx_path_complete = b.assembly.complete;
+  m.rx_path_missing_chunks = b.assembly.missing();
+  m.rx_chunks_foreign = b.foreign_chunks;
+  m.rx_resend_requests = b.resend_requests;
+  m.request_refused = b.request_refused;
+  if (b.rejects != nullptr) b.rejects->fill(m);
   return m;
 }
 

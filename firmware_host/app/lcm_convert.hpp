@@ -5,7 +5,6 @@
 #include <orchard/controller_status_t.hpp>
 #include <orchard/drive_cmd_t.hpp>
 #include <orchard/gnss_fix_t.hpp>
-#include <orchard/path_t.hpp>
 #include <orchard/robot_pose_t.hpp>
 #include <orchard/tracking_t.hpp>
 
@@ -14,12 +13,10 @@
 
 #include "common/path.hpp"
 #include "firmware_host/rt/control_loop.hpp"
+#include "lcm_adapt/path_chunks.hpp"
+#include "lcm_adapt/reject_counters.hpp"
 
 namespace orchard::firmware {
-
-/// A path_t as a core Path; nullopt with `error` set when arrays are inconsistent or the frame
-/// is not the map frame ("map" or empty).
-std::optional<common::Path> to_core(const orchard::path_t& msg, std::string& error);
 
 /// Monotonic [ns] to wall-clock microseconds, given one simultaneous reading of both clocks.
 struct ClockPair {
@@ -44,7 +41,15 @@ struct StatusCounters {
   int64_t can_tx_errors = 0;
   int64_t can_rx = 0;
 };
+/// What the LCM bridge itself knows: path delivery and rejected messages.
+struct BridgeStatus {
+  lcm_adapt::AssemblyState assembly;
+  int64_t foreign_chunks = 0;
+  int64_t resend_requests = 0;
+  std::string request_refused;                       ///< "" when none
+  const lcm_adapt::RejectCounters* rejects = nullptr;
+};
 orchard::controller_status_t to_status(const LoopStatus& s, const StatusCounters& c,
-                                       int64_t utime_us);
+                                       const BridgeStatus& b, int64_t utime_us);
 
 }  // namespace orchard::firmware

@@ -110,7 +110,14 @@ static int run(const AppConfig& cfg, const ClockOptions& clock_opt) {
       spdlog::warn("clock: the simulator's SIM_CLOCK in lockstep (simulation only; stall timeout {} s)",
                    clock_opt.lockstep.stall_timeout_s);
     }
-    BridgeConfig bridge_cfg{cfg.status_rate_hz, cfg.path_limits, &wall, sim_clock.get()};
+    BridgeConfig bridge_cfg;
+    bridge_cfg.status_rate_hz = cfg.status_rate_hz;
+    bridge_cfg.path_limits = cfg.path_limits;
+    bridge_cfg.wall = &wall;
+    bridge_cfg.mono = sim_clock.get();
+    bridge_cfg.resend_after_s = cfg.path_resend_after_s;
+    bridge_cfg.stall_timeout_s = cfg.path_stall_timeout_s;
+    bridge_cfg.commander_timeout_s = cfg.commander_timeout_s;
     LcmBridge bridge(lcm, loop, bridge_cfg,
                      [&] {
                        const CanCounters c = can->counters();

@@ -7,56 +7,6 @@
 namespace orchard::firmware {
 namespace {
 
-orchard::path_t make_path_msg(int n) {
-  orchard::path_t m{};
-  m.path_id = 42;
-  m.frame = "map";
-  m.num_samples = n;
-  for (int i = 0; i < n; ++i) {
-    m.x_m.push_back(i * 0.1);
-    m.y_m.push_back(0.0);
-    m.yaw_rad.push_back(0.0);
-    m.curvature_radpm.push_back(0.0);
-    m.speed_mps.push_back(1.0);
-    m.s_m.push_back(i * 0.1);
-    // (copies: the generated constants are declared, not defined, so they cannot bind to a
-    // reference)
-    const int8_t row = orchard::path_t::SEGMENT_ROW;
-    const int8_t turn = orchard::path_t::SEGMENT_HEADLAND_TURN;
-    m.segment_kind.push_back(i < n / 2 ? row : turn);
-  }
-  return m;
-}
-
-TEST(LcmConvert, PathRoundTrip) {
-  std::string err;
-  const auto p = to_core(make_path_msg(10), err);
-  ASSERT_TRUE(p.has_value()) << err;
-  EXPECT_EQ(p->size(), 10u);
-  EXPECT_NEAR(p->length_m(), 0.9, 1e-12);
-  EXPECT_EQ((*p)[9].kind, common::SegmentKind::kHeadlandTurn);
-  EXPECT_FALSE(common::validate_path(*p).has_value());
-}
-
-TEST(LcmConvert, PathRejectsInconsistentArraysFrameAndKinds) {
-  std::string err;
-  auto m = make_path_msg(10);
-  m.x_m.pop_back();
-  EXPECT_FALSE(to_core(m, err).has_value());
-  EXPECT_NE(err.find("num_samples"), std::string::npos);
-  m = make_path_msg(10);
-  m.frame = "odom";
-  EXPECT_FALSE(to_core(m, err).has_value());
-  m = make_path_msg(10);
-  m.segment_kind[3] = 9;
-  EXPECT_FALSE(to_core(m, err).has_value());
-  m = make_path_msg(10);
-  m.x_m[4] = NAN;  // converts, then validate_path refuses it
-  const auto p = to_core(m, err);
-  ASSERT_TRUE(p.has_value());
-  EXPECT_TRUE(common::validate_path(*p).has_value());
-}
-
 TEST(LcmConvert, TelemetryFields) {
   TelemetryRecord r;
   r.cycle = 17;
@@ -104,7 +54,25 @@ TEST(LcmConvert, StatusCarriesFaultText) {
   s.state = ControllerState::kFault;
   s.fault = FaultReason::kChassisFeedbackLost;
   s.stats.cycles = 100;
-  const auto m = to_status(s, {1, 2, 3, 4, 5}, 9);
+  lcm_adapt::RejectCounters rejects;
+  rejects.count("PATH", "path_t: frame at byte 24 string length 0 outside [1, 4097]");
+  rejects.count("PATH", "again");
+  BridgeStatus b;
+  b.assembly.path_id = 7;
+  b.assembly.total_samples = 5000;
+  b.assembly.chunk_count = 5;
+  b.assembly.chunks_received = 3;
+  b.request_refused = "START refused";
+  b.rejects = &rejects;
+  const auto m = to_status(s, {1, 2, 3, 4, 5}, b, 9);
+  EXPECT_EQ(m.rx_path_id, 7);
+  EXPECT_EQ(m.rx_path_missing_chunks, 2);
+  EXPECT_FALSE(m.rx_path_complete);
+  EXPECT_EQ(m.request_refused, "START refused");
+  ASSERT_EQ(m.num_reject_channels, 1);
+  EXPECT_EQ(m.reject_channel[0], "PATH");
+  EXPECT_EQ(m.reject_count[0], 2);
+  EXPECT_EQ(m.last_reject, "PATH: again");
   EXPECT_EQ(m.state, int8_t{orchard::controller_status_t::STATE_FAULT});
   EXPECT_EQ(m.fault_text, "chassis feedback lost");
   EXPECT_EQ(m.cycles, 100);
