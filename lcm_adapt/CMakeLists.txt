@@ -11,3 +11,9 @@ target_link_libraries(orchard_lcm_adapt PUBLIC orchard::lcm_types orchard::commo
 orchard_add_gtest(orchard_lcm_adapt_test
   SOURCES tests/decode_test.cpp tests/convert_test.cpp tests/path_chunks_test.cpp
   LIBS orchard::lcm_adapt)
+
+if(ORCHARD_BUILD_BENCHMARKS)
+  add_executable(orchard_path_delivery_bench bench/path_delivery_bench.cpp)
+  orchard_target_options(orchard_path_delivery_bench)
+  target_link_libraries(orchard_path_delivery_bench PRIVATE orchard::lcm_adapt Threads::Threads)
+endif()

@@ -41,10 +41,8 @@ void PathSender::republish() {
 Decoded<int> PathSender::on_request(const void* buf, std::size_t len, const Limits& limits) {
   const auto req = decode_path_request(buf, len, limits);
   if (!req) return Decoded<int>::failure(req.error);
-  if (req.value->path_id != path_id_ || encoded_.empty()) {
-    return Decoded<int>::failure("PATH_REQUEST for path " + std::to_string(req.value->path_id) +
-                                 ", holding " + std::to_string(path_id_));
-  }
+  // A request for another sender's path is not an error: it is simply not ours to answer.
+  if (req.value->path_id != path_id_ || encoded_.empty()) return Decoded<int>::success(0);
   int n = 0;
   std::size_t in_burst = 0;
   for (const int32_t i : req.value->missing) {

@@ -32,7 +32,7 @@ class PathSender {
   /// Publishes every chunk of the held path again.
   void republish();
   /// Answers a PATH_REQUEST (raw bytes): re-sends the named chunks of the held path. Returns
-  /// the number re-sent, or the reason (bad message, another path id).
+  /// the number re-sent (0 for another path id), or why the message is malformed.
   Decoded<int> on_request(const void* buf, std::size_t len, const Limits& limits);
 
   int64_t path_id() const { return path_id_; }

@@ -18,6 +18,9 @@
 #include "mapping/core/voxel.hpp"
 #include "mapping/grid/navigation_grid.hpp"
 #include "mapping/io/lcm_convert.hpp"
+#include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/reject_counters.hpp"
 
 namespace orchard::mapping::app {
 namespace {
@@ -78,6 +81,7 @@ class OnlineMapper {
     s.distance_m = distance_m_;
     s.georeferenced = cfg_.use_gnss && gnss_ > 0;
     s.message = message;
+    rejects_.fill(s);
     lcm_.publish(channels::kMapperStatus, &s);
   }
 
@@ -94,7 +98,7 @@ class OnlineMapper {
       const auto it = scans_.find(k.stamp_s);
       grid_->add_keyframe(k.T_map_lidar, it != scans_.end() ? it->second : k.points_lidar);
     }
-    const orchard::grid_map_t msg = io::to_message(grid_->grid(), now_utime());
+    const orchard::grid_map_t msg = lcm_adapt::to_message(grid_->grid(), now_utime());
     lcm_.publish(channels::kGridMap, &msg);
     return true;
   }
@@ -103,22 +107,31 @@ class OnlineMapper {
   const std::map<double, PointCloud>& keyframe_scans() const { return scans_; }
 
  private:
-  void on_points(const lcm::ReceiveBuffer*, const std::string&, const orchard::point_cloud_t* m) {
+  // Raw subscriptions: the bytes are validated (lcm_adapt) before lcm-gen decode sees them.
+  void refused(const std::string& channel, const std::string& why) {
+    if (rejects_.count(channel, why)) {
+      spdlog::warn("{} rejected ({} so far): {}", channel, rejects_.on(channel), why);
+    }
+  }
+  void on_points(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    const auto m = lcm_adapt::decode_point_cloud(rbuf->data, rbuf->data_size, limits_);
+    if (!m) return refused(channel, m.error);
     try {
-      queue_.push_back(io::to_frame(*m));
+      queue_.push_back(io::to_frame(*m.value));
     } catch (const std::invalid_argument& e) {
       ++bad_;
-      spdlog::warn("LIDAR_POINTS: {}", e.what());
-      return;
+      return refused(channel, e.what());
     }
     while (static_cast<int>(queue_.size()) > cfg_.online.max_queue) {
       queue_.pop_front();
       ++dropped_;
     }
   }
-  void on_gnss(const lcm::ReceiveBuffer*, const std::string&, const orchard::gnss_fix_t* m) {
+  void on_gnss(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    const auto m = lcm_adapt::decode_gnss_fix(rbuf->data, rbuf->data_size, limits_);
+    if (!m) return refused(channel, m.error);
     ++gnss_;
-    if (cfg_.use_gnss) slam_.add_gnss(to_core(io::to_gnss(*m)));
+    if (cfg_.use_gnss) slam_.add_gnss(to_core(io::to_gnss(*m.value)));
   }
   void publish_pose(const FrameReport& rep, std::int64_t utime) {
     const Eigen::Isometry3d T_map_base = rep.T_map_lidar * cfg_.slam.T_base_lidar.inverse();
@@ -153,6 +166,8 @@ class OnlineMapper {
   bool rebuild_grid_ = false;
   long bad_ = 0, dropped_ = 0, skipped_ = 0, gnss_ = 0;
   double distance_m_ = 0.0;
+  lcm_adapt::Limits limits_;
+  lcm_adapt::RejectCounters rejects_;
   Eigen::Isometry3d last_T_ = Eigen::Isometry3d::Identity();
   double last_stamp_s_ = 0.0;
   bool have_last_ = false;

@@ -83,31 +83,6 @@ GnssSample to_gnss(const orchard::gnss_fix_t& msg) {
   return g;
 }
 
-orchard::grid_map_t to_message(const common::OccupancyGrid& grid, std::int64_t utime_us) {
-  orchard::grid_map_t m{};
-  m.utime = utime_us;
-  m.frame = "map";
-  m.resolution_m = grid.resolution_m;
-  m.origin_x_m = grid.origin_x_m;
-  m.origin_y_m = grid.origin_y_m;
-  m.width = grid.width;
-  m.height = grid.height;
-  m.num_cells = static_cast<std::int32_t>(grid.cells.size());
-  m.cells = grid.cells;
-  return m;
-}
-
-common::OccupancyGrid to_grid(const orchard::grid_map_t& m) {
-  if (m.width <= 0 || m.height <= 0 ||
-      static_cast<std::int64_t>(m.width) * m.height != m.num_cells ||
-      m.cells.size() != static_cast<std::size_t>(m.num_cells)) {
-    throw std::invalid_argument("grid_map_t: width x height does not match num_cells");
-  }
-  common::OccupancyGrid g(m.width, m.height, m.resolution_m, m.origin_x_m, m.origin_y_m);
-  g.cells = m.cells;
-  return g;
-}
-
 orchard::robot_pose_t to_pose_message(const Eigen::Isometry3d& T_map_base, std::int64_t utime_us,
                                       std::int8_t source) {
   orchard::robot_pose_t m{};

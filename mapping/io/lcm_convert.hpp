@@ -20,10 +20,7 @@ LidarFrame to_frame(const orchard::point_cloud_t& msg);
 orchard::point_cloud_t to_message(const LidarFrame& frame);
 /// GNSS_FIX to a sample (the map-frame ENU fields; GST std when valid, else by fix quality).
 GnssSample to_gnss(const orchard::gnss_fix_t& msg);
-/// A grid to GRID_MAP.
-orchard::grid_map_t to_message(const common::OccupancyGrid& grid, std::int64_t utime_us);
-/// GRID_MAP to a grid; throws std::invalid_argument when sizes disagree.
-common::OccupancyGrid to_grid(const orchard::grid_map_t& msg);
+// GRID_MAP <-> OccupancyGrid lives in lcm_adapt/convert.hpp (one converter per message).
 /// A pose of the base in the map to robot_pose_t (planar part: x, y, z, yaw).
 orchard::robot_pose_t to_pose_message(const Eigen::Isometry3d& T_map_base, std::int64_t utime_us,
                                       std::int8_t source);

@@ -1,9 +1,10 @@
 # orchard::planner_app: config file, LCM converters, service; orchard-planner executable.
-add_library(orchard_planner_app STATIC commands.cpp lcm_convert.cpp planner_config.cpp service.cpp)
+add_library(orchard_planner_app STATIC commands.cpp planner_config.cpp service.cpp)
 add_library(orchard::planner_app ALIAS orchard_planner_app)
 orchard_target_options(orchard_planner_app)
 target_link_libraries(orchard_planner_app
-  PUBLIC orchard::planner_core orchard::planner_io orchard::lcm_types orchard::common spdlog::spdlog)
+  PUBLIC orchard::planner_core orchard::planner_io orchard::lcm_types orchard::lcm_adapt orchard::common
+    spdlog::spdlog)
 
 add_executable(orchard-planner main.cpp)
 orchard_target_options(orchard-planner)
@@ -11,7 +12,7 @@ target_link_libraries(orchard-planner PRIVATE orchard::planner_app CLI11::CLI11 
 install(TARGETS orchard-planner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 orchard_add_gtest(orchard_planner_app_test
-  SOURCES tests/lcm_convert_test.cpp tests/planner_config_test.cpp tests/service_test.cpp
+  SOURCES tests/planner_config_test.cpp tests/service_test.cpp
     tests/cli_test.cpp
   LIBS orchard::planner_app 
   TIMEOUT 300)

@@ -7,7 +7,8 @@
 #include <chrono>
 #include <orchard_lcm/channels.hpp>
 
-#include "planner/app/lcm_convert.hpp"
+#include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/path_sender.hpp"
 #include "planner/core/row_detection.hpp"
 
 namespace orchard::planner::app {
@@ -44,13 +45,22 @@ std::optional<std::string> PlannerService::set_map(const common::OccupancyGrid& 
 }
 
 std::optional<std::string> PlannerService::on_grid(const orchard::grid_map_t& msg) {
-  std::string error;
-  const auto grid = to_core(msg, error);
+  const auto grid = lcm_adapt::to_core(msg, limits_);
   if (!grid) {
-    ++rejected_;
-    return error;
+    rejects_.count(orchard::channels::kGridMap, grid.error);
+    return grid.error;
   }
-  return set_map(*grid);
+  return set_map(*grid.value);
+}
+
+std::optional<std::string> PlannerService::on_grid_bytes(const void* buf, std::size_t len,
+                                                         const std::string& channel) {
+  const auto grid = lcm_adapt::decode_grid_map(buf, len, limits_);
+  if (!grid) {
+    rejects_.count(channel, grid.error);
+    return grid.error;
+  }
+  return set_map(*grid.value);
 }
 
 PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& req, int64_t utime) {
@@ -60,6 +70,7 @@ PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& 
   st.utime = utime;
   st.request_id = req.request_id;
   st.have_map = have_map();
+  rejects_.fill(st);
   if (!planner_) {
     st.message = "no map yet (waiting for GRID_MAP)";
     return reply;
@@ -111,8 +122,9 @@ PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& 
   if (!r.stats.skipped.empty()) {
     st.message += ", " + std::to_string(r.stats.skipped.size()) + " of " + std::to_string(r.stats.lanes_requested) + " lanes skipped";
   }
-  reply.path = to_lcm(r.path, st.path_id, utime);
-  latest_ = reply.path;
+  reply.path = r.path;
+  latest_ = std::move(r.path);
+  latest_path_id_ = st.path_id;
   answered_ = std::make_pair(req.request_id, reply);
   return reply;
 }
@@ -124,28 +136,46 @@ int run_service(PlannerService& service, const std::string& lcm_url, double repu
     spdlog::error("cannot open LCM at '{}'", lcm_url);
     return 2;
   }
+  lcm_adapt::PathSender sender(lcm, {});
   struct Handler {
     PlannerService& service;
     lcm::LCM& lcm;
-    void grid(const lcm::ReceiveBuffer*, const std::string&, const orchard::grid_map_t* msg) {
-      if (const auto err = service.on_grid(*msg)) {
-        spdlog::warn("GRID_MAP rejected: {}", *err);
-      } else {
-        spdlog::info("new map {}x{} at {} m; {}", msg->width, msg->height, msg->resolution_m, service.field_report());
+    lcm_adapt::PathSender& sender;
+    void refused(const std::string& channel, const std::string& why) {
+      if (service.reject(channel, why)) {
+        spdlog::warn("{} rejected ({} so far): {}", channel, service.rejects().on(channel), why);
       }
     }
-    void request(const lcm::ReceiveBuffer*, const std::string&, const orchard::plan_request_t* msg) {
+    void grid(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+      const int64_t before = service.rejects().on(channel);
+      if (const auto err = service.on_grid_bytes(rbuf->data, rbuf->data_size, channel)) {
+        const int64_t n = service.rejects().on(channel);
+        if (n == before || (n - 1) % 100 == 0) spdlog::warn("{} refused ({} so far): {}", channel, n, *err);
+      } else {
+        spdlog::info("new map; {}", service.field_report());
+      }
+    }
+    void request(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+      const auto msg = lcm_adapt::decode_plan_request(rbuf->data, rbuf->data_size, service.limits());
+      if (!msg) return refused(channel, msg.error);
       const int64_t now = std::chrono::duration_cast<std::chrono::microseconds>(
                               std::chrono::system_clock::now().time_since_epoch()).count();
-      const Reply reply = service.on_request(*msg, now);
-      if (reply.path) lcm.publish(orchard::channels::kPath, &*reply.path);
+      const Reply reply = service.on_request(*msg.value, now);
+      // Status first: a client waiting for the status then reads the chunks that follow.
       lcm.publish(orchard::channels::kPlannerStatus, &reply.status);
-      spdlog::info("request {}: {}", msg->request_id, reply.status.message);
+      if (reply.path) sender.send(*reply.path, reply.status.path_id, now);
+      spdlog::info("request {}: {}", msg.value->request_id, reply.status.message);
+    }
+    void resend(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+      const auto n = sender.on_request(rbuf->data, rbuf->data_size, service.limits());
+      if (!n) return refused(channel, n.error);
+      if (*n.value > 0) spdlog::info("{}: re-sent {} chunks of path {}", channel, *n.value, sender.path_id());
     }
     using Reply = PlannerService::Reply;
-  } handler{service, lcm};
+  } handler{service, lcm, sender};
   lcm.subscribe(orchard::channels::kGridMap, &Handler::grid, &handler);
   lcm.subscribe(orchard::channels::kPlanRequest, &Handler::request, &handler);
+  lcm.subscribe(orchard::channels::kPathRequest, &Handler::resend, &handler);
   spdlog::info("serving on {} (map: {})", lcm_url, service.have_map() ? "loaded" : "waiting for GRID_MAP");
   auto last_publish = std::chrono::steady_clock::now();
   while (!stop.load()) {
@@ -154,8 +184,9 @@ int run_service(PlannerService& service, const std::string& lcm_url, double repu
       spdlog::error("LCM handle failed");
       return 3;
     }
-    if (republish_period_s > 0.0 && service.latest_path() && seconds_since(last_publish) >= republish_period_s) {
-      lcm.publish(orchard::channels::kPath, &*service.latest_path());
+    if (republish_period_s > 0.0 && sender.chunk_count() > 0 &&
+        seconds_since(last_publish) >= republish_period_s) {
+      sender.republish();
       last_publish = std::chrono::steady_clock::now();
     }
   }

@@ -4,7 +4,6 @@
 /// is testable directly; run_service() wires it to an LCM URL.
 
 #include <orchard/grid_map_t.hpp>
-#include <orchard/path_t.hpp>
 #include <orchard/plan_request_t.hpp>
 #include <orchard/planner_status_t.hpp>
 
@@ -16,6 +15,9 @@
 #include <vector>
 
 #include "common/grid_map.hpp"
+#include "common/path.hpp"
+#include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/reject_counters.hpp"
 #include "planner/app/planner_config.hpp"
 #include "planner/core/field.hpp"
 #include "planner/core/planner.hpp"
@@ -31,17 +33,27 @@ class PlannerService {
   std::optional<std::string> set_map(const common::OccupancyGrid& grid);
   /// The same from a message (malformed messages are rejected and counted).
   std::optional<std::string> on_grid(const orchard::grid_map_t& msg);
+  /// GRID_MAP bytes as received (validated by lcm_adapt; refusals counted on `channel`).
+  std::optional<std::string> on_grid_bytes(const void* buf, std::size_t len,
+                                           const std::string& channel);
+  /// Counts a refused message on `channel`; true when it should be logged.
+  bool reject(const std::string& channel, const std::string& why) {
+    return rejects_.count(channel, why);
+  }
 
   struct Reply {
     orchard::planner_status_t status;
-    std::optional<orchard::path_t> path;
+    std::optional<common::Path> path;  ///< published as PATH_CHUNKs under status.path_id
   };
   /// Plans for a request; never throws for bad requests (the status says why).
   Reply on_request(const orchard::plan_request_t& req, int64_t utime);
 
   bool have_map() const { return planner_ != nullptr; }
-  const std::optional<orchard::path_t>& latest_path() const { return latest_; }
-  std::size_t rejected_messages() const { return rejected_; }
+  const std::optional<common::Path>& latest_path() const { return latest_; }
+  int64_t latest_path_id() const { return latest_path_id_; }
+  std::size_t rejected_messages() const { return static_cast<std::size_t>(rejects_.total()); }
+  const lcm_adapt::RejectCounters& rejects() const { return rejects_; }
+  const lcm_adapt::Limits& limits() const { return limits_; }
   const std::string& field_report() const { return field_report_; }
 
  private:
@@ -50,12 +62,14 @@ class PlannerService {
   std::unique_ptr<Planner> planner_;
   std::optional<FieldLayout> field_;
   std::string field_report_;
-  std::optional<orchard::path_t> latest_;
+  std::optional<common::Path> latest_;
+  int64_t latest_path_id_ = 0;
   int64_t next_path_id_ = 1;
   /// The last request answered: a client re-sending it (it had not heard the answer yet) gets
   /// the same answer and path id, not a second plan that would replace the first under it.
   std::optional<std::pair<int64_t, Reply>> answered_;
-  std::size_t rejected_ = 0;
+  lcm_adapt::Limits limits_;
+  lcm_adapt::RejectCounters rejects_;
 };
 
 /// Serves on `lcm_url` until `stop` becomes true; returns a process exit code.

@@ -9,7 +9,7 @@ add_library(orchard_eval_io path_csv.cpp tracking_plots.cpp lcm_run_log.cpp)
 add_library(orchard::eval_io ALIAS orchard_eval_io)
 orchard_target_options(orchard_eval_io)
 target_link_libraries(orchard_eval_io PUBLIC orchard::eval orchard::common
-  PRIVATE orchard::lcm_types orchard::lcm_log)
+  PRIVATE orchard::lcm_types orchard::lcm_log orchard::lcm_adapt)
 
 add_executable(orchard-eval main.cpp)
 orchard_target_options(orchard-eval)

@@ -1,22 +1,29 @@
 #include "tools/eval/lcm_run_log.hpp"
 
-#include <orchard/path_t.hpp>
 #include <orchard/robot_pose_t.hpp>
+#include <orchard_lcm/channels.hpp>
+
+#include <map>
 
 #include <stdexcept>
 
+#include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/path_chunks.hpp"
 #include "lcm_log/event_log.hpp"
 
 namespace orchard::eval {
 namespace {
 
-common::Path to_path(const orchard::path_t& m) {
-  std::vector<common::PathSample> s(static_cast<std::size_t>(m.num_samples));
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    s[i] = {m.x_m[i], m.y_m[i], m.yaw_rad[i], m.curvature_radpm[i], m.speed_mps[i], m.s_m[i],
-            static_cast<common::SegmentKind>(m.segment_kind[i])};
-  }
-  return common::Path(std::move(s));
+/// A path arrived (whole on PATH, or its last chunk on PATH_CHUNK) at log time `stamp`.
+void take_path(common::Path path, int64_t id, int64_t stamp, const RunLogOptions& opt,
+               int64_t& path_time, RunLog& out) {
+  ++out.paths_seen;
+  if (opt.path_id != 0 && id != opt.path_id) return;
+  // The planner re-publishes its latest path periodically: the run starts when a path id first
+  // arrives, not at its latest repetition.
+  if (path_time == 0 || id != out.path_id) path_time = stamp;
+  out.path = std::move(path);
+  out.path_id = id;
 }
 
 /// lcm-gen's decode returns < 0 on a short buffer but throws (length_error, bad_alloc) on a
@@ -37,21 +44,34 @@ RunLog read_run_log(const std::string& file, const RunLogOptions& opt) {
   RunLog out;
   int64_t path_time = 0;
   std::vector<std::pair<int64_t, TrajectorySample>> truth;
+  const lcm_adapt::Limits limits;
+  std::map<int64_t, lcm_adapt::PathAssembler> assembling;  // by path id
+  std::map<int64_t, int64_t> first_chunk;                  // log time of a path's first chunk
   while (const std::optional<lcm_log::EventView> ev = log.next()) {
     ++out.events;
     if (ev->channel == opt.path_channel) {
-      orchard::path_t m{};
-      if (!decode(*ev, m) || m.num_samples < 0) {
+      const auto msg = lcm_adapt::decode_path_msg(ev->data.data(), ev->data.size(), limits);
+      auto p = msg ? lcm_adapt::to_core(*msg.value, limits) : lcm_adapt::Decoded<common::Path>{};
+      if (!p) {
         ++out.decode_errors;
         continue;
       }
-      ++out.paths_seen;
-      if (opt.path_id == 0 || m.path_id == opt.path_id) {
-        // The planner re-publishes its latest PATH periodically: the run starts when a path
-        // id first arrives, not at its latest repetition.
-        if (path_time == 0 || m.path_id != out.path_id) path_time = ev->timestamp_us;
-        out.path = to_path(m);
-        out.path_id = m.path_id;
+      take_path(std::move(*p.value), msg.value->path_id, ev->timestamp_us, opt, path_time, out);
+    } else if (ev->channel == channels::kPathChunk) {
+      const auto c = lcm_adapt::decode_path_chunk(ev->data.data(), ev->data.size(), limits);
+      if (!c) {
+        ++out.decode_errors;
+        continue;
+      }
+      auto [it, fresh] = assembling.try_emplace(c.value->path_id, lcm_adapt::AssemblerConfig{limits});
+      if (fresh) first_chunk[c.value->path_id] = ev->timestamp_us;
+      const auto r = it->second.add(*c.value, 0);
+      if (r.outcome == lcm_adapt::PathAssembler::Outcome::kCompleted) {
+        take_path(*it->second.take(), c.value->path_id, first_chunk[c.value->path_id], opt,
+                  path_time, out);
+      } else if (r.outcome == lcm_adapt::PathAssembler::Outcome::kInvalid ||
+                 r.outcome == lcm_adapt::PathAssembler::Outcome::kCorrupt) {
+        ++out.decode_errors;
       }
     } else if (ev->channel == opt.truth_channel) {
       orchard::robot_pose_t m{};

@@ -3,7 +3,7 @@ add_library(orchard_mission process_group.cpp mission_link.cpp mission_report.cp
 add_library(orchard::mission ALIAS orchard_mission)
 orchard_target_options(orchard_mission)
 target_include_directories(orchard_mission PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>")
-target_link_libraries(orchard_mission PUBLIC orchard::common PRIVATE orchard::lcm_types
+target_link_libraries(orchard_mission PUBLIC orchard::common PRIVATE orchard::lcm_types orchard::lcm_adapt
                       nlohmann_json::nlohmann_json)
 
 add_executable(orchard-mission mission_main.cpp)

@@ -4,7 +4,6 @@
 #include <lcm/lcm-cpp.hpp>
 #include <orchard/control_request_t.hpp>
 #include <orchard/controller_status_t.hpp>
-#include <orchard/path_t.hpp>
 #include <orchard/plan_request_t.hpp>
 #include <orchard/planner_status_t.hpp>
 #include <orchard/robot_pose_t.hpp>
@@ -13,6 +12,9 @@
 #include <stdexcept>
 
 #include "common/clock.hpp"
+#include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/path_chunks.hpp"
+#include "lcm_adapt/reject_counters.hpp"
 
 namespace orchard::mission {
 namespace {
@@ -26,34 +28,63 @@ struct MissionLink::Impl {
   std::optional<planner_status_t> planner_status;
   std::optional<controller_status_t> controller_status;
   std::optional<tracking_t> tracking;
-  std::optional<path_t> path;
+  std::optional<common::Path> path;   // the latest path assembled from PATH_CHUNK
+  int64_t path_id = 0;
   std::vector<Eigen::Vector2d> truth;
   int64_t truth_utime = 0;  ///< newest SIM_TRUTH stamp [us]
+  lcm_adapt::Limits limits;
+  lcm_adapt::PathAssembler assembler{{}};
+  lcm_adapt::RejectCounters rejects;
 
   explicit Impl(const std::string& url) : lcm(url) {
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at " + url);
+    // Raw subscriptions: every packet is validated by lcm_adapt before use; refusals counted.
     lcm.subscribe(channels::kPlannerStatus, &Impl::on_planner, this);
     lcm.subscribe(channels::kControllerStatus, &Impl::on_controller, this);
     lcm.subscribe(channels::kTracking, &Impl::on_tracking, this);
-    lcm.subscribe(channels::kPath, &Impl::on_path, this);
+    lcm.subscribe(channels::kPathChunk, &Impl::on_chunk, this);
     lcm.subscribe(channels::kSimTruth, &Impl::on_truth, this);
   }
-  void on_truth(const lcm::ReceiveBuffer*, const std::string&, const robot_pose_t* m) {
-    truth_utime = std::max(truth_utime, m->utime);
-    const Eigen::Vector2d p(m->x_m, m->y_m);
+  template <class T>
+  bool keep(const lcm_adapt::Decoded<T>& d, const std::string& channel) {
+    if (!d) rejects.count(channel, d.error);
+    return d.ok();
+  }
+  void on_truth(const lcm::ReceiveBuffer* rb, const std::string& ch) {
+    const auto m = lcm_adapt::decode_robot_pose(rb->data, rb->data_size, limits);
+    if (!keep(m, ch)) return;
+    truth_utime = std::max(truth_utime, m.value->utime);
+    const Eigen::Vector2d p(m.value->x_m, m.value->y_m);
     if (truth.empty() || (truth.back() - p).norm() >= 0.05) truth.push_back(p);
   }
-  void on_planner(const lcm::ReceiveBuffer*, const std::string&, const planner_status_t* m) {
-    planner_status = *m;
+  void on_planner(const lcm::ReceiveBuffer* rb, const std::string& ch) {
+    auto m = lcm_adapt::decode_planner_status(rb->data, rb->data_size, limits);
+    if (keep(m, ch)) planner_status = std::move(*m.value);
   }
-  void on_controller(const lcm::ReceiveBuffer*, const std::string&,
-                     const controller_status_t* m) {
-    controller_status = *m;
+  void on_controller(const lcm::ReceiveBuffer* rb, const std::string& ch) {
+    auto m = lcm_adapt::decode_controller_status(rb->data, rb->data_size, limits);
+    if (keep(m, ch)) controller_status = std::move(*m.value);
   }
-  void on_tracking(const lcm::ReceiveBuffer*, const std::string&, const tracking_t* m) {
-    tracking = *m;
+  void on_tracking(const lcm::ReceiveBuffer* rb, const std::string& ch) {
+    auto m = lcm_adapt::decode_tracking(rb->data, rb->data_size, limits);
+    if (keep(m, ch)) tracking = *m.value;
   }
-  void on_path(const lcm::ReceiveBuffer*, const std::string&, const path_t* m) { path = *m; }
+  void on_chunk(const lcm::ReceiveBuffer* rb, const std::string& ch) {
+    const auto c = lcm_adapt::decode_path_chunk(rb->data, rb->data_size, limits);
+    if (!keep(c, ch)) return;
+    if (assembler.assembling() && c.value->path_id != assembler.state().path_id &&
+        assembler.idle_ns(common::SteadyClock().now_ns()) > 2'000'000'000) {
+      assembler.drop();  // a stale partial path must not block the next one
+    }
+    const auto r = assembler.add(*c.value, common::SteadyClock().now_ns());
+    if (r.outcome == lcm_adapt::PathAssembler::Outcome::kCompleted) {
+      path = assembler.take();
+      path_id = assembler.state().path_id;
+    } else if (r.outcome == lcm_adapt::PathAssembler::Outcome::kInvalid ||
+               r.outcome == lcm_adapt::PathAssembler::Outcome::kCorrupt) {
+      rejects.count(ch, r.error);
+    }
+  }
 
   // Handles messages until `done()` or the deadline.
   bool spin_until(Clock::time_point deadline, const std::function<bool()>& done) {
@@ -122,12 +153,12 @@ PlanOutcome MissionLink::request_plan(const PlanRequestSpec& spec, std::chrono::
     out.skipped.emplace_back(st.skipped_lanes[i], st.skipped_reasons[i]);
   }
   if (!st.success) return out;
-  if (!impl_->spin_until(deadline, [&] { return impl_->path && impl_->path->path_id == st.path_id; })) {
+  if (!impl_->spin_until(deadline, [&] { return impl_->path && impl_->path_id == st.path_id; })) {
     out.success = false;
     out.message = "planner announced path " + std::to_string(st.path_id) + " but no PATH arrived";
     return out;
   }
-  out.samples = static_cast<std::size_t>(impl_->path->num_samples);
+  out.samples = impl_->path->size();
   return out;
 }
 
@@ -143,7 +174,7 @@ DriveOutcome MissionLink::drive(int64_t path_id, std::chrono::seconds timeout,
     if (impl_->truth_utime > 0 && sim_start_us > 0) return out.last.sim_s >= static_cast<double>(timeout.count());
     return Clock::now() >= start + timeout;
   };
-  if (impl_->path) out.last.path_length_m = impl_->path->s_m.empty() ? 0.0 : impl_->path->s_m.back();
+  if (impl_->path) out.last.path_length_m = impl_->path->length_m();
   bool following_seen = false;
   auto next_report = start;
   auto next_start = start;
@@ -153,9 +184,12 @@ DriveOutcome MissionLink::drive(int64_t path_id, std::chrono::seconds timeout,
       return out;
     }
     // CMD_START until the controller says it is following (a lost datagram must not hang us).
-    if (!following_seen && Clock::now() >= next_start) {
-      impl_->send(control_request_t::CMD_START, path_id);
-      next_start = Clock::now() + std::chrono::seconds(1);
+    // Once following, a heartbeat at 5 Hz (the controller's safety.commander_timeout_s).
+    if (Clock::now() >= next_start) {
+      impl_->send(following_seen ? control_request_t::CMD_HEARTBEAT : control_request_t::CMD_START,
+                  path_id);
+      next_start = Clock::now() + (following_seen ? std::chrono::milliseconds(200)
+                                                  : std::chrono::milliseconds(1000));
     }
     impl_->lcm.handleTimeout(100);
     if (impl_->tracking) {
@@ -210,9 +244,7 @@ LoopTiming MissionLink::loop_timing() const {
 std::vector<Eigen::Vector2d> MissionLink::path_points() const {
   std::vector<Eigen::Vector2d> out;
   if (!impl_->path) return out;
-  for (int i = 0; i < impl_->path->num_samples; ++i) {
-    out.emplace_back(impl_->path->x_m[i], impl_->path->y_m[i]);
-  }
+  for (const common::PathSample& s : impl_->path->samples()) out.emplace_back(s.x_m, s.y_m);
   return out;
 }
 

@@ -13,7 +13,8 @@ target_link_libraries(orchard_replay_core
 add_library(orchard_replay lcm_decode.cpp report.cpp plots.cpp replay_config.cpp)
 add_library(orchard::replay ALIAS orchard_replay)
 orchard_target_options(orchard_replay)
-target_link_libraries(orchard_replay PUBLIC orchard::replay_core orchard::lcm_log PRIVATE orchard::lcm_types)
+target_link_libraries(orchard_replay PUBLIC orchard::replay_core orchard::lcm_log PRIVATE orchard::lcm_types
+                      orchard::lcm_adapt)
 
 orchard_add_gtest(orchard_replay_test
   SOURCES tests/lcm_decode_test.cpp tests/identify_test.cpp tests/resim_test.cpp

@@ -5,6 +5,7 @@
 #include <orchard/drive_cmd_t.hpp>
 #include <orchard/gnss_fix_t.hpp>
 #include <orchard/path_t.hpp>
+#include <orchard/path_chunk_t.hpp>
 #include <orchard/robot_pose_t.hpp>
 #include <orchard/tracking_t.hpp>
 #include <orchard_lcm/channels.hpp>
@@ -13,7 +14,12 @@
 #include <cstdlib>
 #include <functional>
 #include <sstream>
+#include <map>
+#include <memory>
 #include <unordered_map>
+
+#include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/path_chunks.hpp"
 
 namespace orchard::replay {
 namespace {
@@ -22,15 +28,6 @@ common::SegmentKind to_kind(int8_t k) {
   if (k == 1) return common::SegmentKind::kHeadlandTurn;
   if (k == 2) return common::SegmentKind::kTransit;
   return common::SegmentKind::kRow;
-}
-
-common::Path to_core(const orchard::path_t& m) {
-  std::vector<common::PathSample> samples(static_cast<std::size_t>(m.num_samples));
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    samples[i] = {m.x_m[i], m.y_m[i], m.yaw_rad[i], m.curvature_radpm[i], m.speed_mps[i],
-                  m.s_m[i], to_kind(m.segment_kind[i])};
-  }
-  return common::Path(std::move(samples));
 }
 
 PoseSample to_pose(double t, const orchard::robot_pose_t& m) {
@@ -99,8 +96,25 @@ Handler make_handler(F store) {
 std::unordered_map<std::string_view, Handler> handlers() {
   namespace ch = orchard::channels;
   std::unordered_map<std::string_view, Handler> h;
-  h[ch::kPath] = make_handler<orchard::path_t>(
-      [](double, const orchard::path_t& m, RunLog& r) { r.paths[m.path_id] = to_core(m); });
+  h[ch::kPath] = [](const EventView& ev, RunLog& r) {
+    const auto msg = lcm_adapt::decode_path_msg(ev.data.data(), ev.data.size(), {});
+    if (!msg) return false;
+    auto path = lcm_adapt::to_core(*msg.value, {});
+    if (!path) return false;
+    r.paths[msg.value->path_id] = std::move(*path.value);
+    return true;
+  };
+  // Chunks of each path id are assembled as they come; the path is stored once complete.
+  auto assembling = std::make_shared<std::map<int64_t, lcm_adapt::PathAssembler>>();
+  h[ch::kPathChunk] = [assembling](const EventView& ev, RunLog& r) {
+    const auto c = lcm_adapt::decode_path_chunk(ev.data.data(), ev.data.size(), {});
+    if (!c) return false;
+    auto it = assembling->try_emplace(c.value->path_id, lcm_adapt::AssemblerConfig{}).first;
+    const auto res = it->second.add(*c.value, 0);
+    using O = lcm_adapt::PathAssembler::Outcome;
+    if (res.outcome == O::kCompleted) r.paths[c.value->path_id] = *it->second.take();
+    return res.outcome != O::kInvalid && res.outcome != O::kCorrupt;
+  };
   h[ch::kDriveCmd] = make_handler<orchard::drive_cmd_t>(
       [](double t, const orchard::drive_cmd_t& m, RunLog& r) {
         r.drive.push_back({t, m.cycle, m.v_mps, m.omega_radps, m.enabled != 0, m.reason});
@@ -146,14 +160,15 @@ bool has_channel(const RunLog& run, const std::string& name) {
 std::vector<std::string> required_channels(Task task) {
   namespace ch = orchard::channels;
   const std::string measured = std::string(ch::kSimTruth) + "|" + ch::kGnssFix;
+  const std::string path = std::string(ch::kPathChunk) + "|" + ch::kPath;
   switch (task) {
     case Task::kScore:
-      return {ch::kPath, std::string(ch::kSimTruth) + "|" + ch::kTracking, ch::kControllerStatus};
+      return {path, std::string(ch::kSimTruth) + "|" + ch::kTracking, ch::kControllerStatus};
     case Task::kIdentify:
       return {ch::kDriveCmd, std::string(ch::kSimTruth) + "|" + ch::kGnssFix + "|" +
                                  ch::kChassisState};
     case Task::kTune:
-      return {ch::kPath, ch::kDriveCmd, measured, ch::kChassisState};
+      return {path, ch::kDriveCmd, measured, ch::kChassisState};
   }
   return {};
 }

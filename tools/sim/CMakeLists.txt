@@ -51,6 +51,7 @@ orchard_add_gtest(orchard_sim_closed_loop_test
 add_executable(orchard-sim-drive drive_main.cpp)
 orchard_target_options(orchard-sim-drive)
 target_link_libraries(orchard-sim-drive PRIVATE orchard::sim orchard::eval_io orchard::lcm_types
+                      orchard::lcm_adapt
   CLI11::CLI11 spdlog::spdlog)
 install(TARGETS orchard-sim-drive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS run-table2.sh DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME orchard-run-table2)

@@ -1,11 +1,11 @@
-// orchard-sim-drive: publishes a path (built-in comb/smooth two rows, or a planner CSV) on
-// PATH, starts the controller with CONTROL_REQUEST and waits until it stops following.
+// orchard-sim-drive: publishes a path (built-in comb/smooth two rows, or a planner CSV) as
+// PATH_CHUNKs (re-sending what PATH_REQUEST asks for), starts the controller with
+// CONTROL_REQUEST, sends heartbeats while it follows and waits until it stops following.
 // With orchard-sim, orchard-controller and lcm-logger it makes the cross-process Table 2 run.
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 #include <orchard/control_request_t.hpp>
 #include <orchard/controller_status_t.hpp>
-#include <orchard/path_t.hpp>
 #include <orchard_lcm/channels.hpp>
 #include <spdlog/spdlog.h>
 
@@ -13,6 +13,8 @@
 #include <optional>
 
 #include "common/logging.hpp"
+#include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/path_sender.hpp"
 #include "tools/eval/path_csv.hpp"
 #include "tools/sim/test_paths.hpp"
 
@@ -20,26 +22,22 @@ namespace {
 
 using Status = orchard::controller_status_t;
 
-orchard::path_t to_msg(const orchard::common::Path& p, int64_t id) {
-  orchard::path_t m{};
-  m.path_id = id;
-  m.frame = "map";
-  m.num_samples = static_cast<int32_t>(p.size());
-  for (const auto& s : p.samples()) {
-    m.x_m.push_back(s.x_m);
-    m.y_m.push_back(s.y_m);
-    m.yaw_rad.push_back(s.yaw_rad);
-    m.curvature_radpm.push_back(s.curvature_radpm);
-    m.speed_mps.push_back(s.speed_mps);
-    m.s_m.push_back(s.s_m);
-    m.segment_kind.push_back(static_cast<int8_t>(s.kind));
-  }
-  return m;
-}
-
+// CONTROLLER_STATUS (validated) and PATH_REQUEST (answered from the sender's chunks).
 struct StatusWatch {
+  orchard::lcm_adapt::PathSender* sender = nullptr;
   std::optional<Status> last;
-  void on(const lcm::ReceiveBuffer*, const std::string&, const Status* s) { last = *s; }
+  int64_t refused = 0;
+  void on(const lcm::ReceiveBuffer* rb, const std::string&) {
+    auto s = orchard::lcm_adapt::decode_controller_status(rb->data, rb->data_size, {});
+    if (s) last = std::move(*s.value);
+    else ++refused;
+  }
+  void on_request(const lcm::ReceiveBuffer* rb, const std::string&) {
+    if (sender == nullptr) return;
+    const auto n = sender->on_request(rb->data, rb->data_size, {});
+    if (!n) ++refused;
+    else if (*n.value > 0) spdlog::info("PATH_REQUEST: re-sent {} chunks", *n.value);
+  }
 };
 
 // Handles LCM until pred(status) or the timeout [s]; false on timeout.
@@ -76,27 +74,42 @@ int main(int argc, char** argv) {
                                                               : orchard::eval::read_path_csv(path_arg);
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) throw std::runtime_error("LCM init failed for " + lcm_url);
+    orchard::lcm_adapt::PathSender sender(lcm, {});
     StatusWatch watch;
+    watch.sender = &sender;
     lcm.subscribe(orchard::channels::kControllerStatus, &StatusWatch::on, &watch);
+    lcm.subscribe(orchard::channels::kPathRequest, &StatusWatch::on_request, &watch);
     spdlog::info("waiting for the controller (IDLE, GNSS and chassis flowing)");
     if (!wait_for(lcm, watch, 30.0, [](const Status& s) {
           return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
         })) {
       throw std::runtime_error("no ready CONTROLLER_STATUS within 30 s");
     }
-    const orchard::path_t msg = to_msg(path, path_id);
-    lcm.publish(orchard::channels::kPath, &msg);
-    wait_for(lcm, watch, 0.3, [](const Status&) { return false; });
+    sender.send(path, path_id, 0);
+    spdlog::info("path {} ({:.1f} m, {} samples) sent as {} chunks ({} bytes)", path_id,
+                 path.length_m(), path.size(), sender.chunk_count(), sender.bytes());
+    if (!wait_for(lcm, watch, 30.0, [&](const Status& s) {
+          return s.rx_path_id == path_id && s.rx_path_complete;
+        })) {
+      throw std::runtime_error("the controller did not report path " + std::to_string(path_id) +
+                               " complete");
+    }
     orchard::control_request_t req{};
-    req.command = orchard::control_request_t::CMD_START;
     req.path_id = path_id;
-    lcm.publish(orchard::channels::kControlRequest, &req);
-    spdlog::info("path {} ({:.1f} m, {} samples) sent; START", path_id, path.length_m(), path.size());
+    auto send = [&](int8_t command) {
+      req.command = command;
+      lcm.publish(orchard::channels::kControlRequest, &req);
+    };
+    send(orchard::control_request_t::CMD_START);
+    spdlog::info("START");
     if (!wait_for(lcm, watch, 5.0, [](const Status& s) { return s.state == Status::STATE_FOLLOWING; })) {
       throw std::runtime_error("the controller did not start following");
     }
-    if (!wait_for(lcm, watch, timeout_s, [](const Status& s) { return s.state != Status::STATE_FOLLOWING; })) {
-      throw std::runtime_error("still following after the timeout");
+    // Heartbeats at 5 Hz while following (the controller's safety.commander_timeout_s).
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (!wait_for(lcm, watch, 0.2, [](const Status& s) { return s.state != Status::STATE_FOLLOWING; })) {
+      if (std::chrono::steady_clock::now() >= end) throw std::runtime_error("still following after the timeout");
+      send(orchard::control_request_t::CMD_HEARTBEAT);
     }
     spdlog::info("controller state {} {}", static_cast<int>(watch.last->state), watch.last->fault_text);
     return watch.last->state == Status::STATE_FINISHED ? 0 : 3;

@@ -161,16 +161,5 @@ TEST(LcmConvert, MalformedPointCloudIsRejected) {
   EXPECT_THROW(to_frame(m), std::invalid_argument);
 }
 
-TEST(LcmConvert, GridRoundTrip) {
-  common::OccupancyGrid g(3, 2, 0.1, -1.0, 2.0, common::OccupancyGrid::kFree);
-  g.at(2, 1) = common::OccupancyGrid::kOccupied;
-  const common::OccupancyGrid back = to_grid(to_message(g, 42));
-  EXPECT_EQ(back.cells, g.cells);
-  EXPECT_DOUBLE_EQ(back.origin_x_m, -1.0);
-  orchard::grid_map_t bad = to_message(g, 1);
-  bad.width = 4;
-  EXPECT_THROW(to_grid(bad), std::invalid_argument);
-}
-
 }  // namespace
 }  // namespace orchard::mapping::io

@@ -7,11 +7,14 @@
 #include <orchard_lcm/channels.hpp>
 #include <thread>
 
-#include "planner/app/lcm_convert.hpp"
+#include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/path_chunks.hpp"
 #include "planner/core/synthetic_vineyard.hpp"
 
 namespace orchard::planner::app {
 namespace {
+
+using lcm_adapt::to_message;
 
 orchard::plan_request_t coverage_request(int64_t id) {
   orchard::plan_request_t r{};
@@ -32,18 +35,17 @@ TEST(PlannerService, NoMapThenMapThenPlan) {
   EXPECT_FALSE(reply.status.success);
   EXPECT_FALSE(reply.status.have_map);
   EXPECT_FALSE(reply.path);
-  ASSERT_FALSE(s.on_grid(to_lcm(v.grid, 5)));
+  ASSERT_FALSE(s.on_grid(to_message(v.grid, 5)));
   reply = s.on_request(coverage_request(2), 11);
   ASSERT_TRUE(reply.status.success) << reply.status.message;
   ASSERT_TRUE(reply.path);
   EXPECT_EQ(reply.status.request_id, 2);
-  EXPECT_EQ(reply.status.path_id, reply.path->path_id);
   EXPECT_EQ(reply.status.lanes_covered, 10);
-  EXPECT_GT(reply.path->num_samples, 1000);
-  std::string err;
-  EXPECT_TRUE(to_core(*reply.path, err)) << err;
+  EXPECT_GT(reply.path->size(), 1000u);
+  const auto msg = lcm_adapt::to_message(*reply.path, reply.status.path_id, 0);
+  EXPECT_TRUE(lcm_adapt::to_core(msg, lcm_adapt::Limits{})) << lcm_adapt::to_core(msg, {}).error;
   ASSERT_TRUE(s.latest_path());
-  EXPECT_EQ(s.latest_path()->path_id, reply.path->path_id);
+  EXPECT_EQ(s.latest_path_id(), reply.status.path_id);
   EXPECT_EQ(reply.status.lanes_requested, 10);
   EXPECT_EQ(reply.status.num_skipped, 0);
   EXPECT_EQ(reply.status.turn_summary, "9 u_turn");
@@ -53,7 +55,7 @@ TEST(PlannerService, NoMapThenMapThenPlan) {
   EXPECT_EQ(again.status.path_id, reply.status.path_id);
   EXPECT_EQ(again.status.utime, 12);
   ASSERT_TRUE(again.path);
-  EXPECT_EQ(again.path->path_id, reply.path->path_id);
+  EXPECT_EQ(again.path->size(), reply.path->size());
   EXPECT_NE(s.on_request(coverage_request(3), 13).status.path_id, reply.status.path_id);
 }
 
@@ -70,10 +72,16 @@ TEST(PlannerService, BadRequestsAndMessagesAreReportedNotFatal) {
   EXPECT_NE(reply.status.message.find("obstacle"), std::string::npos);
   req.mode = 7;
   EXPECT_NE(s.on_request(req, 0).status.message.find("mode"), std::string::npos);
-  orchard::grid_map_t bad = to_lcm(v.grid, 0);
+  orchard::grid_map_t bad = to_message(v.grid, 0);
   bad.cells.pop_back();
   EXPECT_TRUE(s.on_grid(bad));
   EXPECT_EQ(s.rejected_messages(), 1u);
+  // Hostile bytes: a grid whose frame string claims length 0 is refused and counted.
+  auto bytes = std::vector<unsigned char>(static_cast<std::size_t>(to_message(v.grid, 0).getEncodedSize()));
+  to_message(v.grid, 0).encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  bytes[16] = bytes[17] = bytes[18] = bytes[19] = 0;
+  EXPECT_TRUE(s.on_grid_bytes(bytes.data(), bytes.size(), "GRID_MAP"));
+  EXPECT_EQ(s.rejects().on("GRID_MAP"), 2);
   EXPECT_TRUE(s.have_map());  // the old map stays
   req = coverage_request(4);
   req.mode = orchard::plan_request_t::MODE_GOAL;
@@ -95,16 +103,25 @@ TEST(PlannerService, OverLcmRequestGivesPathAndStatusAndRepublishes) {
   struct Sink {
     int paths = 0, statuses = 0;
     orchard::planner_status_t last;
-    void path(const lcm::ReceiveBuffer*, const std::string&, const orchard::path_t*) { ++paths; }
+    lcm_adapt::PathAssembler assembler{{}};
+    void path(const lcm::ReceiveBuffer* rb, const std::string&) {
+      const auto c = lcm_adapt::decode_path_chunk(rb->data, rb->data_size, {});
+      if (!c) return;
+      const auto r = assembler.add(*c.value, 0);
+      if (r.outcome == lcm_adapt::PathAssembler::Outcome::kCompleted ||
+          (r.outcome == lcm_adapt::PathAssembler::Outcome::kDuplicate && c.value->chunk_index == 0)) {
+        ++paths;  // a whole path, or the start of its re-publication
+      }
+    }
     void status(const lcm::ReceiveBuffer*, const std::string&, const orchard::planner_status_t* m) {
       ++statuses;
       last = *m;
     }
   } sink;
-  client.subscribe(orchard::channels::kPath, &Sink::path, &sink);
+  client.subscribe(orchard::channels::kPathChunk, &Sink::path, &sink);
   client.subscribe(orchard::channels::kPlannerStatus, &Sink::status, &sink);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  const orchard::grid_map_t grid = to_lcm(v.grid, 1);
+  const orchard::grid_map_t grid = to_message(v.grid, 1);
   client.publish(orchard::channels::kGridMap, &grid);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const orchard::plan_request_t req = coverage_request(77);
