@@ -18,7 +18,7 @@ set(fuzz_libs_pcd orchard::mapping_io)
 set(fuzz_libs_ouster orchard::mapping_io)
 set(fuzz_libs_lcm_log orchard::lcm_log)
 set(fuzz_libs_config orchard::common)
-set(fuzz_libs_lcm_messages orchard::firmware_app orchard::mapping_io orchard::lcm_types)
+set(fuzz_libs_lcm_messages orchard::lcm_adapt orchard::mapping_io orchard::lcm_types)
 
 set(seed_dir ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set(derived_dir ${CMAKE_CURRENT_BINARY_DIR}/derived)  # seeds made from ../shared/data, not committed

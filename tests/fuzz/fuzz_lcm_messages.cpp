@@ -1,49 +1,27 @@
-// Every orchard LCM message as it arrives off the network: lcm-gen's decode (which throws
-// length_error/bad_alloc on hostile array sizes: caught here as every handler must), then the
-// converters the subscribers use. The first byte picks the message type.
-//
-// When the lcm_adapt library (issue 15 part 1) lands, its validated decode replaces the
-// decode + converter pairs below.
-#include <orchard/chassis_state_t.hpp>
-#include <orchard/control_request_t.hpp>
-#include <orchard/controller_status_t.hpp>
-#include <orchard/drive_cmd_t.hpp>
-#include <orchard/gnss_fix_t.hpp>
-#include <orchard/grid_map_t.hpp>
-#include <orchard/mapper_status_t.hpp>
-#include <orchard/path_t.hpp>
-#include <orchard/plan_request_t.hpp>
-#include <orchard/planner_status_t.hpp>
-#include <orchard/point_cloud_t.hpp>
-#include <orchard/robot_pose_t.hpp>
-#include <orchard/tracking_t.hpp>
+// Every orchard LCM message as it arrives off the network, through the same validated decode
+// the subscribers use (lcm_adapt: wire walk against the packet size and limits, lcm-gen decode
+// inside a try, then finiteness, frames, arc length), then the converters to core values.
+// The first byte picks the message type. A decode that throws, or a value that does not
+// re-encode, is a bug.
+#include <cstdint>
+#include <vector>
 
-#include <new>
-#include <stdexcept>
-
-#include "firmware_host/app/lcm_convert.hpp"
+#include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/path_chunks.hpp"
 #include "mapping/io/lcm_convert.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
+
+namespace la = orchard::lcm_adapt;
 
 namespace {
 
 template <class Msg>
-bool decode(Msg& m, const std::uint8_t* data, std::size_t size) {
-  try {
-    return m.decode(data, 0, static_cast<int>(size)) >= 0;
-  } catch (const std::length_error&) {
-  } catch (const std::bad_alloc&) {
-  }
-  return false;
-}
-
-template <class Msg>
-void decode_only(const std::uint8_t* data, std::size_t size) {
-  Msg m{};
-  if (decode(m, data, size)) {
-    std::vector<std::uint8_t> again(static_cast<std::size_t>(m.getEncodedSize()));
-    if (m.encode(again.data(), 0, static_cast<int>(again.size())) < 0) __builtin_trap();
-  }
+void reencode(const la::Decoded<Msg>& d) {
+  if (d.ok() == !d.error.empty()) __builtin_trap();  // a value xor a reason
+  if (!d) return;
+  std::vector<std::uint8_t> again(static_cast<std::size_t>(d.value->getEncodedSize()));
+  if (d.value->encode(again.data(), 0, static_cast<int>(again.size())) < 0) __builtin_trap();
 }
 
 }  // namespace
@@ -52,47 +30,46 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 1) return 0;
   const std::uint8_t* p = data + 1;
   const std::size_t n = size - 1;
-  switch (data[0] % 13) {
-    case 0: {
-      orchard::path_t m{};
-      std::string error;
-      if (decode(m, p, n)) (void)orchard::firmware::to_core(m, error);
-      break;
-    }
-    case 1: {
-      orchard::grid_map_t m{};
-      if (decode(m, p, n)) {
-        try {
-          (void)orchard::mapping::io::to_grid(m);
-        } catch (const std::invalid_argument&) {
-        }
-      }
-      break;
-    }
+  const la::Limits limits;
+  switch (data[0] % 16) {
+    case 0: (void)la::decode_path(p, n, limits); break;
+    case 1: (void)la::decode_grid_map(p, n, limits); break;
     case 2: {
-      orchard::point_cloud_t m{};
-      if (decode(m, p, n)) {
+      const auto m = la::decode_point_cloud(p, n, limits);
+      reencode(m);
+      if (m) {
         try {
-          (void)orchard::mapping::io::to_frame(m);
+          (void)orchard::mapping::io::to_frame(*m.value);
         } catch (const std::invalid_argument&) {
         }
       }
       break;
     }
     case 3: {
-      orchard::gnss_fix_t m{};
-      if (decode(m, p, n)) (void)orchard::mapping::io::to_gnss(m);
+      const auto m = la::decode_gnss_fix(p, n, limits);
+      if (m) (void)orchard::mapping::io::to_gnss(*m.value);
       break;
     }
-    case 4: decode_only<orchard::chassis_state_t>(p, n); break;
-    case 5: decode_only<orchard::control_request_t>(p, n); break;
-    case 6: decode_only<orchard::controller_status_t>(p, n); break;
-    case 7: decode_only<orchard::drive_cmd_t>(p, n); break;
-    case 8: decode_only<orchard::mapper_status_t>(p, n); break;
-    case 9: decode_only<orchard::plan_request_t>(p, n); break;
-    case 10: decode_only<orchard::planner_status_t>(p, n); break;
-    case 11: decode_only<orchard::robot_pose_t>(p, n); break;
-    default: decode_only<orchard::tracking_t>(p, n); break;
+    case 4: {
+      const auto c = la::decode_path_chunk(p, n, limits);
+      reencode(c);
+      if (c) {
+        la::PathAssembler a({});
+        (void)a.add(*c.value, 0);
+        (void)a.request(0);
+      }
+      break;
+    }
+    case 5: reencode(la::decode_control_request(p, n, limits)); break;
+    case 6: reencode(la::decode_controller_status(p, n, limits)); break;
+    case 7: reencode(la::decode_path_request(p, n, limits)); break;
+    case 8: reencode(la::decode_mapper_status(p, n, limits)); break;
+    case 9: reencode(la::decode_plan_request(p, n, limits)); break;
+    case 10: reencode(la::decode_planner_status(p, n, limits)); break;
+    case 11: reencode(la::decode_robot_pose(p, n, limits)); break;
+    case 12: reencode(la::decode_path_msg(p, n, limits)); break;
+    case 13: reencode(la::decode_grid_map_msg(p, n, limits)); break;
+    default: reencode(la::decode_tracking(p, n, limits)); break;
   }
   return 0;
 }
