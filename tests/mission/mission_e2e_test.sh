@@ -41,7 +41,7 @@ fi
 # lcm-spy's jar decodes every channel of both recorded logs.
 if [ -n "$classpath" ] && command -v java > /dev/null; then
   java -cp "$classpath" orchard_tools.DecodeCheck log "$out/work/mission.lcmlog" \
-    GNSS_FIX ROBOT_POSE DRIVE_CMD TRACKING CONTROLLER_STATUS CHASSIS_STATE PATH \
+    GNSS_FIX ROBOT_POSE DRIVE_CMD TRACKING CONTROLLER_STATUS CHASSIS_STATE PATH_CHUNK \
     CONTROL_REQUEST PLAN_REQUEST PLANNER_STATUS SIM_TRUTH || fail "jar failed on the mission log"
   java -cp "$classpath" orchard_tools.DecodeCheck log "$out/work/world/drive.lcmlog" \
     LIDAR_POINTS GNSS_FIX SIM_TRUTH || fail "jar failed on the mapping drive log"
