@@ -16,6 +16,7 @@
 #include <climits>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <mutex>
 #include <thread>
 
@@ -45,6 +46,7 @@ Bytes encode(const Msg& m) {
   return b;
 }
 void put_be_int32(Bytes& b, std::size_t at, int32_t v) {
+  if (at + 4 > b.size()) throw std::out_of_range("put_be_int32 past the packet");
   const auto u = static_cast<uint32_t>(v);
   for (int i = 0; i < 4; ++i) b[at + static_cast<std::size_t>(i)] = static_cast<unsigned char>(u >> (24 - 8 * i));
 }
@@ -297,7 +299,7 @@ TEST(PathDelivery, MillionSamplesWithLossAndResend) {
   rig.request(orchard::control_request_t::CMD_START, 31);
   ASSERT_TRUE(rig.bus.wait([&] { return !rig.bus.controller->request_refused.empty(); }, 3s));
   EXPECT_NE(rig.status().request_refused.find("incomplete"), std::string::npos) << rig.status().request_refused;
-  EXPECT_NE(rig.status().state, Status::STATE_FOLLOWING);
+  EXPECT_NE(rig.status().state, int8_t{Status::STATE_FOLLOWING});
   // The controller asks; we answer with what it names.
   ASSERT_TRUE(rig.bus.wait([&] { return rig.bus.path_requests > 0; }, 3s));
   allow_lost = true;  // the next PATH_REQUEST is answered in full
@@ -334,7 +336,7 @@ TEST(Heartbeat, ControllerStopsWhenTheCommanderGoesQuiet) {
     rig.request(orchard::control_request_t::CMD_HEARTBEAT, 41);
     std::this_thread::sleep_for(200ms);
   }
-  EXPECT_EQ(rig.status().state, Status::STATE_FOLLOWING);
+  EXPECT_EQ(rig.status().state, int8_t{Status::STATE_FOLLOWING});
   EXPECT_FALSE(rig.status().commander_lost);
   // ... silence stops it.
   ASSERT_TRUE(rig.bus.wait([&] { return rig.bus.controller->commander_lost; }, 3s));
