@@ -1,10 +1,16 @@
-# orchard::firmware_app: config, LCM converters and bridge, I/O threads; orchard-controller.
-add_library(orchard_firmware_app controller_config.cpp io_threads.cpp lcm_bridge.cpp lcm_convert.cpp
-  sim_clock_link.cpp)
+# orchard::controller_config: the controller's YAML + `--set` loading alone (no LCM, no I/O
+# threads), so that tools (orchard-replay) read controller.yaml without the controller's bridge.
+add_library(orchard_controller_config controller_config.cpp)
+add_library(orchard::controller_config ALIAS orchard_controller_config)
+orchard_target_options(orchard_controller_config)
+target_link_libraries(orchard_controller_config PUBLIC orchard::firmware_rt PRIVATE yaml-cpp)
+
+# orchard::firmware_app: LCM converters and bridge, I/O threads; orchard-controller.
+add_library(orchard_firmware_app io_threads.cpp lcm_bridge.cpp lcm_convert.cpp sim_clock_link.cpp)
 add_library(orchard::firmware_app ALIAS orchard_firmware_app)
 orchard_target_options(orchard_firmware_app)
 target_link_libraries(orchard_firmware_app
-  PUBLIC orchard::firmware_rt orchard::lcm_types yaml-cpp)
+  PUBLIC orchard::controller_config orchard::firmware_rt orchard::lcm_types)
 
 add_executable(orchard-controller main.cpp)
 orchard_target_options(orchard-controller)
@@ -15,9 +21,10 @@ if(TARGET PkgConfig::systemd)
 endif()
 install(TARGETS orchard-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+orchard_add_gtest(firmware_controller_config_test
+  SOURCES tests/controller_config_test.cpp LIBS orchard::controller_config)
 orchard_add_gtest(firmware_app_test
-  SOURCES tests/controller_config_test.cpp tests/lcm_convert_test.cpp tests/sim_clock_link_test.cpp
-  LIBS orchard::firmware_app)
+  SOURCES tests/lcm_convert_test.cpp tests/sim_clock_link_test.cpp LIBS orchard::firmware_app)
 
 # --check-config is what an operator runs before starting the unit: it must fail on a NaN that
 # every range check would let through, and on a directory given as the config file.

@@ -19,12 +19,12 @@ orchard_add_gtest(orchard_replay_test
   SOURCES tests/lcm_decode_test.cpp tests/identify_test.cpp tests/resim_test.cpp
           tests/pipeline_test.cpp tests/synthetic_run.cpp tests/report_test.cpp
   LIBS orchard::replay orchard::replay_core orchard::sim orchard::lcm_types
-       orchard::firmware_app)
+       orchard::controller_config)
 
 add_executable(orchard-replay app/main.cpp app/commands.cpp)
 orchard_target_options(orchard-replay)
 target_link_libraries(orchard-replay
-  PRIVATE orchard::replay orchard::firmware_app CLI11::CLI11 spdlog::spdlog)
+  PRIVATE orchard::replay orchard::controller_config CLI11::CLI11 spdlog::spdlog)
 install(TARGETS orchard-replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/../record.sh DESTINATION ${CMAKE_INSTALL_BINDIR}
         RENAME orchard-record)
