@@ -10,7 +10,8 @@ function(orchard_target_options target)
 endfunction()
 
 # orchard_add_gtest(<name> SOURCES ... LIBS ...): a gtest binary beside its code, discovered
-# test by test, with the shared data folder as a compile definition.
+# test by test, with the shared data folder as a compile definition. Every test links
+# orchard::test_support (tests/support: a directory of each test's own, child processes).
 function(orchard_add_gtest name)
   if(NOT ORCHARD_BUILD_TESTS)
     return()
@@ -18,7 +19,8 @@ function(orchard_add_gtest name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   orchard_target_options(${name})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} orchard::test_support GTest::gtest
+                        GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     ORCHARD_TEST_DATA_DIR="${ORCHARD_TEST_DATA_DIR}"
     ORCHARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,6 +1,6 @@
 # Cross-process tests (LCM between processes, log replay, end to end). Unit tests live beside
 # their code.
-foreach(sub controller sim replay mission deploy fuzz)
+foreach(sub support controller sim replay mission deploy fuzz)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
     add_subdirectory(${sub})
   endif()

@@ -50,6 +50,7 @@ pid_t ProcessGroup::start(const ChildSpec& spec) {
     }
   }
   const pid_t parent = getpid();
+  const int null_fd = open("/dev/null", O_RDONLY | O_CLOEXEC);
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(spec.name + ": fork failed: " + std::strerror(errno));
   if (pid == 0) {
@@ -60,7 +61,8 @@ pid_t ProcessGroup::start(const ChildSpec& spec) {
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(128 + SIGTERM);
     setpgid(0, 0);  // own group: a terminal Ctrl-C reaches the runner, which stops us in order
-    signal(SIGINT, SIG_IGN);
+    if (spec.ignore_sigint) signal(SIGINT, SIG_IGN);
+    if (null_fd >= 0) dup2(null_fd, STDIN_FILENO);
     if (log_fd >= 0) {
       dup2(log_fd, STDOUT_FILENO);
       dup2(log_fd, STDERR_FILENO);
@@ -70,6 +72,7 @@ pid_t ProcessGroup::start(const ChildSpec& spec) {
   }
   setpgid(pid, pid);
   if (log_fd >= 0) close(log_fd);
+  if (null_fd >= 0) close(null_fd);
   children_.push_back({pid, spec.name, std::nullopt});
   return pid;
 }
@@ -113,14 +116,23 @@ std::optional<ChildExit> ProcessGroup::wait(pid_t pid, std::chrono::milliseconds
   return std::nullopt;
 }
 
-ChildExit ProcessGroup::stop(pid_t pid, std::chrono::milliseconds grace) {
+ChildExit ProcessGroup::stop(pid_t pid, std::chrono::milliseconds grace, int first_signal) {
   ChildExit e = poll(pid);
-  if (e.exited) return e;
-  kill(-pid, SIGTERM);
-  if (auto done = wait(pid, grace)) return *done;
-  kill(-pid, SIGKILL);
-  return wait(pid, std::chrono::milliseconds(2000)).value_or(ChildExit{});
+  if (!e.exited) {
+    kill(-pid, first_signal);
+    if (auto done = wait(pid, grace)) {
+      e = *done;
+    } else {
+      kill(-pid, SIGKILL);
+      e = wait(pid, std::chrono::milliseconds(2000)).value_or(ChildExit{});
+    }
+  }
+  // The group id stays reserved while any member lives, so this reaches only its leftovers.
+  if (!group_gone(pid)) kill(-pid, SIGKILL);
+  return e;
 }
+
+bool ProcessGroup::group_gone(pid_t pid) { return kill(-pid, 0) != 0 && errno == ESRCH; }
 
 void ProcessGroup::stop_all(std::chrono::milliseconds grace) {
   for (auto it = children_.rbegin(); it != children_.rend(); ++it) stop(it->pid, grace);

@@ -1,4 +1,5 @@
 #include "tools/mission/process_group.hpp"
+#include "tests/support/test_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <fcntl.h>
@@ -17,8 +18,9 @@ namespace orchard::mission {
 namespace {
 
 TEST(ProcessGroup, CapturesOutputAndExitCode) {
+  const test_support::TestDir test_dir;
   ProcessGroup group;
-  const std::string log = testing::TempDir() + "/pg_echo.log";
+  const std::string log = test_dir.file("echo.log");
   const pid_t pid = group.start({"sh", {"/bin/sh", "-c", "echo hello; exit 3"}, log});
   const auto e = group.wait(pid, std::chrono::milliseconds(5000));
   ASSERT_TRUE(e);
