@@ -8,3 +8,4 @@ orchard_add_gtest(firmware_pure_pursuit_test
   SOURCES tests/pure_pursuit_test.cpp tests/pure_pursuit_loop_test.cpp LIBS orchard::firmware_core)
 orchard_add_gtest(firmware_controller_test
   SOURCES tests/controller_test.cpp LIBS orchard::firmware_core)
+orchard_add_gtest(firmware_safety_test SOURCES tests/safety_test.cpp LIBS orchard::firmware_core)

@@ -11,6 +11,7 @@ orchard_add_gtest(firmware_control_loop_test
 orchard_add_gtest(firmware_loop_clock_test
   SOURCES tests/loop_clock_test.cpp LIBS orchard::firmware_rt)
 orchard_add_gtest(firmware_no_alloc_test SOURCES tests/no_alloc_test.cpp LIBS orchard::firmware_rt)
+orchard_add_gtest(firmware_rt_setup_test SOURCES tests/rt_setup_test.cpp LIBS orchard::firmware_rt)
 
 orchard_add_benchmark(firmware_cycle_bench SOURCES bench/cycle_bench.cpp LIBS orchard::firmware_rt)
 if(ORCHARD_BUILD_BENCHMARKS)

@@ -131,6 +131,9 @@ std::optional<std::string> check_turn(const CostMap& map, const TurnEnds& ends,
   const double lead = 3.0 * config.r_min_m;
   std::vector<Waypoint> local{{ends.exit_m - lead * t, SegmentKind::kRow}};
   local.insert(local.end(), turn.waypoints.begin(), turn.waypoints.end());
+  // The segment leaving the entry runs down the next lane: row, so the turn's length is the
+  // turn's alone (not the lead).
+  local.back().kind = SegmentKind::kRow;
   local.push_back({ends.entry_m - lead * t, SegmentKind::kRow});
   const SmoothResult s = turn.shape == TurnShape::kSharp ? sharp_polyline(local)
                                                         : smooth_polyline(local, config);

@@ -1,0 +1,207 @@
+// The mission's LCM conversation against a planner and a controller played by the test
+// (loopback, ports 7872..7878: one per test, as ctest runs them in parallel processes; under
+// the machine-wide LCM test lock).
+#include "tools/mission/mission_link.hpp"
+
+#include <gtest/gtest.h>
+#include <orchard/control_request_t.hpp>
+#include <orchard/controller_status_t.hpp>
+#include <orchard/path_t.hpp>
+#include <orchard/plan_request_t.hpp>
+#include <orchard/planner_status_t.hpp>
+#include <orchard/robot_pose_t.hpp>
+#include <orchard/tracking_t.hpp>
+#include <orchard_lcm/channels.hpp>
+
+#include <atomic>
+#include <thread>
+
+#include "tests/support/lcm_wait.hpp"
+
+namespace orchard::mission {
+namespace {
+
+using namespace std::chrono_literals;
+namespace ch = orchard::channels;
+using Status = orchard::controller_status_t;
+std::string url(int test_index) { return test_support::lcm_url(7872 + test_index); }
+
+orchard::path_t straight_path(int64_t id, int n) {
+  orchard::path_t p{};
+  p.path_id = id;
+  p.frame = "map";
+  p.num_samples = n;
+  for (int i = 0; i < n; ++i) {
+    p.x_m.push_back(0.5 * i);
+    p.y_m.push_back(1.0);
+    p.yaw_rad.push_back(0.0);
+    p.curvature_radpm.push_back(0.0);
+    p.speed_mps.push_back(1.0);
+    p.s_m.push_back(0.5 * i);
+    p.segment_kind.push_back(0);
+  }
+  return p;
+}
+
+/// orchard-planner as the mission sees it: answers PLAN_REQUEST with PLANNER_STATUS and PATH.
+struct FakePlanner {
+  explicit FakePlanner(const std::string& url, bool send_path = true)
+      : lcm(url), requests(lcm, ch::kPlanRequest, [this, send_path](const orchard::plan_request_t& r) {
+          last = r;
+          orchard::planner_status_t st{};
+          st.request_id = r.request_id;
+          st.path_id = 77;
+          st.success = true;
+          st.message = "3 lanes";
+          st.length_m = 123.4;
+          st.lanes_covered = 3;
+          st.max_abs_curvature_radpm = 1.1;
+          st.planning_time_s = 0.25;
+          lcm.publish(ch::kPlannerStatus, st);
+          if (send_path) lcm.publish(ch::kPath, straight_path(77, 5));
+        }) {}
+  test_support::LcmListener lcm;
+  orchard::plan_request_t last{};
+  test_support::Latest<orchard::plan_request_t> requests;
+};
+
+TEST(MissionLink, PlanRequestGetsStatusAndPath) {
+  FakePlanner planner(url(0));
+  MissionLink link(url(0));
+  PlanRequestSpec spec;
+  spec.start_x_m = 1.5;
+  spec.first_lane = 2;
+  spec.last_lane = 4;
+  spec.smooth = false;
+  const PlanOutcome out = link.request_plan(spec, 5s);
+  ASSERT_TRUE(out.success) << out.message;
+  EXPECT_EQ(out.path_id, 77);
+  EXPECT_EQ(out.message, "3 lanes");
+  EXPECT_DOUBLE_EQ(out.length_m, 123.4);
+  EXPECT_EQ(out.lanes_covered, 3);
+  EXPECT_DOUBLE_EQ(out.planning_time_s, 0.25);
+  EXPECT_EQ(out.samples, 5u);
+  const auto req = planner.requests.value();
+  EXPECT_EQ(req.mode, int8_t{orchard::plan_request_t::MODE_COVERAGE});
+  EXPECT_DOUBLE_EQ(req.start_x_m, 1.5);
+  EXPECT_EQ(req.first_lane, 2);
+  EXPECT_EQ(req.last_lane, 4);
+  EXPECT_FALSE(req.smooth);
+  const auto pts = link.path_points();
+  ASSERT_EQ(pts.size(), 5u);
+  EXPECT_DOUBLE_EQ(pts[4].x(), 2.0);
+}
+
+TEST(MissionLink, SilentPlannerTimesOutWithAReason) {
+  MissionLink link(url(1));
+  const PlanOutcome out = link.request_plan({}, 1s);
+  EXPECT_FALSE(out.success);
+  EXPECT_EQ(out.message, "no PLANNER_STATUS answered the request within 1 s");
+}
+
+TEST(MissionLink, AnnouncedPathThatNeverComesIsAFailure) {
+  FakePlanner planner(url(2), /*send_path=*/false);
+  MissionLink link(url(2));
+  const PlanOutcome out = link.request_plan({}, 2s);
+  EXPECT_FALSE(out.success);
+  EXPECT_EQ(out.message, "planner announced path 77 but no PATH arrived");
+}
+
+/// orchard-controller as the mission sees it: CMD_START for path 77 makes it follow, TRACKING
+/// advances 1 m per message, and at `end_s` it reports `end_state`.
+struct FakeController {
+  FakeController(const std::string& url, int8_t end_state, double end_s)
+      : lcm(url),
+        requests(lcm, ch::kControlRequest, [this](const orchard::control_request_t& r) {
+          if (r.command == orchard::control_request_t::CMD_START && r.path_id == 77) started = true;
+          if (r.command == orchard::control_request_t::CMD_STOP) stopped = true;
+        }) {
+    thread = std::thread([this, end_state, end_s] {
+      double s = 0.0;
+      while (!quit) {
+        Status st{};
+        st.state = Status::STATE_IDLE;
+        if (started) {
+          s += 1.0;
+          st.state = s >= end_s ? end_state : Status::STATE_FOLLOWING;
+          if (end_state == Status::STATE_FAULT && s >= end_s) st.fault_text = "gnss stale";
+          orchard::tracking_t t{};
+          t.s_m = s >= end_s && end_state == Status::STATE_FINISHED ? 0.0 : s;  // reset at the end
+          t.lateral_error_m = 0.01;
+          lcm.publish(ch::kTracking, t);
+        }
+        lcm.publish(ch::kControllerStatus, st);
+        std::this_thread::sleep_for(50ms);
+      }
+    });
+  }
+  ~FakeController() {
+    quit = true;
+    thread.join();
+  }
+  test_support::LcmListener lcm;
+  std::atomic<bool> started{false}, stopped{false}, quit{false};
+  test_support::Latest<orchard::control_request_t> requests;
+  std::thread thread;
+};
+
+TEST(MissionLink, DriveStartsThePathAndEndsAtFinished) {
+  FakeController ctl(url(3), Status::STATE_FINISHED, 10.0);
+  MissionLink link(url(3));
+  ASSERT_TRUE(link.wait_controller_ready(5s));
+  int reports = 0;
+  const DriveOutcome out = link.drive(77, 20s, [&](const DriveProgress&) { ++reports; }, {});
+  EXPECT_TRUE(out.finished) << out.reason;
+  EXPECT_TRUE(ctl.started);
+  EXPECT_EQ(out.last.state, int{Status::STATE_FINISHED});
+  // Progress is the furthest arc length, not the reset one of the last TRACKING.
+  EXPECT_GE(out.last.s_m, 9.0);
+  EXPECT_GE(reports, 1);
+}
+
+TEST(MissionLink, FaultEndsTheDriveWithItsText) {
+  FakeController ctl(url(4), Status::STATE_FAULT, 5.0);
+  MissionLink link(url(4));
+  const DriveOutcome out = link.drive(77, 20s, {}, {});
+  EXPECT_FALSE(out.finished);
+  EXPECT_EQ(out.reason, "fault: gnss stale");
+}
+
+TEST(MissionLink, OperatorStopAndTimeout) {
+  FakeController never(url(5), Status::STATE_FINISHED, 1e9);
+  MissionLink link(url(5));
+  int polls = 0;
+  const DriveOutcome stopped = link.drive(77, 20s, {}, [&] { return ++polls > 5; });
+  EXPECT_EQ(stopped.reason, "stopped by the operator");
+  const DriveOutcome late = link.drive(77, 1s, {}, {});
+  EXPECT_EQ(late.reason, "timed out after 1 s");
+  link.stop_robot();
+  for (int i = 0; i < 100 && !never.stopped; ++i) std::this_thread::sleep_for(10ms);
+  EXPECT_TRUE(never.stopped);
+}
+
+TEST(MissionLink, TruthIsThinnedToFiveCentimetres) {
+  test_support::LcmListener tx(url(6));
+  MissionLink link(url(6));
+  std::thread sender([&] {
+    std::this_thread::sleep_for(100ms);
+    for (int i = 0; i <= 100; ++i) {  // 1 cm steps along x over 1 m
+      orchard::robot_pose_t p{};
+      p.x_m = 0.01 * i;
+      tx.publish(ch::kSimTruth, p);
+      std::this_thread::sleep_for(2ms);
+    }
+  });
+  // No controller here: the wait times out, handling the SIM_TRUTH messages meanwhile.
+  EXPECT_FALSE(link.wait_controller_ready(2s));
+  sender.join();
+  const auto& t = link.truth_points();
+  // 0, 0.05, ..., 1.00 m: 21, or a few fewer where rounding puts a step just under 5 cm.
+  ASSERT_GE(t.size(), 17u);
+  EXPECT_LE(t.size(), 21u);
+  EXPECT_GE(t.back().x(), 0.95);
+  for (std::size_t i = 1; i < t.size(); ++i) EXPECT_GE((t[i] - t[i - 1]).norm(), 0.05 - 1e-9);
+}
+
+}  // namespace
+}  // namespace orchard::mission
