@@ -1,9 +1,10 @@
-# End to end: orchard-controller against a pseudo-terminal NMEA feeder and a unix-CAN chassis
-# double (both inside the test), driven over LCM.
+# End to end: orchard-controller against the simulator's parts inside the test (pseudo-terminal
+# NMEA receiver, unix-CAN AgileX chassis, plant), driven over LCM.
 if(TARGET orchard-controller)
   orchard_add_gtest(controller_e2e_test
     SOURCES chassis_double.cpp controller_e2e_test.cpp
-    LIBS orchard::agilex_protocol orchard::common orchard::lcm_types util
+    LIBS orchard::sim_io orchard::agilex_protocol orchard::common orchard::lcm_types
+         orchard::test_support_lcm
     TIMEOUT 180)
   target_compile_definitions(controller_e2e_test PRIVATE
     ORCHARD_CONTROLLER_EXE="$<TARGET_FILE:orchard-controller>")

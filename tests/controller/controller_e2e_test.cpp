@@ -8,9 +8,6 @@
 #include <orchard/path_t.hpp>
 #include <orchard/tracking_t.hpp>
 #include <orchard_lcm/channels.hpp>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <sys/un.h>
@@ -27,8 +24,9 @@
 
 #include "common/path.hpp"
 #include "tests/controller/chassis_double.hpp"
-
-extern char** environ;
+#include "tests/support/child.hpp"
+#include "tests/support/lcm_wait.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::testing {
 namespace {
@@ -72,145 +70,90 @@ orchard::path_t to_msg(const common::Path& p, int64_t id) {
 /// The controller process plus an LCM listener.
 class ControllerProcess {
  public:
-  ControllerProcess(const World& world, const std::string& bus, int port)
-      : url_("udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"), lcm_(url_) {
-    lcm_.subscribe(ch::kControllerStatus, &ControllerProcess::on_status, this);
-    lcm_.subscribe(ch::kTracking, &ControllerProcess::on_tracking, this);
+  ControllerProcess(const World& world, int port, const test_support::TestDir& dir)
+      : lcm_(test_support::lcm_url(port)),
+        status_(lcm_, ch::kControllerStatus),
+        tracking_(lcm_, ch::kTracking, [this](const orchard::tracking_t& m) { on_tracking(m); }) {
     for (const char* c : {ch::kGnssFix, ch::kRobotPose, ch::kDriveCmd, ch::kChassisState,
                           ch::kControllerStatus}) {
-      lcm_.subscribe(c, &ControllerProcess::on_any, this);
+      lcm_.count_channel(c);
     }
-    listener_ = std::thread([this] {
-      while (!stop_) lcm_.handleTimeout(10);
-    });
-    std::vector<std::string> args = {ORCHARD_CONTROLLER_EXE,
-                                     "--config", std::string(ORCHARD_SOURCE_DIR) + "/config/controller.yaml",
-                                     "--gnss-device", world.gnss_device(),
-                                     "--can", "unix:" + bus,
-                                     "--lcm-url", url_,
-                                     "--rate", "50",
-                                     "--set", "loop.lock_memory=false",
-                                     "--set", "log_level=warn"};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    child_ = std::make_unique<test_support::Child>(
+        std::vector<std::string>{ORCHARD_CONTROLLER_EXE,
+                                 "--config", std::string(ORCHARD_SOURCE_DIR) + "/config/controller.yaml",
+                                 "--gnss-device", world.gnss_device(),
+                                 "--can", "unix:" + world.bus_path(),
+                                 "--lcm-url", lcm_.url(),
+                                 "--rate", "50",
+                                 "--set", "loop.lock_memory=false",
+                                 "--set", "log_level=warn"},
+        dir.file("controller.log"));
   }
-  ~ControllerProcess() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-    }
-    stop_ = true;
-    listener_.join();
-  }
-  bool started() const { return pid_ > 0; }
-  /// SIGTERM and the exit status (-1 if it did not exit within `timeout`).
-  int terminate(std::chrono::milliseconds timeout = 3000ms) {
-    ::kill(pid_, SIGTERM);
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    int status = 0;
-    while (std::chrono::steady_clock::now() < end) {
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      }
-      std::this_thread::sleep_for(10ms);
-    }
-    return -1;
-  }
-  void publish_path(const orchard::path_t& m) { lcm_.publish(ch::kPath, &m); }
+  bool started() const { return child_->started(); }
+  /// SIGTERM and the exit status (128 + 9 when it had to be killed after `timeout`).
+  int terminate(std::chrono::milliseconds timeout = 3000ms) { return child_->stop(timeout); }
+  void publish_path(const orchard::path_t& m) { lcm_.publish(ch::kPath, m); }
   void request(int8_t cmd, int64_t path_id) {
     orchard::control_request_t r{};
     r.command = cmd;
     r.path_id = path_id;
-    lcm_.publish(ch::kControlRequest, &r);
+    lcm_.publish(ch::kControlRequest, r);
   }
   /// Waits until the status satisfies `pred` (true) or the timeout passes (false).
   bool wait_status(const std::function<bool(const orchard::controller_status_t&)>& pred,
                    std::chrono::milliseconds timeout) {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < end) {
-      {
-        std::lock_guard<std::mutex> lock(mu_);
-        if (have_status_ && pred(status_)) return true;
-      }
-      std::this_thread::sleep_for(20ms);
-    }
-    return false;
+    return status_.wait(pred, timeout);
   }
-  orchard::controller_status_t status() {
-    std::lock_guard<std::mutex> lock(mu_);
-    return status_;
-  }
+  orchard::controller_status_t status() { return status_.value(); }
   double max_abs_lateral(common::SegmentKind kind) {
     std::lock_guard<std::mutex> lock(mu_);
     return max_lat_[static_cast<int>(kind)];
   }
-  int64_t count(const std::string& channel) {
-    std::lock_guard<std::mutex> lock(mu_);
-    return counts_[channel];
-  }
-  int64_t tracking_count() {
-    std::lock_guard<std::mutex> lock(mu_);
-    return tracking_count_;
-  }
+  int64_t count(const std::string& channel) { return lcm_.count(channel); }
+  int64_t tracking_count() { return tracking_.count(); }
 
  private:
-  void on_status(const lcm::ReceiveBuffer*, const std::string&, const orchard::controller_status_t* m) {
+  void on_tracking(const orchard::tracking_t& m) {
     std::lock_guard<std::mutex> lock(mu_);
-    status_ = *m;
-    have_status_ = true;
-  }
-  void on_any(const lcm::ReceiveBuffer*, const std::string& channel) {
-    std::lock_guard<std::mutex> lock(mu_);
-    ++counts_[channel];
-  }
-  void on_tracking(const lcm::ReceiveBuffer*, const std::string&, const orchard::tracking_t* m) {
-    std::lock_guard<std::mutex> lock(mu_);
-    ++tracking_count_;
-    if (m->v_cmd_mps > 0.0 && m->segment_kind >= 0 && m->segment_kind < 3) {
-      double& mx = max_lat_[m->segment_kind];
-      if (std::abs(m->lateral_error_m) > mx) {
-        mx = std::abs(m->lateral_error_m);
-        max_s_[m->segment_kind] = m->s_m;
+    if (m.v_cmd_mps > 0.0 && m.segment_kind >= 0 && m.segment_kind < 3) {
+      double& mx = max_lat_[m.segment_kind];
+      if (std::abs(m.lateral_error_m) > mx) {
+        mx = std::abs(m.lateral_error_m);
+        max_s_[m.segment_kind] = m.s_m;
       }
     }
   }
 
-  std::string url_;
-  lcm::LCM lcm_;
-  pid_t pid_ = -1;
-  std::atomic<bool> stop_{false};
-  std::thread listener_;
-  std::mutex mu_;
-  orchard::controller_status_t status_{};
-  bool have_status_ = false;
+  std::mutex mu_;  // before the subscriptions: their handlers take it
   double max_lat_[3] = {0, 0, 0};
 
  public:
   double max_s_[3] = {0, 0, 0};  ///< where the maximum happened [m]
 
  private:
-  int64_t tracking_count_ = 0;
-  std::map<std::string, int64_t> counts_;
+  test_support::LcmListener lcm_;
+  test_support::Latest<orchard::controller_status_t> status_;
+  test_support::Latest<orchard::tracking_t> tracking_;
+  std::unique_ptr<test_support::Child> child_;
 };
 
 /// An LCM port of this test process alone (parallel test runs in other build dirs differ).
 int lcm_port(int offset) { return 20000 + (static_cast<int>(::getpid()) % 20000) * 2 + offset; }
 
-std::string bus_path(const char* tag) {
-  return "/tmp/orchard_e2e_" + std::to_string(::getpid()) + "_" + tag + ".sock";
-}
 
 using Status = orchard::controller_status_t;
 
-TEST(ControllerEndToEnd, FollowsUTurnPathToTheEnd) {
-  const std::string bus = bus_path("follow");
+/// The world's CAN bus in the test's own folder.
+WorldConfig world_config(const test_support::TestDir& dir) {
   WorldConfig wc;
-  wc.bus_path = bus;
-  World world(wc);
-  ControllerProcess ctl(world, bus, lcm_port(0));
+  wc.bus_path = dir.file("can.sock");
+  return wc;
+}
+
+TEST(ControllerEndToEnd, FollowsUTurnPathToTheEnd) {
+  const test_support::TestDir dir;
+  World world(world_config(dir));
+  ControllerProcess ctl(world, lcm_port(0), dir);
   ASSERT_TRUE(ctl.started());
   // Up and idle before any PATH arrives, with GNSS and chassis feedback flowing.
   ASSERT_TRUE(ctl.wait_status([](const Status& s) {
@@ -255,7 +198,7 @@ TEST(ControllerEndToEnd, FollowsUTurnPathToTheEnd) {
 /// systemd, it keeps the queue empty so the sender never blocks).
 class NotifySocket {
  public:
-  NotifySocket() : path_("/tmp/orchard_notify_" + std::to_string(::getpid()) + ".sock") {
+  explicit NotifySocket(const test_support::TestDir& dir) : path_(dir.file("notify.sock")) {
     ::unlink(path_.c_str());
     fd_ = ::socket(AF_UNIX, SOCK_DGRAM, 0);
     sockaddr_un addr{};
@@ -304,14 +247,12 @@ class NotifySocket {
 };
 
 TEST(ControllerEndToEnd, EstopFeedbackLossAndSigterm) {
-  const std::string bus = bus_path("estop");
-  WorldConfig wc;
-  wc.bus_path = bus;
-  World world(wc);
-  NotifySocket notify;  // as if started by systemd with WatchdogSec=1
+  const test_support::TestDir dir;
+  World world(world_config(dir));
+  NotifySocket notify(dir);  // as if started by systemd with WatchdogSec=1
   ::setenv("NOTIFY_SOCKET", notify.path().c_str(), 1);
   ::setenv("WATCHDOG_USEC", "1000000", 1);
-  ControllerProcess ctl(world, bus, lcm_port(1));
+  ControllerProcess ctl(world, lcm_port(1), dir);
   ::unsetenv("NOTIFY_SOCKET");
   ::unsetenv("WATCHDOG_USEC");
   ASSERT_TRUE(ctl.started());

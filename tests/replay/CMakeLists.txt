@@ -4,9 +4,9 @@ find_program(ORCHARD_LCM_LOGGER lcm-logger)
 if(TARGET orchard-sim AND TARGET orchard-controller AND TARGET orchard-replay
    AND ORCHARD_LCM_LOGGER)
   orchard_add_gtest(replay_sim_test
-    SOURCES process.cpp sim_replay_test.cpp
+    SOURCES sim_replay_test.cpp
     LIBS orchard::replay orchard::replay_core orchard::eval orchard::sim orchard::lcm_types
-         yaml-cpp
+         orchard::test_support_lcm yaml-cpp
     TIMEOUT 300)
   target_compile_definitions(replay_sim_test PRIVATE
     ORCHARD_SIM_EXE="$<TARGET_FILE:orchard-sim>"

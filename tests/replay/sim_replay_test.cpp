@@ -21,8 +21,10 @@
 #include <regex>
 #include <thread>
 
-#include "tests/replay/process.hpp"
 #include "common/atomic_file.hpp"
+#include "tests/support/child.hpp"
+#include "tests/support/lcm_wait.hpp"
+#include "tests/support/test_dir.hpp"
 #include "tools/eval/tracking_stats.hpp"
 #include "lcm_log/event_log.hpp"
 #include "tools/replay/identify.hpp"
@@ -33,6 +35,10 @@
 
 namespace orchard::testing {
 namespace {
+
+using test_support::Child;
+using test_support::read_text;
+using test_support::run_command;
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
@@ -93,50 +99,39 @@ struct LiveRun {
 
 LiveRun drive(const fs::path& dir, const std::string& tag, const std::string& controller_yaml,
               int port, int seed, bool record) {
-  const std::string url = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
   LiveRun run;
   std::mutex m;
   std::atomic<int> state{-1};
-  lcm::LCM lcm(url);
-  struct Handler {
-    LiveRun* run;
-    std::mutex* m;
-    std::atomic<int>* state;
-    std::string fault;
-    void truth(const lcm::ReceiveBuffer*, const std::string&, const orchard::robot_pose_t* p) {
-      std::lock_guard<std::mutex> lock(*m);
-      run->truth.push_back({p->utime * 1e-6, p->x_m, p->y_m, p->yaw_rad, p->v_mps});
-    }
-    void status(const lcm::ReceiveBuffer*, const std::string&,
-                const orchard::controller_status_t* s) {
-      std::lock_guard<std::mutex> lock(*m);
-      *state = s->state;
-      fault = s->fault_text;
-    }
-  } h{&run, &m, &state, {}};
-  lcm.subscribe(ch::kSimTruth, &Handler::truth, &h);
-  lcm.subscribe(ch::kControllerStatus, &Handler::status, &h);
-  std::atomic<bool> stop{false};
-  std::thread listener([&] {
-    while (!stop) lcm.handleTimeout(5);
+  std::string fault;
+  test_support::LcmListener lcm(test_support::lcm_url(port));
+  const std::string url = lcm.url();
+  test_support::Latest<orchard::robot_pose_t> truth(lcm, ch::kSimTruth, [&](const auto& p) {
+    std::lock_guard<std::mutex> lock(m);
+    run.truth.push_back({p.utime * 1e-6, p.x_m, p.y_m, p.yaw_rad, p.v_mps});
   });
-  std::unique_ptr<ChildProcess> recorder;
+  test_support::Latest<orchard::controller_status_t> status(
+      lcm, ch::kControllerStatus, [&](const auto& s) {
+        std::lock_guard<std::mutex> lock(m);
+        state = s.state;
+        fault = s.fault_text;
+      });
+  std::unique_ptr<Child> recorder;
   if (record) {
-    recorder = std::make_unique<ChildProcess>(
+    recorder = std::make_unique<Child>(
         std::vector<std::string>{kSrc + "/tools/record.sh", "-u", url, "-d", dir.string(), "-n",
                                  tag},
-        (dir / (tag + "_record.txt")).string());
+        (dir / (tag + "_record.txt")).string(), /*ignore_sigint=*/false);
   }
   const fs::path yaml = dir / (tag + "_controller.yaml");
   { std::ofstream(yaml) << controller_yaml; }
   const fs::path pty = dir / (tag + "_pty");
-  ChildProcess simulator({ORCHARD_SIM_EXE, "--config", kSrc + "/config/sim.yaml", "--can",
+  Child simulator({ORCHARD_SIM_EXE, "--config", kSrc + "/config/sim.yaml", "--can",
                           "unix:" + (dir / (tag + "_can.sock")).string(), "--pty-link",
                           pty.string(), "--lcm-url", url, "--seed", std::to_string(seed),
                           "--log-level", "warn"},
                          (dir / (tag + "_sim.txt")).string());
   for (int i = 0; i < 500 && !fs::exists(pty); ++i) std::this_thread::sleep_for(10ms);
-  ChildProcess controller({ORCHARD_CONTROLLER_EXE, "--config", yaml.string(), "--gnss-device",
+  Child controller({ORCHARD_CONTROLLER_EXE, "--config", yaml.string(), "--gnss-device",
                            read_text(pty.string()).substr(0, read_text(pty.string()).find('\n')),
                            "--can", "unix:" + (dir / (tag + "_can.sock")).string(), "--lcm-url",
                            url, "--set", "loop.lock_memory=false", "--set", "log_level=warn"},
@@ -146,11 +141,11 @@ LiveRun drive(const fs::path& dir, const std::string& tag, const std::string& co
   std::this_thread::sleep_for(1500ms);  // RTK and chassis feedback flowing
   const orchard::path_t msg = to_msg(test_path(), 42);
   for (int i = 0; i < 50 && state != orchard::controller_status_t::STATE_FOLLOWING; ++i) {
-    lcm.publish(ch::kPath, &msg);
+    lcm.publish(ch::kPath, msg);
     orchard::control_request_t req{};
     req.command = orchard::control_request_t::CMD_START;
     req.path_id = 42;
-    lcm.publish(ch::kControlRequest, &req);
+    lcm.publish(ch::kControlRequest, req);
     std::this_thread::sleep_for(200ms);
   }
   for (int i = 0; i < 900 && state != orchard::controller_status_t::STATE_FINISHED &&
@@ -161,14 +156,12 @@ LiveRun drive(const fs::path& dir, const std::string& tag, const std::string& co
   run.finished = state == orchard::controller_status_t::STATE_FINISHED;
   {
     std::lock_guard<std::mutex> lock(m);
-    run.end_state = replay::controller_state_name(state) + std::string(" ") + h.fault;
+    run.end_state = replay::controller_state_name(state) + std::string(" ") + fault;
   }
   std::this_thread::sleep_for(700ms);
-  if (recorder) recorder->stop(SIGINT);
-  stop = true;
-  listener.join();
-  controller.stop(SIGTERM);
-  simulator.stop(SIGTERM);
+  if (recorder) recorder->stop(std::chrono::milliseconds(3000), SIGINT);
+  controller.stop();
+  simulator.stop();
   if (record) {
     for (const auto& e : fs::directory_iterator(dir)) {
       const std::string name = e.path().filename().string();
@@ -274,16 +267,22 @@ void TunedGainsImproveInReSimulationAndInAFreshSimulatorRun(const fs::path& dir,
   EXPECT_LT(j_tuned, 0.8 * j_poor) << "poor " << j_poor << " tuned " << j_tuned;
 }
 
+/// Writes `bytes` as dir/NAME.lcm, runs `orchard-replay COMMAND` on it expecting `exit_code`;
+/// its output.
+std::string replay_bad_log(const fs::path& dir, const std::string& name, const std::string& command,
+                           const std::vector<uint8_t>& bytes, int exit_code) {
+  const std::string log = (dir / (name + ".lcm")).string(), out = (dir / (name + ".txt")).string();
+  common::write_file_atomically(log, bytes);
+  EXPECT_EQ(run_command({ORCHARD_REPLAY_EXE, command, log}, out, 60s), exit_code);
+  return read_text(out);
+}
+
 void TruncatedLogNamesTheByteAndKeepsTheGoodPart(const fs::path& dir,
                                                  const LiveRun& poor) {
-  const std::string bad = (dir / "truncated.lcm").string();
-  std::ifstream in(poor.log_file, std::ios::binary);
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string all = read_text(poor.log_file);
+  std::vector<uint8_t> bytes(all.begin(), all.end());
   bytes.resize(bytes.size() * 2 / 3);
-  common::write_file_atomically(bad, bytes);
-  const std::string out = (dir / "truncated.txt").string();
-  EXPECT_EQ(run_command({ORCHARD_REPLAY_EXE, "score", bad}, out, 60s), 2);
-  const std::string text = read_text(out);
+  const std::string text = replay_bad_log(dir, "truncated", "score", bytes, 2);
   EXPECT_NE(text.find("at byte "), std::string::npos) << text;
   EXPECT_NE(text.find("truncated"), std::string::npos) << text;
   EXPECT_NE(text.find("straight row"), std::string::npos) << text;  // the table is still there
@@ -297,19 +296,15 @@ void LogWithoutTheNeededChannelsSaysWhichAreMissing(const fs::path& dir,
     if (e.channel == ch::kDriveCmd || e.channel == ch::kPath) continue;
     replay::append_event(bytes, e.event_number, e.timestamp_us, e.channel, e.data);
   }
-  const std::string bad = (dir / "no_cmd.lcm").string();
-  common::write_file_atomically(bad, bytes);
-  const std::string out = (dir / "no_cmd.txt").string();
-  EXPECT_EQ(run_command({ORCHARD_REPLAY_EXE, "tune", bad}, out, 60s), 3);
-  const std::string text = read_text(out);
+  const std::string text = replay_bad_log(dir, "no_cmd", "tune", bytes, 3);
   EXPECT_NE(text.find("DRIVE_CMD"), std::string::npos) << text;
   EXPECT_NE(text.find("PATH"), std::string::npos) << text;
 }
 
 // One recorded run serves every check (a run takes about 25 s of real time).
 TEST(SimReplay, RecordReplayIdentifyTuneAndBadInputs) {
-  char tmpl[] = "/tmp/orchard_replay_e2e_XXXXXX";
-  const fs::path dir(mkdtemp(tmpl));
+  const test_support::TestDir test_dir;
+  const fs::path dir = test_dir.path();
   const LiveRun poor = drive(dir, "poor", controller_yaml_with(kPoor), 7843, 3, true);
   {
     SCOPED_TRACE("replay of the simulator's log gives the live run's statistics");
@@ -333,7 +328,6 @@ TEST(SimReplay, RecordReplayIdentifyTuneAndBadInputs) {
       TunedGainsImproveInReSimulationAndInAFreshSimulatorRun(dir, poor);
     }
   }
-  if (std::getenv("ORCHARD_KEEP_TEST_DIR") == nullptr) fs::remove_all(dir);
 }
 
 }  // namespace

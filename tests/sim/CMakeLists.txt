@@ -2,8 +2,8 @@
 # a port per test), a pseudo-terminal (NMEA) and a unix CAN endpoint (AgileX frames).
 if(TARGET orchard-sim AND TARGET orchard-controller)
   orchard_add_gtest(sim_controller_test
-    SOURCES process_group.cpp sim_controller_test.cpp
-    LIBS orchard::eval orchard::sim orchard::lcm_types Threads::Threads
+    SOURCES sim_controller_test.cpp
+    LIBS orchard::eval orchard::sim orchard::lcm_types orchard::test_support_lcm
     TIMEOUT 240)
   target_compile_definitions(sim_controller_test PRIVATE
     ORCHARD_SIM_EXE="$<TARGET_FILE:orchard-sim>"

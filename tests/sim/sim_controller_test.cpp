@@ -24,7 +24,9 @@
 #include <mutex>
 #include <thread>
 
-#include "tests/sim/process_group.hpp"
+#include "tests/support/child.hpp"
+#include "tests/support/lcm_wait.hpp"
+#include "tests/support/test_dir.hpp"
 #include "tools/eval/tracking_stats.hpp"
 #include "tools/sim/test_paths.hpp"
 
@@ -62,32 +64,26 @@ orchard::path_t to_msg(const common::Path& p, int64_t id) {
 class Rig {
  public:
   Rig(const std::string& tag, int port, const std::vector<std::string>& events)
-      : dir_(std::filesystem::temp_directory_path() /
-             ("orchard_simit_" + std::to_string(::getpid()) + "_" + tag)),
-        url_("udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"),
-        lcm_(url_) {
-    std::filesystem::create_directories(dir_);
-    lcm_.subscribe(ch::kControllerStatus, &Rig::on_status, this);
-    lcm_.subscribe(ch::kSimTruth, &Rig::on_truth, this);
-    listener_ = std::thread([this] {
-      while (!stop_) lcm_.handleTimeout(10);
-    });
-    const std::string src = ORCHARD_SOURCE_DIR, bus = "unix:" + (dir_ / "can.sock").string();
+      : dir_(tag),
+        lcm_(test_support::lcm_url(port)),
+        status_(lcm_, ch::kControllerStatus, [this](const Status& s) { on_status(s); }),
+        truth_sub_(lcm_, ch::kSimTruth, [this](const orchard::robot_pose_t& m) { on_truth(m); }) {
+    const std::string src = ORCHARD_SOURCE_DIR, bus = "unix:" + dir_.file("can.sock");
     std::vector<std::string> sim_args = {ORCHARD_SIM_EXE, "--config", src + "/config/sim.yaml",
-                                         "--can", bus, "--pty-link", (dir_ / "pty").string(),
-                                         "--lcm-url", url_, "--duration", "200", "--log-level", "warn"};
+                                         "--can", bus, "--pty-link", dir_.file("pty"),
+                                         "--lcm-url", lcm_.url(), "--duration", "200", "--log-level", "warn"};
     for (const auto& e : events) {
       sim_args.push_back("--event");
       sim_args.push_back(e);
     }
-    sim_ = std::make_unique<ProcessGroup>(sim_args, (dir_ / "sim.log").string());
+    sim_ = std::make_unique<test_support::Child>(sim_args, dir_.file("sim.log"));
     for (int i = 0; i < 500 && !std::filesystem::exists(dir_ / "pty"); ++i) std::this_thread::sleep_for(10ms);
     std::string pty;
     std::ifstream(dir_ / "pty") >> pty;
     if (pty.empty()) return;
-    ctl_ = std::make_unique<ProcessGroup>(
+    ctl_ = std::make_unique<test_support::Child>(
         std::vector<std::string>{ORCHARD_CONTROLLER_EXE, "--config", src + "/config/controller.yaml",
-                                 "--gnss-device", pty, "--can", bus, "--lcm-url", url_, "--rate", "50",
+                                 "--gnss-device", pty, "--can", bus, "--lcm-url", lcm_.url(), "--rate", "50",
                                  "--set", "loop.lock_memory=false", "--set", "log_level=warn",
                                  // The machine is shared by parallel builds: a starved process
                                  // must not look like a sensor fault. The default timeouts are
@@ -95,15 +91,11 @@ class Rig {
                                  "--set", "safety.gnss_timeout_s=0.8",
                                  "--set", "safety.heading_timeout_s=1.0",
                                  "--set", "safety.chassis_timeout_s=1.0"},
-        (dir_ / "controller.log").string());
+        dir_.file("controller.log"));
   }
   ~Rig() {
     if (ctl_) ctl_->stop();
     if (sim_) sim_->stop();
-    stop_ = true;
-    listener_.join();
-    std::error_code ec;
-    if (!::testing::Test::HasFailure()) std::filesystem::remove_all(dir_, ec);
   }
   bool started() const { return sim_ && sim_->started() && ctl_ && ctl_->started(); }
   /// Both process groups stopped and gone; the exit codes of the controller and simulator.
@@ -116,8 +108,7 @@ class Rig {
   std::string logs() const {
     std::string out;
     for (const char* f : {"sim.log", "controller.log"}) {
-      std::ifstream in(dir_ / f);
-      out += std::string("--- ") + f + "\n" + std::string(std::istreambuf_iterator<char>(in), {});
+      out += std::string("--- ") + f + "\n" + test_support::read_text(dir_ / f);
     }
     return out;
   }
@@ -129,8 +120,7 @@ class Rig {
         }, 15s)) {
       return false;
     }
-    const auto msg = to_msg(path, 7);
-    lcm_.publish(ch::kPath, &msg);
+    lcm_.publish(ch::kPath, to_msg(path, 7));
     std::this_thread::sleep_for(200ms);
     request(orchard::control_request_t::CMD_START);
     return wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 3s);
@@ -138,23 +128,12 @@ class Rig {
   void request(int8_t cmd) {
     orchard::control_request_t r{};
     r.command = cmd;
-    lcm_.publish(ch::kControlRequest, &r);
+    lcm_.publish(ch::kControlRequest, r);
   }
   bool wait_status(const std::function<bool(const Status&)>& pred, std::chrono::milliseconds timeout) {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < end) {
-      {
-        std::lock_guard<std::mutex> lock(mu_);
-        if (have_status_ && pred(status_)) return true;
-      }
-      std::this_thread::sleep_for(20ms);
-    }
-    return false;
+    return status_.wait(pred, timeout);
   }
-  Status status() {
-    std::lock_guard<std::mutex> lock(mu_);
-    return status_;
-  }
+  Status status() { return status_.value(); }
   std::vector<eval::TrajectorySample> truth() {
     std::lock_guard<std::mutex> lock(mu_);
     return truth_;
@@ -172,30 +151,25 @@ class Rig {
   }
 
  private:
-  void on_status(const lcm::ReceiveBuffer*, const std::string&, const Status* s) {
+  void on_status(const Status& s) {
     std::lock_guard<std::mutex> lock(mu_);
-    status_ = *s;
-    have_status_ = true;
-    if (!truth_.empty() && !state_time_.count(s->state)) state_time_[s->state] = truth_.back().t_s;
+    if (!truth_.empty() && !state_time_.count(s.state)) state_time_[s.state] = truth_.back().t_s;
   }
-  void on_truth(const lcm::ReceiveBuffer*, const std::string&, const orchard::robot_pose_t* m) {
+  void on_truth(const orchard::robot_pose_t& m) {
     std::lock_guard<std::mutex> lock(mu_);
-    if (truth_.empty()) first_utime_ = m->utime;
-    truth_.push_back({static_cast<double>(m->utime - first_utime_) * 1e-6, m->x_m, m->y_m, m->yaw_rad, m->v_mps});
+    if (truth_.empty()) first_utime_ = m.utime;
+    truth_.push_back({static_cast<double>(m.utime - first_utime_) * 1e-6, m.x_m, m.y_m, m.yaw_rad, m.v_mps});
   }
 
-  std::filesystem::path dir_;
-  std::string url_;
-  lcm::LCM lcm_;
-  std::unique_ptr<ProcessGroup> sim_, ctl_;
-  std::thread listener_;
-  std::atomic<bool> stop_{false};
-  std::mutex mu_;
-  Status status_{};
-  bool have_status_ = false;
+  test_support::TestDir dir_;
+  std::mutex mu_;  // before the subscriptions: their handlers take it
   std::vector<eval::TrajectorySample> truth_;
   int64_t first_utime_ = 0;
   std::map<int, double> state_time_;  ///< simulated time a state was first reported [s]
+  test_support::LcmListener lcm_;
+  test_support::Latest<Status> status_;
+  test_support::Latest<orchard::robot_pose_t> truth_sub_;
+  std::unique_ptr<test_support::Child> sim_, ctl_;
 };
 
 /// A port of this test's own: unique per test in a run, and apart for runs in parallel.
@@ -266,13 +240,18 @@ TEST(SimController, EstopMidPathStopsTheRobot) {
   rig.shut_down();
 }
 
-TEST(SimController, RtkLossGivesAControlledStop) {
-  Rig rig("rtk", lcm_port(2), {"rtk_silence@9+60"});
+/// Drives the two rows until the scripted fault: FAULT, with `cause` in its text.
+void drive_into_fault(Rig& rig, const std::string& cause) {
   ASSERT_TRUE(rig.started());
   ASSERT_TRUE(rig.start(two_rows())) << rig.logs();
   ASSERT_TRUE(rig.wait_status([](const Status& s) { return s.state == Status::STATE_FAULT; }, 15s))
       << rig.logs();
-  EXPECT_NE(rig.status().fault_text.find("gnss"), std::string::npos) << rig.status().fault_text;
+  EXPECT_NE(rig.status().fault_text.find(cause), std::string::npos) << rig.status().fault_text;
+}
+
+TEST(SimController, RtkLossGivesAControlledStop) {
+  Rig rig("rtk", lcm_port(2), {"rtk_silence@9+60"});
+  ASSERT_NO_FATAL_FAILURE(drive_into_fault(rig, "gnss"));
   std::this_thread::sleep_for(3000ms);
   const auto tr = rig.truth();
   const double t_fault = rig.state_time(Status::STATE_FAULT);
@@ -286,11 +265,7 @@ TEST(SimController, RtkLossGivesAControlledStop) {
 
 TEST(SimController, ChassisLinkLossGivesAFault) {
   Rig rig("link", lcm_port(3), {"chassis_link_loss@9+30"});
-  ASSERT_TRUE(rig.started());
-  ASSERT_TRUE(rig.start(two_rows())) << rig.logs();
-  ASSERT_TRUE(rig.wait_status([](const Status& s) { return s.state == Status::STATE_FAULT; }, 15s))
-      << rig.logs();
-  EXPECT_NE(rig.status().fault_text.find("chassis"), std::string::npos) << rig.status().fault_text;
+  ASSERT_NO_FATAL_FAILURE(drive_into_fault(rig, "chassis"));
   std::this_thread::sleep_for(2500ms);
   const auto tr = rig.truth();
   EXPECT_GT(max_speed_before(tr, 9.0), 0.5);
