@@ -1,4 +1,5 @@
 #include "common/config.hpp"
+#include "tests/support/test_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -181,7 +182,8 @@ TEST(Config, RejectUnknownKeysListsEveryOneWithFileAndLine) {
 }
 
 TEST(Config, ReadsFromFile) {
-  const std::string path = testing::TempDir() + "/orchard_config_test.yaml";
+  const test_support::TestDir test_dir;
+  const std::string path = test_dir.file("config_test.yaml");
   {
     std::ofstream out(path);
     out << "datum:\n  latitude_deg: 37.0742\n";

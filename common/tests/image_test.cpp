@@ -1,4 +1,5 @@
 #include "common/image.hpp"
+#include "tests/support/test_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,11 +10,12 @@ namespace orchard::common {
 namespace {
 
 TEST(Image, PngRoundTripKeepsEveryPixel) {
+  const test_support::TestDir test_dir;
   RgbImage img(37, 21);
   img.draw_line(0, 0, 36, 20, {255, 0, 0});
   img.fill_circle(10, 10, 3, {0, 0, 255});
   img.draw_text(2, 2, "Ab1", {0, 128, 0});
-  const std::string path = testing::TempDir() + "/orchard_image_test.png";
+  const std::string path = test_dir.file("image_test.png");
   write_png(path, img);
   const RgbImage back = read_png(path);
   ASSERT_EQ(back.width(), 37);
@@ -25,9 +27,10 @@ TEST(Image, PngRoundTripKeepsEveryPixel) {
 }
 
 TEST(Image, UnwritableAndCorruptFilesGiveErrorsNamingThePath) {
+  const test_support::TestDir test_dir;
   RgbImage img(2, 2);
   EXPECT_THROW(write_png("/nonexistent/dir/x.png", img), std::runtime_error);
-  const std::string path = testing::TempDir() + "/orchard_corrupt.png";
+  const std::string path = test_dir.file("corrupt.png");
   { std::ofstream(path) << "not a png"; }
   try {
     read_png(path);

@@ -1,4 +1,5 @@
 #include "common/map_server_io.hpp"
+#include "tests/support/test_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -16,14 +17,6 @@ namespace fs = std::filesystem;
 
 class MapServerIo : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("orchard_map_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string file(const std::string& name) const { return (dir_ / name).string(); }
   void write(const std::string& name, const std::string& text) const {
     std::ofstream(file(name), std::ios::binary) << text;
@@ -36,7 +29,8 @@ class MapServerIo : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
+  const test_support::TestDir test_dir_;  ///< this test's own folder (tests run in parallel)
+  const fs::path dir_ = test_dir_.path();
 };
 
 OccupancyGrid random_trinary(int w, int h, unsigned seed) {

@@ -1,4 +1,5 @@
 #include "lcm_log/event_log.hpp"
+#include "tests/support/test_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <orchard/drive_cmd_t.hpp>
@@ -30,8 +31,9 @@ std::vector<uint8_t> make_log(int n, std::vector<std::size_t>* offsets = nullptr
 }
 
 TEST(EventLog, ReadsWhatLcmsOwnLogWriterWrote) {
+  const test_support::TestDir test_dir;
   // Independent writer: LCM's own lcm::LogFile.
-  const std::string path = std::filesystem::temp_directory_path() / "replay_lcm_logfile.lcm";
+  const std::string path = test_dir.file("lcm_logfile.lcm");
   {
     lcm::LogFile log(path, "w");
     ASSERT_TRUE(log.good());

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <set>
 #include <thread>
+#include "tests/support/test_dir.hpp"
 
 namespace {
 
@@ -38,11 +39,7 @@ RunResult run(const std::string& args) {
   return r;
 }
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("orchard_mapper_app_" + name);
-  fs::remove_all(d);
-  return d;
-}
+fs::path fresh(const test_support::TestDir& dir, const std::string& name) { return dir / name; }
 
 nlohmann::json summary(const fs::path& out) {
   std::ifstream in(out / "summary.json");
@@ -58,8 +55,9 @@ TEST(OrchardMapper, HelpListsTheInputs) {
 }
 
 TEST(OrchardMapper, MapsTheRealOusterFrame) {
+  const test_support::TestDir test_dir;
   if (!fs::exists(kData + "ouster")) GTEST_SKIP() << "no Ouster captures";
-  const fs::path out = fresh("ouster");
+  const fs::path out = fresh(test_dir, "ouster");
   const RunResult r = run("map --pcap " + kData + "ouster/OS-1-64_1024x10_fw20.pcap --meta " + kData +
                     "ouster/OS-1-64_sensor_config_reduced.json --out " + out.string() + " -q");
   ASSERT_EQ(r.code, 0) << r.output;
@@ -74,9 +72,10 @@ TEST(OrchardMapper, MapsTheRealOusterFrame) {
 }
 
 TEST(OrchardMapper, MapsKittiFramesAndWritesEveryProduct) {
+  const test_support::TestDir test_dir;
   if (!fs::exists(kData + "kitti00/000000.bin")) GTEST_SKIP() << "no KITTI frames";
-  const fs::path out = fresh("kitti");
-  const fs::path cfg = fs::temp_directory_path() / "orchard_mapper_app_kitti.yaml";
+  const fs::path out = fresh(test_dir, "kitti");
+  const fs::path cfg = test_dir / "kitti.yaml";
   std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\nslam:\n  T_base_lidar:\n"
                         "    xyz_m: [0, 0, 1.73]\ngrid:\n  sensor_height_m: 1.73\n";
   const RunResult r = run("-c " + cfg.string() + " map --kitti " + kData + "kitti00 --out " +
@@ -110,9 +109,10 @@ std::set<std::string> listing(const fs::path& d) {
 // (other frames) is killed at increasing moments; after every kill the folder is exactly A's,
 // and once B completes it is exactly B's.
 TEST(OrchardMapper, AKilledRunNeverLeavesAFolderMixingTwoRuns) {
+  const test_support::TestDir test_dir;
   if (!fs::exists(kData + "kitti00/000000.bin")) GTEST_SKIP() << "no KITTI frames";
-  const fs::path out = fresh("killed");
-  const fs::path cfg = fs::temp_directory_path() / "orchard_mapper_app_killed.yaml";
+  const fs::path out = fresh(test_dir, "killed");
+  const fs::path cfg = test_dir / "killed.yaml";
   std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\nslam:\n  T_base_lidar:\n"
                         "    xyz_m: [0, 0, 1.73]\ngrid:\n  sensor_height_m: 1.73\n";
   const std::string args = "-c " + cfg.string() + " map --kitti " + kData + "kitti00 --out " +
@@ -155,14 +155,15 @@ TEST(OrchardMapper, AKilledRunNeverLeavesAFolderMixingTwoRuns) {
 }
 
 TEST(OrchardMapper, TruncatedPcapStillMapsThePartialFrame) {
+  const test_support::TestDir test_dir;
   if (!fs::exists(kData + "ouster")) GTEST_SKIP() << "no Ouster captures";
-  const fs::path cut = fs::temp_directory_path() / "orchard_mapper_app_cut.pcap";
+  const fs::path cut = test_dir / "cut.pcap";
   {
     std::ifstream in(kData + "ouster/OS-1-64_1024x10_fw20.pcap", std::ios::binary);
     std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::ofstream(cut, std::ios::binary) << all.substr(0, all.size() * 2 / 3);
   }
-  const fs::path out = fresh("cut");
+  const fs::path out = fresh(test_dir, "cut");
   const RunResult r = run("map --pcap " + cut.string() + " --meta " + kData +
                     "ouster/OS-1-64_sensor_config_reduced.json --out " + out.string() + " -q");
   ASSERT_EQ(r.code, 0) << r.output;
@@ -172,14 +173,15 @@ TEST(OrchardMapper, TruncatedPcapStillMapsThePartialFrame) {
 }
 
 TEST(OrchardMapper, BadInputsAreClearErrors) {
-  const fs::path out = fresh("bad");
+  const test_support::TestDir test_dir;
+  const fs::path out = fresh(test_dir, "bad");
   if (fs::exists(kData + "ouster")) {
     const RunResult mismatch = run("map --pcap " + kData + "ouster/OS-1-64_1024x10_fw20.pcap --meta " +
                              kData + "ouster/OS-1-32-G_v2.1.1_1024x10.json --out " + out.string());
     EXPECT_EQ(mismatch.code, 1);
     EXPECT_NE(mismatch.output.find("does not match"), std::string::npos) << mismatch.output;
   }
-  const fs::path log = fs::temp_directory_path() / "orchard_mapper_app_nolidar.lcmlog";
+  const fs::path log = test_dir / "nolidar.lcmlog";
   {
     lcm::LogFile f(log.string(), "w");
     std::vector<std::uint8_t> data(8, 0);

@@ -7,14 +7,16 @@
 #include "mapping/app/frame_convert.hpp"
 #include "mapping/app/mapper_config.hpp"
 #include "mapping/app/progress.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::mapping::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string write_yaml(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("orchard_mapper_" + name + ".yaml");
+std::string write_yaml(const test_support::TestDir& dir, const std::string& name,
+                       const std::string& text) {
+  const fs::path p = dir / (name + ".yaml");
   std::ofstream(p) << text;
   return p.string();
 }
@@ -29,7 +31,8 @@ TEST(MapperConfig, ShippedConfigLoads) {
 }
 
 TEST(MapperConfig, ErrorsNameFileLineAndKey) {
-  const std::string p = write_yaml("bad", "grid:\n  resolution_m: -1\n");
+  const test_support::TestDir test_dir;
+  const std::string p = write_yaml(test_dir, "bad", "grid:\n  resolution_m: -1\n");
   try {
     load_mapper_config(p);
     FAIL();
@@ -39,16 +42,16 @@ TEST(MapperConfig, ErrorsNameFileLineAndKey) {
     EXPECT_NE(m.find(":2"), std::string::npos) << m;
     EXPECT_NE(m.find("grid.resolution_m"), std::string::npos) << m;
   }
-  const std::string typo = write_yaml("typo", "grid:\n  resolutoin_m: 0.2\n");
+  const std::string typo = write_yaml(test_dir, "typo", "grid:\n  resolutoin_m: 0.2\n");
   try {
     load_mapper_config(typo);
     FAIL();
   } catch (const common::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("resolutoin_m"), std::string::npos) << e.what();
   }
-  const std::string model = write_yaml("model", "sensor:\n  model: velodyne\n");
+  const std::string model = write_yaml(test_dir, "model", "sensor:\n  model: velodyne\n");
   EXPECT_THROW(load_mapper_config(model), common::ConfigError);
-  const std::string band = write_yaml("band", "grid:\n  obstacle_min_height_m: 2.0\n");
+  const std::string band = write_yaml(test_dir, "band", "grid:\n  obstacle_min_height_m: 2.0\n");
   EXPECT_THROW(load_mapper_config(band), common::ConfigError);
 }
 

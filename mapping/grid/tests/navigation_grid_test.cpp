@@ -13,6 +13,7 @@
 #include "common/map_server_io.hpp"
 #include "mapping/grid/grid_files.hpp"
 #include "mapping/grid/navigation_grid.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::mapping::grid {
 namespace {
@@ -167,12 +168,12 @@ TEST(NavigationGrid, BadPointsAndEmptyKeyframesAreHarmless) {
 }
 
 TEST(NavigationGrid, FilesRoundTripThroughMapServerAndMrpt) {
+  const test_support::TestDir test_dir;
   Scene scene;
   std::mt19937 rng(5);
   NavigationGridBuilder b;
   b.add_keyframe(pose_at(scene, {0, 0}, 1.0), make_scan(scene, {0, 0}, 1.0, {{4.0, 1.0}}, rng));
-  const auto dir = std::filesystem::temp_directory_path() / "orchard_grid_files";
-  std::filesystem::create_directories(dir);
+  const auto dir = test_dir.path();
   const GridFiles f = write_grid_files(b, dir.string());
   const common::OccupancyGrid back = common::read_map_server(f.yaml);
   const common::OccupancyGrid g = b.grid();

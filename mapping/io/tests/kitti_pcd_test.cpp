@@ -9,15 +9,15 @@
 #include "mapping/io/kitti_source.hpp"
 #include "mapping/io/pcd_io.hpp"
 #include "mapping/io/trajectory_io.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::mapping::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("orchard_mapping_io_" + name);
-  fs::remove_all(d);
+fs::path fresh_dir(const test_support::TestDir& dir, const std::string& name) {
+  const fs::path d = dir / name;
   fs::create_directories(d);
   return d;
 }
@@ -52,7 +52,8 @@ TEST(Kitti, RealSequence00FramesReadWhole) {
 }
 
 TEST(Kitti, BadFramesAreSkippedAndCounted) {
-  const fs::path d = fresh_dir("kitti_bad");
+  const test_support::TestDir test_dir;
+  const fs::path d = fresh_dir(test_dir, "kitti_bad");
   fs::create_directories(d / "velodyne");
   fs::create_directories(d / "point_times");
   write_bin(d / "velodyne/000000.bin", {1, 2, 3, 0.5f, 4, 5, 6, 0.25f});
@@ -83,7 +84,8 @@ TEST(Kitti, BadFramesAreSkippedAndCounted) {
 }
 
 TEST(Kitti, VineyardPointInfoAndSequenceYaml) {
-  const fs::path d = fresh_dir("kitti_vineyard");
+  const test_support::TestDir test_dir;
+  const fs::path d = fresh_dir(test_dir, "kitti_vineyard");
   fs::create_directories(d / "velodyne");
   fs::create_directories(d / "point_info");
   write_bin(d / "velodyne/000000.bin", {1, 2, 3, 0.5f, 4, 5, 6, 0.25f});
@@ -124,7 +126,8 @@ TEST(Kitti, VineyardPointInfoAndSequenceYaml) {
 }
 
 TEST(Kitti, MalformedTimesNameTheLine) {
-  const fs::path d = fresh_dir("kitti_times");
+  const test_support::TestDir test_dir;
+  const fs::path d = fresh_dir(test_dir, "kitti_times");
   write_bin(d / "000000.bin", {1, 2, 3, 0});
   std::ofstream(d / "times.txt") << "0.0\nabc\n";
   try {
@@ -133,12 +136,13 @@ TEST(Kitti, MalformedTimesNameTheLine) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("times.txt:2"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(KittiSource(fresh_dir("kitti_empty").string()), std::runtime_error);
+  EXPECT_THROW(KittiSource(fresh_dir(test_dir, "kitti_empty").string()), std::runtime_error);
   fs::remove_all(d);
 }
 
 TEST(Pcd, WriteThenReadRoundTripsAndFolderSourceSkipsJunk) {
-  const fs::path d = fresh_dir("pcd");
+  const test_support::TestDir test_dir;
+  const fs::path d = fresh_dir(test_dir, "pcd");
   const std::vector<Eigen::Vector3f> pts{{1, 2, 3}, {-4, 5.5f, 6}, {0, 0, 0.25f}};
   write_pcd((d / "a.pcd").string(), pts, {10, 20, 30});
   std::ofstream(d / "b.pcd") << "not a pcd\n";
@@ -180,7 +184,8 @@ TEST(Pcd, AnInconsistentLayoutIsAnErrorNotAnOverflow) {
 }
 
 TEST(Trajectory, KittiAndTumFormats) {
-  const fs::path d = fresh_dir("traj");
+  const test_support::TestDir test_dir;
+  const fs::path d = fresh_dir(test_dir, "traj");
   StampedPose p;
   p.stamp_s = 12.5;
   p.T = Eigen::Translation3d(1, 2, 3) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());

@@ -9,6 +9,7 @@
 
 #include "mapping/io/lcm_convert.hpp"
 #include "mapping/io/lcm_log_source.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::mapping::io {
 namespace {
@@ -50,7 +51,8 @@ LidarFrame small_frame(std::int64_t id) {
 }
 
 TEST(LcmLogSource, ReadsLidarGnssAndTruthAndSkipsBadMessages) {
-  const std::string path = (fs::temp_directory_path() / "orchard_mapping_io_test.lcmlog").string();
+  const test_support::TestDir test_dir;
+  const std::string path = test_dir.file("test.lcmlog");
   {
     lcm::LogFile log(path, "w");
     orchard::gnss_fix_t fix{};
@@ -99,7 +101,8 @@ TEST(LcmLogSource, ReadsLidarGnssAndTruthAndSkipsBadMessages) {
 }
 
 TEST(LcmLogSource, LogWithoutLidarIsAClearError) {
-  const std::string path = (fs::temp_directory_path() / "orchard_mapping_io_nolidar.lcmlog").string();
+  const test_support::TestDir test_dir;
+  const std::string path = test_dir.file("nolidar.lcmlog");
   {
     lcm::LogFile log(path, "w");
     orchard::gnss_fix_t fix{};

@@ -11,6 +11,7 @@
 
 #include "mapping/io/ouster_pcap_source.hpp"
 #include "pcap_writer.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::mapping::io {
 namespace {
@@ -31,8 +32,8 @@ const std::string kMeta32 = kDir + "OS-1-32-G_v2.1.1_1024x10.json";
     GTEST_SKIP() << "Ouster captures not found in " << kDir;                   \
   }
 
-std::string temp_path(const std::string& name) {
-  return (fs::temp_directory_path() / ("orchard_mapping_io_" + name)).string();
+std::string temp_path(const test_support::TestDir& dir, const std::string& name) {
+  return dir.file(name);
 }
 
 double median(std::vector<double> v) {
@@ -126,10 +127,11 @@ TEST(OusterPcap, Os1_32UsesTheMetadataPixelShift) {
 }
 
 TEST(OusterPcap, TruncatedCaptureGivesAPartialFrameAndAnError) {
+  const test_support::TestDir test_dir;
   SKIP_WITHOUT_DATA();
   std::ifstream in(kPcap64, std::ios::binary);
   Bytes all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string cut = temp_path("truncated.pcap");
+  const std::string cut = temp_path(test_dir, "truncated.pcap");
   {
     std::ofstream out(cut, std::ios::binary);
     out.write(reinterpret_cast<const char*>(all.data()), static_cast<std::streamsize>(all.size() / 2 + 100));
@@ -144,7 +146,7 @@ TEST(OusterPcap, TruncatedCaptureGivesAPartialFrameAndAnError) {
   EXPECT_GE(w.size(), 2u);  // the read error and the incomplete frame
   EXPECT_FALSE(src.next().has_value());
 
-  const std::string header_only = temp_path("header_only.pcap");
+  const std::string header_only = temp_path(test_dir, "header_only.pcap");
   {
     std::ofstream out(header_only, std::ios::binary);
     out.write(reinterpret_cast<const char*>(all.data()), 10);
@@ -167,7 +169,8 @@ TEST(OusterPcap, MetadataOfAnotherSensorIsAClearError) {
 }
 
 TEST(OusterPcap, NotAPcapIsAClearError) {
-  const std::string junk = temp_path("junk.pcap");
+  const test_support::TestDir test_dir;
+  const std::string junk = temp_path(test_dir, "junk.pcap");
   {
     std::ofstream out(junk);
     out << "this is not a capture file, just text\n";
@@ -177,7 +180,7 @@ TEST(OusterPcap, NotAPcapIsAClearError) {
   meta.beam_azimuth_deg.assign(16, 0.0);
   meta.pixels_per_column = 16;
   EXPECT_THROW(OusterPcapSource(junk, meta), std::runtime_error);
-  EXPECT_THROW(OusterPcapSource(temp_path("missing.pcap"), meta), std::runtime_error);
+  EXPECT_THROW(OusterPcapSource(temp_path(test_dir, "missing.pcap"), meta), std::runtime_error);
   fs::remove(junk);
 }
 
@@ -239,6 +242,7 @@ Bytes synthetic_packet(common::OusterUdpProfile profile, int frame_id, int first
 class OusterProfile : public ::testing::TestWithParam<common::OusterUdpProfile> {};
 
 TEST_P(OusterProfile, DecodesFramesAndReportsMissingPackets) {
+  const test_support::TestDir test_dir;
   const common::OusterMetadata meta = synthetic_meta(GetParam());
   PcapWriter w;
   for (int frame = 7; frame <= 8; ++frame) {
@@ -248,7 +252,7 @@ TEST_P(OusterProfile, DecodesFramesAndReportsMissingPackets) {
     }
   }
   w.udp(7503, Bytes(48, 0));  // an IMU packet
-  const std::string path = temp_path("synthetic.pcap");
+  const std::string path = temp_path(test_dir, "synthetic.pcap");
   w.save(path);
   OusterPcapSource src(path, meta);
   std::optional<OusterFrame> f7 = src.next_frame();

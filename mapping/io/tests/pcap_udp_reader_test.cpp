@@ -4,6 +4,7 @@
 
 #include "mapping/io/pcap_udp_reader.hpp"
 #include "pcap_writer.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::mapping::io {
 namespace {
@@ -12,8 +13,8 @@ namespace fs = std::filesystem;
 using testing::Bytes;
 using testing::PcapWriter;
 
-std::string temp_path(const std::string& name) {
-  return (fs::temp_directory_path() / ("orchard_pcap_" + name)).string();
+std::string temp_path(const test_support::TestDir& dir, const std::string& name) {
+  return dir.file(name);
 }
 
 Bytes pattern(std::size_t n, int seed) {
@@ -23,6 +24,7 @@ Bytes pattern(std::size_t n, int seed) {
 }
 
 TEST(PcapUdpReader, ReassemblesFragmentsAndSkipsOtherTraffic) {
+  const test_support::TestDir test_dir;
   PcapWriter w;
   w.udp(7502, pattern(3000, 1), 1480);
   Bytes arp(42, 0);
@@ -34,7 +36,7 @@ TEST(PcapUdpReader, ReassemblesFragmentsAndSkipsOtherTraffic) {
   broken[12] = 0x08;
   broken[14] = 0x45;
   w.record(broken);
-  const std::string path = temp_path("mixed.pcap");
+  const std::string path = temp_path(test_dir, "mixed.pcap");
   w.save(path);
 
   PcapUdpReader r(path);
@@ -55,10 +57,11 @@ TEST(PcapUdpReader, ReassemblesFragmentsAndSkipsOtherTraffic) {
 }
 
 TEST(PcapUdpReader, TruncatedRecordEndsTheStreamWithAnError) {
+  const test_support::TestDir test_dir;
   PcapWriter w;
   w.udp(7502, pattern(500, 3));
   w.udp(7502, pattern(500, 4));
-  const std::string path = temp_path("cut.pcap");
+  const std::string path = temp_path(test_dir, "cut.pcap");
   w.save(path, w.bytes().size() - 100);
   PcapUdpReader r(path);
   EXPECT_TRUE(r.next().has_value());
@@ -69,9 +72,10 @@ TEST(PcapUdpReader, TruncatedRecordEndsTheStreamWithAnError) {
 }
 
 TEST(PcapUdpReader, LostFragmentIsCountedNotDelivered) {
+  const test_support::TestDir test_dir;
   PcapWriter w;
   w.udp(7502, pattern(3000, 5), 1480);
-  const std::string path = temp_path("lost.pcap");
+  const std::string path = temp_path(test_dir, "lost.pcap");
   // Drop the last fragment by cutting the file at the record boundary before it.
   const std::size_t last_record = 24 + 2 * (16 + 14 + 20 + 1480);
   w.save(path, last_record);

@@ -10,6 +10,7 @@
 #include "planner/io/field_io.hpp"
 #include "planner/io/path_io.hpp"
 #include "planner/core/synthetic_vineyard.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::planner::app {
 namespace {
@@ -19,14 +20,10 @@ namespace fs = std::filesystem;
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("orchard_planner_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     const auto v = make_paper_30x30_vineyard();
     common::write_map_server((dir_ / "grid.yaml").string(), v.grid);
     io::write_field_yaml((dir_ / "field.yaml").string(), v.rows);
   }
-  void TearDown() override { fs::remove_all(dir_); }
   int run(const std::string& args, std::string* output = nullptr) {
     const std::string log = (dir_ / "out.txt").string();
     const std::string cmd = std::string(ORCHARD_BINARY_DIR) + "/planner/app/orchard-planner " + args + " > " + log + " 2>&1";
@@ -38,7 +35,8 @@ class Cli : public ::testing::Test {
     return WEXITSTATUS(rc);
   }
   std::string p(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  const test_support::TestDir test_dir_;  ///< this test's own folder (tests run in parallel)
+  const fs::path dir_ = test_dir_.path();
 };
 
 TEST_F(Cli, HelpListsCommands) {

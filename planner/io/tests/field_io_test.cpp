@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "common/config.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::planner::io {
 namespace {
@@ -97,7 +98,8 @@ TEST(FieldIo, TheVineyardsDescriptionKeysAreRead) {
 }
 
 TEST(FieldIo, WriteThenRead) {
-  const std::string p = (std::filesystem::temp_directory_path() / "orchard_field_rt.yaml").string();
+  const test_support::TestDir dir;
+  const std::string p = dir.file("field_rt.yaml");
   const std::vector<Row> rows = {{"r0", {{0.5, 1.25}, {0.5, 30.0}}}, {"r1", {{3.5, 1.25}, {3.5, 30.0}}}};
   write_field_yaml(p, rows);
   const FieldFile f = read_field_yaml(p);

@@ -7,6 +7,7 @@
 
 #include "common/map_server_io.hpp"
 #include "planner/io/mrpt_grid.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::planner::io {
 namespace {
@@ -47,8 +48,8 @@ TEST(GridIo, MrptConversionKeepsGeometryAndCells) {
 }
 
 TEST(GridIo, LoadsBothFormatsByExtension) {
-  const fs::path dir = fs::temp_directory_path() / "orchard_grid_io";
-  fs::create_directories(dir);
+  const test_support::TestDir test_dir;
+  const fs::path dir = test_dir.path();
   const common::OccupancyGrid g = sample_grid();
   common::write_map_server((dir / "m.yaml").string(), g);
   write_mrpt_gridmap((dir / "m.gridmap.gz").string(), g);

@@ -7,6 +7,7 @@
 
 #include "planner/core/astar.hpp"
 #include "planner/io/movingai.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::planner {
 namespace {
@@ -56,7 +57,8 @@ INSTANTIATE_TEST_SUITE_P(SharedData, MovingAi,
                          ::testing::Values("den204d.map", "maze-100-1.map", "room-100-10.map"));
 
 TEST(MovingAiFiles, BadFilesNameTheLine) {
-  const fs::path p = fs::temp_directory_path() / "orchard_bad.map";
+  const test_support::TestDir dir;
+  const fs::path p = dir / "bad.map";
   {
     std::ofstream(p) << "type octile\nheight 3\nwidth 4\nmap\n....\n..\n";
   }

@@ -9,6 +9,7 @@
 #include "common/image.hpp"
 #include "planner/core/planner.hpp"
 #include "planner/core/synthetic_vineyard.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::planner::io {
 namespace {
@@ -18,8 +19,6 @@ namespace fs = std::filesystem;
 class PathIo : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("orchard_path_io_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
     const auto v = make_paper_30x30_vineyard();
     grid_ = v.grid;
     rows_ = v.rows;
@@ -28,8 +27,8 @@ class PathIo : public ::testing::Test {
     ASSERT_TRUE(r.ok) << r.reason;
     path_ = r.path;
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  const test_support::TestDir test_dir_;  ///< this test's own folder (tests run in parallel)
+  const fs::path dir_ = test_dir_.path();
   common::OccupancyGrid grid_;
   std::vector<Row> rows_;
   common::Path path_;

@@ -15,14 +15,15 @@
 #include "tools/eval/lcm_run_log.hpp"
 #include "tools/eval/path_csv.hpp"
 #include "tools/eval/tracking_plots.hpp"
+#include "tests/support/test_dir.hpp"
 
 using namespace orchard::eval;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path tmp(const std::string& name) {
-  return fs::temp_directory_path() / ("orchard_eval_" + std::to_string(getpid()) + "_" + name);
+fs::path tmp(const test_support::TestDir& dir, const std::string& name) {
+  return dir / name;
 }
 
 orchard::common::Path straight(double length, double y = 0.0) {
@@ -45,7 +46,8 @@ void write_event(lcm::LogFile& log, int64_t t, const std::string& ch, const auto
 }  // namespace
 
 TEST(PathCsv, RoundTripAndErrorsNameTheLine) {
-  const fs::path f = tmp("path.csv");
+  const test_support::TestDir test_dir;
+  const fs::path f = tmp(test_dir, "path.csv");
   orchard::common::Path p = straight(3.0);
   p.mutable_samples()[5].kind = orchard::common::SegmentKind::kHeadlandTurn;
   write_path_csv(f, p);
@@ -76,7 +78,8 @@ TEST(PathCsv, RoundTripAndErrorsNameTheLine) {
 }
 
 TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
-  const fs::path f = tmp("run.lcmlog");
+  const test_support::TestDir test_dir;
+  const fs::path f = tmp(test_dir, "run.lcmlog");
   {
     lcm::LogFile log(f, "w");
     ASSERT_TRUE(log.good());
@@ -118,7 +121,7 @@ TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
   EXPECT_NEAR(run.truth[3].x_m, 0.3, 1e-12);
   EXPECT_NEAR(st.row.mean_abs_lateral_m, 0.03, 1e-9);
 
-  const fs::path png = tmp("lat.png"), xy = tmp("xy.png");
+  const fs::path png = tmp(test_dir, "lat.png"), xy = tmp(test_dir, "xy.png");
   plot_lateral_deviation(png, st, "test");
   plot_trajectory(xy, run.path, run.truth, "test");
   EXPECT_EQ(orchard::common::read_png(png).width(), 900);

@@ -11,17 +11,14 @@
 #include "firmware_host/app/controller_config.hpp"
 #include "tools/replay/replay_config.hpp"
 #include "tools/sim/test_paths.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::replay {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() / ("replay_report_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const test_support::TestDir& dir) { return dir.path(); }
 
 SweepResult small_sweep(SweepGrid& grid) {
   const common::Path path = sim::make_smooth_path();
@@ -34,9 +31,10 @@ SweepResult small_sweep(SweepGrid& grid) {
 }
 
 TEST(Report, BestGainsYamlIsAcceptedByTheControllersOwnConfigReader) {
+  const test_support::TestDir test_dir;
   Candidate best, base;
   best.gains = {0.75, 0.4, 0.3, 0.6, 0.25};
-  const fs::path file = temp_dir() / "best_gains.yaml";
+  const fs::path file = temp_dir(test_dir) / "best_gains.yaml";
   common::write_file_atomically(file.string(), gains_yaml(best, base));
   EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
   const firmware::AppConfig app = firmware::load_config(file.string(), {});
@@ -48,6 +46,7 @@ TEST(Report, BestGainsYamlIsAcceptedByTheControllersOwnConfigReader) {
 }
 
 TEST(Report, SweepTablesAndPlots) {
+  const test_support::TestDir test_dir;
   SweepGrid grid;
   const SweepResult sw = small_sweep(grid);
   const std::string csv = sweep_csv(sw);
@@ -56,7 +55,7 @@ TEST(Report, SweepTablesAndPlots) {
   const std::string md = sweep_markdown(sw, {});
   EXPECT_NE(md.find("| baseline |"), std::string::npos);
   EXPECT_NE(md.find("Objective J ="), std::string::npos);
-  const fs::path png = temp_dir() / "heat.png";
+  const fs::path png = temp_dir(test_dir) / "heat.png";
   plot_heatmap(png.string(), sw, grid);
   const common::RgbImage img = common::read_png(png.string());
   EXPECT_GT(img.width(), 200);
@@ -72,7 +71,8 @@ TEST(ReplayConfig, ShippedFileLoads) {
 }
 
 TEST(ReplayConfig, BadValuesAndUnknownKeysNameFileLineAndKey) {
-  const fs::path file = temp_dir() / "bad.yaml";
+  const test_support::TestDir test_dir;
+  const fs::path file = temp_dir(test_dir) / "bad.yaml";
   std::ofstream(file) << "replay:\n  sweep:\n    lookahead_base_m: [1.0, -2]\n";
   try {
     load_replay_config(file.string());

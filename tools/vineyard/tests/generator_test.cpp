@@ -13,6 +13,7 @@
 #include "common/config.hpp"
 #include "common/map_server_io.hpp"
 #include "tools/vineyard/outputs.hpp"
+#include "tests/support/test_dir.hpp"
 #include "tools/vineyard/tests/test_util.hpp"
 
 namespace orchard::vineyard {
@@ -33,8 +34,6 @@ class GeneratorTest : public ::testing::Test {
     if (!testing::have_metadata()) GTEST_SKIP() << "shared data absent";
     config_ = default_generator_config(testing::os1_64_metadata_path());
     apply_small_world(config_);
-    dir_ = fs::path(ORCHARD_BINARY_DIR) / "vineyard_generator_test";
-    fs::remove_all(dir_);
   }
   GenerateSummary run(const std::string& name) {
     GenerateOptions o;
@@ -43,7 +42,8 @@ class GeneratorTest : public ::testing::Test {
     return generate(config_, o);
   }
   GeneratorConfig config_;
-  fs::path dir_;
+  const orchard::test_support::TestDir test_dir_;  ///< this test's own folder (tests run in parallel)
+  const fs::path dir_ = test_dir_.path();
 };
 
 TEST_F(GeneratorTest, WritesEveryOutputConsistently) {
@@ -150,7 +150,8 @@ TEST(GeneratorConfig, DefaultFileIsThePapersPlotAndFullyRead) {
 }
 
 TEST(GeneratorConfig, BadValuesNameFileLineAndKey) {
-  const std::string path = std::string(ORCHARD_BINARY_DIR) + "/vineyard_bad.yaml";
+  const orchard::test_support::TestDir dir;
+  const std::string path = dir.file("vineyard_bad.yaml");
   {
     std::ofstream out(path);
     out << "world:\n  field:\n    row_spacing_m: -3\n";

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "planner/io/field_io.hpp"
+#include "tests/support/test_dir.hpp"
 #include "tools/vineyard/outputs.hpp"
 #include "tools/vineyard/tests/test_util.hpp"
 
@@ -13,7 +14,8 @@ namespace {
 
 TEST(PlannerContract, PlannerReadsTheGeneratedField) {
   const World w = build_world(testing::small_world_config());
-  const std::string path = std::string(ORCHARD_BINARY_DIR) + "/vineyard_contract_field.yaml";
+  const orchard::test_support::TestDir dir;
+  const std::string path = dir.file("field.yaml");
   write_field_yaml(path, w);
   const planner::io::FieldFile f = planner::io::read_field_yaml(path);
   ASSERT_EQ(f.rows.size(), w.rows.size());
