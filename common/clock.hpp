@@ -15,24 +15,23 @@ class Clock {
   double now_s() const { return static_cast<double>(now_ns()) * 1e-9; }
 };
 
-/// CLOCK_MONOTONIC; safe to call from the real-time loop (vDSO, no allocation).
+/// A kernel clock read as ns (vDSO for the clocks below: no system call, no allocation).
+inline int64_t kernel_clock_ns(clockid_t id) {
+  timespec ts{};
+  clock_gettime(id, &ts);
+  return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+/// CLOCK_MONOTONIC; safe to call from the real-time loop.
 class SteadyClock final : public Clock {
  public:
-  int64_t now_ns() const override {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-  }
+  int64_t now_ns() const override { return kernel_clock_ns(CLOCK_MONOTONIC); }
 };
 
 /// Wall clock (CLOCK_REALTIME), for LCM utime stamps [ns].
 class WallClock final : public Clock {
  public:
-  int64_t now_ns() const override {
-    timespec ts{};
-    clock_gettime(CLOCK_REALTIME, &ts);
-    return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-  }
+  int64_t now_ns() const override { return kernel_clock_ns(CLOCK_REALTIME); }
 };
 
 /// A clock that only moves when told to; thread-safe reads.

@@ -13,6 +13,7 @@ void setup_logging(const std::string& program_name, const std::string& level) {
     throw std::invalid_argument("unknown log level '" + level +
                                 "' (expected trace, debug, info, warn, error, critical, off)");
   }
+  spdlog::drop(program_name);  // a second set-up replaces the first instead of throwing
   auto logger = spdlog::stderr_color_mt(program_name);
   logger->set_pattern("%Y-%m-%d %H:%M:%S.%e %n %^%l%$: %v");
   logger->set_level(lvl);

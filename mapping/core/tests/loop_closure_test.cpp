@@ -1,0 +1,154 @@
+// Loop closure on the synthetic vineyard: keyframes scanned at known true poses, the current
+// keyframe's estimate drifted. The accepted constraint must give the true relative pose (the
+// scene's ground truth is the reference), and each gate must reject what it is there for.
+#include "mapping/core/loop_closure.hpp"
+#include "mapping/core/testing/synthetic_scene.hpp"
+#include "mapping/core/voxel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace orchard::mapping {
+namespace {
+
+Eigen::Isometry3d pose(double x, double y, double yaw) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(x, y, 1.0);  // the sensor 1 m above the ground
+  return T;
+}
+
+class LoopClosure : public ::testing::Test {
+ protected:
+  LoopClosure() : scene_(testing::vineyard_scene(6, 60.0)) {}
+
+  Keyframe keyframe(int id, double stamp_s, const Eigen::Isometry3d& T_true,
+                    const Eigen::Isometry3d& T_estimate) const {
+    const SensorModel sensor = SensorModel::uniform(32, 0.3, -0.4, 720);
+    Keyframe kf;
+    kf.id = id;
+    kf.stamp_s = stamp_s;
+    kf.T_map_lidar = T_estimate;
+    kf.points_lidar =
+        voxel_downsample(testing::simulate_scan(scene_, sensor, T_true, stamp_s).points_lidar, 0.2);
+    Eigen::Isometry3d up = Eigen::Isometry3d::Identity();
+    up.translation().z() = 1.0;  // descriptor frame: ground at z = 0
+    kf.descriptor = make_descriptor(transform_points(kf.points_lidar, up), DescriptorConfig{});
+    return kf;
+  }
+
+  /// Out along the lane between rows 0 and 1 (x = 10 .. 50 every 5 m, 5 s apart), then the
+  /// current keyframe back near the first at `stamp_s`, its estimate off by `drift`.
+  std::vector<Keyframe> drive(double stamp_s, const Eigen::Isometry3d& drift) {
+    std::vector<Keyframe> kfs;
+    for (int i = 0; i <= 8; ++i) {
+      const Eigen::Isometry3d T = pose(10.0 + 5.0 * i, 1.5, 0.0);
+      true_.push_back(T);
+      kfs.push_back(keyframe(i, 5.0 * i, T, T));
+    }
+    const Eigen::Isometry3d T_cur = pose(10.6, 1.7, 0.05);
+    true_.push_back(T_cur);
+    kfs.push_back(keyframe(9, stamp_s, T_cur, T_cur * drift));
+    return kfs;
+  }
+
+  testing::Scene scene_;
+  std::vector<Eigen::Isometry3d> true_;
+};
+
+Eigen::Isometry3d drift_of(double dx_m, double dy_m, double dyaw_rad) {
+  Eigen::Isometry3d D = Eigen::Isometry3d::Identity();
+  D.linear() = Eigen::AngleAxisd(dyaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  D.translation() = Eigen::Vector3d(dx_m, dy_m, 0.0);
+  return D;
+}
+
+void expect_true_relative_pose(const LoopConstraint& c, const std::vector<Eigen::Isometry3d>& T) {
+  const Eigen::Isometry3d expected = T[static_cast<size_t>(c.to)].inverse() * T[static_cast<size_t>(c.from)];
+  const Eigen::Isometry3d err = expected.inverse() * c.T_to_from;
+  EXPECT_LT(err.translation().norm(), 0.05) << "to " << c.to;
+  EXPECT_LT(Eigen::AngleAxisd(err.linear()).angle(), 0.01) << "to " << c.to;
+}
+
+TEST_F(LoopClosure, ImprovedModeFindsTheRevisitWithTheTruePose) {
+  const auto kfs = drive(90.0, drift_of(0.25, -0.15, 0.02));
+  LoopDetector d;
+  const auto loops = d.detect(kfs);
+  ASSERT_FALSE(loops.empty());
+  EXPECT_EQ(d.stats().accepted, 1);
+  EXPECT_EQ(loops.front().from, 9);
+  // The candidate is within the search radius of the current estimate and old enough.
+  const int to = loops.front().to;
+  EXPECT_LE((kfs[static_cast<size_t>(to)].T_map_lidar.translation() -
+             kfs.back().T_map_lidar.translation()).norm(), d.config().search_radius_m);
+  EXPECT_GE(loops.front().similarity, d.config().min_similarity);
+  EXPECT_LE(loops.front().fitness_m2, d.config().max_fitness_m2);
+  for (const auto& c : loops) {
+    EXPECT_EQ(c.from, 9);
+    expect_true_relative_pose(c, true_);
+  }
+}
+
+TEST_F(LoopClosure, PlainModeTakesTheNearestKeyframe) {
+  const auto kfs = drive(90.0, drift_of(0.2, 0.1, -0.01));
+  LoopClosureConfig cfg;
+  cfg.mode = LoopMode::kPlain;
+  LoopDetector d(cfg);
+  const auto loops = d.detect(kfs);
+  ASSERT_FALSE(loops.empty());
+  EXPECT_EQ(loops.front().to, 0);  // x = 10 is nearest to the estimate at ~10.8
+  EXPECT_EQ(loops.front().similarity, 0.0);
+  EXPECT_EQ(d.stats().candidates, 1);
+  expect_true_relative_pose(loops.front(), true_);
+}
+
+TEST_F(LoopClosure, RecentKeyframesAreNoCandidates) {
+  // 20 s after the drive started: only keyframes 30 s older count, and none are.
+  const auto kfs = drive(20.0, Eigen::Isometry3d::Identity());
+  LoopDetector d;
+  EXPECT_TRUE(d.detect(kfs).empty());
+  EXPECT_EQ(d.stats().queries, 1);
+  EXPECT_EQ(d.stats().candidates, 0);
+}
+
+TEST_F(LoopClosure, FarFromEveryKeyframeIsNoCandidate) {
+  auto kfs = drive(90.0, Eigen::Isometry3d::Identity());
+  kfs.back().T_map_lidar = pose(10.0, 20.0, 0.0);  // estimate 18 m north of the lane
+  LoopDetector d;
+  EXPECT_TRUE(d.detect(kfs).empty());
+  EXPECT_EQ(d.stats().candidates, 0);
+}
+
+TEST_F(LoopClosure, ImplausibleCorrectionIsRejected) {
+  // The loop would move the keyframe by ~0.4 m; the gate allows 0.1 m whatever the distance.
+  const auto kfs = drive(90.0, drift_of(0.35, 0.2, 0.0));
+  LoopClosureConfig cfg;
+  cfg.min_correction_m = 0.1;
+  cfg.correction_per_m = 0.0;
+  LoopDetector d(cfg);
+  EXPECT_TRUE(d.detect(kfs).empty());
+  EXPECT_GT(d.stats().rejected.at("implausible_correction"), 0);
+  EXPECT_EQ(d.stats().accepted, 0);
+}
+
+TEST_F(LoopClosure, DissimilarPlaceIsGatedByTheDescriptor) {
+  auto kfs = drive(90.0, Eigen::Isometry3d::Identity());
+  // The estimate says "near keyframe 0", but the scan was taken on open ground far from the
+  // block: nothing above the ground within the descriptor's radius, cosine 0.
+  const Keyframe elsewhere = keyframe(9, 90.0, pose(-60.0, 60.0, 0.0), kfs.back().T_map_lidar);
+  kfs.back() = elsewhere;
+  LoopDetector d;
+  EXPECT_TRUE(d.detect(kfs).empty());
+  EXPECT_GT(d.stats().rejected.at("descriptor_dissimilar"), 0);
+}
+
+TEST(LoopClosureEdges, FewerThanTwoKeyframesIsNoQuery) {
+  LoopDetector d;
+  EXPECT_TRUE(d.detect({}).empty());
+  EXPECT_TRUE(d.detect(std::vector<Keyframe>(1)).empty());
+  EXPECT_EQ(d.stats().queries, 0);
+}
+
+}  // namespace
+}  // namespace orchard::mapping
