@@ -1,6 +1,8 @@
+# The pure library's tests link it alone: a file, YAML or PNG dependency would not link.
 orchard_add_gtest(orchard_common_test
-  SOURCES atomic_file_test.cpp path_test.cpp geodesy_test.cpp config_test.cpp image_test.cpp angles_test.cpp
-          plot_test.cpp
-    grid_map_test.cpp map_server_io_test.cpp
-          ouster_metadata_test.cpp
-  LIBS orchard::common GeographicLib::GeographicLib nlohmann_json::nlohmann_json)
+  SOURCES path_test.cpp geodesy_test.cpp angles_test.cpp grid_map_test.cpp clock_test.cpp
+  LIBS orchard::common_core GeographicLib::GeographicLib)
+orchard_add_gtest(orchard_common_io_test
+  SOURCES atomic_file_test.cpp config_test.cpp image_test.cpp plot_test.cpp map_server_io_test.cpp
+          ouster_metadata_test.cpp logging_test.cpp
+  LIBS orchard::common_io nlohmann_json::nlohmann_json spdlog::spdlog)

@@ -2,7 +2,7 @@
 add_library(orchard_firmware_core controller.cpp pure_pursuit.cpp safety.cpp speed_control.cpp)
 add_library(orchard::firmware_core ALIAS orchard_firmware_core)
 orchard_target_options(orchard_firmware_core)
-target_link_libraries(orchard_firmware_core PUBLIC orchard::common Eigen3::Eigen)
+target_link_libraries(orchard_firmware_core PUBLIC orchard::common_core Eigen3::Eigen)
 
 orchard_add_gtest(firmware_pure_pursuit_test
   SOURCES tests/pure_pursuit_test.cpp tests/pure_pursuit_loop_test.cpp LIBS orchard::firmware_core)

@@ -16,7 +16,7 @@ target_compile_definitions(orchard_mapping_core PRIVATE ${PCL_DEFINITIONS})
 # maybe-uninitialized from inside Eigen at -O2.
 set_source_files_properties(ndt_icp.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 target_link_libraries(orchard_mapping_core
-  PUBLIC Eigen3::Eigen orchard::common
+  PUBLIC Eigen3::Eigen orchard::common_core
   PRIVATE ${PCL_LIBRARIES} mrpt::graphslam)
 
 if(ORCHARD_BUILD_TESTS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt")

@@ -5,6 +5,6 @@ add_library(orchard_planner_core
   line_of_sight.cpp planner.cpp polyline_repair.cpp row_detection.cpp smoothing.cpp speed_profile.cpp)
 add_library(orchard::planner_core ALIAS orchard_planner_core)
 orchard_target_options(orchard_planner_core)
-target_link_libraries(orchard_planner_core PUBLIC orchard::common Eigen3::Eigen)
+target_link_libraries(orchard_planner_core PUBLIC orchard::common_core Eigen3::Eigen)
 
 add_subdirectory(tests)

@@ -3,7 +3,7 @@
 add_library(orchard_eval tracking_stats.cpp table2_report.cpp)
 add_library(orchard::eval ALIAS orchard_eval)
 orchard_target_options(orchard_eval)
-target_link_libraries(orchard_eval PUBLIC orchard::common)
+target_link_libraries(orchard_eval PUBLIC orchard::common_core)
 
 add_library(orchard_eval_io path_csv.cpp tracking_plots.cpp lcm_run_log.cpp)
 add_library(orchard::eval_io ALIAS orchard_eval_io)

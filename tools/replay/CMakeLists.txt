@@ -7,13 +7,14 @@ add_library(orchard_replay_core
 add_library(orchard::replay_core ALIAS orchard_replay_core)
 orchard_target_options(orchard_replay_core)
 target_link_libraries(orchard_replay_core
-  PUBLIC orchard::common orchard::sim orchard::eval orchard::firmware_core Eigen3::Eigen
+  PUBLIC orchard::common_core orchard::sim orchard::eval orchard::firmware_core Eigen3::Eigen
   PRIVATE Threads::Threads)
 
 add_library(orchard_replay lcm_decode.cpp report.cpp plots.cpp replay_config.cpp)
 add_library(orchard::replay ALIAS orchard_replay)
 orchard_target_options(orchard_replay)
-target_link_libraries(orchard_replay PUBLIC orchard::replay_core orchard::lcm_log PRIVATE orchard::lcm_types)
+target_link_libraries(orchard_replay PUBLIC orchard::replay_core orchard::lcm_log orchard::common_io
+                      PRIVATE orchard::lcm_types)
 
 orchard_add_gtest(orchard_replay_test
   SOURCES tests/lcm_decode_test.cpp tests/identify_test.cpp tests/resim_test.cpp

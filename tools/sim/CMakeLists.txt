@@ -5,7 +5,7 @@ add_library(orchard_sim
   vehicle_plant.cpp rtk_receiver.cpp nmea_writer.cpp scenario.cpp test_paths.cpp chassis_sim.cpp)
 add_library(orchard::sim ALIAS orchard_sim)
 orchard_target_options(orchard_sim)
-target_link_libraries(orchard_sim PUBLIC orchard::common Eigen3::Eigen PRIVATE orchard::agilex_protocol)
+target_link_libraries(orchard_sim PUBLIC orchard::common_core Eigen3::Eigen PRIVATE orchard::agilex_protocol)
 
 orchard_add_gtest(orchard_sim_test
   SOURCES tests/vehicle_plant_test.cpp tests/rtk_receiver_test.cpp tests/nmea_writer_test.cpp
