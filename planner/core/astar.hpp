@@ -53,8 +53,22 @@ class AStar {
     int32_t index;
   };
   void prepare(std::size_t cells);
+  /// Why the query cannot be searched ("" when it can).
+  static std::string query_problem(const SearchGrid& grid, const Eigen::Vector2i& start,
+                                   const Eigen::Vector2i& goal);
+  /// Plain A*: relaxes the 8 neighbours of `cur` (index into the unpadded grid).
+  void expand_neighbours(const SearchGrid& grid, const HeapEntry& cur,
+                         const Eigen::Vector2i& goal, bool use_cost);
   GridPathResult plan_jps(const SearchGrid& grid, const Eigen::Vector2i& start,
                           const Eigen::Vector2i& goal, GridPathResult out);
+  /// Copies the blocked cells into padded_ (and rebuilds the jump tables) when they changed.
+  void pad_blocked(const SearchGrid& grid);
+  /// Directions to search from padded cell i reached from `parent` (-1: start); their count.
+  int successor_directions(int32_t i, int32_t parent, int dirs[8][2]) const;
+  /// JPS: pushes the jump points reachable from `cur` (padded index) towards goal t.
+  void expand_jump_points(const HeapEntry& cur, int32_t t, const Eigen::Vector2i& goal, int width);
+  /// The cells from start to padded goal t along the jump point parents.
+  std::vector<Eigen::Vector2i> unroll_jumps(int32_t t, int width) const;
   /// Next jump point from padded index i in direction (dx, dy), or -1 (padded indices).
   int32_t jump(int32_t i, int dx, int dy, int32_t goal) const;
   void push(const HeapEntry& e);

@@ -18,6 +18,7 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 }  // namespace
 
 Eigen::Vector2d CubicBezier::point(double t) const {
+  // The paper's cubic Bezier: B(t) = (1-t)^3 P0 + 3(1-t)^2 t P1 + 3(1-t) t^2 P2 + t^3 P3.
   const double u = 1.0 - t;
   return u * u * u * p[0] + 3.0 * u * u * t * p[1] + 3.0 * u * t * t * p[2] + t * t * t * p[3];
 }
@@ -32,6 +33,8 @@ Eigen::Vector2d CubicBezier::d2(double t) const {
 }
 
 double CubicBezier::curvature(double t) const {
+  // kappa = (B' x B'') / |B'|^3: bounded by 1/R_min and continuous across pieces (the paper's
+  // curvature-continuity constraint under the kinematic limit).
   const Eigen::Vector2d a = d1(t);
   const double n = a.norm();
   if (n < 1e-12) return 0.0;
