@@ -123,7 +123,8 @@ TEST(LcmLogSource, LogWithoutLidarIsAClearError) {
 // The probe: a corrupted event header segfaulted `orchard-mapper --lcm-log` inside
 // liblcm (calloc(INT_MIN)); a truncated tail must be a warning, not a crash.
 TEST(LcmLogSource, DamagedLogIsAWarningNamingTheByteAndTheRestIsMapped) {
-  const std::string path = (fs::temp_directory_path() / "orchard_mapping_io_damaged.lcmlog").string();
+  const test_support::TestDir test_dir;
+  const std::string path = test_dir.file("damaged.lcmlog");
   std::vector<std::size_t> offsets;
   {
     lcm::LogFile log(path, "w");
