@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <stdexcept>
+#include <utility>
 
 namespace orchard::common {
 namespace {
@@ -12,10 +13,11 @@ TEST(Logging, SetsTheDefaultLoggerNameAndLevelAgainAndAgain) {
   setup_logging("orchard-test", "warn");
   EXPECT_EQ(spdlog::default_logger()->name(), "orchard-test");
   EXPECT_EQ(spdlog::default_logger()->level(), spdlog::level::warn);
-  for (const auto& [text, level] :
-       {std::pair{"trace", spdlog::level::trace}, {"debug", spdlog::level::debug},
-        {"info", spdlog::level::info}, {"error", spdlog::level::err},
-        {"off", spdlog::level::off}}) {
+  const std::pair<const char*, spdlog::level::level_enum> levels[] = {
+      {"trace", spdlog::level::trace}, {"debug", spdlog::level::debug},
+      {"info", spdlog::level::info},   {"error", spdlog::level::err},
+      {"off", spdlog::level::off}};
+  for (const auto& [text, level] : levels) {
     setup_logging("orchard-test", text);
     EXPECT_EQ(spdlog::default_logger()->level(), level) << text;
   }

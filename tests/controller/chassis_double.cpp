@@ -23,8 +23,8 @@ sim::VehiclePlantConfig plant_config(const WorldConfig& c) {
 sim::RtkReceiverConfig receiver_config(const WorldConfig& c) {
   sim::RtkReceiverConfig r;
   r.rate_hz = c.gnss_rate_hz;
-  r.primary_antenna_base_m = {c.antenna_x_m, 0.0, 0.0};
-  r.secondary_antenna_base_m = {c.antenna_x_m + 1.0, 0.0, 0.0};
+  r.primary_antenna_base_m = Eigen::Vector3d(c.antenna_x_m, 0.0, 0.0);
+  r.secondary_antenna_base_m = Eigen::Vector3d(c.antenna_x_m + 1.0, 0.0, 0.0);
   r.ground_height_m = c.datum.height_m;
   return r;
 }
@@ -62,7 +62,7 @@ double World::last_cmd_v() const {
 
 void World::loop() {
   // The simulated time is the wall time since start, stepped every 2 ms.
-  const common::SteadyClock clock;
+  common::SteadyClock clock;
   const int64_t t0_ns = clock.now_ns();
   const double epoch_period_s = 1.0 / cfg_.gnss_rate_hz;
   double t_s = 0.0, next_epoch_s = epoch_period_s;

@@ -25,9 +25,7 @@ std::string lcm_url(int port);
 class LcmListener {
  public:
   explicit LcmListener(const std::string& url);
-  ~LcmListener();
-  LcmListener(const LcmListener&) = delete;
-  LcmListener& operator=(const LcmListener&) = delete;
+  ~LcmListener();  ///< (not copyable: it owns a thread, an LCM instance and locks)
 
   bool good() { return lcm_.good(); }
   const std::string& url() const { return url_; }
@@ -94,9 +92,7 @@ class Latest {
       : on_message_(std::move(on_message)), listener_(listener) {
     sub_ = listener_.subscribe(channel, &Latest::on_msg, this);
   }
-  ~Latest() { listener_.unsubscribe(sub_); }
-  Latest(const Latest&) = delete;
-  Latest& operator=(const Latest&) = delete;
+  ~Latest() { listener_.unsubscribe(sub_); }  ///< (not copyable: it holds a lock)
 
   /// Waits until a message satisfies `pred` (true), or `timeout` passes (false). A message
   /// already received counts.
