@@ -39,7 +39,7 @@ RunResult run(const std::string& args) {
   return r;
 }
 
-fs::path fresh(const test_support::TestDir& dir, const std::string& name) { return dir / name; }
+fs::path fresh(const orchard::test_support::TestDir& dir, const std::string& name) { return dir / name; }
 
 nlohmann::json summary(const fs::path& out) {
   std::ifstream in(out / "summary.json");
@@ -55,7 +55,7 @@ TEST(OrchardMapper, HelpListsTheInputs) {
 }
 
 TEST(OrchardMapper, MapsTheRealOusterFrame) {
-  const test_support::TestDir test_dir;
+  const orchard::test_support::TestDir test_dir;
   if (!fs::exists(kData + "ouster")) GTEST_SKIP() << "no Ouster captures";
   const fs::path out = fresh(test_dir, "ouster");
   const RunResult r = run("map --pcap " + kData + "ouster/OS-1-64_1024x10_fw20.pcap --meta " + kData +
@@ -72,7 +72,7 @@ TEST(OrchardMapper, MapsTheRealOusterFrame) {
 }
 
 TEST(OrchardMapper, MapsKittiFramesAndWritesEveryProduct) {
-  const test_support::TestDir test_dir;
+  const orchard::test_support::TestDir test_dir;
   if (!fs::exists(kData + "kitti00/000000.bin")) GTEST_SKIP() << "no KITTI frames";
   const fs::path out = fresh(test_dir, "kitti");
   const fs::path cfg = test_dir / "kitti.yaml";
@@ -109,7 +109,7 @@ std::set<std::string> listing(const fs::path& d) {
 // (other frames) is killed at increasing moments; after every kill the folder is exactly A's,
 // and once B completes it is exactly B's.
 TEST(OrchardMapper, AKilledRunNeverLeavesAFolderMixingTwoRuns) {
-  const test_support::TestDir test_dir;
+  const orchard::test_support::TestDir test_dir;
   if (!fs::exists(kData + "kitti00/000000.bin")) GTEST_SKIP() << "no KITTI frames";
   const fs::path out = fresh(test_dir, "killed");
   const fs::path cfg = test_dir / "killed.yaml";
@@ -155,7 +155,7 @@ TEST(OrchardMapper, AKilledRunNeverLeavesAFolderMixingTwoRuns) {
 }
 
 TEST(OrchardMapper, TruncatedPcapStillMapsThePartialFrame) {
-  const test_support::TestDir test_dir;
+  const orchard::test_support::TestDir test_dir;
   if (!fs::exists(kData + "ouster")) GTEST_SKIP() << "no Ouster captures";
   const fs::path cut = test_dir / "cut.pcap";
   {
@@ -173,7 +173,7 @@ TEST(OrchardMapper, TruncatedPcapStillMapsThePartialFrame) {
 }
 
 TEST(OrchardMapper, BadInputsAreClearErrors) {
-  const test_support::TestDir test_dir;
+  const orchard::test_support::TestDir test_dir;
   const fs::path out = fresh(test_dir, "bad");
   if (fs::exists(kData + "ouster")) {
     const RunResult mismatch = run("map --pcap " + kData + "ouster/OS-1-64_1024x10_fw20.pcap --meta " +
