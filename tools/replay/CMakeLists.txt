@@ -8,26 +8,26 @@ add_library(orchard_replay_core
 add_library(orchard::replay_core ALIAS orchard_replay_core)
 orchard_target_options(orchard_replay_core)
 target_link_libraries(orchard_replay_core
-  PUBLIC orchard::common orchard::sim orchard::eval orchard::firmware_core Eigen3::Eigen
+  PUBLIC orchard::common_core orchard::sim orchard::eval orchard::firmware_core Eigen3::Eigen
   PRIVATE Threads::Threads PkgConfig::nlopt_cxx)
 
 add_library(orchard_replay lcm_decode.cpp report.cpp plots.cpp replay_config.cpp mcap_export.cpp)
 add_library(orchard::replay ALIAS orchard_replay)
 orchard_target_options(orchard_replay)
 target_link_libraries(orchard_replay PUBLIC orchard::replay_core orchard::lcm_log orchard::foxglove
-  PRIVATE orchard::lcm_types orchard::lcm_adapt)
+  orchard::common_io PRIVATE orchard::lcm_types orchard::lcm_adapt)
 
 orchard_add_gtest(orchard_replay_test
   SOURCES tests/lcm_decode_test.cpp tests/identify_test.cpp tests/resim_test.cpp
           tests/pipeline_test.cpp tests/synthetic_run.cpp tests/report_test.cpp
           tests/bounded_minimize_test.cpp
   LIBS orchard::replay orchard::replay_core orchard::sim orchard::lcm_types
-       orchard::firmware_app)
+       orchard::controller_config)
 
 add_executable(orchard-replay app/main.cpp app/commands.cpp app/export_mcap_command.cpp)
 orchard_target_options(orchard-replay)
 target_link_libraries(orchard-replay
-  PRIVATE orchard::replay orchard::firmware_app CLI11::CLI11 spdlog::spdlog)
+  PRIVATE orchard::replay orchard::controller_config CLI11::CLI11 spdlog::spdlog)
 install(TARGETS orchard-replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/../record.sh DESTINATION ${CMAKE_INSTALL_BINDIR}
         RENAME orchard-record)
