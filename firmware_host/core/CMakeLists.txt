@@ -1,5 +1,6 @@
 # orchard::firmware_core: pure pursuit, speed control, safety, state machine. No I/O.
-add_library(orchard_firmware_core controller.cpp pure_pursuit.cpp safety.cpp speed_control.cpp)
+add_library(orchard_firmware_core
+  controller.cpp lateral_lqr.cpp pure_pursuit.cpp safety.cpp speed_control.cpp state_estimator.cpp)
 add_library(orchard::firmware_core ALIAS orchard_firmware_core)
 orchard_target_options(orchard_firmware_core)
 target_link_libraries(orchard_firmware_core PUBLIC orchard::common Eigen3::Eigen)

@@ -18,6 +18,26 @@ const char* to_string(ControllerState state) {
   return "unknown";
 }
 
+const char* to_string(TrackingLaw law) {
+  switch (law) {
+    case TrackingLaw::kPurePursuit: return "pure_pursuit";
+    case TrackingLaw::kLateralLqr: return "lqr";
+  }
+  return "unknown";
+}
+
+std::optional<TrackingLaw> tracking_law_from_string(const std::string& name) {
+  if (name == "pure_pursuit") return TrackingLaw::kPurePursuit;
+  if (name == "lqr") return TrackingLaw::kLateralLqr;
+  return std::nullopt;
+}
+
+ControllerConfig paper_controller_config(ControllerConfig base) {
+  base.law = TrackingLaw::kPurePursuit;
+  base.estimator_enabled = false;
+  return base;
+}
+
 common::Se2 Controller::predict(const common::Se2& T, const ControllerInputs& in) const {
   const double age_s = std::clamp(static_cast<double>(in.now_ns - in.gnss_position_time_ns) * 1e-9,
                                   0.0, config_.pose_prediction_max_s);
@@ -31,7 +51,40 @@ common::Se2 Controller::predict(const common::Se2& T, const ControllerInputs& in
 }
 
 Controller::Controller(const ControllerConfig& config)
-    : config_(config), pursuit_(config.pure_pursuit), speed_(config.speed) {}
+    : config_(config),
+      pursuit_(config.pure_pursuit),
+      lqr_(config.lqr),
+      estimator_(config.estimator, config.antenna),
+      speed_(config.speed) {}
+
+void Controller::update_estimator(const ControllerInputs& in) {
+  if (!config_.estimator_enabled) return;
+  const int64_t odom_ns = in.chassis_motion_time_ns != 0 ? in.chassis_motion_time_ns
+                                                          : in.chassis_time_ns;
+  const bool odom_fresh = odom_ns != 0 && static_cast<double>(in.now_ns - odom_ns) * 1e-9 <=
+                                              config_.estimator.odometry_timeout_s;
+  // The chassis' odometry when fresh, else the last command (what the tracks were told).
+  const MotionInput u = odom_fresh ? MotionInput{in.chassis_v_mps, in.chassis_omega_radps, true}
+                                   : MotionInput{v_prev_mps_, omega_prev_radps_, false};
+  estimator_.predict(in.now_ns, u);
+  if (in.gnss_position_time_ns != 0 && in.gnss_position_time_ns != last_position_time_ns_) {
+    last_position_time_ns_ = in.gnss_position_time_ns;
+    PositionMeasurement m;
+    m.receive_time_ns = in.gnss_position_time_ns;
+    m.epoch_utime_us = in.gnss_epoch_utime_us;
+    m.east_m = in.antenna_east_m;
+    m.north_m = in.antenna_north_m;
+    m.quality = in.gnss_quality;
+    m.gst_valid = in.gnss_gst_valid;
+    m.std_east_m = in.gnss_std_east_m;
+    m.std_north_m = in.gnss_std_north_m;
+    estimator_.update_position(m);
+  }
+  if (in.gnss_heading_time_ns != 0 && in.gnss_heading_time_ns != last_heading_time_ns_) {
+    last_heading_time_ns_ = in.gnss_heading_time_ns;
+    estimator_.update_heading({in.gnss_heading_time_ns, in.gnss_epoch_utime_us, in.heading_true_deg});
+  }
+}
 
 void Controller::enter_fault(FaultReason reason) {
   state_ = ControllerState::kFault;
@@ -51,6 +104,7 @@ void Controller::handle_request(const ControllerInputs& in, bool estop, FaultRea
       if (chassis != FaultReason::kNone) return enter_fault(chassis);
       path_id_ = p.path_id;
       pursuit_.reset();
+      lqr_.reset();
       state_ = ControllerState::kFollowing;
       return;
     }
@@ -80,9 +134,13 @@ void Controller::handle_request(const ControllerInputs& in, bool estop, FaultRea
 }
 
 ControllerOutput Controller::step(const ControllerInputs& in) {
+  update_estimator(in);
+  const StateEstimate estimate =
+      config_.estimator_enabled ? estimator_.estimate() : StateEstimate{};
   const SafetyInputs si{in.now_ns, in.gnss_position_time_ns, in.gnss_heading_time_ns,
                         in.gnss_quality, in.chassis_time_ns, in.chassis_vehicle_state,
-                        in.can_write_failures};
+                        in.can_write_failures, config_.estimator_enabled, estimate.valid,
+                        estimate.position_sigma_m, estimate.heading_sigma_rad};
   // The chassis' own e-stop (vehicle state 1) counts as pressed while its report is fresh.
   const bool chassis_fresh =
       in.chassis_time_ns != 0 &&
@@ -118,7 +176,12 @@ ControllerOutput Controller::step(const ControllerInputs& in) {
 
   ControllerOutput out;
   out.path_id = path_id_;
-  if (loc == FaultReason::kNone || loc == FaultReason::kFixQuality) {
+  out.estimate = estimate;
+  if (estimate.valid) {
+    out.pose_valid = true;
+    out.T_map_base = estimate.T_map_base;
+  } else if (!config_.estimator_enabled &&
+             (loc == FaultReason::kNone || loc == FaultReason::kFixQuality)) {
     out.pose_valid = in.gnss_position_time_ns != 0 && in.gnss_heading_time_ns != 0;
     out.T_map_base = base_pose_from_antenna(in.antenna_east_m, in.antenna_north_m,
                                             in.heading_true_deg, config_.antenna);
@@ -138,7 +201,12 @@ ControllerOutput Controller::step(const ControllerInputs& in) {
 
 void Controller::follow(const ControllerInputs& in, ControllerOutput& out) {
   const common::Path& path = *in.path.path;
-  PurePursuitResult pp = pursuit_.step(path, out.T_map_base, v_prev_mps_, in.dt_s);
+  const double omega_now =
+      out.estimate.valid ? out.estimate.omega_radps : in.chassis_omega_radps;
+  PurePursuitResult pp =
+      config_.law == TrackingLaw::kLateralLqr
+          ? lqr_.step(path, out.T_map_base, v_prev_mps_, omega_now, in.dt_s)
+          : pursuit_.step(path, out.T_map_base, v_prev_mps_, in.dt_s);
   out.tracking_valid = true;
   out.heading_error_rad = pp.projection.heading_error_rad(out.T_map_base.yaw_rad);
   out.segment_kind = pp.projection.kind;

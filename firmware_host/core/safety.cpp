@@ -14,6 +14,8 @@ const char* to_string(FaultReason reason) {
     case FaultReason::kCanWriteFailed: return "can write failures";
     case FaultReason::kInvalidPath: return "invalid path";
     case FaultReason::kClockStalled: return "clock stalled";
+    case FaultReason::kPositionUncertain: return "position uncertain";
+    case FaultReason::kHeadingUncertain: return "heading uncertain";
   }
   return "unknown";
 }
@@ -44,6 +46,12 @@ FaultReason check_localisation(const SafetyInputs& in, const SafetyConfig& cfg) 
   if (!fix_quality_ok(in.gnss_quality, cfg)) return FaultReason::kFixQuality;
   if (stale(in.now_ns, in.gnss_heading_time_ns, cfg.heading_timeout_s)) {
     return FaultReason::kHeadingMissing;
+  }
+  if (in.estimate_used) {
+    if (!in.estimate_valid) return FaultReason::kGnssStale;
+    // Not finite counts as above the limit.
+    if (!(in.position_sigma_m <= cfg.max_position_sigma_m)) return FaultReason::kPositionUncertain;
+    if (!(in.heading_sigma_rad <= cfg.max_heading_sigma_rad)) return FaultReason::kHeadingUncertain;
   }
   return FaultReason::kNone;
 }

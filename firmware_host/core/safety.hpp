@@ -19,6 +19,8 @@ enum class FaultReason : uint8_t {
   kCanWriteFailed,       ///< consecutive CAN write failures above the limit
   kInvalidPath,          ///< NaN, empty, too long, jumps, or unknown path id
   kClockStalled,         ///< the loop's clock stopped moving (lockstep simulated time only)
+  kPositionUncertain,    ///< the estimator's position sigma above max_position_sigma_m
+  kHeadingUncertain,     ///< the estimator's heading sigma above max_heading_sigma_rad
 };
 
 /// Short human text of a fault ("gnss stale", ...).
@@ -32,6 +34,11 @@ struct SafetyConfig {
   double max_lateral_error_m = 1.5;   ///< [m]
   double chassis_timeout_s = 0.5;     ///< [s]
   int max_can_write_failures = 5;     ///< consecutive cycles
+  /// With the state estimator: its 1-sigma position (largest axis) and heading limits. The
+  /// age timeouts above stay as a hard backstop. Driving on RTK float (allow_rtk_float) needs
+  /// a position limit above the float sigma (about 0.3 m).
+  double max_position_sigma_m = 0.10;   ///< [m]
+  double max_heading_sigma_rad = 0.035; ///< [rad] (2 deg)
 };
 
 /// What the safety check looks at, per cycle.
@@ -43,13 +50,18 @@ struct SafetyInputs {
   int64_t chassis_time_ns = 0;        ///< latest 0x211/0x221 [ns], 0 never
   uint8_t chassis_vehicle_state = 0;
   int can_write_failures = 0;         ///< consecutive
+  bool estimate_used = false;         ///< the checks below apply (the estimator is on)
+  bool estimate_valid = false;        ///< initialised from a position and a heading
+  double position_sigma_m = 0.0;      ///< [m]
+  double heading_sigma_rad = 0.0;     ///< [rad]
 };
 
 /// True when `quality` is good enough under the config (4 always; 5 only when allowed; any
 /// other value must be >= min_fix_quality and not 5/6+ unless min is lower).
 bool fix_quality_ok(int quality, const SafetyConfig& cfg);
 
-/// The first fault among the localisation checks (GNSS stale, quality, heading).
+/// The first fault among the localisation checks (GNSS stale, quality, heading; with the
+/// estimator its position and heading sigmas).
 FaultReason check_localisation(const SafetyInputs& in, const SafetyConfig& cfg);
 /// The first fault among the chassis checks (feedback lost, exception, CAN writes).
 /// `require_feedback`: a never-seen chassis counts as lost.

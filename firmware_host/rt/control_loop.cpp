@@ -14,13 +14,18 @@ int64_t mono_now_ns() {
   return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
+// The LQR's gains are designed for the loop's period.
+ControllerConfig with_period(ControllerConfig config, double period_s) {
+  config.lqr.period_s = period_s;
+  return config;
+}
 }  // namespace
 
 ControlLoop::ControlLoop(const LoopConfig& loop, const ControllerConfig& controller,
                          CanTransport& can, const ChassisProtocol& protocol, EstopInput& estop,
                          const common::Clock& wall, LoopClock* clock)
     : loop_(loop),
-      controller_(controller),
+      controller_(with_period(controller, loop.period_s())),
       can_(can),
       protocol_(protocol),
       estop_(estop, loop.estop_debounce_s),
@@ -48,7 +53,12 @@ void ControlLoop::cycle(int64_t now_ns, int64_t wake_latency_ns, bool shutting_d
     in.antenna_east_m = last_gnss_.east_m;
     in.antenna_north_m = last_gnss_.north_m;
     in.heading_true_deg = last_gnss_.heading_true_deg;
+    in.gnss_epoch_utime_us = last_gnss_.gnss_utime_us;
+    in.gnss_gst_valid = last_gnss_.gst_valid;
+    in.gnss_std_east_m = last_gnss_.std_east_m;
+    in.gnss_std_north_m = last_gnss_.std_north_m;
   }
+  in.chassis_motion_time_ns = last_chassis_.motion_time_ns;
   in.chassis_time_ns = last_chassis_.latest_time_ns();
   in.chassis_vehicle_state = last_chassis_.vehicle_state;
   in.chassis_v_mps = last_chassis_.v_mps;

@@ -32,6 +32,11 @@ firmware::ControllerInputs inputs_from(const firmware::GnssFix& fix, const firmw
   in.chassis_vehicle_state = fb.vehicle_state;
   in.chassis_v_mps = fb.v_mps;
   in.chassis_omega_radps = fb.omega_radps;
+  in.gnss_epoch_utime_us = fix.gnss_utime_us;
+  in.gnss_gst_valid = fix.gst_valid;
+  in.gnss_std_east_m = fix.std_east_m;
+  in.gnss_std_north_m = fix.std_north_m;
+  in.chassis_motion_time_ns = fb.motion_time_ns;
   return in;
 }
 
@@ -50,7 +55,9 @@ ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg, const common::Path
   SimConfig sim = cfg.sim;
   if (sim.utc_start_us == 0) sim.utc_start_us = 1'765'540'800'000'000;  // fixed: repeatable
   SimWorld world(sim);
-  firmware::Controller controller(cfg.controller);
+  firmware::ControllerConfig controller_config = cfg.controller;
+  controller_config.lqr.period_s = 1.0 / cfg.control_rate_hz;  // the LQR is designed per rate
+  firmware::Controller controller(controller_config);
   firmware::AgilexChassis protocol;
   firmware::NmeaStreamParser parser;
   firmware::GnssFixBuilder fix_builder(sim.datum);
