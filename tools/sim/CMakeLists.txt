@@ -31,7 +31,7 @@ orchard_add_gtest(orchard_sim_io_test
   LIBS orchard::sim_io orchard::agilex_protocol orchard::firmware_drivers)
 
 # The controller core in-process against the simulated robot (experiment, re-simulation).
-add_library(orchard_sim_closed_loop closed_loop.cpp)
+add_library(orchard_sim_closed_loop closed_loop.cpp experiment_matrix.cpp)
 add_library(orchard::sim_closed_loop ALIAS orchard_sim_closed_loop)
 orchard_target_options(orchard_sim_closed_loop)
 target_link_libraries(orchard_sim_closed_loop
@@ -45,7 +45,7 @@ target_link_libraries(orchard-sim-experiment PRIVATE orchard::sim_closed_loop or
 install(TARGETS orchard-sim-experiment RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 orchard_add_gtest(orchard_sim_closed_loop_test
-  SOURCES tests/closed_loop_test.cpp
+  SOURCES tests/closed_loop_test.cpp tests/estimator_consistency_test.cpp
   LIBS orchard::sim_closed_loop)
 
 add_executable(orchard-sim-drive drive_main.cpp)

@@ -66,7 +66,7 @@ ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg, const common::Path
 
   ClosedLoopResult r;
   const double dt = sim.physics_step_s, control_period = 1.0 / cfg.control_rate_hz;
-  double next_control = 0.0, next_truth = 0.0, done_since = -1.0;
+  double next_control = 0.0, next_truth = 0.0, next_estimate = 0.0, done_since = -1.0;
   bool started = false, enabled = false;
   ControllerState last_state = controller.state();
   while (world.t_s() < cfg.timeout_s) {
@@ -96,6 +96,11 @@ ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg, const common::Path
     }
     const firmware::ControllerOutput o = controller.step(in);
     ++r.control_cycles;
+    if (cfg.estimate_rate_hz > 0.0 && t >= next_estimate - 1e-9) {
+      next_estimate += 1.0 / cfg.estimate_rate_hz;
+      const PlantState& s = world.truth();
+      r.estimates.push_back({t, s.pose, s.v_mps, s.omega_radps, o.estimate, o.state, o.fault});
+    }
     r.max_abs_omega_cmd_radps = std::max(r.max_abs_omega_cmd_radps, std::abs(o.omega_radps));
     world.receive(protocol.motion_frame(o.v_mps, o.omega_radps));
     if (o.state != last_state) {
@@ -110,6 +115,7 @@ ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg, const common::Path
     if (done_since >= 0.0 && t - done_since >= cfg.settle_after_finish_s) break;
   }
   r.final_state = controller.state();
+  r.estimator = controller.estimator().counters();
   r.end_t_s = world.t_s();
   r.timed_out = world.t_s() >= cfg.timeout_s;
   r.nmea_bad = parser.counters().total_bad();

@@ -23,6 +23,20 @@ struct ClosedLoopConfig {
   double timeout_s = 300.0;                ///< give up after this much simulated time [s]
   double settle_after_finish_s = 1.0;      ///< keep simulating after FINISHED [s]
   double truth_rate_hz = 50.0;             ///< trajectory sampling [Hz]
+  /// Record the controller's state estimate beside the plant's truth at this rate (0: off),
+  /// for the estimator's consistency tests [Hz].
+  double estimate_rate_hz = 0.0;
+};
+
+/// The controller's estimate and the plant's truth at one control cycle.
+struct EstimateSample {
+  double t_s = 0.0;
+  common::Se2 truth{};               ///< true T_map_base
+  double truth_v_mps = 0.0;
+  double truth_omega_radps = 0.0;
+  firmware::StateEstimate estimate{};
+  firmware::ControllerState state = firmware::ControllerState::kIdle;
+  firmware::FaultReason fault = firmware::FaultReason::kNone;
 };
 
 struct StateChange {
@@ -34,6 +48,8 @@ struct StateChange {
 struct ClosedLoopResult {
   std::vector<eval::TrajectorySample> truth;  ///< true base pose and speed
   std::vector<StateChange> states;            ///< every controller state change
+  std::vector<EstimateSample> estimates;      ///< when estimate_rate_hz > 0
+  firmware::EstimatorCounters estimator;      ///< the estimator's counters at the end
   firmware::ControllerState final_state = firmware::ControllerState::kIdle;
   double end_t_s = 0.0;
   double finish_t_s = -1.0;                   ///< first FINISHED [s]; -1 never

@@ -1,5 +1,6 @@
 // orchard-sim-experiment: the paper's Fig. 16 / Table 2 experiment in-process (controller core
-// against the simulated robot on simulated time): comb and smooth two-row paths, 10 and 50 Hz.
+// against the simulated robot on simulated time): comb and smooth two-row paths, 10 and 50 Hz;
+// with --matrix, issue 17's matrix (speeds x surfaces x RTK rates, paper vs the new default).
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -16,6 +17,7 @@
 #include "tools/eval/table2_report.hpp"
 #include "tools/eval/tracking_plots.hpp"
 #include "tools/sim/closed_loop.hpp"
+#include "tools/sim/experiment_matrix.hpp"
 #include "tools/sim/test_paths.hpp"
 
 namespace {
@@ -31,38 +33,39 @@ struct Options {
   double lat_accel = -1.0;
   std::optional<double> ki, ld0, kv;
   bool noise_free = false;
+  std::string law = "lqr";
+  bool no_estimator = false, paper = false, matrix = false;
+  orchard::sim::MatrixConfig m;
 };
+
+int run_matrix(Options& o, const orchard::sim::ClosedLoopConfig& base) {
+  o.m.base = base;
+  o.m.paper = orchard::firmware::paper_controller_config(base.controller);
+  o.m.first_seed = o.seed;
+  o.m.seeds = o.seeds;
+  o.m.control_rate_hz = o.rates.empty() ? 50.0 : o.rates.front();
+  o.m.rows = o.rows;
+  std::string all;
+  const auto results = orchard::sim::run_matrix(o.m, [&](const orchard::sim::CellResult& r) {
+    const std::string cell = orchard::sim::format_cell(r, o.m);
+    std::printf("%s\n", cell.c_str());
+    std::fflush(stdout);
+    all += cell + "\n";
+  });
+  const std::string summary = orchard::sim::format_summary(results, o.m);
+  std::printf("%s", summary.c_str());
+  if (!o.out_dir.empty()) {
+    std::ofstream(o.out_dir + "/matrix.txt.tmp") << all << summary;
+    std::filesystem::rename(o.out_dir + "/matrix.txt.tmp", o.out_dir + "/matrix.txt");
+  }
+  return 0;
+}
 
 orchard::common::Path path_for(const Options& o, const std::string& style) {
   const std::string& csv = style == "comb" ? o.comb_csv : o.smooth_csv;
   if (!csv.empty()) return orchard::eval::read_path_csv(csv);
   return style == "comb" ? orchard::sim::make_comb_path(o.rows) : orchard::sim::make_smooth_path(o.rows);
 }
-
-/// Across seeds: mean of the per-run means, max of the per-run maxima, runs meeting targets.
-struct Summary {
-  int n = 0, met = 0;
-  double row_mean = 0, row_max = 0, turn_mean = 0, turn_max = 0, all_mean = 0, all_max = 0;
-  void add(const orchard::eval::TrackingStats& s) {
-    ++n;
-    met += orchard::eval::meets_targets(s);
-    row_mean += s.row.mean_abs_lateral_m;
-    turn_mean += s.turn.mean_abs_lateral_m;
-    all_mean += s.overall.mean_abs_lateral_m;
-    row_max = std::max(row_max, s.row.max_abs_lateral_m);
-    turn_max = std::max(turn_max, s.turn.max_abs_lateral_m);
-    all_max = std::max(all_max, s.overall.max_abs_lateral_m);
-  }
-  std::string text(bool targets) const {
-    char buf[256];
-    std::snprintf(buf, sizeof(buf),
-                  "straight %.4f / %.4f, U-turn %.4f / %.4f, overall %.4f / %.4f m (mean / worst max)",
-                  row_mean / n, row_max, turn_mean / n, turn_max, all_mean / n, all_max);
-    std::string out = buf;
-    if (targets) out += ", all targets met in " + std::to_string(met) + " of " + std::to_string(n);
-    return out;
-  }
-};
 
 }  // namespace
 
@@ -90,7 +93,20 @@ int main(int argc, char** argv) {
   app.add_option("--ld0", o.ld0, "override the look-ahead base Ld0 (paper 1 m)");
   app.add_option("--kv", o.kv, "override the look-ahead gain Kv (paper 1 s)");
   app.add_flag("--noise-free", o.noise_free, "perfect RTK and terrain (to separate noise from control)");
-  app.add_option("--out", o.out_dir, "write table.txt, paths and PNG plots here");
+  app.add_option("--law", o.law, "tracking law: lqr (default) | pure_pursuit (the paper's)")
+      ->check(CLI::IsMember({"lqr", "pure_pursuit"}));
+  app.add_flag("--no-estimator", o.no_estimator,
+               "run the loop on the raw fix dead-reckoned by its age (the paper's set-up)");
+  app.add_flag("--paper", o.paper, "the paper's controller: --law pure_pursuit --no-estimator");
+  app.add_flag("--matrix", o.matrix,
+               "issue 17's matrix: every speed x surface x RTK rate, paper vs the default, "
+               "--seeds each from --seed, control at the first of --rates (use --rates 50)");
+  app.add_option("--matrix-speeds", o.m.speeds_mps, "matrix path speeds [m/s]")->delimiter(',');
+  app.add_option("--matrix-surfaces", o.m.surfaces, "matrix surfaces")->delimiter(',');
+  app.add_option("--matrix-rtk-rates", o.m.rtk_rates_hz, "matrix receiver rates [Hz]")->delimiter(',');
+  app.add_option("--matrix-path", o.m.style, "matrix path: smooth | comb")
+      ->check(CLI::IsMember({"smooth", "comb"}));
+  app.add_option("--out", o.out_dir, "write table.txt (matrix.txt), paths and PNG plots here");
   CLI11_PARSE(app, argc, argv);
   orchard::common::setup_logging("orchard-sim-experiment", "info");
   try {
@@ -109,6 +125,9 @@ int main(int argc, char** argv) {
     if (o.ki) base.controller.pure_pursuit.integral_gain = *o.ki;
     if (o.ld0) base.controller.pure_pursuit.lookahead_base_m = *o.ld0;
     if (o.kv) base.controller.pure_pursuit.lookahead_gain_s = *o.kv;
+    base.controller.law = *orchard::firmware::tracking_law_from_string(o.law);
+    base.controller.estimator_enabled = !o.no_estimator;
+    if (o.paper) base.controller = orchard::firmware::paper_controller_config(base.controller);
     if (o.noise_free) {
       base.sim.rtk.fixed = orchard::sim::RtkNoiseConfig{0.0, 0.0, 0.0, 1.0, 0.0};
       base.sim.rtk.speed_sigma_mps = 0.0;
@@ -116,13 +135,14 @@ int main(int argc, char** argv) {
       base.sim.plant.surface.roughness_yaw_rate_sigma_radps = 0.0;
     }
     if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
+    if (o.matrix) return run_matrix(o, base);
     std::vector<orchard::eval::Table2Run> runs;
     std::vector<std::string> summaries;
     for (const std::string& style : o.styles) {
       const orchard::common::Path path = path_for(o, style);
       if (!o.out_dir.empty()) orchard::eval::write_path_csv(o.out_dir + "/path_" + style + ".csv", path);
       for (double rate : o.rates) {
-        Summary sum;
+        orchard::sim::SeedSummary sum;
         for (int k = 0; k < o.seeds; ++k) {
           orchard::sim::ClosedLoopConfig cfg = base;
           cfg.sim.start = {path[0].x_m, path[0].y_m, path[0].yaw_rad};  // on the path's start
@@ -139,7 +159,7 @@ int main(int argc, char** argv) {
                 << orchard::firmware::to_string(res.final_state) << " at " << res.end_t_s << " s]";
           orchard::eval::Table2Run run{label.str(), orchard::eval::path_style_from_string(style), {}};
           run.stats = orchard::eval::evaluate_tracking(path, res.truth);
-          sum.add(run.stats);
+          sum.add(run.stats, res.finish_t_s >= 0.0);
           if (!o.out_dir.empty() && k == 0) {
             std::ostringstream stem;
             stem << o.out_dir << "/" << style << "_" << static_cast<int>(rate) << "hz";
