@@ -156,7 +156,8 @@ ControllerOutput Controller::step(const ControllerInputs& in) {
     state_ = ControllerState::kEstop;  // latched; overrides everything, even FAULT
   } else {
     if (in.clock_stalled) enter_fault(FaultReason::kClockStalled);
-    handle_request(in, estop, loc, check_chassis(si, config_.safety, true));
+    handle_request(in, estop, check_localisation(si, config_.safety, true),
+                   check_chassis(si, config_.safety, true));
     if (state_ == ControllerState::kFollowing && loc != FaultReason::kNone) enter_fault(loc);
     if (state_ != ControllerState::kFault && state_ != ControllerState::kEstop &&
         chassis != FaultReason::kNone) {

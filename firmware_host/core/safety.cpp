@@ -41,16 +41,23 @@ bool stale(int64_t now_ns, int64_t t_ns, double timeout_s) {
 }
 }  // namespace
 
-FaultReason check_localisation(const SafetyInputs& in, const SafetyConfig& cfg) {
-  if (stale(in.now_ns, in.gnss_position_time_ns, cfg.gnss_timeout_s)) return FaultReason::kGnssStale;
+FaultReason check_localisation(const SafetyInputs& in, const SafetyConfig& cfg, bool starting) {
+  const bool backstop = in.estimate_used && !starting;
+  const double gnss_timeout_s = backstop ? cfg.estimator_gnss_timeout_s : cfg.gnss_timeout_s;
+  const double heading_timeout_s =
+      backstop ? cfg.estimator_heading_timeout_s : cfg.heading_timeout_s;
+  if (stale(in.now_ns, in.gnss_position_time_ns, gnss_timeout_s)) return FaultReason::kGnssStale;
   if (!fix_quality_ok(in.gnss_quality, cfg)) return FaultReason::kFixQuality;
-  if (stale(in.now_ns, in.gnss_heading_time_ns, cfg.heading_timeout_s)) {
+  if (stale(in.now_ns, in.gnss_heading_time_ns, heading_timeout_s)) {
     return FaultReason::kHeadingMissing;
   }
   if (in.estimate_used) {
     if (!in.estimate_valid) return FaultReason::kGnssStale;
     // Not finite counts as above the limit.
-    if (!(in.position_sigma_m <= cfg.max_position_sigma_m)) return FaultReason::kPositionUncertain;
+    const double limit_m = in.gnss_quality == 5 && cfg.allow_rtk_float
+                               ? cfg.max_position_sigma_float_m
+                               : cfg.max_position_sigma_m;
+    if (!(in.position_sigma_m <= limit_m)) return FaultReason::kPositionUncertain;
     if (!(in.heading_sigma_rad <= cfg.max_heading_sigma_rad)) return FaultReason::kHeadingUncertain;
   }
   return FaultReason::kNone;

@@ -34,10 +34,15 @@ struct SafetyConfig {
   double max_lateral_error_m = 1.5;   ///< [m]
   double chassis_timeout_s = 0.5;     ///< [s]
   int max_can_write_failures = 5;     ///< consecutive cycles
-  /// With the state estimator: its 1-sigma position (largest axis) and heading limits. The
-  /// age timeouts above stay as a hard backstop. Driving on RTK float (allow_rtk_float) needs
-  /// a position limit above the float sigma (about 0.3 m).
+  /// With the state estimator: its 1-sigma position (largest axis) and heading limits decide;
+  /// the age timeouts stay as a hard backstop, longer than without it (the filter carries the
+  /// pose through short outages on the odometry) [s].
+  double estimator_gnss_timeout_s = 2.0;
+  double estimator_heading_timeout_s = 2.0;
   double max_position_sigma_m = 0.10;   ///< [m]
+  /// The position limit while the fix is RTK float and allow_rtk_float is set (float sigma is
+  /// about 0.3 m) [m].
+  double max_position_sigma_float_m = 0.5;
   double max_heading_sigma_rad = 0.035; ///< [rad] (2 deg)
 };
 
@@ -62,7 +67,10 @@ bool fix_quality_ok(int quality, const SafetyConfig& cfg);
 
 /// The first fault among the localisation checks (GNSS stale, quality, heading; with the
 /// estimator its position and heading sigmas).
-FaultReason check_localisation(const SafetyInputs& in, const SafetyConfig& cfg);
+/// `starting`: the check for a START, which keeps the strict age timeouts (gnss_timeout_s,
+/// heading_timeout_s) with the estimator too: the robot does not set off on dead reckoning.
+FaultReason check_localisation(const SafetyInputs& in, const SafetyConfig& cfg,
+                               bool starting = false);
 /// The first fault among the chassis checks (feedback lost, exception, CAN writes).
 /// `require_feedback`: a never-seen chassis counts as lost.
 FaultReason check_chassis(const SafetyInputs& in, const SafetyConfig& cfg, bool require_feedback);

@@ -10,7 +10,7 @@ namespace orchard::firmware {
 namespace {
 
 // State indices.
-constexpr int kX = 0, kY = 1, kYaw = 2, kKv = 3, kKw = 4, kBx = 5, kBy = 6;
+constexpr int kX = 0, kY = 1, kYaw = 2, kKv = 3, kA0 = 4, kA1 = 5, kKs = 6, kBx = 7, kBy = 8;
 // Consecutive rejected positions after which the filter starts again from the measurements
 // (a pose that left the truth for good must not lock itself out).
 constexpr int kMaxConsecutiveRejects = 20;
@@ -32,26 +32,40 @@ void StateEstimator::reset() {
 
 void StateEstimator::propagate(Vec& x, Mat& P, const MotionInput& u, double dt) const {
   if (!(dt > 0.0)) return;
-  const double kv = x[kKv], kw = x[kKw];
-  const double v = kv * u.v_mps, w = kw * u.omega_radps;
+  // ICR kinematics of a tracked vehicle: the tracks' yaw rate w_t is slowed by the expansion
+  // factor alpha = a0 + a1 |w_t|, the speed scaled by kv, and the body slides outwards,
+  // v_y = -ks v w.
+  const double wt = u.omega_radps;
+  const double alpha = std::max(0.5, x[kA0] + x[kA1] * std::abs(wt));
+  const double v = x[kKv] * u.v_mps, w = wt / alpha, vy = -x[kKs] * v * w;
   const double ym = x[kYaw] + 0.5 * w * dt;
   const double c = std::cos(ym), s = std::sin(ym);
-  x[kX] += v * c * dt;
-  x[kY] += v * s * dt;
+  x[kX] += (v * c - vy * s) * dt;
+  x[kY] += (v * s + vy * c) * dt;
   x[kYaw] = common::wrap_angle(x[kYaw] + w * dt);
   const double a = std::exp(-dt / config_.rtk_correlation_s);
   x[kBx] *= a;
   x[kBy] *= a;
 
-  // Jacobian of the midpoint unicycle step.
+  // Jacobian. Through w (the midpoint yaw and the sideslip), then w through a0, a1.
+  const double dvy_dw = -x[kKs] * v;
+  const double dx_dw = (-v * s - vy * c) * 0.5 * dt * dt - s * dvy_dw * dt;
+  const double dy_dw = (v * c - vy * s) * 0.5 * dt * dt + c * dvy_dw * dt;
+  const double dw_da0 = -wt / (alpha * alpha), dw_da1 = dw_da0 * std::abs(wt);
+  const double dvy_dkv = -x[kKs] * u.v_mps * w, dvy_dks = -v * w;
   Mat F = Mat::Identity();
-  F(kX, kYaw) = -v * s * dt;
-  F(kY, kYaw) = v * c * dt;
-  F(kX, kKv) = u.v_mps * c * dt;
-  F(kY, kKv) = u.v_mps * s * dt;
-  F(kX, kKw) = -v * s * 0.5 * u.omega_radps * dt * dt;
-  F(kY, kKw) = v * c * 0.5 * u.omega_radps * dt * dt;
-  F(kYaw, kKw) = u.omega_radps * dt;
+  F(kX, kYaw) = (-v * s - vy * c) * dt;
+  F(kY, kYaw) = (v * c - vy * s) * dt;
+  F(kX, kKv) = (u.v_mps * c - dvy_dkv * s) * dt;
+  F(kY, kKv) = (u.v_mps * s + dvy_dkv * c) * dt;
+  F(kX, kKs) = -s * dvy_dks * dt;
+  F(kY, kKs) = c * dvy_dks * dt;
+  F(kX, kA0) = dx_dw * dw_da0;
+  F(kY, kA0) = dy_dw * dw_da0;
+  F(kYaw, kA0) = dt * dw_da0;
+  F(kX, kA1) = dx_dw * dw_da1;
+  F(kY, kA1) = dy_dw * dw_da1;
+  F(kYaw, kA1) = dt * dw_da1;
   F(kBx, kBx) = F(kBy, kBy) = a;
 
   // Process noise: along / across the track per metre driven, rotated into the map.
@@ -68,7 +82,7 @@ void StateEstimator::propagate(Vec& x, Mat& P, const MotionInput& u, double dt) 
   Q(kY, kY) = s * s * q_lon + c * c * q_lat;
   Q(kX, kY) = Q(kY, kX) = c * s * (q_lon - q_lat);
   Q(kYaw, kYaw) = q_yaw;
-  Q(kKv, kKv) = Q(kKw, kKw) = config_.slip_noise_per_s * dt;
+  Q(kKv, kKv) = Q(kA0, kA0) = Q(kA1, kA1) = Q(kKs, kKs) = config_.slip_noise_per_s * dt;
   Q(kBx, kBx) = Q(kBy, kBy) = bias_sigma_m_ * bias_sigma_m_ * (1.0 - a * a);
   P = F * P * F.transpose() + Q;
 }
@@ -184,13 +198,18 @@ void StateEstimator::initialise(int64_t t_ns) {
   x_[kX] = init_east_m_ - (c * antenna_.primary_x_m - s * antenna_.primary_y_m);
   x_[kY] = init_north_m_ - (s * antenna_.primary_x_m + c * antenna_.primary_y_m);
   x_[kYaw] = yaw;
-  x_[kKv] = x_[kKw] = 1.0;
+  x_[kKv] = 1.0;
+  x_[kA0] = config_.icr_expansion_prior;
   P_ = Mat::Zero();
   const double lever = std::hypot(antenna_.primary_x_m, antenna_.primary_y_m);
   const double hs2 = config_.heading_sigma_rad * config_.heading_sigma_rad;
   P_(kX, kX) = P_(kY, kY) = init_sigma_m_ * init_sigma_m_ + lever * lever * hs2;
   P_(kYaw, kYaw) = hs2;
-  P_(kKv, kKv) = P_(kKw, kKw) = config_.slip_initial_sigma * config_.slip_initial_sigma;
+  const auto sq = [](double a) { return a * a; };
+  P_(kKv, kKv) = sq(config_.speed_ratio_initial_sigma);
+  P_(kA0, kA0) = sq(config_.icr_expansion_initial_sigma);
+  P_(kA1, kA1) = sq(config_.icr_growth_initial_sigma_s);
+  P_(kKs, kKs) = sq(config_.sideslip_initial_sigma_s);
   // p = z - R l - b: the position error is minus the bias plus the white part.
   P_(kBx, kBx) = P_(kBy, kBy) = sb * sb;
   P_(kX, kBx) = P_(kBx, kX) = P_(kY, kBy) = P_(kBy, kY) = -sb * sb;
@@ -198,7 +217,7 @@ void StateEstimator::initialise(int64_t t_ns) {
   t_ns_ = std::max(t_ns_, t_ns);
   count_ = head_ = 0;
   valid_ = true;
-  consecutive_rejects_ = 0;
+  consecutive_rejects_ = consecutive_heading_rejects_ = 0;
 }
 
 void StateEstimator::set_rtk_sigma(Vec& x, Mat& P, double sigma_total_m) {
@@ -315,8 +334,13 @@ bool StateEstimator::update_heading(const HeadingMeasurement& m) {
   const double S = P(kYaw, kYaw) + r;
   if (config_.heading_gate > 0.0 && y * y / S > config_.heading_gate) {
     ++counters_.heading_rejected;
+    if (++consecutive_heading_rejects_ >= kMaxConsecutiveRejects) {
+      reset();  // the heading left the truth for good: start again from the measurements
+      update_heading(m);
+    }
     return false;
   }
+  consecutive_heading_rejects_ = 0;
   const Vec K = P.col(kYaw) / S;
   x += K * y;
   x[kYaw] = common::wrap_angle(x[kYaw]);
@@ -336,9 +360,12 @@ StateEstimate StateEstimator::estimate() const {
   if (!valid_) return e;
   e.T_map_base = {x_[kX], x_[kY], x_[kYaw]};
   e.speed_ratio = x_[kKv];
-  e.yaw_rate_ratio = x_[kKw];
+  e.icr_expansion = x_[kA0];
+  e.icr_expansion_per_radps = x_[kA1];
+  e.sideslip_gain_s = x_[kKs];
   e.v_mps = x_[kKv] * u_.v_mps;
-  e.omega_radps = x_[kKw] * u_.omega_radps;
+  e.omega_radps =
+      u_.omega_radps / std::max(0.5, x_[kA0] + x_[kA1] * std::abs(u_.omega_radps));
   e.rtk_bias_x_m = x_[kBx];
   e.rtk_bias_y_m = x_[kBy];
   e.cov_pose = P_.topLeftCorner<3, 3>();

@@ -3,10 +3,12 @@
 /// RTK position (weighted by the receiver's GST sigma), the dual-antenna heading, the chassis
 /// odometry (speed and yaw rate from the track speeds) or, without it, the commanded motion.
 ///
-/// State (7): x, y [m], yaw [rad] of the base in the map; kv, kw: the ratio of true to
-/// track-implied forward speed and yaw rate (1 - longitudinal slip; 1 / ICR expansion: the
-/// observable part of the track slip); bx, by [m]: the time-correlated (Gauss-Markov) part of
-/// the RTK position error, so the filter knows that consecutive fixes share their error.
+/// State (9): x, y [m], yaw [rad] of the base in the map; the observable track slip of the
+/// ICR model of a tracked vehicle (Martinez et al. 2005): kv, the ratio of true to track speed
+/// (1 - longitudinal slip); a0, a1, the ICR expansion alpha = a0 + a1 |w_t| that slows the
+/// turn (true yaw rate = track yaw rate / alpha); ks, the outward sideslip v_y = -ks v w;
+/// bx, by [m]: the time-correlated (Gauss-Markov) part of the RTK position error, so the
+/// filter knows that consecutive fixes share their error.
 ///
 /// Receiver latency: a measurement is applied at its epoch time, not its receive time. The
 /// filter keeps a short fixed-size history of its states and inputs, corrects the state at the
@@ -35,7 +37,7 @@ struct StateEstimatorConfig {
   double longitudinal_noise_m2pm = 1e-5;
   /// Heading random walk when standing still (turning on the spot, vibration) [rad^2/s].
   double yaw_noise_still_rad2ps = 1e-6;
-  /// Random walk of the slip ratios kv, kw [1/s].
+  /// Random walk of the slip parameters kv, a0, a1, ks (the ground changes) [1/s].
   double slip_noise_per_s = 1e-4;
   /// Commanded motion instead of odometry: extra variance per second, speed [m^2/s], yaw
   /// [rad^2/s].
@@ -62,8 +64,13 @@ struct StateEstimatorConfig {
   /// Time from the receiver's epoch to the first byte of its output that is never seen
   /// (the smallest latency; the variable part is measured) [s].
   double gnss_min_latency_s = 0.02;
-  /// Initial sigmas of the slip ratios [-].
-  double slip_initial_sigma = 0.05;
+  /// Prior of the slip parameters: kv = 1 +- sigma; a0 = prior +- sigma; a1 = 0 +- sigma [s];
+  /// ks = 0 +- sigma [s]. Wide enough for loose soil (a0 1.15, a1 0.6 s, ks 0.05 s).
+  double speed_ratio_initial_sigma = 0.05;
+  double icr_expansion_prior = 1.05;
+  double icr_expansion_initial_sigma = 0.15;
+  double icr_growth_initial_sigma_s = 0.5;
+  double sideslip_initial_sigma_s = 0.05;
 };
 
 /// The filtered state at one instant, with the figures the safety checks and LCM use.
@@ -74,7 +81,9 @@ struct StateEstimate {
   double v_mps = 0.0;            ///< estimated true forward speed [m/s]
   double omega_radps = 0.0;      ///< estimated true yaw rate [rad/s]
   double speed_ratio = 1.0;      ///< kv: true / track speed (1 - slip) [-]
-  double yaw_rate_ratio = 1.0;   ///< kw: true / track yaw rate (1 / ICR expansion) [-]
+  double icr_expansion = 1.0;    ///< a0: ICR expansion at zero turn rate [-]
+  double icr_expansion_per_radps = 0.0;  ///< a1 [s]
+  double sideslip_gain_s = 0.0;  ///< ks: v_y = -ks v w [s]
   double rtk_bias_x_m = 0.0;     ///< correlated RTK error estimate [m]
   double rtk_bias_y_m = 0.0;
   Eigen::Matrix3d cov_pose = Eigen::Matrix3d::Zero();  ///< (x, y, yaw) covariance [m, rad]
@@ -119,7 +128,7 @@ struct MotionInput {
 
 class StateEstimator {
  public:
-  static constexpr int kStates = 7;
+  static constexpr int kStates = 9;
   static constexpr int kHistory = 64;  ///< stored cycles (>= latency x rate, e.g. 0.3 s at 200 Hz)
   using Vec = Eigen::Matrix<double, kStates, 1>;
   using Mat = Eigen::Matrix<double, kStates, kStates>;
@@ -179,6 +188,7 @@ class StateEstimator {
   int64_t clock_offset_seen_ns_ = 0;
   double last_latency_s_ = 0.0;
   int consecutive_rejects_ = 0;
+  int consecutive_heading_rejects_ = 0;
   std::array<Node, kHistory> history_{};
   int head_ = 0, count_ = 0;  ///< oldest node and number of nodes
   EstimatorCounters counters_;

@@ -114,6 +114,7 @@ TEST(Controller, StartFollowFinish) {
   EXPECT_LT(std::abs(h.y), 0.01);
   h.x = 0.0;  // carried back to the start: a new START from FINISHED
   h.in.antenna_east_m = 0.0;
+  h.run(21);  // the estimator gates the jump out for 20 fixes, then starts again from them
   h.step(Request::kStart, 7);
   EXPECT_EQ(h.out.state, ControllerState::kFollowing);
 }
@@ -188,19 +189,21 @@ TEST_P(ControllerFault, ControlledStopLatchedWithReason) {
 }
 
 const FaultCase kFaults[] = {
-    {"GnssStale", FaultReason::kGnssStale, [](Harness& h) { h.gnss_ok = false; h.run(25); }},
+    // With the estimator the age timeouts are a 2 s backstop (100 cycles).
+    {"GnssStale", FaultReason::kGnssStale, [](Harness& h) { h.gnss_ok = false; h.run(100); }},
     {"FixFloat", FaultReason::kFixQuality, [](Harness& h) { h.in.gnss_quality = 5; }},
     {"FixNone", FaultReason::kFixQuality, [](Harness& h) { h.in.gnss_quality = 1; }},
     {"HeadingMissing", FaultReason::kHeadingMissing,
-     [](Harness& h) { h.heading_ok = false; h.run(25); }},
+     [](Harness& h) { h.heading_ok = false; h.run(100); }},
     {"ChassisLost", FaultReason::kChassisFeedbackLost,
      [](Harness& h) { h.chassis_ok = false; h.run(25); }},
     {"ChassisException", FaultReason::kChassisError,
      [](Harness& h) { h.in.chassis_vehicle_state = 2; }},
     {"CanWrites", FaultReason::kCanWriteFailed, [](Harness& h) { h.in.can_write_failures = 5; }},
     {"PathReplacedInvalid", FaultReason::kInvalidPath, [](Harness& h) { h.in.path.valid = false; }},
+    // A 2 m jump: the estimator gates it out for 20 fixes, then starts again from the fixes.
     {"LateralError", FaultReason::kLateralError,
-     [](Harness& h) { h.y += 2.0; h.in.antenna_north_m = h.y; }},
+     [](Harness& h) { h.y += 2.0; h.in.antenna_north_m = h.y; h.run(19); }},
 };
 
 INSTANTIATE_TEST_SUITE_P(Faults, ControllerFault, ::testing::ValuesIn(kFaults),
@@ -237,7 +240,7 @@ TEST(Controller, StopFromFinishedAndIgnoredRequests) {
 }
 
 TEST(Controller, StaleGnssStepsAreCountedAfterTimeoutOnly) {
-  Harness h;
+  Harness h(paper_controller_config());  // the raw fix: gnss_timeout_s
   cruise(h);
   h.gnss_ok = false;
   h.run(24);  // 480 ms < 500 ms timeout
@@ -245,6 +248,62 @@ TEST(Controller, StaleGnssStepsAreCountedAfterTimeoutOnly) {
   h.run(2);
   EXPECT_EQ(h.out.state, ControllerState::kFault);
   EXPECT_EQ(h.out.fault, FaultReason::kGnssStale);
+}
+
+TEST(Controller, WithTheEstimatorGnssOutagesRideOnTheOdometryUntilTheBackstop) {
+  Harness h;
+  cruise(h);
+  h.gnss_ok = false;
+  h.run(98);  // 1.96 s < estimator_gnss_timeout_s (2 s): the sigma stays small
+  EXPECT_EQ(h.out.state, ControllerState::kFollowing);
+  EXPECT_LT(h.out.estimate.position_sigma_m, h.controller.config().safety.max_position_sigma_m);
+  h.run(3);
+  EXPECT_EQ(h.out.state, ControllerState::kFault);
+  EXPECT_EQ(h.out.fault, FaultReason::kGnssStale);
+}
+
+TEST(Controller, StartNeedsAFreshFixEvenWithTheEstimator) {
+  Harness h;
+  h.run(10);
+  h.gnss_ok = false;
+  h.run(30);  // 0.6 s > gnss_timeout_s: too old to set off on
+  h.step(Request::kStart, 7);
+  EXPECT_EQ(h.out.state, ControllerState::kFault);
+  EXPECT_EQ(h.out.fault, FaultReason::kGnssStale);
+}
+
+TEST(Controller, PositionSigmaAboveTheLimitIsAFault) {
+  ControllerConfig cfg;
+  cfg.safety.max_position_sigma_m = 0.02;
+  Harness h(cfg);
+  cruise(h);
+  h.gnss_ok = false;  // dead reckoning: the sigma grows, the 2 s backstop is not reached
+  for (int i = 0; i < 100 && h.out.state == ControllerState::kFollowing; ++i) h.step();
+  EXPECT_EQ(h.out.state, ControllerState::kFault);
+  EXPECT_EQ(h.out.fault, FaultReason::kPositionUncertain);
+  EXPECT_GT(h.out.estimate.position_sigma_m, 0.02);
+}
+
+TEST(Controller, HeadingSigmaAboveTheLimitIsAFault) {
+  ControllerConfig cfg;
+  cfg.safety.max_heading_sigma_rad = 0.004;
+  Harness h(cfg);
+  cruise(h);
+  h.heading_ok = false;
+  for (int i = 0; i < 100 && h.out.state == ControllerState::kFollowing; ++i) h.step();
+  EXPECT_EQ(h.out.state, ControllerState::kFault);
+  EXPECT_EQ(h.out.fault, FaultReason::kHeadingUncertain);
+}
+
+TEST(Controller, PaperModeIsThePurePursuitOnTheRawFix) {
+  Harness h(paper_controller_config());
+  cruise(h);
+  EXPECT_FALSE(h.out.estimate.valid);
+  EXPECT_GT(h.out.tracking.lookahead_m, 1.0);  // Ld = Ld0 + Kv |v|
+  Harness lqr;
+  cruise(lqr);
+  EXPECT_TRUE(lqr.out.estimate.valid);
+  EXPECT_NEAR(lqr.out.T_map_base.x_m, lqr.x, 0.05);
 }
 
 TEST(Controller, RtkFloatAllowedByConfig) {

@@ -84,6 +84,7 @@ TEST(ClosedLoop, ScriptedEstopStopsTheRobotAndLatches) {
 
 TEST(ClosedLoop, RtkSilenceGivesAControlledStop) {
   ClosedLoopConfig c = base();
+  c.controller = orchard::firmware::paper_controller_config(c.controller);  // gnss_timeout_s
   c.sim.events = {parse_event("rtk_silence@6+20")};
   const ClosedLoopResult r = run_closed_loop(c, short_path());
   EXPECT_TRUE(entered(r, ControllerState::kFault, FaultReason::kGnssStale));
@@ -91,6 +92,16 @@ TEST(ClosedLoop, RtkSilenceGivesAControlledStop) {
   // Controlled: decelerating (not braked), stopped within about v / stop_decel + lags.
   EXPECT_GT(std::abs(speed_at(r, 6.45)), 0.05);
   EXPECT_LT(std::abs(speed_at(r, 8.0)), 0.02);
+}
+
+TEST(ClosedLoop, RtkSilenceWithTheEstimatorStopsAtTheBackstop) {
+  ClosedLoopConfig c = base();  // estimator_gnss_timeout_s 2 s
+  c.sim.events = {parse_event("rtk_silence@6+20")};
+  const ClosedLoopResult r = run_closed_loop(c, short_path());
+  EXPECT_TRUE(entered(r, ControllerState::kFault, FaultReason::kGnssStale));
+  EXPECT_GT(speed_at(r, 7.9), 0.5);  // carried on the odometry
+  EXPECT_GT(std::abs(speed_at(r, 8.45)), 0.05);
+  EXPECT_LT(std::abs(speed_at(r, 10.0)), 0.02);
 }
 
 TEST(ClosedLoop, NoFixAndFloatAreFaultsUnlessFloatIsAllowed) {

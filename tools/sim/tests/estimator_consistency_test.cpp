@@ -68,3 +68,22 @@ TEST(EstimatorConsistency, NeesOverSeedsPrint) {
   }
   std::printf("n %d pose %.3f pos %.3f heading %.3f\n", n, sum / n, sp / n, sh / n);
 }
+TEST(EstimatorConsistency, DebugLoose) {
+  TwoRowConfig rc;
+  const auto path = make_smooth_path(rc);
+  ClosedLoopConfig c = base(103, 5.0);
+  c.sim.plant.surface = surface_preset("loose_soil");
+  c.sim.start = {path[0].x_m, path[0].y_m, path[0].yaw_rad};
+  c.estimate_rate_hz = 10.0;
+  const ClosedLoopResult r = run_closed_loop(c, path);
+  for (const auto& s : r.estimates) {
+    if (s.t_s < 18 || s.t_s > 32) continue;
+    const auto& e = s.estimate;
+    std::printf("%.1f ex %.3f ey %.3f eyaw %.3f  sy %.3f syaw %.3f a0 %.3f a1 %.3f ks %.3f w %.3f tw %.3f st %d\n", s.t_s,
+                e.T_map_base.x_m - s.truth.x_m, e.T_map_base.y_m - s.truth.y_m,
+                orchard::common::angle_diff(e.T_map_base.yaw_rad, s.truth.yaw_rad), e.position_sigma_m,
+                e.heading_sigma_rad, e.icr_expansion, e.icr_expansion_per_radps, e.sideslip_gain_s, e.omega_radps, s.truth_omega_radps, (int)s.state);
+  }
+  std::printf("rej pos %ld head %ld stale %ld\n", (long)r.estimator.position_rejected,
+              (long)r.estimator.heading_rejected, (long)r.estimator.stale_measurements);
+}
