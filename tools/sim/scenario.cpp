@@ -15,6 +15,7 @@ constexpr Name kNames[] = {
     {EventKind::kRtkFloat, "rtk_float"},     {EventKind::kRtkNoFix, "rtk_no_fix"},
     {EventKind::kRtkSilence, "rtk_silence"}, {EventKind::kRtkGarbage, "rtk_garbage"},
     {EventKind::kEstop, "estop"},            {EventKind::kChassisLinkLoss, "chassis_link_loss"},
+    {EventKind::kHeadingLoss, "heading_loss"},
 };
 
 double parse_number(const std::string& text, const std::string& whole) {
@@ -52,7 +53,7 @@ SimEvent parse_event(const std::string& text) {
   if (!kind) {
     throw std::invalid_argument("event '" + text + "': unknown kind '" + text.substr(0, at) +
                                 "' (rtk_float, rtk_no_fix, rtk_silence, rtk_garbage, estop, "
-                                "chassis_link_loss)");
+                                "chassis_link_loss, heading_loss)");
   }
   SimEvent e;
   e.kind = *kind;

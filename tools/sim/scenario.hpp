@@ -15,10 +15,11 @@ enum class EventKind {
   kRtkGarbage,       ///< random bytes and torn sentences among the valid ones
   kEstop,            ///< e-stop button pressed (released when the event ends)
   kChassisLinkLoss,  ///< the chassis neither hears commands nor sends feedback
+  kHeadingLoss,      ///< the dual-antenna heading is lost (no HDT; the position stays)
 };
 
 /// Names used in YAML and on the command line ("rtk_float", "rtk_no_fix", "rtk_silence",
-/// "rtk_garbage", "estop", "chassis_link_loss").
+/// "rtk_garbage", "estop", "chassis_link_loss", "heading_loss").
 const char* to_string(EventKind kind);
 std::optional<EventKind> event_kind_from_string(const std::string& name);
 

@@ -37,7 +37,8 @@ void SimWorld::sample_epoch(double epoch_t_s) {
   ++counters_.epochs;
   const PlantState& s = plant_.state();
   const RtkTruth truth{s.pose, s.v_mps, s.v_lateral_mps, s.omega_radps};
-  const RtkEpoch e = receiver_.sample(epoch_t_s, truth, fix_mode());
+  RtkEpoch e = receiver_.sample(epoch_t_s, truth, fix_mode());
+  if (scenario_.active(EventKind::kHeadingLoss, epoch_t_s)) e.heading_valid = false;
   if (scenario_.active(EventKind::kRtkSilence, epoch_t_s)) {
     ++counters_.epochs_silenced;
     return;

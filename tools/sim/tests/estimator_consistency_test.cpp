@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "common/angles.hpp"
@@ -52,38 +53,153 @@ Nees nees(const EstimateSample& s) {
   return n;
 }
 
+// Mean NEES over the samples of several runs against the chi-square bounds. Samples inside one
+// run are correlated (the RTK error has a 2 s correlation time), so the bounds use one
+// independent sample per 2 s of each run, a conservative count.
+struct NeesStats {
+  double pose = 0.0, position = 0.0, heading = 0.0;
+  int samples = 0;
+  double effective = 0.0;
+};
+
+NeesStats nees_over_seeds(const char* surface, double rtk_rate_hz, int seeds) {
+  NeesStats st;
+  double seconds = 0.0;
+  for (int k = 0; k < seeds; ++k) {
+    ClosedLoopConfig c = base(static_cast<uint64_t>(11 + k), rtk_rate_hz);
+    c.sim.plant.surface = surface_preset(surface);
+    const ClosedLoopResult r = run_closed_loop(c, two_rows());
+    double first = -1.0, last = 0.0;
+    for (const auto& s : r.estimates) {
+      if (!s.estimate.valid || s.t_s < 3.0) continue;  // after the initial convergence
+      const Nees n = nees(s);
+      st.pose += n.pose;
+      st.position += n.position;
+      st.heading += n.heading;
+      ++st.samples;
+      if (first < 0.0) first = s.t_s;
+      last = s.t_s;
+    }
+    seconds += last - first;
+  }
+  st.pose /= st.samples;
+  st.position /= st.samples;
+  st.heading /= st.samples;
+  st.effective = seconds / 2.0;
+  return st;
+}
+
+// Two-sided 95% bounds of the mean of n chi-square(dof) samples (normal approximation).
+std::pair<double, double> chi2_mean_bounds(double dof, double n) {
+  const double half = 1.96 * std::sqrt(2.0 * dof * n) / n;
+  return {dof - half, dof + half};
+}
+
 }  // namespace
 
-TEST(EstimatorConsistency, NeesOverSeedsPrint) {
-  double sum = 0, sp = 0, sh = 0;
-  int n = 0;
-  for (uint64_t seed = 1; seed <= 10; ++seed) {
-    ClosedLoopConfig c = base(seed);
-    const ClosedLoopResult r = run_closed_loop(c, two_rows());
-    for (const auto& s : r.estimates) {
-      if (!s.estimate.valid || s.t_s < 3.0) continue;
-      const Nees k = nees(s);
-      sum += k.pose; sp += k.position; sh += k.heading; ++n;
+TEST(EstimatorConsistency, PositionNeesWithinChiSquareBoundsHeadingNotOverconfident) {
+  const NeesStats st = nees_over_seeds("grass", 20.0, 8);
+  ASSERT_GT(st.samples, 300);
+  const auto [lo2, hi2] = chi2_mean_bounds(2.0, st.effective);
+  EXPECT_GT(st.position, lo2);
+  EXPECT_LT(st.position, hi2);
+  // The heading is modelled as a random walk per metre; the terrain's yaw rate is correlated
+  // over 0.3 s, so over one RTK period the model is pessimistic: consistent or conservative,
+  // never overconfident (what the safety checks rely on), and at most 4x in variance.
+  const auto [lo1, hi1] = chi2_mean_bounds(1.0, st.effective);
+  EXPECT_LT(st.heading, hi1);
+  EXPECT_GT(st.heading, 0.25);
+  EXPECT_LT(st.pose, chi2_mean_bounds(3.0, st.effective).second);
+}
+
+TEST(EstimatorConsistency, RtkDropoutRidesOnTheOdometryWithAGrowingSigma) {
+  ClosedLoopConfig c = base(5);
+  c.estimate_rate_hz = 50.0;
+  c.sim.events = {parse_event("rtk_silence@8+1.5")};
+  const ClosedLoopResult r = run_closed_loop(c, two_rows());
+  EXPECT_EQ(r.final_state, ControllerState::kFinished);  // 1.5 s < the 2 s backstop
+  double sigma_before = 0.0, sigma_end = 0.0, sigma_after = 1.0;
+  for (const auto& s : r.estimates) {
+    if (s.t_s > 7.5 && s.t_s < 7.9) sigma_before = std::max(sigma_before, s.estimate.position_sigma_m);
+    if (s.t_s > 9.4 && s.t_s < 9.55) sigma_end = std::max(sigma_end, s.estimate.position_sigma_m);
+    if (s.t_s > 10.5 && s.t_s < 11.0) sigma_after = std::min(sigma_after, s.estimate.position_sigma_m);
+    if (s.t_s > 8.0 && s.t_s < 9.5) {  // dead reckoning: the truth stays inside 4 sigma
+      const double err = std::hypot(s.estimate.T_map_base.x_m - s.truth.x_m,
+                                    s.estimate.T_map_base.y_m - s.truth.y_m);
+      EXPECT_LT(err, 4.0 * s.estimate.position_sigma_m) << s.t_s;
     }
   }
-  std::printf("n %d pose %.3f pos %.3f heading %.3f\n", n, sum / n, sp / n, sh / n);
+  EXPECT_GT(sigma_end, sigma_before * 1.2);
+  EXPECT_LT(sigma_after, sigma_end);
 }
-TEST(EstimatorConsistency, DebugLoose) {
-  TwoRowConfig rc;
-  const auto path = make_smooth_path(rc);
-  ClosedLoopConfig c = base(103, 5.0);
-  c.sim.plant.surface = surface_preset("loose_soil");
-  c.sim.start = {path[0].x_m, path[0].y_m, path[0].yaw_rad};
-  c.estimate_rate_hz = 10.0;
-  const ClosedLoopResult r = run_closed_loop(c, path);
+
+TEST(EstimatorConsistency, FloatEpisodeRaisesTheSigmaAndFixedBringsItBack) {
+  ClosedLoopConfig c = base(6);
+  c.controller.safety.allow_rtk_float = true;
+  c.sim.events = {parse_event("rtk_float@8+4")};
+  const ClosedLoopResult r = run_closed_loop(c, two_rows());
+  EXPECT_EQ(r.final_state, ControllerState::kFinished);
+  double during = 0.0, after = 1.0;
   for (const auto& s : r.estimates) {
-    if (s.t_s < 18 || s.t_s > 32) continue;
-    const auto& e = s.estimate;
-    std::printf("%.1f ex %.3f ey %.3f eyaw %.3f  sy %.3f syaw %.3f a0 %.3f a1 %.3f ks %.3f w %.3f tw %.3f st %d\n", s.t_s,
-                e.T_map_base.x_m - s.truth.x_m, e.T_map_base.y_m - s.truth.y_m,
-                orchard::common::angle_diff(e.T_map_base.yaw_rad, s.truth.yaw_rad), e.position_sigma_m,
-                e.heading_sigma_rad, e.icr_expansion, e.icr_expansion_per_radps, e.sideslip_gain_s, e.omega_radps, s.truth_omega_radps, (int)s.state);
+    if (s.t_s > 9.0 && s.t_s < 12.0) during = std::max(during, s.estimate.position_sigma_m);
+    if (s.t_s > 13.0 && s.t_s < 15.0) after = std::min(after, s.estimate.position_sigma_m);
+    const double err = std::hypot(s.estimate.T_map_base.x_m - s.truth.x_m,
+                                  s.estimate.T_map_base.y_m - s.truth.y_m);
+    if (s.t_s > 3.0) {
+      EXPECT_LT(err, 4.0 * s.estimate.position_sigma_m + 0.005) << s.t_s;
+    }
   }
-  std::printf("rej pos %ld head %ld stale %ld\n", (long)r.estimator.position_rejected,
-              (long)r.estimator.heading_rejected, (long)r.estimator.stale_measurements);
+  EXPECT_GT(during, 0.03);   // float: decimetre corrections, odometry holds it below that
+  EXPECT_LT(after, 0.02);    // back to fixed
+  // Without allow_rtk_float the float fix is a fault (quality), as before.
+  c.controller.safety.allow_rtk_float = false;
+  const ClosedLoopResult f = run_closed_loop(c, two_rows());
+  EXPECT_EQ(f.final_state, ControllerState::kFault);
+}
+
+TEST(EstimatorConsistency, HeadingLossGrowsTheHeadingSigmaThenTheLimitStops) {
+  ClosedLoopConfig c = base(7);
+  c.sim.events = {parse_event("heading_loss@8+1.2")};
+  const ClosedLoopResult r = run_closed_loop(c, two_rows());
+  EXPECT_EQ(r.final_state, ControllerState::kFinished);
+  double before = 0.0, during = 0.0;
+  for (const auto& s : r.estimates) {
+    if (s.t_s > 7.0 && s.t_s < 7.9) before = std::max(before, s.estimate.heading_sigma_rad);
+    if (s.t_s > 8.6 && s.t_s < 9.2) during = std::max(during, s.estimate.heading_sigma_rad);
+    if (s.t_s > 8.0 && s.t_s < 9.2) {
+      const double err = std::abs(orchard::common::angle_diff(s.estimate.T_map_base.yaw_rad,
+                                                              s.truth.yaw_rad));
+      EXPECT_LT(err, 4.0 * s.estimate.heading_sigma_rad) << s.t_s;
+    }
+  }
+  EXPECT_GT(during, before * 1.2);
+  // A tight heading limit turns the same loss into a controlled stop before the backstop.
+  c.controller.safety.max_heading_sigma_rad = 1.2 * before;
+  const ClosedLoopResult f = run_closed_loop(c, two_rows());
+  bool uncertain = false;
+  for (const auto& ch : f.states) uncertain |= ch.fault == FaultReason::kHeadingUncertain;
+  EXPECT_TRUE(uncertain);
+}
+
+TEST(EstimatorConsistency, LatencyIsCompensatedFromTheEpochTime) {
+  // A slow receiver: 0.15 s from the epoch to the output.
+  auto rms_error = [](double assumed_min_latency_s) {
+    ClosedLoopConfig c = base(8);
+    c.estimate_rate_hz = 10.0;
+    c.sim.rtk.latency_s = 0.15;
+    c.controller.estimator.gnss_min_latency_s = assumed_min_latency_s;
+    const ClosedLoopResult r = run_closed_loop(c, two_rows());
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& s : r.estimates) {
+      if (s.t_s < 3.0 || s.truth_v_mps < 0.5) continue;
+      sum += std::pow(s.estimate.T_map_base.x_m - s.truth.x_m, 2) +
+             std::pow(s.estimate.T_map_base.y_m - s.truth.y_m, 2);
+      ++n;
+    }
+    return std::sqrt(sum / n);
+  };
+  const double compensated = rms_error(0.15), ignored = rms_error(0.0);
+  EXPECT_LT(compensated, 0.02);
+  EXPECT_GT(ignored, 3.0 * compensated);  // 0.15 s at 1 m/s: about 0.1 m behind
 }
