@@ -19,14 +19,14 @@ inline common::Path straight_path(double length_m) {
 }
 
 struct LoopFixture {
-  explicit LoopFixture(double rate_hz = 50.0) {
+  explicit LoopFixture(double rate_hz = 50.0, const ControllerConfig& controller = {}) {
     int sv[2];
     ::socketpair(AF_UNIX, SOCK_SEQPACKET | SOCK_NONBLOCK, 0, sv);
     peer = sv[1];
     can = std::make_unique<FdCanTransport>(sv[0], "pair");
     LoopConfig lc;
     lc.rate_hz = rate_hz;
-    loop = std::make_unique<ControlLoop>(lc, ControllerConfig{}, *can, protocol, estop, wall);
+    loop = std::make_unique<ControlLoop>(lc, controller, *can, protocol, estop, wall);
   }
   ~LoopFixture() { ::close(peer); }
 

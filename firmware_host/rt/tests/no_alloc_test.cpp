@@ -25,8 +25,10 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 namespace orchard::firmware {
 namespace {
 
-TEST(NoAlloc, TenThousandCyclesFollowingAPath) {
-  testing::LoopFixture fx;
+// Every tracking mode: the default (LQR on the estimator), pure pursuit on the estimator and
+// the paper's pure pursuit on the raw fix.
+void ten_thousand_cycles_following_a_path(const ControllerConfig& config) {
+  testing::LoopFixture fx(50.0, config);
   fx.set_path(5, 400.0);
   fx.loop->requests().try_push({Request::kStart, 5});
   int64_t t = 1'000'000'000;
@@ -55,6 +57,20 @@ TEST(NoAlloc, TenThousandCyclesFollowingAPath) {
   EXPECT_EQ(telemetry, 10001);  // with the warm-up cycle's record
   const auto s = fx.loop->status().read();
   EXPECT_EQ(s->state, ControllerState::kFollowing) << to_string(s->fault);
+}
+
+TEST(NoAlloc, TenThousandCyclesFollowingAPath) {
+  ten_thousand_cycles_following_a_path(ControllerConfig{});
+}
+
+TEST(NoAlloc, TenThousandCyclesPurePursuitOnTheEstimator) {
+  ControllerConfig c;
+  c.law = TrackingLaw::kPurePursuit;
+  ten_thousand_cycles_following_a_path(c);
+}
+
+TEST(NoAlloc, TenThousandCyclesThePapersPurePursuitOnTheRawFix) {
+  ten_thousand_cycles_following_a_path(paper_controller_config());
 }
 
 }  // namespace
