@@ -55,16 +55,66 @@ speed:
   end_decel_mps2: 0.5           # slowing to a stop at the path end
 
 goal_tolerance_m: 0.15
-pose_prediction_max_s: 0.15     # dead-reckon the GNSS pose by its age (chassis v, omega); 0 = off
+pose_prediction_max_s: 0.15     # without the estimator: dead-reckon the GNSS pose by its age; 0 = off
+control_law: lqr                # lqr (default) | pure_pursuit (the paper's law, section above)
+
+lqr:                            # lateral LQR on (int e, e, heading error, yaw-rate error)
+  actuator_lag_s: 0.10          # drive-train first-order lag (model)
+  actuator_delay_s: 0.04        # pure delay command -> motion (model)
+  weight_integral: 400.0        # Q on int e [1/(m s)^2]
+  weight_lateral: 2500.0        # Q on e [1/m^2]
+  weight_heading: 100.0         # Q on the heading error [1/rad^2]
+  weight_omega: 25.0            # R on the yaw-rate correction [1/(rad/s)^2]
+  schedule_min_speed_mps: 0.2   # gains solved for speeds in [min, max], interpolated
+  schedule_max_speed_mps: 2.0
+  curvature_preview_s: 0.14     # feed-forward curvature this far ahead (lag + delay)
+  integral_limit_m_s: 0.2
+  integral_band_m: 0.1
+  max_correction_radps: 0.6
+  projection_back_m: 1.0
+  projection_ahead_m: 3.0
+
+estimator:                      # EKF: RTK (GST-weighted) + dual-antenna heading + odometry
+  enabled: true                 # false: the loop runs on the raw fix (the paper's set-up)
+  yaw_noise_rad2pm: 6.0e-5      # heading random walk per metre (terrain yaw roughness)
+  lateral_noise_m2pm: 1.5e-5    # across-track per metre
+  longitudinal_noise_m2pm: 1.0e-5
+  yaw_noise_still_rad2ps: 1.0e-6
+  slip_noise_per_s: 1.0e-4      # random walk of the slip parameters
+  command_noise_m2ps: 4.0e-3    # extra when predicting on the command (no odometry)
+  command_yaw_noise_rad2ps: 4.0e-3
+  odometry_timeout_s: 0.1
+  rtk_correlated_fraction: 0.91 # share of the GST sigma that is time-correlated
+  rtk_correlation_s: 2.0
+  rtk_sigma_fixed_m: 0.01       # used without GST
+  rtk_sigma_float_m: 0.27
+  rtk_sigma_other_m: 1.0
+  rtk_sigma_min_m: 0.003
+  heading_sigma_deg: 0.2        # 1 m baseline
+  position_gate: 30.0           # chi-square gate on the innovation (0 = off)
+  heading_gate: 30.0
+  gnss_min_latency_s: 0.02      # epoch -> first byte, the part the receive times cannot show
+  speed_ratio_initial_sigma: 0.05
+  icr_expansion_prior: 1.05
+  icr_expansion_initial_sigma: 0.15
+  icr_growth_initial_sigma_s: 0.5
+  sideslip_initial_sigma_s: 0.05
 
 safety:
-  gnss_timeout_s: 0.5           # no GGA for this long -> FAULT (controlled stop)
-  heading_timeout_s: 0.5        # no HDT/THS for this long -> FAULT
+  gnss_timeout_s: 0.5           # no GGA for this long -> FAULT (controlled stop); at START always
+  heading_timeout_s: 0.5        # no HDT/THS for this long -> FAULT; at START always
   min_fix_quality: 4            # 4 = RTK fixed
   allow_rtk_float: false        # accept quality 5 (RTK float)
   max_lateral_error_m: 1.5
   chassis_timeout_s: 0.5        # no 0x211/0x221 for this long -> FAULT
   max_can_write_failures: 5     # consecutive cycles
+  # with the estimator (estimator.enabled) while following: its sigmas decide, the age
+  # timeouts above become this hard backstop
+  max_position_sigma_m: 0.10    # 1-sigma, largest axis -> FAULT "position uncertain"
+  max_position_sigma_float_m: 0.5   # the same on RTK float with allow_rtk_float
+  max_heading_sigma_rad: 0.035  # -> FAULT "heading uncertain" (2 deg)
+  estimator_gnss_timeout_s: 2.0
+  estimator_heading_timeout_s: 2.0
 
 antenna:                        # primary antenna in the base frame (x forward, y left)
   primary_x_m: -0.5

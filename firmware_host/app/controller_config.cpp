@@ -99,6 +99,65 @@ void read_safety(const ConfigReader& r, AppConfig& c) {
   r.read("path_limits.max_speed_mps", c.path_limits.max_speed_mps, 0.0, 20.0);
 }
 
+void read_law_and_estimator(const ConfigReader& r, AppConfig& c) {
+  std::string law = to_string(c.controller.law);
+  r.read("control_law", law);
+  const auto parsed = tracking_law_from_string(law);
+  if (!parsed) r.fail("control_law", "expected lqr or pure_pursuit, got '" + law + "'");
+  c.controller.law = *parsed;
+  LateralLqrConfig& q = c.controller.lqr;
+  r.read("lqr.actuator_lag_s", q.actuator_lag_s, 0.0, 2.0);
+  r.read("lqr.actuator_delay_s", q.actuator_delay_s, 0.0, 2.0);
+  r.read("lqr.weight_integral", q.weight_integral, 0.0, 1e9);
+  r.read("lqr.weight_lateral", q.weight_lateral, 1e-6, 1e9);
+  r.read("lqr.weight_heading", q.weight_heading, 0.0, 1e9);
+  r.read("lqr.weight_omega", q.weight_omega, 1e-6, 1e9);
+  r.read("lqr.schedule_min_speed_mps", q.schedule_min_speed_mps, 0.01, 5.0);
+  r.read("lqr.schedule_max_speed_mps", q.schedule_max_speed_mps, 0.02, 10.0);
+  r.read("lqr.curvature_preview_s", q.curvature_preview_s, 0.0, 2.0);
+  r.read("lqr.integral_limit_m_s", q.integral_limit_m_s, 0.0, 100.0);
+  r.read("lqr.integral_band_m", q.integral_band_m, 0.0, 10.0);
+  r.read("lqr.max_correction_radps", q.max_correction_radps, 0.01, 10.0);
+  r.read("lqr.projection_back_m", q.projection_back_m, 0.0, 100.0);
+  r.read("lqr.projection_ahead_m", q.projection_ahead_m, 0.1, 100.0);
+  if (q.schedule_min_speed_mps >= q.schedule_max_speed_mps) {
+    r.fail("lqr.schedule_min_speed_mps", "must be below lqr.schedule_max_speed_mps");
+  }
+  StateEstimatorConfig& e = c.controller.estimator;
+  r.read("estimator.enabled", c.controller.estimator_enabled);
+  r.read("estimator.yaw_noise_rad2pm", e.yaw_noise_rad2pm, 0.0, 1.0);
+  r.read("estimator.lateral_noise_m2pm", e.lateral_noise_m2pm, 0.0, 1.0);
+  r.read("estimator.longitudinal_noise_m2pm", e.longitudinal_noise_m2pm, 0.0, 1.0);
+  r.read("estimator.yaw_noise_still_rad2ps", e.yaw_noise_still_rad2ps, 0.0, 1.0);
+  r.read("estimator.slip_noise_per_s", e.slip_noise_per_s, 0.0, 1.0);
+  r.read("estimator.command_noise_m2ps", e.command_noise_m2ps, 0.0, 10.0);
+  r.read("estimator.command_yaw_noise_rad2ps", e.command_yaw_noise_rad2ps, 0.0, 10.0);
+  r.read("estimator.odometry_timeout_s", e.odometry_timeout_s, 0.001, 10.0);
+  r.read("estimator.rtk_correlated_fraction", e.rtk_correlated_fraction, 0.0, 0.999);
+  r.read("estimator.rtk_correlation_s", e.rtk_correlation_s, 0.01, 1000.0);
+  r.read("estimator.rtk_sigma_fixed_m", e.rtk_sigma_fixed_m, 1e-4, 100.0);
+  r.read("estimator.rtk_sigma_float_m", e.rtk_sigma_float_m, 1e-4, 100.0);
+  r.read("estimator.rtk_sigma_other_m", e.rtk_sigma_other_m, 1e-4, 1000.0);
+  r.read("estimator.rtk_sigma_min_m", e.rtk_sigma_min_m, 1e-5, 10.0);
+  double heading_sigma_deg = e.heading_sigma_rad * 180.0 / M_PI;
+  r.read("estimator.heading_sigma_deg", heading_sigma_deg, 0.001, 90.0);
+  e.heading_sigma_rad = heading_sigma_deg * M_PI / 180.0;
+  r.read("estimator.position_gate", e.position_gate, 0.0, 1e6);
+  r.read("estimator.heading_gate", e.heading_gate, 0.0, 1e6);
+  r.read("estimator.gnss_min_latency_s", e.gnss_min_latency_s, 0.0, 1.0);
+  r.read("estimator.speed_ratio_initial_sigma", e.speed_ratio_initial_sigma, 0.0, 1.0);
+  r.read("estimator.icr_expansion_prior", e.icr_expansion_prior, 0.5, 5.0);
+  r.read("estimator.icr_expansion_initial_sigma", e.icr_expansion_initial_sigma, 0.0, 5.0);
+  r.read("estimator.icr_growth_initial_sigma_s", e.icr_growth_initial_sigma_s, 0.0, 5.0);
+  r.read("estimator.sideslip_initial_sigma_s", e.sideslip_initial_sigma_s, 0.0, 1.0);
+  SafetyConfig& s = c.controller.safety;
+  r.read("safety.max_position_sigma_m", s.max_position_sigma_m, 0.001, 100.0);
+  r.read("safety.max_position_sigma_float_m", s.max_position_sigma_float_m, 0.001, 100.0);
+  r.read("safety.max_heading_sigma_rad", s.max_heading_sigma_rad, 0.0001, 3.2);
+  r.read("safety.estimator_gnss_timeout_s", s.estimator_gnss_timeout_s, 0.01, 10.0);
+  r.read("safety.estimator_heading_timeout_s", s.estimator_heading_timeout_s, 0.01, 10.0);
+}
+
 void reject_unknown(const ConfigReader& r) {
   const auto unused = r.unused_keys();
   if (!unused.empty()) {
@@ -113,6 +172,7 @@ void read_config(const ConfigReader& r, AppConfig& c) {
   read_loop(r, c);
   read_tracking(r, c);
   read_safety(r, c);
+  read_law_and_estimator(r, c);
   r.read("lcm.url", c.lcm_url);
   r.read("lcm.status_rate_hz", c.status_rate_hz, 2.0, 100.0);
   r.read("log_level", c.log_level);

@@ -77,6 +77,24 @@ orchard::robot_pose_t to_robot_pose(const TelemetryRecord& r) {
   m.std_y_m = r.gnss.gst_valid ? r.gnss.std_north_m : -1.0;
   m.std_yaw_rad = -1.0;  // the receiver does not report a heading sigma in NMEA
   m.source = orchard::robot_pose_t::SOURCE_RTK;
+  const StateEstimate& e = r.out.estimate;
+  if (e.valid) {  // the filtered pose and its covariance
+    m.v_mps = e.v_mps;
+    m.omega_radps = e.omega_radps;
+    m.std_x_m = std::sqrt(e.cov_pose(0, 0));
+    m.std_y_m = std::sqrt(e.cov_pose(1, 1));
+    m.std_yaw_rad = std::sqrt(e.cov_pose(2, 2));
+    m.estimated = 1;
+    m.cov_xy_m2 = e.cov_pose(0, 1);
+    m.cov_x_yaw_m_rad = e.cov_pose(0, 2);
+    m.cov_y_yaw_m_rad = e.cov_pose(1, 2);
+    m.position_sigma_m = e.position_sigma_m;
+    m.speed_ratio = e.speed_ratio;
+    m.icr_expansion = e.icr_expansion;
+    m.icr_expansion_per_radps = e.icr_expansion_per_radps;
+    m.sideslip_gain_s = e.sideslip_gain_s;
+    m.gnss_latency_s = e.latency_s;
+  }
   return m;
 }
 

@@ -21,6 +21,35 @@ TEST(ControllerConfig, ShippedFileLoadsWithPaperGains) {
   EXPECT_DOUBLE_EQ(c.controller.antenna.primary_x_m, -0.5);
 }
 
+TEST(ControllerConfig, ShippedEstimatorAndLqrSectionsEqualTheStructDefaults) {
+  const AppConfig c = load_config(kDefaultConfig, {});
+  const ControllerConfig d;
+  EXPECT_EQ(c.controller.law, TrackingLaw::kLateralLqr);
+  EXPECT_TRUE(c.controller.estimator_enabled);
+  EXPECT_DOUBLE_EQ(c.controller.lqr.weight_lateral, d.lqr.weight_lateral);
+  EXPECT_DOUBLE_EQ(c.controller.lqr.weight_omega, d.lqr.weight_omega);
+  EXPECT_DOUBLE_EQ(c.controller.lqr.curvature_preview_s, d.lqr.curvature_preview_s);
+  EXPECT_DOUBLE_EQ(c.controller.estimator.yaw_noise_rad2pm, d.estimator.yaw_noise_rad2pm);
+  EXPECT_NEAR(c.controller.estimator.heading_sigma_rad, d.estimator.heading_sigma_rad, 2e-5);
+  EXPECT_DOUBLE_EQ(c.controller.estimator.gnss_min_latency_s, d.estimator.gnss_min_latency_s);
+  EXPECT_DOUBLE_EQ(c.controller.safety.max_position_sigma_m, d.safety.max_position_sigma_m);
+  EXPECT_DOUBLE_EQ(c.controller.safety.estimator_gnss_timeout_s,
+                   d.safety.estimator_gnss_timeout_s);
+}
+
+TEST(ControllerConfig, ThePapersControllerIsSelectable) {
+  const AppConfig c =
+      load_config(kDefaultConfig, {"control_law=pure_pursuit", "estimator.enabled=false"});
+  EXPECT_EQ(c.controller.law, TrackingLaw::kPurePursuit);
+  EXPECT_FALSE(c.controller.estimator_enabled);
+  try {
+    load_config(kDefaultConfig, {"control_law=stanley"});
+    FAIL() << "expected ConfigError";
+  } catch (const common::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("control_law"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ControllerConfig, OverridesApply) {
   const AppConfig c = load_config(kDefaultConfig, {"gnss.device=/dev/pts/7", "loop.rate_hz=200",
                                                    "can.endpoint=unix:/tmp/bus.sock",

@@ -83,6 +83,28 @@ TEST(LcmConvert, TelemetryFields) {
   EXPECT_DOUBLE_EQ(pose.yaw_rad, 0.5);
   EXPECT_DOUBLE_EQ(pose.v_mps, 0.79);
   EXPECT_EQ(pose.source, int8_t{orchard::robot_pose_t::SOURCE_RTK});
+  EXPECT_EQ(pose.estimated, 0);
+}
+
+TEST(LcmConvert, RobotPoseCarriesTheEstimatorsCovariance) {
+  TelemetryRecord r;
+  r.out.estimate.valid = true;
+  r.out.estimate.cov_pose << 4e-4, 1e-4, 2e-5, 1e-4, 9e-4, 3e-5, 2e-5, 3e-5, 1e-6;
+  r.out.estimate.position_sigma_m = 0.031;
+  r.out.estimate.v_mps = 0.97;
+  r.out.estimate.icr_expansion = 1.1;
+  r.out.estimate.latency_s = 0.03;
+  const auto pose = to_robot_pose(r);
+  EXPECT_EQ(pose.estimated, 1);
+  EXPECT_NEAR(pose.std_x_m, 0.02, 1e-12);
+  EXPECT_NEAR(pose.std_y_m, 0.03, 1e-12);
+  EXPECT_NEAR(pose.std_yaw_rad, 1e-3, 1e-12);
+  EXPECT_DOUBLE_EQ(pose.cov_xy_m2, 1e-4);
+  EXPECT_DOUBLE_EQ(pose.cov_y_yaw_m_rad, 3e-5);
+  EXPECT_DOUBLE_EQ(pose.position_sigma_m, 0.031);
+  EXPECT_DOUBLE_EQ(pose.v_mps, 0.97);
+  EXPECT_DOUBLE_EQ(pose.icr_expansion, 1.1);
+  EXPECT_DOUBLE_EQ(pose.gnss_latency_s, 0.03);
 }
 
 TEST(LcmConvert, GnssFixTimesAndHeading) {
