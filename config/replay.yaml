@@ -51,5 +51,13 @@ replay:
     integral_gain: [0.0, 0.25, 0.5, 1.0]
     lateral_accel_max_mps2: [0.5]
     lookahead_curvature_ratio: [0.5]
+    # the new modes, swept only when listed (absent: the controller config's value), e.g.
+    # control_law: [lqr, pure_pursuit]
+    # lqr_weight_lateral: [1000, 2500, 6000]
+    # lqr_weight_heading: [30, 100, 300]
+    # lqr_weight_omega: [10, 25, 60]
+    # lqr_weight_integral: [0, 400, 1500]
+    # estimator_yaw_noise_rad2pm: [2.0e-5, 6.0e-5, 2.0e-4]
+    # estimator_lateral_noise_m2pm: [5.0e-6, 1.5e-5, 5.0e-5]
     refine: true
     refine_evaluations: 20

@@ -180,7 +180,7 @@ LiveRun drive(const fs::path& dir, const std::string& tag, const std::string& co
   return run;
 }
 
-const replay::GainSet kPoor{2.0, 1.5, 0.0, 0.5, 0.0};  // the paper's unregulated Ld
+const replay::GainSet kPoor = replay::pure_pursuit_gains(2.0, 1.5, 0.0, 0.5, 0.0);  // the paper's unregulated Ld
 
 void ReplayGivesTheLiveRunsTrackingStatistics(const fs::path& dir,
                                               const LiveRun& poor) {

@@ -74,6 +74,24 @@ void read_sweep(const ConfigReader& r, ReplayConfig& c) {
   read_list_checked(r, "sweep.lateral_accel_max_mps2", c.grid.lateral_accel_max_mps2, 0.01, 20.0);
   read_list_checked(r, "sweep.lookahead_curvature_ratio", c.grid.lookahead_curvature_ratio, 0.0,
                     10.0);
+  // The new modes: swept only when listed.
+  std::vector<std::string> laws;
+  r.read_list("sweep.control_law", laws);
+  for (const std::string& name : laws) {
+    const auto law = firmware::tracking_law_from_string(name);
+    if (!law) r.fail("sweep.control_law", "expected lqr or pure_pursuit, got '" + name + "'");
+    c.grid.law.push_back(*law);
+  }
+  const auto optional_list = [&](const char* key, std::vector<double>& v, double lo, double hi) {
+    if (r.has(key)) read_list_checked(r, key, v, lo, hi);
+  };
+  optional_list("sweep.lqr_weight_lateral", c.grid.lqr_weight_lateral, 1e-6, 1e9);
+  optional_list("sweep.lqr_weight_heading", c.grid.lqr_weight_heading, 0.0, 1e9);
+  optional_list("sweep.lqr_weight_omega", c.grid.lqr_weight_omega, 1e-6, 1e9);
+  optional_list("sweep.lqr_weight_integral", c.grid.lqr_weight_integral, 0.0, 1e9);
+  optional_list("sweep.estimator_yaw_noise_rad2pm", c.grid.estimator_yaw_noise_rad2pm, 0.0, 1.0);
+  optional_list("sweep.estimator_lateral_noise_m2pm", c.grid.estimator_lateral_noise_m2pm, 0.0,
+                1.0);
   r.read("sweep.refine", c.sweep.refine);
   r.read("sweep.refine_evaluations", c.sweep.refine_evaluations, 0, 10000);
   r.read("baseline.from_log", c.baseline_from_log);

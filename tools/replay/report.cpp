@@ -189,6 +189,27 @@ std::string gains_yaml(const Candidate& best, const Candidate& base) {
     << "\n"
     << "speed:\n"
     << "  lateral_accel_max_mps2: " << fmt("%.3f", best.gains.lateral_accel_max_mps2) << "\n";
+  const GainSet& g = best.gains;
+  if (g.law) o << "control_law: " << firmware::to_string(*g.law) << "\n";
+  if (g.lqr_weight_lateral || g.lqr_weight_heading || g.lqr_weight_omega ||
+      g.lqr_weight_integral) {
+    o << "lqr:\n";
+    if (g.lqr_weight_lateral) o << "  weight_lateral: " << fmt("%g", *g.lqr_weight_lateral) << "\n";
+    if (g.lqr_weight_heading) o << "  weight_heading: " << fmt("%g", *g.lqr_weight_heading) << "\n";
+    if (g.lqr_weight_omega) o << "  weight_omega: " << fmt("%g", *g.lqr_weight_omega) << "\n";
+    if (g.lqr_weight_integral) {
+      o << "  weight_integral: " << fmt("%g", *g.lqr_weight_integral) << "\n";
+    }
+  }
+  if (g.estimator_yaw_noise_rad2pm || g.estimator_lateral_noise_m2pm) {
+    o << "estimator:\n";
+    if (g.estimator_yaw_noise_rad2pm) {
+      o << "  yaw_noise_rad2pm: " << fmt("%g", *g.estimator_yaw_noise_rad2pm) << "\n";
+    }
+    if (g.estimator_lateral_noise_m2pm) {
+      o << "  lateral_noise_m2pm: " << fmt("%g", *g.estimator_lateral_noise_m2pm) << "\n";
+    }
+  }
   return o.str();
 }
 

@@ -12,6 +12,8 @@ constexpr int64_t kStartNs = 1'000'000'000;  // 0 means "never" to the controlle
 int64_t to_ns(double t_s) { return kStartNs + static_cast<int64_t>(std::llround(t_s * 1e9)); }
 
 /// A receiver epoch on its way to the controller (available after the latency).
+constexpr int64_t kUtcStartUs = 1'765'540'800'000'000;  // any fixed epoch: only differences count
+
 struct PendingFix {
   double available_s;
   sim::RtkEpoch epoch;
@@ -41,6 +43,7 @@ class SimulatedRobot {
     while (next_chassis_s_ <= t_end) {
       chassis_time_s_ = next_chassis_s_;
       chassis_v_mps_ = plant_.measured_v_mps();
+      chassis_omega_radps_ = plant_.measured_omega_radps();
       next_chassis_s_ += chassis_period_s_;
     }
   }
@@ -55,11 +58,18 @@ class SimulatedRobot {
       in.antenna_east_m = e.enu_m.x();
       in.antenna_north_m = e.enu_m.y();
       in.heading_true_deg = e.heading_deg;
+      // For the estimator: the epoch (UTC from the simulated time) and the GST sigmas.
+      in.gnss_epoch_utime_us = kUtcStartUs + static_cast<int64_t>(std::llround(e.t_s * 1e6));
+      in.gnss_gst_valid = true;
+      in.gnss_std_east_m = e.std_east_m;
+      in.gnss_std_north_m = e.std_north_m;
       delivered_.push_back(e);
       pending_.pop_front();
     }
     if (chassis_time_s_ >= 0.0) in.chassis_time_ns = to_ns(chassis_time_s_);
     in.chassis_v_mps = chassis_v_mps_;
+    in.chassis_omega_radps = chassis_omega_radps_;
+    in.chassis_motion_time_ns = in.chassis_time_ns;
   }
 
   sim::VehiclePlant& plant() { return plant_; }
@@ -81,7 +91,7 @@ class SimulatedRobot {
   std::vector<sim::RtkEpoch> delivered_;
   double epoch_period_s_, chassis_period_s_;
   double next_epoch_s_ = 0.0, next_chassis_s_ = 0.0;
-  double chassis_time_s_ = -1.0, chassis_v_mps_ = 0.0;
+  double chassis_time_s_ = -1.0, chassis_v_mps_ = 0.0, chassis_omega_radps_ = 0.0;
 };
 
 double mean_speed(const common::Path& path) {
@@ -98,7 +108,25 @@ firmware::ControllerConfig with_gains(firmware::ControllerConfig c, const GainSe
   c.pure_pursuit.integral_gain = g.integral_gain;
   c.speed.lateral_accel_max_mps2 = g.lateral_accel_max_mps2;
   c.pure_pursuit.lookahead_curvature_ratio = g.lookahead_curvature_ratio;
+  if (g.law) c.law = *g.law;
+  if (g.lqr_weight_lateral) c.lqr.weight_lateral = *g.lqr_weight_lateral;
+  if (g.lqr_weight_heading) c.lqr.weight_heading = *g.lqr_weight_heading;
+  if (g.lqr_weight_omega) c.lqr.weight_omega = *g.lqr_weight_omega;
+  if (g.lqr_weight_integral) c.lqr.weight_integral = *g.lqr_weight_integral;
+  if (g.estimator_yaw_noise_rad2pm) c.estimator.yaw_noise_rad2pm = *g.estimator_yaw_noise_rad2pm;
+  if (g.estimator_lateral_noise_m2pm) {
+    c.estimator.lateral_noise_m2pm = *g.estimator_lateral_noise_m2pm;
+  }
   return c;
+}
+
+firmware::StateEstimatorConfig estimator_for(const PlantIdentification& id,
+                                             firmware::StateEstimatorConfig e) {
+  if (id.gnss.sigma_position_m > 0.0) e.rtk_sigma_fixed_m = id.gnss.sigma_position_m;
+  if (id.gnss.sigma_heading_rad > 0.0) e.heading_sigma_rad = id.gnss.sigma_heading_rad;
+  if (id.gnss.latency_s > 0.0) e.gnss_min_latency_s = id.gnss.latency_s;
+  if (id.slip.ok) e.icr_expansion_prior = id.slip.icr_expansion_base;
+  return e;
 }
 
 sim::RtkReceiverConfig receiver_for(const GnssNoise& n, sim::RtkReceiverConfig base) {
@@ -132,7 +160,9 @@ double objective(const eval::TrackingStats& s, bool finished, double time_s,
 ResimResult resimulate(const common::Path& path, const common::Se2& start, const GainSet& gains,
                        const ResimConfig& c, uint64_t seed, bool keep_trajectory,
                        const ResimObserver& observer) {
-  firmware::Controller controller(with_gains(c.controller, gains));
+  firmware::ControllerConfig controller_config = with_gains(c.controller, gains);
+  controller_config.lqr.period_s = 1.0 / c.rate_hz;  // the LQR is designed per rate
+  firmware::Controller controller(controller_config);
   SimulatedRobot robot(c, start, seed);
   const double dt = 1.0 / c.rate_hz;
   const double t_max = c.timeout_factor * path.length_m() / mean_speed(path) + 20.0;

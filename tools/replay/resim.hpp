@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,14 +23,40 @@
 
 namespace orchard::replay {
 
-/// The gains a sweep varies.
+/// The gains a sweep varies. The pure-pursuit gains always; the tracking law, the LQR's
+/// weights and the estimator's noise settings when set (unset: the controller config's).
 struct GainSet {
   double lookahead_base_m = 1.0;        ///< Ld0 [m]
   double lookahead_gain_s = 1.0;        ///< Kv [s]
   double integral_gain = 0.5;           ///< Ki [rad/s per m s]
   double lateral_accel_max_mps2 = 0.5;  ///< speed regulation on curves [m/s^2]
   double lookahead_curvature_ratio = 0.5;  ///< Ld <= ratio / |kappa| (0 = the paper's law)
+  std::optional<firmware::TrackingLaw> law;       ///< control_law
+  std::optional<double> lqr_weight_lateral;       ///< lqr.weight_lateral [1/m^2]
+  std::optional<double> lqr_weight_heading;       ///< lqr.weight_heading [1/rad^2]
+  std::optional<double> lqr_weight_omega;         ///< lqr.weight_omega [1/(rad/s)^2]
+  std::optional<double> lqr_weight_integral;      ///< lqr.weight_integral [1/(m s)^2]
+  std::optional<double> estimator_yaw_noise_rad2pm;    ///< estimator.yaw_noise_rad2pm
+  std::optional<double> estimator_lateral_noise_m2pm;  ///< estimator.lateral_noise_m2pm
 };
+
+/// The pure-pursuit part of a gain set (the rest unset).
+inline GainSet pure_pursuit_gains(double ld0_m, double kv_s, double ki, double lat_accel_mps2,
+                                  double curvature_ratio) {
+  GainSet g;
+  g.lookahead_base_m = ld0_m;
+  g.lookahead_gain_s = kv_s;
+  g.integral_gain = ki;
+  g.lateral_accel_max_mps2 = lat_accel_mps2;
+  g.lookahead_curvature_ratio = curvature_ratio;
+  return g;
+}
+
+/// The estimator's measurement settings from the identification: RTK sigma, heading sigma
+/// and latency from the recorded GNSS, the ICR expansion prior from the slip fit (each only
+/// when identified).
+firmware::StateEstimatorConfig estimator_for(const PlantIdentification& id,
+                                             firmware::StateEstimatorConfig base);
 
 /// The objective, stated: J = row_mean * mean|e|_row + row_max * max|e|_row
 ///   + turn_mean * mean|e|_turn + turn_max * max|e|_turn + time_per_s * T
@@ -44,7 +71,9 @@ struct ObjectiveWeights {
 };
 
 struct ResimConfig {
-  firmware::ControllerConfig controller{};  ///< everything but the swept gains
+  /// Everything but the swept gains. The paper's pure pursuit on the raw fix unless the run's
+  /// controller.yaml (--controller-config) or the grid (sweep.control_law) says otherwise.
+  firmware::ControllerConfig controller = firmware::paper_controller_config();
   sim::VehiclePlantConfig plant{};          ///< identified plant (to_plant_config)
   sim::RtkReceiverConfig receiver{};        ///< identified noise (receiver_for)
   common::Datum datum{};

@@ -15,10 +15,40 @@ std::pair<double, double> range_of(const std::vector<double>& v) {
   return {*lo, *hi};
 }
 
-GainSet from_vector(const std::vector<double>& x) { return {x[0], x[1], x[2], x[3], x[4]}; }
+// The refined pure-pursuit gains on top of `like` (the best grid point: its law, LQR weights
+// and estimator noise stay).
+GainSet from_vector(const std::vector<double>& x, GainSet like) {
+  like.lookahead_base_m = x[0];
+  like.lookahead_gain_s = x[1];
+  like.integral_gain = x[2];
+  like.lateral_accel_max_mps2 = x[3];
+  like.lookahead_curvature_ratio = x[4];
+  return like;
+}
 std::vector<double> to_vector(const GainSet& g) {
   return {g.lookahead_base_m, g.lookahead_gain_s, g.integral_gain, g.lateral_accel_max_mps2,
           g.lookahead_curvature_ratio};
+}
+
+}  // namespace
+
+namespace {
+
+// Crosses every point of `in` with the values of `list` put in by `set` (an empty list keeps
+// the points as they are: not swept).
+template <typename T, typename Set>
+std::vector<GainSet> cross(const std::vector<GainSet>& in, const std::vector<T>& list, Set set) {
+  if (list.empty()) return in;
+  std::vector<GainSet> out;
+  out.reserve(in.size() * list.size());
+  for (const GainSet& g : in) {
+    for (const T& v : list) {
+      GainSet h = g;
+      set(h, v);
+      out.push_back(h);
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -31,12 +61,27 @@ std::vector<GainSet> grid_points(const SweepGrid& g) {
       for (double ki : g.integral_gain) {
         for (double alat : g.lateral_accel_max_mps2) {
           for (double ratio : g.lookahead_curvature_ratio) {
-            out.push_back({ld0, kv, ki, alat, ratio});
+            GainSet p;
+            p.lookahead_base_m = ld0;
+            p.lookahead_gain_s = kv;
+            p.integral_gain = ki;
+            p.lateral_accel_max_mps2 = alat;
+            p.lookahead_curvature_ratio = ratio;
+            out.push_back(p);
           }
         }
       }
     }
   }
+  out = cross(out, g.law, [](GainSet& p, firmware::TrackingLaw v) { p.law = v; });
+  out = cross(out, g.lqr_weight_lateral, [](GainSet& p, double v) { p.lqr_weight_lateral = v; });
+  out = cross(out, g.lqr_weight_heading, [](GainSet& p, double v) { p.lqr_weight_heading = v; });
+  out = cross(out, g.lqr_weight_omega, [](GainSet& p, double v) { p.lqr_weight_omega = v; });
+  out = cross(out, g.lqr_weight_integral, [](GainSet& p, double v) { p.lqr_weight_integral = v; });
+  out = cross(out, g.estimator_yaw_noise_rad2pm,
+              [](GainSet& p, double v) { p.estimator_yaw_noise_rad2pm = v; });
+  out = cross(out, g.estimator_lateral_noise_m2pm,
+              [](GainSet& p, double v) { p.estimator_lateral_noise_m2pm = v; });
   return out;
 }
 
@@ -94,8 +139,10 @@ SweepResult sweep_gains(const common::Path& path, const common::Se2& start,
       step.push_back(std::max(0.05, 0.25 * (hi[d] - lo[d])));
     }
     std::vector<Candidate> visited;
+    const GainSet best_grid = out.ranked.front().gains;
     auto cost = [&](const std::vector<double>& x) {
-      Candidate c{from_vector(x), evaluate_gains(path, start, from_vector(x), config), true};
+      const GainSet g = from_vector(x, best_grid);
+      Candidate c{g, evaluate_gains(path, start, g, config), true};
       relay(0, 0);
       visited.push_back(c);
       return c.result.objective;

@@ -16,9 +16,18 @@ struct SweepGrid {
   std::vector<double> integral_gain{0.0, 0.25, 0.5, 1.0};
   std::vector<double> lateral_accel_max_mps2{0.5};
   std::vector<double> lookahead_curvature_ratio{0.5};
+  // The new modes (empty: not swept, the controller config's value).
+  std::vector<firmware::TrackingLaw> law;
+  std::vector<double> lqr_weight_lateral, lqr_weight_heading, lqr_weight_omega;
+  std::vector<double> lqr_weight_integral;
+  std::vector<double> estimator_yaw_noise_rad2pm, estimator_lateral_noise_m2pm;
   std::size_t size() const {
+    const auto n = [](std::size_t k) { return k == 0 ? std::size_t{1} : k; };
     return lookahead_base_m.size() * lookahead_gain_s.size() * integral_gain.size() *
-           lateral_accel_max_mps2.size() * lookahead_curvature_ratio.size();
+           lateral_accel_max_mps2.size() * lookahead_curvature_ratio.size() * n(law.size()) *
+           n(lqr_weight_lateral.size()) * n(lqr_weight_heading.size()) *
+           n(lqr_weight_omega.size()) * n(lqr_weight_integral.size()) *
+           n(estimator_yaw_noise_rad2pm.size()) * n(estimator_lateral_noise_m2pm.size());
   }
 };
 

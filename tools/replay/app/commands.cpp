@@ -167,6 +167,7 @@ int run_tune(const Options& o) {
   if (!o.controller_config_path.empty()) {
     apply_controller_config(o.controller_config_path, rc, baseline);
   }
+  rc.controller.estimator = estimator_for(id, rc.controller.estimator);
   const InferredGains ig = infer_gains(l.run, baseline);
   spdlog::info("gains seen in the log: Ld0 {:.3f} Kv {:.3f} Ki {:.3f} ({})",
                ig.gains.lookahead_base_m, ig.gains.lookahead_gain_s, ig.gains.integral_gain,

@@ -24,7 +24,7 @@ ResimConfig known_plant() {
   return c;
 }
 
-const GainSet kPoor{2.0, 1.5, 0.0, 0.5, 0.0};  // the paper's law, too long a look-ahead
+const GainSet kPoor = pure_pursuit_gains(2.0, 1.5, 0.0, 0.5, 0.0);  // the paper's law, too long a look-ahead
 
 class Pipeline : public ::testing::Test {
  protected:
@@ -93,7 +93,7 @@ TEST(InferGains, RegulatedLookaheadIsLeftOutOfTheFit) {
   // Paper gains with the curvature regulation on: Ld is shortened before the U-turn.
   const common::Path path = sim::make_smooth_path();
   ResimConfig c = known_plant();
-  const GainSet regulated{1.2, 0.7, 0.5, 0.5, 0.5};
+  const GainSet regulated = pure_pursuit_gains(1.2, 0.7, 0.5, 0.5, 0.5);
   const auto rec = testing::record_synthetic_run(path, regulated, c, 4);
   const InferredGains g = infer_gains(decode_run(parse_event_log(rec.log_bytes)), GainSet{});
   ASSERT_TRUE(g.lookahead_ok) << g.message;

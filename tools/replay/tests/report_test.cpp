@@ -35,7 +35,7 @@ SweepResult small_sweep(SweepGrid& grid) {
 
 TEST(Report, BestGainsYamlIsAcceptedByTheControllersOwnConfigReader) {
   Candidate best, base;
-  best.gains = {0.75, 0.4, 0.3, 0.6, 0.25};
+  best.gains = pure_pursuit_gains(0.75, 0.4, 0.3, 0.6, 0.25);
   const fs::path file = temp_dir() / "best_gains.yaml";
   common::write_file_atomically(file.string(), gains_yaml(best, base));
   EXPECT_FALSE(fs::exists(file.string() + ".tmp"));

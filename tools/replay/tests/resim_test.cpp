@@ -19,7 +19,7 @@ common::Se2 start_of(const common::Path& p) { return {p[0].x_m, p[0].y_m, p[0].y
 
 TEST(Resim, PaperGainsFollowTheSmoothPathToTheEnd) {
   const common::Path path = sim::make_smooth_path();
-  const GainSet paper{1.0, 1.0, 0.5, 0.5, 0.0};  // Ld0, Kv, Ki, a_lat, unregulated Ld
+  const GainSet paper = pure_pursuit_gains(1.0, 1.0, 0.5, 0.5, 0.0);  // Ld0, Kv, Ki, a_lat, unregulated Ld
   const ResimResult r = resimulate(path, start_of(path), paper, test_config(), 1, true);
   EXPECT_TRUE(r.finished) << r.end_state;
   ASSERT_TRUE(r.stats.ok) << r.stats.message;
@@ -59,7 +59,7 @@ TEST(Resim, ObjectivePenalisesAnUnfinishedRun) {
 TEST(Sweep, TunedGainsBeatPoorGainsAndParallelEqualsSerial) {
   const common::Path path = sim::make_comb_path();
   const ResimConfig c = test_config();
-  const GainSet poor{2.5, 1.5, 0.0, 0.5, 0.0};
+  const GainSet poor = pure_pursuit_gains(2.5, 1.5, 0.0, 0.5, 0.0);
   SweepGrid grid;
   grid.lookahead_base_m = {0.5, 1.0, 2.5};
   grid.lookahead_gain_s = {0.3, 1.5};
@@ -76,6 +76,66 @@ TEST(Sweep, TunedGainsBeatPoorGainsAndParallelEqualsSerial) {
   for (std::size_t i = 0; i < points.size(); ++i) {
     EXPECT_EQ(serial[i].objective, parallel[i].objective);
   }
+}
+
+TEST(Sweep, GridCoversTheNewModesLawLqrWeightsAndEstimatorNoise) {
+  SweepGrid grid;
+  grid.lookahead_base_m = {1.0};
+  grid.lookahead_gain_s = {1.0};
+  grid.integral_gain = {0.5};
+  grid.law = {firmware::TrackingLaw::kLateralLqr, firmware::TrackingLaw::kPurePursuit};
+  grid.lqr_weight_lateral = {1000.0, 2500.0, 6000.0};
+  grid.estimator_yaw_noise_rad2pm = {2e-5, 6e-5};
+  const auto points = grid_points(grid);
+  ASSERT_EQ(points.size(), 12u);
+  ASSERT_EQ(grid.size(), 12u);
+  int lqr = 0;
+  for (const GainSet& g : points) {
+    ASSERT_TRUE(g.law && g.lqr_weight_lateral && g.estimator_yaw_noise_rad2pm);
+    EXPECT_FALSE(g.lqr_weight_omega);  // not listed: not swept
+    lqr += *g.law == firmware::TrackingLaw::kLateralLqr;
+    const firmware::ControllerConfig c = with_gains(firmware::paper_controller_config(), g);
+    EXPECT_EQ(c.law, *g.law);
+    EXPECT_DOUBLE_EQ(c.lqr.weight_lateral, *g.lqr_weight_lateral);
+    EXPECT_DOUBLE_EQ(c.lqr.weight_omega, firmware::LateralLqrConfig{}.weight_omega);
+    EXPECT_DOUBLE_EQ(c.estimator.yaw_noise_rad2pm, *g.estimator_yaw_noise_rad2pm);
+  }
+  EXPECT_EQ(lqr, 6);
+}
+
+TEST(Sweep, TheLqrOnTheEstimatorBeatsThePapersLawInReSimulation) {
+  const common::Path path = sim::make_smooth_path();
+  const ResimConfig c = test_config();
+  GainSet paper;  // the paper's gains on the paper's law (the ResimConfig default)
+  GainSet ours = paper;
+  ours.law = firmware::TrackingLaw::kLateralLqr;
+  ResimConfig with_estimator = c;
+  with_estimator.controller.estimator_enabled = true;
+  // The controller's lever arm must be the receiver's (the estimator fuses it exactly).
+  with_estimator.controller.antenna.primary_x_m = c.receiver.primary_antenna_base_m.x();
+  with_estimator.controller.antenna.primary_y_m = c.receiver.primary_antenna_base_m.y();
+  const ResimResult a = evaluate_gains(path, start_of(path), paper, c);
+  const ResimResult b = evaluate_gains(path, start_of(path), ours, with_estimator);
+  EXPECT_TRUE(b.finished) << b.end_state;
+  EXPECT_LT(b.stats.row.mean_abs_lateral_m, a.stats.row.mean_abs_lateral_m);
+  EXPECT_LT(b.objective, a.objective);
+}
+
+TEST(Identify, EstimatorSettingsFollowTheIdentifiedNoise) {
+  PlantIdentification id;
+  id.gnss.sigma_position_m = 0.015;
+  id.gnss.sigma_heading_rad = 0.006;
+  id.gnss.latency_s = 0.05;
+  id.slip.ok = true;
+  id.slip.icr_expansion_base = 1.12;
+  const firmware::StateEstimatorConfig e = estimator_for(id, {});
+  EXPECT_DOUBLE_EQ(e.rtk_sigma_fixed_m, 0.015);
+  EXPECT_DOUBLE_EQ(e.heading_sigma_rad, 0.006);
+  EXPECT_DOUBLE_EQ(e.gnss_min_latency_s, 0.05);
+  EXPECT_DOUBLE_EQ(e.icr_expansion_prior, 1.12);
+  PlantIdentification none;  // nothing identified: the defaults stay
+  EXPECT_DOUBLE_EQ(estimator_for(none, {}).icr_expansion_prior,
+                   firmware::StateEstimatorConfig{}.icr_expansion_prior);
 }
 
 }  // namespace
