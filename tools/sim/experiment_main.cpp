@@ -55,8 +55,7 @@ int run_matrix(Options& o, const orchard::sim::ClosedLoopConfig& base) {
   const std::string summary = orchard::sim::format_summary(results, o.m);
   std::printf("%s", summary.c_str());
   if (!o.out_dir.empty()) {
-    std::ofstream(o.out_dir + "/matrix.txt.tmp") << all << summary;
-    std::filesystem::rename(o.out_dir + "/matrix.txt.tmp", o.out_dir + "/matrix.txt");
+    orchard::common::write_file_atomically(o.out_dir + "/matrix.txt", all + summary);
   }
   return 0;
 }
