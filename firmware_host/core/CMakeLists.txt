@@ -9,3 +9,5 @@ orchard_add_gtest(firmware_pure_pursuit_test
   SOURCES tests/pure_pursuit_test.cpp tests/pure_pursuit_loop_test.cpp LIBS orchard::firmware_core)
 orchard_add_gtest(firmware_controller_test
   SOURCES tests/controller_test.cpp LIBS orchard::firmware_core)
+orchard_add_gtest(firmware_estimator_test
+  SOURCES tests/state_estimator_test.cpp tests/lateral_lqr_test.cpp LIBS orchard::firmware_core)

@@ -120,10 +120,16 @@ int64_t StateEstimator::epoch_mono_ns(int64_t receive_ns, int64_t epoch_utime_us
   const auto min_latency_ns = static_cast<int64_t>(config_.gnss_min_latency_s * 1e9);
   if (epoch_utime_us <= 0) return receive_ns - min_latency_ns;
   const int64_t candidate = epoch_utime_us * 1000 - receive_ns;
-  if (!have_clock_offset_ || std::abs(candidate - clock_offset_ns_) > 1'000'000'000) {
-    clock_offset_ns_ = candidate;  // first epoch, or the receiver's clock jumped
+  const bool inconsistent =
+      have_clock_offset_ && std::abs(candidate - clock_offset_ns_) > 1'000'000'000;
+  clock_jumps_ = inconsistent ? clock_jumps_ + 1 : 0;
+  if (!have_clock_offset_ || clock_jumps_ >= 5) {
+    // First epoch, or the receiver's clock jumped (five epochs in a row agree on it; one odd
+    // time stamp does not move the offset).
+    clock_offset_ns_ = candidate;
     have_clock_offset_ = true;
-  } else {
+    clock_jumps_ = 0;
+  } else if (!inconsistent) {
     // The offset of the least-delayed epoch, allowed to drift by 100 ppm between epochs.
     clock_offset_ns_ -= (receive_ns - clock_offset_seen_ns_) / 10'000;
     clock_offset_ns_ = std::max(clock_offset_ns_, candidate);
@@ -214,6 +220,8 @@ void StateEstimator::initialise(int64_t t_ns) {
   P_(kBx, kBx) = P_(kBy, kBy) = sb * sb;
   P_(kX, kBx) = P_(kBx, kX) = P_(kY, kBy) = P_(kBy, kY) = -sb * sb;
   bias_sigma_m_ = sb;
+  // The fix is of its epoch: carry it to now with the motion in effect.
+  if (t_ns < t_ns_) propagate(x_, P_, u_, static_cast<double>(t_ns_ - t_ns) * 1e-9);
   t_ns_ = std::max(t_ns_, t_ns);
   count_ = head_ = 0;
   valid_ = true;

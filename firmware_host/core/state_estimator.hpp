@@ -186,6 +186,7 @@ class StateEstimator {
   bool have_clock_offset_ = false;
   int64_t clock_offset_ns_ = 0;   ///< epoch UTC - monotonic receive, the largest seen [ns]
   int64_t clock_offset_seen_ns_ = 0;
+  int clock_jumps_ = 0;           ///< consecutive epochs disagreeing with the offset
   double last_latency_s_ = 0.0;
   int consecutive_rejects_ = 0;
   int consecutive_heading_rejects_ = 0;
