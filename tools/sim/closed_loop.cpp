@@ -32,6 +32,11 @@ firmware::ControllerInputs inputs_from(const firmware::GnssFix& fix, const firmw
   in.chassis_vehicle_state = fb.vehicle_state;
   in.chassis_v_mps = fb.v_mps;
   in.chassis_omega_radps = fb.omega_radps;
+  in.gnss_epoch_utime_us = fix.gnss_utime_us;
+  in.gnss_gst_valid = fix.gst_valid;
+  in.gnss_std_east_m = fix.std_east_m;
+  in.gnss_std_north_m = fix.std_north_m;
+  in.chassis_motion_time_ns = fb.motion_time_ns;
   return in;
 }
 
@@ -50,7 +55,9 @@ ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg, const common::Path
   SimConfig sim = cfg.sim;
   if (sim.utc_start_us == 0) sim.utc_start_us = 1'765'540'800'000'000;  // fixed: repeatable
   SimWorld world(sim);
-  firmware::Controller controller(cfg.controller);
+  firmware::ControllerConfig controller_config = cfg.controller;
+  controller_config.lqr.period_s = 1.0 / cfg.control_rate_hz;  // the LQR is designed per rate
+  firmware::Controller controller(controller_config);
   firmware::AgilexChassis protocol;
   firmware::NmeaStreamParser parser;
   firmware::GnssFixBuilder fix_builder(sim.datum);
@@ -59,7 +66,7 @@ ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg, const common::Path
 
   ClosedLoopResult r;
   const double dt = sim.physics_step_s, control_period = 1.0 / cfg.control_rate_hz;
-  double next_control = 0.0, next_truth = 0.0, done_since = -1.0;
+  double next_control = 0.0, next_truth = 0.0, next_estimate = 0.0, done_since = -1.0;
   bool started = false, enabled = false;
   ControllerState last_state = controller.state();
   while (world.t_s() < cfg.timeout_s) {
@@ -89,6 +96,11 @@ ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg, const common::Path
     }
     const firmware::ControllerOutput o = controller.step(in);
     ++r.control_cycles;
+    if (cfg.estimate_rate_hz > 0.0 && t >= next_estimate - 1e-9) {
+      next_estimate += 1.0 / cfg.estimate_rate_hz;
+      const PlantState& s = world.truth();
+      r.estimates.push_back({t, s.pose, s.v_mps, s.omega_radps, o.estimate, o.state, o.fault});
+    }
     r.max_abs_omega_cmd_radps = std::max(r.max_abs_omega_cmd_radps, std::abs(o.omega_radps));
     world.receive(protocol.motion_frame(o.v_mps, o.omega_radps));
     if (o.state != last_state) {
@@ -103,6 +115,7 @@ ClosedLoopResult run_closed_loop(const ClosedLoopConfig& cfg, const common::Path
     if (done_since >= 0.0 && t - done_since >= cfg.settle_after_finish_s) break;
   }
   r.final_state = controller.state();
+  r.estimator = controller.estimator().counters();
   r.end_t_s = world.t_s();
   r.timed_out = world.t_s() >= cfg.timeout_s;
   r.nmea_bad = parser.counters().total_bad();

@@ -206,8 +206,9 @@ TEST(OrchardMapper, BadInputsAreClearErrors) {
 TEST(OrchardMapper, NothingToMapIsAnErrorWithoutEmptyProducts) {
   // Frames of NaN/Inf points only, and one with too few points: every frame is dropped and
   // counted, and no empty map or trajectory is written.
-  const fs::path in = fresh("nan_frames");
-  const fs::path out = fresh("nan_frames_out");
+  const orchard::test_support::TestDir test_dir;
+  const fs::path in = fresh(test_dir, "nan_frames");
+  const fs::path out = fresh(test_dir, "nan_frames_out");
   fs::create_directories(in / "velodyne");
   for (int k = 0; k < 3; ++k) {
     std::vector<float> xyzi;
