@@ -61,6 +61,7 @@ orchard::gnss_fix_t to_gnss_fix(const GnssFix& f, const ClockPair& clocks) {
   m.velocity_valid = f.velocity_valid;
   m.speed_mps = f.speed_mps;
   m.course_true_deg = f.course_true_deg;
+  m.height_source = static_cast<int8_t>(f.height_source);
   return m;
 }
 

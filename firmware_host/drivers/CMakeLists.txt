@@ -19,6 +19,10 @@ orchard_add_gtest(firmware_can_transport_test
   SOURCES tests/can_transport_test.cpp LIBS orchard::firmware_drivers)
 orchard_add_gtest(firmware_nmea_parser_test
   SOURCES tests/nmea_parser_test.cpp LIBS orchard::firmware_drivers nlohmann_json::nlohmann_json)
+if(TARGET firmware_nmea_parser_test)
+  target_compile_definitions(firmware_nmea_parser_test PRIVATE
+    ORCHARD_NMEA_DIALECT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
+endif()
 orchard_add_gtest(firmware_serial_port_test
   SOURCES tests/serial_port_test.cpp LIBS orchard::firmware_drivers util)
 orchard_add_gtest(firmware_estop_chassis_test

@@ -14,7 +14,9 @@ int64_t days_from_civil(int year, int month, int day) {
   return static_cast<int64_t>(era) * 146097 + doe - 719468;
 }
 
-GnssFixBuilder::GnssFixBuilder(const common::Datum& datum) : enu_(datum) {}
+GnssFixBuilder::GnssFixBuilder(const common::Datum& datum,
+                               std::optional<double> site_geoid_separation_m)
+    : enu_(datum), datum_height_m_(datum.height_m), site_geoid_separation_m_(site_geoid_separation_m) {}
 
 void GnssFixBuilder::apply_position(const GgaSentence& g, int64_t now_ns) {
   fix_.position_time_ns = now_ns;
@@ -29,9 +31,23 @@ void GnssFixBuilder::apply_position(const GgaSentence& g, int64_t now_ns) {
   if (!fix_.position_valid) return;
   fix_.latitude_deg = g.latitude_deg;
   fix_.longitude_deg = g.longitude_deg;
-  fix_.height_m = g.height_m();
-  const Eigen::Vector3d enu =
-      enu_.to_enu(common::Geodetic{g.latitude_deg, g.longitude_deg, fix_.height_m});
+  if (!g.altitude_valid) {
+    fix_.height_source = HeightSource::kNone;
+    fix_.height_m = 0.0;
+  } else if (g.geoid_separation_valid) {
+    fix_.height_source = HeightSource::kEllipsoidal;
+    fix_.height_m = g.height_m();
+  } else if (site_geoid_separation_m_) {
+    fix_.height_source = HeightSource::kEllipsoidalSite;
+    fix_.height_m = g.altitude_msl_m + *site_geoid_separation_m_;
+  } else {
+    fix_.height_source = HeightSource::kOrthometric;
+    fix_.height_m = g.altitude_msl_m;
+  }
+  // Without a height the horizontal position is still sound: project at the datum's height
+  // (a 30 m height error moves east/north by under 0.5 mm per 100 m from the datum).
+  const double h = fix_.height_source == HeightSource::kNone ? datum_height_m_ : fix_.height_m;
+  const Eigen::Vector3d enu = enu_.to_enu(common::Geodetic{g.latitude_deg, g.longitude_deg, h});
   fix_.east_m = enu.x();
   fix_.north_m = enu.y();
   fix_.up_m = enu.z();

@@ -10,6 +10,16 @@
 
 namespace orchard::firmware {
 
+/// What `GnssFix::height_m` is. A receiver that leaves the geoid separation empty gives an
+/// orthometric altitude only; the site's separation (constant over a field to centimetres)
+/// makes it ellipsoidal, and without one the height says it is orthometric, never a silent 0.
+enum class HeightSource : int8_t {
+  kNone = 0,                ///< no altitude in the sentence: height_m is meaningless
+  kEllipsoidal = 1,         ///< altitude + the receiver's geoid separation
+  kEllipsoidalSite = 2,     ///< altitude + the site's geoid separation (site.yaml)
+  kOrthometric = 3,         ///< altitude above the geoid (no separation known)
+};
+
 /// The latest receiver state; plain data, copied into the real-time hand-off.
 struct GnssFix {
   int64_t seq = 0;                 ///< increments with every update
@@ -19,7 +29,8 @@ struct GnssFix {
   bool position_valid = false;
   double latitude_deg = 0.0;
   double longitude_deg = 0.0;
-  double height_m = 0.0;           ///< ellipsoidal [m]
+  double height_m = 0.0;           ///< [m], of the kind height_source says
+  HeightSource height_source = HeightSource::kNone;
   double east_m = 0.0;             ///< primary antenna in the map frame [m]
   double north_m = 0.0;
   double up_m = 0.0;
@@ -41,7 +52,10 @@ struct GnssFix {
 /// Sentence-by-sentence accumulator. Not thread-safe; lives in the GNSS reader thread.
 class GnssFixBuilder {
  public:
-  explicit GnssFixBuilder(const common::Datum& datum = {});
+  /// `site_geoid_separation_m`: the site's ellipsoid-to-geoid separation [m], used when a
+  /// sentence has an altitude but no separation (nullopt: such heights stay orthometric).
+  explicit GnssFixBuilder(const common::Datum& datum = {},
+                          std::optional<double> site_geoid_separation_m = std::nullopt);
 
   /// Applies one sentence received at monotonic time `now_ns`. Returns true when the fix
   /// changed in a way the controller uses (position or heading), i.e. it should be published.
@@ -52,6 +66,8 @@ class GnssFixBuilder {
  private:
   void apply_position(const GgaSentence& g, int64_t now_ns);
   common::LocalEnu enu_;
+  double datum_height_m_ = 0.0;
+  std::optional<double> site_geoid_separation_m_;
   GnssFix fix_;
   bool have_date_ = false;
   int64_t day_utime_us_ = 0;  ///< midnight UTC of the last RMC date [us]

@@ -85,35 +85,71 @@ bool parse_position(const Fields& f, std::size_t i, bool& valid, double& lat, do
   return valid;
 }
 
+/// GNS mode string, one character per constellation: the best one sets the GGA-equivalent
+/// quality (R RTK fixed > F float > P precise > D differential > A autonomous > E estimated).
+bool parse_gns_mode(std::string_view mode, int& quality) {
+  quality = 0;
+  const auto rank = [](int q) {
+    switch (q) {
+      case 4: return 6;
+      case 5: return 5;
+      case 3: return 4;
+      case 2: return 3;
+      case 1: return 2;
+      case 6: return 1;
+      default: return 0;
+    }
+  };
+  for (const char c : mode) {
+    int q = 0;
+    switch (c) {
+      case 'R': q = 4; break;
+      case 'F': q = 5; break;
+      case 'P': q = 3; break;
+      case 'D': q = 2; break;
+      case 'A': q = 1; break;
+      case 'E': q = 6; break;
+      case 'N': case 'M': case 'S': q = 0; break;  // no fix, manual, simulator: no position
+      default: return false;
+    }
+    if (rank(q) > rank(quality)) quality = q;
+  }
+  return true;
+}
+
+/// GGA: 1 time, 2-5 position, 6 quality | 7 sats, 8 hdop, 9-10 altitude, 11-12 separation,
+/// 13 age, 14 station. GNS: 1 time, 2-5 position, 6 mode | 7 sats, 8 hdop, 9 altitude,
+/// 10 separation, 11 age, 12 station, 13 status. Fields after the bar may be empty or absent.
 bool parse_gga_like(const Fields& f, GgaSentence& g, bool gns) {
-  if (f.n < (gns ? 13u : 15u)) return false;
+  if (f.n < 7u) return false;
   if (!parse_time(f[1], g.time)) return false;
   if (!parse_position(f, 2, g.position_valid, g.latitude_deg, g.longitude_deg)) return false;
   if (gns) {
-    // Mode per constellation: the best one sets the quality (R RTK fixed > F float > D > A).
-    g.quality = 0;
-    for (const char c : f[6]) {
-      const int q = c == 'R' ? 4 : c == 'F' ? 5 : c == 'D' ? 2 : c == 'P' ? 3 : c == 'A' ? 1
-                  : c == 'E' ? 6 : 0;
-      const auto rank = [](int x) { return x == 4 ? 6 : x == 5 ? 5 : x == 3 ? 4 : x; };
-      if (rank(q) > rank(g.quality)) g.quality = q;
-    }
+    if (!parse_gns_mode(f[6], g.quality)) return false;
   } else if (!f[6].empty() && !parse_int(f[6], g.quality)) {
     return false;
   }
-  if (!f[7].empty() && !parse_int(f[7], g.satellites)) return false;
+  if (g.quality < 0 || g.quality > 9) return false;
+  if (!f[7].empty() && (!parse_int(f[7], g.satellites) || g.satellites < 0)) return false;
   if (opt_double(f[8], g.hdop) == Opt::kBad) return false;
-  if (opt_double(f[9], g.altitude_msl_m) == Opt::kBad) return false;
-  const std::size_t sep = gns ? 10 : 11;
-  const std::size_t age = gns ? 11 : 13;
-  if (opt_double(f[sep], g.geoid_separation_m) == Opt::kBad) return false;
-  if (opt_double(f[age], g.age_of_corrections_s) == Opt::kBad) return false;
-  return g.quality >= 0 && g.quality <= 9;
+  const Opt alt = opt_double(f[9], g.altitude_msl_m);
+  const Opt sep = opt_double(f[gns ? 10 : 11], g.geoid_separation_m);
+  if (alt == Opt::kBad || sep == Opt::kBad) return false;
+  g.altitude_valid = alt == Opt::kOk;
+  g.geoid_separation_valid = sep == Opt::kOk;
+  if (!gns) {
+    // The unit fields, where present, must say metres.
+    if ((!f[10].empty() && f[10] != "M") || (!f[12].empty() && f[12] != "M")) return false;
+  }
+  if (opt_double(f[gns ? 11 : 13], g.age_of_corrections_s) == Opt::kBad) return false;
+  return true;
 }
 
+/// RMC: 1 time, 2 status, 3-6 position | 7 speed, 8 course, 9 date, ... (later: optional).
 bool parse_rmc(const Fields& f, RmcSentence& r) {
-  if (f.n < 10) return false;
+  if (f.n < 7) return false;
   if (!parse_time(f[1], r.time)) return false;
+  if (f[2] != "A" && f[2] != "V" && !f[2].empty()) return false;
   r.valid = f[2] == "A";
   if (!parse_position(f, 3, r.position_valid, r.latitude_deg, r.longitude_deg)) return false;
   double knots = 0.0;
@@ -140,7 +176,7 @@ bool parse_rmc(const Fields& f, RmcSentence& r) {
 }
 
 bool parse_vtg(const Fields& f, VtgSentence& v) {
-  if (f.n < 9) return false;
+  if (f.n < 2) return false;
   const Opt co = opt_double(f[1], v.course_true_deg);
   if (co == Opt::kBad) return false;
   v.course_valid = co == Opt::kOk;
@@ -154,7 +190,7 @@ bool parse_vtg(const Fields& f, VtgSentence& v) {
 }
 
 bool parse_gst(const Fields& f, GstSentence& g) {
-  if (f.n < 9) return false;
+  if (f.n < 2) return false;
   if (!parse_time(f[1], g.time)) return false;
   if (opt_double(f[2], g.rms) == Opt::kBad) return false;
   const Opt a = opt_double(f[6], g.std_latitude_m);
@@ -166,7 +202,7 @@ bool parse_gst(const Fields& f, GstSentence& g) {
 }
 
 bool parse_heading(const Fields& f, HeadingSentence& h, bool ths) {
-  if (f.n < 3) return false;
+  if (f.n < 2) return false;
   const Opt o = opt_double(f[1], h.heading_true_deg);
   if (o == Opt::kBad) return false;
   if (o == Opt::kOk && (h.heading_true_deg < 0.0 || h.heading_true_deg > 360.0)) return false;

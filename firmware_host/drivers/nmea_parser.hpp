@@ -3,6 +3,12 @@
 /// Checksums are verified (a sentence without one is rejected); garbage bytes, partial lines
 /// and overlong lines are dropped and counted. Allocation-free: a fixed line buffer and
 /// string_view fields.
+///
+/// Dialects (tolerant where the data is sound, strict where it is not): a GGA/GNS/RMC needs
+/// only its fields up to the position and the quality (GGA quality, GNS mode, RMC status);
+/// every later field may be empty or absent (u-blox F9R stops after the age, SAAB R4 leaves
+/// satellites..separation empty, Unicore leaves the separation empty, Septentrio PolaRx2 the
+/// altitude). A field that is present but not a number is still an error (kMalformed).
 
 #include <array>
 #include <cstddef>
@@ -25,12 +31,15 @@ struct GgaSentence {
   double latitude_deg = 0.0;
   double longitude_deg = 0.0;
   int quality = 0;               ///< 0 none, 1 GPS, 2 DGPS, 3 PPS, 4 RTK fixed, 5 RTK float, 6 DR
-  int satellites = 0;
-  double hdop = 0.0;
-  double altitude_msl_m = 0.0;
-  double geoid_separation_m = 0.0;
+  int satellites = 0;             ///< 0 when the field is empty
+  double hdop = 0.0;             ///< 0 when the field is empty
+  bool altitude_valid = false;   ///< the altitude field is present
+  double altitude_msl_m = 0.0;   ///< orthometric (above the geoid) [m]
+  bool geoid_separation_valid = false;  ///< the geoid separation field is present
+  double geoid_separation_m = 0.0;      ///< ellipsoid to geoid [m]; meaningless when absent
   double age_of_corrections_s = -1.0;  ///< -1 when absent
-  double height_m() const { return altitude_msl_m + geoid_separation_m; }  ///< ellipsoidal
+  /// Ellipsoidal height [m]: only when altitude_valid && geoid_separation_valid.
+  double height_m() const { return altitude_msl_m + geoid_separation_m; }
 };
 
 /// GNS carries the same position data with a per-constellation mode string.

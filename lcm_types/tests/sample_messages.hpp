@@ -25,6 +25,7 @@ inline gnss_fix_t sample(gnss_fix_t m) {
   m.east_m = 1.25; m.north_m = -3.5; m.up_m = 0.1; m.fix_quality = 4; m.satellites = 23;
   m.hdop = 0.6f; m.gst_valid = true; m.std_east_m = 0.011f; m.heading_valid = true;
   m.heading_true_deg = 271.25; m.yaw_enu_rad = 3.12; m.speed_mps = 1.0; m.course_true_deg = 271.0;
+  m.height_source = gnss_fix_t::HEIGHT_ELLIPSOIDAL_SITE;
   return m;
 }
 inline chassis_state_t sample(chassis_state_t m) {

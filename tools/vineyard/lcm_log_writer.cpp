@@ -102,6 +102,7 @@ void LcmLogWriter::write_gnss(const GnssFix& f) {
   m.velocity_valid = true;
   m.speed_mps = f.speed_mps;
   m.course_true_deg = f.course_true_deg;
+  m.height_source = orchard::gnss_fix_t::HEIGHT_ELLIPSOIDAL;
   encode(m, impl_->buffer);
   write(channels::kGnssFix, m.utime, impl_->buffer.data(), static_cast<int>(impl_->buffer.size()));
 }

@@ -91,5 +91,43 @@ TEST(GnssFixBuilder, DateTimeAndPublishRules) {
   EXPECT_FALSE(b.fix().position_valid);  // quality 0: no position
 }
 
+/// A missing geoid separation comes from the site, else the height says it is orthometric.
+TEST(GnssFixBuilder, HeightSourceNeverASilentZero) {
+  const common::Datum datum{42.0956, -88.0340, 190.0};
+  const auto gga = [](bool altitude, bool separation) {
+    GgaSentence g;
+    g.position_valid = true;
+    g.quality = 4;
+    g.latitude_deg = 42.0956;
+    g.longitude_deg = -88.0340;
+    g.altitude_valid = altitude;
+    g.altitude_msl_m = 221.912;
+    g.geoid_separation_valid = separation;
+    g.geoid_separation_m = -33.9;
+    return g;
+  };
+  GnssFixBuilder no_site(datum);
+  no_site.apply(gga(true, true), 1);
+  EXPECT_EQ(no_site.fix().height_source, HeightSource::kEllipsoidal);
+  EXPECT_DOUBLE_EQ(no_site.fix().height_m, 221.912 - 33.9);
+  EXPECT_NEAR(no_site.fix().up_m, 221.912 - 33.9 - 190.0, 1e-6);
+  no_site.apply(gga(true, false), 2);
+  EXPECT_EQ(no_site.fix().height_source, HeightSource::kOrthometric);
+  EXPECT_DOUBLE_EQ(no_site.fix().height_m, 221.912);
+  no_site.apply(gga(false, false), 3);
+  EXPECT_EQ(no_site.fix().height_source, HeightSource::kNone);
+  EXPECT_TRUE(no_site.fix().position_valid);  // the horizontal position is still used
+  EXPECT_NEAR(no_site.fix().east_m, 0.0, 1e-6);
+  EXPECT_NEAR(no_site.fix().up_m, 0.0, 1e-6);
+
+  GnssFixBuilder site(datum, -34.05);
+  site.apply(gga(true, false), 1);
+  EXPECT_EQ(site.fix().height_source, HeightSource::kEllipsoidalSite);
+  EXPECT_DOUBLE_EQ(site.fix().height_m, 221.912 - 34.05);
+  site.apply(gga(true, true), 2);  // the receiver's own separation wins where it gives one
+  EXPECT_EQ(site.fix().height_source, HeightSource::kEllipsoidal);
+  EXPECT_DOUBLE_EQ(site.fix().height_m, 221.912 - 33.9);
+}
+
 }  // namespace
 }  // namespace orchard::firmware
