@@ -1,15 +1,13 @@
-# orchard-controller configuration. Every key is optional (defaults shown); unknown keys are
-# errors. Override any key on the command line: --set loop.rate_hz=100 (or --gnss-device,
-# --can, --rate, --lcm-url).
+# orchard-controller configuration: its own tuning. Every key is optional (defaults shown);
+# unknown keys are errors. The antenna, speed limits, chassis bus and datum are the robot's and
+# the site's: --robot robot.yaml, --site site.yaml (installed in /etc/orchard/). Override any key
+# on the command line: --set loop.rate_hz=100, --set robot.limits.max_speed_mps=1.0 (or
+# --gnss-device, --can, --rate, --lcm-url).
 
 gnss:
   device: /dev/ttyUSB0          # NMEA 0183 serial port of the RTK receiver
   baud: 115200                  # 4800 .. 921600
   reopen_interval_ms: 500       # retry period while the device is absent
-
-can:
-  endpoint: can0                # SocketCAN interface, or unix:/run/orchard/can.sock (simulator)
-  protocol: agilex_v2           # AgileX V2 (Bunker/Scout): 0x111 command, 0x211/0x221 feedback
 
 estop:
   chip: none                    # gpiod chip (gpiochip0, /dev/gpiochip0, 0) or none
@@ -42,11 +40,7 @@ pure_pursuit:                   # the paper's law: Ld = clamp(Ld0 + Kv |v|), kap
   projection_back_m: 1.0        # projection search window around the last position
   projection_ahead_m: 3.0
 
-speed:
-  max_speed_mps: 1.5            # chassis limits
-  max_omega_radps: 1.0
-  accel_mps2: 0.5
-  decel_mps2: 1.0
+speed:                          # limits (max speed, yaw rate, accel, decel): robot.yaml
   stop_decel_mps2: 1.5          # controlled stop (pause, stop, faults)
   lateral_accel_max_mps2: 0.5   # v <= sqrt(a_lat / |kappa|)
   curvature_preview_m: 2.0
@@ -65,16 +59,6 @@ safety:
   max_lateral_error_m: 1.5
   chassis_timeout_s: 0.5        # no 0x211/0x221 for this long -> FAULT
   max_can_write_failures: 5     # consecutive cycles
-
-antenna:                        # primary antenna in the base frame (x forward, y left)
-  primary_x_m: -0.5
-  primary_y_m: 0.0
-  heading_offset_deg: 0.0       # baseline direction minus the chassis axis (CCW)
-
-datum:                          # map frame origin (ENU); the paper's vineyard
-  latitude_deg: 37.07420
-  longitude_deg: 117.91777
-  height_m: 0.0
 
 path_limits:
   max_samples: 200000

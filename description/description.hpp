@@ -22,6 +22,13 @@ struct Description {
   SiteDescription site;
 };
 
+/// What every program's front door `load_<x>_config(files, overrides)` reads: its own YAML
+/// (its tuning only) and the two descriptions. Empty paths mean the built-in defaults.
+struct ConfigFiles {
+  std::string config;
+  DescriptionFiles description;
+};
+
 /// Overrides split by prefix: "robot.x=1" -> robot ("x=1"), "site.x=1" -> site, else own.
 struct SplitOverrides {
   std::vector<std::string> robot, site, own;

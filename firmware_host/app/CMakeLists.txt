@@ -4,7 +4,7 @@ add_library(orchard_firmware_app controller_config.cpp io_threads.cpp lcm_bridge
 add_library(orchard::firmware_app ALIAS orchard_firmware_app)
 orchard_target_options(orchard_firmware_app)
 target_link_libraries(orchard_firmware_app
-  PUBLIC orchard::firmware_rt orchard::lcm_types yaml-cpp)
+  PUBLIC orchard::firmware_rt orchard::lcm_types orchard::description yaml-cpp)
 
 add_executable(orchard-controller main.cpp)
 orchard_target_options(orchard-controller)

@@ -1,7 +1,5 @@
 #include "firmware_host/app/controller_config.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 
 namespace orchard::firmware {
@@ -19,11 +17,6 @@ void read_devices(const ConfigReader& r, AppConfig& c) {
     } catch (const std::invalid_argument& e) {
       r.fail("gnss.baud", e.what());
     }
-  }
-  r.read("can.endpoint", c.can_endpoint);
-  r.read("can.protocol", c.chassis_protocol);
-  if (r.has("can.protocol") && c.chassis_protocol != "agilex_v2") {
-    r.fail("can.protocol", "expected 'agilex_v2'");
   }
   r.read("estop.chip", c.estop.chip);
   r.read("estop.line", c.estop.line_offset, 0u, 1023u);
@@ -59,11 +52,7 @@ void read_tracking(const ConfigReader& r, AppConfig& c) {
   r.read("pure_pursuit.integral_leak_per_s", p.integral_leak_per_s, 0.0, 100.0);
   r.read("pure_pursuit.projection_back_m", p.projection_back_m, 0.0, 100.0);
   r.read("pure_pursuit.projection_ahead_m", p.projection_ahead_m, 0.1, 100.0);
-  SpeedControlConfig& s = c.controller.speed;
-  r.read("speed.max_speed_mps", s.max_speed_mps, 0.0, 10.0);
-  r.read("speed.max_omega_radps", s.max_omega_radps, 0.01, 10.0);
-  r.read("speed.accel_mps2", s.accel_mps2, 0.01, 20.0);
-  r.read("speed.decel_mps2", s.decel_mps2, 0.01, 20.0);
+  SpeedControlConfig& s = c.controller.speed;  // the limits come from robot.yaml
   r.read("speed.stop_decel_mps2", s.stop_decel_mps2, 0.01, 20.0);
   r.read("speed.lateral_accel_max_mps2", s.lateral_accel_max_mps2, 0.01, 20.0);
   r.read("speed.curvature_preview_m", s.curvature_preview_m, 0.0, 50.0);
@@ -83,27 +72,11 @@ void read_safety(const ConfigReader& r, AppConfig& c) {
   r.read("safety.max_lateral_error_m", s.max_lateral_error_m, 0.01, 100.0);
   r.read("safety.chassis_timeout_s", s.chassis_timeout_s, 0.01, 10.0);
   r.read("safety.max_can_write_failures", s.max_can_write_failures, 1, 1000);
-  AntennaConfig& a = c.controller.antenna;
-  r.read("antenna.primary_x_m", a.primary_x_m, -10.0, 10.0);
-  r.read("antenna.primary_y_m", a.primary_y_m, -10.0, 10.0);
-  double offset_deg = a.heading_offset_rad * 180.0 / M_PI;
-  r.read("antenna.heading_offset_deg", offset_deg, -360.0, 360.0);
-  a.heading_offset_rad = offset_deg * M_PI / 180.0;
-  r.read("datum.latitude_deg", c.datum.latitude_deg, -90.0, 90.0);
-  r.read("datum.longitude_deg", c.datum.longitude_deg, -180.0, 180.0);
-  r.read("datum.height_m", c.datum.height_m, -1000.0, 10000.0);
   int max_samples = static_cast<int>(c.path_limits.max_samples);
   r.read("path_limits.max_samples", max_samples, 2, 10'000'000);
   c.path_limits.max_samples = static_cast<std::size_t>(max_samples);
   r.read("path_limits.max_step_m", c.path_limits.max_step_m, 0.001, 100.0);
   r.read("path_limits.max_speed_mps", c.path_limits.max_speed_mps, 0.0, 20.0);
-}
-
-void reject_unknown(const ConfigReader& r) {
-  const auto unused = r.unused_keys();
-  if (!unused.empty()) {
-    throw common::ConfigError(unused.front() + ": unknown key (typo?)");
-  }
 }
 
 }  // namespace
@@ -118,47 +91,29 @@ void read_config(const ConfigReader& r, AppConfig& c) {
   r.read("log_level", c.log_level);
 }
 
-std::string overrides_to_yaml(const std::vector<std::string>& overrides) {
-  YAML::Node root(YAML::NodeType::Map);
-  for (const std::string& o : overrides) {
-    const auto eq = o.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw common::ConfigError("--set '" + o + "': expected key=value");
-    }
-    const std::string key = o.substr(0, eq);
-    std::size_t start = 0;
-    YAML::Node node;
-    node.reset(root);
-    while (true) {
-      const auto dot = key.find('.', start);
-      const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
-      if (dot == std::string::npos) {
-        node[part] = YAML::Load(o.substr(eq + 1));
-        break;
-      }
-      if (!node[part] || !node[part].IsMap()) node[part] = YAML::Node(YAML::NodeType::Map);
-      node.reset(node[part]);  // re-point (operator= would overwrite the node's content)
-      start = dot + 1;
-    }
-  }
-  YAML::Emitter out;
-  out << root;
-  return out.c_str();
+void apply_description(const description::Description& d, AppConfig& c) {
+  c.can_endpoint = d.robot.can_endpoint;
+  c.chassis_protocol = d.robot.chassis_protocol;
+  AntennaConfig& a = c.controller.antenna;
+  a.primary_x_m = d.robot.primary_antenna_base_m.x();
+  a.primary_y_m = d.robot.primary_antenna_base_m.y();
+  a.heading_offset_rad = d.robot.heading_offset_rad();
+  SpeedControlConfig& s = c.controller.speed;
+  s.max_speed_mps = d.robot.max_speed_mps;
+  s.max_omega_radps = d.robot.max_yaw_rate_radps;
+  s.accel_mps2 = d.robot.accel_mps2;
+  s.decel_mps2 = d.robot.decel_mps2;
+  c.datum = d.site.datum;
+  c.geoid_separation_m = d.site.geoid_separation_m;
 }
 
-AppConfig load_config(const std::string& path, const std::vector<std::string>& overrides) {
+AppConfig load_controller_config(const description::ConfigFiles& files,
+                                 const std::vector<std::string>& overrides) {
+  const description::SplitOverrides split = description::split_overrides(overrides);
   AppConfig cfg;
-  if (!path.empty()) {
-    const ConfigReader file = ConfigReader::from_file(path);
-    read_config(file, cfg);
-    reject_unknown(file);
-  }
-  if (!overrides.empty()) {
-    const ConfigReader set = ConfigReader::from_string(overrides_to_yaml(overrides), "--set");
-    read_config(set, cfg);
-    reject_unknown(set);
-  }
-  common::validate_datum(cfg.datum);
+  apply_description(description::load_description(files.description, overrides), cfg);
+  description::read_file_and_overrides(files.config, split.own, cfg,
+                                       [](const ConfigReader& r, AppConfig& c) { read_config(r, c); });
   return cfg;
 }
 

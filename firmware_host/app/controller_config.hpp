@@ -1,13 +1,16 @@
 #pragma once
-/// orchard-controller configuration: every device, gain, limit, timeout and the datum, read
-/// from YAML (config/controller.yaml) plus `--set key=value` overrides, validated once.
+/// orchard-controller configuration: its own devices, gains and timeouts (config/controller.yaml),
+/// the robot's antenna, limits and chassis bus (robot.yaml) and the site's datum (site.yaml),
+/// plus `--set key=value` overrides, validated once.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/config.hpp"
 #include "common/geodesy.hpp"
 #include "common/path.hpp"
+#include "description/description.hpp"
 #include "firmware_host/core/controller.hpp"
 #include "firmware_host/drivers/estop.hpp"
 #include "firmware_host/drivers/serial_port.hpp"
@@ -17,12 +20,13 @@ namespace orchard::firmware {
 
 struct AppConfig {
   SerialConfig gnss{"/dev/ttyUSB0", 115200, 500};
-  std::string can_endpoint = "can0";       ///< "can0" or "unix:/path/to/bus.sock"
-  std::string chassis_protocol = "agilex_v2";
+  std::string can_endpoint = "can0";       ///< robot.yaml chassis.can_endpoint (--can overrides)
+  std::string chassis_protocol = "agilex_v2";  ///< robot.yaml chassis.protocol
   EstopConfig estop;
   LoopConfig loop;
   ControllerConfig controller;
-  common::Datum datum;
+  common::Datum datum;                     ///< site.yaml datum
+  std::optional<double> geoid_separation_m;  ///< site.yaml (for GGA without a separation)
   common::PathLimits path_limits;
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   double status_rate_hz = 4.0;             ///< CONTROLLER_STATUS rate (>= 2) [Hz]
@@ -33,11 +37,13 @@ struct AppConfig {
 /// common::ConfigError naming source, line and key for malformed or out-of-range values.
 void read_config(const common::ConfigReader& reader, AppConfig& cfg);
 
-/// Loads `path` (may be empty: defaults), then applies "key=value" overrides (dotted keys,
-/// YAML values), rejecting unknown keys in either. Throws common::ConfigError.
-AppConfig load_config(const std::string& path, const std::vector<std::string>& overrides);
+/// The robot's and site's part of the controller's config (antenna, limits, bus, datum).
+void apply_description(const description::Description& d, AppConfig& cfg);
 
-/// Builds a YAML document from "a.b=value" lines (the override syntax).
-std::string overrides_to_yaml(const std::vector<std::string>& overrides);
+/// The front door: robot.yaml and site.yaml, then the controller's own file (may be empty:
+/// defaults), then "key=value" overrides (robot./site. keys go to the descriptions), rejecting
+/// unknown keys everywhere. Throws common::ConfigError.
+AppConfig load_controller_config(const description::ConfigFiles& files,
+                                 const std::vector<std::string>& overrides);
 
 }  // namespace orchard::firmware

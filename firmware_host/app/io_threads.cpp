@@ -4,8 +4,10 @@
 namespace orchard::firmware {
 
 GnssReader::GnssReader(const SerialConfig& serial, const common::Datum& datum,
-                       Seqlock<GnssFix>& out, LoopClock* clock)
-    : port_(serial), builder_(datum), out_(out), clock_(clock != nullptr ? *clock : monotonic_) {}
+                       Seqlock<GnssFix>& out, LoopClock* clock,
+                       std::optional<double> site_geoid_separation_m)
+    : port_(serial), builder_(datum, site_geoid_separation_m), out_(out),
+      clock_(clock != nullptr ? *clock : monotonic_) {}
 
 void GnssReader::run(const std::atomic<bool>& stop) {
   char buf[512];

@@ -3,6 +3,7 @@
 /// and the chassis receiver (CAN frames -> feedback, command-mode enabling).
 
 #include <atomic>
+#include <optional>
 #include <cstdint>
 
 #include "common/geodesy.hpp"
@@ -18,8 +19,10 @@ namespace orchard::firmware {
 class GnssReader {
  public:
   /// `clock` stamps the fixes (nullptr: CLOCK_MONOTONIC) and, in lockstep, is told what was read.
+  /// `site_geoid_separation_m`: site.yaml's separation for receivers that leave it empty.
   GnssReader(const SerialConfig& serial, const common::Datum& datum, Seqlock<GnssFix>& out,
-             LoopClock* clock = nullptr);
+             LoopClock* clock = nullptr,
+             std::optional<double> site_geoid_separation_m = std::nullopt);
   /// Thread body: reads until `stop`; reopens the device when it disappears.
   void run(const std::atomic<bool>& stop);
   int64_t sentences_ok() const { return ok_.load(std::memory_order_relaxed); }

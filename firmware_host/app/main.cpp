@@ -98,7 +98,7 @@ static int run(const AppConfig& cfg, const ClockOptions& clock_opt) {
     if (clock_opt.sim_clock) sim_clock = std::make_unique<LockstepClock>(clock_opt.lockstep);
     const orchard::common::Clock& wall = sim_clock ? static_cast<const orchard::common::Clock&>(*sim_clock) : real_wall;
     ControlLoop loop(cfg.loop, cfg.controller, *can, *protocol, *estop, wall, sim_clock.get());
-    GnssReader gnss(cfg.gnss, cfg.datum, loop.gnss(), sim_clock.get());
+    GnssReader gnss(cfg.gnss, cfg.datum, loop.gnss(), sim_clock.get(), cfg.geoid_separation_m);
     if (!gnss.port().is_open()) {
       spdlog::warn("GNSS {}: {} (retrying)", cfg.gnss.device, gnss.port().last_error());
     }
@@ -159,16 +159,21 @@ static int run(const AppConfig& cfg, const ClockOptions& clock_opt) {
 int main(int argc, char** argv) {
   CLI::App cli{"orchard-controller: pure pursuit on RTK-GNSS, AgileX chassis over CAN, LCM telemetry"};
   std::string config_path, lcm_url, gnss_device, can_endpoint, log_level;
+  orchard::description::DescriptionFiles description;
   std::vector<std::string> overrides;
   double rate_hz = 0.0;
   bool check_only = false;
   ClockOptions clock_opt;
   cli.add_option("-c,--config", config_path, "YAML config (see config/controller.yaml)");
+  cli.add_option("--robot", description.robot,
+                 "robot description (config/robot.yaml; installed /etc/orchard/robot.yaml)");
+  cli.add_option("--site", description.site,
+                 "site description (config/site.yaml; installed /etc/orchard/site.yaml)");
   cli.add_option("--lcm-url", lcm_url, "LCM URL (overrides lcm.url)");
   cli.add_option("--gnss-device", gnss_device, "NMEA serial device (overrides gnss.device)");
-  cli.add_option("--can,--can-endpoint", can_endpoint, "CAN endpoint: can0 or unix:PATH (overrides can.endpoint)");
+  cli.add_option("--can,--can-endpoint", can_endpoint, "CAN endpoint: can0 or unix:PATH (overrides robot.chassis.can_endpoint)");
   cli.add_option("--rate", rate_hz, "control rate [Hz] (overrides loop.rate_hz)");
-  cli.add_option("--set", overrides, "override any config key: --set safety.allow_rtk_float=true");
+  cli.add_option("--set", overrides, "override any key: --set safety.allow_rtk_float=true, --set robot.limits.max_speed_mps=1");
   cli.add_option("--log-level", log_level, "trace, debug, info, warn, error");
   cli.add_flag("--check-config", check_only, "validate the configuration and exit");
   cli.add_flag("--sim-clock", clock_opt.sim_clock,
@@ -182,13 +187,13 @@ int main(int argc, char** argv) {
   CLI11_PARSE(cli, argc, argv);
 
   if (!gnss_device.empty()) overrides.push_back("gnss.device=" + gnss_device);
-  if (!can_endpoint.empty()) overrides.push_back("can.endpoint=" + can_endpoint);
+  if (!can_endpoint.empty()) overrides.push_back("robot.chassis.can_endpoint=" + can_endpoint);
   if (rate_hz > 0.0) overrides.push_back("loop.rate_hz=" + std::to_string(rate_hz));
   if (!lcm_url.empty()) overrides.push_back("lcm.url=" + lcm_url);
   if (!log_level.empty()) overrides.push_back("log_level=" + log_level);
   AppConfig cfg;
   try {
-    cfg = load_config(config_path, overrides);
+    cfg = load_controller_config({config_path, description}, overrides);
     orchard::common::setup_logging("orchard-controller", cfg.log_level);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "orchard-controller: configuration error: %s\n", e.what());

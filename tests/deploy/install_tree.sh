@@ -9,10 +9,11 @@ DESTDIR="$dest" cmake --install "$build" --prefix /usr/local > "$dest/install.lo
 for f in usr/local/bin/orchard-controller usr/local/bin/orchard-mapper usr/local/bin/orchard-planner \
          usr/local/lib/systemd/system/orchard-controller.service \
          usr/local/lib/systemd/system/orchard.target etc/orchard/controller.yaml \
-         etc/orchard/mapper.yaml etc/orchard/planner.yaml; do
+         etc/orchard/mapper.yaml etc/orchard/planner.yaml etc/orchard/robot.yaml \
+         etc/orchard/site.yaml; do
   [ -e "$dest/$f" ] || { echo "install lacks /$f"; exit 1; }
 done
-grep -q "ExecStart=/usr/local/bin/orchard-controller --config /etc/orchard/controller.yaml" \
+grep -q "ExecStart=/usr/local/bin/orchard-controller --config /etc/orchard/controller.yaml --robot /etc/orchard/robot.yaml --site /etc/orchard/site.yaml" \
   "$dest/usr/local/lib/systemd/system/orchard-controller.service"
 echo "# operator edit" >> "$dest/etc/orchard/controller.yaml"
 DESTDIR="$dest" cmake --install "$build" --prefix /usr/local > /dev/null

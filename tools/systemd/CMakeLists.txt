@@ -34,7 +34,7 @@ install(FILES orchard.target DESTINATION ${ORCHARD_SYSTEMD_UNITDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/docs/operations.md ${PROJECT_SOURCE_DIR}/docs/architecture.md
         DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/orchard OPTIONAL)
 install(CODE "
-  foreach(name controller mapper planner sim vineyard replay)
+  foreach(name robot site controller mapper planner sim vineyard replay)
     set(src \"${PROJECT_SOURCE_DIR}/config/\${name}.yaml\")
     set(dst \"\$ENV{DESTDIR}${ORCHARD_SYSCONFDIR}/\${name}.yaml\")
     if(EXISTS \"\${src}\")

@@ -8,6 +8,13 @@ namespace orchard::firmware {
 namespace {
 
 const std::string kDefaultConfig = std::string(ORCHARD_SOURCE_DIR) + "/config/controller.yaml";
+const description::DescriptionFiles kShippedDescription{
+    std::string(ORCHARD_SOURCE_DIR) + "/config/robot.yaml",
+    std::string(ORCHARD_SOURCE_DIR) + "/config/site.yaml"};
+
+AppConfig load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  return load_controller_config({path, kShippedDescription}, overrides);
+}
 
 TEST(ControllerConfig, ShippedFileLoadsWithPaperGains) {
   const AppConfig c = load_config(kDefaultConfig, {});
@@ -23,9 +30,9 @@ TEST(ControllerConfig, ShippedFileLoadsWithPaperGains) {
 
 TEST(ControllerConfig, OverridesApply) {
   const AppConfig c = load_config(kDefaultConfig, {"gnss.device=/dev/pts/7", "loop.rate_hz=200",
-                                                   "can.endpoint=unix:/tmp/bus.sock",
+                                                   "robot.chassis.can_endpoint=unix:/tmp/bus.sock",
                                                    "safety.allow_rtk_float=true",
-                                                   "antenna.heading_offset_deg=90"});
+                                                   "robot.frames.heading_offset_deg=90"});
   EXPECT_EQ(c.gnss.device, "/dev/pts/7");
   EXPECT_DOUBLE_EQ(c.loop.rate_hz, 200.0);
   EXPECT_EQ(c.can_endpoint, "unix:/tmp/bus.sock");
