@@ -1,5 +1,7 @@
-# orchard-mapper configuration. Every key is optional (the defaults are shown); an unknown key
-# is an error naming this file and its line.
+# orchard-mapper configuration: its own tuning. Every key is optional (the defaults are shown);
+# an unknown key is an error naming this file and its line. The LiDAR mount (T_base_lidar) and
+# the RTK antenna lever arm are the robot's (--robot robot.yaml), the map datum the site's
+# (--site site.yaml; replaying a log, the log's GNSS_FIX fixes it). --set key=value overrides.
 
 sensor:
   model: os1-64          # os1-64 | kitti-hdl64e | uniform; an Ouster --meta file overrides it
@@ -11,10 +13,6 @@ sensor:
   max_range_m: 120.0
 
 slam:
-  T_base_lidar:          # LiDAR on the robot: 1 m above the chassis origin (the paper)
-    xyz_m: [0.0, 0.0, 1.0]
-    rpy_rad: [0.0, 0.0, 0.0]
-  antenna_base_m: [-0.5, 0.0, 0.8]  # RTK primary antenna in base (as controller.yaml, sim.yaml) [m]
   deskew: true
   enable_loop_closure: true
   loop:

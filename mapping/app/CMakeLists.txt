@@ -4,7 +4,7 @@ add_library(orchard_mapping_app STATIC
 add_library(orchard::mapping_app ALIAS orchard_mapping_app)
 orchard_target_options(orchard_mapping_app)
 target_link_libraries(orchard_mapping_app
-  PUBLIC orchard::mapping_core orchard::mapping_io orchard::mapping_grid orchard::common
+  PUBLIC orchard::mapping_core orchard::mapping_io orchard::mapping_grid orchard::common orchard::description
          orchard::lcm_types nlohmann_json::nlohmann_json spdlog::spdlog)
 
 add_executable(orchard-mapper main.cpp)

@@ -84,8 +84,17 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   cli.fallthrough();  // --config and --log-level also after the subcommand
   std::string config_path, log_level = "info";
+  orchard::description::DescriptionFiles description;
+  std::vector<std::string> overrides;
   cli.add_option("-c,--config", config_path, "mapper YAML (default: built-in defaults)")
       ->check(CLI::ExistingFile);
+  cli.add_option("--robot", description.robot,
+                 "robot description: LiDAR mount, antenna (config/robot.yaml; default built in)")
+      ->check(CLI::ExistingFile);
+  cli.add_option("--site", description.site, "site description: datum (config/site.yaml)")
+      ->check(CLI::ExistingFile);
+  cli.add_option("--set", overrides,
+                 "override any key: --set grid.resolution_m=0.05, --set robot.frames.T_base_lidar.xyz_m=[0,0,1.1]");
   cli.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
 
   CLI::App* map = cli.add_subcommand("map", "map a recording (batch)");
@@ -134,8 +143,7 @@ int main(int argc, char** argv) {
 
   try {
     orchard::common::setup_logging("orchard-mapper", log_level);
-    app::MapperConfig cfg =
-        config_path.empty() ? app::default_mapper_config() : app::load_mapper_config(config_path);
+    app::MapperConfig cfg = app::load_mapper_config({config_path, description}, overrides);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     if (map->parsed()) {

@@ -12,25 +12,6 @@ namespace {
 using common::ConfigReader;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-Eigen::Isometry3d read_pose(const ConfigReader& r, const std::string& key,
-                            const Eigen::Isometry3d& fallback) {
-  std::vector<double> xyz{fallback.translation().x(), fallback.translation().y(),
-                          fallback.translation().z()};
-  const Eigen::Vector3d ypr0 = fallback.linear().eulerAngles(2, 1, 0);
-  std::vector<double> rpy{ypr0.z(), ypr0.y(), ypr0.x()};
-  r.read_list(key + ".xyz_m", xyz);
-  r.read_list(key + ".rpy_rad", rpy);
-  if (xyz.size() != 3) r.fail(key + ".xyz_m", "expected 3 numbers [m]");
-  if (rpy.size() != 3) r.fail(key + ".rpy_rad", "expected 3 numbers [rad]");
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
-  T.linear() = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  return T;
-}
-
 void read_sensor(const ConfigReader& r, SensorChoice& s) {
   r.read("sensor.model", s.model);
   if (s.model != "os1-64" && s.model != "kitti-hdl64e" && s.model != "uniform") {
@@ -47,11 +28,7 @@ void read_sensor(const ConfigReader& r, SensorChoice& s) {
 }
 
 void read_slam(const ConfigReader& r, SlamConfig& c) {
-  c.T_base_lidar = read_pose(r, "slam.T_base_lidar", c.T_base_lidar);
-  std::vector<double> arm{c.antenna_base_m.x(), c.antenna_base_m.y(), c.antenna_base_m.z()};
-  r.read_list("slam.antenna_base_m", arm);
-  if (arm.size() != 3) r.fail("slam.antenna_base_m", "expected 3 numbers [m]");
-  c.antenna_base_m = Eigen::Vector3d(arm[0], arm[1], arm[2]);
+  // T_base_lidar and the antenna lever arm are the robot's (robot.yaml frames).
   r.read("slam.deskew", c.deskew);
   r.read("slam.enable_loop_closure", c.enable_loop_closure);
   std::string mode = c.loop.mode == LoopMode::kPlain ? "plain" : "improved";
@@ -123,20 +100,20 @@ SensorModel make_sensor_model(const SensorChoice& c, const std::vector<double>& 
   return m;
 }
 
-MapperConfig default_mapper_config() {
-  MapperConfig c;
-  c.source = "defaults";
-  c.slam.sensor = make_sensor_model(c.sensor);
-  c.slam.T_base_lidar.translation() = Eigen::Vector3d(0, 0, 1.0);  // the paper's 1 m mount
-  c.slam.validate();
-  c.grid.validate();
-  return c;
+SlamConfig mapper_slam_defaults() {
+  SlamConfig s;
+  s.loop.max_fitness_m2 = 0.3;
+  s.loop.min_inlier_ratio = 0.3;
+  return s;
 }
 
-MapperConfig load_mapper_config(const std::string& path) {
-  const ConfigReader r = ConfigReader::from_file(path);
-  MapperConfig c = default_mapper_config();
-  c.source = path;
+void apply_description(const description::Description& d, MapperConfig& c) {
+  c.slam.T_base_lidar = d.robot.T_base_lidar.isometry();
+  c.slam.antenna_base_m = d.robot.primary_antenna_base_m;
+  c.datum = d.site.datum;
+}
+
+static void read_mapper(const ConfigReader& r, MapperConfig& c) {
   read_sensor(r, c.sensor);
   read_slam(r, c.slam);
   read_grid(r, c.grid);
@@ -149,17 +126,27 @@ MapperConfig load_mapper_config(const std::string& path) {
   r.read("online.grid_period_s", c.online.grid_period_s, 0.1, 3600.0);
   r.read("online.status_period_s", c.online.status_period_s, 0.05, 3600.0);
   r.read("online.max_queue", c.online.max_queue, 1, 1000);
-  const std::vector<std::string> unknown = r.unused_keys();
-  if (!unknown.empty()) {
-    throw common::ConfigError(unknown.front() + ": unknown key (misspelt?)");
-  }
+}
+
+MapperConfig load_mapper_config(const description::ConfigFiles& files,
+                                const std::vector<std::string>& overrides) {
+  MapperConfig c;
+  c.source = files.config.empty() ? "defaults" : files.config;
+  apply_description(description::load_description(files.description, overrides), c);
+  description::read_file_and_overrides(files.config,
+                                       description::split_overrides(overrides).own, c, read_mapper);
   c.slam.sensor = make_sensor_model(c.sensor);
   try {
     c.slam.validate();
+    c.grid.validate();
   } catch (const std::invalid_argument& e) {
-    throw common::ConfigError(path + ": " + e.what());
+    throw common::ConfigError(c.source + ": " + e.what());
   }
   return c;
 }
+
+MapperConfig load_mapper_config(const std::string& path) { return load_mapper_config(description::ConfigFiles{path, {}}); }
+
+MapperConfig default_mapper_config() { return load_mapper_config(description::ConfigFiles{}); }
 
 }  // namespace orchard::mapping::app

@@ -1,10 +1,13 @@
 #pragma once
-/// orchard-mapper's configuration (config/mapper.yaml): the SLAM pipeline, the grid, the inputs
-/// and the online mode. Every field defaults to the struct's own value.
+/// orchard-mapper's configuration: its own tuning (config/mapper.yaml: the SLAM pipeline, the
+/// grid, the inputs, the online mode), the robot's LiDAR mount and antenna (robot.yaml) and the
+/// site's datum (site.yaml). Every field defaults to the struct's own value.
 
 #include <string>
 #include <vector>
 
+#include "common/geodesy.hpp"
+#include "description/description.hpp"
 #include "mapping/core/slam_pipeline.hpp"
 #include "mapping/grid/navigation_grid.hpp"
 #include "mapping/io/kitti_source.hpp"
@@ -30,22 +33,34 @@ struct SensorChoice {
   double max_range_m = 120.0;     ///< [m]
 };
 
+/// The mapper's SLAM defaults: the core's, with the loop acceptance measured on the vineyard
+/// (the values config/mapper.yaml ships; the core's 0.05 m^2 / 0.5 are stricter).
+SlamConfig mapper_slam_defaults();
+
 struct MapperConfig {
   SensorChoice sensor;
-  SlamConfig slam;
+  SlamConfig slam = mapper_slam_defaults();
   grid::GridConfig grid;
   io::OusterPcapConfig ouster;
   io::KittiConfig kitti;
   OnlineConfig online;
   bool use_gnss = true;           ///< RTK position factors from GNSS_FIX
   double map_voxel_m = 0.1;       ///< global map PCD voxel filter [m]
+  common::Datum datum;            ///< site.yaml datum: the map frame the outputs name
   std::string source;             ///< the file it came from ("defaults" when none)
 };
 
-/// Reads a mapper YAML (absent keys keep their defaults) and validates it; throws
+/// The robot's and site's part: T_base_lidar, the primary antenna lever arm, the datum.
+void apply_description(const description::Description& d, MapperConfig& cfg);
+
+/// The front door: robot.yaml + site.yaml, the mapper's own YAML (empty: defaults), then
+/// "key=value" overrides (robot./site. keys to the descriptions); validates; throws
 /// common::ConfigError naming the file, line and key, also for keys it does not know.
+MapperConfig load_mapper_config(const description::ConfigFiles& files,
+                                const std::vector<std::string>& overrides = {});
+/// load_mapper_config({path, {}}): the mapper's YAML with the built-in robot and site.
 MapperConfig load_mapper_config(const std::string& path);
-/// The defaults, validated (no file).
+/// The defaults, validated (no file): the built-in robot and site (= the shipped files).
 MapperConfig default_mapper_config();
 /// The sensor model for a choice, or from Ouster metadata beam altitudes when given [deg].
 SensorModel make_sensor_model(const SensorChoice& choice,

@@ -28,6 +28,53 @@ TEST(MapperConfig, ShippedConfigLoads) {
   EXPECT_NEAR(c.slam.T_base_lidar.translation().z(), 1.0, 1e-12);
 }
 
+/// Built-in defaults equal the shipped files: every field, loaded with no file and with the
+/// shipped mapper.yaml + robot.yaml + site.yaml. (The lever arm was once zero built in while
+/// mapper.yaml said (-0.5, 0, 0.8): a 0.95 m trajectory error without --config.)
+TEST(MapperConfig, DefaultsEqualShippedFiles) {
+  const std::string dir = std::string(ORCHARD_SOURCE_DIR) + "/config/";
+  const MapperConfig a = default_mapper_config();
+  const MapperConfig b = load_mapper_config(description::ConfigFiles{
+      dir + "mapper.yaml", {dir + "robot.yaml", dir + "site.yaml"}});
+#define SAME(field) EXPECT_EQ(a.field, b.field) << #field
+  SAME(sensor.model); SAME(sensor.columns); SAME(sensor.beams); SAME(sensor.fov_up_deg);
+  SAME(sensor.fov_down_deg); SAME(sensor.min_range_m); SAME(sensor.max_range_m);
+  EXPECT_TRUE(a.slam.T_base_lidar.isApprox(b.slam.T_base_lidar, 0.0));
+  SAME(slam.antenna_base_m); SAME(slam.deskew); SAME(slam.enable_loop_closure);
+  SAME(slam.loop.mode); SAME(slam.loop.search_radius_m); SAME(slam.loop.min_time_gap_s);
+  SAME(slam.loop.min_similarity); SAME(slam.loop.max_fitness_m2); SAME(slam.loop.min_inlier_ratio);
+  SAME(slam.mapping.enable_scan_to_map); SAME(slam.mapping.local_map_keyframes);
+  SAME(slam.mapping.keyframe_distance_m); SAME(slam.mapping.keyframe_angle_rad);
+  SAME(slam.mapping.keyframe_voxel_m); SAME(slam.mapping.local_map_voxel_m);
+  SAME(slam.segmentation.min_cluster_points); SAME(slam.segmentation.sensor_mount_angle_rad);
+  SAME(slam.features.edge_threshold); SAME(slam.features.planar_threshold);
+  SAME(slam.graph.odom_sigma_translation_m); SAME(slam.graph.odom_sigma_rotation_rad);
+  SAME(slam.gnss_max_time_offset_s); SAME(slam.gnss_min_quality);
+  SAME(slam.sensor.beam_altitudes_rad); SAME(slam.sensor.columns);
+  SAME(grid.resolution_m); SAME(grid.obstacle_min_height_m); SAME(grid.obstacle_max_height_m);
+  SAME(grid.ground_cell_m); SAME(grid.ground_search_radius_m); SAME(grid.ground_max_slope);
+  SAME(grid.sensor_height_m); SAME(grid.max_ray_range_m); SAME(grid.min_ray_range_m);
+  SAME(grid.ray_bins); SAME(grid.occupied_threshold); SAME(grid.free_threshold); SAME(grid.margin_m);
+  SAME(ouster.lidar_port); SAME(ouster.min_column_fraction); SAME(kitti.frame_period_s);
+  SAME(online.lcm_url); SAME(online.grid_period_s); SAME(online.status_period_s);
+  SAME(online.max_queue); SAME(use_gnss); SAME(map_voxel_m);
+  SAME(datum.latitude_deg); SAME(datum.longitude_deg); SAME(datum.height_m);
+#undef SAME
+  EXPECT_EQ(a.slam.antenna_base_m, Eigen::Vector3d(-0.5, 0.0, 0.8));  // not zero
+  // The robot's keys now live in robot.yaml: a mapper.yaml still carrying them says so.
+  const std::string old = write_yaml("old", "slam:\n  antenna_base_m: [-0.5, 0, 0.8]\n");
+  try {
+    load_mapper_config(old);
+    FAIL();
+  } catch (const common::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("moved to robot.yaml"), std::string::npos) << e.what();
+  }
+  const MapperConfig set = load_mapper_config(description::ConfigFiles{}, {"robot.frames.primary_antenna_base_m=[0.1, 0.2, 1.5]",
+                                                   "grid.resolution_m=0.05"});
+  EXPECT_EQ(set.slam.antenna_base_m, Eigen::Vector3d(0.1, 0.2, 1.5));
+  EXPECT_DOUBLE_EQ(set.grid.resolution_m, 0.05);
+}
+
 TEST(MapperConfig, ErrorsNameFileLineAndKey) {
   const std::string p = write_yaml("bad", "grid:\n  resolution_m: -1\n");
   try {
