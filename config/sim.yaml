@@ -1,19 +1,14 @@
 # orchard-sim: the simulated robot (tools/sim). Every key is optional; the values here are the
-# defaults. Units are in the key names. Flags (--can, --pty-link, --event, ...) override.
-
-datum:                      # map frame origin (local ENU); the paper's vineyard
-  latitude_deg: 37.07420
-  longitude_deg: 117.91777
-  height_m: 0.0
+# defaults. Units are in the key names. The robot's track width, speed limit and antennas come
+# from robot.yaml (--robot), the datum from site.yaml (--site). Any key: --set rtk.rate_hz=20
+# (the flags --can, --pty-link, --lcm-url, --duration, --seed, --start-* are shorthands for it).
 
 start:                      # initial pose of the base frame in the map
   x_m: 0.0
   y_m: 0.0
   yaw_deg: 0.0              # ENU, counter-clockwise from east
 
-plant:                      # tracked chassis (skid steer)
-  track_width_m: 0.55
-  max_speed_mps: 1.5
+plant:                      # tracked chassis (skid steer); track width, max speed: robot.yaml
   max_yaw_rate_radps: 2.0
   max_accel_mps2: 1.0
   max_yaw_accel_radps2: 4.0
@@ -33,8 +28,6 @@ plant:                      # tracked chassis (skid steer)
 rtk:                        # dual-antenna RTK receiver on the pseudo-terminal
   rate_hz: 10.0             # 1..20
   latency_s: 0.02
-  primary_antenna_base_m: [-0.5, 0.0, 0.8]    # position antenna (matches controller.yaml antenna)
-  secondary_antenna_base_m: [0.5, 0.0, 0.8]   # heading antenna: 1 m baseline along the axis
   fixed:
     sigma_h_correlated_m: 0.009
     sigma_h_white_m: 0.004

@@ -19,7 +19,7 @@ orchard_add_gtest(orchard_sim_contract_test
 add_library(orchard_sim_io sim_config.cpp sim_world.cpp sim_io.cpp)
 add_library(orchard::sim_io ALIAS orchard_sim_io)
 orchard_target_options(orchard_sim_io)
-target_link_libraries(orchard_sim_io PUBLIC orchard::sim orchard::common PRIVATE util)
+target_link_libraries(orchard_sim_io PUBLIC orchard::sim orchard::common orchard::description PRIVATE util)
 
 add_executable(orchard-sim main.cpp sim_loop.cpp)
 orchard_target_options(orchard-sim)

@@ -24,28 +24,30 @@ void on_signal(int) { g_stop = 1; }
 
 /// The command line: a config file and the flags that override it.
 struct SimArgs {
-  std::string config_path, can, pty_link, lcm_url, surface, log_level = "info";
-  std::vector<std::string> events;
-  double rtk_rate = 0.0, duration = -1.0;
-  std::optional<double> start_x, start_y, start_yaw;
-  int64_t seed = -1;
+  std::string config_path, can, pty_link, lcm_url, log_level = "info";
+  orchard::description::DescriptionFiles description;
+  std::vector<std::string> overrides, events;
+  std::optional<double> duration, start_x, start_y, start_yaw;
+  std::optional<int64_t> seed;
   bool lockstep = false;
   orchard::sim::LockstepSimConfig lockstep_cfg;
 };
 
 void add_options(CLI::App& app, SimArgs& a) {
   app.add_option("-c,--config", a.config_path, "simulator YAML (config/sim.yaml)")->check(CLI::ExistingFile);
-  app.add_option("--can", a.can, "CAN endpoint to listen on, unix:PATH");
-  app.add_option("--pty-link", a.pty_link, "write the NMEA pty's slave path to this file");
-  app.add_option("--lcm-url", a.lcm_url, "LCM URL");
-  app.add_option("--rtk-rate", a.rtk_rate, "NMEA output rate [Hz], 1..20")->check(CLI::Range(1.0, 20.0));
-  app.add_option("--surface", a.surface, "ideal | concrete | grass | loose_soil");
+  app.add_option("--robot", a.description.robot, "robot description (config/robot.yaml)")->check(CLI::ExistingFile);
+  app.add_option("--site", a.description.site, "site description (config/site.yaml)")->check(CLI::ExistingFile);
+  app.add_option("--set", a.overrides, "override any key: --set rtk.rate_hz=20, --set plant.surface.preset=concrete");
+  // Shorthands for --set that the mission, the tests and run-table2.sh use.
+  app.add_option("--can", a.can, "CAN endpoint to listen on, unix:PATH (= --set can_endpoint=...)");
+  app.add_option("--pty-link", a.pty_link, "write the NMEA pty's slave path to this file (= --set pty_link_file=...)");
+  app.add_option("--lcm-url", a.lcm_url, "LCM URL (= --set lcm_url=...)");
   app.add_option("--event", a.events, "scripted event KIND@START[+DURATION] (repeatable)");
-  app.add_option("--duration", a.duration, "stop after this much simulated time [s]");
-  app.add_option("--start-x", a.start_x, "start x [m]");
-  app.add_option("--start-y", a.start_y, "start y [m]");
-  app.add_option("--start-yaw-deg", a.start_yaw, "start yaw, ENU [deg]");
-  app.add_option("--seed", a.seed, "random seed");
+  app.add_option("--duration", a.duration, "stop after this much simulated time [s] (= --set duration_s=...)");
+  app.add_option("--start-x", a.start_x, "start x [m] (= --set start.x_m=...)");
+  app.add_option("--start-y", a.start_y, "start y [m] (= --set start.y_m=...)");
+  app.add_option("--start-yaw-deg", a.start_yaw, "start yaw, ENU [deg] (= --set start.yaw_deg=...)");
+  app.add_option("--seed", a.seed, "random seed (= --set seed=...)");
   app.add_flag("--lockstep", a.lockstep,
                "lockstep simulated time: publish SIM_CLOCK and advance only when the controller "
                "(orchard-controller --sim-clock) acknowledged each tick; as fast as the CPU allows");
@@ -57,25 +59,17 @@ void add_options(CLI::App& app, SimArgs& a) {
 
 /// config/sim.yaml with the command line's overrides applied; throws naming the bad value.
 orchard::sim::SimConfig load_config(const SimArgs& a) {
-  const auto reader = a.config_path.empty()
-                          ? orchard::common::ConfigReader::from_string("{}", "<defaults>")
-                          : orchard::common::ConfigReader::from_file(a.config_path);
-  orchard::sim::SimConfig cfg = orchard::sim::load_sim_config(reader);
-  reader.reject_unknown_keys();
-  if (!a.can.empty()) cfg.can_endpoint = a.can;
-  if (!a.pty_link.empty()) cfg.pty_link_file = a.pty_link;
-  if (!a.lcm_url.empty()) cfg.lcm_url = a.lcm_url;
-  if (a.rtk_rate > 0.0) cfg.rtk.rate_hz = a.rtk_rate;
-  if (!a.surface.empty()) cfg.plant.surface = orchard::sim::surface_preset(a.surface);
-  if (a.duration >= 0.0) cfg.duration_s = a.duration;
-  if (a.start_x) cfg.start.x_m = *a.start_x;
-  if (a.start_y) cfg.start.y_m = *a.start_y;
-  if (a.start_yaw) cfg.start.yaw_rad = orchard::common::wrap_angle(orchard::common::deg_to_rad(*a.start_yaw));
-  if (a.seed >= 0) {
-    cfg.plant.seed = static_cast<uint64_t>(a.seed);
-    cfg.rtk.seed = static_cast<uint64_t>(a.seed) + 1;
-    cfg.seed = static_cast<uint64_t>(a.seed);
-  }
+  const auto number = [](double v) { return fmt::format("{:.17g}", v); };
+  std::vector<std::string> overrides = a.overrides;
+  if (!a.can.empty()) overrides.push_back("can_endpoint=" + a.can);
+  if (!a.pty_link.empty()) overrides.push_back("pty_link_file=" + a.pty_link);
+  if (!a.lcm_url.empty()) overrides.push_back("lcm_url=" + a.lcm_url);
+  if (a.duration) overrides.push_back("duration_s=" + number(*a.duration));
+  if (a.start_x) overrides.push_back("start.x_m=" + number(*a.start_x));
+  if (a.start_y) overrides.push_back("start.y_m=" + number(*a.start_y));
+  if (a.start_yaw) overrides.push_back("start.yaw_deg=" + number(*a.start_yaw));
+  if (a.seed) overrides.push_back("seed=" + std::to_string(*a.seed));
+  orchard::sim::SimConfig cfg = orchard::sim::load_sim_config({a.config_path, a.description}, overrides);
   for (const auto& e : a.events) cfg.events.push_back(orchard::sim::parse_event(e));
   if (cfg.utc_start_us == 0) cfg.utc_start_us = orchard::common::WallClock().now_ns() / 1000;
   return cfg;

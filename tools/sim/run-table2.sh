@@ -29,7 +29,7 @@ for spec in $paths; do
     rm -f "$out/$tag.lcmlog" "$out/$tag.pty"
     setsid lcm-logger --lcm-url="$url" -f "$out/$tag.lcmlog" >/dev/null 2>&1 & pids+=($!)
     setsid "$sim" --config "$root/config/sim.yaml" --can "unix:$out/$tag.sock" --pty-link "$out/$tag.pty" \
-      --lcm-url "$url" --rtk-rate "$rtk" --duration 400 --log-level warn "${start[@]}" >"$out/${tag}_sim.log" 2>&1 & pids+=($!)
+      --lcm-url "$url" --set rtk.rate_hz="$rtk" --duration 400 --log-level warn "${start[@]}" >"$out/${tag}_sim.log" 2>&1 & pids+=($!)
     for _ in $(seq 100); do [ -s "$out/$tag.pty" ] && break; sleep 0.05; done
     setsid "$ctl" --config "$root/config/controller.yaml" --gnss-device "$(cat "$out/$tag.pty")" \
       --can "unix:$out/$tag.sock" --lcm-url "$url" --rate "$rate" --set loop.lock_memory=false \

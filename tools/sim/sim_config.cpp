@@ -10,13 +10,6 @@ namespace {
 
 using common::ConfigReader;
 
-void read_vec3(const ConfigReader& r, const std::string& key, Eigen::Vector3d& v) {
-  std::vector<double> xs{v.x(), v.y(), v.z()};
-  r.read_list(key, xs);
-  if (xs.size() != 3) r.fail(key, "expected a list of 3 numbers [x, y, z] in metres");
-  v = {xs[0], xs[1], xs[2]};
-}
-
 void read_surface(const ConfigReader& r, SurfaceConfig& s) {
   std::string preset = s.name;
   r.read("preset", preset);
@@ -35,8 +28,7 @@ void read_surface(const ConfigReader& r, SurfaceConfig& s) {
 }
 
 void read_plant(const ConfigReader& r, VehiclePlantConfig& p) {
-  r.read("track_width_m", p.track_width_m, 0.1, 5.0);
-  r.read("max_speed_mps", p.max_speed_mps, 0.01, 10.0);
+  // track width and speed limit: robot.yaml
   r.read("max_yaw_rate_radps", p.max_yaw_rate_radps, 0.01, 10.0);
   r.read("max_accel_mps2", p.max_accel_mps2, 0.01, 50.0);
   r.read("max_yaw_accel_radps2", p.max_yaw_accel_radps2, 0.01, 100.0);
@@ -57,8 +49,6 @@ void read_noise(const ConfigReader& r, RtkNoiseConfig& n) {
 void read_rtk(const ConfigReader& r, RtkReceiverConfig& c, NmeaOptions& nmea) {
   r.read("rate_hz", c.rate_hz, 1.0, 20.0);
   r.read("latency_s", c.latency_s, 0.0, 0.99);
-  read_vec3(r, "primary_antenna_base_m", c.primary_antenna_base_m);
-  read_vec3(r, "secondary_antenna_base_m", c.secondary_antenna_base_m);
   read_noise(r.section("fixed"), c.fixed);
   read_noise(r.section("float"), c.floating);
   r.read("speed_sigma_mps", c.speed_sigma_mps, 0.0, 10.0);
@@ -105,12 +95,7 @@ void read_events(const ConfigReader& r, std::vector<SimEvent>& events) {
 
 }  // namespace
 
-SimConfig load_sim_config(const ConfigReader& r) {
-  SimConfig c;
-  const ConfigReader d = r.section("datum");
-  d.read("latitude_deg", c.datum.latitude_deg, -90.0, 90.0);
-  d.read("longitude_deg", c.datum.longitude_deg, -180.0, 180.0);
-  d.read("height_m", c.datum.height_m, -1000.0, 10000.0);
+void read_sim_config(const ConfigReader& r, SimConfig& c) {
   read_plant(r.section("plant"), c.plant);
   read_rtk(r.section("rtk"), c.rtk, c.nmea);
   read_chassis(r.section("chassis"), c.chassis);
@@ -132,6 +117,19 @@ SimConfig load_sim_config(const ConfigReader& r) {
   r.read("duration_s", c.duration_s, 0.0, 1e7);
   r.read("utc_start_us", c.utc_start_us);
   r.read("seed", c.seed);
+}
+
+void apply_description(const description::Description& d, SimConfig& c) {
+  c.datum = d.site.datum;
+  c.plant.track_width_m = d.robot.track_width_m;
+  c.plant.max_speed_mps = d.robot.max_speed_mps;
+  c.rtk.primary_antenna_base_m = d.robot.primary_antenna_base_m;
+  c.rtk.secondary_antenna_base_m = d.robot.secondary_antenna_base_m;
+}
+
+namespace {
+
+void finish(SimConfig& c, const std::string& source) {
   c.plant.seed = c.seed;
   c.rtk.seed = c.seed + 1;
   try {
@@ -140,8 +138,27 @@ SimConfig load_sim_config(const ConfigReader& r) {
     validate(c.chassis);
     common::validate_datum(c.datum);
   } catch (const std::invalid_argument& e) {
-    throw common::ConfigError(r.source() + ": " + e.what());
+    throw common::ConfigError(source + ": " + e.what());
   }
+}
+
+}  // namespace
+
+SimConfig load_sim_config(const ConfigReader& r) {
+  SimConfig c;
+  apply_description(description::Description{}, c);
+  read_sim_config(r, c);
+  finish(c, r.source());
+  return c;
+}
+
+SimConfig load_sim_config(const description::ConfigFiles& files,
+                          const std::vector<std::string>& overrides) {
+  SimConfig c;
+  apply_description(description::load_description(files.description, overrides), c);
+  description::read_file_and_overrides(files.config, description::split_overrides(overrides).own,
+                                       c, read_sim_config);
+  finish(c, files.config.empty() ? "sim" : files.config);
   return c;
 }
 

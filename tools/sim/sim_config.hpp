@@ -1,6 +1,8 @@
 #pragma once
 /// orchard-sim's configuration: every model's config struct, filled from YAML (config/sim.yaml)
-/// through ConfigReader so that errors name the file, the line and the key.
+/// through ConfigReader so that errors name the file, the line and the key. The robot's track
+/// width, speed limit and antennas (robot.yaml) and the site's datum (site.yaml) come from the
+/// descriptions, as for every program.
 
 #include <cstdint>
 #include <string>
@@ -9,6 +11,7 @@
 #include "common/config.hpp"
 #include "common/geodesy.hpp"
 #include "common/se2.hpp"
+#include "description/description.hpp"
 #include "tools/sim/chassis_sim.hpp"
 #include "tools/sim/nmea_writer.hpp"
 #include "tools/sim/rtk_receiver.hpp"
@@ -35,8 +38,19 @@ struct SimConfig {
   uint64_t seed = 1;                   ///< seeds the plant, the receiver and the garbage
 };
 
-/// Reads every key the YAML has (absent keys keep the defaults above) and validates the
-/// result; throws common::ConfigError naming file, line and key.
+/// Reads the simulator's own keys the reader has (absent keys keep their values); throws
+/// common::ConfigError naming file, line and key.
+void read_sim_config(const common::ConfigReader& reader, SimConfig& cfg);
+
+/// The robot's and site's part: plant track width and speed limit, antennas, datum.
+void apply_description(const description::Description& d, SimConfig& cfg);
+
+/// One reader over the built-in robot and site, validated (tests, orchard-sim-experiment).
 SimConfig load_sim_config(const common::ConfigReader& reader);
+
+/// The front door: robot.yaml + site.yaml, sim.yaml (empty: defaults), then "key=value"
+/// overrides (robot./site. keys to the descriptions); unknown keys are errors; validated.
+SimConfig load_sim_config(const description::ConfigFiles& files,
+                          const std::vector<std::string>& overrides);
 
 }  // namespace orchard::sim

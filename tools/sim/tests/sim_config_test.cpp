@@ -23,6 +23,45 @@ TEST(SimConfig, TheShippedDefaultsLoadAndMatchTheStructs) {
   EXPECT_TRUE(c.events.empty());
 }
 
+/// Built-in defaults equal the shipped files, every field: sim.yaml + robot.yaml + site.yaml.
+TEST(SimConfig, DefaultsEqualShippedFilesEveryField) {
+  const std::string dir = std::string(ORCHARD_SOURCE_DIR) + "/config/";
+  const orchard::sim::SimConfig a = load_sim_config(orchard::description::ConfigFiles{}, {});
+  const orchard::sim::SimConfig b = load_sim_config(
+      orchard::description::ConfigFiles{dir + "sim.yaml", {dir + "robot.yaml", dir + "site.yaml"}}, {});
+#define SAME(field) EXPECT_EQ(a.field, b.field) << #field
+  SAME(datum.latitude_deg); SAME(datum.longitude_deg); SAME(datum.height_m);
+  SAME(plant.track_width_m); SAME(plant.max_speed_mps); SAME(plant.max_yaw_rate_radps);
+  SAME(plant.max_accel_mps2); SAME(plant.max_yaw_accel_radps2); SAME(plant.speed_lag_s);
+  SAME(plant.yaw_rate_lag_s); SAME(plant.delay_s); SAME(plant.seed);
+  SAME(plant.surface.name); SAME(plant.surface.icr_expansion_base);
+  SAME(plant.surface.icr_expansion_per_radps); SAME(plant.surface.sideslip_gain_s);
+  SAME(plant.surface.longitudinal_slip); SAME(plant.surface.roughness_yaw_rate_sigma_radps);
+  SAME(plant.surface.roughness_lateral_sigma_mps); SAME(plant.surface.roughness_correlation_s);
+  SAME(rtk.rate_hz); SAME(rtk.latency_s); SAME(rtk.primary_antenna_base_m);
+  SAME(rtk.secondary_antenna_base_m); SAME(rtk.speed_sigma_mps); SAME(rtk.satellites);
+  SAME(rtk.hdop); SAME(rtk.age_of_corrections_s); SAME(rtk.ground_height_m); SAME(rtk.seed);
+  SAME(rtk.fixed.sigma_h_correlated_m); SAME(rtk.fixed.sigma_h_white_m); SAME(rtk.fixed.sigma_v_m);
+  SAME(rtk.fixed.correlation_s); SAME(rtk.fixed.heading_sigma_deg);
+  SAME(rtk.floating.sigma_h_correlated_m); SAME(rtk.floating.sigma_h_white_m);
+  SAME(rtk.floating.sigma_v_m); SAME(rtk.floating.correlation_s); SAME(rtk.floating.heading_sigma_deg);
+  SAME(nmea.talker); SAME(nmea.geoid_separation_m); SAME(nmea.station_id);
+  SAME(chassis.command_timeout_s); SAME(chassis.system_state_hz); SAME(chassis.motion_state_hz);
+  SAME(chassis.odometry_hz); SAME(chassis.actuator_hz); SAME(chassis.battery_v);
+  SAME(chassis.sprocket_radius_m); SAME(chassis.gear_ratio);
+  SAME(start.x_m); SAME(start.y_m); SAME(start.yaw_rad); SAME(events.size());
+  SAME(can_endpoint); SAME(pty_link_file); SAME(lcm_url); SAME(truth_rate_hz);
+  SAME(physics_step_s); SAME(duration_s); SAME(utc_start_us); SAME(seed);
+#undef SAME
+  // --set reaches the simulator's keys and the descriptions alike.
+  const auto c = load_sim_config(orchard::description::ConfigFiles{},
+                                 {"rtk.rate_hz=20", "robot.footprint.track_width_m=0.6", "seed=9"});
+  EXPECT_DOUBLE_EQ(c.rtk.rate_hz, 20.0);
+  EXPECT_DOUBLE_EQ(c.plant.track_width_m, 0.6);
+  EXPECT_EQ(c.rtk.seed, 10u);
+  EXPECT_THROW(load_sim_config(orchard::description::ConfigFiles{}, {"rtk.rate=20"}), ConfigError);
+}
+
 TEST(SimConfig, EventsSurfaceAndStart) {
   const auto c = load_sim_config(ConfigReader::from_string(
       "plant: {surface: {preset: loose_soil, longitudinal_slip: 0.1}}\n"
