@@ -1,5 +1,6 @@
 # orchard-replay: log playback, plant identification and gain tuning (tools/replay).
-# Every key is optional; the values below are the defaults.
+# Every key is optional; the values below are the defaults. The chassis' track width and
+# limits and the antennas are the robot's (--robot robot.yaml), the datum the site's (--site).
 replay:
   identify:
     resample_dt_s: 0.002        # model simulation step of the output-error fits [s]
@@ -22,22 +23,13 @@ replay:
     turn_max: 1.0
     time_per_s: 0.0             # weight of the run time [1/s]
     unfinished_m: 10.0          # penalty x (1 - progress) when the end is not reached [m]
-  plant:                        # what the log cannot show about the chassis
-    track_width_m: 0.55
-    max_speed_mps: 1.5
+  plant:                        # what the log cannot show about the chassis (+ robot.yaml)
     max_yaw_rate_radps: 2.0
-  controller:                   # the recorded controller's limits (controller.yaml)
-    max_speed_mps: 1.5
-    max_omega_radps: 1.0
-    accel_mps2: 0.5
-    decel_mps2: 1.0
+  controller:                   # the recorded controller's (controller.yaml; limits: robot.yaml)
     lookahead_min_m: 0.5
     lookahead_max_m: 4.0
     goal_tolerance_m: 0.15
     max_lateral_error_m: 1.5
-    antenna:
-      primary_x_m: 0.0          # primary antenna forward of the chassis centre [m]
-      primary_y_m: 0.0
   baseline:                     # the recorded run's gains, where TRACKING cannot show them
     from_log: true              # infer Ld0, Kv, Ki from TRACKING
     lookahead_base_m: 1.0

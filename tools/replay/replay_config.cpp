@@ -33,26 +33,14 @@ void read_resim(const ConfigReader& r, ResimConfig& c) {
   r.read("objective.turn_max", w.turn_max, 0.0, kInf);
   r.read("objective.time_per_s", w.time_per_s, 0.0, kInf);
   r.read("objective.unfinished_m", w.unfinished_m, 0.0, kInf);
-  sim::VehiclePlantConfig& p = c.plant;
-  r.read("plant.track_width_m", p.track_width_m, 0.05, 5.0);
-  r.read("plant.max_speed_mps", p.max_speed_mps, 0.01, 20.0);
+  sim::VehiclePlantConfig& p = c.plant;  // track width, max speed: robot.yaml
   r.read("plant.max_yaw_rate_radps", p.max_yaw_rate_radps, 0.01, 20.0);
   r.read("plant.seed", p.seed);
-  firmware::ControllerConfig& k = c.controller;
-  r.read("controller.max_speed_mps", k.speed.max_speed_mps, 0.01, 20.0);
-  r.read("controller.max_omega_radps", k.speed.max_omega_radps, 0.01, 20.0);
-  r.read("controller.accel_mps2", k.speed.accel_mps2, 0.01, 20.0);
-  r.read("controller.decel_mps2", k.speed.decel_mps2, 0.01, 20.0);
+  firmware::ControllerConfig& k = c.controller;  // limits and antenna: robot.yaml
   r.read("controller.lookahead_min_m", k.pure_pursuit.lookahead_min_m, 0.0, 50.0);
   r.read("controller.lookahead_max_m", k.pure_pursuit.lookahead_max_m, 0.0, 50.0);
   r.read("controller.goal_tolerance_m", k.goal_tolerance_m, 0.0, 10.0);
   r.read("controller.max_lateral_error_m", k.safety.max_lateral_error_m, 0.0, 100.0);
-  r.read("controller.antenna.primary_x_m", k.antenna.primary_x_m, -10.0, 10.0);
-  r.read("controller.antenna.primary_y_m", k.antenna.primary_y_m, -10.0, 10.0);
-  c.receiver.primary_antenna_base_m.x() = k.antenna.primary_x_m;
-  c.receiver.primary_antenna_base_m.y() = k.antenna.primary_y_m;
-  c.receiver.secondary_antenna_base_m.x() = k.antenna.primary_x_m + 1.0;
-  c.receiver.secondary_antenna_base_m.y() = k.antenna.primary_y_m;
 }
 
 void read_list_checked(const ConfigReader& r, const std::string& key, std::vector<double>& v,
@@ -84,23 +72,43 @@ void read_sweep(const ConfigReader& r, ReplayConfig& c) {
   r.read("baseline.lookahead_curvature_ratio", c.baseline.lookahead_curvature_ratio, 0.0, 10.0);
 }
 
-}  // namespace
-
-ReplayConfig load_replay_config(const std::string& path) {
-  ReplayConfig c;
-  if (path.empty()) return c;
-  const ConfigReader root = ConfigReader::from_file(path);
+void read_replay(const ConfigReader& root, ReplayConfig& c) {
   const ConfigReader r = root.section("replay");
   read_identify(r, c.identify);
   read_resim(r, c.resim);
   read_sweep(r, c);
-  const auto unused = root.unused_keys();
-  if (!unused.empty()) {
-    std::string all;
-    for (const auto& u : unused) all += (all.empty() ? "" : ", ") + u;
-    throw common::ConfigError(path + ": unknown keys (misspelt?): " + all);
-  }
+}
+
+}  // namespace
+
+void apply_description(const description::Description& d, ReplayConfig& c) {
+  ResimConfig& rc = c.resim;
+  rc.plant.track_width_m = d.robot.track_width_m;
+  rc.plant.max_speed_mps = d.robot.max_speed_mps;
+  firmware::ControllerConfig& k = rc.controller;
+  k.speed.max_speed_mps = d.robot.max_speed_mps;
+  k.speed.max_omega_radps = d.robot.max_yaw_rate_radps;
+  k.speed.accel_mps2 = d.robot.accel_mps2;
+  k.speed.decel_mps2 = d.robot.decel_mps2;
+  k.antenna.primary_x_m = d.robot.primary_antenna_base_m.x();
+  k.antenna.primary_y_m = d.robot.primary_antenna_base_m.y();
+  k.antenna.heading_offset_rad = d.robot.heading_offset_rad();
+  rc.receiver.primary_antenna_base_m = d.robot.primary_antenna_base_m;
+  rc.receiver.secondary_antenna_base_m = d.robot.secondary_antenna_base_m;
+  rc.datum = d.site.datum;
+}
+
+ReplayConfig load_replay_config(const description::ConfigFiles& files,
+                                const std::vector<std::string>& overrides) {
+  ReplayConfig c;
+  apply_description(description::load_description(files.description, overrides), c);
+  description::read_file_and_overrides(files.config, description::split_overrides(overrides).own,
+                                       c, read_replay);
   return c;
+}
+
+ReplayConfig load_replay_config(const std::string& path) {
+  return load_replay_config(description::ConfigFiles{path, {}}, {});
 }
 
 }  // namespace orchard::replay

@@ -84,8 +84,9 @@ double recorded_rate_hz(const LoopTiming& t) {
 
 /// The recorded run's controller.yaml: every controller setting, the datum, the antenna and
 /// the gains it ran with.
-void apply_controller_config(const std::string& path, ResimConfig& rc, GainSet& baseline) {
-  const firmware::AppConfig app = firmware::load_config(path, {});
+void apply_controller_config(const std::string& path, const description::DescriptionFiles& d,
+                             ResimConfig& rc, GainSet& baseline) {
+  const firmware::AppConfig app = firmware::load_controller_config({path, d}, {});
   rc.controller = app.controller;
   rc.datum = app.datum;
   rc.receiver.primary_antenna_base_m.x() = app.controller.antenna.primary_x_m;
@@ -136,7 +137,7 @@ int run_score(const Options& o) {
 }
 
 int run_identify(const Options& o) {
-  const ReplayConfig cfg = load_replay_config(o.config_path);
+  const ReplayConfig cfg = load_replay_config({o.config_path, o.description}, o.overrides);
   const Loaded l = load(o.log_path);
   if (!require_channels(l.run, Task::kIdentify, "identify")) return kExitMissing;
   const PlantIdentification id = identify_plant(l.run, cfg.identify);
@@ -148,7 +149,7 @@ int run_identify(const Options& o) {
 }
 
 int run_tune(const Options& o) {
-  ReplayConfig cfg = load_replay_config(o.config_path);
+  ReplayConfig cfg = load_replay_config({o.config_path, o.description}, o.overrides);
   const Loaded l = load(o.log_path);
   if (!require_channels(l.run, Task::kTune, "tune")) return kExitMissing;
   const RunScore recorded = score_run(l.run);
@@ -165,7 +166,7 @@ int run_tune(const Options& o) {
   if (rc.rate_hz <= 0.0) rc.rate_hz = recorded_rate_hz(recorded.timing);
   GainSet baseline = cfg.baseline;
   if (!o.controller_config_path.empty()) {
-    apply_controller_config(o.controller_config_path, rc, baseline);
+    apply_controller_config(o.controller_config_path, o.description, rc, baseline);
   }
   const InferredGains ig = infer_gains(l.run, baseline);
   spdlog::info("gains seen in the log: Ld0 {:.3f} Kv {:.3f} Ki {:.3f} ({})",

@@ -2,6 +2,9 @@
 /// The orchard-replay subcommands; each returns the process exit code.
 
 #include <string>
+#include <vector>
+
+#include "description/description.hpp"
 
 namespace orchard::replay::app {
 
@@ -9,6 +12,8 @@ struct Options {
   std::string log_path;
   std::string config_path;
   std::string controller_config_path;  ///< the recorded run's controller.yaml ("" = none)
+  description::DescriptionFiles description;  ///< robot.yaml, site.yaml ("" = built in)
+  std::vector<std::string> overrides;  ///< --set key=value
   std::string out_dir;       ///< "" = print only
   unsigned threads = 0;      ///< 0 = all cores
 };

@@ -18,6 +18,13 @@ int main(int argc, char** argv) {
   Options o;
   std::string level = "info";
   cli.add_option("--log-level", level, "trace, debug, info, warn, error, off");
+  cli.add_option("--robot", o.description.robot, "robot description (config/robot.yaml)")
+      ->check(CLI::ExistingFile);
+  cli.add_option("--site", o.description.site, "site description (config/site.yaml)")
+      ->check(CLI::ExistingFile);
+  cli.add_option("--set", o.overrides,
+                 "override any key: --set replay.resim.seed=3, --set robot.limits.max_speed_mps=1");
+  cli.fallthrough();
   cli.require_subcommand(1);
   auto add_log = [&o](CLI::App* c) {
     c->add_option("log", o.log_path, "LCM event log (lcm-logger / tools/record.sh)")

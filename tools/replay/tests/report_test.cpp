@@ -39,7 +39,7 @@ TEST(Report, BestGainsYamlIsAcceptedByTheControllersOwnConfigReader) {
   const fs::path file = temp_dir() / "best_gains.yaml";
   common::write_file_atomically(file.string(), gains_yaml(best, base));
   EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
-  const firmware::AppConfig app = firmware::load_config(file.string(), {});
+  const firmware::AppConfig app = firmware::load_controller_config({file.string(), {}}, {});
   EXPECT_DOUBLE_EQ(app.controller.pure_pursuit.lookahead_base_m, 0.75);
   EXPECT_DOUBLE_EQ(app.controller.pure_pursuit.lookahead_gain_s, 0.4);
   EXPECT_DOUBLE_EQ(app.controller.pure_pursuit.integral_gain, 0.3);
@@ -69,6 +69,48 @@ TEST(ReplayConfig, ShippedFileLoads) {
   EXPECT_EQ(c.resim.rate_hz, 0.0);  // from the log
   EXPECT_EQ(c.resim.noise_seeds, ResimConfig{}.noise_seeds);
   EXPECT_DOUBLE_EQ(c.identify.resample_dt_s, IdentifyConfig{}.resample_dt_s);
+}
+
+/// Built-in defaults equal the shipped files, every field (replay.yaml + robot.yaml + site.yaml),
+/// and the re-simulation's antenna is the controller's (replay.yaml once said 0.0, the
+/// controller -0.5).
+TEST(ReplayConfig, DefaultsEqualShippedFilesEveryField) {
+  const std::string dir = std::string(ORCHARD_SOURCE_DIR) + "/config/";
+  const ReplayConfig a = load_replay_config(description::ConfigFiles{}, {});
+  const ReplayConfig b = load_replay_config(
+      description::ConfigFiles{dir + "replay.yaml", {dir + "robot.yaml", dir + "site.yaml"}}, {});
+#define SAME(field) EXPECT_EQ(a.field, b.field) << #field
+  SAME(identify.resample_dt_s); SAME(identify.max_delay_s); SAME(identify.max_lag_s);
+  SAME(identify.min_speed_mps); SAME(identify.max_align_offset_s); SAME(identify.max_evaluations);
+  SAME(identify.shared_delay);
+  SAME(resim.rate_hz); SAME(resim.chassis_feedback_hz); SAME(resim.timeout_factor);
+  SAME(resim.noise_seeds); SAME(resim.seed);
+  SAME(resim.weights.row_mean); SAME(resim.weights.row_max); SAME(resim.weights.turn_mean);
+  SAME(resim.weights.turn_max); SAME(resim.weights.time_per_s); SAME(resim.weights.unfinished_m);
+  SAME(resim.plant.track_width_m); SAME(resim.plant.max_speed_mps);
+  SAME(resim.plant.max_yaw_rate_radps); SAME(resim.plant.seed);
+  SAME(resim.controller.speed.max_speed_mps); SAME(resim.controller.speed.max_omega_radps);
+  SAME(resim.controller.speed.accel_mps2); SAME(resim.controller.speed.decel_mps2);
+  SAME(resim.controller.pure_pursuit.lookahead_min_m); SAME(resim.controller.pure_pursuit.lookahead_max_m);
+  SAME(resim.controller.goal_tolerance_m); SAME(resim.controller.safety.max_lateral_error_m);
+  SAME(resim.controller.antenna.primary_x_m); SAME(resim.controller.antenna.primary_y_m);
+  SAME(resim.controller.antenna.heading_offset_rad);
+  SAME(resim.receiver.primary_antenna_base_m); SAME(resim.receiver.secondary_antenna_base_m);
+  SAME(resim.datum.latitude_deg); SAME(resim.datum.longitude_deg); SAME(resim.datum.height_m);
+  SAME(grid.lookahead_base_m); SAME(grid.lookahead_gain_s); SAME(grid.integral_gain);
+  SAME(grid.lateral_accel_max_mps2); SAME(grid.lookahead_curvature_ratio);
+  SAME(sweep.refine); SAME(sweep.refine_evaluations); SAME(baseline_from_log);
+  SAME(baseline.lookahead_base_m); SAME(baseline.lookahead_gain_s); SAME(baseline.integral_gain);
+  SAME(baseline.lateral_accel_max_mps2); SAME(baseline.lookahead_curvature_ratio);
+#undef SAME
+  const firmware::AppConfig controller = firmware::load_controller_config(
+      {dir + "controller.yaml", {dir + "robot.yaml", dir + "site.yaml"}}, {});
+  EXPECT_EQ(b.resim.controller.antenna.primary_x_m, controller.controller.antenna.primary_x_m);
+  EXPECT_EQ(b.resim.controller.antenna.primary_x_m, -0.5);
+  const ReplayConfig set = load_replay_config(description::ConfigFiles{},
+                                              {"replay.resim.seed=7", "robot.limits.accel_mps2=0.8"});
+  EXPECT_EQ(set.resim.seed, 7u);
+  EXPECT_DOUBLE_EQ(set.resim.controller.speed.accel_mps2, 0.8);
 }
 
 TEST(ReplayConfig, BadValuesAndUnknownKeysNameFileLineAndKey) {
