@@ -1,9 +1,9 @@
 # orchard-vineyard: the simulated vineyard, its Ouster OS1-64 and RTK drive.
 # Defaults are the paper's plot (Huantai County, Zibo): 132 m x 144 m, single rows 3 m apart.
-# Frame: ENU at the datum, the plot's south-west corner at (0, 0); rows run north.
+# Frame: ENU at the datum (site.yaml), the plot's south-west corner at (0, 0); rows run north.
+# The LiDAR mount and the antennas are the robot's (robot.yaml). --set key=value overrides.
 world:
   seed: 20260706
-  datum: {latitude_deg: 37.07420, longitude_deg: 117.91777, height_m: 0.0}
   field:
     width_m: 132.0            # east extent (rows = width / row_spacing)
     length_m: 144.0           # north extent, headlands included
@@ -45,9 +45,6 @@ lidar:
   min_range_m: 0.5
   dropout_probability: 0.005
   intensity_noise: 0.05
-  mount_xyz_m: [0.0, 0.0, 1.0]   # sensor frame in the base frame (base origin on the ground);
-                                 # matches mapper.yaml slam.T_base_lidar
-  mount_rpy_rad: [0.0, 0.0, 0.0]
   seed: 7
   threads: 2
   scene: {low_cell_m: 1.0, tall_cell_m: 4.0}
@@ -74,8 +71,6 @@ gnss:
   sigma_up_m: 0.02
   correlation_time_s: 5.0
   heading_sigma_deg: 0.2
-  primary_antenna_m: [-0.5, 0.0, 0.8]     # as sim.yaml and controller.yaml antenna
-  secondary_antenna_m: [0.5, 0.0, 0.8]
   seed: 11
 
 grid:

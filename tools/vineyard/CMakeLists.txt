@@ -13,7 +13,7 @@ add_library(orchard_vineyard_io
 add_library(orchard::vineyard_io ALIAS orchard_vineyard_io)
 orchard_target_options(orchard_vineyard_io)
 target_link_libraries(orchard_vineyard_io
-  PUBLIC orchard::vineyard orchard::common
+  PUBLIC orchard::vineyard orchard::common orchard::description
   PRIVATE orchard::lcm_types PkgConfig::lcm nlohmann_json::nlohmann_json yaml-cpp)
 
 set(ORCHARD_DEFAULT_OUSTER_METADATA

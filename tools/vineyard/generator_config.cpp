@@ -9,18 +9,8 @@ namespace {
 
 using common::ConfigReader;
 
-void read_vec3(const ConfigReader& r, const std::string& key, Eigen::Vector3d& v) {
-  std::vector<double> values{v.x(), v.y(), v.z()};
-  r.read_list(key, values);
-  if (values.size() != 3) r.fail(key, "expected a list of 3 numbers");
-  v = {values[0], values[1], values[2]};
-}
-
 void read_world(const ConfigReader& r, WorldConfig& w) {
-  r.read("seed", w.seed);
-  r.read("datum.latitude_deg", w.datum.latitude_deg, -90.0, 90.0);
-  r.read("datum.longitude_deg", w.datum.longitude_deg, -180.0, 180.0);
-  r.read("datum.height_m", w.datum.height_m);
+  r.read("seed", w.seed);  // the datum: site.yaml
   FieldConfig& f = w.field;
   const ConfigReader s = r.section("field");
   s.read("width_m", f.width_m, 3.0, 2000.0);
@@ -70,8 +60,7 @@ void read_lidar(const ConfigReader& r, const std::string& config_dir, GeneratorC
   s.read("min_range_m", l.min_range_m, 0.0, 10.0);
   s.read("dropout_probability", l.dropout_probability, 0.0, 1.0);
   s.read("intensity_noise", l.intensity_noise, 0.0, 1.0);
-  read_vec3(s, "mount_xyz_m", l.mount_xyz_m);
-  read_vec3(s, "mount_rpy_rad", l.mount_rpy_rad);
+  // the mount (T_base_lidar): robot.yaml
   s.read("seed", l.seed);
   s.read("threads", l.threads, 1, 256);
   s.read("scene.low_cell_m", c.scene.low_cell_m, 0.1f, 20.0f);
@@ -111,8 +100,7 @@ void read_rest(const ConfigReader& r, GeneratorConfig& c) {
   g.read("sigma_up_m", c.gnss.sigma_up_m, 0.0, 10.0);
   g.read("correlation_time_s", c.gnss.correlation_time_s, 0.01, 1e4);
   g.read("heading_sigma_deg", c.gnss.heading_sigma_deg, 0.0, 10.0);
-  read_vec3(g, "primary_antenna_m", c.gnss.primary_antenna_m);
-  read_vec3(g, "secondary_antenna_m", c.gnss.secondary_antenna_m);
+  // the antennas: robot.yaml
   g.read("seed", c.gnss.seed);
   const ConfigReader m = r.section("grid");
   m.read("resolution_m", c.grid.resolution_m, 0.01, 5.0);
@@ -129,23 +117,41 @@ void read_rest(const ConfigReader& r, GeneratorConfig& c) {
 
 }  // namespace
 
-GeneratorConfig default_generator_config(const std::string& default_metadata_path) {
+void apply_description(const description::Description& d, GeneratorConfig& c) {
+  c.world.datum = d.site.datum;
+  c.lidar.mount_xyz_m = d.robot.T_base_lidar.xyz_m;
+  c.lidar.mount_rpy_rad = d.robot.T_base_lidar.rpy_rad;
+  c.gnss.primary_antenna_m = d.robot.primary_antenna_base_m;
+  c.gnss.secondary_antenna_m = d.robot.secondary_antenna_base_m;
+}
+
+GeneratorConfig load_vineyard_config(const description::ConfigFiles& files,
+                                     const std::vector<std::string>& overrides,
+                                     const std::string& default_metadata_path) {
   GeneratorConfig c;
   c.lidar_metadata_path = default_metadata_path;
+  apply_description(description::load_description(files.description, overrides), c);
+  // Relative metadata paths resolve against the config file's folder (--set: the cwd).
+  std::string dir = std::filesystem::current_path().string();
+  if (!files.config.empty()) dir = std::filesystem::absolute(files.config).parent_path().string();
+  description::read_file_and_overrides(
+      files.config, description::split_overrides(overrides).own, c,
+      [&dir](const ConfigReader& r, GeneratorConfig& g) {
+        read_world(r.section("world"), g.world);
+        read_lidar(r, dir, g);
+        read_drive(r, g.drive);
+        read_rest(r, g);
+      });
   return c;
+}
+
+GeneratorConfig default_generator_config(const std::string& default_metadata_path) {
+  return load_vineyard_config({}, {}, default_metadata_path);
 }
 
 GeneratorConfig load_generator_config(const std::string& path,
                                       const std::string& default_metadata_path) {
-  const ConfigReader r = ConfigReader::from_file(path);
-  GeneratorConfig c = default_generator_config(default_metadata_path);
-  const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
-  read_world(r.section("world"), c.world);
-  read_lidar(r, dir.string(), c);
-  read_drive(r, c.drive);
-  read_rest(r, c);
-  r.reject_unknown_keys();
-  return c;
+  return load_vineyard_config({path, {}}, {}, default_metadata_path);
 }
 
 void apply_small_world(GeneratorConfig& c) {

@@ -1,11 +1,13 @@
 #pragma once
 /// Everything the generator needs, read from config/vineyard.yaml (ConfigReader: errors name
-/// the file, line and key; absent keys keep the defaults, which are the paper's plot).
+/// the file, line and key; absent keys keep the defaults, which are the paper's plot), with the
+/// robot's LiDAR mount and antennas from robot.yaml and the datum from site.yaml.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "description/description.hpp"
 #include "tools/vineyard/drive.hpp"
 #include "tools/vineyard/gnss.hpp"
 #include "tools/vineyard/lidar.hpp"
@@ -34,8 +36,16 @@ struct GeneratorConfig {
   OutputConfig output;
 };
 
-/// Reads a config file; relative metadata paths resolve against the file's folder, an empty
-/// one falls back to `default_metadata_path`. Throws common::ConfigError.
+/// The robot's and site's part: datum, LiDAR mount, antennas.
+void apply_description(const description::Description& d, GeneratorConfig& cfg);
+
+/// The front door: robot.yaml + site.yaml, vineyard.yaml (empty: defaults), then "key=value"
+/// overrides; unknown keys are errors. Relative metadata paths resolve against the file's
+/// folder, an empty one falls back to `default_metadata_path`. Throws common::ConfigError.
+GeneratorConfig load_vineyard_config(const description::ConfigFiles& files,
+                                     const std::vector<std::string>& overrides,
+                                     const std::string& default_metadata_path);
+/// vineyard.yaml with the built-in robot and site.
 GeneratorConfig load_generator_config(const std::string& path,
                                       const std::string& default_metadata_path);
 /// The defaults (no file).

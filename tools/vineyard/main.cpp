@@ -22,6 +22,8 @@ using namespace orchard::vineyard;
 
 struct Args {
   std::string config, out, route, meta, log_level = "info";
+  orchard::description::DescriptionFiles description;
+  std::vector<std::string> overrides;
   bool small = false, force = false, no_kitti = false, no_lcm = false, no_sweeps = false;
   int threads = 0;
   int64_t max_scans = 0;
@@ -30,9 +32,8 @@ struct Args {
 };
 
 GeneratorConfig make_config(const Args& a) {
-  GeneratorConfig c = a.config.empty()
-                          ? default_generator_config(ORCHARD_DEFAULT_OUSTER_METADATA)
-                          : load_generator_config(a.config, ORCHARD_DEFAULT_OUSTER_METADATA);
+  GeneratorConfig c = load_vineyard_config({a.config, a.description}, a.overrides,
+                                           ORCHARD_DEFAULT_OUSTER_METADATA);
   if (a.small) apply_small_world(c);
   if (!a.route.empty()) c.drive.route = route_kind_from_string(a.route);
   if (!a.meta.empty()) c.lidar_metadata_path = a.meta;
@@ -102,6 +103,11 @@ int main(int argc, char** argv) {
   Args a;
   app.add_option("-c,--config", a.config, "vineyard YAML (default: built-in defaults)")
       ->check(CLI::ExistingFile);
+  app.add_option("--robot", a.description.robot, "robot description: LiDAR mount, antennas (config/robot.yaml)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--site", a.description.site, "site description: datum (config/site.yaml)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--set", a.overrides, "override any key: --set drive.speed_mps=0.8");
   app.add_option("-o,--out", a.out, "output folder (written as OUT.partial, renamed when done)")
       ->required();
   app.add_flag("--small", a.small, "a small world (8 rows, 30 m) for quick end-to-end runs");

@@ -149,6 +149,40 @@ TEST(GeneratorConfig, DefaultFileIsThePapersPlotAndFullyRead) {
   EXPECT_EQ(c.drive.route, RouteKind::kInspectionLoop);
 }
 
+/// Built-in defaults equal the shipped files (vineyard.yaml + robot.yaml + site.yaml), field by
+/// field for what the descriptions give and for the drive, GNSS, grid and output sections.
+TEST(GeneratorConfig, DefaultsEqualShippedFiles) {
+  const std::string dir = std::string(ORCHARD_SOURCE_DIR) + "/config/";
+  const GeneratorConfig a = load_vineyard_config({}, {}, "/m.json");
+  const GeneratorConfig b = load_vineyard_config(
+      {dir + "vineyard.yaml", {dir + "robot.yaml", dir + "site.yaml"}}, {}, "/m.json");
+#define SAME(field) EXPECT_EQ(a.field, b.field) << #field
+  SAME(world.seed); SAME(world.datum.latitude_deg); SAME(world.datum.longitude_deg);
+  SAME(world.datum.height_m); SAME(world.field.width_m); SAME(world.field.length_m);
+  SAME(world.field.row_spacing_m); SAME(world.field.headland_m); SAME(world.field.post_spacing_m);
+  SAME(world.field.trunk_spacing_m); SAME(world.field.canopy_top_m); SAME(world.field.bins);
+  SAME(world.field.gap_probability); SAME(world.field.wire_heights_m);
+  SAME(lidar.mount_xyz_m); SAME(lidar.mount_rpy_rad); SAME(lidar.range_noise_sigma_m);
+  SAME(lidar.max_range_m); SAME(lidar.min_range_m); SAME(lidar.dropout_probability);
+  SAME(lidar.intensity_noise); SAME(lidar.seed); SAME(lidar.threads); SAME(lidar_metadata_path);
+  SAME(scene.low_cell_m); SAME(scene.tall_cell_m);
+  SAME(drive.route); SAME(drive.first_lane); SAME(drive.lanes_apart); SAME(drive.loop_overlap_m);
+  SAME(drive.approach_m); SAME(drive.speed_mps); SAME(drive.accel_mps2); SAME(drive.rate_hz);
+  SAME(drive.max_duration_s); SAME(drive.vehicle); SAME(drive.surface); SAME(drive.lookahead_m);
+  SAME(drive.plant_seed);
+  SAME(gnss.rate_hz); SAME(gnss.sigma_horizontal_m); SAME(gnss.sigma_up_m);
+  SAME(gnss.correlation_time_s); SAME(gnss.heading_sigma_deg); SAME(gnss.primary_antenna_m);
+  SAME(gnss.secondary_antenna_m); SAME(gnss.seed);
+  SAME(grid.resolution_m); SAME(grid.margin_m); SAME(grid.band_low_m); SAME(grid.band_high_m);
+  SAME(output.kitti); SAME(output.lcm_log); SAME(output.lcm_organised); SAME(output.truth_rate_hz);
+  SAME(output.start_utime);
+#undef SAME
+  const GeneratorConfig set = load_vineyard_config(
+      {}, {"drive.speed_mps=0.8", "robot.frames.T_base_lidar.xyz_m=[0, 0, 1.2]"}, "");
+  EXPECT_DOUBLE_EQ(set.drive.speed_mps, 0.8);
+  EXPECT_DOUBLE_EQ(set.lidar.mount_xyz_m.z(), 1.2);
+}
+
 TEST(GeneratorConfig, BadValuesNameFileLineAndKey) {
   const std::string path = std::string(ORCHARD_BINARY_DIR) + "/vineyard_bad.yaml";
   {
