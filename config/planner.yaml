@@ -1,7 +1,6 @@
-# orchard-planner defaults (every key optional; units in the names).
-robot:
-  half_width_m: 0.35          # half the crawler's width
-  length_m: 1.0               # footprint length
+# orchard-planner defaults (every key optional; units in the names). The footprint and the
+# minimum turning radius are the robot's (--robot robot.yaml), the datum and the field file the
+# site's (--site site.yaml). --set key=value overrides any key.
 cost_map:
   occupied_threshold: 50      # cells >= this are obstacles
   unknown_is_obstacle: true
@@ -15,7 +14,6 @@ astar:
 field:
   lane_extension_m: 0.8       # lanes continue past the row ends into the headland
 smoothing:
-  r_min_m: 0.9                # minimum turning radius: a smooth U-turn fits 3 m rows
   ds_m: 0.05                  # sample spacing
   corner_slack: 1.0           # G2 tangent length / minimal
   max_sharpness_radpm2: 4.0   # |dkappa/ds| bound
@@ -39,10 +37,6 @@ rows:                         # row detection when no field file is given
   max_row_width_m: 1.5
   max_row_gap_m: 2.0          # a longer gap along a row ends it (headland objects)
   min_bin_fraction: 0.2       # across-bins with fewer cells than this share are not rows
-datum:
-  latitude_deg: 37.07420
-  longitude_deg: 117.91777
-  height_m: 0.0
 service:
   lcm_url: "udpm://239.255.76.67:7667?ttl=0"
   republish_period_s: 2.0

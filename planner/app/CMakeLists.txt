@@ -3,7 +3,7 @@ add_library(orchard_planner_app STATIC commands.cpp lcm_convert.cpp planner_conf
 add_library(orchard::planner_app ALIAS orchard_planner_app)
 orchard_target_options(orchard_planner_app)
 target_link_libraries(orchard_planner_app
-  PUBLIC orchard::planner_core orchard::planner_io orchard::lcm_types orchard::common spdlog::spdlog)
+  PUBLIC orchard::planner_core orchard::planner_io orchard::lcm_types orchard::common orchard::description spdlog::spdlog)
 
 add_executable(orchard-planner main.cpp)
 orchard_target_options(orchard-planner)

@@ -53,6 +53,11 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   std::string config_path, log_level = "info";
   cli.add_option("--config", config_path, "planner YAML (default: built-in defaults)")->check(CLI::ExistingFile);
+  orchard::description::DescriptionFiles description;
+  std::vector<std::string> overrides;
+  cli.add_option("--robot", description.robot, "robot description: footprint, R_min (config/robot.yaml)")->check(CLI::ExistingFile);
+  cli.add_option("--site", description.site, "site description: datum, field file (config/site.yaml)")->check(CLI::ExistingFile);
+  cli.add_option("--set", overrides, "override any key: --set coverage.turn_policy=bulb, --set robot.footprint.r_min_m=1.2");
   cli.add_option("--log-level", log_level, "trace, debug, info, warn, error");
   app::PlanArgs args;
   std::string url, rows_out;
@@ -84,7 +89,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(cli, argc, argv);
   orchard::common::setup_logging("orchard-planner", log_level);
   try {
-    const app::AppConfig config = config_path.empty() ? app::AppConfig{} : app::load_app_config(config_path);
+    const app::AppConfig config = app::load_planner_config({config_path, description}, overrides);
+    if (args.field_path.empty() && !config.field_file.empty()) args.field_path = config.field_file;
     if (plan->parsed()) return app::run_plan(config, args);
     if (goal->parsed()) return app::run_goal(config, args);
     if (rows->parsed()) return app::run_rows(config, args.map_path, rows_out);

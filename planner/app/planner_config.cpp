@@ -11,9 +11,7 @@ namespace {
 
 using common::ConfigReader;
 
-void read_robot_and_map(const ConfigReader& cfg, CostMapConfig& c) {
-  cfg.read("robot.half_width_m", c.robot_half_width_m, 0.01, 10.0);
-  cfg.read("robot.length_m", c.robot_length_m, 0.01, 20.0);
+void read_robot_and_map(const ConfigReader& cfg, CostMapConfig& c) {  // footprint: robot.yaml
   cfg.read("cost_map.occupied_threshold", c.occupied_threshold, 1, 100);
   cfg.read("cost_map.unknown_is_obstacle", c.unknown_is_obstacle);
   cfg.read("cost_map.inflation_margin_m", c.inflation_margin_m, 0.0, 10.0);
@@ -26,7 +24,7 @@ void read_search_and_smoothing(const ConfigReader& cfg, PlannerConfig& p) {
   cfg.read("astar.turn_penalty", p.astar.turn_penalty, 0.0, 100.0);
   cfg.read("astar.heuristic_weight", p.astar.heuristic_weight, 1.0, 10.0);
   cfg.read("field.lane_extension_m", p.field.lane_extension_m, 0.0, 50.0);
-  cfg.read("smoothing.r_min_m", p.smoothing.r_min_m, 0.05, 100.0);
+  // smoothing.r_min_m: robot.yaml footprint.r_min_m
   cfg.read("smoothing.ds_m", p.smoothing.ds_m, 0.005, 1.0);
   cfg.read("smoothing.corner_slack", p.smoothing.corner_slack, 1.0, 10.0);
   cfg.read("smoothing.max_sharpness_radpm2", p.smoothing.max_sharpness_radpm2, 0.0, 1000.0);
@@ -56,8 +54,7 @@ void read_coverage(const ConfigReader& cfg, PlannerConfig& p) {
   }
 }
 
-AppConfig parse(const ConfigReader& cfg) {
-  AppConfig a;
+void read_planner(const ConfigReader& cfg, AppConfig& a) {
   read_robot_and_map(cfg, a.planner.cost_map);
   read_search_and_smoothing(cfg, a.planner);
   read_coverage(cfg, a.planner);
@@ -66,29 +63,51 @@ AppConfig parse(const ConfigReader& cfg) {
   cfg.read("rows.max_row_width_m", a.rows.max_row_width_m, 0.01, 100.0);
   cfg.read("rows.max_row_gap_m", a.rows.max_row_gap_m, 0.01, 1000.0);
   cfg.read("rows.min_bin_fraction", a.rows.min_bin_fraction, 0.0, 1.0);
-  cfg.read("datum.latitude_deg", a.datum.latitude_deg, -90.0, 90.0);
-  cfg.read("datum.longitude_deg", a.datum.longitude_deg, -180.0, 180.0);
-  cfg.read("datum.height_m", a.datum.height_m);
+  // datum: site.yaml
   cfg.read("service.lcm_url", a.service.lcm_url);
   cfg.read("service.republish_period_s", a.service.republish_period_s, 0.0, 3600.0);
-  const auto unused = cfg.unused_keys();
-  if (!unused.empty()) {
-    throw common::ConfigError(unused.front() + ": unknown key (misspelt?)");
-  }
+}
+
+void finish(AppConfig& a, const std::string& source) {
   try {
     validate(a.planner);
   } catch (const std::invalid_argument& e) {
-    throw common::ConfigError(cfg.source() + ": " + e.what());
+    throw common::ConfigError(source + ": " + e.what());
   }
-  return a;
 }
 
 }  // namespace
 
-AppConfig load_app_config(const std::string& path) { return parse(ConfigReader::from_file(path)); }
+void apply_description(const description::Description& d, AppConfig& a) {
+  a.planner.cost_map.robot_half_width_m = d.robot.half_width_m();
+  a.planner.cost_map.robot_length_m = d.robot.length_m;
+  a.planner.smoothing.r_min_m = d.robot.r_min_m;
+  a.datum = d.site.datum;
+  a.field_file = d.site.field_file;
+}
+
+AppConfig load_planner_config(const description::ConfigFiles& files,
+                              const std::vector<std::string>& overrides) {
+  AppConfig a;
+  apply_description(description::load_description(files.description, overrides), a);
+  description::read_file_and_overrides(files.config, description::split_overrides(overrides).own,
+                                       a, read_planner);
+  finish(a, files.config.empty() ? "planner" : files.config);
+  return a;
+}
+
+AppConfig load_app_config(const std::string& path) {
+  return load_planner_config(description::ConfigFiles{path, {}}, {});
+}
 
 AppConfig parse_app_config(const std::string& text, const std::string& source_name) {
-  return parse(ConfigReader::from_string(text, source_name));
+  AppConfig a;
+  apply_description(description::Description{}, a);
+  const ConfigReader r = ConfigReader::from_string(text, source_name);
+  read_planner(r, a);
+  description::reject_unknown(r);
+  finish(a, source_name);
+  return a;
 }
 
 Pose2 parse_pose(const std::string& text, const std::string& what) {

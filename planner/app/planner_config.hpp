@@ -1,10 +1,13 @@
 #pragma once
-/// orchard-planner's configuration file (config/planner.yaml): every PlannerConfig field, the
-/// datum and the service options, validated at start with errors naming file, line and key.
+/// orchard-planner's configuration: its own tuning (config/planner.yaml), the robot's footprint
+/// and turning radius (robot.yaml), the site's datum and field file (site.yaml), validated at
+/// start with errors naming file, line and key.
 
 #include <string>
+#include <vector>
 
 #include "common/geodesy.hpp"
+#include "description/description.hpp"
 #include "planner/core/planner.hpp"
 #include "planner/core/row_detection.hpp"
 
@@ -18,11 +21,19 @@ struct ServiceConfig {
 struct AppConfig {
   PlannerConfig planner;
   RowDetectionConfig rows;
-  common::Datum datum;
+  common::Datum datum;        ///< site.yaml datum: the frame of the paths it writes
+  std::string field_file;     ///< site.yaml field_file ("" = detect rows; --field overrides)
   ServiceConfig service;
 };
 
-/// Reads the file over the defaults; unknown keys are errors. Throws common::ConfigError.
+/// The robot's and site's part: footprint, R_min, datum, field file.
+void apply_description(const description::Description& d, AppConfig& cfg);
+
+/// The front door: robot.yaml + site.yaml, planner.yaml (empty: defaults), then "key=value"
+/// overrides; unknown keys are errors. Throws common::ConfigError.
+AppConfig load_planner_config(const description::ConfigFiles& files,
+                              const std::vector<std::string>& overrides);
+/// planner.yaml with the built-in robot and site.
 AppConfig load_app_config(const std::string& path);
 /// The same from text (`source_name` stands for the file name in errors).
 AppConfig parse_app_config(const std::string& text, const std::string& source_name);

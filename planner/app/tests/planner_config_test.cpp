@@ -30,14 +30,46 @@ TEST(PlannerConfig, ShippedConfigLoadsAndMatchesDefaults) {
 }
 
 TEST(PlannerConfig, ReadsValuesAndRejectsBadOnes) {
-  const AppConfig c = parse_app_config("smoothing:\n  r_min_m: 1.5\ncoverage:\n  turn_policy: bulb\n", "p.yaml");
-  EXPECT_DOUBLE_EQ(c.planner.smoothing.r_min_m, 1.5);
+  const AppConfig c = parse_app_config("smoothing:\n  ds_m: 0.1\ncoverage:\n  turn_policy: bulb\n", "p.yaml");
+  EXPECT_DOUBLE_EQ(c.planner.smoothing.ds_m, 0.1);
   EXPECT_EQ(c.planner.turn_policy, TurnPolicy::kBulb);
-  EXPECT_NE(error_of("smoothing:\n  r_min_m: -1\n").find("planner.yaml:2"), std::string::npos);
-  EXPECT_NE(error_of("smoothing:\n  r_min_m: -1\n").find("smoothing.r_min_m"), std::string::npos);
+  EXPECT_NE(error_of("smoothing:\n  ds_m: -1\n").find("planner.yaml:2"), std::string::npos);
+  EXPECT_NE(error_of("smoothing:\n  ds_m: -1\n").find("smoothing.ds_m"), std::string::npos);
+  EXPECT_NE(error_of("robot:\n  half_width_m: 0.3\n").find("moved to robot.yaml"), std::string::npos);
   EXPECT_NE(error_of("coverage:\n  turn_policy: spiral\n").find("turn_policy"), std::string::npos);
   EXPECT_NE(error_of("smoothing:\n  rmin: 1\n").find("unknown key"), std::string::npos);
   EXPECT_NE(error_of("speed:\n  accel_mps2: fast\n").find("number"), std::string::npos);
+}
+
+/// Built-in defaults equal the shipped files (planner.yaml + robot.yaml + site.yaml), every
+/// field the files set.
+TEST(PlannerConfig, DefaultsEqualShippedFiles) {
+  const std::string dir = std::string(ORCHARD_SOURCE_DIR) + "/config/";
+  const AppConfig a = load_planner_config(description::ConfigFiles{}, {});
+  const AppConfig b = load_planner_config(
+      description::ConfigFiles{dir + "planner.yaml", {dir + "robot.yaml", dir + "site.yaml"}}, {});
+#define SAME(field) EXPECT_EQ(a.field, b.field) << #field
+  SAME(planner.cost_map.robot_half_width_m); SAME(planner.cost_map.robot_length_m);
+  SAME(planner.cost_map.occupied_threshold); SAME(planner.cost_map.unknown_is_obstacle);
+  SAME(planner.cost_map.inflation_margin_m); SAME(planner.cost_map.clearance_weight);
+  SAME(planner.cost_map.clearance_decay_m); SAME(planner.astar.use_cost);
+  SAME(planner.astar.turn_penalty); SAME(planner.astar.heuristic_weight);
+  SAME(planner.field.lane_extension_m); SAME(planner.smoothing.r_min_m); SAME(planner.smoothing.ds_m);
+  SAME(planner.smoothing.corner_slack); SAME(planner.smoothing.max_sharpness_radpm2);
+  SAME(planner.speed.cruise_speed_mps); SAME(planner.speed.turn_speed_mps);
+  SAME(planner.speed.transit_speed_mps); SAME(planner.speed.lateral_accel_mps2);
+  SAME(planner.speed.accel_mps2); SAME(planner.speed.decel_mps2); SAME(planner.speed.start_speed_mps);
+  SAME(planner.turn_policy); SAME(planner.max_lane_skip); SAME(planner.lead_m);
+  SAME(planner.detour_margin_m); SAME(planner.replan_margins_m);
+  SAME(rows.occupied_threshold); SAME(rows.min_row_length_m); SAME(rows.max_row_width_m);
+  SAME(rows.max_row_gap_m); SAME(rows.min_bin_fraction);
+  SAME(datum.latitude_deg); SAME(datum.longitude_deg); SAME(datum.height_m); SAME(field_file);
+  SAME(service.lcm_url); SAME(service.republish_period_s);
+#undef SAME
+  const AppConfig set = load_planner_config(description::ConfigFiles{},
+                                            {"robot.footprint.r_min_m=1.5", "coverage.lead_m=2"});
+  EXPECT_DOUBLE_EQ(set.planner.smoothing.r_min_m, 1.5);
+  EXPECT_DOUBLE_EQ(set.planner.lead_m, 2.0);
 }
 
 TEST(PlannerConfig, ParsePose) {
