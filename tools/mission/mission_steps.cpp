@@ -222,7 +222,7 @@ void make_world_and_map(Context& ctx, const std::string& world, const std::strin
   }
   banner(1, "vineyard world and a mapping drive (simulated OS1-64 + RTK)");
   std::vector<std::string> vy{ctx.exe("tools/vineyard/orchard-vineyard"), "-o", world, "--force",
-                              "--no-kitti", "--config", ctx.config("vineyard.yaml")};
+                              "--no-kitti", "--config", ctx.config("vineyard.yaml"), "--robot", ctx.config("robot.yaml"), "--site", ctx.config("site.yaml")};
   if (opt.small_world) vy.push_back("--small");
   // The whole field is planned on the map: the mapping drive then covers every lane.
   if (opt.whole_field) vy.insert(vy.end(), {"--route", "coverage"});
@@ -231,7 +231,7 @@ void make_world_and_map(Context& ctx, const std::string& world, const std::strin
 
   banner(2, "orchard-mapper: SLAM on the drive, 3D map and 2D grid");
   ctx.run_batch("orchard-mapper",
-                {ctx.exe("mapping/app/orchard-mapper"), "--config", ctx.config("mapper.yaml"),
+                {ctx.exe("mapping/app/orchard-mapper"), "--config", ctx.config("mapper.yaml"), "--robot", ctx.config("robot.yaml"), "--site", ctx.config("site.yaml"),
                  "map", "--lcm-log", world + "/drive.lcmlog", "--out", map, "--truth-grid",
                  world + "/grid/truth_grid.yaml"},
                 opt.batch_timeout_s);
@@ -256,7 +256,7 @@ Services start_services(Context& ctx, const StartPose& start, const std::string&
   svc.mission_log = ctx.work + "/mission.lcmlog";
   ctx.start_service("lcm-logger", {"/usr/bin/lcm-logger", "-f", "--lcm-url=" + ctx.lcm_url, svc.mission_log});
   std::vector<std::string> sim_argv{
-      ctx.exe("tools/sim/orchard-sim"), "--config", ctx.config("sim.yaml"), "--can", can,
+      ctx.exe("tools/sim/orchard-sim"), "--config", ctx.config("sim.yaml"), "--robot", ctx.config("robot.yaml"), "--site", ctx.config("site.yaml"), "--can", can,
       "--pty-link", pty_file, "--lcm-url", ctx.lcm_url, "--start-x", std::to_string(start.x_m),
       "--start-y", std::to_string(start.y_m), "--start-yaw-deg",
       std::to_string(common::rad_to_deg(start.yaw_rad)), "--seed", std::to_string(opt.seed)};
@@ -264,7 +264,7 @@ Services start_services(Context& ctx, const StartPose& start, const std::string&
   svc.sim = ctx.start_service("orchard-sim", sim_argv);
   const std::string pty = wait_for_file_text(pty_file, 20, ctx.stop);
   std::vector<std::string> controller_argv{
-      ctx.exe("firmware_host/app/orchard-controller"), "--config", ctx.config("controller.yaml"),
+      ctx.exe("firmware_host/app/orchard-controller"), "--config", ctx.config("controller.yaml"), "--robot", ctx.config("robot.yaml"), "--site", ctx.config("site.yaml"),
       "--lcm-url", ctx.lcm_url, "--gnss-device", pty, "--can", can, "--rate",
       std::to_string(opt.rate_hz)};
   if (opt.fast) controller_argv.push_back("--sim-clock");
@@ -274,7 +274,7 @@ Services start_services(Context& ctx, const StartPose& start, const std::string&
   svc.controller = ctx.start_service("orchard-controller", controller_argv);
   svc.planner = ctx.start_service(
       "orchard-planner", {ctx.exe("planner/app/orchard-planner"), "--config",
-                          ctx.config("planner.yaml"), "serve", "--map", map + "/grid.yaml", "--field",
+                          ctx.config("planner.yaml"), "--robot", ctx.config("robot.yaml"), "--site", ctx.config("site.yaml"), "serve", "--map", map + "/grid.yaml", "--field",
                           world + "/field.yaml", "--lcm-url", ctx.lcm_url});
   return svc;
 }
