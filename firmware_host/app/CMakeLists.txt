@@ -3,14 +3,16 @@
 add_library(orchard_controller_config controller_config.cpp)
 add_library(orchard::controller_config ALIAS orchard_controller_config)
 orchard_target_options(orchard_controller_config)
-target_link_libraries(orchard_controller_config PUBLIC orchard::firmware_rt PRIVATE yaml-cpp)
+target_link_libraries(orchard_controller_config PUBLIC orchard::firmware_rt orchard::description
+  PRIVATE yaml-cpp)
 
 # orchard::firmware_app: LCM converters and bridge, I/O threads; orchard-controller.
 add_library(orchard_firmware_app io_threads.cpp lcm_bridge.cpp lcm_convert.cpp sim_clock_link.cpp)
 add_library(orchard::firmware_app ALIAS orchard_firmware_app)
 orchard_target_options(orchard_firmware_app)
 target_link_libraries(orchard_firmware_app
-  PUBLIC orchard::controller_config orchard::firmware_rt orchard::lcm_types orchard::lcm_adapt yaml-cpp)
+  PUBLIC orchard::controller_config orchard::firmware_rt orchard::lcm_types orchard::lcm_adapt
+         orchard::description yaml-cpp)
 
 add_executable(orchard-controller main.cpp)
 orchard_target_options(orchard-controller)
