@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
   cfg.noise_seeds = 1;
   const common::Path path = sim::make_smooth_path();
   std::vector<uint8_t> log =
-      replay::testing::record_synthetic_run(path, {1.0, 1.0, 0.5, 0.5, 0.0}, cfg, 3).log_bytes;
+      replay::testing::record_synthetic_run(
+          path, replay::pure_pursuit_gains(1.0, 1.0, 0.5, 0.5, 0.0), cfg, 3).log_bytes;
   const lcm_log::EventLog parsed = lcm_log::parse_event_log(log);
   int64_t t_us = parsed.events.back().timestamp_us;
   int64_t n = parsed.events.back().event_number + 1;

@@ -2,7 +2,7 @@
 if(TARGET orchard-controller AND TARGET orchard-planner AND TARGET orchard-mapper)
   orchard_add_gtest(hostile_input_test
     SOURCES ../controller/chassis_double.cpp hostile_input_test.cpp
-    LIBS orchard::lcm_adapt orchard::agilex_protocol orchard::common util
+    LIBS orchard::lcm_adapt orchard::sim_io orchard::agilex_protocol orchard::common util
     TIMEOUT 120)
   target_include_directories(hostile_input_test PRIVATE "${PROJECT_SOURCE_DIR}")
   target_compile_definitions(hostile_input_test PRIVATE

@@ -241,11 +241,11 @@ void TunedGainsImproveInReSimulationAndInAFreshSimulatorRun(const fs::path& dir,
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   const YAML::Node best = YAML::LoadFile((out / "best_gains.yaml").string());
-  const replay::GainSet tuned{best["pure_pursuit"]["lookahead_base_m"].as<double>(),
+  const replay::GainSet tuned = replay::pure_pursuit_gains(best["pure_pursuit"]["lookahead_base_m"].as<double>(),
                               best["pure_pursuit"]["lookahead_gain_s"].as<double>(),
                               best["pure_pursuit"]["integral_gain"].as<double>(),
                               best["speed"]["lateral_accel_max_mps2"].as<double>(),
-                              best["pure_pursuit"]["lookahead_curvature_ratio"].as<double>()};
+                              best["pure_pursuit"]["lookahead_curvature_ratio"].as<double>());
   // Re-simulation ranked it above the recorded gains (sweep.csv: rank 1 vs baseline).
   const std::string csv = read_text((out / "sweep.csv").string());
   auto objective_of = [&csv](const std::string& rank) {

@@ -34,6 +34,7 @@ TEST(MapperConfig, ShippedConfigLoads) {
 /// shipped mapper.yaml + robot.yaml + site.yaml. (The lever arm was once zero built in while
 /// mapper.yaml said (-0.5, 0, 0.8): a 0.95 m trajectory error without --config.)
 TEST(MapperConfig, DefaultsEqualShippedFiles) {
+  const test_support::TestDir test_dir;
   const std::string dir = std::string(ORCHARD_SOURCE_DIR) + "/config/";
   const MapperConfig a = default_mapper_config();
   const MapperConfig b = load_mapper_config(description::ConfigFiles{
@@ -64,7 +65,7 @@ TEST(MapperConfig, DefaultsEqualShippedFiles) {
 #undef SAME
   EXPECT_EQ(a.slam.antenna_base_m, Eigen::Vector3d(-0.5, 0.0, 0.8));  // not zero
   // The robot's keys now live in robot.yaml: a mapper.yaml still carrying them says so.
-  const std::string old = write_yaml("old", "slam:\n  antenna_base_m: [-0.5, 0, 0.8]\n");
+  const std::string old = write_yaml(test_dir, "old", "slam:\n  antenna_base_m: [-0.5, 0, 0.8]\n");
   try {
     load_mapper_config(old);
     FAIL();

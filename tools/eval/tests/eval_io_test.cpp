@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path tmp(const test_support::TestDir& dir, const std::string& name) {
+fs::path tmp(const orchard::test_support::TestDir& dir, const std::string& name) {
   return dir / name;
 }
 
@@ -46,7 +46,7 @@ void write_event(lcm::LogFile& log, int64_t t, const std::string& ch, const auto
 }  // namespace
 
 TEST(PathCsv, RoundTripAndErrorsNameTheLine) {
-  const test_support::TestDir test_dir;
+  const orchard::test_support::TestDir test_dir;
   const fs::path f = tmp(test_dir, "path.csv");
   orchard::common::Path p = straight(3.0);
   p.mutable_samples()[5].kind = orchard::common::SegmentKind::kHeadlandTurn;
@@ -78,7 +78,7 @@ TEST(PathCsv, RoundTripAndErrorsNameTheLine) {
 }
 
 TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
-  const test_support::TestDir test_dir;
+  const orchard::test_support::TestDir test_dir;
   const fs::path f = tmp(test_dir, "run.lcmlog");
   {
     lcm::LogFile log(f, "w");
@@ -191,7 +191,8 @@ int eval_exit_code(const fs::path& log, const std::string& extra = "") {
 // The probes: a corrupted header segfaulted orchard-eval inside liblcm (calloc(INT_MIN));
 // a truncated log gave exit 0 and half a score with no warning.
 TEST(RunLog, ACorruptedHeaderIsReportedWithItsByteAndTheRestIsRead) {
-  const fs::path f = tmp("corrupt.lcmlog");
+  const orchard::test_support::TestDir test_dir;
+  const fs::path f = tmp(test_dir, "corrupt.lcmlog");
   std::vector<std::size_t> offsets;
   std::vector<char> bytes = run_log_bytes(f, offsets);
   ASSERT_EQ(offsets.size(), 41u);
@@ -212,7 +213,8 @@ TEST(RunLog, ACorruptedHeaderIsReportedWithItsByteAndTheRestIsRead) {
 }
 
 TEST(RunLog, ATruncatedLogIsFlaggedAndEvalExitsNonZero) {
-  const fs::path f = tmp("truncated.lcmlog");
+  const orchard::test_support::TestDir test_dir;
+  const fs::path f = tmp(test_dir, "truncated.lcmlog");
   std::vector<std::size_t> offsets;
   std::vector<char> bytes = run_log_bytes(f, offsets);
   EXPECT_EQ(eval_exit_code(f), 0);  // the intact log scores cleanly

@@ -64,11 +64,14 @@ int evals_to_reach(const std::vector<double>& trace, double target) {
 int main(int argc, char** argv) {
   const int budget = argc > 1 ? std::atoi(argv[1]) : 40;
   const std::vector<Scenario> runs{
-      {"smooth path, poor gains, loose soil", sim::make_smooth_path(), {2.0, 1.5, 0.0, 0.5, 0.0},
+      {"smooth path, poor gains, loose soil", sim::make_smooth_path(),
+       pure_pursuit_gains(2.0, 1.5, 0.0, 0.5, 0.0),
        "loose_soil", 9},
-      {"comb path, paper gains, grass", sim::make_comb_path(), {1.0, 1.0, 0.5, 0.5, 0.0},
+      {"comb path, paper gains, grass", sim::make_comb_path(),
+       pure_pursuit_gains(1.0, 1.0, 0.5, 0.5, 0.0),
        "grass", 4},
-      {"smooth path, short look-ahead, grass", sim::make_smooth_path(), {0.6, 0.3, 1.0, 0.5, 0.5},
+      {"smooth path, short look-ahead, grass", sim::make_smooth_path(),
+       pure_pursuit_gains(0.6, 0.3, 1.0, 0.5, 0.5),
        "grass", 11},
   };
   std::printf("| run | optimiser | J grid best | J@10 | J@20 | J@%d | evals to today's J@20 "
