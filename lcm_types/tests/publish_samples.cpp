@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
     pub("MAPPER_STATUS", test::sample(mapper_status_t{}));
     pub("SIM_CLOCK", test::sample(sim_clock_t{}));
     pub("SIM_CLOCK_ACK", test::sample(sim_clock_ack_t{}));
+    pub("PATH_CHUNK", test::sample(path_chunk_t{}));
+    pub("PATH_REQUEST", test::sample(path_request_t{}));
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   return 0;

@@ -25,7 +25,7 @@ using AllMessages =
     ::testing::Types<gnss_fix_t, chassis_state_t, drive_cmd_t, robot_pose_t, path_t, tracking_t,
                      controller_status_t, control_request_t, plan_request_t, planner_status_t,
                      grid_map_t, point_cloud_t, mapper_status_t, sim_clock_t,
-                     sim_clock_ack_t>;
+                     sim_clock_ack_t, path_chunk_t, path_request_t>;
 TYPED_TEST_SUITE(RoundTrip, AllMessages);
 
 template <class Msg>

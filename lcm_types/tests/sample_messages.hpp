@@ -14,6 +14,8 @@
 #include <orchard/planner_status_t.hpp>
 #include <orchard/point_cloud_t.hpp>
 #include <orchard/robot_pose_t.hpp>
+#include <orchard/path_chunk_t.hpp>
+#include <orchard/path_request_t.hpp>
 #include <orchard/sim_clock_ack_t.hpp>
 #include <orchard/sim_clock_t.hpp>
 #include <orchard/tracking_t.hpp>
@@ -95,6 +97,17 @@ inline sim_clock_t sample(sim_clock_t m) {
 }
 inline sim_clock_ack_t sample(sim_clock_ack_t m) {
   m.utime = 1014; m.tick = 12; m.client = "orchard-controller"; m.can_frames = 25;
+  return m;
+}
+inline path_chunk_t sample(path_chunk_t m) {
+  m.utime = 1015; m.path_id = 9; m.frame = "map"; m.total_samples = 3; m.chunk_samples = 2;
+  m.chunk_count = 2; m.chunk_index = 1; m.path_crc32 = 0xCBF43926; m.num_samples = 1;
+  m.x_m = {1.5}; m.y_m = {-2.0}; m.yaw_rad = {0.25}; m.curvature_radpm = {0.1};
+  m.speed_mps = {0.8}; m.s_m = {0.1}; m.segment_kind = {0};
+  return m;
+}
+inline path_request_t sample(path_request_t m) {
+  m.utime = 1016; m.path_id = 9; m.chunk_count = 4; m.num_missing = 2; m.missing = {1, 3};
   return m;
 }
 inline mapper_status_t sample(mapper_status_t m) {

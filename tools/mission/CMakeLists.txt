@@ -24,4 +24,4 @@ orchard_add_gtest(orchard_mission_test
 # The LCM conversation against a planner and a controller played by the test.
 orchard_add_gtest(orchard_mission_link_test
   SOURCES tests/mission_link_test.cpp
-  LIBS orchard::mission orchard::test_support_lcm orchard::lcm_types)
+  LIBS orchard::mission orchard::test_support_lcm orchard::lcm_types orchard::lcm_adapt)

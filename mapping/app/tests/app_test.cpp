@@ -78,9 +78,11 @@ TEST(OrchardMapper, MapsKittiFramesAndWritesEveryProduct) {
   if (!fs::exists(kData + "kitti00/000000.bin")) GTEST_SKIP() << "no KITTI frames";
   const fs::path out = fresh(test_dir, "kitti");
   const fs::path cfg = test_dir / "kitti.yaml";
-  std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\nslam:\n  T_base_lidar:\n"
-                        "    xyz_m: [0, 0, 1.73]\ngrid:\n  sensor_height_m: 1.73\n";
-  const RunResult r = run("-c " + cfg.string() + " map --kitti " + kData + "kitti00 --out " +
+  std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\n"
+                        "grid:\n  sensor_height_m: 1.73\n";
+  const fs::path robot = test_dir / "kitti_robot.yaml";  // the KITTI car's LiDAR height
+  std::ofstream(robot) << "frames:\n  T_base_lidar:\n    xyz_m: [0, 0, 1.73]\n";
+  const RunResult r = run("-c " + cfg.string() + " --robot " + robot.string() + " map --kitti " + kData + "kitti00 --out " +
                     out.string() + " -q");
   ASSERT_EQ(r.code, 0) << r.output;
   const auto s = summary(out);
@@ -115,9 +117,11 @@ TEST(OrchardMapper, AKilledRunNeverLeavesAFolderMixingTwoRuns) {
   if (!fs::exists(kData + "kitti00/000000.bin")) GTEST_SKIP() << "no KITTI frames";
   const fs::path out = fresh(test_dir, "killed");
   const fs::path cfg = test_dir / "killed.yaml";
-  std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\nslam:\n  T_base_lidar:\n"
-                        "    xyz_m: [0, 0, 1.73]\ngrid:\n  sensor_height_m: 1.73\n";
-  const std::string args = "-c " + cfg.string() + " map --kitti " + kData + "kitti00 --out " +
+  std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\n"
+                        "grid:\n  sensor_height_m: 1.73\n";
+  const fs::path robot = test_dir / "kitti_robot.yaml";  // the KITTI car's LiDAR height
+  std::ofstream(robot) << "frames:\n  T_base_lidar:\n    xyz_m: [0, 0, 1.73]\n";
+  const std::string args = "-c " + cfg.string() + " --robot " + robot.string() + " map --kitti " + kData + "kitti00 --out " +
                              out.string() + " -q --max-frames ";
   ASSERT_EQ(run(args + "3").code, 0);
   const std::string summary_a = slurp(out / "summary.json");

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <orchard/control_request_t.hpp>
 #include <orchard/controller_status_t.hpp>
-#include <orchard/path_t.hpp>
+#include <orchard/path_request_t.hpp>
 #include <orchard/plan_request_t.hpp>
 #include <orchard/planner_status_t.hpp>
 #include <orchard/robot_pose_t.hpp>
@@ -14,8 +14,13 @@
 #include <orchard_lcm/channels.hpp>
 
 #include <atomic>
+#include <lcm/lcm-cpp.hpp>
 #include <thread>
+#include <vector>
 
+#include "common/path.hpp"
+#include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/path_sender.hpp"
 #include "tests/support/lcm_wait.hpp"
 
 namespace orchard::mission {
@@ -26,29 +31,34 @@ namespace ch = orchard::channels;
 using Status = orchard::controller_status_t;
 std::string url(int test_index) { return test_support::lcm_url(7872 + test_index); }
 
-orchard::path_t straight_path(int64_t id, int n) {
-  orchard::path_t p{};
-  p.path_id = id;
-  p.frame = "map";
-  p.num_samples = n;
+common::Path straight_path(int n) {
+  std::vector<common::PathSample> samples;
   for (int i = 0; i < n; ++i) {
-    p.x_m.push_back(0.5 * i);
-    p.y_m.push_back(1.0);
-    p.yaw_rad.push_back(0.0);
-    p.curvature_radpm.push_back(0.0);
-    p.speed_mps.push_back(1.0);
-    p.s_m.push_back(0.5 * i);
-    p.segment_kind.push_back(0);
+    common::PathSample p;
+    p.x_m = 0.5 * i;
+    p.y_m = 1.0;
+    p.yaw_rad = 0.0;
+    p.curvature_radpm = 0.0;
+    p.speed_mps = 1.0;
+    p.s_m = 0.5 * i;
+    p.kind = common::SegmentKind::kRow;
+    samples.push_back(p);
   }
-  return p;
+  return common::Path(std::move(samples));
 }
 
-/// orchard-planner as the mission sees it: answers PLAN_REQUEST with PLANNER_STATUS and PATH.
+/// orchard-planner as the mission sees it: answers PLAN_REQUEST with PLANNER_STATUS and then
+/// the path as PATH_CHUNK messages (through lcm_adapt's PathSender, as the planner does), and
+/// re-sends the chunks a PATH_REQUEST names.
 struct FakePlanner {
   explicit FakePlanner(const std::string& url, bool send_path = true)
-      : lcm(url), requests(lcm, ch::kPlanRequest, [this, send_path](const orchard::plan_request_t& r) {
+      : lcm(url),
+        tx(url),
+        sender(tx, {}),
+        requests(lcm, ch::kPlanRequest, [this, send_path](const orchard::plan_request_t& r) {
           last = r;
           orchard::planner_status_t st{};
+          st.utime = r.utime;
           st.request_id = r.request_id;
           st.path_id = 77;
           st.success = true;
@@ -58,11 +68,22 @@ struct FakePlanner {
           st.max_abs_curvature_radpm = 1.1;
           st.planning_time_s = 0.25;
           lcm.publish(ch::kPlannerStatus, st);
-          if (send_path) lcm.publish(ch::kPath, straight_path(77, 5));
-        }) {}
+          if (send_path) sender.send(straight_path(5), 77, r.utime);
+        }) {
+    resend_sub = lcm.subscribe(ch::kPathRequest, &FakePlanner::on_path_request, this);
+  }
+  ~FakePlanner() { lcm.unsubscribe(resend_sub); }
+  // Runs on the listener's thread, as the PLAN_REQUEST handler does: no lock needed for sender.
+  void on_path_request(const lcm::ReceiveBuffer* rb, const std::string&,
+                       const orchard::path_request_t*) {
+    sender.on_request(rb->data, rb->data_size, lcm_adapt::Limits{});
+  }
   test_support::LcmListener lcm;
+  lcm::LCM tx;  ///< the sender's instance (publishing only)
+  lcm_adapt::PathSender sender;
   orchard::plan_request_t last{};
   test_support::Latest<orchard::plan_request_t> requests;
+  lcm::Subscription* resend_sub = nullptr;
 };
 
 TEST(MissionLink, PlanRequestGetsStatusAndPath) {

@@ -1,5 +1,6 @@
 #include "tools/mission/mission_report.hpp"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -88,18 +89,35 @@ TEST(MissionReport, MapPictureShowsTheGridAndThePlannedPath) {
   const std::string md = write_report(dir.path().string(), f);
   ASSERT_NE(md.find("![map](map.png)"), std::string::npos) << md;
   const common::RgbImage img = common::read_png((dir / "map.png").string());
-  const int scale = 1200 / 100;  // the larger side drawn at ~1200 px
-  ASSERT_EQ(img.width(), 100 * scale);
-  ASSERT_EQ(img.height(), 50 * scale);
-  // Pixel of a map point: x right, y up (row 0 at the top).
-  auto px = [&](double x, double y) {
-    return img.get(static_cast<int>(x / 0.2 * scale), img.height() - 1 - static_cast<int>(y / 0.2 * scale));
-  };
-  const common::Rgb path = px(7.0, 5.0), wall = px(15.5, 3.0), free = px(7.0, 2.0);
-  EXPECT_EQ(path.b, 230);  // blue planned path
-  EXPECT_EQ(path.r, 40);
-  EXPECT_EQ(wall.r, 30);   // dark obstacle
-  EXPECT_EQ(free.r, 255);  // white free ground
+  EXPECT_TRUE(fs::exists(dir / "map.svg"));  // an SVG beside every PNG
+  // The map is drawn through Plot (axes, legend, scale bar), so test what the picture must
+  // show wherever the layout puts it. On the image row with the most planned-path blue
+  // (the path at y = 5 m, x 2..12 m): white free ground right of the path, then the black
+  // wall (x 15..16 m) at the distance the geometry gives: gap 3 m for 10 m of path.
+  auto is_blue = [](common::Rgb p) { return p.r == 40 && p.g == 90 && p.b == 230; };
+  auto is_dark = [](common::Rgb p) { return p.r < 60 && p.g < 60 && p.b < 60; };
+  int path_row = -1, most = 0;
+  for (int r = 0; r < img.height(); ++r) {
+    int n = 0;
+    for (int c = 0; c < img.width(); ++c) n += is_blue(img.get(c, r));
+    if (n > most) most = n, path_row = r;
+  }
+  ASSERT_GT(most, 0) << "no planned-path pixels";
+  int blue_min = img.width(), blue_max = -1;
+  for (int c = 0; c < img.width(); ++c) {
+    if (is_blue(img.get(c, path_row))) blue_min = std::min(blue_min, c), blue_max = std::max(blue_max, c);
+  }
+  int wall = -1, white = 0;
+  for (int c = blue_max + 1; c < img.width() && wall < 0; ++c) {
+    const common::Rgb p = img.get(c, path_row);
+    if (is_dark(p)) wall = c;
+    white += (p.r == 255 && p.g == 255 && p.b == 255);
+  }
+  ASSERT_GT(wall, 0) << "no wall right of the path";
+  EXPECT_GT(white, 0) << "free ground between the path and the wall is white";
+  const double ratio = static_cast<double>(wall - blue_max) / (blue_max - blue_min);
+  EXPECT_GT(ratio, 0.2) << "gap/path " << ratio << " (geometry: 0.3, less the line's width)";
+  EXPECT_LT(ratio, 0.4) << "gap/path " << ratio;
 }
 
 TEST(MissionReport, UnwritableFolderNamesTheFile) {
