@@ -162,6 +162,22 @@ Planner::Connection Planner::connect(const TurnEnds& ends, TurnPolicy policy, bo
     return {true, "", to_string(t.shape), std::move(t.waypoints), t.length_m};
   }
   Connection d = headland_detour(ends, smooth);
+  if (d.ok && smooth) {
+    // Checked like a turn shape: from a fixed point down the lane it leaves to one down the
+    // lane it joins, so the corners at the lane ends must fit R_min too (an A* route straight
+    // across the headland leaves two right angles only the lane spacing apart).
+    const Eigen::Vector2d t = ends.exit_dir.normalized();
+    const double lead = 3.0 * sc.r_min_m;
+    std::vector<Waypoint> local{{ends.exit_m - lead * t, SegmentKind::kRow, true}};
+    local.insert(local.end(), d.waypoints.begin(), d.waypoints.end());
+    local.push_back({ends.entry_m - lead * t, SegmentKind::kRow, true});
+    if (const auto fail = smoothable(local)) {
+      d.ok = false;
+      d.reason = "not smoothable: " + *fail;
+    } else {
+      d.waypoints.assign(local.begin() + 1, local.end() - 1);
+    }
+  }
   if (!d.ok) d.reason = why + "; A* detour through the headland: " + d.reason;
   return d;
 }

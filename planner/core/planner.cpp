@@ -162,7 +162,11 @@ Planner::Route Planner::lane_route(const std::vector<Eigen::Vector2d>& lane, std
   r.waypoints.push_back({lane.front(), SegmentKind::kRow});
   for (const auto& [sa, sb] : blocked) {
     const double a = sa - config_.detour_margin_m, b = sb + config_.detour_margin_m;
-    if (a < s_cursor || b > total) {
+    // A detour must leave the lane a straight lead (3 R_min) after its start and rejoin it one
+    // before its end: the headland turns are checked from straight lane ends, and a detour
+    // meeting a lane end would meet the turn's corner at an angle nothing checked.
+    const double lead = 3.0 * config_.smoothing.r_min_m;
+    if (a < s_cursor || (s_cursor == 0.0 && a < lead) || b + lead > total) {
       r.reason = "lane blocked near " + xy(point_at(lane, sa, seg)) + " too close to its end to detour";
       return r;
     }

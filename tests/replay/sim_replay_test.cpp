@@ -68,9 +68,20 @@ orchard::path_t to_msg(const common::Path& p, int64_t id) {
   return m;
 }
 
-/// controller.yaml with the given gains put in place of the shipped ones.
+/// controller.yaml with the given gains put in place of the shipped ones, run by the law they
+/// are gains of: pure pursuit (the shipped default is the lateral LQR, which does not use them,
+/// so a "poor" run under it would not be poor and no pure-pursuit sweep could improve on it).
 std::string controller_yaml_with(const replay::GainSet& g) {
   std::string text = read_text(kSrc + "/config/controller.yaml");
+  {
+    const std::regex law_re("\\ncontrol_law:[ \\t]*([a-z_]+)");
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(text, m, law_re)) << "control_law not in controller.yaml";
+    if (!m.empty()) {
+      text.replace(static_cast<std::size_t>(m.position(1)), static_cast<std::size_t>(m.length(1)),
+                   "pure_pursuit");
+    }
+  }
   auto put = [&text](const std::string& key, double v) {
     const std::regex re("\\n[ \\t]+" + key + ":[ \\t]*([-0-9.eE+]+)");
     std::smatch m;

@@ -177,6 +177,13 @@ int run_tune(const Options& o) {
   spdlog::info("baseline gains: Ld0 {:.3f} Kv {:.3f} Ki {:.3f} a_lat {:.3f} Ld ratio {:.3f}",
                baseline.lookahead_base_m, baseline.lookahead_gain_s, baseline.integral_gain,
                baseline.lateral_accel_max_mps2, baseline.lookahead_curvature_ratio);
+  if (rc.controller.law != firmware::TrackingLaw::kPurePursuit && cfg.grid.law.empty() &&
+      cfg.grid.lqr_weight_lateral.empty() && cfg.grid.lqr_weight_heading.empty() &&
+      cfg.grid.lqr_weight_omega.empty() && cfg.grid.lqr_weight_integral.empty()) {
+    spdlog::warn("tune: the controller runs the {} law, which does not use the swept "
+                 "pure-pursuit gains; list sweep.control_law or the sweep.lqr_weight_* keys to "
+                 "tune it", firmware::to_string(rc.controller.law));
+  }
   const common::Path& path = *l.run.tracked_path();
   if (const auto why = common::validate_path(path)) {
     spdlog::error("tune: the recorded PATH cannot be followed: {}", *why);
