@@ -5,21 +5,11 @@
 #include <bit>
 #include <cstring>
 
+#include "common/crc32.hpp"
 #include "lcm_adapt/convert.hpp"
 
 namespace orchard::lcm_adapt {
 namespace {
-
-constexpr std::array<uint32_t, 256> make_crc_table() {
-  std::array<uint32_t, 256> t{};
-  for (uint32_t i = 0; i < 256; ++i) {
-    uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    t[i] = c;
-  }
-  return t;
-}
-constexpr std::array<uint32_t, 256> kCrcTable = make_crc_table();
 
 void put_le_double(double v, unsigned char* out) {
   uint64_t u = 0;
@@ -28,12 +18,6 @@ void put_le_double(double v, unsigned char* out) {
 }
 
 }  // namespace
-
-uint32_t crc32(std::span<const unsigned char> bytes, uint32_t crc) {
-  uint32_t c = crc ^ 0xFFFFFFFFu;
-  for (const unsigned char b : bytes) c = kCrcTable[(c ^ b) & 0xFFu] ^ (c >> 8);
-  return c ^ 0xFFFFFFFFu;
-}
 
 uint32_t path_crc32(std::span<const common::PathSample> samples) {
   uint32_t crc = 0;
@@ -46,7 +30,7 @@ uint32_t path_crc32(std::span<const common::PathSample> samples) {
     put_le_double(s.speed_mps, &rec[32]);
     put_le_double(s.s_m, &rec[40]);
     rec[48] = static_cast<unsigned char>(static_cast<int8_t>(s.kind));
-    crc = crc32(rec, crc);
+    crc = common::crc32(rec, crc);
   }
   return crc;
 }

@@ -17,9 +17,7 @@
 
 namespace orchard::lcm_adapt {
 
-/// CRC-32 (IEEE 802.3, reflected, init and final xor 0xFFFFFFFF), continuing from `crc`.
-uint32_t crc32(std::span<const unsigned char> bytes, uint32_t crc = 0);
-/// CRC-32 of the samples in their wire order: x, y, yaw, curvature, speed, s as IEEE-754
+/// CRC-32 (common/crc32.hpp) of the samples in their wire order: x, y, yaw, curvature, speed, s as IEEE-754
 /// little-endian doubles, then the segment kind byte, sample after sample.
 uint32_t path_crc32(std::span<const common::PathSample> samples);
 

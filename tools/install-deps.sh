@@ -11,7 +11,7 @@ PACKAGES=(
   libgpiod-dev gpiod libgeographiclib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   can-utils libyaml-cpp-dev libspdlog-dev libcli11-dev nlohmann-json3-dev
-  libpcap-dev libsystemd-dev libpng-dev
+  libpcap-dev libsystemd-dev libpng-dev zlib1g-dev
   default-jdk-headless stress-ng systemd
   libnanoflann-dev
   libzstd-dev liblz4-dev libcairo2-dev fonts-dejavu-core libnlopt-cxx-dev

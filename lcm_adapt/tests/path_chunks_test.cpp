@@ -17,15 +17,6 @@ common::Path lane_path(int n) {
   return common::Path::from_points(pts, 1.0);
 }
 
-TEST(Crc32, MatchesTheStandardCheckValue) {
-  // The CRC-32/ISO-HDLC check value for "123456789" (as in zlib, PNG, Ethernet).
-  const std::string_view s = "123456789";
-  EXPECT_EQ(crc32({reinterpret_cast<const unsigned char*>(s.data()), s.size()}), 0xCBF43926u);
-  // Continuation equals one pass.
-  const auto* d = reinterpret_cast<const unsigned char*>(s.data());
-  EXPECT_EQ(crc32({d + 4, 5}, crc32({d, 4})), 0xCBF43926u);
-}
-
 TEST(Crc32, PathChecksumSeesOneBitAnywhere) {
   common::Path p = lane_path(300);
   const uint32_t a = path_crc32(p.samples());

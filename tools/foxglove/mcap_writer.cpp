@@ -7,6 +7,8 @@
 #include <array>
 #include <stdexcept>
 
+#include "common/crc32.hpp"
+
 namespace orchard::foxglove {
 namespace mcap_bytes {
 
@@ -37,16 +39,7 @@ namespace {
 using namespace mcap_bytes;
 using Bytes = std::vector<uint8_t>;
 
-constexpr std::array<uint32_t, 256> make_crc_table() {
-  std::array<uint32_t, 256> t{};
-  for (uint32_t n = 0; n < 256; ++n) {
-    uint32_t c = n;
-    for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    t[n] = c;
-  }
-  return t;
-}
-constexpr std::array<uint32_t, 256> kCrcTable = make_crc_table();
+using common::crc32;
 
 Bytes schema_record(uint16_t id, const std::string& name, const std::string& encoding,
                     const std::string& data) {
@@ -107,12 +100,6 @@ Bytes compress(const Bytes& in, const McapWriterConfig& cfg) {
 }
 
 }  // namespace
-
-uint32_t crc32(std::span<const uint8_t> bytes, uint32_t crc) {
-  crc = ~crc;
-  for (uint8_t b : bytes) crc = kCrcTable[(crc ^ b) & 0xFFu] ^ (crc >> 8);
-  return ~crc;
-}
 
 const char* compression_name(ChunkCompression c) {
   switch (c) {

@@ -34,10 +34,6 @@ enum class Opcode : uint8_t {
 /// The eight magic bytes that open and close every MCAP file.
 inline constexpr uint8_t kMcapMagic[8] = {0x89, 'M', 'C', 'A', 'P', 0x30, '\r', '\n'};
 
-/// CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320) as MCAP uses it; `crc` continues a
-/// previous value (start with 0).
-uint32_t crc32(std::span<const uint8_t> bytes, uint32_t crc = 0);
-
 enum class ChunkCompression { kNone, kZstd, kLz4 };
 
 /// The name MCAP uses for `c` in Chunk records: "", "zstd" or "lz4".

@@ -13,10 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "common/crc32.hpp"
+
 namespace orchard::foxglove {
 namespace {
 
 using Bytes = std::vector<uint8_t>;
+using common::crc32;  // MCAP record CRCs (common/crc32.hpp)
 
 struct Reader {  // little-endian cursor over a byte range
   const uint8_t* p;
@@ -74,14 +77,6 @@ Bytes decompress(const std::string& kind, const Bytes& in, std::size_t size) {
     out = in;
   }
   return out;
-}
-
-TEST(Crc32, MatchesTheStandardCheckValue) {
-  const std::string s = "123456789";  // CRC-32/ISO-HDLC check value
-  EXPECT_EQ(crc32({reinterpret_cast<const uint8_t*>(s.data()), s.size()}), 0xCBF43926u);
-  // continuing a CRC equals computing it in one go
-  const auto* p = reinterpret_cast<const uint8_t*>(s.data());
-  EXPECT_EQ(crc32({p + 4, 5}, crc32({p, 4})), 0xCBF43926u);
 }
 
 class McapFraming : public ::testing::TestWithParam<ChunkCompression> {};
