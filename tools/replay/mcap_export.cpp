@@ -7,21 +7,13 @@
 
 #include "common/atomic_file.hpp"
 #include "common/map_server_io.hpp"
+#include "lcm_adapt/convert.hpp"
 
 namespace orchard::replay {
 namespace {
 
 std::vector<uint8_t> encode_grid(const common::OccupancyGrid& g, int64_t utime) {
-  orchard::grid_map_t m;
-  m.utime = utime;
-  m.frame = "map";
-  m.resolution_m = g.resolution_m;
-  m.origin_x_m = g.origin_x_m;
-  m.origin_y_m = g.origin_y_m;
-  m.width = g.width;
-  m.height = g.height;
-  m.num_cells = static_cast<int32_t>(g.cells.size());
-  m.cells = g.cells;
+  const orchard::grid_map_t m = lcm_adapt::to_message(g, utime);
   std::vector<uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
   m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
   return bytes;
