@@ -12,6 +12,7 @@ add_library(orchard_mapping_io
   ouster_pcap_source.cpp
   kitti_source.cpp
   pcd_io.cpp
+  pcd_header.cpp
   lcm_convert.cpp
   lcm_log_source.cpp
   trajectory_io.cpp

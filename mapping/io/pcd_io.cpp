@@ -8,10 +8,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "common/atomic_file.hpp"
 #include "mapping/io/kitti_source.hpp"
+#include "mapping/io/pcd_header.hpp"
 
 namespace orchard::mapping::io {
 namespace {
@@ -44,26 +46,42 @@ std::string layout_problem(const pcl::PCLPointCloud2& c) {
   return {};
 }
 
+/// The file's header, checked by check_pcd_header before PCL reads any of it.
+PcdHeader checked_header(const std::string& path) {
+  std::error_code ec;
+  const std::uint64_t file_bytes = fs::file_size(path, ec);
+  if (ec) throw std::runtime_error(path + ": cannot read: " + ec.message());
+  const PcdHeaderLimits limits;
+  std::string head(static_cast<std::size_t>(
+                       std::min<std::uint64_t>(file_bytes, limits.max_header_bytes + 8)),
+                   '\0');
+  std::ifstream in(path, std::ios::binary);
+  if (!in || !in.read(head.data(), static_cast<std::streamsize>(head.size()))) {
+    throw std::runtime_error(path + ": cannot read its first " + std::to_string(head.size()) + " bytes");
+  }
+  PcdHeaderCheck c = check_pcd_header(head, file_bytes, limits);
+  if (!c) throw std::runtime_error(path + ": not a readable PCD file: " + c.error);
+  return std::move(*c.header);
+}
+
+bool declares(const PcdHeader& h, const std::string& name) {
+  return std::any_of(h.fields.begin(), h.fields.end(),
+                     [&](const PcdField& f) { return f.name == name; });
+}
+
 }  // namespace
 
 LidarFrame read_pcd(const std::string& path) {
-  pcl::PCLPointCloud2 blob;
-  pcl::PCDReader reader;
-  // PCL's read() dereferences a header it could not parse: check the header on its own first.
-  Eigen::Vector4f origin;
-  Eigen::Quaternionf orientation;
-  int version = 0, data_type = 0;
-  unsigned int data_idx = 0;
-  if (reader.readHeader(path, blob, origin, orientation, version, data_type, data_idx) < 0 ||
-      blob.fields.empty()) {
-    throw std::runtime_error(path + ": not a readable PCD file (bad header)");
-  }
-  if (!has_field(blob, "x") || !has_field(blob, "y") || !has_field(blob, "z")) {
+  // PCL's readHeader corrupts the heap on a hostile header: it sees only headers we accepted.
+  const PcdHeader header = checked_header(path);
+  if (!declares(header, "x") || !declares(header, "y") || !declares(header, "z")) {
     throw std::runtime_error(path + ": PCD has no x, y, z fields");
   }
   LidarFrame f;
   f.sensor = "pcd";
-  if (static_cast<std::uint64_t>(blob.width) * blob.height == 0) return f;  // empty scan
+  if (header.points == 0) return f;  // empty scan
+  pcl::PCLPointCloud2 blob;
+  pcl::PCDReader reader;
   if (reader.read(path, blob) < 0) throw std::runtime_error(path + ": not a readable PCD file");
   if (const std::string why = layout_problem(blob); !why.empty()) {
     throw std::runtime_error(path + ": inconsistent PCD layout: " + why);

@@ -97,6 +97,19 @@ def ours(out):
               "COUNT 1 1 1 1\nWIDTH 3\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\n")
     put(out, "pcd", "ascii.pcd", header + "DATA ascii\n1 2 3 0.5\n4 5 6 0.1\n-1 0 0.2 1\n")
     put(out, "pcd", "binary.pcd", header.encode() + b"DATA binary\n" + pts)
+    # binary_compressed: sizes, then LZF literal runs (control byte n-1 < 32, then n bytes) of
+    # the fields one after the other (all x, all y, ...), as PCL stores them.
+    soa = b"".join(struct.pack("<f", p[k]) for k in range(4)
+                   for p in [(1, 2, 3, 0.5), (4, 5, 6, 0.1), (-1, 0, 0.2, 1)])
+    lzf = b"".join(bytes([len(soa[i:i + 32]) - 1]) + soa[i:i + 32] for i in range(0, len(soa), 32))
+    put(out, "pcd", "compressed.pcd", header.encode() + b"DATA binary_compressed\n" +
+        struct.pack("<II", len(lzf), len(soa)) + lzf)
+    # Headers PCL's readHeader mishandles (kept as regression inputs; read_pcd refuses them).
+    put(out, "pcd", "size_longer_than_fields.pcd",
+        header.replace("SIZE 4 4 4 4", "SIZE 4 4 4 4 4 4 4 4 4 4 4 4") + "DATA ascii\n1 2 3 4\n")
+    put(out, "pcd", "width_height_overflow.pcd",
+        header.replace("WIDTH 3", "WIDTH 65536").replace("HEIGHT 1", "HEIGHT 65536")
+        .replace("POINTS 3", "POINTS 0") + "DATA binary\n")
     # LCM log: three events, then a cut one.
     log = lcm_event(0, 1000, "GNSS_FIX", bytes(40)) + lcm_event(1, 2000, "PATH", bytes(12))
     log += lcm_event(2, 3000, "SIM_TRUTH", bytes(30))
