@@ -20,7 +20,8 @@ add_library(orchard_mapping_io
 add_library(orchard::mapping_io ALIAS orchard_mapping_io)
 orchard_target_options(orchard_mapping_io)
 target_link_libraries(orchard_mapping_io
-  PUBLIC orchard::common orchard::lcm_types orchard::mapping_grid Eigen3::Eigen PRIVATE orchard::lcm_log)
+  PUBLIC orchard::common orchard::lcm_types orchard::lcm_adapt orchard::mapping_grid Eigen3::Eigen
+  PRIVATE orchard::lcm_log)
 if(TARGET PkgConfig::libpcap)
   target_link_libraries(orchard_mapping_io PRIVATE PkgConfig::libpcap)
 else()

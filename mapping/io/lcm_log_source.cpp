@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "lcm_adapt/decode.hpp"
 #include "lcm_log/event_log.hpp"
 #include "mapping/io/lcm_convert.hpp"
 
@@ -12,21 +13,6 @@ LcmLogSource::LcmLogSource(const std::string& path, LcmLogConfig cfg)
     : path_(path), cfg_(std::move(cfg)) {
   log_ = std::make_unique<lcm_log::EventLogReader>(path);
 }
-
-namespace {
-
-/// lcm-gen's decode returns < 0 on a short buffer and throws (length_error, bad_alloc) on a
-/// hostile array size: both mean the message does not decode.
-template <class Msg>
-bool decode(const lcm_log::EventView& ev, Msg& m) {
-  try {
-    return m.decode(ev.data.data(), 0, static_cast<int>(ev.data.size())) >= 0;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
-}  // namespace
 
 LcmLogSource::~LcmLogSource() = default;
 
@@ -39,6 +25,7 @@ std::optional<LidarFrame> LcmLogSource::next() {
     }
     if (!ev) {
       ended_ = true;
+      if (rejects_.total() > 0) warn(path_ + ": " + rejects_summary());
       const auto it = channels_.find(cfg_.lidar_channel);
       if (it == channels_.end()) {
         std::string seen;
@@ -54,27 +41,38 @@ std::optional<LidarFrame> LcmLogSource::next() {
     ++channels_[channel];
     const std::string where = path_ + ": event " + std::to_string(ev->event_number) + " at byte " +
                               std::to_string(ev->offset_bytes) + " on " + channel;
+    // A message that does not decode (lcm_adapt's validated decode: sizes against the limits
+    // before any allocation, then finiteness) is counted on its channel and skipped.
+    const auto rejected = [&](const std::string& error) {
+      if (rejects_.count(channel, error)) warn(where + ": " + error + "; skipped");
+    };
+    const lcm_adapt::Limits limits;
     if (channel == cfg_.gnss_channel) {
-      orchard::gnss_fix_t fix;
-      if (!decode(*ev, fix)) {
-        warn(where + ": does not decode as gnss_fix_t; skipped");
+      const auto fix = lcm_adapt::decode_gnss_fix(ev->data.data(), ev->data.size(), limits);
+      if (!fix) {
+        rejected(fix.error);
         continue;
       }
-      gnss_.push_back(to_gnss(fix));
+      gnss_.push_back(to_gnss(*fix.value));
       ++stats_.gnss_fixes;
     } else if (channel == cfg_.truth_channel) {
-      orchard::robot_pose_t p;
-      if (!decode(*ev, p)) continue;
-      truth_.push_back({p.utime, p.x_m, p.y_m, p.z_m, p.yaw_rad});
+      const auto p = lcm_adapt::decode_robot_pose(ev->data.data(), ev->data.size(), limits);
+      if (!p) {
+        rejected(p.error);
+        continue;
+      }
+      truth_.push_back({p.value->utime, p.value->x_m, p.value->y_m, p.value->z_m, p.value->yaw_rad});
     } else if (channel == cfg_.lidar_channel) {
-      orchard::point_cloud_t msg;
-      if (!decode(*ev, msg)) {
-        skip("decode_error", where + ": does not decode as point_cloud_t; skipped");
+      const auto msg = lcm_adapt::decode_point_cloud(ev->data.data(), ev->data.size(), limits);
+      if (!msg) {
+        rejected(msg.error);
+        ++stats_.frames_skipped;
+        ++stats_.skipped["decode_error"];
         continue;
       }
       LidarFrame f;
       try {
-        f = to_frame(msg);
+        f = to_frame(*msg.value);
       } catch (const std::invalid_argument& e) {
         skip("malformed_message", where + ": " + e.what());
         continue;
@@ -98,5 +96,11 @@ double LcmLogSource::progress() const {
 }
 
 std::string LcmLogSource::describe() const { return "LCM log " + path_; }
+
+std::string LcmLogSource::rejects_summary() const {
+  std::string s = std::to_string(rejects_.total()) + " message(s) did not decode and were skipped:";
+  for (const auto& [channel, n] : rejects_.by_channel()) s += " " + channel + " " + std::to_string(n);
+  return s + " (last: " + rejects_.last() + ")";
+}
 
 }  // namespace orchard::mapping::io

@@ -2,6 +2,7 @@
 /// LIDAR_POINTS frames and GNSS_FIX samples from an LCM event log (lcm-logger), plus the
 /// simulator's SIM_TRUTH poses when present (for evaluation).
 
+#include "lcm_adapt/reject_counters.hpp"
 #include "mapping/io/scan_source.hpp"
 
 #include <map>
@@ -34,7 +35,9 @@ class LcmLogSource final : public ScanSource {
   ~LcmLogSource() override;
 
   /// The next LiDAR frame; GNSS fixes met on the way are queued for take_gnss(). A message
-  /// that does not decode is counted and skipped. Damage to the log itself (corrupted header,
+  /// that does not pass lcm_adapt's validated decode is counted on its channel (rejects()) and
+  /// skipped, with a throttled warning naming event, byte offset and reason; at the end of the
+  /// log one warning sums the rejects per channel. Damage to the log itself (corrupted header,
   /// truncated tail) is a warning naming the byte offset, counted as skipped["log_damage"];
   /// reading resumes at the next good event. At the end of a log that had no LiDAR
   /// message at all, throws std::runtime_error naming the file and the channels it holds.
@@ -44,6 +47,10 @@ class LcmLogSource final : public ScanSource {
 
   /// Events per channel seen so far.
   const std::map<std::string, std::int64_t>& channels() const { return channels_; }
+  /// Messages refused by the validated decode, per channel, so far.
+  const lcm_adapt::RejectCounters& rejects() const { return rejects_; }
+  /// "N message(s) did not decode ...: CHANNEL n ... (last: reason)".
+  std::string rejects_summary() const;
   /// SIM_TRUTH samples read so far (kept, not drained).
   const std::vector<TruthSample>& truth() const { return truth_; }
 
@@ -53,6 +60,7 @@ class LcmLogSource final : public ScanSource {
   std::unique_ptr<lcm_log::EventLogReader> log_;
   std::size_t errors_reported_ = 0;
   std::map<std::string, std::int64_t> channels_;
+  lcm_adapt::RejectCounters rejects_;
   std::vector<TruthSample> truth_;
   bool ended_ = false;
 };

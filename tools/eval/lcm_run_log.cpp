@@ -1,6 +1,5 @@
 #include "tools/eval/lcm_run_log.hpp"
 
-#include <orchard/robot_pose_t.hpp>
 #include <orchard_lcm/channels.hpp>
 
 #include <map>
@@ -8,7 +7,9 @@
 #include <stdexcept>
 
 #include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/decode.hpp"
 #include "lcm_adapt/path_chunks.hpp"
+#include "lcm_adapt/reject_counters.hpp"
 #include "lcm_log/event_log.hpp"
 
 namespace orchard::eval {
@@ -26,17 +27,6 @@ void take_path(common::Path path, int64_t id, int64_t stamp, const RunLogOptions
   out.path_id = id;
 }
 
-/// lcm-gen's decode returns < 0 on a short buffer but throws (length_error, bad_alloc) on a
-/// hostile array size: both are a message that does not decode.
-template <class Msg>
-bool decode(const lcm_log::EventView& ev, Msg& m) {
-  try {
-    return m.decode(ev.data.data(), 0, static_cast<int>(ev.data.size())) >= 0;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 }  // namespace
 
 RunLog read_run_log(const std::string& file, const RunLogOptions& opt) {
@@ -47,20 +37,25 @@ RunLog read_run_log(const std::string& file, const RunLogOptions& opt) {
   const lcm_adapt::Limits limits;
   std::map<int64_t, lcm_adapt::PathAssembler> assembling;  // by path id
   std::map<int64_t, int64_t> first_chunk;                  // log time of a path's first chunk
+  // Every message goes through lcm_adapt's validated decode (sizes against the limits before
+  // any allocation, finiteness, monotonic arc length); what fails is counted on its channel.
+  lcm_adapt::RejectCounters rejects;
   while (const std::optional<lcm_log::EventView> ev = log.next()) {
     ++out.events;
-    if (ev->channel == opt.path_channel) {
+    const std::string channel(ev->channel);
+    if (channel == opt.path_channel) {
       const auto msg = lcm_adapt::decode_path_msg(ev->data.data(), ev->data.size(), limits);
-      auto p = msg ? lcm_adapt::to_core(*msg.value, limits) : lcm_adapt::Decoded<common::Path>{};
+      auto p = msg ? lcm_adapt::to_core(*msg.value, limits)
+                   : lcm_adapt::Decoded<common::Path>::failure(msg.error);
       if (!p) {
-        ++out.decode_errors;
+        rejects.count(channel, p.error);
         continue;
       }
       take_path(std::move(*p.value), msg.value->path_id, ev->timestamp_us, opt, path_time, out);
-    } else if (ev->channel == channels::kPathChunk) {
+    } else if (channel == channels::kPathChunk) {
       const auto c = lcm_adapt::decode_path_chunk(ev->data.data(), ev->data.size(), limits);
       if (!c) {
-        ++out.decode_errors;
+        rejects.count(channel, c.error);
         continue;
       }
       auto [it, fresh] = assembling.try_emplace(c.value->path_id, lcm_adapt::AssemblerConfig{limits});
@@ -71,17 +66,21 @@ RunLog read_run_log(const std::string& file, const RunLogOptions& opt) {
                   path_time, out);
       } else if (r.outcome == lcm_adapt::PathAssembler::Outcome::kInvalid ||
                  r.outcome == lcm_adapt::PathAssembler::Outcome::kCorrupt) {
-        ++out.decode_errors;
+        rejects.count(channel, r.error);
       }
-    } else if (ev->channel == opt.truth_channel) {
-      orchard::robot_pose_t m{};
-      if (!decode(*ev, m)) {
-        ++out.decode_errors;
+    } else if (channel == opt.truth_channel) {
+      const auto m = lcm_adapt::decode_robot_pose(ev->data.data(), ev->data.size(), limits);
+      if (!m) {
+        rejects.count(channel, m.error);
         continue;
       }
-      truth.push_back({ev->timestamp_us, {static_cast<double>(m.utime), m.x_m, m.y_m, m.yaw_rad, m.v_mps}});
+      truth.push_back({ev->timestamp_us, {static_cast<double>(m.value->utime), m.value->x_m,
+                                          m.value->y_m, m.value->yaw_rad, m.value->v_mps}});
     }
   }
+  out.decode_errors = rejects.total();
+  out.rejects_by_channel = rejects.by_channel();
+  out.last_reject = rejects.last();
   for (const lcm_log::LogError& e : log.errors()) out.log_errors.push_back(file + ": " + e.message);
   out.truncated = log.truncated();
   out.bytes_skipped = log.bytes_skipped();

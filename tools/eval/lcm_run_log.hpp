@@ -3,6 +3,7 @@
 /// was followed and the SIM_TRUTH trajectory.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,9 @@ struct RunLog {
   std::vector<TrajectorySample> truth;      ///< SIM_TRUTH, t_s from the first message
   int64_t first_utime = 0;                  ///< utime of the first SIM_TRUTH [us]
   int64_t events = 0;                       ///< events read in total
-  int64_t decode_errors = 0;
+  int64_t decode_errors = 0;               ///< messages refused by lcm_adapt's validated decode
+  std::map<std::string, int64_t> rejects_by_channel;  ///< decode_errors per channel
+  std::string last_reject;                  ///< "CHANNEL: reason" of the last one
   /// Damage found in the log (each names its byte offset): a truncated or corrupted log is
   /// scored on its readable part only, so the caller must flag the result.
   std::vector<std::string> log_errors;

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <string>
 
 #include "common/logging.hpp"
 #include "tools/eval/lcm_run_log.hpp"
@@ -50,6 +51,14 @@ int main(int argc, char** argv) {
     std::printf("  %lld events, %d PATH, %zu SIM_TRUTH, %lld undecodable\n",
                 static_cast<long long>(run.events), run.paths_seen, run.truth.size(),
                 static_cast<long long>(run.decode_errors));
+    if (run.decode_errors > 0) {
+      std::string by_channel;
+      for (const auto& [channel, n] : run.rejects_by_channel) {
+        by_channel += (by_channel.empty() ? "" : ", ") + channel + " " + std::to_string(n);
+      }
+      spdlog::warn("{}: {} message(s) did not decode and were skipped ({}); last: {}", log_file,
+                   run.decode_errors, by_channel, run.last_reject);
+    }
     if (run.damaged()) {
       std::printf("  LOG DAMAGED: %zu error(s)%s, %llu bytes unreadable; the score covers the "
                   "readable part only\n",

@@ -2,6 +2,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -98,6 +99,65 @@ TEST(LcmLogSource, ReadsLidarGnssAndTruthAndSkipsBadMessages) {
   EXPECT_DOUBLE_EQ(src.truth()[0].x_m, 7.0);
   EXPECT_DOUBLE_EQ(src.progress(), 1.0);
   fs::remove(path);
+}
+
+/// `msg` encoded, with the big-endian int32 at byte `at` (counted from the end) replaced.
+template <class Msg>
+std::vector<std::uint8_t> with_count_from_end(const Msg& msg, std::size_t at, std::int32_t count) {
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(msg.getEncodedSize()));
+  msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  const auto u = static_cast<std::uint32_t>(count);
+  for (int k = 0; k < 4; ++k) buf[buf.size() - at + k] = static_cast<std::uint8_t>(u >> (24 - 8 * k));
+  return buf;
+}
+
+// Messages go through lcm_adapt's validated decode: a hostile array count is refused before
+// anything is allocated, a non-finite GNSS position (which lcm-gen's decode accepts) is refused
+// too, and every refusal is counted on its channel and summed up in a warning at the end.
+TEST(LcmLogSource, RejectsAreCountedPerChannelWithTheAdaptersReason) {
+  const test_support::TestDir test_dir;
+  const std::string path = test_dir.file("rejects.lcmlog");
+  {
+    lcm::LogFile log(path, "w");
+    orchard::gnss_fix_t nan_fix{};
+    nan_fix.east_m = std::numeric_limits<double>::quiet_NaN();
+    write_event(log, "GNSS_FIX", nan_fix, 1);
+    orchard::gnss_fix_t fix{};
+    fix.east_m = 3;
+    write_event(log, "GNSS_FIX", fix, 2);
+    orchard::robot_pose_t truth{};
+    std::vector<std::uint8_t> cut(static_cast<std::size_t>(truth.getEncodedSize()));
+    truth.encode(cut.data(), 0, static_cast<int>(cut.size()));
+    cut.resize(cut.size() / 2);
+    write_raw(log, "SIM_TRUTH", cut);
+    // num_points := INT_MAX in a message of no points (the count precedes the empty arrays and
+    // the 57 bytes of pose_valid, pose_xyz_m, pose_quat_wxyz).
+    write_raw(log, "LIDAR_POINTS", with_count_from_end(to_message(LidarFrame{}), 57 + 4, 0x7fffffff));
+    write_event(log, "LIDAR_POINTS", to_message(small_frame(1)), 10);
+  }
+  LcmLogSource src(path);
+  const auto f = src.next();
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->index, 1);
+  EXPECT_FALSE(src.next());
+  const auto gnss = src.take_gnss();
+  ASSERT_EQ(gnss.size(), 1u);
+  EXPECT_DOUBLE_EQ(gnss[0].p_enu_m.x(), 3.0);
+  EXPECT_TRUE(src.truth().empty());
+  EXPECT_EQ(src.rejects().on("GNSS_FIX"), 1);
+  EXPECT_EQ(src.rejects().on("SIM_TRUTH"), 1);
+  EXPECT_EQ(src.rejects().on("LIDAR_POINTS"), 1);
+  EXPECT_EQ(src.rejects().total(), 3);
+  EXPECT_EQ(src.stats().skipped.at("decode_error"), 1);
+  const std::vector<std::string> warnings = src.take_warnings();
+  const auto said = [&](const std::string& text) {
+    return std::any_of(warnings.begin(), warnings.end(),
+                       [&](const std::string& w) { return w.find(text) != std::string::npos; });
+  };
+  EXPECT_TRUE(said("not finite")) << testing::PrintToString(warnings);
+  EXPECT_TRUE(said("event 3 at byte")) << testing::PrintToString(warnings);
+  EXPECT_TRUE(said("3 message(s) did not decode and were skipped: GNSS_FIX 1 LIDAR_POINTS 1 SIM_TRUTH 1"))
+      << testing::PrintToString(warnings);
 }
 
 TEST(LcmLogSource, LogWithoutLidarIsAClearError) {

@@ -132,6 +132,73 @@ TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
   EXPECT_THROW(read_run_log("/nonexistent.lcmlog"), std::runtime_error);
 }
 
+// Every message is decoded by lcm_adapt (validated before any allocation); refusals are
+// counted per channel. A PATH claiming 2e6 samples in a short packet, a PATH with a NaN
+// sample and a cut SIM_TRUTH are skipped, and the good PATH and poses are still read.
+TEST(RunLog, UndecodableMessagesAreCountedPerChannel) {
+  const orchard::test_support::TestDir test_dir;
+  const fs::path f = tmp(test_dir, "rejects.lcmlog");
+  const auto raw = [](lcm::LogFile& log, int64_t t, const std::string& ch, std::vector<uint8_t> b) {
+    lcm::LogEvent ev{};
+    ev.timestamp = t;
+    ev.channel = ch;
+    ev.datalen = static_cast<int32_t>(b.size());
+    ev.data = b.data();
+    log.writeEvent(&ev);
+  };
+  const auto encoded = [](const auto& msg) {
+    std::vector<uint8_t> b(static_cast<std::size_t>(msg.getEncodedSize()));
+    msg.encode(b.data(), 0, static_cast<int>(b.size()));
+    return b;
+  };
+  {
+    lcm::LogFile log(f, "w");
+    ASSERT_TRUE(log.good());
+    orchard::path_t hostile{};
+    hostile.path_id = 9;
+    std::vector<uint8_t> b = encoded(hostile);  // no samples: num_samples is the last field
+    const uint32_t claimed = 2'000'000;  // more than Limits::max_path_samples, in ~120 bytes
+    for (int k = 0; k < 4; ++k) b[b.size() - 4 + k] = static_cast<uint8_t>(claimed >> (24 - 8 * k));
+    raw(log, 5, "PATH", b);
+    const orchard::common::Path p = straight(5.0);
+    orchard::path_t m{};
+    m.path_id = 42;
+    m.frame = "map";
+    m.num_samples = static_cast<int32_t>(p.size());
+    for (const auto& s : p.samples()) {
+      m.x_m.push_back(s.x_m);
+      m.y_m.push_back(s.y_m);
+      m.yaw_rad.push_back(s.yaw_rad);
+      m.curvature_radpm.push_back(s.curvature_radpm);
+      m.speed_mps.push_back(s.speed_mps);
+      m.s_m.push_back(s.s_m);
+      m.segment_kind.push_back(0);
+    }
+    write_event(log, 10, "PATH", m);
+    orchard::path_t nan_path = m;
+    nan_path.path_id = 43;
+    nan_path.y_m[3] = std::nan("");
+    write_event(log, 11, "PATH", nan_path);
+    for (int i = 0; i < 10; ++i) {
+      orchard::robot_pose_t t{};
+      t.utime = 1'000'000 + i * 100'000;
+      t.x_m = 0.1 * i;
+      b = encoded(t);
+      if (i == 4) b.resize(b.size() - 3);
+      raw(log, 20 + i, "SIM_TRUTH", b);
+    }
+  }
+  const RunLog run = read_run_log(f);
+  EXPECT_EQ(run.path_id, 42);
+  EXPECT_EQ(run.paths_seen, 1);
+  EXPECT_EQ(run.truth.size(), 9u);
+  EXPECT_EQ(run.decode_errors, 3);
+  EXPECT_EQ(run.rejects_by_channel.at("PATH"), 2);
+  EXPECT_EQ(run.rejects_by_channel.at("SIM_TRUTH"), 1);
+  EXPECT_EQ(run.last_reject.rfind("SIM_TRUTH: ", 0), 0u) << run.last_reject;
+  EXPECT_FALSE(run.damaged());  // the log itself is intact
+}
+
 namespace {
 
 /// A small run log (PATH then 40 SIM_TRUTH) written by liblcm's writer; returns the bytes and
