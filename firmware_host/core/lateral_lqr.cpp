@@ -105,8 +105,7 @@ LateralLqr::LateralLqr(const LateralLqrConfig& config) : config_(config) {
 }
 
 void LateralLqr::reset(double s_hint_m) {
-  have_hint_ = s_hint_m > 0.0;
-  s_hint_m_ = s_hint_m;
+  progress_.reset(s_hint_m);
   integral_m_s_ = 0.0;
 }
 
@@ -126,11 +125,7 @@ PurePursuitResult LateralLqr::step(const common::Path& path, const common::Se2& 
                                    double v_mps, double omega_radps, double dt_s) {
   PurePursuitResult r;
   const Eigen::Vector2d p = T_map_base.translation();
-  r.projection = have_hint_ ? path.project_near(p, s_hint_m_, config_.projection_back_m,
-                                                config_.projection_ahead_m)
-                            : path.project(p);
-  have_hint_ = true;
-  s_hint_m_ = r.projection.s_m;
+  r.projection = progress_.project(path, p, config_.projection_back_m, config_.projection_ahead_m);
   r.remaining_m = std::max(0.0, path.length_m() - r.projection.s_m);
   if (r.projection.kind != last_kind_) {  // a new segment: its bias is another one
     integral_m_s_ = 0.0;

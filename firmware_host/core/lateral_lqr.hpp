@@ -69,8 +69,7 @@ class LateralLqr {
  private:
   LateralLqrConfig config_;
   std::array<LqrGain, kSchedule> table_{};
-  bool have_hint_ = false;
-  double s_hint_m_ = 0.0;
+  PathProgress progress_;
   double integral_m_s_ = 0.0;
   common::SegmentKind last_kind_ = common::SegmentKind::kRow;
 };

@@ -46,8 +46,7 @@ void PurePursuit::update_integral(const common::PathProjection& projection, doub
 }
 
 void PurePursuit::reset(double s_hint_m) {
-  have_hint_ = s_hint_m > 0.0;
-  s_hint_m_ = s_hint_m;
+  progress_.reset(s_hint_m);
   integral_m_s_ = 0.0;
 }
 
@@ -71,12 +70,7 @@ PurePursuitResult PurePursuit::step(const common::Path& path, const common::Se2&
                                     double v_mps, double dt_s) {
   PurePursuitResult r;
   const Eigen::Vector2d p = T_map_base.translation();
-  // Searching near the last projection keeps it on this leg of a U-turn, not the next lane.
-  r.projection = have_hint_ ? path.project_near(p, s_hint_m_, config_.projection_back_m,
-                                                config_.projection_ahead_m)
-                            : path.project(p);
-  have_hint_ = true;
-  s_hint_m_ = r.projection.s_m;
+  r.projection = progress_.project(path, p, config_.projection_back_m, config_.projection_ahead_m);
   r.remaining_m = std::max(0.0, path.length_m() - r.projection.s_m);
 
   update_integral(r.projection, dt_s);

@@ -7,6 +7,7 @@
 
 #include "common/path.hpp"
 #include "common/se2.hpp"
+#include "firmware_host/core/path_progress.hpp"
 
 namespace orchard::firmware {
 
@@ -60,7 +61,7 @@ class PurePursuit {
   /// Forget the progress and the integral (new path). `s_hint_m`: where to search first.
   void reset(double s_hint_m = 0.0);
   /// Finds the projection over the whole path next time (after a large jump).
-  void relocalise() { have_hint_ = false; }
+  void relocalise() { progress_.relocalise(); }
 
   /// One control step at speed `v_mps` (for the look-ahead) over `dt_s`. Path size >= 2.
   /// Allocation-free.
@@ -75,8 +76,7 @@ class PurePursuit {
   void update_integral(const common::PathProjection& projection, double dt_s);
   double regulate_lookahead(const common::Path& path, double s_m, double ld_m) const;
   PurePursuitConfig config_;
-  bool have_hint_ = false;
-  double s_hint_m_ = 0.0;
+  PathProgress progress_;
   double integral_m_s_ = 0.0;
   common::SegmentKind last_kind_ = common::SegmentKind::kRow;
 };

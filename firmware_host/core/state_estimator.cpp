@@ -156,6 +156,12 @@ int StateEstimator::rewind_to(int64_t t_ns, Vec& x, Mat& P) {
   return -1;
 }
 
+int StateEstimator::rewind_for_update(int64_t t_ns, int64_t last_epoch_ns, Vec& x, Mat& P) {
+  const int index = t_ns > last_epoch_ns ? rewind_to(t_ns, x, P) : -1;
+  if (index < 0) ++counters_.stale_measurements;
+  return index;
+}
+
 void StateEstimator::replay_from(int index, int64_t t_ns, const Vec& x, const Mat& P) {
   if (index >= count_) {
     x_ = x;
@@ -264,17 +270,10 @@ bool StateEstimator::update_position(const PositionMeasurement& m) {
     if (have_init_heading_) initialise(t);
     return true;
   }
-  if (t <= last_position_epoch_ns_) {
-    ++counters_.stale_measurements;
-    return false;
-  }
   Vec x;
   Mat P;
-  const int index = rewind_to(t, x, P);
-  if (index < 0) {
-    ++counters_.stale_measurements;
-    return false;
-  }
+  const int index = rewind_for_update(t, last_position_epoch_ns_, x, P);
+  if (index < 0) return false;
   set_rtk_sigma(x, P, sigma);
   const double c = std::cos(x[kYaw]), s = std::sin(x[kYaw]);
   const double lx = antenna_.primary_x_m, ly = antenna_.primary_y_m;
@@ -325,17 +324,10 @@ bool StateEstimator::update_heading(const HeadingMeasurement& m) {
     if (have_init_position_) initialise(t);
     return true;
   }
-  if (t <= last_heading_epoch_ns_) {
-    ++counters_.stale_measurements;
-    return false;
-  }
   Vec x;
   Mat P;
-  const int index = rewind_to(t, x, P);
-  if (index < 0) {
-    ++counters_.stale_measurements;
-    return false;
-  }
+  const int index = rewind_for_update(t, last_heading_epoch_ns_, x, P);
+  if (index < 0) return false;
   last_heading_epoch_ns_ = t;
   const double r = config_.heading_sigma_rad * config_.heading_sigma_rad;
   const double y = common::wrap_angle(yaw_meas - x[kYaw]);

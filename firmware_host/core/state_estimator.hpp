@@ -163,6 +163,9 @@ class StateEstimator {
   int64_t epoch_mono_ns(int64_t receive_ns, int64_t epoch_utime_us);
   /// Rewinds to time t (restores the state there); returns the history index used or -1.
   int rewind_to(int64_t t_ns, Vec& x, Mat& P);
+  /// The state at a measurement's epoch t_ns for its update: the history index, or -1 (counted
+  /// stale) when t_ns is not newer than the last such measurement's or older than the history.
+  int rewind_for_update(int64_t t_ns, int64_t last_epoch_ns, Vec& x, Mat& P);
   /// Re-propagates from history node `index` (whose state was just corrected at t_ns).
   void replay_from(int index, int64_t t_ns, const Vec& x, const Mat& P);
   double rtk_sigma_m(const PositionMeasurement& m) const;

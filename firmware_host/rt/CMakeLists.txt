@@ -1,5 +1,5 @@
 # orchard::firmware_rt: the fixed-rate loop, lock-free hand-offs, OS real-time set-up.
-add_library(orchard_firmware_rt control_loop.cpp loop_clock.cpp rt_setup.cpp)
+add_library(orchard_firmware_rt control_loop.cpp loop_clock.cpp rt_setup.cpp sensor_inputs.cpp)
 add_library(orchard::firmware_rt ALIAS orchard_firmware_rt)
 orchard_target_options(orchard_firmware_rt)
 target_link_libraries(orchard_firmware_rt
@@ -12,6 +12,8 @@ orchard_add_gtest(firmware_loop_clock_test
   SOURCES tests/loop_clock_test.cpp LIBS orchard::firmware_rt)
 orchard_add_gtest(firmware_no_alloc_test SOURCES tests/no_alloc_test.cpp LIBS orchard::firmware_rt)
 orchard_add_gtest(firmware_rt_setup_test SOURCES tests/rt_setup_test.cpp LIBS orchard::firmware_rt)
+orchard_add_gtest(firmware_sensor_inputs_test
+  SOURCES tests/sensor_inputs_test.cpp LIBS orchard::firmware_rt)
 
 orchard_add_benchmark(firmware_cycle_bench SOURCES bench/cycle_bench.cpp LIBS orchard::firmware_rt)
 if(ORCHARD_BUILD_BENCHMARKS)

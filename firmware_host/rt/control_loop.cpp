@@ -1,4 +1,5 @@
 #include "firmware_host/rt/control_loop.hpp"
+#include "firmware_host/rt/sensor_inputs.hpp"
 
 #include <time.h>
 
@@ -46,23 +47,8 @@ void ControlLoop::cycle(int64_t now_ns, int64_t wake_latency_ns, bool shutting_d
   ControllerInputs in;
   in.now_ns = now_ns;
   in.dt_s = loop_.period_s();
-  if (have_gnss_) {
-    in.gnss_position_time_ns = last_gnss_.position_valid ? last_gnss_.position_time_ns : 0;
-    in.gnss_heading_time_ns = last_gnss_.heading_valid ? last_gnss_.heading_time_ns : 0;
-    in.gnss_quality = last_gnss_.quality;
-    in.antenna_east_m = last_gnss_.east_m;
-    in.antenna_north_m = last_gnss_.north_m;
-    in.heading_true_deg = last_gnss_.heading_true_deg;
-    in.gnss_epoch_utime_us = last_gnss_.gnss_utime_us;
-    in.gnss_gst_valid = last_gnss_.gst_valid;
-    in.gnss_std_east_m = last_gnss_.std_east_m;
-    in.gnss_std_north_m = last_gnss_.std_north_m;
-  }
-  in.chassis_motion_time_ns = last_chassis_.motion_time_ns;
-  in.chassis_time_ns = last_chassis_.latest_time_ns();
-  in.chassis_vehicle_state = last_chassis_.vehicle_state;
-  in.chassis_v_mps = last_chassis_.v_mps;
-  in.chassis_omega_radps = last_chassis_.omega_radps;
+  if (have_gnss_) set_gnss_inputs(last_gnss_, in);
+  set_chassis_inputs(last_chassis_, in);
   in.can_write_failures = can_failures_;
   in.estop_line = estop_.pressed(now_ns);
   estop_active_ = in.estop_line || in.chassis_vehicle_state == 1;

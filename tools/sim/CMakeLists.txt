@@ -36,7 +36,7 @@ add_library(orchard::sim_closed_loop ALIAS orchard_sim_closed_loop)
 orchard_target_options(orchard_sim_closed_loop)
 target_link_libraries(orchard_sim_closed_loop
   PUBLIC orchard::sim_io orchard::firmware_core orchard::eval
-  PRIVATE orchard::firmware_drivers)
+  PRIVATE orchard::firmware_drivers orchard::firmware_rt)
 
 add_executable(orchard-sim-experiment experiment_main.cpp)
 orchard_target_options(orchard-sim-experiment)

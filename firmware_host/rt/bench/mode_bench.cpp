@@ -13,25 +13,13 @@
 #include <vector>
 
 #include "firmware_host/core/controller.hpp"
+#include "firmware_host/rt/bench/field_path.hpp"
 
 namespace {
 
 using namespace orchard;
 
-common::Path field_path() {
-  std::vector<Eigen::Vector2d> pts;
-  for (int row = 0; row < 10; ++row) {
-    const double y = row * 3.0;
-    const bool east = row % 2 == 0;
-    for (double t = 0.0; t < 120.0; t += 0.05) pts.emplace_back(east ? t : 120.0 - t, y);
-    if (row == 9) break;
-    for (double a = -M_PI / 2; a < M_PI / 2; a += 0.05 / 1.5) {
-      pts.emplace_back(east ? 120.0 + 1.5 * std::cos(a) : -1.5 * std::cos(a),
-                       y + 1.5 + 1.5 * std::sin(a));
-    }
-  }
-  return common::Path::from_points(pts, 1.0);
-}
+using firmware::bench::field_path;
 
 struct Figures {
   double p50_us, p99_us, max_us;
