@@ -49,6 +49,16 @@ template <class Config, class Read>
 void read_file_and_overrides(const std::string& path, const std::vector<std::string>& overrides,
                              Config& cfg, Read&& read);
 
+/// The body of every program's front door `load_<x>_config(files, overrides)`: `cfg` (holding
+/// its defaults) takes the descriptions through `apply(description, cfg)`, then its own file
+/// and its own (non robot./site.) overrides through `read(reader, cfg)`.
+template <class Config, class Read>
+void load_config_files(const ConfigFiles& files, const std::vector<std::string>& overrides,
+                       Config& cfg, void (*apply)(const Description&, Config&), Read&& read) {
+  apply(load_description(files.description, overrides), cfg);
+  read_file_and_overrides(files.config, split_overrides(overrides).own, cfg, read);
+}
+
 /// Throws ConfigError for the first key the reader has that nobody read; for a key that now
 /// lives in robot.yaml or site.yaml (antenna, datum, T_base_lidar, ...) the error says where.
 void reject_unknown(const common::ConfigReader& reader);

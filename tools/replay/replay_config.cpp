@@ -126,9 +126,7 @@ void apply_description(const description::Description& d, ReplayConfig& c) {
 ReplayConfig load_replay_config(const description::ConfigFiles& files,
                                 const std::vector<std::string>& overrides) {
   ReplayConfig c;
-  apply_description(description::load_description(files.description, overrides), c);
-  description::read_file_and_overrides(files.config, description::split_overrides(overrides).own,
-                                       c, read_replay);
+  description::load_config_files(files, overrides, c, apply_description, read_replay);
   return c;
 }
 

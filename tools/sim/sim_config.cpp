@@ -155,9 +155,7 @@ SimConfig load_sim_config(const ConfigReader& r) {
 SimConfig load_sim_config(const description::ConfigFiles& files,
                           const std::vector<std::string>& overrides) {
   SimConfig c;
-  apply_description(description::load_description(files.description, overrides), c);
-  description::read_file_and_overrides(files.config, description::split_overrides(overrides).own,
-                                       c, read_sim_config);
+  description::load_config_files(files, overrides, c, apply_description, read_sim_config);
   finish(c, files.config.empty() ? "sim" : files.config);
   return c;
 }

@@ -130,12 +130,11 @@ GeneratorConfig load_vineyard_config(const description::ConfigFiles& files,
                                      const std::string& default_metadata_path) {
   GeneratorConfig c;
   c.lidar_metadata_path = default_metadata_path;
-  apply_description(description::load_description(files.description, overrides), c);
   // Relative metadata paths resolve against the config file's folder (--set: the cwd).
   std::string dir = std::filesystem::current_path().string();
   if (!files.config.empty()) dir = std::filesystem::absolute(files.config).parent_path().string();
-  description::read_file_and_overrides(
-      files.config, description::split_overrides(overrides).own, c,
+  description::load_config_files(
+      files, overrides, c, apply_description,
       [&dir](const ConfigReader& r, GeneratorConfig& g) {
         read_world(r.section("world"), g.world);
         read_lidar(r, dir, g);
