@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <stdexcept>
 
 namespace orchard::common {
@@ -130,6 +131,26 @@ struct PlotPainter {
   };
 
   Layout layout(cairo_t* cr) const {
+    auto [rx, ry] = axis_ranges();
+    Layout L;
+    PlotFrame& f = L.f;
+    place_frame(cr, ry, f);
+    if (p.config_.equal_aspect) {  // widen the tighter axis about its centre
+      const double scale = std::max((rx.hi - rx.lo) / f.width_px, (ry.hi - ry.lo) / f.height_px);
+      const double cx = 0.5 * (rx.lo + rx.hi), cy = 0.5 * (ry.lo + ry.hi);
+      rx = {cx - 0.5 * scale * f.width_px, cx + 0.5 * scale * f.width_px};
+      ry = {cy - 0.5 * scale * f.height_px, cy + 0.5 * scale * f.height_px};
+    }
+    f.x_lo = rx.lo;
+    f.x_hi = rx.hi;
+    f.y_lo = ry.lo;
+    f.y_hi = ry.hi;
+    place_ticks(L);
+    return L;
+  }
+
+  /// The extent of everything drawn (padded for series alone), then the configured limits.
+  std::pair<Range, Range> axis_ranges() const {
     const PlotConfig& c = p.config_;
     Range rx, ry;
     for (const Plot::Series& s : p.series_) {
@@ -167,8 +188,14 @@ struct PlotPainter {
     if (!(rx.hi > rx.lo) || !(ry.hi > ry.lo)) {
       throw std::invalid_argument("Plot::render: empty axis range");
     }
-    // Margins from the real text sizes: y tick labels + rotated y label on the left; title
-    // and caption on top; x tick labels and x label below.
+    return {rx, ry};
+  }
+
+  /// The frame's pixel rectangle inside margins measured from the real text sizes: y tick
+  /// labels + rotated y label on the left; title and caption on top; x tick labels and x
+  /// label below; the colour bar on the right.
+  void place_frame(cairo_t* cr, const Range& ry, PlotFrame& f) const {
+    const PlotConfig& c = p.config_;
     font(cr, kTickFont);
     double ytick_w = 0.0;
     for (double t : nice_ticks(ry.lo, ry.hi, 6)) {
@@ -181,25 +208,19 @@ struct PlotPainter {
     const double bottom =
         kTickLen + kTickFont + 8 + (c.x_label.empty() ? 0 : kLabelFont + 8) + kPad;
     const double right = p.cells_ ? 110.0 : 24.0;  // room for the colour bar
-    Layout L;
-    PlotFrame& f = L.f;
     f.left_px = std::round(left) + 0.5;
     f.top_px = std::round(top) + 0.5;
     f.width_px = std::round(c.width_px - left - right);
     f.height_px = std::round(c.height_px - top - bottom);
     if (f.width_px < 50 || f.height_px < 50) throw std::invalid_argument("Plot: image too small");
-    if (c.equal_aspect) {  // widen the tighter axis about its centre
-      const double scale = std::max((rx.hi - rx.lo) / f.width_px, (ry.hi - ry.lo) / f.height_px);
-      const double cx = 0.5 * (rx.lo + rx.hi), cy = 0.5 * (ry.lo + ry.hi);
-      rx = {cx - 0.5 * scale * f.width_px, cx + 0.5 * scale * f.width_px};
-      ry = {cy - 0.5 * scale * f.height_px, cy + 0.5 * scale * f.height_px};
-    }
-    f.x_lo = rx.lo;
-    f.x_hi = rx.hi;
-    f.y_lo = ry.lo;
-    f.y_hi = ry.hi;
-    L.xt = nice_ticks(rx.lo, rx.hi, std::max(2, static_cast<int>(f.width_px / 110)));
-    L.yt = nice_ticks(ry.lo, ry.hi, std::max(2, static_cast<int>(f.height_px / 70)));
+  }
+
+  /// Tick positions: the configured ones, else nice values about every 110 px (x) / 70 px (y).
+  void place_ticks(Layout& L) const {
+    const PlotConfig& c = p.config_;
+    const PlotFrame& f = L.f;
+    L.xt = nice_ticks(f.x_lo, f.x_hi, std::max(2, static_cast<int>(f.width_px / 110)));
+    L.yt = nice_ticks(f.y_lo, f.y_hi, std::max(2, static_cast<int>(f.height_px / 70)));
     if (!c.x_ticks.empty()) {
       L.xt.clear();
       for (const auto& t : c.x_ticks) L.xt.push_back(t.first);
@@ -208,7 +229,6 @@ struct PlotPainter {
       L.yt.clear();
       for (const auto& t : c.y_ticks) L.yt.push_back(t.first);
     }
-    return L;
   }
 
   void draw_grid_image(cairo_t* cr, const PlotFrame& f) const {

@@ -294,13 +294,53 @@ ConvertResult LcmToFoxglove::convert(std::string_view channel, std::span<const u
   return r;
 }
 
+namespace {
+
+void push(ConvertResult& r, std::size_t topic_index, const json& j, uint64_t ns) {
+  // Strings from outside (fault text, planner messages) may not be UTF-8: replace, not throw.
+  r.messages.push_back({topic_index, j.dump(-1, ' ', false, json::error_handler_t::replace), ns});
+}
+
+}  // namespace
+
+void LcmToFoxglove::convert_tracking(std::span<const uint8_t> data, int64_t log_time_us,
+                                     ConvertResult& r) {
+  orchard::tracking_t m;
+  if (!decode(data, m, r.error)) return;
+  const std::string channel(ch::kTracking);
+  const uint64_t ns = data_stamp_ns(m.utime, log_time_us);
+  push(r, index_of(channel), to_json(m), ns);
+  if (track_.empty()) track_segment_start_us_ = log_time_us;
+  track_.push_back({m.x_m, m.y_m, m.lateral_error_m});
+  if (static_cast<double>(log_time_us - track_segment_start_us_) * 1e-6 < config_.track_segment_s) {
+    return;
+  }
+  json points = json::array(), colors = json::array();
+  for (const TrackPoint& p : track_) {
+    const double u =
+        std::clamp(std::abs(p.lateral_error_m) / config_.lateral_error_full_scale_m, 0.0, 1.0);
+    points.push_back(vec3(p.x_m, p.y_m, 0.02));
+    colors.push_back(rgba(u, 0.8 * (1.0 - u), 0.1));  // green (on the path) to red
+  }
+  json seg = entity(ns, "track-" + std::to_string(track_segment_count_++));
+  seg["lines"].push_back(line_strip(points, colors, 0.05));
+  json look = entity(ns, "lookahead");
+  look["spheres"].push_back({{"pose", pose(vec3(m.lookahead_x_m, m.lookahead_y_m, 0.1),
+                                           quat(0, 0, 0, 1))},
+                             {"size", vec3(0.15, 0.15, 0.15)},
+                             {"color", rgba(1.0, 0.9, 0.0)}});
+  push(r, index_of(channel + "/markers"),
+       {{"deletions", json::array()}, {"entities", json::array({seg, look})}}, ns);
+  const TrackPoint last = track_.back();
+  track_.assign(1, last);  // the next segment starts where this one ended
+  track_segment_start_us_ = log_time_us;
+}
+
 ConvertResult LcmToFoxglove::convert_known(std::string_view channel,
                                            std::span<const uint8_t> data, int64_t log_time_us) {
   ConvertResult r;
   auto add = [&](std::string_view topic, const json& j, uint64_t ns) {
-    // Strings from outside (fault text, planner messages) may not be UTF-8: replace, not throw.
-    r.messages.push_back({index_of(topic), j.dump(-1, ' ', false, json::error_handler_t::replace),
-                          ns});
+    push(r, index_of(topic), j, ns);
   };
   auto simple = [&]<class T>(T msg) {
     if (!decode(data, msg, r.error)) return;
@@ -348,35 +388,7 @@ ConvertResult LcmToFoxglove::convert_known(std::string_view channel,
       add(channel, path_scene(ns, m, config_.path_line_width_m), ns);
     }
   } else if (channel == ch::kTracking) {
-    orchard::tracking_t m;
-    if (decode(data, m, r.error)) {
-      const uint64_t ns = data_stamp_ns(m.utime, log_time_us);
-      add(channel, to_json(m), ns);
-      if (track_.empty()) track_segment_start_us_ = log_time_us;
-      track_.push_back({m.x_m, m.y_m, m.lateral_error_m});
-      if (static_cast<double>(log_time_us - track_segment_start_us_) * 1e-6 >=
-          config_.track_segment_s) {
-        json points = json::array(), colors = json::array();
-        for (const TrackPoint& p : track_) {
-          const double u = std::clamp(std::abs(p.lateral_error_m) /
-                                          config_.lateral_error_full_scale_m, 0.0, 1.0);
-          points.push_back(vec3(p.x_m, p.y_m, 0.02));
-          colors.push_back(rgba(u, 0.8 * (1.0 - u), 0.1));  // green (on the path) to red
-        }
-        json seg = entity(ns, "track-" + std::to_string(track_segment_count_++));
-        seg["lines"].push_back(line_strip(points, colors, 0.05));
-        json look = entity(ns, "lookahead");
-        look["spheres"].push_back({{"pose", pose(vec3(m.lookahead_x_m, m.lookahead_y_m, 0.1),
-                                                 quat(0, 0, 0, 1))},
-                                   {"size", vec3(0.15, 0.15, 0.15)},
-                                   {"color", rgba(1.0, 0.9, 0.0)}});
-        add(std::string(channel) + "/markers",
-            {{"deletions", json::array()}, {"entities", json::array({seg, look})}}, ns);
-        const TrackPoint last = track_.back();
-        track_.assign(1, last);  // the next segment starts where this one ended
-        track_segment_start_us_ = log_time_us;
-      }
-    }
+    convert_tracking(data, log_time_us, r);
   } else if (channel == ch::kControllerStatus) {
     simple(orchard::controller_status_t{});
   } else if (channel == ch::kDriveCmd) {

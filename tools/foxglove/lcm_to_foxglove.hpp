@@ -74,6 +74,9 @@ class LcmToFoxglove {
   std::size_t index_of(std::string_view topic) const;
   ConvertResult convert_known(std::string_view channel, std::span<const uint8_t> data,
                               int64_t log_time_us);
+  /// TRACKING, and every track_segment_s the driven track since the last segment (coloured
+  /// by lateral error) with the look-ahead point as markers.
+  void convert_tracking(std::span<const uint8_t> data, int64_t log_time_us, ConvertResult& r);
 
   ConverterConfig config_;
   std::vector<TopicSpec> topics_;

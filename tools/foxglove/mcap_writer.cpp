@@ -255,8 +255,16 @@ McapStats McapWriter::finish() {
   }
   const uint64_t summary_start = offset_;
   uint32_t summary_crc = 0;
-  struct Group { Opcode op; uint64_t start, length; };
-  std::vector<Group> groups;
+  const std::vector<SummaryGroup> groups = emit_summary(summary_crc);
+  emit_footer(summary_start, groups, summary_crc);
+  out_.flush();
+  if (!out_) throw std::runtime_error("mcap: writing the output stream failed");
+  stats_.bytes_written = offset_;
+  return stats_;
+}
+
+std::vector<McapWriter::SummaryGroup> McapWriter::emit_summary(uint32_t& summary_crc) {
+  std::vector<SummaryGroup> groups;
   auto emit_group = [&](Opcode op, const std::vector<Bytes>& records) {
     if (records.empty()) return;
     const uint64_t start = offset_;
@@ -276,51 +284,57 @@ McapStats McapWriter::finish() {
     recs.push_back(channel_record(ch.id, ch.schema_id, ch.topic, ch.encoding, ch.metadata));
   }
   emit_group(Opcode::kChannel, recs);
+  emit_group(Opcode::kStatistics, {statistics_record()});
   recs.clear();
-  {
-    Bytes c;
-    u64(c, stats_.message_count);
-    u16(c, static_cast<uint16_t>(schemas_.size()));
-    u32(c, static_cast<uint32_t>(channels_.size()));
-    u32(c, 0);  // attachments
-    u32(c, 0);  // metadata
-    u32(c, stats_.chunk_count);
-    u64(c, stats_.message_start_time_ns);
-    u64(c, stats_.message_end_time_ns);
-    u32(c, static_cast<uint32_t>(stats_.channel_message_counts.size() * 10));
-    for (const auto& [ch, n] : stats_.channel_message_counts) {
-      u16(c, ch);
-      u64(c, n);
-    }
-    Bytes r;
-    record(r, Opcode::kStatistics, c);
-    recs.push_back(r);
-  }
-  emit_group(Opcode::kStatistics, recs);
-  recs.clear();
-  for (const ChunkIndexRec& ci : chunk_indexes_) {
-    Bytes c;
-    u64(c, ci.start_ns);
-    u64(c, ci.end_ns);
-    u64(c, ci.chunk_offset);
-    u64(c, ci.chunk_length);
-    u32(c, static_cast<uint32_t>(ci.message_index_offsets.size() * 10));
-    for (const auto& [ch, off] : ci.message_index_offsets) {
-      u16(c, ch);
-      u64(c, off);
-    }
-    u64(c, ci.message_index_length);
-    str(c, compression_name(config_.compression));
-    u64(c, ci.compressed_size);
-    u64(c, ci.uncompressed_size);
-    Bytes r;
-    record(r, Opcode::kChunkIndex, c);
-    recs.push_back(r);
-  }
+  for (const ChunkIndexRec& ci : chunk_indexes_) recs.push_back(chunk_index_record(ci));
   emit_group(Opcode::kChunkIndex, recs);
+  return groups;
+}
 
+Bytes McapWriter::statistics_record() const {
+  Bytes c;
+  u64(c, stats_.message_count);
+  u16(c, static_cast<uint16_t>(schemas_.size()));
+  u32(c, static_cast<uint32_t>(channels_.size()));
+  u32(c, 0);  // attachments
+  u32(c, 0);  // metadata
+  u32(c, stats_.chunk_count);
+  u64(c, stats_.message_start_time_ns);
+  u64(c, stats_.message_end_time_ns);
+  u32(c, static_cast<uint32_t>(stats_.channel_message_counts.size() * 10));
+  for (const auto& [ch, n] : stats_.channel_message_counts) {
+    u16(c, ch);
+    u64(c, n);
+  }
+  Bytes r;
+  record(r, Opcode::kStatistics, c);
+  return r;
+}
+
+Bytes McapWriter::chunk_index_record(const ChunkIndexRec& ci) const {
+  Bytes c;
+  u64(c, ci.start_ns);
+  u64(c, ci.end_ns);
+  u64(c, ci.chunk_offset);
+  u64(c, ci.chunk_length);
+  u32(c, static_cast<uint32_t>(ci.message_index_offsets.size() * 10));
+  for (const auto& [ch, off] : ci.message_index_offsets) {
+    u16(c, ch);
+    u64(c, off);
+  }
+  u64(c, ci.message_index_length);
+  str(c, compression_name(config_.compression));
+  u64(c, ci.compressed_size);
+  u64(c, ci.uncompressed_size);
+  Bytes r;
+  record(r, Opcode::kChunkIndex, c);
+  return r;
+}
+
+void McapWriter::emit_footer(uint64_t summary_start, const std::vector<SummaryGroup>& groups,
+                             uint32_t summary_crc) {
   const uint64_t summary_offset_start = offset_;
-  for (const Group& g : groups) {
+  for (const SummaryGroup& g : groups) {
     Bytes c;
     u8(c, static_cast<uint8_t>(g.op));
     u64(c, g.start);
@@ -341,10 +355,6 @@ McapStats McapWriter::finish() {
   u32(footer, summary_crc);
   emit(footer);
   emit(kMcapMagic);
-  out_.flush();
-  if (!out_) throw std::runtime_error("mcap: writing the output stream failed");
-  stats_.bytes_written = offset_;
-  return stats_;
 }
 
 }  // namespace orchard::foxglove

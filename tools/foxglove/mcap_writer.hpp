@@ -96,8 +96,19 @@ class McapWriter {
     uint64_t message_index_length, compressed_size, uncompressed_size;
   };
 
+  /// A section of the summary (all records of one opcode), for the Summary Offset records.
+  struct SummaryGroup { Opcode op; uint64_t start, length; };
+
   void emit(std::span<const uint8_t> bytes);
   void flush_chunk();
+  /// The summary section (schemas, channels, statistics, chunk indexes), adding its bytes to
+  /// `summary_crc`; returns where each group starts.
+  std::vector<SummaryGroup> emit_summary(uint32_t& summary_crc);
+  /// The Summary Offset section, the footer (with the summary CRC) and the closing magic.
+  void emit_footer(uint64_t summary_start, const std::vector<SummaryGroup>& groups,
+                   uint32_t summary_crc);
+  std::vector<uint8_t> statistics_record() const;
+  std::vector<uint8_t> chunk_index_record(const ChunkIndexRec& ci) const;
 
   std::ostream& out_;
   McapWriterConfig config_;

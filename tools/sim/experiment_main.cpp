@@ -66,11 +66,7 @@ orchard::common::Path path_for(const Options& o, const std::string& style) {
   return style == "comb" ? orchard::sim::make_comb_path(o.rows) : orchard::sim::make_smooth_path(o.rows);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"orchard-sim-experiment: the paper's Table 2, controller core in-process against the simulated robot"};
-  Options o;
+void add_options(CLI::App& app, Options& o) {
   app.add_option("-c,--config", o.sim_config, "simulator YAML (config/sim.yaml)")->check(CLI::ExistingFile);
   app.add_option("--rates", o.rates, "controller rates [Hz]")->delimiter(',');
   app.add_option("--paths", o.styles, "comb and/or smooth")->delimiter(',');
@@ -106,83 +102,108 @@ int main(int argc, char** argv) {
   app.add_option("--matrix-path", o.m.style, "matrix path: smooth | comb")
       ->check(CLI::IsMember({"smooth", "comb"}));
   app.add_option("--out", o.out_dir, "write table.txt (matrix.txt), paths and PNG plots here");
+}
+
+/// The closed loop every run starts from: the simulator config, then the command line's
+/// surface, seed, gains, law and noise choices.
+orchard::sim::ClosedLoopConfig base_config(const Options& o) {
+  orchard::sim::ClosedLoopConfig base;
+  if (!o.sim_config.empty()) {
+    const auto reader = orchard::common::ConfigReader::from_file(o.sim_config);
+    base.sim = orchard::sim::load_sim_config(reader);
+    reader.reject_unknown_keys();
+  }
+  base.sim.events.clear();
+  if (!o.surface.empty()) base.sim.plant.surface = orchard::sim::surface_preset(o.surface);
+  base.sim.plant.seed = static_cast<uint64_t>(o.seed);
+  base.sim.rtk.seed = static_cast<uint64_t>(o.seed) + 1;
+  base.controller.antenna = orchard::sim::antenna_for(base.sim.rtk);
+  if (o.lat_accel > 0.0) base.controller.speed.lateral_accel_max_mps2 = o.lat_accel;
+  if (o.ki) base.controller.pure_pursuit.integral_gain = *o.ki;
+  if (o.ld0) base.controller.pure_pursuit.lookahead_base_m = *o.ld0;
+  if (o.kv) base.controller.pure_pursuit.lookahead_gain_s = *o.kv;
+  base.controller.law = *orchard::firmware::tracking_law_from_string(o.law);
+  base.controller.estimator_enabled = !o.no_estimator;
+  if (o.paper) base.controller = orchard::firmware::paper_controller_config(base.controller);
+  if (o.noise_free) {
+    base.sim.rtk.fixed = orchard::sim::RtkNoiseConfig{0.0, 0.0, 0.0, 1.0, 0.0};
+    base.sim.rtk.speed_sigma_mps = 0.0;
+    base.sim.plant.surface.roughness_lateral_sigma_mps = 0.0;
+    base.sim.plant.surface.roughness_yaw_rate_sigma_radps = 0.0;
+  }
+  return base;
+}
+
+/// One Table 2 run: `path` at control `rate` Hz with seed `o.seed + k`; the first seed's
+/// plots go to --out.
+orchard::eval::Table2Run run_one(const Options& o, const orchard::sim::ClosedLoopConfig& base,
+                                 const orchard::common::Path& path, const std::string& style,
+                                 double rate, int k, orchard::sim::SeedSummary& sum) {
+  orchard::sim::ClosedLoopConfig cfg = base;
+  cfg.sim.start = {path[0].x_m, path[0].y_m, path[0].yaw_rad};  // on the path's start
+  const auto seed = static_cast<uint64_t>(o.seed + k);
+  cfg.sim.plant.seed = seed;
+  cfg.sim.rtk.seed = seed + 1;
+  cfg.sim.seed = seed;
+  cfg.control_rate_hz = rate;
+  cfg.sim.rtk.rate_hz = rate <= 10.0 ? o.rtk_rate_slow : o.rtk_rate_fast;
+  const orchard::sim::ClosedLoopResult res = orchard::sim::run_closed_loop(cfg, path);
+  std::ostringstream label;
+  label << style << " path, control " << rate << " Hz, RTK " << cfg.sim.rtk.rate_hz
+        << " Hz, in-process, " << cfg.sim.plant.surface.name << ", seed " << seed << "  ["
+        << orchard::firmware::to_string(res.final_state) << " at " << res.end_t_s << " s]";
+  orchard::eval::Table2Run run{label.str(), orchard::eval::path_style_from_string(style), {}};
+  run.stats = orchard::eval::evaluate_tracking(path, res.truth);
+  sum.add(run.stats, res.finish_t_s >= 0.0);
+  if (!o.out_dir.empty() && k == 0) {
+    std::ostringstream stem;
+    stem << o.out_dir << "/" << style << "_" << static_cast<int>(rate) << "hz";
+    orchard::eval::plot_lateral_deviation(stem.str() + "_lateral.png", run.stats, label.str());
+    orchard::eval::plot_trajectory(stem.str() + "_xy.png", path, res.truth, label.str());
+  }
+  return run;
+}
+
+/// The paper's Table 2 over --paths x --rates x --seeds, printed (and written to --out).
+int run_table2(const Options& o, const orchard::sim::ClosedLoopConfig& base) {
+  std::vector<orchard::eval::Table2Run> runs;
+  std::vector<std::string> summaries;
+  for (const std::string& style : o.styles) {
+    const orchard::common::Path path = path_for(o, style);
+    if (!o.out_dir.empty()) orchard::eval::write_path_csv(o.out_dir + "/path_" + style + ".csv", path);
+    for (double rate : o.rates) {
+      orchard::sim::SeedSummary sum;
+      for (int k = 0; k < o.seeds; ++k) runs.push_back(run_one(o, base, path, style, rate, k, sum));
+      if (o.seeds > 1) {
+        std::ostringstream line;
+        line << style << " " << rate << " Hz over " << o.seeds << " seeds: " << sum.text(style == "smooth");
+        summaries.push_back(line.str());
+      }
+    }
+  }
+  const std::string table = orchard::eval::format_table2(runs);
+  std::printf("%s", table.c_str());
+  for (const std::string& line : summaries) std::printf("%s\n", line.c_str());
+  if (!o.out_dir.empty()) {
+    orchard::common::write_file_atomically(o.out_dir + "/table2.txt", table);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"orchard-sim-experiment: the paper's Table 2, controller core in-process against the simulated robot"};
+  Options o;
+  add_options(app, o);
   CLI11_PARSE(app, argc, argv);
   orchard::common::setup_logging("orchard-sim-experiment", "info");
   try {
-    orchard::sim::ClosedLoopConfig base;
-    if (!o.sim_config.empty()) {
-      const auto reader = orchard::common::ConfigReader::from_file(o.sim_config);
-      base.sim = orchard::sim::load_sim_config(reader);
-      reader.reject_unknown_keys();
-    }
-    base.sim.events.clear();
-    if (!o.surface.empty()) base.sim.plant.surface = orchard::sim::surface_preset(o.surface);
-    base.sim.plant.seed = static_cast<uint64_t>(o.seed);
-    base.sim.rtk.seed = static_cast<uint64_t>(o.seed) + 1;
-    base.controller.antenna = orchard::sim::antenna_for(base.sim.rtk);
-    if (o.lat_accel > 0.0) base.controller.speed.lateral_accel_max_mps2 = o.lat_accel;
-    if (o.ki) base.controller.pure_pursuit.integral_gain = *o.ki;
-    if (o.ld0) base.controller.pure_pursuit.lookahead_base_m = *o.ld0;
-    if (o.kv) base.controller.pure_pursuit.lookahead_gain_s = *o.kv;
-    base.controller.law = *orchard::firmware::tracking_law_from_string(o.law);
-    base.controller.estimator_enabled = !o.no_estimator;
-    if (o.paper) base.controller = orchard::firmware::paper_controller_config(base.controller);
-    if (o.noise_free) {
-      base.sim.rtk.fixed = orchard::sim::RtkNoiseConfig{0.0, 0.0, 0.0, 1.0, 0.0};
-      base.sim.rtk.speed_sigma_mps = 0.0;
-      base.sim.plant.surface.roughness_lateral_sigma_mps = 0.0;
-      base.sim.plant.surface.roughness_yaw_rate_sigma_radps = 0.0;
-    }
+    const orchard::sim::ClosedLoopConfig base = base_config(o);
     if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
-    if (o.matrix) return run_matrix(o, base);
-    std::vector<orchard::eval::Table2Run> runs;
-    std::vector<std::string> summaries;
-    for (const std::string& style : o.styles) {
-      const orchard::common::Path path = path_for(o, style);
-      if (!o.out_dir.empty()) orchard::eval::write_path_csv(o.out_dir + "/path_" + style + ".csv", path);
-      for (double rate : o.rates) {
-        orchard::sim::SeedSummary sum;
-        for (int k = 0; k < o.seeds; ++k) {
-          orchard::sim::ClosedLoopConfig cfg = base;
-          cfg.sim.start = {path[0].x_m, path[0].y_m, path[0].yaw_rad};  // on the path's start
-          const auto seed = static_cast<uint64_t>(o.seed + k);
-          cfg.sim.plant.seed = seed;
-          cfg.sim.rtk.seed = seed + 1;
-          cfg.sim.seed = seed;
-          cfg.control_rate_hz = rate;
-          cfg.sim.rtk.rate_hz = rate <= 10.0 ? o.rtk_rate_slow : o.rtk_rate_fast;
-          const orchard::sim::ClosedLoopResult res = orchard::sim::run_closed_loop(cfg, path);
-          std::ostringstream label;
-          label << style << " path, control " << rate << " Hz, RTK " << cfg.sim.rtk.rate_hz
-                << " Hz, in-process, " << cfg.sim.plant.surface.name << ", seed " << seed << "  ["
-                << orchard::firmware::to_string(res.final_state) << " at " << res.end_t_s << " s]";
-          orchard::eval::Table2Run run{label.str(), orchard::eval::path_style_from_string(style), {}};
-          run.stats = orchard::eval::evaluate_tracking(path, res.truth);
-          sum.add(run.stats, res.finish_t_s >= 0.0);
-          if (!o.out_dir.empty() && k == 0) {
-            std::ostringstream stem;
-            stem << o.out_dir << "/" << style << "_" << static_cast<int>(rate) << "hz";
-            orchard::eval::plot_lateral_deviation(stem.str() + "_lateral.png", run.stats, label.str());
-            orchard::eval::plot_trajectory(stem.str() + "_xy.png", path, res.truth, label.str());
-          }
-          runs.push_back(std::move(run));
-        }
-        if (o.seeds > 1) {
-          std::ostringstream line;
-          line << style << " " << rate << " Hz over " << o.seeds << " seeds: " << sum.text(style == "smooth");
-          summaries.push_back(line.str());
-        }
-      }
-    }
-    const std::string table = orchard::eval::format_table2(runs);
-    std::printf("%s", table.c_str());
-    for (const std::string& line : summaries) std::printf("%s\n", line.c_str());
-    if (!o.out_dir.empty()) {
-      orchard::common::write_file_atomically(o.out_dir + "/table2.txt", table);
-    }
+    return o.matrix ? run_matrix(o, base) : run_table2(o, base);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;
   }
-  return 0;
 }

@@ -85,6 +85,52 @@ struct Sinks {
   }
 };
 
+/// The files every run writes: the truth grid, field.yaml, the route and the true trajectory.
+void write_truth_files(const fs::path& tmp, const World& world, const common::Path& route,
+                       const Trajectory& traj, const common::OccupancyGrid& grid,
+                       const GeneratorConfig& c) {
+  fs::create_directories(tmp / "grid");
+  common::write_map_server((tmp / "grid" / "truth_grid.yaml").string(), grid);
+  write_field_yaml((tmp / "field.yaml").string(), world);
+  write_route_csv((tmp / "route.csv").string(), route);
+  write_trajectory_tum((tmp / "truth_base_tum.txt").string(), traj, c.output.truth_rate_hz);
+}
+
+/// Casts sweeps 0 .. total-1 along the trajectory into the sinks; sweep i + 1 is cast while
+/// sweep i is written.
+void cast_sweeps(const OusterLidar& lidar, const Scene& scene, const Trajectory& traj,
+                 int64_t total, Sinks& sinks, GenerateSummary& sum, const ProgressFn& progress) {
+  const double period = lidar.sweep_period_s();
+  const Eigen::Isometry3d T_base_sensor = lidar.T_base_sensor();
+  const auto pose_fn = [&](double t) { return traj.T_map_base(t) * T_base_sensor; };
+  std::future<void> writing;
+  for (int64_t i = 0; i < total; ++i) {
+    const auto ts = Clock::now();
+    auto scan = std::make_shared<const Scan>(lidar.scan(scene, i, i * period, pose_fn));
+    sum.sweep_wall_s += seconds_since(ts);
+    sum.returns += static_cast<int64_t>(scan->returns());
+    if (writing.valid()) writing.get();
+    writing = std::async(std::launch::async, [&sinks, scan] { sinks.write(*scan); });
+    ++sum.scans;
+    if (progress) progress(i + 1, total);
+  }
+  if (writing.valid()) writing.get();
+}
+
+/// summary.json: the run's counts, sizes and speeds.
+std::string summary_json(const GenerateSummary& sum, const GeneratorConfig& c) {
+  const nlohmann::json j = {
+      {"scans", sum.scans}, {"returns", sum.returns}, {"gnss_fixes", sum.gnss_fixes},
+      {"lcm_events", sum.lcm_events}, {"drive_duration_s", sum.drive_duration_s},
+      {"drive_length_m", sum.drive_length_m}, {"route", to_string(c.drive.route)},
+      {"vehicle", c.drive.vehicle},
+      {"rows", sum.rows}, {"primitives", sum.primitives},
+      {"grid_occupied_fraction", sum.grid_occupied_fraction},
+      {"sweep_wall_s", sum.sweep_wall_s}, {"total_wall_s", sum.total_wall_s},
+      {"scans_per_s", sum.sweep_wall_s > 0 ? sum.scans / sum.sweep_wall_s : 0.0},
+      {"start_utime", c.output.start_utime}, {"metadata", c.lidar_metadata_path}};
+  return j.dump(2) + "\n";
+}
 
 }  // namespace
 
@@ -105,13 +151,8 @@ GenerateSummary generate(const GeneratorConfig& c, const GenerateOptions& o,
   if (o.out_dir.empty()) throw std::invalid_argument("no output folder given");
   common::AtomicDir dir(o.out_dir, o.force);  // OUT.partial, renamed into place when complete
   const fs::path tmp = dir.partial();
-  fs::create_directories(tmp / "grid");
-
   const common::OccupancyGrid grid = make_truth_grid(world, c.grid);
-  common::write_map_server((tmp / "grid" / "truth_grid.yaml").string(), grid);
-  write_field_yaml((tmp / "field.yaml").string(), world);
-  write_route_csv((tmp / "route.csv").string(), route);
-  write_trajectory_tum((tmp / "truth_base_tum.txt").string(), traj, c.output.truth_rate_hz);
+  write_truth_files(tmp, world, route, traj, grid, c);
 
   const double period = lidar.sweep_period_s();
   int64_t total = static_cast<int64_t>(std::floor(traj.duration_s() / period + 1e-9));
@@ -126,21 +167,7 @@ GenerateSummary generate(const GeneratorConfig& c, const GenerateOptions& o,
     sinks.log = std::make_unique<LcmLogWriter>((tmp / "drive.lcmlog").string(),
                                                c.output.start_utime);
   }
-  const Eigen::Isometry3d T_base_sensor = lidar.T_base_sensor();
-  const auto pose_fn = [&](double t) { return traj.T_map_base(t) * T_base_sensor; };
-  // Sweep i + 1 is cast while sweep i is written.
-  std::future<void> writing;
-  for (int64_t i = 0; i < total; ++i) {
-    const auto ts = Clock::now();
-    auto scan = std::make_shared<const Scan>(lidar.scan(scene, i, i * period, pose_fn));
-    sum.sweep_wall_s += seconds_since(ts);
-    sum.returns += static_cast<int64_t>(scan->returns());
-    if (writing.valid()) writing.get();
-    writing = std::async(std::launch::async, [&sinks, scan] { sinks.write(*scan); });
-    ++sum.scans;
-    if (progress) progress(i + 1, total);
-  }
-  if (writing.valid()) writing.get();
+  cast_sweeps(lidar, scene, traj, total, sinks, sum, progress);
   if (sinks.kitti) {
     sinks.kitti->close();
     common::write_file_atomically((tmp / "kitti" / "sequence.yaml").string(),
@@ -158,17 +185,7 @@ GenerateSummary generate(const GeneratorConfig& c, const GenerateOptions& o,
   for (int8_t v : grid.cells) occupied += v == common::OccupancyGrid::kOccupied;
   sum.grid_occupied_fraction = static_cast<double>(occupied) / static_cast<double>(grid.size());
   sum.total_wall_s = seconds_since(t0);
-  const nlohmann::json j = {
-      {"scans", sum.scans}, {"returns", sum.returns}, {"gnss_fixes", sum.gnss_fixes},
-      {"lcm_events", sum.lcm_events}, {"drive_duration_s", sum.drive_duration_s},
-      {"drive_length_m", sum.drive_length_m}, {"route", to_string(c.drive.route)},
-      {"vehicle", c.drive.vehicle},
-      {"rows", sum.rows}, {"primitives", sum.primitives},
-      {"grid_occupied_fraction", sum.grid_occupied_fraction},
-      {"sweep_wall_s", sum.sweep_wall_s}, {"total_wall_s", sum.total_wall_s},
-      {"scans_per_s", sum.sweep_wall_s > 0 ? sum.scans / sum.sweep_wall_s : 0.0},
-      {"start_utime", c.output.start_utime}, {"metadata", c.lidar_metadata_path}};
-  common::write_file_atomically((tmp / "summary.json").string(), j.dump(2) + "\n");
+  common::write_file_atomically((tmp / "summary.json").string(), summary_json(sum, c));
   dir.commit();
   return sum;
 }
