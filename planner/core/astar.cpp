@@ -97,7 +97,7 @@ GridPathResult AStar::plan(const SearchGrid& grid, const Eigen::Vector2i& start,
   nodes_[s].g = 0.0;
   nodes_[s].parent = -1;
   nodes_[s].stamp = stamp_;
-  // The paper's A*: f(n) = g(n) + h(n), h the octile distance (weighted by heuristic_weight).
+  // Paper P1 (A* evaluation): f(n) = g(n) + h(n), h the octile distance (times heuristic_weight).
   push({config_.heuristic_weight * octile_distance(start, goal), 0.0, s});
   while (!heap_.empty()) {
     const HeapEntry cur = pop();
@@ -144,7 +144,8 @@ void AStar::expand_neighbours(const SearchGrid& grid, const HeapEntry& cur,
     const bool diagonal = (d & 1) != 0;
     // No corner cutting: both orthogonal neighbours of a diagonal step must be free.
     if (diagonal && (grid.blocked[idx(nx, cy)] || grid.blocked[idx(cx, ny)])) continue;
-    // g(n): step length, times (1 + clearance cost) of the entered cell, plus the turn penalty.
+    // Paper P2 (improved A* cost): g(n) = g(parent) + step length * (1 + c(n)) + turn penalty,
+    // c(n) the entered cell's clearance cost (cost_map.cpp).
     double step = diagonal ? kSqrt2 : 1.0;
     if (use_cost) step *= 1.0 + grid.cost[ni];
     if (incoming >= 0) {

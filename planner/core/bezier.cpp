@@ -18,7 +18,7 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 }  // namespace
 
 Eigen::Vector2d CubicBezier::point(double t) const {
-  // The paper's cubic Bezier: B(t) = (1-t)^3 P0 + 3(1-t)^2 t P1 + 3(1-t) t^2 P2 + t^3 P3.
+  // Paper P3 (cubic Bezier): B(t) = (1-t)^3 P0 + 3(1-t)^2 t P1 + 3(1-t) t^2 P2 + t^3 P3.
   const double u = 1.0 - t;
   return u * u * u * p[0] + 3.0 * u * u * t * p[1] + 3.0 * u * t * t * p[2] + t * t * t * p[3];
 }
@@ -33,8 +33,8 @@ Eigen::Vector2d CubicBezier::d2(double t) const {
 }
 
 double CubicBezier::curvature(double t) const {
-  // kappa = (B' x B'') / |B'|^3: bounded by 1/R_min and continuous across pieces (the paper's
-  // curvature-continuity constraint under the kinematic limit).
+  // Paper P4 (curvature under the kinematic limit): kappa = (B' x B'') / |B'|^3 <= 1/R_min, and
+  // continuous across pieces (continuous second derivative, G2).
   const Eigen::Vector2d a = d1(t);
   const double n = a.norm();
   if (n < 1e-12) return 0.0;
@@ -77,8 +77,9 @@ G2Corner make_g2_corner(const Eigen::Vector2d& vertex, const Eigen::Vector2d& di
   c.tangent_length_m = d;
   const Eigen::Vector2d b0 = vertex + d * u1, b1 = b0 - g * u1, b2 = b1 - h * u1;
   const Eigen::Vector2d e0 = vertex + d * u2, e1 = e0 - g * u2, e2 = e1 - h * u2;
-  // The junction is the midpoint of b2-e2: both spirals end on that common tangent (G1), and
-  // by mirror symmetry about the bisector their end curvatures are equal (G2).
+  // Paper P4 (curvature continuity): the junction is the midpoint of b2-e2, so both spirals end
+  // on that common tangent (G1), and by mirror symmetry about the bisector their end
+  // curvatures are equal (G2); at b0 and e0 the curvature is 0, as on the straights.
   const Eigen::Vector2d joint = 0.5 * (b2 + e2);
   c.in.p = {b0, b1, b2, joint};
   c.out.p = {joint, e2, e1, e0};

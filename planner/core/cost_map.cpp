@@ -97,8 +97,9 @@ void CostMap::build() {
     obstacle_[i] = (v < 0 && config_.unknown_is_obstacle) || v >= config_.occupied_threshold;
   }
   distance_cells_ = distance_transform(width_, height_, obstacle_);
-  // A point robot is blocked when an obstacle cell's edge is nearer than the inflation radius:
-  // centre distance minus half a cell (conservative for the cell's extent).
+  // Paper P2 (the robot's shape in the cost): a point robot is blocked when an obstacle cell's
+  // edge is nearer than r = half-width + margin (centre distance minus half a cell, conservative
+  // for the cell's extent); a free cell costs c(n) = w exp(-(d(n) - r) / lambda).
   const double inflate_m = config_.robot_half_width_m + config_.inflation_margin_m;
   blocked_.assign(n, 0);
   clearance_cost_.assign(n, 0.0f);

@@ -219,8 +219,10 @@ Planner::Sequence Planner::build_sequence(const FieldLayout& field, std::vector<
     seq.visits.push_back({lane, forward0});
     pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(j));
   }
-  // Then the next lanes: the first pending lane in order that a turn reaches, trying turns to
-  // at most max_lane_skip + 1 drivable lanes before giving up on the rest.
+  // Paper P5 (comb-type full coverage): every lane driven once, each in the direction opposite
+  // to the one before (!cur.forward), lanes joined by headland turns. Next: the first pending
+  // lane in order that a turn reaches, trying turns to at most max_lane_skip + 1 drivable
+  // lanes before giving up on the rest.
   while (!seq.visits.empty() && !pending.empty()) {
     const LaneVisit cur = seq.visits.back();
     bool joined = false;
