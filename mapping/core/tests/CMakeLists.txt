@@ -7,3 +7,7 @@ orchard_add_gtest(mapping_core_test
   TIMEOUT 120)
 
 # The pipeline on the simulated vineyard (it needs tools/vineyard) is tested in tests/mapping.
+
+# Loop closure on a revisit against the synthetic scene's true poses (its own target: slow ICP).
+orchard_add_gtest(mapping_loop_revisit_test
+  SOURCES loop_revisit_test.cpp LIBS orchard::mapping_core TIMEOUT 120)
