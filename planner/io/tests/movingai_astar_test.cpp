@@ -6,25 +6,14 @@
 #include <fstream>
 
 #include "planner/core/astar.hpp"
+#include "planner/core/tests/grid_path_check.hpp"
 #include "planner/io/movingai.hpp"
 #include "tests/support/test_dir.hpp"
 
 namespace orchard::planner {
 namespace {
 
-void expect_valid_path(const GridPathResult& r, const std::vector<uint8_t>& blocked, int w) {
-  for (std::size_t i = 0; i < r.cells.size(); ++i) {
-    const auto& c = r.cells[i];
-    ASSERT_FALSE(blocked[c.y() * w + c.x()]) << "through an obstacle at " << c.transpose();
-    if (i == 0) continue;
-    const Eigen::Vector2i d = c - r.cells[i - 1];
-    ASSERT_LE(d.cwiseAbs().maxCoeff(), 1);
-    if (d.x() != 0 && d.y() != 0) {  // no corner cutting
-      ASSERT_FALSE(blocked[r.cells[i - 1].y() * w + c.x()]);
-      ASSERT_FALSE(blocked[c.y() * w + r.cells[i - 1].x()]);
-    }
-  }
-}
+using testing::expect_valid_path;
 
 namespace fs = std::filesystem;
 
