@@ -10,6 +10,7 @@
 #include "tools/vineyard/lidar.hpp"
 #include "tools/vineyard/raycast.hpp"
 #include "tools/vineyard/world.hpp"
+#include "tests/mapping/vineyard_scan.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -35,21 +36,7 @@ struct Data {
   double length_m = 0.0;
 };
 
-om::Scan to_core(const ov::Scan& s) {
-  om::Scan out;
-  out.stamp_s = s.t_start_s;
-  for (int r = 0; r < s.rows; ++r) {
-    for (int c = 0; c < s.cols; ++c) {
-      const auto k = static_cast<size_t>(r * s.cols + c);
-      if (s.range_m[k] <= 0.f) continue;
-      out.points_lidar.emplace_back(s.xyz[3 * k], s.xyz[3 * k + 1], s.xyz[3 * k + 2]);
-      out.ring.push_back(static_cast<std::uint16_t>(r));
-      out.time_s.push_back(s.time_s[k]);
-      out.intensity.push_back(s.intensity[k]);
-    }
-  }
-  return out;
-}
+using om::testing::to_core;
 
 Data simulate(double field_w, double field_l, double speed, int max_frames, int threads) {
   ov::WorldConfig wc;

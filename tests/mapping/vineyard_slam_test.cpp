@@ -9,6 +9,7 @@
 #include "tools/vineyard/lidar.hpp"
 #include "tools/vineyard/raycast.hpp"
 #include "tools/vineyard/world.hpp"
+#include "tests/mapping/vineyard_scan.hpp"
 
 #include <gtest/gtest.h>
 
@@ -48,18 +49,7 @@ Drive simulate(int frames) {
   auto pose = [&](double t) { return traj.T_map_base(t) * lidar.T_base_sensor(); };
   for (int k = 0; k < frames; ++k) {
     const double t = 0.1 * k;
-    const ov::Scan s = lidar.scan(*scene, k, t, pose);
-    Scan out;
-    out.stamp_s = t;
-    for (int r = 0; r < s.rows; ++r)
-      for (int c = 0; c < s.cols; ++c) {
-        const auto i = static_cast<size_t>(r * s.cols + c);
-        if (s.range_m[i] <= 0.f) continue;
-        out.points_lidar.emplace_back(s.xyz[3 * i], s.xyz[3 * i + 1], s.xyz[3 * i + 2]);
-        out.ring.push_back(static_cast<std::uint16_t>(r));
-        out.time_s.push_back(s.time_s[i]);
-      }
-    d.scans.push_back(std::move(out));
+    d.scans.push_back(testing::to_core(lidar.scan(*scene, k, t, pose)));
     d.truth.push_back(traj.T_map_base(t));
   }
   d.length_m = traj.at(0.1 * (frames - 1)).s_m;
