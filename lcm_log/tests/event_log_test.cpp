@@ -1,4 +1,5 @@
 #include "lcm_log/event_log.hpp"
+#include "lcm_log/testing/drive_log.hpp"
 #include "tests/support/test_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -11,24 +12,7 @@
 namespace orchard::lcm_log {
 namespace {
 
-std::vector<uint8_t> encode(const orchard::drive_cmd_t& m) {
-  std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(b.data(), 0, static_cast<int>(b.size()));
-  return b;
-}
-
-std::vector<uint8_t> make_log(int n, std::vector<std::size_t>* offsets = nullptr) {
-  std::vector<uint8_t> out;
-  for (int i = 0; i < n; ++i) {
-    orchard::drive_cmd_t m{};
-    m.utime = 1000 * i;
-    m.cycle = i;
-    m.v_mps = 0.01 * i;
-    if (offsets) offsets->push_back(out.size());
-    append_event(out, i, 1'000'000 + 20'000 * i, channels::kDriveCmd, encode(m));
-  }
-  return out;
-}
+using lcm_log::testing::drive_log;
 
 TEST(EventLog, ReadsWhatLcmsOwnLogWriterWrote) {
   const test_support::TestDir test_dir;
@@ -61,7 +45,7 @@ TEST(EventLog, ReadsWhatLcmsOwnLogWriterWrote) {
 
 TEST(EventLog, TruncatedLogKeepsGoodEventsAndNamesTheByte) {
   std::vector<std::size_t> offsets;
-  std::vector<uint8_t> bytes = make_log(10, &offsets);
+  std::vector<uint8_t> bytes = drive_log(10, &offsets);
   bytes.resize(offsets[7] + 31);  // cut inside event 7
   const EventLog log = parse_event_log(bytes);
   EXPECT_EQ(log.events.size(), 7u);
@@ -75,7 +59,7 @@ TEST(EventLog, TruncatedLogKeepsGoodEventsAndNamesTheByte) {
 
 TEST(EventLog, CorruptedSyncWordResynchronisesAtTheNextEvent) {
   std::vector<std::size_t> offsets;
-  std::vector<uint8_t> bytes = make_log(10, &offsets);
+  std::vector<uint8_t> bytes = drive_log(10, &offsets);
   bytes[offsets[4]] ^= 0xFF;      // break event 4's sync word
   bytes[offsets[6] + 23] = 0x7F;  // event 6: absurd channel length
   const EventLog log = parse_event_log(bytes);
@@ -92,7 +76,7 @@ TEST(EventLog, CorruptedSyncWordResynchronisesAtTheNextEvent) {
 
 TEST(EventLog, WithoutResyncStopsAtTheFirstError) {
   std::vector<std::size_t> offsets;
-  std::vector<uint8_t> bytes = make_log(6, &offsets);
+  std::vector<uint8_t> bytes = drive_log(6, &offsets);
   bytes[offsets[2] + 1] = 0;
   const EventLog log = parse_event_log(bytes, {.resync = false});
   EXPECT_EQ(log.events.size(), 2u);

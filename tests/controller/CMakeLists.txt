@@ -3,7 +3,7 @@
 if(TARGET orchard-controller)
   orchard_add_gtest(controller_e2e_test
     SOURCES chassis_double.cpp controller_e2e_test.cpp
-    LIBS orchard::sim_io orchard::agilex_protocol orchard::common orchard::lcm_types
+    LIBS orchard::sim_io orchard::agilex_protocol orchard::common orchard::lcm_types orchard::lcm_adapt
          orchard::test_support_lcm
     TIMEOUT 180)
   target_compile_definitions(controller_e2e_test PRIVATE

@@ -23,6 +23,7 @@
 #include <thread>
 
 #include "common/path.hpp"
+#include "lcm_adapt/convert.hpp"
 #include "tests/controller/chassis_double.hpp"
 #include "tests/support/child.hpp"
 #include "tests/support/lcm_wait.hpp"
@@ -48,23 +49,6 @@ common::Path u_turn_path() {
     if (s.y_m > 0.01 && s.y_m < 2 * r - 0.01) s.kind = common::SegmentKind::kHeadlandTurn;
   }
   return p;
-}
-
-orchard::path_t to_msg(const common::Path& p, int64_t id) {
-  orchard::path_t m{};
-  m.path_id = id;
-  m.frame = "map";
-  m.num_samples = static_cast<int32_t>(p.size());
-  for (const auto& s : p.samples()) {
-    m.x_m.push_back(s.x_m);
-    m.y_m.push_back(s.y_m);
-    m.yaw_rad.push_back(s.yaw_rad);
-    m.curvature_radpm.push_back(s.curvature_radpm);
-    m.speed_mps.push_back(s.speed_mps);
-    m.s_m.push_back(s.s_m);
-    m.segment_kind.push_back(static_cast<int8_t>(s.kind));
-  }
-  return m;
 }
 
 /// The controller process plus an LCM listener.
@@ -173,7 +157,7 @@ TEST(ControllerEndToEnd, FollowsUTurnPathToTheEnd) {
   EXPECT_GT(c0(ch::kChassisState) - k0, 20);
 
   const common::Path path = u_turn_path();
-  ctl.publish_path(to_msg(path, 11));
+  ctl.publish_path(lcm_adapt::to_message(path, 11, 0));
   std::this_thread::sleep_for(200ms);
   ctl.request(orchard::control_request_t::CMD_START, 11);
   ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 3s));
@@ -260,7 +244,7 @@ TEST(ControllerEndToEnd, EstopFeedbackLossAndSigterm) {
     return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
   }, 10s));
   EXPECT_NE(notify.text().find("READY=1"), std::string::npos) << notify.text();
-  ctl.publish_path(to_msg(u_turn_path(), 12));
+  ctl.publish_path(lcm_adapt::to_message(u_turn_path(), 12, 0));
   std::this_thread::sleep_for(200ms);
   ctl.request(orchard::control_request_t::CMD_START, 12);
   ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 3s));

@@ -5,7 +5,7 @@ if(TARGET orchard-replay)
                  ${PROJECT_SOURCE_DIR}/tools/replay/tests/synthetic_run.cpp)
   orchard_target_options(write_fixture_log)
   target_link_libraries(write_fixture_log PRIVATE orchard::replay orchard::replay_core
-                        orchard::sim orchard::lcm_types)
+                        orchard::sim orchard::lcm_types orchard::lcm_adapt)
   add_test(NAME foxglove_mcap_readback
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mcap_readback_test.sh
                    $<TARGET_FILE:write_fixture_log> $<TARGET_FILE:orchard-replay>

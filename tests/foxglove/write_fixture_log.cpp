@@ -11,20 +11,10 @@
 #include <iostream>
 
 #include "common/atomic_file.hpp"
+#include "lcm_adapt/encode.hpp"
 #include "lcm_log/event_log.hpp"
 #include "tools/replay/tests/synthetic_run.hpp"
 #include "tools/sim/test_paths.hpp"
-
-namespace {
-
-template <class T>
-std::vector<uint8_t> encode(const T& m) {
-  std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(b.data(), 0, static_cast<int>(b.size()));
-  return b;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -55,7 +45,7 @@ int main(int argc, char** argv) {
     g.num_cells = g.width * g.height;
     g.cells.assign(static_cast<std::size_t>(g.num_cells), 0);
     for (int i = 0; i < g.num_cells; i += 7) g.cells[static_cast<std::size_t>(i)] = 100;
-    lcm_log::append_event(log, n++, t_us, "GRID_MAP", encode(g));
+    lcm_log::append_event(log, n++, t_us, "GRID_MAP", lcm_adapt::encode_message(g));
 
     orchard::point_cloud_t c{};
     c.utime = t_us;
@@ -74,14 +64,14 @@ int main(int argc, char** argv) {
     c.pose_valid = 1;
     c.pose_xyz_m[2] = 1.2;
     c.pose_quat_wxyz[0] = 1.0;
-    lcm_log::append_event(log, n++, t_us, "LIDAR_POINTS", encode(c));
+    lcm_log::append_event(log, n++, t_us, "LIDAR_POINTS", lcm_adapt::encode_message(c));
 
     orchard::robot_pose_t p{};
     p.utime = t_us;
     p.x_m = k;
     p.yaw_rad = 0.1 * k;
     p.source = orchard::robot_pose_t::SOURCE_RTK;
-    lcm_log::append_event(log, n++, t_us, "ROBOT_POSE", encode(p));
+    lcm_log::append_event(log, n++, t_us, "ROBOT_POSE", lcm_adapt::encode_message(p));
 
     const std::vector<uint8_t> foreign{0xde, 0xad, 0xbe, 0xef};
     lcm_log::append_event(log, n++, t_us, "SOMEONE_ELSES_CHANNEL", foreign);

@@ -5,7 +5,7 @@ if(TARGET orchard-sim AND TARGET orchard-controller AND TARGET orchard-replay
    AND ORCHARD_LCM_LOGGER)
   orchard_add_gtest(replay_sim_test
     SOURCES sim_replay_test.cpp
-    LIBS orchard::replay orchard::replay_core orchard::eval orchard::sim orchard::lcm_types
+    LIBS orchard::replay orchard::replay_core orchard::eval orchard::sim orchard::lcm_types orchard::lcm_adapt
          orchard::test_support_lcm yaml-cpp
     TIMEOUT 300)
   target_compile_definitions(replay_sim_test PRIVATE

@@ -22,6 +22,7 @@
 #include <thread>
 
 #include "common/atomic_file.hpp"
+#include "lcm_adapt/convert.hpp"
 #include "tests/support/child.hpp"
 #include "tests/support/lcm_wait.hpp"
 #include "tests/support/test_dir.hpp"
@@ -49,23 +50,6 @@ common::Path test_path() {
   sim::TwoRowConfig c;
   c.row_length_m = 6.0;
   return sim::make_smooth_path(c);
-}
-
-orchard::path_t to_msg(const common::Path& p, int64_t id) {
-  orchard::path_t m{};
-  m.path_id = id;
-  m.frame = "map";
-  m.num_samples = static_cast<int32_t>(p.size());
-  for (const auto& s : p.samples()) {
-    m.x_m.push_back(s.x_m);
-    m.y_m.push_back(s.y_m);
-    m.yaw_rad.push_back(s.yaw_rad);
-    m.curvature_radpm.push_back(s.curvature_radpm);
-    m.speed_mps.push_back(s.speed_mps);
-    m.s_m.push_back(s.s_m);
-    m.segment_kind.push_back(static_cast<int8_t>(s.kind));
-  }
-  return m;
 }
 
 /// controller.yaml with the given gains put in place of the shipped ones, run by the law they
@@ -150,7 +134,7 @@ LiveRun drive(const fs::path& dir, const std::string& tag, const std::string& co
   // Wait for the controller to report, then send the path and START until it follows.
   for (int i = 0; i < 300 && state < 0; ++i) std::this_thread::sleep_for(10ms);
   std::this_thread::sleep_for(1500ms);  // RTK and chassis feedback flowing
-  const orchard::path_t msg = to_msg(test_path(), 42);
+  const orchard::path_t msg = lcm_adapt::to_message(test_path(), 42, 0);
   for (int i = 0; i < 50 && state != orchard::controller_status_t::STATE_FOLLOWING; ++i) {
     lcm.publish(ch::kPath, msg);
     orchard::control_request_t req{};
@@ -203,7 +187,7 @@ void ReplayGivesTheLiveRunsTrackingStatistics(const fs::path& dir,
   EXPECT_NEAR(replayed.stats.turn.mean_abs_lateral_m, live.turn.mean_abs_lateral_m, 1e-9);
   EXPECT_NEAR(replayed.stats.turn.max_abs_lateral_m, live.turn.max_abs_lateral_m, 1e-9);
   EXPECT_TRUE(replayed.timing.ok);
-  EXPECT_DOUBLE_EQ(replayed.timing.rate_hz, 50.0);
+  EXPECT_DOUBLE_EQ(replayed.timing.loop.rate_hz, 50.0);
   // And the executable prints and writes the same.
   const fs::path out = dir / "score";
   EXPECT_EQ(run_command({ORCHARD_REPLAY_EXE, "score", poor.log_file, "--out", out.string()},

@@ -3,7 +3,7 @@
 if(TARGET orchard-sim AND TARGET orchard-controller)
   orchard_add_gtest(sim_controller_test
     SOURCES sim_controller_test.cpp
-    LIBS orchard::eval orchard::sim orchard::lcm_types orchard::test_support_lcm
+    LIBS orchard::eval orchard::sim orchard::lcm_types orchard::lcm_adapt orchard::test_support_lcm
     TIMEOUT 240)
   target_compile_definitions(sim_controller_test PRIVATE
     ORCHARD_SIM_EXE="$<TARGET_FILE:orchard-sim>"

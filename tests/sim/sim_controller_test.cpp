@@ -24,6 +24,7 @@
 #include <mutex>
 #include <thread>
 
+#include "lcm_adapt/convert.hpp"
 #include "tests/support/child.hpp"
 #include "tests/support/lcm_wait.hpp"
 #include "tests/support/test_dir.hpp"
@@ -41,23 +42,6 @@ common::Path two_rows() {
   sim::TwoRowConfig c;
   c.row_length_m = 8.0;
   return sim::make_smooth_path(c);
-}
-
-orchard::path_t to_msg(const common::Path& p, int64_t id) {
-  orchard::path_t m{};
-  m.path_id = id;
-  m.frame = "map";
-  m.num_samples = static_cast<int32_t>(p.size());
-  for (const auto& s : p.samples()) {
-    m.x_m.push_back(s.x_m);
-    m.y_m.push_back(s.y_m);
-    m.yaw_rad.push_back(s.yaw_rad);
-    m.curvature_radpm.push_back(s.curvature_radpm);
-    m.speed_mps.push_back(s.speed_mps);
-    m.s_m.push_back(s.s_m);
-    m.segment_kind.push_back(static_cast<int8_t>(s.kind));
-  }
-  return m;
 }
 
 /// Simulator + controller + an LCM listener; everything torn down in the destructor.
@@ -120,7 +104,7 @@ class Rig {
         }, 15s)) {
       return false;
     }
-    lcm_.publish(ch::kPath, to_msg(path, 7));
+    lcm_.publish(ch::kPath, lcm_adapt::to_message(path, 7, 0));
     std::this_thread::sleep_for(200ms);
     request(orchard::control_request_t::CMD_START);
     return wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 3s);

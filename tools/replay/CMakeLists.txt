@@ -21,7 +21,7 @@ orchard_add_gtest(orchard_replay_test
   SOURCES tests/lcm_decode_test.cpp tests/identify_test.cpp tests/resim_test.cpp
           tests/pipeline_test.cpp tests/synthetic_run.cpp tests/report_test.cpp
           tests/bounded_minimize_test.cpp
-  LIBS orchard::replay orchard::replay_core orchard::sim orchard::lcm_types
+  LIBS orchard::replay orchard::replay_core orchard::sim orchard::lcm_types orchard::lcm_adapt
        orchard::controller_config)
 
 add_executable(orchard-replay app/main.cpp app/commands.cpp app/export_mcap_command.cpp)
@@ -34,11 +34,11 @@ install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/../record.sh DESTINATION ${CMAKE_IN
 
 orchard_add_benchmark(orchard_replay_bench
   SOURCES bench/replay_bench.cpp tests/synthetic_run.cpp
-  LIBS orchard::replay orchard::replay_core orchard::lcm_types)
+  LIBS orchard::replay orchard::replay_core orchard::lcm_types orchard::lcm_adapt)
 
 if(ORCHARD_BUILD_BENCHMARKS)
   add_executable(orchard_tuner_compare bench/tuner_compare.cpp tests/synthetic_run.cpp)
   orchard_target_options(orchard_tuner_compare)
   target_link_libraries(orchard_tuner_compare PRIVATE orchard::replay orchard::replay_core
-                        orchard::lcm_types)
+                        orchard::lcm_types orchard::lcm_adapt)
 endif()

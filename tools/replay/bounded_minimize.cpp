@@ -48,6 +48,51 @@ struct Scaling {
   }
 };
 
+/// The box's scaling, x0 clamped into it; throws std::invalid_argument for bad bounds.
+Scaling box_scaling(const Vec& x0, const Vec& lower, const Vec& upper) {
+  const std::size_t n = x0.size();
+  if (n == 0 || lower.size() != n || upper.size() != n) {
+    throw std::invalid_argument("bounded_minimize: x0 and bounds must have one size > 0");
+  }
+  Scaling s{lower, upper, Vec(n), {}};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(lower[i] <= upper[i])) {
+      throw std::invalid_argument("bounded_minimize: lower > upper in dimension " +
+                                  std::to_string(i));
+    }
+    s.fixed[i] = std::clamp(x0[i], lower[i], upper[i]);
+    if (upper[i] > lower[i]) s.free.push_back(i);
+  }
+  return s;
+}
+
+/// BOBYQA (or SBPLX) over the unit box of the free dimensions from u0; the stop reason.
+std::string minimize_with_nlopt(std::function<double(const Vec&)> cost_u, Vec u0,
+                                const BoundedMinimizeConfig& config) {
+  const std::size_t m = u0.size();
+  // BOBYQA needs at least two variables; a single free gain goes to SBPLX.
+  const bool bobyqa = config.method == BoundedMethod::kBobyqa && m >= 2;
+  nlopt::opt opt(bobyqa ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX, static_cast<unsigned>(m));
+  opt.set_lower_bounds(Vec(m, 0.0));
+  opt.set_upper_bounds(Vec(m, 1.0));
+  opt.set_maxeval(config.max_evaluations);
+  opt.set_xtol_abs(config.x_tolerance);
+  opt.set_initial_step(config.initial_step_fraction);
+  opt.set_min_objective(
+      [](const Vec& u, Vec& /*grad: derivative-free*/, void* data) {
+        return (*static_cast<std::function<double(const Vec&)>*>(data))(u);
+      },
+      &cost_u);
+  double cost = 0.0;
+  try {
+    return nlopt_result_name(opt.optimize(u0, cost));
+  } catch (const nlopt::roundoff_limited&) {
+    return "roundoff limited";
+  } catch (const std::runtime_error& e) {  // NLopt's generic failure; best point is kept
+    return std::string("nlopt failure: ") + e.what();
+  }
+}
+
 }  // namespace
 
 const char* method_name(BoundedMethod m) {
@@ -71,19 +116,7 @@ BoundedMethod parse_method(const std::string& name) {
 BoundedMinimizeResult bounded_minimize(const std::function<double(const Vec&)>& f,
                                        const Vec& x0, const Vec& lower, const Vec& upper,
                                        const BoundedMinimizeConfig& config) {
-  const std::size_t n = x0.size();
-  if (n == 0 || lower.size() != n || upper.size() != n) {
-    throw std::invalid_argument("bounded_minimize: x0 and bounds must have one size > 0");
-  }
-  Scaling s{lower, upper, Vec(n), {}};
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!(lower[i] <= upper[i])) {
-      throw std::invalid_argument("bounded_minimize: lower > upper in dimension " +
-                                  std::to_string(i));
-    }
-    s.fixed[i] = std::clamp(x0[i], lower[i], upper[i]);
-    if (upper[i] > lower[i]) s.free.push_back(i);
-  }
+  const Scaling s = box_scaling(x0, lower, upper);
   BoundedMinimizeResult res;
   res.x = s.fixed;
   res.cost = std::numeric_limits<double>::infinity();
@@ -119,30 +152,8 @@ BoundedMinimizeResult bounded_minimize(const std::function<double(const Vec&)>& 
     res.stop_reason = nm.converged ? "simplex converged" : "evaluation budget used";
     return res;
   }
-  // BOBYQA needs at least two variables; a single free gain goes to SBPLX.
-  const bool bobyqa = config.method == BoundedMethod::kBobyqa && m >= 2;
-  nlopt::opt opt(bobyqa ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX, static_cast<unsigned>(m));
-  opt.set_lower_bounds(Vec(m, 0.0));
-  opt.set_upper_bounds(Vec(m, 1.0));
-  opt.set_maxeval(config.max_evaluations);
-  opt.set_xtol_abs(config.x_tolerance);
-  opt.set_initial_step(config.initial_step_fraction);
-  using Objective = std::function<double(const Vec&)>;
-  Objective obj = [&](const Vec& u) { return eval(s.to_x(u)); };
-  opt.set_min_objective(
-      [](const Vec& u, Vec& /*grad: derivative-free*/, void* data) {
-        return (*static_cast<Objective*>(data))(u);
-      },
-      &obj);
-  Vec u = s.to_u(s.fixed);
-  double cost = 0.0;
-  try {
-    res.stop_reason = nlopt_result_name(opt.optimize(u, cost));
-  } catch (const nlopt::roundoff_limited&) {
-    res.stop_reason = "roundoff limited";
-  } catch (const std::runtime_error& e) {  // NLopt's generic failure; best point is kept
-    res.stop_reason = std::string("nlopt failure: ") + e.what();
-  }
+  res.stop_reason = minimize_with_nlopt([&](const Vec& u) { return eval(s.to_x(u)); },
+                                        s.to_u(s.fixed), config);
   return res;
 }
 

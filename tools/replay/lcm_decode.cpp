@@ -50,15 +50,8 @@ StatusSample to_status(double t, const orchard::controller_status_t& m) {
   s.t_s = t;
   s.state = m.state;
   s.fault_text = m.fault_text;
-  s.cycles = m.cycles;
-  s.overruns = m.overruns;
-  s.rate_hz = m.rate_hz;
-  s.jitter_p50_us = m.jitter_p50_us;
-  s.jitter_p99_us = m.jitter_p99_us;
-  s.jitter_max_us = m.jitter_max_us;
-  s.compute_p50_us = m.compute_p50_us;
-  s.compute_p99_us = m.compute_p99_us;
-  s.compute_max_us = m.compute_max_us;
+  s.loop = {m.cycles, m.overruns, m.rate_hz, m.jitter_p50_us, m.jitter_p99_us, m.jitter_max_us,
+            m.compute_p50_us, m.compute_p99_us, m.compute_max_us};
   return s;
 }
 

@@ -8,15 +8,13 @@
 #include "common/atomic_file.hpp"
 #include "common/map_server_io.hpp"
 #include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/encode.hpp"
 
 namespace orchard::replay {
 namespace {
 
 std::vector<uint8_t> encode_grid(const common::OccupancyGrid& g, int64_t utime) {
-  const orchard::grid_map_t m = lcm_adapt::to_message(g, utime);
-  std::vector<uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  return bytes;
+  return lcm_adapt::encode_message(lcm_adapt::to_message(g, utime));
 }
 
 uint64_t to_ns(int64_t us) { return static_cast<uint64_t>(std::max<int64_t>(0, us)) * 1000u; }

@@ -51,15 +51,16 @@ std::string score_markdown(const RunScore& sc, const std::string& title) {
       << " m, final distance to the end " << fmt("%.3f", s.end_distance_m) << " m.\n\n";
   }
   const LoopTiming& t = sc.timing;
+  const firmware::LoopStatsSummary& l = t.loop;
   o << "### Controller loop timing\n\n";
   if (!t.ok) o << "No CONTROLLER_STATUS in the log.\n\n";
   o << "| quantity | value |\n|---|---|\n"
-    << "| rate [Hz] | " << fmt("%.1f", t.rate_hz) << " |\n"
-    << "| cycles / overruns | " << t.cycles << " / " << t.overruns << " |\n"
-    << "| wake-up jitter p50 / p99 / max [us] | " << fmt("%.1f", t.jitter_p50_us) << " / "
-    << fmt("%.1f", t.jitter_p99_us) << " / " << fmt("%.1f", t.jitter_max_us) << " |\n"
-    << "| compute p50 / p99 / max [us] | " << fmt("%.1f", t.compute_p50_us) << " / "
-    << fmt("%.1f", t.compute_p99_us) << " / " << fmt("%.1f", t.compute_max_us) << " |\n"
+    << "| rate [Hz] | " << fmt("%.1f", l.rate_hz) << " |\n"
+    << "| cycles / overruns | " << l.cycles << " / " << l.overruns << " |\n"
+    << "| wake-up jitter p50 / p99 / max [us] | " << fmt("%.1f", l.jitter_p50_us) << " / "
+    << fmt("%.1f", l.jitter_p99_us) << " / " << fmt("%.1f", l.jitter_max_us) << " |\n"
+    << "| compute p50 / p99 / max [us] | " << fmt("%.1f", l.compute_p50_us) << " / "
+    << fmt("%.1f", l.compute_p99_us) << " / " << fmt("%.1f", l.compute_max_us) << " |\n"
     << "| DRIVE_CMD period at the logger p50 / p99 / max [ms] | "
     << fmt("%.2f", t.command_period_p50_ms) << " / " << fmt("%.2f", t.command_period_p99_ms)
     << " / " << fmt("%.2f", t.command_period_max_ms) << " |\n"

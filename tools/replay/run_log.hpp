@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/path.hpp"
+#include "firmware_host/rt/loop_stats.hpp"
 
 namespace orchard::replay {
 
@@ -76,16 +77,12 @@ struct TrackingSample {
   double yaw_rad = 0.0;
 };
 
-/// CONTROLLER_STATUS: state and loop timing.
+/// CONTROLLER_STATUS: state and the loop's own timing summary.
 struct StatusSample {
   double t_s = 0.0;
   int state = 0;
   std::string fault_text;
-  int64_t cycles = 0;
-  int64_t overruns = 0;
-  double rate_hz = 0.0;
-  double jitter_p50_us = 0.0, jitter_p99_us = 0.0, jitter_max_us = 0.0;
-  double compute_p50_us = 0.0, compute_p99_us = 0.0, compute_max_us = 0.0;
+  firmware::LoopStatsSummary loop;
 };
 
 /// Everything a replay needs from one log.

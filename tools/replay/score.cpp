@@ -55,21 +55,22 @@ LoopTiming loop_timing(const RunLog& run) {
   LoopTiming lt;
   lt.status_messages = run.status.size();
   std::vector<double> p50, p50c;
+  firmware::LoopStatsSummary& l = lt.loop;
   for (const StatusSample& s : run.status) {
-    p50.push_back(s.jitter_p50_us);
-    p50c.push_back(s.compute_p50_us);
-    lt.jitter_p99_us = std::max(lt.jitter_p99_us, s.jitter_p99_us);
-    lt.jitter_max_us = std::max(lt.jitter_max_us, s.jitter_max_us);
-    lt.compute_p99_us = std::max(lt.compute_p99_us, s.compute_p99_us);
-    lt.compute_max_us = std::max(lt.compute_max_us, s.compute_max_us);
+    p50.push_back(s.loop.jitter_p50_us);
+    p50c.push_back(s.loop.compute_p50_us);
+    l.jitter_p99_us = std::max(l.jitter_p99_us, s.loop.jitter_p99_us);
+    l.jitter_max_us = std::max(l.jitter_max_us, s.loop.jitter_max_us);
+    l.compute_p99_us = std::max(l.compute_p99_us, s.loop.compute_p99_us);
+    l.compute_max_us = std::max(l.compute_max_us, s.loop.compute_max_us);
   }
-  lt.jitter_p50_us = percentile(p50, 0.5);
-  lt.compute_p50_us = percentile(p50c, 0.5);
+  l.jitter_p50_us = percentile(p50, 0.5);
+  l.compute_p50_us = percentile(p50c, 0.5);
   if (!run.status.empty()) {
     const StatusSample& last = run.status.back();
-    lt.rate_hz = last.rate_hz;
-    lt.cycles = last.cycles;
-    lt.overruns = last.overruns;
+    l.rate_hz = last.loop.rate_hz;
+    l.cycles = last.loop.cycles;
+    l.overruns = last.loop.overruns;
     lt.final_state = controller_state_name(last.state);
     if (!last.fault_text.empty()) lt.final_state += " (" + last.fault_text + ")";
   }

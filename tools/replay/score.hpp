@@ -14,15 +14,9 @@ namespace orchard::replay {
 struct LoopTiming {
   bool ok = false;
   std::size_t status_messages = 0;
-  double rate_hz = 0.0;              ///< configured loop rate (last report)
-  int64_t cycles = 0;                ///< last report
-  int64_t overruns = 0;              ///< last report
-  double jitter_p50_us = 0.0;        ///< median of the reported p50
-  double jitter_p99_us = 0.0;        ///< largest reported p99
-  double jitter_max_us = 0.0;        ///< largest reported max
-  double compute_p50_us = 0.0;
-  double compute_p99_us = 0.0;
-  double compute_max_us = 0.0;
+  /// Rate, cycles and overruns of the last report; p50 the median of the reported p50s,
+  /// p99 and max the largest reported (jitter and compute alike).
+  firmware::LoopStatsSummary loop;
   std::size_t commands = 0;          ///< DRIVE_CMD messages
   double command_period_p50_ms = 0.0;  ///< DRIVE_CMD inter-arrival at the logger
   double command_period_p99_ms = 0.0;

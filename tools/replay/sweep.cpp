@@ -61,13 +61,7 @@ std::vector<GainSet> grid_points(const SweepGrid& g) {
       for (double ki : g.integral_gain) {
         for (double alat : g.lateral_accel_max_mps2) {
           for (double ratio : g.lookahead_curvature_ratio) {
-            GainSet p;
-            p.lookahead_base_m = ld0;
-            p.lookahead_gain_s = kv;
-            p.integral_gain = ki;
-            p.lateral_accel_max_mps2 = alat;
-            p.lookahead_curvature_ratio = ratio;
-            out.push_back(p);
+            out.push_back(pure_pursuit_gains(ld0, kv, ki, alat, ratio));
           }
         }
       }

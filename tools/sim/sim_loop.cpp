@@ -14,21 +14,10 @@
 
 #include "common/angles.hpp"
 #include "common/clock.hpp"
+#include "tools/sim/truth_message.hpp"
 
 namespace orchard::sim {
 namespace {
-
-orchard::robot_pose_t truth_message(const PlantState& s, int64_t utime) {
-  orchard::robot_pose_t m{};
-  m.utime = utime;
-  m.x_m = s.pose.x_m;
-  m.y_m = s.pose.y_m;
-  m.yaw_rad = s.pose.yaw_rad;
-  m.v_mps = s.v_mps;
-  m.omega_radps = s.omega_radps;
-  m.source = orchard::robot_pose_t::SOURCE_SIM_TRUTH;
-  return m;
-}
 
 void sleep_until(int64_t deadline_ns, const volatile std::sig_atomic_t& stop) {
   timespec ts{static_cast<time_t>(deadline_ns / 1'000'000'000), static_cast<long>(deadline_ns % 1'000'000'000)};

@@ -1,6 +1,7 @@
 // LCM -> Foxglove converters: field values survive, packed bytes decode to the inputs,
 // bad bytes are reported and never throw.
 #include "tools/foxglove/lcm_to_foxglove.hpp"
+#include "lcm_adapt/encode.hpp"
 
 #include <gtest/gtest.h>
 #include <orchard/grid_map_t.hpp>
@@ -16,13 +17,6 @@ namespace orchard::foxglove {
 namespace {
 
 using nlohmann::json;
-
-template <class T>
-std::vector<uint8_t> encode(const T& m) {
-  std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(b.data(), 0, static_cast<int>(b.size()));
-  return b;
-}
 
 std::vector<uint8_t> unbase64(const std::string& s) {  // independent decoder for the test
   auto val = [](char c) -> int {
@@ -66,7 +60,7 @@ TEST(LcmToFoxglove, GridCellsSurviveAsInt8Field) {
   m.num_cells = 6;
   m.cells = {-1, 0, 100, 50, 0, -1};
   LcmToFoxglove c;
-  const ConvertResult r = c.convert("GRID_MAP", encode(m), m.utime);
+  const ConvertResult r = c.convert("GRID_MAP", lcm_adapt::encode_message(m), m.utime);
   ASSERT_TRUE(r.ok) << r.error;
   ASSERT_EQ(r.messages.size(), 1u);
   EXPECT_EQ(c.topics()[r.messages[0].topic_index].schema.name, "foxglove.Grid");
@@ -94,7 +88,7 @@ TEST(LcmToFoxglove, PointCloudBytesDecodeToThePoints) {
   m.time_offset_s = {0.0f, 0.05f};
   m.pose_valid = 0;
   LcmToFoxglove c;
-  const ConvertResult r = c.convert("LIDAR_POINTS", encode(m), m.utime);
+  const ConvertResult r = c.convert("LIDAR_POINTS", lcm_adapt::encode_message(m), m.utime);
   ASSERT_TRUE(r.ok) << r.error;
   const json j = json::parse(r.messages.at(0).json);
   EXPECT_EQ(j["frame_id"], "os1-64");
@@ -120,7 +114,7 @@ TEST(LcmToFoxglove, PoseGivesPoseInFrameAndTransformWithTheYaw) {
   m.y_m = 2.0;
   m.yaw_rad = 1.2;
   LcmToFoxglove c;
-  const ConvertResult r = c.convert("SIM_TRUTH", encode(m), m.utime);
+  const ConvertResult r = c.convert("SIM_TRUTH", lcm_adapt::encode_message(m), m.utime);
   ASSERT_TRUE(r.ok) << r.error;
   ASSERT_EQ(r.messages.size(), 2u);
   const json pose = json::parse(r.messages[0].json);
@@ -140,7 +134,7 @@ TEST(LcmToFoxglove, TrackingFieldsForPlotsAndTrackMarkersEverySegment) {
     m.utime = 1'000'000 + i * 100'000;
     m.lateral_error_m = 0.01 * i;
     m.x_m = 0.1 * i;
-    const ConvertResult r = c.convert("TRACKING", encode(m), m.utime);
+    const ConvertResult r = c.convert("TRACKING", lcm_adapt::encode_message(m), m.utime);
     ASSERT_TRUE(r.ok) << r.error;
     const json j = json::parse(r.messages.at(0).json);
     EXPECT_DOUBLE_EQ(j["lateral_error_m"], m.lateral_error_m);

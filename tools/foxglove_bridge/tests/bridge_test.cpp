@@ -1,6 +1,7 @@
 // The bridge core: converts only what someone watches (plus the latched map/path), rate-limits
 // LiDAR, counts bad bytes.
 #include "tools/foxglove_bridge/bridge.hpp"
+#include "lcm_adapt/encode.hpp"
 
 #include <gtest/gtest.h>
 #include <orchard/grid_map_t.hpp>
@@ -11,13 +12,6 @@
 
 namespace orchard::foxglove_bridge {
 namespace {
-
-template <class T>
-std::vector<uint8_t> encode(const T& m) {
-  std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(b.data(), 0, static_cast<int>(b.size()));
-  return b;
-}
 
 struct Sent {
   uint32_t id;
@@ -40,10 +34,10 @@ TEST(Bridge, ForwardsWatchedTopicsAndLatchesTheMap) {
   const auto ch = b.channels();
   orchard::robot_pose_t pose{};
   pose.utime = 1;
-  b.on_lcm("ROBOT_POSE", encode(pose), 1'000'000);
+  b.on_lcm("ROBOT_POSE", lcm_adapt::encode_message(pose), 1'000'000);
   EXPECT_TRUE(sent.empty());  // nobody watches
   watched.insert(id_of(ch, "/tf"));
-  b.on_lcm("ROBOT_POSE", encode(pose), 1'100'000);
+  b.on_lcm("ROBOT_POSE", lcm_adapt::encode_message(pose), 1'100'000);
   ASSERT_EQ(sent.size(), 1u);
   EXPECT_EQ(sent[0].id, id_of(ch, "/tf"));
 
@@ -54,7 +48,7 @@ TEST(Bridge, ForwardsWatchedTopicsAndLatchesTheMap) {
   g.height = 1;
   g.num_cells = 2;
   g.cells = {0, 100};
-  b.on_lcm("GRID_MAP", encode(g), 1'200'000);
+  b.on_lcm("GRID_MAP", lcm_adapt::encode_message(g), 1'200'000);
   ASSERT_EQ(sent.size(), 2u);  // latched even when nobody watches yet
   EXPECT_TRUE(sent[1].latch);
 }
@@ -64,7 +58,7 @@ TEST(Bridge, RateLimitsLidarAndCountsBadBytes) {
   Bridge b({}, [&](uint32_t, uint64_t, std::string, bool) { ++n; }, [](uint32_t) { return true; });
   orchard::point_cloud_t c{};
   c.sensor = "os1";
-  for (int i = 0; i < 10; ++i) b.on_lcm("LIDAR_POINTS", encode(c), 1'000'000 + i * 100'000);
+  for (int i = 0; i < 10; ++i) b.on_lcm("LIDAR_POINTS", lcm_adapt::encode_message(c), 1'000'000 + i * 100'000);
   EXPECT_EQ(n, 2);  // 1 s of 10 Hz sweeps at 2 Hz
   EXPECT_EQ(b.stats().rate_limited, 8u);
   const std::vector<uint8_t> junk{1, 2, 3};

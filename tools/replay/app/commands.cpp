@@ -77,7 +77,7 @@ common::Se2 start_pose(const RunLog& run, const common::Path& path) {
 }
 
 double recorded_rate_hz(const LoopTiming& t) {
-  if (t.rate_hz > 0.0) return t.rate_hz;
+  if (t.loop.rate_hz > 0.0) return t.loop.rate_hz;
   if (t.command_period_p50_ms > 0.0) return 1000.0 / t.command_period_p50_ms;
   return 50.0;
 }
@@ -100,6 +100,91 @@ void apply_controller_config(const std::string& path, const description::Descrip
   baseline.lateral_accel_max_mps2 = app.controller.speed.lateral_accel_max_mps2;
   baseline.lookahead_curvature_ratio = app.controller.pure_pursuit.lookahead_curvature_ratio;
   spdlog::info("controller settings from {}", path);
+}
+
+/// The re-simulation of a tune: the identified plant and receiver, the recorded loop rate
+/// unless one is configured.
+ResimConfig resim_config_for(const ReplayConfig& cfg, const PlantIdentification& id,
+                             const RunScore& recorded) {
+  ResimConfig rc = cfg.resim;
+  rc.plant = to_plant_config(id, cfg.resim.plant);
+  rc.receiver = receiver_for(id.gnss, cfg.resim.receiver);
+  if (rc.rate_hz <= 0.0) rc.rate_hz = recorded_rate_hz(recorded.timing);
+  return rc;
+}
+
+/// The gains the sweep must beat: the recorded controller.yaml's when given (which also sets
+/// the controller in `rc`), else those inferred from the log when asked, else the configured.
+GainSet baseline_gains(const Options& o, const ReplayConfig& cfg, const RunLog& run,
+                       const PlantIdentification& id, ResimConfig& rc) {
+  GainSet baseline = cfg.baseline;
+  if (!o.controller_config_path.empty()) {
+    apply_controller_config(o.controller_config_path, o.description, rc, baseline);
+  }
+  rc.controller.estimator = estimator_for(id, rc.controller.estimator);
+  const InferredGains ig = infer_gains(run, baseline);
+  spdlog::info("gains seen in the log: Ld0 {:.3f} Kv {:.3f} Ki {:.3f} ({})",
+               ig.gains.lookahead_base_m, ig.gains.lookahead_gain_s, ig.gains.integral_gain,
+               ig.message);
+  if (cfg.baseline_from_log && o.controller_config_path.empty()) baseline = ig.gains;
+  spdlog::info("baseline gains: Ld0 {:.3f} Kv {:.3f} Ki {:.3f} a_lat {:.3f} Ld ratio {:.3f}",
+               baseline.lookahead_base_m, baseline.lookahead_gain_s, baseline.integral_gain,
+               baseline.lateral_accel_max_mps2, baseline.lookahead_curvature_ratio);
+  return baseline;
+}
+
+/// The swept gains are pure pursuit's: say so when the controller runs another law and the
+/// grid sweeps nothing of it.
+void warn_if_gains_unused(const ResimConfig& rc, const SweepGrid& grid) {
+  if (rc.controller.law != firmware::TrackingLaw::kPurePursuit && grid.law.empty() &&
+      grid.lqr_weight_lateral.empty() && grid.lqr_weight_heading.empty() &&
+      grid.lqr_weight_omega.empty() && grid.lqr_weight_integral.empty()) {
+    spdlog::warn("tune: the controller runs the {} law, which does not use the swept "
+                 "pure-pursuit gains; list sweep.control_law or the sweep.lqr_weight_* keys to "
+                 "tune it", firmware::to_string(rc.controller.law));
+  }
+}
+
+/// The gain sweep on `threads` threads (0: all cores), logging every tenth of the candidates.
+SweepResult sweep_with_progress(const common::Path& path, const common::Se2& start,
+                                const GainSet& baseline, const ReplayConfig& cfg,
+                                const ResimConfig& rc, unsigned threads) {
+  SweepConfig sc = cfg.sweep;
+  sc.threads = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  spdlog::info("sweep: {} grid points + baseline{} on {} threads, {} Hz, {} noise seeds",
+               cfg.grid.size(), sc.refine ? std::string(" + ") + method_name(sc.refine_method) : "",
+               sc.threads, rc.rate_hz,
+               rc.noise_seeds);
+  std::mutex m;
+  std::size_t last_decile = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto progress = [&](std::size_t done, std::size_t total) {
+    std::lock_guard<std::mutex> lock(m);
+    const std::size_t decile = 10 * done / std::max<std::size_t>(total, 1);
+    if (decile > last_decile) {
+      last_decile = decile;
+      spdlog::info("sweep: {}/{} candidates", done, total);
+    }
+  };
+  const SweepResult sw = sweep_gains(path, start, baseline, cfg.grid, rc, sc, progress);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  spdlog::info("sweep: {} candidates in {:.1f} s", sw.ranked.size() + 1, secs);
+  return sw;
+}
+
+/// Lateral deviation, driven paths and the objective heat map of baseline vs best gains.
+void write_tune_plots(const Options& o, const RunLog& run, const RunScore& recorded,
+                      const common::Path& path, const common::Se2& start, const SweepResult& sw,
+                      const ResimConfig& rc, const SweepGrid& grid) {
+  const ResimResult base = evaluate_gains(path, start, sw.baseline.gains, rc, true);
+  const ResimResult best = evaluate_gains(path, start, sw.best().gains, rc, true);
+  TrajectorySource src;
+  const std::vector<eval::TrajectorySample> rec = trajectory_of(run, src);
+  plot_lateral(out_path(o, "lateral_deviation.png"), base.stats, best.stats,
+               recorded.stats.ok ? &recorded.stats : nullptr);
+  plot_paths(out_path(o, "driven_path.png"), path, base.trajectory, best.trajectory, &rec);
+  plot_heatmap(out_path(o, "objective_heatmap.png"), sw, grid);
+  spdlog::info("wrote the plots to {}", o.out_dir);
 }
 
 }  // namespace
@@ -160,56 +245,16 @@ int run_tune(const Options& o) {
     spdlog::error("tune: the plant could not be identified; nothing to re-simulate");
     return kExitError;
   }
-  ResimConfig rc = cfg.resim;
-  rc.plant = to_plant_config(id, cfg.resim.plant);
-  rc.receiver = receiver_for(id.gnss, cfg.resim.receiver);
-  if (rc.rate_hz <= 0.0) rc.rate_hz = recorded_rate_hz(recorded.timing);
-  GainSet baseline = cfg.baseline;
-  if (!o.controller_config_path.empty()) {
-    apply_controller_config(o.controller_config_path, o.description, rc, baseline);
-  }
-  rc.controller.estimator = estimator_for(id, rc.controller.estimator);
-  const InferredGains ig = infer_gains(l.run, baseline);
-  spdlog::info("gains seen in the log: Ld0 {:.3f} Kv {:.3f} Ki {:.3f} ({})",
-               ig.gains.lookahead_base_m, ig.gains.lookahead_gain_s, ig.gains.integral_gain,
-               ig.message);
-  if (cfg.baseline_from_log && o.controller_config_path.empty()) baseline = ig.gains;
-  spdlog::info("baseline gains: Ld0 {:.3f} Kv {:.3f} Ki {:.3f} a_lat {:.3f} Ld ratio {:.3f}",
-               baseline.lookahead_base_m, baseline.lookahead_gain_s, baseline.integral_gain,
-               baseline.lateral_accel_max_mps2, baseline.lookahead_curvature_ratio);
-  if (rc.controller.law != firmware::TrackingLaw::kPurePursuit && cfg.grid.law.empty() &&
-      cfg.grid.lqr_weight_lateral.empty() && cfg.grid.lqr_weight_heading.empty() &&
-      cfg.grid.lqr_weight_omega.empty() && cfg.grid.lqr_weight_integral.empty()) {
-    spdlog::warn("tune: the controller runs the {} law, which does not use the swept "
-                 "pure-pursuit gains; list sweep.control_law or the sweep.lqr_weight_* keys to "
-                 "tune it", firmware::to_string(rc.controller.law));
-  }
+  ResimConfig rc = resim_config_for(cfg, id, recorded);
+  const GainSet baseline = baseline_gains(o, cfg, l.run, id, rc);
+  warn_if_gains_unused(rc, cfg.grid);
   const common::Path& path = *l.run.tracked_path();
   if (const auto why = common::validate_path(path)) {
     spdlog::error("tune: the recorded PATH cannot be followed: {}", *why);
     return kExitError;
   }
   const common::Se2 start = start_pose(l.run, path);
-  SweepConfig sc = cfg.sweep;
-  sc.threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-  spdlog::info("sweep: {} grid points + baseline{} on {} threads, {} Hz, {} noise seeds",
-               cfg.grid.size(), sc.refine ? std::string(" + ") + method_name(sc.refine_method) : "",
-               sc.threads, rc.rate_hz,
-               rc.noise_seeds);
-  std::mutex m;
-  std::size_t last_decile = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto progress = [&](std::size_t done, std::size_t total) {
-    std::lock_guard<std::mutex> lock(m);
-    const std::size_t decile = 10 * done / std::max<std::size_t>(total, 1);
-    if (decile > last_decile) {
-      last_decile = decile;
-      spdlog::info("sweep: {}/{} candidates", done, total);
-    }
-  };
-  const SweepResult sw = sweep_gains(path, start, baseline, cfg.grid, rc, sc, progress);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  spdlog::info("sweep: {} candidates in {:.1f} s", sw.ranked.size() + 1, secs);
+  const SweepResult sw = sweep_with_progress(path, start, baseline, cfg, rc, o.threads);
   const std::string md = sweep_markdown(sw, rc.weights);
   const std::string yaml = gains_yaml(sw.best(), sw.baseline);
   std::printf("%s\n%s", md.c_str(), yaml.c_str());
@@ -220,16 +265,7 @@ int run_tune(const Options& o) {
     write(o, "sweep.csv", sweep_csv(sw));
     write(o, "best_gains.yaml", yaml);
     write(o, "plant.yaml", plant_yaml(id, rc.plant));
-    const ResimResult base = evaluate_gains(path, start, sw.baseline.gains, rc, true);
-    const ResimResult best = evaluate_gains(path, start, sw.best().gains, rc, true);
-    std::vector<eval::TrajectorySample> rec;
-    TrajectorySource src;
-    rec = trajectory_of(l.run, src);
-    plot_lateral(out_path(o, "lateral_deviation.png"), base.stats, best.stats,
-                 recorded.stats.ok ? &recorded.stats : nullptr);
-    plot_paths(out_path(o, "driven_path.png"), path, base.trajectory, best.trajectory, &rec);
-    plot_heatmap(out_path(o, "objective_heatmap.png"), sw, cfg.grid);
-    spdlog::info("wrote the plots to {}", o.out_dir);
+    write_tune_plots(o, l.run, recorded, path, start, sw, rc, cfg.grid);
   }
   return exit_code(l);
 }

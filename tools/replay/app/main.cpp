@@ -8,8 +8,63 @@
 #include "common/logging.hpp"
 #include "tools/replay/app/commands.hpp"
 
+namespace {
+
+using namespace orchard::replay::app;
+
+struct Subcommands {
+  CLI::App *check, *score, *identify, *tune, *export_mcap;
+};
+
+/// check, score, identify and tune: they read one log into `o`.
+Subcommands add_log_subcommands(CLI::App& cli, Options& o) {
+  auto add_log = [&o](CLI::App* c) {
+    c->add_option("log", o.log_path, "LCM event log (lcm-logger / tools/record.sh)")
+        ->required()
+        ->check(CLI::ExistingFile);
+  };
+  Subcommands sub{};
+  sub.check = cli.add_subcommand("check", "Read the log: damage, channels, replay speed");
+  add_log(sub.check);
+  sub.score = cli.add_subcommand("score", "Table 2 statistics and controller loop timing");
+  add_log(sub.score);
+  sub.score->add_option("--out", o.out_dir, "Write score.md and PNG plots into this folder");
+  sub.identify = cli.add_subcommand("identify", "Identify delay, lag and slip of the chassis");
+  add_log(sub.identify);
+  sub.identify->add_option("--out", o.out_dir, "Write identification.md and plant.yaml here");
+  sub.identify->add_option("--config", o.config_path, "replay.yaml")->check(CLI::ExistingFile);
+  sub.tune = cli.add_subcommand("tune", "Identify, re-simulate and sweep the gains");
+  add_log(sub.tune);
+  sub.tune->add_option("--out", o.out_dir, "Write report.md, sweep.csv, best_gains.yaml, PNGs here");
+  sub.tune->add_option("--config", o.config_path, "replay.yaml (default: the built-in values)")
+      ->check(CLI::ExistingFile);
+  sub.tune->add_option("--threads", o.threads, "Worker threads (0 = all cores)");
+  sub.tune->add_option("--controller-config", o.controller_config_path,
+                       "the recorded run's controller.yaml (settings and baseline gains)")
+      ->check(CLI::ExistingFile);
+  return sub;
+}
+
+CLI::App* add_export_mcap(CLI::App& cli, ExportMcapOptions& mcap) {
+  CLI::App* exp = cli.add_subcommand(
+      "export-mcap", "Write the log as MCAP for Foxglove (well-known schemas, JSON; indexed)");
+  exp->add_option("log", mcap.log_path, "LCM event log")->required()->check(CLI::ExistingFile);
+  exp->add_option("out", mcap.out_path, "output .mcap file")->required();
+  exp->add_option("--map", mcap.map_yaml_path,
+                  "map_server YAML of the grid the run used, added on GRID_MAP")
+      ->check(CLI::ExistingFile);
+  exp->add_option("--compression", mcap.compression, "chunk compression")
+      ->check(CLI::IsMember({"zstd", "lz4", "none"}))
+      ->capture_default_str();
+  exp->add_option("--chunk-size", mcap.chunk_size_bytes, "uncompressed chunk size [bytes]")
+      ->check(CLI::Range(std::size_t{4096}, std::size_t{1} << 30))
+      ->capture_default_str();
+  return exp;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  using namespace orchard::replay::app;
   CLI::App cli{
       "orchard-replay: read an lcm-logger log of a run (deterministically, faster than real "
       "time), re-score it (Table 2, loop timing), identify the chassis (delay, lag, slip) and "
@@ -27,51 +82,17 @@ int main(int argc, char** argv) {
                  "override any key: --set replay.resim.seed=3, --set robot.limits.max_speed_mps=1");
   cli.fallthrough();
   cli.require_subcommand(1);
-  auto add_log = [&o](CLI::App* c) {
-    c->add_option("log", o.log_path, "LCM event log (lcm-logger / tools/record.sh)")
-        ->required()
-        ->check(CLI::ExistingFile);
-  };
-  CLI::App* check = cli.add_subcommand("check", "Read the log: damage, channels, replay speed");
-  add_log(check);
-  CLI::App* score = cli.add_subcommand("score", "Table 2 statistics and controller loop timing");
-  add_log(score);
-  score->add_option("--out", o.out_dir, "Write score.md and PNG plots into this folder");
-  CLI::App* ident = cli.add_subcommand("identify", "Identify delay, lag and slip of the chassis");
-  add_log(ident);
-  ident->add_option("--out", o.out_dir, "Write identification.md and plant.yaml here");
-  ident->add_option("--config", o.config_path, "replay.yaml")->check(CLI::ExistingFile);
-  CLI::App* tune = cli.add_subcommand("tune", "Identify, re-simulate and sweep the gains");
-  add_log(tune);
-  tune->add_option("--out", o.out_dir, "Write report.md, sweep.csv, best_gains.yaml, PNGs here");
-  tune->add_option("--config", o.config_path, "replay.yaml (default: the built-in values)")
-      ->check(CLI::ExistingFile);
-  tune->add_option("--threads", o.threads, "Worker threads (0 = all cores)");
-  tune->add_option("--controller-config", o.controller_config_path,
-                   "the recorded run's controller.yaml (settings and baseline gains)")
-      ->check(CLI::ExistingFile);
+  Subcommands sub = add_log_subcommands(cli, o);
   ExportMcapOptions mcap;
-  CLI::App* exp = cli.add_subcommand(
-      "export-mcap", "Write the log as MCAP for Foxglove (well-known schemas, JSON; indexed)");
-  exp->add_option("log", mcap.log_path, "LCM event log")->required()->check(CLI::ExistingFile);
-  exp->add_option("out", mcap.out_path, "output .mcap file")->required();
-  exp->add_option("--map", mcap.map_yaml_path,
-                  "map_server YAML of the grid the run used, added on GRID_MAP")
-      ->check(CLI::ExistingFile);
-  exp->add_option("--compression", mcap.compression, "chunk compression")
-      ->check(CLI::IsMember({"zstd", "lz4", "none"}))
-      ->capture_default_str();
-  exp->add_option("--chunk-size", mcap.chunk_size_bytes, "uncompressed chunk size [bytes]")
-      ->check(CLI::Range(std::size_t{4096}, std::size_t{1} << 30))
-      ->capture_default_str();
+  sub.export_mcap = add_export_mcap(cli, mcap);
   CLI11_PARSE(cli, argc, argv);
   try {
     orchard::common::setup_logging("orchard-replay", level);
     if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
-    if (check->parsed()) return run_check(o);
-    if (score->parsed()) return run_score(o);
-    if (ident->parsed()) return run_identify(o);
-    if (exp->parsed()) return run_export_mcap(mcap);
+    if (sub.check->parsed()) return run_check(o);
+    if (sub.score->parsed()) return run_score(o);
+    if (sub.identify->parsed()) return run_identify(o);
+    if (sub.export_mcap->parsed()) return run_export_mcap(mcap);
     return run_tune(o);
   } catch (const orchard::common::ConfigError& e) {
     spdlog::error("{}", e.what());

@@ -59,6 +59,90 @@ int evals_to_reach(const std::vector<double>& trace, double target) {
   return -1;
 }
 
+/// A recorded run through the tune pipeline as orchard-replay does it, and the grid's box.
+struct Prepared {
+  ResimConfig rc;
+  common::Path path;
+  common::Se2 start;
+  SweepResult grid_result;
+  std::vector<double> lo, hi, x0;  ///< the grid's box and its best point (five gains)
+};
+
+Prepared prepare(const Scenario& s) {
+  const auto rec = testing::record_synthetic_run(s.path, s.recorded_gains,
+                                                 recorded_plant(s.surface), s.seed);
+  const RunLog run = decode_run(lcm_log::parse_event_log(rec.log_bytes));
+  const PlantIdentification id = identify_plant(run);
+  Prepared p;
+  p.rc.plant = to_plant_config(id, p.rc.plant);
+  p.rc.receiver = receiver_for(id.gnss, p.rc.receiver);
+  p.rc.rate_hz = 50.0;
+  p.path = *run.tracked_path();
+  p.start = {run.truth[0].x_m, run.truth[0].y_m, run.truth[0].yaw_rad};
+  // The grid once; every optimiser refines from its best point inside its box.
+  SweepConfig grid_only;
+  grid_only.threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+  grid_only.refine = false;
+  const SweepGrid grid;
+  p.grid_result = sweep_gains(p.path, p.start, s.recorded_gains, grid, p.rc, grid_only);
+  for (const std::vector<double>* v :
+       {&grid.lookahead_base_m, &grid.lookahead_gain_s, &grid.integral_gain,
+        &grid.lateral_accel_max_mps2, &grid.lookahead_curvature_ratio}) {
+    const auto [a, b] = std::minmax_element(v->begin(), v->end());
+    p.lo.push_back(*a);
+    p.hi.push_back(*b);
+  }
+  const GainSet best = p.grid_result.best().gains;
+  p.x0 = {best.lookahead_base_m, best.lookahead_gain_s, best.integral_gain,
+          best.lateral_accel_max_mps2, best.lookahead_curvature_ratio};
+  return p;
+}
+
+struct Refinement {
+  std::string name;
+  std::vector<double> trace;  ///< best objective after each evaluation
+  std::string stop;
+};
+
+/// Today's clamped Nelder-Mead, then bounded_minimize with each method, `budget` evaluations.
+std::vector<Refinement> refine_all(const Prepared& p, int budget) {
+  const GainSet best = p.grid_result.best().gains;
+  std::vector<double> trace;
+  auto cost = [&](const std::vector<double>& x) {
+    GainSet gs = best;
+    gs.lookahead_base_m = x[0];
+    gs.lookahead_gain_s = x[1];
+    gs.integral_gain = x[2];
+    gs.lateral_accel_max_mps2 = x[3];
+    gs.lookahead_curvature_ratio = x[4];
+    const double j = evaluate_gains(p.path, p.start, gs, p.rc).objective;
+    trace.push_back(trace.empty() ? j : std::min(trace.back(), j));
+    return j;
+  };
+  std::vector<Refinement> out;
+  {  // today's refinement, as sweep.cpp did it: raw units, all five gains, points clamped
+    std::vector<double> step;
+    for (std::size_t d = 0; d < p.lo.size(); ++d) {
+      step.push_back(std::max(0.05, 0.25 * (p.hi[d] - p.lo[d])));
+    }
+    const NelderMeadResult r = nelder_mead(cost, p.x0, step, p.lo, p.hi, {budget, 1e-5});
+    out.push_back({"nelder-mead, today (clamped, raw units)", trace,
+                   r.converged ? "simplex converged" : "evaluation budget used"});
+  }
+  for (BoundedMethod m :
+       {BoundedMethod::kNelderMead, BoundedMethod::kBobyqa, BoundedMethod::kSbplx}) {
+    trace.clear();
+    BoundedMinimizeConfig bc;
+    bc.method = m;
+    bc.max_evaluations = budget;
+    const BoundedMinimizeResult r = bounded_minimize(cost, p.x0, p.lo, p.hi, bc);
+    out.push_back({std::string(method_name(m)) +
+                       (m == BoundedMethod::kNelderMead ? " (box units, free gains)" : ""),
+                   trace, r.stop_reason});
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -78,81 +162,15 @@ int main(int argc, char** argv) {
               "| evals to today's J@%d | stop |\n", budget, budget);
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (const Scenario& s : runs) {
-    // The recorded run, through the tune pipeline as orchard-replay does it.
-    const auto rec = testing::record_synthetic_run(s.path, s.recorded_gains,
-                                                   recorded_plant(s.surface), s.seed);
-    const RunLog run = decode_run(lcm_log::parse_event_log(rec.log_bytes));
-    const PlantIdentification id = identify_plant(run);
-    ResimConfig rc;
-    rc.plant = to_plant_config(id, rc.plant);
-    rc.receiver = receiver_for(id.gnss, rc.receiver);
-    rc.rate_hz = 50.0;
-    const common::Path& path = *run.tracked_path();
-    const common::Se2 start{run.truth[0].x_m, run.truth[0].y_m, run.truth[0].yaw_rad};
-    // The grid once; every optimiser refines from its best point inside its box.
-    SweepConfig grid_only;
-    grid_only.threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
-    grid_only.refine = false;
-    const SweepGrid grid;
-    const SweepResult g = sweep_gains(path, start, s.recorded_gains, grid, rc, grid_only);
-    const GainSet best = g.best().gains;
-    auto range = [](const std::vector<double>& v) {
-      const auto [a, b] = std::minmax_element(v.begin(), v.end());
-      return std::pair{*a, *b};
-    };
-    const std::vector<std::pair<double, double>> box{
-        range(grid.lookahead_base_m), range(grid.lookahead_gain_s), range(grid.integral_gain),
-        range(grid.lateral_accel_max_mps2), range(grid.lookahead_curvature_ratio)};
-    std::vector<double> lo, hi;
-    for (const auto& [a, b] : box) lo.push_back(a), hi.push_back(b);
-    const std::vector<double> x0{best.lookahead_base_m, best.lookahead_gain_s, best.integral_gain,
-                                 best.lateral_accel_max_mps2, best.lookahead_curvature_ratio};
-    std::vector<double> trace;
-    auto cost = [&](const std::vector<double>& x) {
-      GainSet gs = best;
-      gs.lookahead_base_m = x[0];
-      gs.lookahead_gain_s = x[1];
-      gs.integral_gain = x[2];
-      gs.lateral_accel_max_mps2 = x[3];
-      gs.lookahead_curvature_ratio = x[4];
-      const double j = evaluate_gains(path, start, gs, rc).objective;
-      trace.push_back(trace.empty() ? j : std::min(trace.back(), j));
-      return j;
-    };
-    struct Run {
-      std::string name;
-      std::vector<double> trace;
-      std::string stop;
-    };
-    std::vector<Run> out;
-    {  // today's refinement, as sweep.cpp did it: raw units, all five gains, points clamped
-      trace.clear();
-      std::vector<double> step;
-      for (std::size_t d = 0; d < lo.size(); ++d) {
-        step.push_back(std::max(0.05, 0.25 * (hi[d] - lo[d])));
-      }
-      const NelderMeadResult r = nelder_mead(cost, x0, step, lo, hi, {budget, 1e-5});
-      out.push_back({"nelder-mead, today (clamped, raw units)", trace,
-                     r.converged ? "simplex converged" : "evaluation budget used"});
-    }
-    for (BoundedMethod m :
-         {BoundedMethod::kNelderMead, BoundedMethod::kBobyqa, BoundedMethod::kSbplx}) {
-      trace.clear();
-      BoundedMinimizeConfig bc;
-      bc.method = m;
-      bc.max_evaluations = budget;
-      const BoundedMinimizeResult r = bounded_minimize(cost, x0, lo, hi, bc);
-      out.push_back({std::string(method_name(m)) +
-                         (m == BoundedMethod::kNelderMead ? " (box units, free gains)" : ""),
-                     trace, r.stop_reason});
-    }
+    const Prepared p = prepare(s);
+    const std::vector<Refinement> out = refine_all(p, budget);
     const auto& today = out.front().trace;
     const double nm20 = today.empty() ? 0.0 : today[std::min<std::size_t>(20, today.size()) - 1];
     const double nm_end = today.empty() ? 0.0 : today.back();
     auto reach_text = [](int n) { return n > 0 ? std::to_string(n) : std::string("not reached"); };
-    for (const Run& r : out) {
+    for (const Refinement& r : out) {
       std::printf("| %s | %s | %.4f | %s | %s | %s | %s | %s | %s |\n", s.name.c_str(),
-                  r.name.c_str(), g.best().result.objective, at(r.trace, 10).c_str(),
+                  r.name.c_str(), p.grid_result.best().result.objective, at(r.trace, 10).c_str(),
                   at(r.trace, 20).c_str(), at(r.trace, static_cast<std::size_t>(budget)).c_str(),
                   reach_text(evals_to_reach(r.trace, nm20)).c_str(),
                   reach_text(evals_to_reach(r.trace, nm_end)).c_str(), r.stop.c_str());

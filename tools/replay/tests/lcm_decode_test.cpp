@@ -1,4 +1,5 @@
 #include "tools/replay/lcm_decode.hpp"
+#include "lcm_log/testing/drive_log.hpp"
 
 #include <gtest/gtest.h>
 #include <orchard/drive_cmd_t.hpp>
@@ -8,28 +9,11 @@
 namespace orchard::replay {
 namespace {
 
-std::vector<uint8_t> encode(const orchard::drive_cmd_t& m) {
-  std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(b.data(), 0, static_cast<int>(b.size()));
-  return b;
-}
-
-std::vector<uint8_t> make_log(int n, std::vector<std::size_t>* offsets = nullptr) {
-  std::vector<uint8_t> out;
-  for (int i = 0; i < n; ++i) {
-    orchard::drive_cmd_t m{};
-    m.utime = 1000 * i;
-    m.cycle = i;
-    m.v_mps = 0.01 * i;
-    if (offsets) offsets->push_back(out.size());
-    append_event(out, i, 1'000'000 + 20'000 * i, channels::kDriveCmd, encode(m));
-  }
-  return out;
-}
+using lcm_log::testing::drive_log;
 
 TEST(Decode, MissingChannelsAreNamedAndBadMessagesCounted) {
   std::vector<std::size_t> offsets;
-  std::vector<uint8_t> bytes = make_log(5, &offsets);
+  std::vector<uint8_t> bytes = drive_log(5, &offsets);
   const std::vector<uint8_t> junk{1, 2, 3};
   const std::size_t junk_offset = bytes.size();
   append_event(bytes, 5, 2'000'000, channels::kPath, junk);

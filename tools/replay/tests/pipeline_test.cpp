@@ -58,7 +58,7 @@ TEST_F(Pipeline, ReplayedStatisticsEqualTheLiveRun) {
   EXPECT_DOUBLE_EQ(sc.stats.turn.max_abs_lateral_m, live.turn.max_abs_lateral_m);
   EXPECT_NEAR(sc.stats.overall.time_s, live.overall.time_s, 1e-3);
   EXPECT_TRUE(sc.timing.ok);
-  EXPECT_DOUBLE_EQ(sc.timing.rate_hz, 50.0);
+  EXPECT_DOUBLE_EQ(sc.timing.loop.rate_hz, 50.0);
   EXPECT_NEAR(sc.timing.command_period_p50_ms, 20.0, 1e-3);
   EXPECT_EQ(sc.timing.cycle_gaps, 0);
 }

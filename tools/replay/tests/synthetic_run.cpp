@@ -12,7 +12,10 @@
 #include <cmath>
 
 #include "common/angles.hpp"
+#include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/encode.hpp"
 #include "lcm_log/event_log.hpp"
+#include "tools/sim/truth_message.hpp"
 
 namespace orchard::replay::testing {
 namespace {
@@ -23,33 +26,14 @@ class Writer {
  public:
   template <class T>
   void add(const char* channel, double t_s, const T& msg) {
-    std::vector<uint8_t> data(static_cast<std::size_t>(msg.getEncodedSize()));
-    msg.encode(data.data(), 0, static_cast<int>(data.size()));
-    lcm_log::append_event(bytes, n_++, kT0Us + std::llround(t_s * 1e6), channel, data);
+    lcm_log::append_event(bytes, n_++, kT0Us + std::llround(t_s * 1e6), channel,
+                          lcm_adapt::encode_message(msg));
   }
   std::vector<uint8_t> bytes;
 
  private:
   int64_t n_ = 0;
 };
-
-orchard::path_t to_msg(const common::Path& p) {
-  orchard::path_t m{};
-  m.utime = kT0Us;
-  m.path_id = 1;
-  m.frame = "map";
-  m.num_samples = static_cast<int32_t>(p.size());
-  for (const auto& s : p.samples()) {
-    m.x_m.push_back(s.x_m);
-    m.y_m.push_back(s.y_m);
-    m.yaw_rad.push_back(s.yaw_rad);
-    m.curvature_radpm.push_back(s.curvature_radpm);
-    m.speed_mps.push_back(s.speed_mps);
-    m.s_m.push_back(s.s_m);
-    m.segment_kind.push_back(static_cast<int8_t>(s.kind));
-  }
-  return m;
-}
 
 void record_cycle(Writer& w, const ResimCycle& c, int64_t cycle, double rate_hz) {
   const firmware::ControllerOutput& o = *c.output;
@@ -98,14 +82,7 @@ void record_cycle(Writer& w, const ResimCycle& c, int64_t cycle, double rate_hz)
   ch.odom_left_m = s.odom_left_m;
   ch.odom_right_m = s.odom_right_m;
   w.add(channels::kChassisState, s.t_s, ch);
-  orchard::robot_pose_t truth{};
-  truth.x_m = s.pose.x_m;
-  truth.y_m = s.pose.y_m;
-  truth.yaw_rad = s.pose.yaw_rad;
-  truth.v_mps = s.v_mps;
-  truth.omega_radps = s.omega_radps;
-  truth.source = orchard::robot_pose_t::SOURCE_SIM_TRUTH;
-  w.add(channels::kSimTruth, s.t_s, truth);
+  w.add(channels::kSimTruth, s.t_s, sim::truth_message(s, 0));
   if (cycle % static_cast<int64_t>(rate_hz / 4.0) == 0) {
     orchard::controller_status_t st{};
     st.state = static_cast<int8_t>(o.state);
@@ -121,7 +98,7 @@ void record_cycle(Writer& w, const ResimCycle& c, int64_t cycle, double rate_hz)
 SyntheticRun record_synthetic_run(const common::Path& path, const GainSet& gains,
                                   const ResimConfig& config, uint64_t seed) {
   Writer w;
-  w.add(channels::kPath, 0.0, to_msg(path));
+  w.add(channels::kPath, 0.0, lcm_adapt::to_message(path, 1, kT0Us));
   int64_t cycle = 0;
   SyntheticRun run;
   const common::Se2 start{path[0].x_m, path[0].y_m, path[0].yaw_rad};
