@@ -1,6 +1,6 @@
 # orchard::common_core: pure values and math: angles, SE2, clocks, Path, geodesy, occupancy
 # grids. No files, no YAML, no logging: what every core links.
-add_library(orchard_common_core crc32.cpp geodesy.cpp grid_map.cpp path.cpp)
+add_library(orchard_common_core crc32.cpp datum.cpp geodesy.cpp grid_map.cpp path.cpp)
 add_library(orchard::common_core ALIAS orchard_common_core)
 orchard_target_options(orchard_common_core)
 target_include_directories(orchard_common_core PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>")

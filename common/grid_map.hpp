@@ -9,6 +9,8 @@
 #include <optional>
 #include <vector>
 
+#include "common/geodesy.hpp"
+
 namespace orchard::common {
 
 struct OccupancyGrid {
@@ -22,6 +24,8 @@ struct OccupancyGrid {
   int width = 0;              ///< cells along x
   int height = 0;             ///< cells along y
   std::vector<int8_t> cells;  ///< width * height values, index = y * width + x
+  /// The datum of the map frame the grid is in; nullopt = not stated (older files and logs).
+  std::optional<Datum> datum;
 
   OccupancyGrid() = default;
   /// A width x height grid filled with `fill`; throws std::invalid_argument on bad sizes.

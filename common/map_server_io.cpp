@@ -222,6 +222,16 @@ MapServerMeta read_map_server_meta(const std::string& yaml_path) {
   if (m.free_thresh < 0.0 || m.free_thresh > 1.0) cfg.fail("free_thresh", "must be in [0, 1]");
   if (m.free_thresh >= m.occupied_thresh) cfg.fail("free_thresh", "must be below occupied_thresh");
   m.mode = parse_mode(cfg);
+  if (cfg.has("datum")) {
+    Datum d;
+    cfg.read("datum.latitude_deg", d.latitude_deg, -90.0, 90.0);
+    cfg.read("datum.longitude_deg", d.longitude_deg, -180.0, 180.0);
+    cfg.read("datum.height_m", d.height_m, -1000.0, 10000.0);
+    for (const char* k : {"datum.latitude_deg", "datum.longitude_deg", "datum.height_m"}) {
+      if (!cfg.has(k)) cfg.fail(k, "missing: a datum needs latitude_deg, longitude_deg, height_m");
+    }
+    m.datum = d;
+  }
   const fs::path img(m.image);
   m.image_path = img.is_absolute() ? img.string() : (fs::path(yaml_path).parent_path() / img).string();
   return m;
@@ -238,6 +248,7 @@ OccupancyGrid read_map_server(const std::string& yaml_path) {
   const GreyImage img = (ext == ".png" || ext == ".PNG") ? read_png_grey(m.image_path)
                                                          : read_pgm(m.image_path);
   OccupancyGrid grid(img.width, img.height, m.resolution_m, m.origin_x_m, m.origin_y_m);
+  grid.datum = m.datum;
   const int maxval = ext == ".png" || ext == ".PNG" ? 255 : img.maxval;
   for (int r = 0; r < img.height; ++r) {
     const int cy = img.height - 1 - r;  // image top row is the largest y
@@ -284,6 +295,12 @@ void write_map_server(const std::string& yaml_path, const OccupancyGrid& grid,
     << "mode: "
     << (options.mode == MapMode::kTrinary ? "trinary" : options.mode == MapMode::kScale ? "scale" : "raw")
     << "\n";
+  if (grid.datum) {
+    // 15 significant digits: 1e-12 deg and well under a micrometre of height, and 48.1 reads 48.1.
+    y << std::setprecision(15) << "datum: {latitude_deg: " << grid.datum->latitude_deg
+      << ", longitude_deg: " << grid.datum->longitude_deg
+      << ", height_m: " << grid.datum->height_m << "}\n";
+  }
   write_file_atomic(yaml, y.str());
 }
 

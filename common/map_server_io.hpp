@@ -2,7 +2,10 @@
 /// ROS map_server grid files: a YAML (image, resolution, origin, negate, occupied_thresh,
 /// free_thresh, optional mode) beside a PGM image (P5 binary or P2 ASCII; PNG also read).
 /// Image row 0 is the top of the map (largest y), as map_server and map_saver do.
+/// Our files add `datum: {latitude_deg, longitude_deg, height_m}` (the map frame's ENU origin;
+/// map_server ignores the key); a file without it has its datum "not stated".
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -31,6 +34,7 @@ struct MapServerMeta {
   double occupied_thresh = 0.65;  ///< probability above which a cell is occupied
   double free_thresh = 0.196;     ///< probability below which a cell is free
   MapMode mode = MapMode::kTrinary;
+  std::optional<Datum> datum;     ///< `datum:` when the file states one
 };
 
 /// Reads the YAML only (validated: keys present, thresholds in [0, 1], free < occupied).

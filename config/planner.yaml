@@ -40,3 +40,7 @@ rows:                         # row detection when no field file is given
 service:
   lcm_url: "udpm://239.255.76.67:7667?ttl=0"
   republish_period_s: 2.0
+map_datum:                    # a map whose datum is not site.yaml's (origins further apart than tolerance)
+  convert: true               # true: shift its origin into the site frame (refused if the rotation
+                              # between the frames would move a cell by a quarter cell); false: refuse
+  tolerance_m: 0.05

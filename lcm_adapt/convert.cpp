@@ -1,6 +1,9 @@
 #include "lcm_adapt/convert.hpp"
 
+#include "common/datum.hpp"
+
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace orchard::lcm_adapt {
@@ -34,6 +37,45 @@ std::optional<std::string> check_samples(const std::vector<common::PathSample>& 
   return std::nullopt;
 }
 
+orchard::datum_t to_message(const std::optional<common::Datum>& d) {
+  orchard::datum_t m{};
+  if (d) {
+    m.latitude_deg = d->latitude_deg;
+    m.longitude_deg = d->longitude_deg;
+    m.height_m = d->height_m;
+  }
+  return m;
+}
+
+std::optional<common::Datum> to_core(const orchard::datum_t& m) {
+  const common::Datum d{m.latitude_deg, m.longitude_deg, m.height_m};
+  if (common::datum_is_zero(d)) return std::nullopt;
+  return d;
+}
+
+std::optional<std::string> check_datum(const orchard::datum_t& stated, const common::Datum& own,
+                                       double tolerance_m) {
+  const std::optional<common::Datum> d = to_core(stated);
+  if (!d) return std::nullopt;
+  try {
+    common::validate_datum(*d);
+  } catch (const std::invalid_argument& e) {
+    return std::string("datum: ") + e.what();
+  }
+  const double off_m = common::datum_offset(*d, own).origin_in_to_m.norm();
+  if (off_m <= tolerance_m) return std::nullopt;
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), "%.3f m from ours (tolerance %.3f m)", off_m, tolerance_m);
+  return "datum (" + common::datum_line(*d) + ") is not ours (" + common::datum_line(own) +
+         "): its origin lies " + buf;
+}
+
+std::optional<std::string> unstated_datum_warning(const orchard::datum_t& stated,
+                                                  const std::string& what) {
+  if (to_core(stated)) return std::nullopt;
+  return what + ": datum not stated (all zero: an older sender or log); taken to be ours";
+}
+
 Decoded<common::Path> to_core(const orchard::path_t& m, const Limits& limits) {
   using R = Decoded<common::Path>;
   const auto n = static_cast<std::size_t>(m.num_samples < 0 ? 0 : m.num_samples);
@@ -44,6 +86,11 @@ Decoded<common::Path> to_core(const orchard::path_t& m, const Limits& limits) {
                       std::to_string(m.num_samples));
   }
   if (auto why = check_frame(m.frame)) return R::failure("path_t: " + *why);
+  if (limits.own_datum) {
+    if (auto why = check_datum(m.datum, *limits.own_datum, limits.datum_tolerance_m)) {
+      return R::failure("path_t " + std::to_string(m.path_id) + ": " + *why);
+    }
+  }
   if (n > limits.max_path_samples) {
     return R::failure("path_t: " + std::to_string(n) + " samples, more than the limit " +
                       std::to_string(limits.max_path_samples));
@@ -59,11 +106,13 @@ Decoded<common::Path> to_core(const orchard::path_t& m, const Limits& limits) {
   return R::success(common::Path(std::move(samples)));
 }
 
-orchard::path_t to_message(const common::Path& path, int64_t path_id, int64_t utime_us) {
+orchard::path_t to_message(const common::Path& path, int64_t path_id, int64_t utime_us,
+                           const std::optional<common::Datum>& datum) {
   orchard::path_t m{};
   m.utime = utime_us;
   m.path_id = path_id;
   m.frame = "map";
+  m.datum = to_message(datum);
   const std::size_t n = path.size();
   m.num_samples = static_cast<int32_t>(n);
   m.x_m.resize(n);
@@ -112,6 +161,7 @@ Decoded<common::OccupancyGrid> to_core(const orchard::grid_map_t& m, const Limit
   g.width = m.width;
   g.height = m.height;
   g.cells = m.cells;
+  g.datum = to_core(m.datum);
   try {
     common::validate_grid(g);  // resolution and origin finite and positive, values -1..100
   } catch (const std::invalid_argument& e) {
@@ -124,6 +174,7 @@ orchard::grid_map_t to_message(const common::OccupancyGrid& grid, int64_t utime_
   orchard::grid_map_t m{};
   m.utime = utime_us;
   m.frame = "map";
+  m.datum = to_message(grid.datum);
   m.resolution_m = grid.resolution_m;
   m.origin_x_m = grid.origin_x_m;
   m.origin_y_m = grid.origin_y_m;

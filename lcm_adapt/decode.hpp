@@ -28,6 +28,7 @@
 #include <string>
 #include <utility>
 
+#include "common/geodesy.hpp"
 #include "lcm_adapt/wire.hpp"
 
 namespace orchard::lcm_adapt {
@@ -41,6 +42,11 @@ struct Limits {
   std::size_t max_cloud_points = 1'048'576;   ///< point_cloud_t (OS1-128 x 2048 is 262144)
   std::size_t max_string_bytes = 4'096;       ///< any string field
   std::size_t max_status_channels = 64;       ///< per-channel counters in a status message
+  /// The receiver's own datum: a path (path_t or chunks) whose stated datum lies further than
+  /// datum_tolerance_m from it is refused; a datum not stated (all zero) is accepted.
+  /// nullopt: no datum check (tools that only display).
+  std::optional<common::Datum> own_datum;
+  double datum_tolerance_m = 0.05;            ///< [m] distance between the two origins
 };
 
 /// A value, or why there is none.

@@ -36,7 +36,8 @@ uint32_t path_crc32(std::span<const common::PathSample> samples) {
 }
 
 std::vector<orchard::path_chunk_t> make_chunks(const common::Path& path, int64_t path_id,
-                                               int64_t utime_us, int chunk_samples) {
+                                               int64_t utime_us, int chunk_samples,
+                                               const std::optional<common::Datum>& datum) {
   const auto n = static_cast<int32_t>(path.size());
   const int32_t per = std::max(1, chunk_samples);
   const int32_t count = std::max<int32_t>(1, (n + per - 1) / per);
@@ -47,6 +48,7 @@ std::vector<orchard::path_chunk_t> make_chunks(const common::Path& path, int64_t
     m.utime = utime_us;
     m.path_id = path_id;
     m.frame = "map";
+    m.datum = to_message(datum);
     m.total_samples = n;
     m.chunk_samples = per;
     m.chunk_count = count;
@@ -73,6 +75,11 @@ PathAssembler::PathAssembler(const AssemblerConfig& config) : config_(config) {}
 
 std::optional<std::string> PathAssembler::check_header(const orchard::path_chunk_t& c) const {
   if (auto why = check_frame(c.frame)) return *why;
+  if (config_.limits.own_datum) {
+    if (auto why = check_datum(c.datum, *config_.limits.own_datum, config_.limits.datum_tolerance_m)) {
+      return *why;
+    }
+  }
   if (c.total_samples < 2 || static_cast<std::size_t>(c.total_samples) > config_.limits.max_path_samples) {
     return "total_samples " + std::to_string(c.total_samples) + " outside [2, " +
            std::to_string(config_.limits.max_path_samples) + "]";

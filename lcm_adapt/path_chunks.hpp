@@ -24,10 +24,12 @@ uint32_t path_crc32(std::span<const common::PathSample> samples);
 /// 1000 samples x 49 bytes + header: about 49 KB per datagram, under the 64 KB UDP limit.
 inline constexpr int kDefaultChunkSamples = 1000;
 
-/// The path as chunk_count = ceil(n / chunk_samples) messages (at least one).
+/// The path as chunk_count = ceil(n / chunk_samples) messages (at least one), each stamped
+/// with `datum` (nullopt: not stated).
 std::vector<orchard::path_chunk_t> make_chunks(const common::Path& path, int64_t path_id,
                                                int64_t utime_us,
-                                               int chunk_samples = kDefaultChunkSamples);
+                                               int chunk_samples = kDefaultChunkSamples,
+                                               const std::optional<common::Datum>& datum = {});
 
 struct AssemblerConfig {
   Limits limits;                  ///< max_path_samples bounds the storage

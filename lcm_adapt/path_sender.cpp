@@ -10,7 +10,7 @@ PathSender::PathSender(lcm::LCM& lcm, const PathSenderConfig& config) : lcm_(lcm
 
 void PathSender::send(const common::Path& path, int64_t path_id, int64_t utime_us) {
   const std::vector<orchard::path_chunk_t> chunks =
-      make_chunks(path, path_id, utime_us, config_.chunk_samples);
+      make_chunks(path, path_id, utime_us, config_.chunk_samples, config_.datum);
   encoded_.clear();
   encoded_.reserve(chunks.size());
   for (const orchard::path_chunk_t& c : chunks) {

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct PathSenderConfig {
   int chunk_samples = kDefaultChunkSamples;  ///< samples per PATH_CHUNK
   int burst_chunks = 2;                      ///< chunks sent back to back ...
   double burst_pause_s = 0.001;              ///< ... then this pause [s]
+  std::optional<common::Datum> datum;        ///< stamped into every chunk (nullopt: not stated)
 };
 
 class PathSender {

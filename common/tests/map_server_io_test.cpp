@@ -2,6 +2,7 @@
 #include "tests/support/test_dir.hpp"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -92,6 +93,32 @@ TEST_F(MapServerIo, RoundTripBinaryAndAscii) {
     EXPECT_DOUBLE_EQ(r.origin_y_m, g.origin_y_m);
     EXPECT_EQ(r.cells, g.cells);
   }
+}
+
+TEST_F(MapServerIo, DatumRoundTripsAndOlderFilesHaveNone) {
+  OccupancyGrid g = random_trinary(5, 4, 3);
+  g.datum = Datum{-33.868812345678, 151.209298765432, 42.125};
+  write_map_server(file("d.yaml"), g);
+  const OccupancyGrid r = read_map_server(file("d.yaml"));
+  ASSERT_TRUE(r.datum.has_value());
+  EXPECT_DOUBLE_EQ(r.datum->latitude_deg, g.datum->latitude_deg);
+  EXPECT_DOUBLE_EQ(r.datum->longitude_deg, g.datum->longitude_deg);
+  EXPECT_DOUBLE_EQ(r.datum->height_m, g.datum->height_m);
+  // Independent reader: plain yaml-cpp sees the three keys where map_server ignores them.
+  const YAML::Node y = YAML::LoadFile(file("d.yaml"));
+  EXPECT_DOUBLE_EQ(y["datum"]["latitude_deg"].as<double>(), g.datum->latitude_deg);
+  EXPECT_DOUBLE_EQ(y["datum"]["height_m"].as<double>(), 42.125);
+  EXPECT_EQ(y["image"].as<std::string>(), "d.pgm");
+
+  g.datum.reset();
+  write_map_server(file("n.yaml"), g);
+  EXPECT_FALSE(read_map_server(file("n.yaml")).datum.has_value());
+  EXPECT_FALSE(YAML::LoadFile(file("n.yaml"))["datum"]);
+
+  // A datum that lacks a key is an error naming it.
+  write("p.yaml", "image: d.pgm\nresolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\n"
+                  "free_thresh: 0.196\ndatum: {latitude_deg: 37.0, longitude_deg: 117.0}\n");
+  EXPECT_NE(error_of(file("p.yaml")).find("datum.height_m"), std::string::npos);
 }
 
 TEST_F(MapServerIo, ScaleModeKeepsIntermediateOccupancy) {

@@ -15,6 +15,7 @@ namespace {
 la::Limits limits_for(const BridgeConfig& c) {
   la::Limits l;
   l.max_path_samples = c.path_limits.max_samples;
+  l.own_datum = c.datum;
   return l;
 }
 
@@ -72,6 +73,7 @@ void LcmBridge::install(std::optional<common::Path> path, int64_t path_id, std::
 void LcmBridge::on_path(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   auto msg = la::decode_path_msg(rbuf->data, rbuf->data_size, limits_);
   if (!msg) return reject(channel, msg.error);
+  if (auto w = la::unstated_datum_warning(msg.value->datum, "PATH")) log_(*w);
   auto path = la::to_core(*msg.value, limits_);
   if (!path) reject(channel, path.error);
   install(std::move(path.value), msg.value->path_id, path.error);
@@ -80,6 +82,9 @@ void LcmBridge::on_path(const lcm::ReceiveBuffer* rbuf, const std::string& chann
 void LcmBridge::on_chunk(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   const auto chunk = la::decode_path_chunk(rbuf->data, rbuf->data_size, limits_);
   if (!chunk) return reject(channel, chunk.error);
+  if (chunk.value->chunk_index == 0) {
+    if (auto w = la::unstated_datum_warning(chunk.value->datum, "PATH_CHUNK")) log_(*w);
+  }
   using O = la::PathAssembler::Outcome;
   const auto r = assembler_.add(*chunk.value, mono_.now_ns());
   switch (r.outcome) {

@@ -32,6 +32,8 @@ struct BridgeConfig {
   double stall_timeout_s = 5.0;       ///< drop an incomplete path after this long [s]
   double commander_timeout_s = 0.0;   ///< stop when CONTROL_REQUESTs stop mid-path; 0 = off [s]
   int64_t log_every = 100;            ///< log the 1st rejection per channel, then 1 in N
+  /// The controller's site datum: paths stating another are refused (nullopt: no check).
+  std::optional<common::Datum> datum;
 };
 
 class LcmBridge {

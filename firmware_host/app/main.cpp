@@ -118,6 +118,7 @@ static int run(const AppConfig& cfg, const ClockOptions& clock_opt) {
     bridge_cfg.resend_after_s = cfg.path_resend_after_s;
     bridge_cfg.stall_timeout_s = cfg.path_stall_timeout_s;
     bridge_cfg.commander_timeout_s = cfg.commander_timeout_s;
+    bridge_cfg.datum = cfg.datum;
     LcmBridge bridge(lcm, loop, bridge_cfg,
                      [&] {
                        const CanCounters c = can->counters();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace orchard::lcm_adapt {
 namespace {
@@ -55,6 +56,66 @@ TEST(ConvertGrid, RoundTripAndValueRange) {
   orchard::grid_map_t bad = to_message(g, 1);
   bad.cells[0] = 101;
   EXPECT_NE(to_core(bad, Limits{}).error.find("outside -1..100"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace orchard::lcm_adapt
+
+namespace orchard::lcm_adapt {
+namespace {
+
+const common::Datum kSite{37.07420, 117.91777, 10.0};
+
+TEST(ConvertDatum, StatedRoundTripsAndZeroIsNotStated) {
+  const orchard::datum_t m = to_message(std::optional<common::Datum>(kSite));
+  EXPECT_EQ(m.latitude_deg, kSite.latitude_deg);
+  EXPECT_EQ(m.height_m, kSite.height_m);
+  ASSERT_TRUE(to_core(m).has_value());
+  EXPECT_EQ(to_core(m)->longitude_deg, kSite.longitude_deg);
+  const orchard::datum_t zero = to_message(std::nullopt);
+  EXPECT_EQ(zero.latitude_deg, 0.0);
+  EXPECT_FALSE(to_core(zero).has_value());
+  EXPECT_TRUE(unstated_datum_warning(zero, "PATH").has_value());
+  EXPECT_FALSE(unstated_datum_warning(m, "PATH").has_value());
+}
+
+TEST(ConvertDatum, PathWithAForeignDatumIsRefusedOursAndUnstatedAccepted) {
+  Limits controller;
+  controller.own_datum = kSite;
+  const common::Path p = arc_path();
+  EXPECT_TRUE(to_core(to_message(p, 3, 0, kSite), controller));
+  EXPECT_TRUE(to_core(to_message(p, 3, 0, std::nullopt), controller));  // older sender
+  // 0.0001 deg of latitude, about 11.1 m: refused, the distance named as GeographicLib gives it.
+  common::Datum north = kSite;
+  north.latitude_deg += 1e-4;
+  const auto refused = to_core(to_message(p, 3, 0, north), controller);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error.find("is not ours"), std::string::npos) << refused.error;
+  const double d_m = common::LocalEnu(kSite).to_enu({north.latitude_deg, north.longitude_deg,
+                                                      north.height_m}).norm();
+  EXPECT_NEAR(d_m, 11.1, 0.05);
+  char expect[32];
+  std::snprintf(expect, sizeof(expect), "%.3f m from ours", d_m);
+  EXPECT_NE(refused.error.find(expect), std::string::npos) << refused.error;
+  // 2 cm of height lies within the 5 cm tolerance; 10 cm does not.
+  common::Datum up = kSite;
+  up.height_m += 0.02;
+  EXPECT_TRUE(to_core(to_message(p, 3, 0, up), controller));
+  up.height_m += 0.08;
+  EXPECT_FALSE(to_core(to_message(p, 3, 0, up), controller));
+  // No own datum (a display tool): anything goes.
+  EXPECT_TRUE(to_core(to_message(p, 3, 0, north), Limits{}));
+}
+
+TEST(ConvertDatum, GridCarriesItsDatum) {
+  common::OccupancyGrid g(4, 3, 0.5, -1.0, 2.0, 0);
+  g.datum = kSite;
+  const auto back = to_core(to_message(g, 5), Limits{});
+  ASSERT_TRUE(back) << back.error;
+  ASSERT_TRUE(back.value->datum.has_value());
+  EXPECT_EQ(back.value->datum->latitude_deg, kSite.latitude_deg);
+  g.datum.reset();
+  EXPECT_FALSE(to_core(to_message(g, 5), Limits{}).value->datum.has_value());
 }
 
 }  // namespace

@@ -130,10 +130,34 @@ TEST(PathAssembler, BadChecksumOrHeaderNeverInstallsAPath) {
 TEST(PathChunkWire, HostileChunkCountIsRefused) {
   auto b = test::encode(make_chunks(lane_path(10), 1, 0, 1000)[0]);
   // num_samples after fingerprint, utime, path_id, frame "map", 4 int32 and the crc.
-  test::put_be_int32(b, 8 + 16 + 8 + 16 + 8, 100'000'000);
+  test::put_be_int32(b, 8 + 16 + 8 + 65 + 16 + 8, 100'000'000);  // 65: datum, sig
   const auto d = decode_path_chunk(b.data(), b.size(), Limits{});
   ASSERT_FALSE(d);
   EXPECT_NE(d.error.find("num_samples"), std::string::npos) << d.error;
+}
+
+}  // namespace
+}  // namespace orchard::lcm_adapt
+
+namespace orchard::lcm_adapt {
+namespace {
+
+TEST(PathAssembler, ChunksOfAForeignDatumAreRefusedOursAssemble) {
+  const common::Datum site{37.07420, 117.91777, 0.0};
+  AssemblerConfig cfg;
+  cfg.limits.own_datum = site;
+  PathAssembler a(cfg);
+  common::Datum other = site;
+  other.longitude_deg += 1e-3;  // about 89 m east
+  const auto foreign = make_chunks(lane_path(1500), 8, 0, 1000, other);
+  EXPECT_EQ(foreign[0].datum.longitude_deg, other.longitude_deg);
+  const auto r = a.add(foreign[0], 0);
+  EXPECT_EQ(r.outcome, PathAssembler::Outcome::kInvalid);
+  EXPECT_NE(r.error.find("not ours"), std::string::npos) << r.error;
+  const auto ours = make_chunks(lane_path(1500), 9, 0, 1000, site);
+  EXPECT_EQ(a.add(ours[0], 0).outcome, PathAssembler::Outcome::kAccepted);
+  EXPECT_EQ(a.add(ours[1], 0).outcome, PathAssembler::Outcome::kCompleted);
+  EXPECT_TRUE(a.take());
 }
 
 }  // namespace

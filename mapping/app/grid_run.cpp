@@ -34,7 +34,7 @@ nlohmann::json run_grid_from_poses(io::ScanSource& src, const MapperConfig& cfg,
   }
   bar.finish(frames);
   if (used == 0) throw std::runtime_error(src.describe() + ": no frame carries a known pose");
-  const io::GridFiles files = io::write_grid_files(builder, dir.partial().string(), "grid");
+  const io::GridFiles files = io::write_grid_files(builder, dir.partial().string(), "grid", cfg.datum);
   nlohmann::json j = {{"source", src.describe()},
                       {"frames", frames},
                       {"frames_with_pose", with_pose},

@@ -4,10 +4,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 
 #include "common/clock.hpp"
+#include "common/datum.hpp"
 #include "common/map_server_io.hpp"
 #include "mapping/app/frame_convert.hpp"
 #include "mapping/app/progress.hpp"
@@ -88,7 +90,7 @@ json grid_outputs(const SlamResult& res, const MapperConfig& cfg, const OfflineO
     raw += found ? 1 : 0;
     builder.add_keyframe(k.T_map_lidar, found ? it->second : k.points_lidar);
   }
-  const io::GridFiles files = io::write_grid_files(builder, opt.out_dir, "grid");
+  const io::GridFiles files = io::write_grid_files(builder, opt.out_dir, "grid", cfg.datum);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const common::OccupancyGrid g = builder.grid();
   json j = {{"yaml", files.yaml},      {"pgm", files.pgm},
@@ -191,15 +193,36 @@ void publish_paths(json& j, const common::AtomicDir& dir) {
   }
 }
 
+DatumChoice choose_datum(const std::optional<common::Datum>& from_input, const common::Datum& site) {
+  if (!from_input) return {site, "site.yaml", "", false};
+  DatumChoice c{*from_input, "log (GNSS_FIX)", "", false};
+  const double off_m = common::datum_offset(*from_input, site).origin_in_to_m.norm();
+  if (off_m > 0.05) {
+    c.disagrees = true;
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%.3f m", off_m);
+    c.note = "the log's GNSS_FIX are in datum " + common::datum_line(*from_input) +
+             ", not site.yaml's " + common::datum_line(site) + " (" + buf +
+             " apart): the outputs are in the log's datum";
+  }
+  return c;
+}
+
 json write_products(const SlamResult& res, const MapperConfig& cfg, const OfflineOptions& opt,
-                    const std::map<double, PointCloud>& keyframe_scans) {
+                    const std::map<double, PointCloud>& keyframe_scans,
+                    const std::string& datum_source) {
   fs::create_directories(opt.out_dir);
   const fs::path out(opt.out_dir);
-  io::write_pcd((out / "map.pcd").string(), res.map_points);
-  io::write_kitti_trajectory((out / "trajectory_kitti.txt").string(), poses_of(res, false));
-  io::write_tum_trajectory((out / "trajectory_tum.txt").string(), poses_of(res, false));
-  io::write_tum_trajectory((out / "trajectory_base_tum.txt").string(), poses_of(res, true));
+  const std::optional<common::Datum> datum = cfg.datum;
+  io::write_pcd((out / "map.pcd").string(), res.map_points, {}, datum);
+  io::write_kitti_trajectory((out / "trajectory_kitti.txt").string(), poses_of(res, false), datum);
+  io::write_tum_trajectory((out / "trajectory_tum.txt").string(), poses_of(res, false), datum);
+  io::write_tum_trajectory((out / "trajectory_base_tum.txt").string(), poses_of(res, true), datum);
   json j;
+  j["datum"] = {{"latitude_deg", cfg.datum.latitude_deg},
+                {"longitude_deg", cfg.datum.longitude_deg},
+                {"height_m", cfg.datum.height_m},
+                {"source", datum_source}};
   j["grid"] = grid_outputs(res, cfg, opt, keyframe_scans);
   j["outputs"] = {{"map", (out / "map.pcd").string()},
                   {"trajectory_kitti", (out / "trajectory_kitti.txt").string()},
@@ -246,13 +269,17 @@ json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const Offli
   }
   SlamResult res = slam.finish();
   if (res.trajectory.empty()) throw std::runtime_error(nothing_mapped(source, st, res.stats));
+  const DatumChoice datum = choose_datum(source.stated_datum(), cfg.datum);
+  if (datum.disagrees) spdlog::warn("{}", datum.note);
+  cfg.datum = datum.datum;
   std::optional<Eigen::Isometry3d> anchor;
   if (opt.anchor_to_truth && !res.georeferenced) anchor = first_pose_anchor(res, st.truth);
   if (anchor) transform_result(res, *anchor);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   json summary = summary_json(res, st, source, cfg, wall_s);
   summary["anchored_to_first_known_pose"] = anchor.has_value();
-  summary.update(write_products(res, cfg, staged, st.keyframe_scans));
+  summary.update(write_products(res, cfg, staged, st.keyframe_scans, datum.source));
+  if (!datum.note.empty()) summary["datum"]["note"] = datum.note;
   publish_paths(summary, dir);
   if (!st.truth.empty()) summary["trajectory_error"] = trajectory_error(res.trajectory, st.truth);
   common::write_file_atomically(dir.path("summary.json"), summary.dump(2) + "\n");

@@ -28,9 +28,22 @@ struct OfflineOptions {
 /// returns their description {"grid": ..., "outputs": ...} (with the IoU when a truth grid is
 /// given). The grid uses `keyframe_scans` (full scans by keyframe stamp) where present, else
 /// the keyframes' own (filtered) clouds.
+/// Every file names cfg.datum (grid.yaml `datum`, a PCD header comment, a TUM header comment,
+/// a `.datum` sidecar for KITTI) and the result gets {"datum": {..., "source": datum_source}}.
 nlohmann::json write_products(const SlamResult& result, const MapperConfig& cfg,
                               const OfflineOptions& options,
-                              const std::map<double, PointCloud>& keyframe_scans = {});
+                              const std::map<double, PointCloud>& keyframe_scans = {},
+                              const std::string& datum_source = "site.yaml");
+
+/// The datum a run's outputs are in: the input's own (an LCM log's GNSS_FIX were computed in
+/// it, so the map is too), else site.yaml's; `note` says which and whether they disagree.
+struct DatumChoice {
+  common::Datum datum;
+  std::string source;   ///< "log (GNSS_FIX)" or "site.yaml"
+  std::string note;     ///< for the log ("" when the log's datum is site.yaml's)
+  bool disagrees = false;
+};
+DatumChoice choose_datum(const std::optional<common::Datum>& from_input, const common::Datum& site);
 
 /// Rewrites every string in `j` naming a file under dir.partial() to its final name.
 void publish_paths(nlohmann::json& j, const common::AtomicDir& dir);

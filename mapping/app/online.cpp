@@ -98,7 +98,9 @@ class OnlineMapper {
       const auto it = scans_.find(k.stamp_s);
       grid_->add_keyframe(k.T_map_lidar, it != scans_.end() ? it->second : k.points_lidar);
     }
-    const orchard::grid_map_t msg = lcm_adapt::to_message(grid_->grid(), now_utime());
+    common::OccupancyGrid grid = grid_->grid();
+    grid.datum = cfg_.datum;  // GRID_MAP names the frame it is in
+    const orchard::grid_map_t msg = lcm_adapt::to_message(grid, now_utime());
     lcm_.publish(channels::kGridMap, &msg);
     return true;
   }

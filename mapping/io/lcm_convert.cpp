@@ -66,6 +66,28 @@ orchard::point_cloud_t to_message(const LidarFrame& f) {
   return m;
 }
 
+std::optional<common::Datum> datum_of_fix(const orchard::gnss_fix_t& m) {
+  // Only a real fix ties its geodetic and ENU positions together (a no-fix message is zeros).
+  if (m.fix_quality <= 0 || m.height_source == orchard::gnss_fix_t::HEIGHT_NONE) return std::nullopt;
+  const common::Geodetic fix{m.latitude_deg, m.longitude_deg, m.height_m};
+  const Eigen::Vector3d stated(m.east_m, m.north_m, m.up_m);
+  if (!stated.allFinite() || !std::isfinite(fix.height_m) || std::abs(fix.latitude_deg) > 90.0 ||
+      std::abs(fix.longitude_deg) > 180.0) {
+    return std::nullopt;
+  }
+  // Move the guess by the residual in its own ENU until the fix lands on its stated position.
+  common::Datum d{fix.latitude_deg, fix.longitude_deg, fix.height_m};
+  for (int i = 0; i < 8; ++i) {
+    const common::LocalEnu enu(d);
+    const Eigen::Vector3d residual = enu.to_enu(fix) - stated;
+    if (residual.norm() < 1e-4) return d;
+    const common::Geodetic g = enu.to_geodetic(residual);
+    if (std::abs(g.latitude_deg) > 90.0) return std::nullopt;
+    d = {g.latitude_deg, g.longitude_deg, g.height_m};
+  }
+  return std::nullopt;
+}
+
 GnssSample to_gnss(const orchard::gnss_fix_t& msg) {
   GnssSample g;
   g.utime_us = msg.utime;

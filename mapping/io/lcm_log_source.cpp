@@ -62,6 +62,7 @@ std::optional<LidarFrame> LcmLogSource::next() {
       }
       gnss_.push_back(to_gnss(fix));
       ++stats_.gnss_fixes;
+      if (!datum_) datum_ = datum_of_fix(fix);
     } else if (channel == cfg_.truth_channel) {
       orchard::robot_pose_t p;
       if (!decode(*ev, p)) continue;

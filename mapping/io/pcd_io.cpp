@@ -8,9 +8,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include "common/atomic_file.hpp"
+#include "common/datum.hpp"
 #include "mapping/io/kitti_source.hpp"
 
 namespace orchard::mapping::io {
@@ -42,6 +45,20 @@ std::string layout_problem(const pcl::PCLPointCloud2& c) {
            "x" + std::to_string(c.height) + " points of " + std::to_string(c.point_step) + " bytes";
   }
   return {};
+}
+
+/// Puts "# <comment>" after the first header line of the PCD file `tmp` (written for `path`).
+void insert_header_comment(const std::string& tmp, const std::string& path,
+                           const std::string& comment) {
+  std::ifstream in(tmp, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t eol = bytes.find('\n');
+  if (!in.eof() && !in.good()) throw std::runtime_error(path + ": cannot read back the PCD file");
+  if (eol == std::string::npos) throw std::runtime_error(path + ": PCL wrote no header");
+  bytes.insert(eol + 1, "# " + comment + "\n");
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw std::runtime_error(path + ": cannot write the PCD file");
 }
 
 }  // namespace
@@ -84,7 +101,7 @@ LidarFrame read_pcd(const std::string& path) {
 }
 
 void write_pcd(const std::string& path, const std::vector<Eigen::Vector3f>& points_m,
-               const std::vector<float>& intensity) {
+               const std::vector<float>& intensity, const std::optional<common::Datum>& datum) {
   pcl::PointCloud<pcl::PointXYZI> cloud;
   cloud.points.resize(points_m.size());
   const bool with_i = intensity.size() == points_m.size();
@@ -102,7 +119,21 @@ void write_pcd(const std::string& path, const std::vector<Eigen::Vector3f>& poin
     if (pcl::io::savePCDFileBinary(tmp, cloud) != 0) {
       throw std::runtime_error(path + ": PCL could not write the PCD file");
     }
+    if (datum) insert_header_comment(tmp, path, common::datum_line(*datum));
   });
+}
+
+std::optional<common::Datum> read_pcd_datum(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::string line;
+  // The header ends at DATA; only comment lines can name the datum.
+  while (std::getline(in, line) && line.rfind("DATA", 0) != 0) {
+    if (line.rfind('#', 0) == 0) {
+      if (auto d = common::parse_datum_line(line)) return d;
+    }
+  }
+  return std::nullopt;
 }
 
 PcdSource::PcdSource(const std::string& dir, PcdConfig cfg) : dir_(dir), cfg_(cfg) {

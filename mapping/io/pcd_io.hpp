@@ -4,8 +4,11 @@
 
 #include "mapping/io/scan_source.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "common/geodesy.hpp"
 
 namespace orchard::mapping::io {
 
@@ -36,7 +39,12 @@ LidarFrame read_pcd(const std::string& path);
 
 /// Writes points (and intensities when as many) as a binary PCD through a temporary file;
 /// throws std::runtime_error naming the file.
+/// With a datum, the header carries it as a comment line ("# datum latitude_deg=.."), which
+/// PCL and other PCD readers skip.
 void write_pcd(const std::string& path, const std::vector<Eigen::Vector3f>& points_m,
-               const std::vector<float>& intensity = {});
+               const std::vector<float>& intensity = {},
+               const std::optional<common::Datum>& datum = std::nullopt);
+/// The datum a PCD header's comment names; nullopt when none (older files, other writers).
+std::optional<common::Datum> read_pcd_datum(const std::string& path);
 
 }  // namespace orchard::mapping::io

@@ -2,6 +2,7 @@
 /// The mapper's input: a stream of LiDAR frames (and GNSS fixes where the source has them).
 /// A frame that cannot be used is skipped, counted with its reason, and the stream goes on.
 
+#include "common/geodesy.hpp"
 #include "mapping/io/lidar_frame.hpp"
 
 #include <cstdint>
@@ -46,6 +47,9 @@ class ScanSource {
   /// Messages about problems met (truncated file, missing packets), oldest first; cleared.
   std::vector<std::string> take_warnings() { return std::exchange(warnings_, {}); }
   const SourceStats& stats() const { return stats_; }
+  /// The datum of the map frame the input's positions are in, when the input carries one (an
+  /// LCM log: recovered from its first GNSS_FIX with a height); nullopt otherwise.
+  const std::optional<common::Datum>& stated_datum() const { return datum_; }
 
  protected:
   void skip(const std::string& reason, const std::string& detail) {
@@ -58,6 +62,7 @@ class ScanSource {
   SourceStats stats_;
   std::vector<GnssSample> gnss_;
   std::vector<std::string> warnings_;
+  std::optional<common::Datum> datum_;
 };
 
 }  // namespace orchard::mapping::io

@@ -7,10 +7,13 @@
 #include <stdexcept>
 
 #include "common/atomic_file.hpp"
+#include "common/datum.hpp"
 
 namespace orchard::mapping::io {
 
-void write_kitti_trajectory(const std::string& path, const std::vector<StampedPose>& poses) {
+void write_kitti_trajectory(const std::string& path, const std::vector<StampedPose>& poses,
+                            const std::optional<common::Datum>& datum) {
+  if (datum) common::write_file_atomically(path + ".datum", common::datum_line(*datum) + "\n");
   common::write_file_atomically(path, [&](std::ostream& out) {
     out << std::setprecision(9);
     for (const StampedPose& p : poses) {
@@ -21,8 +24,10 @@ void write_kitti_trajectory(const std::string& path, const std::vector<StampedPo
   });
 }
 
-void write_tum_trajectory(const std::string& path, const std::vector<StampedPose>& poses) {
+void write_tum_trajectory(const std::string& path, const std::vector<StampedPose>& poses,
+                          const std::optional<common::Datum>& datum) {
   common::write_file_atomically(path, [&](std::ostream& out) {
+    if (datum) out << "# " << common::datum_line(*datum) << "\n";
     out << "# timestamp tx ty tz qx qy qz qw\n" << std::fixed;
     for (const StampedPose& p : poses) {
       const Eigen::Quaterniond q(p.T.linear());
@@ -56,6 +61,18 @@ std::vector<StampedPose> read_tum_trajectory(const std::string& path) {
     out.push_back(p);
   }
   return out;
+}
+
+std::optional<common::Datum> read_trajectory_datum(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::string line;
+  while (std::getline(in, line) && (line.empty() || line[0] == '#')) {
+    if (auto d = common::parse_datum_line(line)) return d;
+  }
+  std::ifstream side(path + ".datum");
+  if (side && std::getline(side, line)) return common::parse_datum_line(line);
+  return std::nullopt;
 }
 
 }  // namespace orchard::mapping::io

@@ -3,8 +3,11 @@
 
 #include <Eigen/Geometry>
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "common/geodesy.hpp"
 
 namespace orchard::mapping::io {
 
@@ -13,10 +16,17 @@ struct StampedPose {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
 };
 
-/// Writes the KITTI format through a temporary file; throws std::runtime_error naming it.
-void write_kitti_trajectory(const std::string& path, const std::vector<StampedPose>& poses);
+/// Writes the KITTI format through a temporary file; throws std::runtime_error naming it. The
+/// format has no comments: a datum goes into a sidecar `<path>.datum` (one datum line).
+void write_kitti_trajectory(const std::string& path, const std::vector<StampedPose>& poses,
+                            const std::optional<common::Datum>& datum = std::nullopt);
 /// Writes the TUM RGB-D format through a temporary file; throws std::runtime_error naming it.
-void write_tum_trajectory(const std::string& path, const std::vector<StampedPose>& poses);
+/// A datum is named in a header comment ("# datum latitude_deg=..").
+void write_tum_trajectory(const std::string& path, const std::vector<StampedPose>& poses,
+                          const std::optional<common::Datum>& datum = std::nullopt);
+/// The datum a trajectory file names: a TUM header comment, else a `<path>.datum` sidecar;
+/// nullopt when neither (older files).
+std::optional<common::Datum> read_trajectory_datum(const std::string& path);
 /// Reads a TUM file (comment lines '#'); throws std::runtime_error naming file and line.
 std::vector<StampedPose> read_tum_trajectory(const std::string& path);
 

@@ -1,5 +1,5 @@
 # orchard::planner_app: config file, LCM converters, service; orchard-planner executable.
-add_library(orchard_planner_app STATIC commands.cpp planner_config.cpp service.cpp)
+add_library(orchard_planner_app STATIC commands.cpp map_datum.cpp planner_config.cpp service.cpp)
 add_library(orchard::planner_app ALIAS orchard_planner_app)
 orchard_target_options(orchard_planner_app)
 target_link_libraries(orchard_planner_app
@@ -12,9 +12,9 @@ target_link_libraries(orchard-planner PRIVATE orchard::planner_app CLI11::CLI11 
 install(TARGETS orchard-planner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 orchard_add_gtest(orchard_planner_app_test
-  SOURCES tests/planner_config_test.cpp tests/service_test.cpp
+  SOURCES tests/planner_config_test.cpp tests/service_test.cpp tests/map_datum_test.cpp
     tests/cli_test.cpp
-  LIBS orchard::planner_app 
+  LIBS orchard::planner_app GeographicLib::GeographicLib
   TIMEOUT 300)
 if(TARGET orchard_planner_app_test)
   add_dependencies(orchard_planner_app_test orchard-planner)

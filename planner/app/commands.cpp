@@ -7,6 +7,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/map_server_io.hpp"
+#include "planner/app/map_datum.hpp"
 #include "planner/core/row_detection.hpp"
 #include "planner/core/synthetic_vineyard.hpp"
 #include "planner/io/field_io.hpp"
@@ -34,6 +35,18 @@ std::optional<std::vector<Row>> rows_for(const AppConfig& config, const std::str
                det.rows.size(), det.direction_rad * 180.0 / M_PI, det.spacing_m, det.spacing_stddev_m,
                det.fit_rms_m);
   return det.rows;
+}
+
+/// The grid file in the site datum (converted or refused by config.map_datum); nullopt, with
+/// the reason logged, when refused.
+std::optional<common::OccupancyGrid> load_site_grid(const AppConfig& config, const std::string& path) {
+  MapDatumResult r = reconcile_map_datum(io::load_grid(path), config.datum, config.map_datum, path);
+  if (!r.grid) {
+    spdlog::error("{}", r.message);
+    return std::nullopt;
+  }
+  if (r.warning) spdlog::warn("{}", r.message);
+  return r.grid;
 }
 
 void write_outputs(const AppConfig& config, const std::string& dir, const common::OccupancyGrid& grid,
@@ -70,7 +83,9 @@ double since(std::chrono::steady_clock::time_point t0) {
 int run_plan(const AppConfig& config, const PlanArgs& args) {
   const Pose2 start = parse_pose(args.start, "--start");
   spdlog::info("loading map {}", args.map_path);
-  const common::OccupancyGrid grid = io::load_grid(args.map_path);
+  const auto site_grid = load_site_grid(config, args.map_path);
+  if (!site_grid) return 1;
+  const common::OccupancyGrid& grid = *site_grid;
   spdlog::info("map {}x{} cells at {} m", grid.width, grid.height, grid.resolution_m);
   const auto rows = rows_for(config, args.field_path, grid);
   if (!rows) return 1;
@@ -94,7 +109,9 @@ int run_plan(const AppConfig& config, const PlanArgs& args) {
 int run_goal(const AppConfig& config, const PlanArgs& args) {
   const Pose2 start = parse_pose(args.start, "--start");
   const Pose2 goal = parse_pose(args.goal, "--goal");
-  const common::OccupancyGrid grid = io::load_grid(args.map_path);
+  const auto site_grid = load_site_grid(config, args.map_path);
+  if (!site_grid) return 1;
+  const common::OccupancyGrid& grid = *site_grid;
   const auto t0 = std::chrono::steady_clock::now();
   Planner planner(grid, config.planner);
   const PlanResult r = planner.plan_goal({.start = start, .goal = goal, .smooth = !args.comb});
@@ -137,7 +154,9 @@ int run_synth(const AppConfig& config, const SynthArgs& args) {
 }
 
 int run_rows(const AppConfig& config, const std::string& map_path, const std::string& out_path) {
-  const common::OccupancyGrid grid = io::load_grid(map_path);
+  const auto site_grid = load_site_grid(config, map_path);
+  if (!site_grid) return 1;
+  const common::OccupancyGrid& grid = *site_grid;
   const auto rows = rows_for(config, "", grid);
   if (!rows) return 1;
   io::write_field_yaml(out_path, *rows, config.datum);

@@ -63,7 +63,9 @@ void read_planner(const ConfigReader& cfg, AppConfig& a) {
   cfg.read("rows.max_row_width_m", a.rows.max_row_width_m, 0.01, 100.0);
   cfg.read("rows.max_row_gap_m", a.rows.max_row_gap_m, 0.01, 1000.0);
   cfg.read("rows.min_bin_fraction", a.rows.min_bin_fraction, 0.0, 1.0);
-  // datum: site.yaml
+  // datum: site.yaml; a map stating another datum is converted or refused:
+  cfg.read("map_datum.convert", a.map_datum.convert);
+  cfg.read("map_datum.tolerance_m", a.map_datum.tolerance_m, 0.0, 1000.0);
   cfg.read("service.lcm_url", a.service.lcm_url);
   cfg.read("service.republish_period_s", a.service.republish_period_s, 0.0, 3600.0);
 }

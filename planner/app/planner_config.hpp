@@ -8,6 +8,7 @@
 
 #include "common/geodesy.hpp"
 #include "description/description.hpp"
+#include "planner/app/map_datum.hpp"
 #include "planner/core/planner.hpp"
 #include "planner/core/row_detection.hpp"
 
@@ -23,6 +24,7 @@ struct AppConfig {
   RowDetectionConfig rows;
   common::Datum datum;        ///< site.yaml datum: the frame of the paths it writes
   std::string field_file;     ///< site.yaml field_file ("" = detect rows; --field overrides)
+  MapDatumConfig map_datum;   ///< a map in another datum: convert or refuse
   ServiceConfig service;
 };
 

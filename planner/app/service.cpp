@@ -9,6 +9,7 @@
 
 #include "lcm_adapt/convert.hpp"
 #include "lcm_adapt/path_sender.hpp"
+#include "planner/app/map_datum.hpp"
 #include "planner/core/row_detection.hpp"
 
 namespace orchard::planner::app {
@@ -23,7 +24,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 PlannerService::PlannerService(AppConfig config, std::vector<Row> rows)
     : config_(std::move(config)), fixed_rows_(std::move(rows)) {}
 
-std::optional<std::string> PlannerService::set_map(const common::OccupancyGrid& grid) {
+std::optional<std::string> PlannerService::set_map(const common::OccupancyGrid& received) {
+  MapDatumResult in_site = reconcile_map_datum(received, config_.datum, config_.map_datum, "map");
+  if (!in_site.grid) return in_site.message;
+  const common::OccupancyGrid& grid = *in_site.grid;
   try {
     auto planner = std::make_unique<Planner>(grid, config_.planner);
     std::vector<Row> rows = fixed_rows_;
@@ -38,6 +42,7 @@ std::optional<std::string> PlannerService::set_map(const common::OccupancyGrid& 
     }
     field_ = make_field_layout(rows, config_.planner.field);
     planner_ = std::move(planner);
+    if (!in_site.message.empty()) field_report_ += "; " + in_site.message;
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -136,7 +141,9 @@ int run_service(PlannerService& service, const std::string& lcm_url, double repu
     spdlog::error("cannot open LCM at '{}'", lcm_url);
     return 2;
   }
-  lcm_adapt::PathSender sender(lcm, {});
+  lcm_adapt::PathSenderConfig sender_cfg;
+  sender_cfg.datum = service.datum();  // every path names the frame it is in
+  lcm_adapt::PathSender sender(lcm, sender_cfg);
   struct Handler {
     PlannerService& service;
     lcm::LCM& lcm;

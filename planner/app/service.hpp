@@ -55,6 +55,8 @@ class PlannerService {
   const lcm_adapt::RejectCounters& rejects() const { return rejects_; }
   const lcm_adapt::Limits& limits() const { return limits_; }
   const std::string& field_report() const { return field_report_; }
+  /// The site datum every path is in (stamped into PATH_CHUNK).
+  const common::Datum& datum() const { return config_.datum; }
 
  private:
   AppConfig config_;

@@ -194,6 +194,38 @@ TEST(ControllerEndToEnd, FollowsUTurnPathToTheEnd) {
   EXPECT_EQ(world.last_cmd_v(), 0.0);
 }
 
+// A path stating another datum is refused with the reason in CONTROLLER_STATUS; a path whose
+// datum is not stated (all zero: older planners and logs) is accepted and followed.
+TEST(ControllerEndToEnd, PathOfAnotherDatumIsRefusedUnstatedIsFollowed) {
+  const test_support::TestDir dir;
+  World world(world_config(dir));
+  ControllerProcess ctl(world, lcm_port(2), dir);
+  ASSERT_TRUE(ctl.started());
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) {
+    return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20;
+  }, 10s)) << "state " << int(ctl.status().state) << " " << ctl.status().fault_text;
+  orchard::path_t foreign = to_msg(u_turn_path(), 21);
+  foreign.datum.latitude_deg = 37.07520;  // site.yaml's is 37.07420: about 111 m south of this
+  foreign.datum.longitude_deg = 117.91777;
+  ctl.publish_path(foreign);
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) {
+    return s.last_reject.find("is not ours") != std::string::npos;
+  }, 3s)) << "last_reject: " << ctl.status().last_reject;
+  EXPECT_NE(ctl.status().last_reject.find("PATH"), std::string::npos) << ctl.status().last_reject;
+  EXPECT_NE(ctl.status().last_reject.find("110.9"), std::string::npos) << ctl.status().last_reject;
+  ctl.request(orchard::control_request_t::CMD_START, 21);
+  std::this_thread::sleep_for(500ms);
+  EXPECT_NE(ctl.status().state, int8_t{Status::STATE_FOLLOWING});
+
+  ctl.publish_path(to_msg(u_turn_path(), 22));  // datum all zero: not stated
+  std::this_thread::sleep_for(200ms);
+  ctl.request(orchard::control_request_t::CMD_START, 22);
+  EXPECT_TRUE(ctl.wait_status([](const Status& s) {
+    return s.state == Status::STATE_FOLLOWING && s.path_id == 22;
+  }, 3s)) << "state " << int(ctl.status().state) << " " << ctl.status().fault_text;
+  EXPECT_EQ(ctl.terminate(), 0);
+}
+
 /// A systemd notify socket stand-in: a thread collects the datagrams sd_notify sends (like
 /// systemd, it keeps the queue empty so the sender never blocks).
 class NotifySocket {

@@ -66,8 +66,8 @@ std::vector<Bytes> hostile_paths() {
   out.push_back(b);
   for (int32_t n : {-1, INT_MAX, 100'000'000}) {
     b = good;
-    b.resize(52);
-    put_be_int32(b, 32, n);  // num_samples
+    b.resize(52 + 65);  // 65: datum_t and signature_t after the frame
+    put_be_int32(b, 32 + 65, n);  // num_samples
     out.push_back(b);
   }
   orchard::path_t m = la::to_message(straight(20), 5, 0);
@@ -235,7 +235,7 @@ TEST(HostileInput, ControllerSurvivesCountsAndStillFollows) {
   for (const Bytes& b : paths) rig.bus.raw(ch::kPath, b);
   // PATH_CHUNK: chunk sample count 10^8; CONTROL_REQUEST: unknown command, and 3 bytes.
   Bytes chunk = encode(la::make_chunks(straight(10), 8, 0)[0]);
-  put_be_int32(chunk, 8 + 16 + 8 + 16 + 8, 100'000'000);
+  put_be_int32(chunk, 8 + 16 + 8 + 65 + 16 + 8, 100'000'000);  // 65: datum, sig
   rig.bus.raw(ch::kPathChunk, chunk);
   orchard::control_request_t bad{};
   bad.command = 99;
@@ -351,7 +351,7 @@ TEST(HostileInput, PlannerServeSurvivesAndCounts) {
   std::this_thread::sleep_for(500ms);
   common::OccupancyGrid g(40, 40, 0.5, 0.0, 0.0, 0);
   Bytes grid = encode(la::to_message(g, 0));
-  const std::size_t num_cells_at = 8 + 8 + 8 + 24 + 8;
+  const std::size_t num_cells_at = 8 + 8 + 8 + 65 + 24 + 8;  // 65: datum_t, signature_t
   std::vector<Bytes> hostile;
   for (int32_t n : {-1, INT_MAX, 100'000'000}) {
     Bytes b = grid;

@@ -41,6 +41,8 @@ RunResult run(const std::string& args) {
   return r;
 }
 
+std::string slurp(const fs::path& p);
+
 fs::path fresh(const orchard::test_support::TestDir& dir, const std::string& name) { return dir / name; }
 
 nlohmann::json summary(const fs::path& out) {
@@ -82,11 +84,23 @@ TEST(OrchardMapper, MapsKittiFramesAndWritesEveryProduct) {
                         "grid:\n  sensor_height_m: 1.73\n";
   const fs::path robot = test_dir / "kitti_robot.yaml";  // the KITTI car's LiDAR height
   std::ofstream(robot) << "frames:\n  T_base_lidar:\n    xyz_m: [0, 0, 1.73]\n";
-  const RunResult r = run("-c " + cfg.string() + " --robot " + robot.string() + " map --kitti " + kData + "kitti00 --out " +
-                    out.string() + " -q");
+  const fs::path site = test_dir / "site.yaml";  // the outputs name this datum
+  std::ofstream(site) << "datum: {latitude_deg: 48.1, longitude_deg: 11.5, height_m: 520.25}\n";
+  const RunResult r = run("-c " + cfg.string() + " --robot " + robot.string() + " --site " +
+                          site.string() + " map --kitti " + kData + "kitti00 --out " +
+                          out.string() + " -q");
   ASSERT_EQ(r.code, 0) << r.output;
   const auto s = summary(out);
   EXPECT_EQ(s["frames"], 6);
+  EXPECT_EQ(s["datum"]["latitude_deg"].get<double>(), 48.1);
+  EXPECT_EQ(s["datum"]["height_m"].get<double>(), 520.25);
+  EXPECT_EQ(s["datum"]["source"], "site.yaml");  // KITTI frames carry no datum
+  const std::string line = "datum latitude_deg=48.100000000 longitude_deg=11.500000000 height_m=520.2500";
+  EXPECT_NE(slurp(out / "map.pcd").find("\n# " + line + "\n"), std::string::npos);
+  EXPECT_EQ(slurp(out / "trajectory_tum.txt").rfind("# " + line + "\n", 0), 0u);
+  EXPECT_EQ(slurp(out / "trajectory_kitti.txt.datum"), line + "\n");
+  EXPECT_NE(slurp(out / "grid.yaml").find("datum: {latitude_deg: 48.1, longitude_deg: 11.5, "
+                                          "height_m: 520.25}"), std::string::npos);
   EXPECT_GT(s["keyframes"].get<int>(), 0);
   EXPECT_GT(s["frame_time_ms"]["p50"].get<double>(), 0.0);
   EXPECT_GT(s["map_points"].get<long>(), 1000);

@@ -65,6 +65,7 @@ TEST(PlannerConfig, DefaultsEqualShippedFiles) {
   SAME(rows.max_row_gap_m); SAME(rows.min_bin_fraction);
   SAME(datum.latitude_deg); SAME(datum.longitude_deg); SAME(datum.height_m); SAME(field_file);
   SAME(service.lcm_url); SAME(service.republish_period_s);
+  SAME(map_datum.convert); SAME(map_datum.tolerance_m);
 #undef SAME
   const AppConfig set = load_planner_config(description::ConfigFiles{},
                                             {"robot.footprint.r_min_m=1.5", "coverage.lead_m=2"});
