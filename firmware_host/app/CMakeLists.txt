@@ -14,9 +14,16 @@ target_link_libraries(orchard_firmware_app
   PUBLIC orchard::controller_config orchard::firmware_rt orchard::lcm_types orchard::lcm_adapt
          orchard::description yaml-cpp)
 
+# orchard::bringup: check-gnss / check-can / check-estop (statistics pure, adapters thin).
+add_library(orchard_bringup bringup_stats.cpp bringup_checks.cpp)
+add_library(orchard::bringup ALIAS orchard_bringup)
+orchard_target_options(orchard_bringup)
+target_link_libraries(orchard_bringup PUBLIC orchard::controller_config orchard::firmware_drivers
+  PRIVATE CLI11::CLI11)
+
 add_executable(orchard-controller main.cpp)
 orchard_target_options(orchard-controller)
-target_link_libraries(orchard-controller PRIVATE orchard::firmware_app CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(orchard-controller PRIVATE orchard::firmware_app orchard::bringup CLI11::CLI11 spdlog::spdlog)
 if(TARGET PkgConfig::systemd)
   target_link_libraries(orchard-controller PRIVATE PkgConfig::systemd)
   target_compile_definitions(orchard-controller PRIVATE ORCHARD_HAVE_SYSTEMD=1)
@@ -25,6 +32,8 @@ install(TARGETS orchard-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 orchard_add_gtest(firmware_controller_config_test
   SOURCES tests/controller_config_test.cpp LIBS orchard::controller_config)
+orchard_add_gtest(firmware_bringup_test
+  SOURCES tests/bringup_test.cpp LIBS orchard::bringup)
 orchard_add_gtest(firmware_app_test
   SOURCES tests/lcm_convert_test.cpp tests/sim_clock_link_test.cpp LIBS orchard::firmware_app)
 

@@ -12,6 +12,7 @@
 #endif
 
 #include "common/logging.hpp"
+#include "firmware_host/app/bringup_checks.hpp"
 #include "firmware_host/app/controller_config.hpp"
 #include "firmware_host/app/io_threads.hpp"
 #include "firmware_host/app/lcm_bridge.hpp"
@@ -165,6 +166,7 @@ static int run(const AppConfig& cfg, const ClockOptions& clock_opt) {
 }
 
 int main(int argc, char** argv) {
+  if (const auto rc = run_bringup_check(argc, argv)) return *rc;  // check-gnss/-can/-estop
   CLI::App cli{"orchard-controller: pure pursuit on RTK-GNSS, AgileX chassis over CAN, LCM telemetry"};
   std::string config_path, lcm_url, gnss_device, can_endpoint, log_level;
   orchard::description::DescriptionFiles description;
