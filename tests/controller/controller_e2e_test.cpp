@@ -214,11 +214,14 @@ TEST(ControllerEndToEnd, PathOfAnotherDatumIsRefusedUnstatedIsFollowed) {
   EXPECT_NE(ctl.status().last_reject.find("PATH"), std::string::npos) << ctl.status().last_reject;
   EXPECT_NE(ctl.status().last_reject.find("110.9"), std::string::npos) << ctl.status().last_reject;
   ctl.request(orchard::control_request_t::CMD_START, 21);
-  std::this_thread::sleep_for(500ms);
-  EXPECT_NE(ctl.status().state, int8_t{Status::STATE_FOLLOWING});
+  // The refused path is held as invalid: START faults (invalid path) and nothing moves.
+  EXPECT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_FAULT; }, 3s))
+      << "state " << int(ctl.status().state);
+  EXPECT_EQ(world.last_cmd_v(), 0.0);
+  ctl.request(orchard::control_request_t::CMD_RESET_FAULT, 0);
 
   ctl.publish_path(to_msg(u_turn_path(), 22));  // datum all zero: not stated
-  std::this_thread::sleep_for(200ms);
+  std::this_thread::sleep_for(300ms);
   ctl.request(orchard::control_request_t::CMD_START, 22);
   EXPECT_TRUE(ctl.wait_status([](const Status& s) {
     return s.state == Status::STATE_FOLLOWING && s.path_id == 22;

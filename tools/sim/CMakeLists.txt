@@ -2,7 +2,8 @@
 # behaviour, scenario, test paths); orchard::sim_io: pseudo-terminal, unix CAN endpoint, YAML;
 # orchard-sim: the simulated robot as a process.
 add_library(orchard_sim
-  vehicle_plant.cpp rtk_receiver.cpp nmea_writer.cpp scenario.cpp test_paths.cpp chassis_sim.cpp)
+  vehicle_plant.cpp rtk_receiver.cpp nmea_writer.cpp nmea_capture.cpp scenario.cpp test_paths.cpp
+  chassis_sim.cpp)
 add_library(orchard::sim ALIAS orchard_sim)
 orchard_target_options(orchard_sim)
 target_link_libraries(orchard_sim PUBLIC orchard::common_core Eigen3::Eigen PRIVATE orchard::agilex_protocol)
@@ -10,6 +11,7 @@ target_link_libraries(orchard_sim PUBLIC orchard::common_core Eigen3::Eigen PRIV
 orchard_add_gtest(orchard_sim_test
   SOURCES tests/vehicle_plant_test.cpp tests/rtk_receiver_test.cpp tests/nmea_writer_test.cpp
           tests/scenario_test.cpp tests/test_paths_test.cpp tests/chassis_sim_test.cpp
+          tests/nmea_capture_test.cpp
   LIBS orchard::sim orchard::common orchard::agilex_protocol)
 
 orchard_add_gtest(orchard_sim_contract_test

@@ -5,14 +5,19 @@
 #include <lcm/lcm-cpp.hpp>
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
 #include <optional>
+#include <sstream>
+#include <thread>
 
 #include "common/angles.hpp"
 #include "common/atomic_file.hpp"
 #include "common/clock.hpp"
 #include "common/logging.hpp"
+#include "tools/sim/nmea_capture.hpp"
 #include "tools/sim/sim_io.hpp"
 #include "tools/sim/sim_loop.hpp"
 #include "tools/sim/sim_world.hpp"
@@ -31,6 +36,9 @@ struct SimArgs {
   std::optional<int64_t> seed;
   bool lockstep = false;
   orchard::sim::LockstepSimConfig lockstep_cfg;
+  std::string gnss_capture;        ///< replay this raw receiver capture instead of simulating
+  double capture_speed = 1.0;      ///< x recorded pace
+  double capture_wait_s = 0.0;     ///< pause before the first line (a reader opens the pty)
 };
 
 void add_options(CLI::App& app, SimArgs& a) {
@@ -55,6 +63,15 @@ void add_options(CLI::App& app, SimArgs& a) {
                  "simulated time per SIM_CLOCK tick, the controller's loop period [s]")
       ->check(CLI::Range(0.001, 0.1));
   app.add_option("--log-level", a.log_level, "trace..off");
+  app.add_option("--gnss-capture", a.gnss_capture,
+                 "replay a raw receiver capture (NMEA as recorded) through the pty at its recorded "
+                 "pace (the sentences' UTC times), then exit; nothing else is simulated")
+      ->check(CLI::ExistingFile);
+  app.add_option("--capture-speed", a.capture_speed, "with --gnss-capture: x recorded pace")
+      ->check(CLI::Range(0.01, 1000.0));
+  app.add_option("--capture-wait", a.capture_wait_s,
+                 "with --gnss-capture: wait this long before the first line [s]")
+      ->check(CLI::Range(0.0, 600.0));
 }
 
 /// config/sim.yaml with the command line's overrides applied; throws naming the bad value.
@@ -105,6 +122,37 @@ int run(const orchard::sim::SimConfig& cfg, const SimArgs& a) {
   return 0;
 }
 
+/// --gnss-capture: the capture's bytes through the pty at the recorded pace, nothing else.
+int replay_capture(const SimArgs& a, const std::string& pty_link_file) {
+  std::ifstream in(a.gnss_capture, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (!in && !in.eof()) throw std::runtime_error(a.gnss_capture + ": cannot read the GNSS capture");
+  const std::vector<orchard::sim::CaptureLine> lines = orchard::sim::pace_capture(ss.str());
+  if (lines.empty()) throw std::runtime_error(a.gnss_capture + ": the GNSS capture is empty");
+  orchard::sim::PtyPort pty(1 << 20);  // a reader that pauses must not lose the capture
+  std::printf("orchard-sim: replaying %s (%zu lines, %.1f s recorded, x%.2f) on %s\n",
+              a.gnss_capture.c_str(), lines.size(), lines.back().due_s, a.capture_speed,
+              pty.slave_path().c_str());
+  std::fflush(stdout);
+  if (!pty_link_file.empty()) orchard::common::write_file_atomically(pty_link_file, pty.slave_path() + "\n");
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now() + std::chrono::duration_cast<clock::duration>(
+                                        std::chrono::duration<double>(a.capture_wait_s));
+  std::size_t sent = 0, bytes = 0;
+  for (const auto& line : lines) {
+    std::this_thread::sleep_until(start + std::chrono::duration_cast<clock::duration>(
+                                              std::chrono::duration<double>(line.due_s / a.capture_speed)));
+    if (g_stop) break;
+    bytes += pty.write(line.bytes);
+    ++sent;
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the reader drain the pty
+  spdlog::info("replayed {} of {} lines, {} bytes ({} dropped unread)", sent, lines.size(), bytes,
+               pty.bytes_dropped());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -113,6 +161,16 @@ int main(int argc, char** argv) {
   add_options(app, args);
   CLI11_PARSE(app, argc, argv);
   orchard::common::setup_logging("orchard-sim", args.log_level);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  if (!args.gnss_capture.empty()) {
+    try {
+      return replay_capture(args, args.pty_link);
+    } catch (const std::exception& e) {
+      spdlog::error("{}", e.what());
+      return 1;
+    }
+  }
   orchard::sim::SimConfig cfg;
   try {
     cfg = load_config(args);
