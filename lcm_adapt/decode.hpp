@@ -36,6 +36,7 @@ namespace orchard::lcm_adapt {
 struct Limits {
   std::size_t max_path_samples = 1'000'000;   ///< whole path (path_t, or all chunks together)
   std::size_t max_chunk_samples = 4'096;      ///< one path_chunk_t
+  std::size_t max_chunk_cells = 60'000;       ///< one grid_chunk_t (under a 64 KB datagram)
   std::size_t max_missing_chunks = 8'192;     ///< one path_request_t
   std::size_t max_grid_cells = 16'777'216;    ///< grid_map_t (4096 x 4096)
   std::size_t max_cloud_points = 1'048'576;   ///< point_cloud_t (OS1-128 x 2048 is 262144)

@@ -4,7 +4,7 @@
 set(ORCHARD_LCM_MESSAGES
   chassis_state_t control_request_t controller_status_t drive_cmd_t gnss_fix_t grid_map_t
   mapper_status_t path_t plan_request_t planner_status_t point_cloud_t robot_pose_t tracking_t
-  sim_clock_t sim_clock_ack_t path_chunk_t path_request_t signature_t datum_t)
+  sim_clock_t sim_clock_ack_t path_chunk_t path_request_t signature_t datum_t grid_chunk_t)
 
 set(gen_dir "${CMAKE_CURRENT_BINARY_DIR}/include")
 set(lcm_files "")

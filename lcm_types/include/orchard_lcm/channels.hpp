@@ -18,6 +18,7 @@ inline constexpr const char* kControlRequest = "CONTROL_REQUEST";    ///< contro
 inline constexpr const char* kPlanRequest = "PLAN_REQUEST";          ///< plan_request_t
 inline constexpr const char* kPlannerStatus = "PLANNER_STATUS";      ///< planner_status_t
 inline constexpr const char* kGridMap = "GRID_MAP";                  ///< grid_map_t
+inline constexpr const char* kGridChunk = "GRID_CHUNK";              ///< grid_chunk_t (any size)
 inline constexpr const char* kLidarPoints = "LIDAR_POINTS";          ///< point_cloud_t
 inline constexpr const char* kMapperStatus = "MAPPER_STATUS";        ///< mapper_status_t
 inline constexpr const char* kSlamPose = "SLAM_POSE";                ///< robot_pose_t (SLAM)
