@@ -189,8 +189,8 @@ TEST(DecodeGridChunk, RoundTripsAndRefusesHostileCounts) {
 }
 
 // The paper's plot at 5 cm (2640 x 2880 cells, 7.6 MB) through two LCM sockets on this test's
-// own port: the old single grid_map_t cannot arrive (above the 64 KB datagram limit of udpm
-// without fragmentation support and far above the default receive buffer); the chunks do.
+// own port. As one grid_map_t it is about 120 LCM fragments that would all have to wait in a
+// receive buffer of about 208 KB (the kernel default): lost. As paced chunks it arrives.
 TEST(GridSender, APlotSizedGridArrivesWholeOverLcm) {
   const std::string url = "udpm://239.255.76.67:" + std::to_string(20000 + getpid() % 20000) + "?ttl=0";
   lcm::LCM tx(url), rx(url);
@@ -199,9 +199,13 @@ TEST(GridSender, APlotSizedGridArrivesWholeOverLcm) {
   struct Sink {
     GridAssembler assembler{Limits{}};
     std::optional<AssembledGrid> got;
+    std::atomic<bool> done{false};  // set by the LCM thread once `got` holds the grid
     void on(const lcm::ReceiveBuffer* rb, const std::string&) {
       const auto c = decode_grid_chunk(rb->data, rb->data_size, {});
-      if (c && assembler.add(*c.value).outcome == GridAssembler::Outcome::kCompleted) got = assembler.take();
+      if (c && !done && assembler.add(*c.value).outcome == GridAssembler::Outcome::kCompleted) {
+        got = assembler.take();
+        done = true;
+      }
     }
   } sink;
   rx.subscribe(channels::kGridChunk, &Sink::on, &sink);
@@ -212,13 +216,18 @@ TEST(GridSender, APlotSizedGridArrivesWholeOverLcm) {
   GridSender sender(tx, {});
   // As the mapper does, the unchanged grid is published again each period (same grid id): a
   // chunk lost from one publication is filled from the next.
+  const auto t0 = std::chrono::steady_clock::now();
   const std::size_t bytes = sender.send(g, 1000, datum());
   int publications = 1;
+  double arrived_s = 0.0;
   for (; publications <= 5; ++publications) {
     if (publications > 1) sender.republish();
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
     while (!stop && std::chrono::steady_clock::now() < until) {
-      if (sink.got) stop = true;
+      if (sink.done && !stop) {
+        stop = true;
+        arrived_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     if (stop) break;
@@ -227,8 +236,9 @@ TEST(GridSender, APlotSizedGridArrivesWholeOverLcm) {
   spin.join();
   ASSERT_TRUE(sink.got) << "no whole grid in 5 publications: " << sink.assembler.chunks_received()
                         << " of " << sink.assembler.chunk_count() << " chunks";
-  std::printf("plot grid %d x %d: %zu bytes in %zu chunks, whole after %d publication(s)\n",
-              g.width, g.height, bytes, sender.chunk_count(), publications);
+  std::printf("plot grid %d x %d: %zu bytes in %zu chunks, whole after %d publication(s), "
+              "%.3f s from the first chunk sent (20 ms polling)\n",
+              g.width, g.height, bytes, sender.chunk_count(), publications, arrived_s);
   EXPECT_EQ(sink.assembler.abandoned(), 0);
   expect_same(sink.got->grid, g);
   EXPECT_EQ(sender.chunk_count(), 233u);  // ceil(7,603,200 / 32,768)

@@ -24,7 +24,7 @@ std::atomic<bool> g_stop_requested{false};  // NOLINT(cppcoreguidelines-avoid-no
 extern "C" void on_stop_signal(int) { g_stop_requested.store(true); }
 
 int serve(const app::AppConfig& config, const std::string& map_path, const std::string& field_path,
-          const std::string& url) {
+          const std::string& url, bool sim_clock) {
   std::vector<Row> rows;
   if (!field_path.empty()) rows = io::read_field_yaml(field_path).rows;
   app::PlannerService service(config, rows);
@@ -41,7 +41,7 @@ int serve(const app::AppConfig& config, const std::string& map_path, const std::
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   const int rc = app::run_service(service, url.empty() ? config.service.lcm_url : url,
-                                  config.service.republish_period_s, g_stop_requested);
+                                  config.service.republish_period_s, g_stop_requested, sim_clock);
   spdlog::info("stopped");
   return rc;
 }
@@ -72,9 +72,9 @@ int main(int argc, char** argv) {
   synth->add_option("--row-length", sa.row_length_m, "row length [m]");
   synth->add_option("--headland", sa.headland_m, "headland depth at each end [m]");
   synth->add_option("--resolution", sa.resolution_m, "cell size [m]");
-  auto* srv = cli.add_subcommand("serve", "LCM service: GRID_MAP, PLAN_REQUEST in; PATH, PLANNER_STATUS out");
+  auto* srv = cli.add_subcommand("serve", "LCM service: GRID_CHUNK/GRID_MAP, PLAN_REQUEST in; PATH_CHUNK, PLANNER_STATUS out");
   for (auto* sc : {plan, goal, rows}) sc->add_option("--map", args.map_path, "grid: map_server .yaml or MRPT .gridmap")->required()->check(CLI::ExistingFile);
-  srv->add_option("--map", args.map_path, "initial grid (else wait for GRID_MAP)")->check(CLI::ExistingFile);
+  srv->add_option("--map", args.map_path, "initial grid (else wait for GRID_CHUNK)")->check(CLI::ExistingFile);
   for (auto* sc : {plan, srv}) sc->add_option("--field", args.field_path, "field YAML with the rows (default: detect rows)")->check(CLI::ExistingFile);
   for (auto* sc : {plan, goal}) {
     sc->add_option("--start", args.start, "start pose x,y,yaw (m, m, rad)")->required();
@@ -86,6 +86,10 @@ int main(int argc, char** argv) {
   goal->add_option("--goal", args.goal, "goal pose x,y,yaw (m, m, rad)")->required();
   rows->add_option("--out", rows_out, "field YAML to write")->required();
   srv->add_option("--lcm-url", url, "LCM URL (default from config)");
+  bool sim_clock = false;
+  srv->add_flag("--sim-clock", sim_clock,
+                "stamp replies with the simulator's SIM_CLOCK time (orchard-mission --fast; "
+                "simulation on one host only, never on the robot)");
   CLI11_PARSE(cli, argc, argv);
   orchard::common::setup_logging("orchard-planner", log_level);
   try {
@@ -95,7 +99,7 @@ int main(int argc, char** argv) {
     if (goal->parsed()) return app::run_goal(config, args);
     if (rows->parsed()) return app::run_rows(config, args.map_path, rows_out);
     if (synth->parsed()) return app::run_synth(config, sa);
-    return serve(config, args.map_path, args.field_path, url);
+    return serve(config, args.map_path, args.field_path, url, sim_clock);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

@@ -9,6 +9,7 @@
 
 #include "lcm_adapt/convert.hpp"
 #include "lcm_adapt/path_sender.hpp"
+#include "lcm_adapt/sim_time.hpp"
 #include "planner/core/row_detection.hpp"
 
 namespace orchard::planner::app {
@@ -61,6 +62,27 @@ std::optional<std::string> PlannerService::on_grid_bytes(const void* buf, std::s
     return grid.error;
   }
   return set_map(*grid.value);
+}
+
+PlannerService::ChunkOutcome PlannerService::on_grid_chunk_bytes(const void* buf, std::size_t len,
+                                                                 const std::string& channel) {
+  ChunkOutcome out;
+  const auto chunk = lcm_adapt::decode_grid_chunk(buf, len, limits_);
+  if (!chunk) {
+    rejects_.count(channel, chunk.error);
+    out.error = chunk.error;
+    return out;
+  }
+  const auto r = grid_chunks_.add(*chunk.value);
+  using O = lcm_adapt::GridAssembler::Outcome;
+  if (r.outcome == O::kInvalid || r.outcome == O::kCorrupt) {
+    rejects_.count(channel, r.error);
+    out.error = r.error;
+  } else if (r.outcome == O::kCompleted) {
+    out.error = set_map(grid_chunks_.take()->grid);
+    out.installed = !out.error;
+  }
+  return out;
 }
 
 PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& req, int64_t utime) {
@@ -130,17 +152,20 @@ PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& 
 }
 
 int run_service(PlannerService& service, const std::string& lcm_url, double republish_period_s,
-                const std::atomic<bool>& stop) {
+                const std::atomic<bool>& stop, bool sim_clock) {
   lcm::LCM lcm(lcm_url);
   if (!lcm.good()) {
     spdlog::error("cannot open LCM at '{}'", lcm_url);
     return 2;
   }
+  lcm_adapt::SimTime time;  // the wall clock, or SIM_CLOCK (--sim-clock)
+  if (sim_clock) time.follow(lcm, lcm_url);
   lcm_adapt::PathSender sender(lcm, {});
   struct Handler {
     PlannerService& service;
     lcm::LCM& lcm;
     lcm_adapt::PathSender& sender;
+    const lcm_adapt::SimTime& time;
     void refused(const std::string& channel, const std::string& why) {
       if (service.reject(channel, why)) {
         spdlog::warn("{} rejected ({} so far): {}", channel, service.rejects().on(channel), why);
@@ -155,16 +180,36 @@ int run_service(PlannerService& service, const std::string& lcm_url, double repu
         spdlog::info("new map; {}", service.field_report());
       }
     }
+    void chunk(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+      const auto r = service.on_grid_chunk_bytes(rbuf->data, rbuf->data_size, channel);
+      if (r.installed) spdlog::info("new map ({}); {}", channel, service.field_report());
+      if (r.error) refused(channel, *r.error);
+    }
     void request(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
       const auto msg = lcm_adapt::decode_plan_request(rbuf->data, rbuf->data_size, service.limits());
       if (!msg) return refused(channel, msg.error);
-      const int64_t now = std::chrono::duration_cast<std::chrono::microseconds>(
-                              std::chrono::system_clock::now().time_since_epoch()).count();
+      const int64_t now = time.utime_us();
       const Reply reply = service.on_request(*msg.value, now);
       // Status first: a client waiting for the status then reads the chunks that follow.
       lcm.publish(orchard::channels::kPlannerStatus, &reply.status);
-      if (reply.path) sender.send(*reply.path, reply.status.path_id, now);
+      if (reply.path) {
+        held = held && reply.status.path_id == sender.path_id();
+        sender.send(*reply.path, reply.status.path_id, now);
+      }
       spdlog::info("request {}: {}", msg.value->request_id, reply.status.message);
+    }
+    // A controller holding the latest path whole ends its periodic re-publication: a
+    // whole-field path is megabytes, and re-sent every period it floods every socket on the
+    // bus (the recorder then loses SIM_TRUTH). Lost chunks are asked for on PATH_REQUEST.
+    bool held = false;
+    void controller(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+      const auto st = lcm_adapt::decode_controller_status(rbuf->data, rbuf->data_size, service.limits());
+      if (!st) return refused(channel, st.error);
+      if (!held && st.value->rx_path_complete && st.value->rx_path_id == sender.path_id() &&
+          sender.path_id() != 0) {
+        held = true;
+        spdlog::info("path {} held by the controller: re-publication stops", sender.path_id());
+      }
     }
     void resend(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
       const auto n = sender.on_request(rbuf->data, rbuf->data_size, service.limits());
@@ -172,11 +217,14 @@ int run_service(PlannerService& service, const std::string& lcm_url, double repu
       if (*n.value > 0) spdlog::info("{}: re-sent {} chunks of path {}", channel, *n.value, sender.path_id());
     }
     using Reply = PlannerService::Reply;
-  } handler{service, lcm, sender};
+  } handler{service, lcm, sender, time};
   lcm.subscribe(orchard::channels::kGridMap, &Handler::grid, &handler);
+  lcm.subscribe(orchard::channels::kGridChunk, &Handler::chunk, &handler);
   lcm.subscribe(orchard::channels::kPlanRequest, &Handler::request, &handler);
   lcm.subscribe(orchard::channels::kPathRequest, &Handler::resend, &handler);
-  spdlog::info("serving on {} (map: {})", lcm_url, service.have_map() ? "loaded" : "waiting for GRID_MAP");
+  lcm.subscribe(orchard::channels::kControllerStatus, &Handler::controller, &handler);
+  spdlog::info("serving on {} (map: {}{})", lcm_url, service.have_map() ? "loaded" : "waiting for GRID_CHUNK",
+               sim_clock ? "; stamps on SIM_CLOCK" : "");
   auto last_publish = std::chrono::steady_clock::now();
   while (!stop.load()) {
     if (lcm.handleTimeout(100) < 0) {
@@ -184,7 +232,7 @@ int run_service(PlannerService& service, const std::string& lcm_url, double repu
       spdlog::error("LCM handle failed");
       return 3;
     }
-    if (republish_period_s > 0.0 && sender.chunk_count() > 0 &&
+    if (republish_period_s > 0.0 && sender.chunk_count() > 0 && !handler.held &&
         seconds_since(last_publish) >= republish_period_s) {
       sender.republish();
       last_publish = std::chrono::steady_clock::now();

@@ -1,5 +1,5 @@
 #pragma once
-/// The planner as an LCM service: GRID_MAP replaces the map, PLAN_REQUEST plans coverage or a
+/// The planner as an LCM service: a grid (GRID_CHUNK, or a small GRID_MAP) replaces the map, PLAN_REQUEST plans coverage or a
 /// goal, and the reply is a PATH plus a PLANNER_STATUS. The LCM-free part (PlannerService)
 /// is testable directly; run_service() wires it to an LCM URL.
 
@@ -17,6 +17,7 @@
 #include "common/grid_map.hpp"
 #include "common/path.hpp"
 #include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/grid_chunks.hpp"
 #include "lcm_adapt/reject_counters.hpp"
 #include "planner/app/planner_config.hpp"
 #include "planner/core/field.hpp"
@@ -36,6 +37,12 @@ class PlannerService {
   /// GRID_MAP bytes as received (validated by lcm_adapt; refusals counted on `channel`).
   std::optional<std::string> on_grid_bytes(const void* buf, std::size_t len,
                                            const std::string& channel);
+  /// One GRID_CHUNK as received: a grid whose last chunk this is replaces the map.
+  struct ChunkOutcome {
+    bool installed = false;            ///< a whole grid arrived and is the map now
+    std::optional<std::string> error;  ///< refused chunk or grid (counted on `channel`)
+  };
+  ChunkOutcome on_grid_chunk_bytes(const void* buf, std::size_t len, const std::string& channel);
   /// Counts a refused message on `channel`; true when it should be logged.
   bool reject(const std::string& channel, const std::string& why) {
     return rejects_.count(channel, why);
@@ -70,10 +77,12 @@ class PlannerService {
   std::optional<std::pair<int64_t, Reply>> answered_;
   lcm_adapt::Limits limits_;
   lcm_adapt::RejectCounters rejects_;
+  lcm_adapt::GridAssembler grid_chunks_{limits_};
 };
 
-/// Serves on `lcm_url` until `stop` becomes true; returns a process exit code.
+/// Serves on `lcm_url` until `stop` becomes true; returns a process exit code. `sim_clock`:
+/// replies are stamped with SIM_CLOCK time (lcm_adapt/sim_time.hpp; simulation only).
 int run_service(PlannerService& service, const std::string& lcm_url, double republish_period_s,
-                const std::atomic<bool>& stop);
+                const std::atomic<bool>& stop, bool sim_clock = false);
 
 }  // namespace orchard::planner::app

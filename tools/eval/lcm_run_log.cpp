@@ -1,5 +1,7 @@
 #include "tools/eval/lcm_run_log.hpp"
 
+#include <algorithm>
+
 #include <orchard/robot_pose_t.hpp>
 #include <orchard_lcm/channels.hpp>
 
@@ -85,6 +87,10 @@ RunLog read_run_log(const std::string& file, const RunLogOptions& opt) {
   for (const lcm_log::LogError& e : log.errors()) out.log_errors.push_back(file + ": " + e.message);
   out.truncated = log.truncated();
   out.bytes_skipped = log.bytes_skipped();
+  // In message time (utime: the simulated clock in a --fast run), not in the order the recorder
+  // wrote them: lcm-logger stamps arrival on the wall clock and cannot follow SIM_CLOCK.
+  std::stable_sort(truth.begin(), truth.end(),
+                   [](const auto& a, const auto& b) { return a.second.t_s < b.second.t_s; });
   for (auto& [stamp, sample] : truth) {
     if (opt.truth_after_path && path_time != 0 && stamp < path_time) continue;
     if (out.truth.empty()) out.first_utime = static_cast<int64_t>(sample.t_s);

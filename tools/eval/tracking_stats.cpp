@@ -73,14 +73,14 @@ TrackingStats evaluate_tracking(const common::Path& path,
   const TrajectorySample* prev = nullptr;
   for (const TrajectorySample& q : trajectory) {
     const Eigen::Vector2d p(q.x_m, q.y_m);
-    const common::PathProjection pr =
-        s_hint ? path.project_near(p, *s_hint, config.search_back_m, config.search_ahead_m)
-               : path.project(p);
-    s_hint = pr.s_m;
-    out.progress_m = std::max(out.progress_m, pr.s_m);
     const double dt = prev ? q.t_s - prev->t_s : 0.0;
     const double ds = prev ? std::hypot(q.x_m - prev->x_m, q.y_m - prev->y_m) : 0.0;
     prev = &q;
+    const double ahead_m = config.search_ahead_m + config.search_ahead_per_driven_m * ds;
+    const common::PathProjection pr =
+        s_hint ? path.project_near(p, *s_hint, config.search_back_m, ahead_m) : path.project(p);
+    s_hint = pr.s_m;
+    out.progress_m = std::max(out.progress_m, pr.s_m);
     if (std::abs(q.v_mps) < config.min_speed_mps) continue;
     if (config.skip_beyond_ends && beyond_ends(path, pr, p)) continue;
     const EvalPoint e{q.t_s, pr.s_m, pr.lateral_error_m, pr.heading_error_rad(q.yaw_rad), pr.kind};

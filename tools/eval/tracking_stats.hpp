@@ -30,6 +30,11 @@ struct TrackingStatsConfig {
   /// sample from jumping to the other leg of a U-turn.
   double search_back_m = 1.0;
   double search_ahead_m = 3.0;
+  /// The window ahead also grows by this much per metre driven since the previous sample, so
+  /// a gap in the trajectory (messages the recorder lost while a whole-field path flooded the
+  /// bus) does not leave the window behind the robot: projected onto the window's end, the
+  /// along-path gap was counted as lateral error (3.55 m on the paper's plot).
+  double search_ahead_per_driven_m = 2.0;
   /// Leave out samples that project onto the path's first or last point from outside
   /// (before the start line or beyond the end).
   bool skip_beyond_ends = true;

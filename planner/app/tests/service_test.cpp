@@ -121,8 +121,10 @@ TEST(PlannerService, OverLcmRequestGivesPathAndStatusAndRepublishes) {
   client.subscribe(orchard::channels::kPathChunk, &Sink::path, &sink);
   client.subscribe(orchard::channels::kPlannerStatus, &Sink::status, &sink);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  const orchard::grid_map_t grid = to_message(v.grid, 1);
-  client.publish(orchard::channels::kGridMap, &grid);
+  // The map as GRID_CHUNKs, as orchard-mapper online publishes it (the service has none yet).
+  lcm_adapt::GridSender grid_sender(client, {.chunk_cells = 100});
+  grid_sender.send(v.grid, 1);
+  EXPECT_GT(grid_sender.chunk_count(), 2u);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const orchard::plan_request_t req = coverage_request(77);
   client.publish(orchard::channels::kPlanRequest, &req);

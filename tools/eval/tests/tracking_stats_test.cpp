@@ -71,6 +71,47 @@ TEST(TrackingStats, SplitsRowAndTurnAndFollowsProgressAcrossTheUTurn) {
   for (const auto& e : st.points) EXPECT_LT(std::abs(e.lateral_m), 0.2);
 }
 
+// A comb over `lanes` lanes 3 m apart, `length` m long, joined by semicircles (radius 1.5 m),
+// sampled every 5 cm like the planner's paths.
+Path comb_path(int lanes, double length) {
+  std::vector<Eigen::Vector2d> pts;
+  const double r = 1.5;
+  for (int k = 0; k < lanes; ++k) {
+    const double x = 3.0 * k;
+    const bool up = k % 2 == 0;
+    for (double y = 0.0; y < length; y += 0.05) pts.emplace_back(x, up ? y : length - y);
+    if (k + 1 == lanes) break;
+    const double cy = up ? length : 0.0;
+    for (int i = 0; i < 94; ++i) {  // pi * 1.5 m in 5 cm steps
+      const double a = orchard::common::kPi * i / 94.0;
+      pts.emplace_back(x + r - r * std::cos(a), up ? cy + r * std::sin(a) : cy - r * std::sin(a));
+    }
+  }
+  return Path::from_points(pts, 1.0);
+}
+
+TEST(TrackingStats, GapsInALongTrajectoryDoNotBecomeLateralError) {
+  // Ten lanes of 130 m (1.3 km): the robot 5 cm left of the path everywhere, one pose per path
+  // sample. Stretches of 8-12 m of poses are missing, one of them across a U-turn, as when the
+  // recorder lost SIM_TRUTH while a whole-field path was being published.
+  const Path p = comb_path(10, 130.0);
+  std::vector<TrajectorySample> traj;
+  const auto gap = [](double s) {
+    return (s > 60.0 && s < 68.0) || (s > 128.0 && s < 140.0) || (s > 700.0 && s < 710.0);
+  };
+  for (const auto& ps : p.samples()) {
+    if (gap(ps.s_m)) continue;
+    const double left = ps.yaw_rad + orchard::common::kPi / 2;
+    traj.push_back({ps.s_m, ps.x_m + 0.05 * std::cos(left), ps.y_m + 0.05 * std::sin(left),
+                    ps.yaw_rad, 1.0});
+  }
+  const TrackingStats st = evaluate_tracking(p, traj);
+  ASSERT_TRUE(st.ok) << st.message;
+  EXPECT_NEAR(st.progress_m, p.length_m(), 0.1);
+  EXPECT_NEAR(st.overall.max_abs_lateral_m, 0.05, 0.01);  // no jump to a window end or a lane 3 m off
+  EXPECT_NEAR(st.row.mean_abs_lateral_m, 0.05, 1e-3);
+}
+
 TEST(TrackingStats, EmptyInputsAreReportedNotCrashed) {
   EXPECT_FALSE(evaluate_tracking(Path{}, std::vector<TrajectorySample>{{0, 0, 0, 0, 1}}).ok);
   EXPECT_FALSE(evaluate_tracking(u_path(), std::vector<TrajectorySample>{}).ok);
