@@ -12,23 +12,26 @@ cleanup() {
   rm -rf "$out"
 }
 trap cleanup EXIT
+rep=$out/report  # the mission writes $rep.partial and renames it to $rep when complete
 fail() { echo "FAIL: $*"; tail -n 40 "$out/mission.out"; exit 1; }
 
-"$mission" --source "$src" --build "$build" --max-scans 250 --lanes 2 --out "$out" --fast \
+"$mission" --source "$src" --build "$build" --max-scans 250 --lanes 2 --out "$rep" --fast \
   > "$out/mission.out" 2>&1
 rc=$?
 tail -n 30 "$out/mission.out"
 [ $rc -eq 0 ] || fail "orchard-mission --fast exited $rc"
-grep -q "Drive: FINISHED" "$out/report.md" || fail "the drive did not finish"
-grep -q "SIM_CLOCK in lockstep" "$out/work/logs/orchard-controller.log" || fail "the controller did not run on the simulated clock"
-grep -q "lockstep simulated time" "$out/work/logs/orchard-sim.log" || fail "the simulator did not run in lockstep"
+grep -q "Drive: FINISHED" "$rep/report.md" || fail "the drive did not finish"
+[ ! -e "$rep.partial" ] || fail "$rep.partial left behind after a complete mission"
+grep -q "stamps on SIM_CLOCK" "$rep/work/logs/orchard-planner.log" || fail "the planner did not stamp on the simulated clock"
+grep -q "SIM_CLOCK in lockstep" "$rep/work/logs/orchard-controller.log" || fail "the controller did not run on the simulated clock"
+grep -q "lockstep simulated time" "$rep/work/logs/orchard-sim.log" || fail "the simulator did not run in lockstep"
 # "in S s simulated, W s wall (R x real time; lockstep ...)"
-line=$(grep -E "^- Drive: FINISHED" "$out/report.md")
+line=$(grep -E "^- Drive: FINISHED" "$rep/report.md")
 sim_s=$(echo "$line" | grep -oE "in [0-9.]+ s simulated" | grep -oE "[0-9.]+")
 wall_s=$(echo "$line" | grep -oE "[0-9.]+ s wall" | grep -oE "[0-9.]+")
 [ -n "$sim_s" ] && [ -n "$wall_s" ] || fail "no simulated/wall time in: $line"
 echo "drive: $sim_s s simulated in $wall_s s wall"
 awk -v s="$sim_s" -v w="$wall_s" 'BEGIN { exit !(s > w && s > 10) }' || fail "simulated $sim_s s did not outrun $wall_s s of wall time"
-overall_max=$(grep -E "^ *overall " "$out/report.md" | head -1 | awk '{print $3}')
+overall_max=$(grep -E "^ *overall " "$rep/report.md" | head -1 | awk '{print $3}')
 awk -v m="$overall_max" 'BEGIN { exit !(m < 0.25) }' || fail "overall max lateral deviation $overall_max m >= 0.25 m"
 echo "mission --fast: ok"

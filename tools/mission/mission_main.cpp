@@ -26,7 +26,9 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   cli.add_option("--source", opt.source_dir, "source tree (for config/)")
       ->check(CLI::ExistingDirectory);
-  cli.add_option("--out", opt.out_dir, "report folder (default: report)");
+  cli.add_option("--out", opt.out_dir,
+                 "report folder (default: report); written as OUT.partial and renamed to OUT "
+                 "once the report is complete");
   bool paper_plot = false;
   cli.add_flag("--paper-plot", paper_plot,
                "the paper's full 132 m x 144 m plot (default: an 8-row, 30 m world so the "
@@ -45,13 +47,13 @@ int main(int argc, char** argv) {
                  "safety.gnss_timeout_s=1.0 on a heavily loaded machine");
   cli.add_flag("--reuse", opt.reuse, "reuse the world and map already in OUT/work (skip steps 1-2)");
   cli.add_flag("--fast", opt.fast,
-               "lockstep simulated time: the simulator publishes SIM_CLOCK and the controller "
-               "runs on it (orchard-sim --lockstep, orchard-controller --sim-clock), as fast as "
+               "lockstep simulated time: the simulator publishes SIM_CLOCK, the controller runs "
+               "on it and the planner stamps its replies with it (orchard-sim --lockstep, "
+               "orchard-controller --sim-clock, orchard-planner serve --sim-clock), as fast as "
                "the CPU allows, on the same code paths as in real time");
-  cli.add_option("--lcm-recv-buf", opt.lcm_recv_buf_bytes,
-                 "recv_buf_size on the mission's LCM URL [bytes]: a stopgap for whole-field paths "
-                 "larger than the kernel's default UDP buffer (up to net.core.rmem_max)")
-      ->check(CLI::Range(0, 1 << 30));
+  cli.add_option("--lcm-port", opt.lcm_port,
+                 "multicast port of the mission's LCM bus (default: 7700 + pid % 200)")
+      ->check(CLI::Range(1024, 65535));
   CLI11_PARSE(cli, argc, argv);
 
   opt.small_world = !paper_plot;

@@ -228,6 +228,13 @@ void make_world_and_map(Context& ctx, const std::string& world, const std::strin
   if (opt.small_world) vy.push_back("--small");
   // The whole field is planned on the map: the mapping drive then covers every lane.
   if (opt.whole_field) vy.insert(vy.end(), {"--route", "coverage"});
+  // The paper's plot: every other lane from the outermost (the LiDAR sees the rows on both
+  // sides and the lanes beyond them) at 1.5 m/s: about 3,500 m and 23,000 sweeps instead of
+  // 5,573 m and 56,000.
+  if (opt.whole_field && !opt.small_world) {
+    vy.insert(vy.end(), {"--set", "drive.first_lane=-1", "--set", "drive.coverage_lane_step=2",
+                         "--set", "drive.speed_mps=1.5"});
+  }
   if (opt.max_scans > 0) vy.insert(vy.end(), {"--max-scans", std::to_string(opt.max_scans)});
   ctx.run_batch("orchard-vineyard", vy, opt.batch_timeout_s);
 
@@ -274,10 +281,12 @@ Services start_services(Context& ctx, const StartPose& start, const std::string&
     controller_argv.insert(controller_argv.end(), {"--set", kv});
   }
   svc.controller = ctx.start_service("orchard-controller", controller_argv);
-  svc.planner = ctx.start_service(
-      "orchard-planner", {ctx.exe("planner/app/orchard-planner"), "--config",
-                          ctx.config("planner.yaml"), "--robot", ctx.config("robot.yaml"), "--site", ctx.config("site.yaml"), "serve", "--map", map + "/grid.yaml", "--field",
-                          world + "/field.yaml", "--lcm-url", ctx.lcm_url});
+  std::vector<std::string> planner_argv{
+      ctx.exe("planner/app/orchard-planner"), "--config", ctx.config("planner.yaml"), "--robot",
+      ctx.config("robot.yaml"), "--site", ctx.config("site.yaml"), "serve", "--map",
+      map + "/grid.yaml", "--field", world + "/field.yaml", "--lcm-url", ctx.lcm_url};
+  if (opt.fast) planner_argv.push_back("--sim-clock");
+  svc.planner = ctx.start_service("orchard-planner", planner_argv);
   return svc;
 }
 
@@ -371,17 +380,52 @@ std::string evaluate_and_report(Context& ctx, MissionFacts& facts) {
   return write_report(ctx.report, facts);
 }
 
+// The report folder is built as OUT.partial and renamed to OUT only once the report is
+// written: a folder named OUT is always a complete mission. --reuse takes the world and map of
+// an earlier run from OUT.partial/work, or moves them there from OUT/work.
+std::string prepare_partial(const MissionOptions& opt, const std::string& out) {
+  const std::string partial = out + ".partial";
+  if (opt.reuse) {
+    if (!fs::exists(partial + "/work") && fs::exists(out + "/work")) {
+      fs::create_directories(partial);
+      fs::rename(out + "/work", partial + "/work");
+    }
+  } else {
+    fs::remove_all(partial);
+  }
+  fs::create_directories(partial);
+  return partial;
+}
+
+// Renames OUT.partial to OUT; the report's own mentions of OUT.partial then name OUT.
+std::string publish_report(const std::string& partial, const std::string& out, std::string md) {
+  for (auto at = md.find(partial); at != std::string::npos; at = md.find(partial, at + out.size())) {
+    md.replace(at, partial.size(), out);
+  }
+  {
+    std::ofstream f(partial + "/report.md", std::ios::trunc);
+    f << md;
+    if (!f) throw std::runtime_error(partial + "/report.md: cannot write");
+  }
+  const std::string old = out + ".old";
+  fs::remove_all(old);
+  if (fs::exists(out)) fs::rename(out, old);
+  fs::rename(partial, out);
+  fs::remove_all(old);
+  return md;
+}
+
 }  // namespace
 
 int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   Context ctx{opt, stop, {}, "", "", "", ""};
-  ctx.report = fs::absolute(opt.out_dir).string();
+  const std::string out = fs::absolute(opt.out_dir).lexically_normal().string();
+  ctx.report = prepare_partial(opt, out);
   ctx.work = ctx.report + "/work";
   ctx.logs = ctx.work + "/logs";
   fs::create_directories(ctx.logs);
-  const int port = 7700 + static_cast<int>(getpid() % 200);
+  const int port = opt.lcm_port > 0 ? opt.lcm_port : 7700 + static_cast<int>(getpid() % 200);
   ctx.lcm_url = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
-  if (opt.lcm_recv_buf_bytes > 0) ctx.lcm_url += "&recv_buf_size=" + std::to_string(opt.lcm_recv_buf_bytes);
   const auto t0 = std::chrono::steady_clock::now();
   MissionFacts facts;
   facts.lcm_url = ctx.lcm_url;
@@ -404,8 +448,11 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   drive_route(ctx, link, svc, facts);
   stop_services(ctx, svc);
   facts.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::string md = evaluate_and_report(ctx, facts);
-  std::cout << md << "\nreport written to " << ctx.report << "/report.md" << std::endl;
+  std::string md = evaluate_and_report(ctx, facts);
+  ctx.group.stop_all();
+  md = publish_report(ctx.report, out, md);
+  std::cout << md << "\nreport written to " << out << "/report.md (work files under "
+            << out << "/work)" << std::endl;
   return facts.drive.finished ? 0 : 3;
 }
 

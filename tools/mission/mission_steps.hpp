@@ -10,7 +10,7 @@ namespace orchard::mission {
 struct MissionOptions {
   std::string build_dir;          ///< build tree with the executables
   std::string source_dir;         ///< source tree (config/)
-  std::string out_dir = "report"; ///< report folder; work files go to OUT/work
+  std::string out_dir = "report"; ///< report folder, written as OUT.partial; work files in OUT/work
   bool small_world = true;        ///< the vineyard tool's --small world (8 rows, 30 m)
   bool whole_field = false;       ///< cover every lane
   int lanes = 3;                  ///< lanes to cover otherwise
@@ -23,7 +23,7 @@ struct MissionOptions {
   std::vector<std::string> controller_set;  ///< extra `--set key=value` for the controller
   bool reuse = false;             ///< keep an existing world and map in OUT/work
   bool fast = false;              ///< lockstep simulated time (sim clock), as fast as the CPU allows
-  int lcm_recv_buf_bytes = 0;     ///< > 0: recv_buf_size on the mission's LCM URL [bytes]
+  int lcm_port = 0;               ///< multicast port of the mission's bus (0: 7700 + pid % 200)
 };
 
 /// Runs the mission; returns the process exit code (0 = mission completed and report written).
