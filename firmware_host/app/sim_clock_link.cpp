@@ -6,25 +6,12 @@
 
 #include <stdexcept>
 
+#include "lcm_adapt/sim_time.hpp"
+
 namespace orchard::firmware {
 
 std::optional<std::string> sim_clock_refusal(const std::string& url) {
-  if (url.rfind("memq://", 0) == 0) return std::nullopt;
-  if (url.rfind("udpm://", 0) != 0) {
-    return "the simulated clock needs a udpm:// URL with ttl=0 or memq:// (got '" + url + "')";
-  }
-  const auto q = url.find('?');
-  const std::string opts = q == std::string::npos ? "" : url.substr(q + 1);
-  std::size_t pos = 0;
-  while (pos <= opts.size()) {
-    const auto amp = opts.find('&', pos);
-    const std::string kv = opts.substr(pos, amp == std::string::npos ? std::string::npos : amp - pos);
-    if (kv == "ttl=0") return std::nullopt;
-    if (amp == std::string::npos) break;
-    pos = amp + 1;
-  }
-  return "the simulated clock is for simulation on one host: '" + url +
-         "' may leave it (add ttl=0); the robot always runs on the monotonic clock";
+  return lcm_adapt::sim_time_refusal(url);  // one rule for every process on the sim clock
 }
 
 SimClockLink::SimClockLink(const std::string& lcm_url, LockstepClock& clock,
