@@ -139,6 +139,9 @@ int main(int argc, char** argv) {
   online->add_option("--out", on.out_dir, "write the final map, trajectory and grid here");
   online->add_option("--max-frames", on.max_frames, "stop after N frames");
   online->add_option("--duration", on.duration_s, "stop after this many seconds");
+  online->add_flag("--sim-clock", on.sim_clock,
+                   "stamp MAPPER_STATUS and GRID_CHUNK with the simulator's SIM_CLOCK time "
+                   "(orchard-mission --fast; simulation on one host only, never on the robot)");
   CLI11_PARSE(cli, argc, argv);
 
   try {

@@ -20,23 +20,20 @@
 #include "mapping/io/lcm_convert.hpp"
 #include "lcm_adapt/convert.hpp"
 #include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/grid_chunks.hpp"
 #include "lcm_adapt/reject_counters.hpp"
+#include "lcm_adapt/sim_time.hpp"
 
 namespace orchard::mapping::app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::int64_t now_utime() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
 class OnlineMapper {
  public:
-  OnlineMapper(const MapperConfig& cfg, lcm::LCM& lcm)
+  OnlineMapper(const MapperConfig& cfg, lcm::LCM& lcm, bool sim_clock)
       : cfg_(cfg), lcm_(lcm), slam_(cfg.slam, clock_) {
+    if (sim_clock) time_.follow(lcm_, cfg.online.lcm_url);
     lcm_.subscribe(channels::kLidarPoints, &OnlineMapper::on_points, this);
     lcm_.subscribe(channels::kGnssFix, &OnlineMapper::on_gnss, this);
   }
@@ -72,7 +69,7 @@ class OnlineMapper {
 
   void publish_status(const std::string& message) {
     orchard::mapper_status_t s{};
-    s.utime = now_utime();
+    s.utime = time_.utime_us();
     s.frames = static_cast<std::int64_t>(times_ms_.size()) + skipped_;
     s.frames_skipped = skipped_ + bad_ + dropped_;
     s.keyframes = static_cast<std::int32_t>(slam_.keyframes().size());
@@ -85,6 +82,8 @@ class OnlineMapper {
     lcm_.publish(channels::kMapperStatus, &s);
   }
 
+  /// GRID_CHUNK: a grid with new keyframes under a new grid id, else the held grid again under
+  /// its id (a receiver fills the chunks it lost). True when a new grid was published.
   bool publish_grid() {
     const std::vector<Keyframe>& kfs = slam_.keyframes();
     if (rebuild_grid_) {
@@ -92,14 +91,19 @@ class OnlineMapper {
       in_grid_ = 0;
       rebuild_grid_ = false;
     }
-    if (in_grid_ == kfs.size()) return false;
+    if (in_grid_ == kfs.size()) {
+      sender_.republish();
+      return false;
+    }
     for (; in_grid_ < kfs.size(); ++in_grid_) {
       const Keyframe& k = kfs[in_grid_];
       const auto it = scans_.find(k.stamp_s);
       grid_->add_keyframe(k.T_map_lidar, it != scans_.end() ? it->second : k.points_lidar);
     }
-    const orchard::grid_map_t msg = lcm_adapt::to_message(grid_->grid(), now_utime());
-    lcm_.publish(channels::kGridMap, &msg);
+    const common::OccupancyGrid& g = grid_->grid();
+    const std::size_t bytes = sender_.send(g, time_.utime_us());
+    spdlog::debug("grid {}: {} x {} cells, {} bytes in {} chunks", sender_.grid_id(), g.width,
+                  g.height, bytes, sender_.chunk_count());
     return true;
   }
 
@@ -157,6 +161,8 @@ class OnlineMapper {
   lcm::LCM& lcm_;
   common::SteadyClock clock_;  // before slam_, which keeps a reference
   SlamPipeline slam_;
+  lcm_adapt::SimTime time_;  // wall clock, or SIM_CLOCK with --sim-clock
+  lcm_adapt::GridSender sender_{lcm_, {}};
   std::unique_ptr<grid::NavigationGridBuilder> grid_ =
       std::make_unique<grid::NavigationGridBuilder>(cfg_.grid);
   std::deque<io::LidarFrame> queue_;
@@ -179,7 +185,7 @@ OnlineResult run_online(const MapperConfig& cfg, const OnlineOptions& opt,
                         const std::atomic<bool>& stop) {
   lcm::LCM lcm(cfg.online.lcm_url);
   if (!lcm.good()) throw std::runtime_error("cannot open LCM on '" + cfg.online.lcm_url + "'");
-  OnlineMapper mapper(cfg, lcm);
+  OnlineMapper mapper(cfg, lcm, opt.sim_clock);
   OnlineResult r;
   const auto start = Clock::now();
   auto next_status = start, next_grid = start + std::chrono::duration_cast<Clock::duration>(
@@ -203,6 +209,7 @@ OnlineResult run_online(const MapperConfig& cfg, const OnlineOptions& opt,
     if (opt.duration_s > 0 && now - start >= period(opt.duration_s)) break;
   }
   r.grids_published += mapper.publish_grid() ? 1 : 0;
+  mapper.publish_grid();  // the final grid once more (same id): a lost chunk is filled
   mapper.publish_status("stopping");
   if (!opt.out_dir.empty() && r.frames > 0) {
     common::AtomicDir dir(opt.out_dir);  // out_dir.partial, renamed into place when complete

@@ -1,6 +1,6 @@
 #pragma once
 /// Online mapping over LCM: LIDAR_POINTS and GNSS_FIX in; SLAM_POSE per frame, MAPPER_STATUS
-/// and GRID_MAP periodically out. Stops on the stop flag, after max_frames or duration.
+/// and the grid as GRID_CHUNK (lcm_adapt/grid_chunks.hpp) periodically out. Stops on the stop flag, after max_frames or duration.
 
 #include <atomic>
 #include <string>
@@ -13,6 +13,7 @@ struct OnlineOptions {
   std::string out_dir;          ///< when set, the final map, trajectories and grid go here
   long max_frames = 0;          ///< stop after this many frames (0: no limit)
   double duration_s = 0.0;      ///< stop after this long (0: no limit) [s]
+  bool sim_clock = false;       ///< stamp status and grids with SIM_CLOCK time (simulation only)
 };
 
 struct OnlineResult {
