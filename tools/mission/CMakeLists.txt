@@ -25,3 +25,11 @@ orchard_add_gtest(orchard_mission_test
 orchard_add_gtest(orchard_mission_link_test
   SOURCES tests/mission_link_test.cpp
   LIBS orchard::mission orchard::test_support_lcm orchard::lcm_types orchard::lcm_adapt)
+# SIGKILL of a real orchard-mission mid-drive: its children end by themselves (issue 15).
+orchard_add_gtest(orchard_mission_kill_test
+  SOURCES tests/mission_kill_test.cpp
+  LIBS orchard::test_support_lcm orchard::lcm_types
+  TIMEOUT 900)
+if(TARGET orchard_mission_kill_test)
+  add_dependencies(orchard_mission_kill_test orchard-mission)
+endif()

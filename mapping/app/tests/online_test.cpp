@@ -1,12 +1,13 @@
 // orchard-mapper online as a separate process on its own LCM port: LIDAR_POINTS in (the real
-// OS1-64 frame), SLAM_POSE, MAPPER_STATUS and GRID_MAP out.
+// OS1-64 frame), SLAM_POSE, MAPPER_STATUS and the grid as GRID_CHUNK out. (A single GRID_MAP
+// message of the grid was bigger than the receive buffer and was lost now and then.)
 #include <gtest/gtest.h>
 
 #include <lcm/lcm-cpp.hpp>
-#include <orchard/grid_map_t.hpp>
 #include <orchard/mapper_status_t.hpp>
 #include <orchard/robot_pose_t.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include <sys/wait.h>
 #include <thread>
 
+#include "lcm_adapt/grid_chunks.hpp"
 #include "mapping/io/lcm_convert.hpp"
 #include "mapping/io/ouster_pcap_source.hpp"
 
@@ -28,6 +30,8 @@ const std::string kDir = std::string(ORCHARD_TEST_DATA_DIR) + "/lidar/ouster/";
 struct Received {
   int poses = 0, statuses = 0, grids = 0;
   orchard::mapper_status_t last_status{};
+  orchard::lcm_adapt::GridAssembler assembler{orchard::lcm_adapt::Limits{}};
+  std::optional<orchard::lcm_adapt::AssembledGrid> last_grid;
   void pose(const lcm::ReceiveBuffer*, const std::string&, const orchard::robot_pose_t* p) {
     poses += p->source == orchard::robot_pose_t::SOURCE_SLAM ? 1 : 0;
   }
@@ -35,8 +39,12 @@ struct Received {
     ++statuses;
     last_status = *s;
   }
-  void grid(const lcm::ReceiveBuffer*, const std::string&, const orchard::grid_map_t* g) {
-    grids += g->num_cells == g->width * g->height && g->num_cells > 0 ? 1 : 0;
+  void chunk(const lcm::ReceiveBuffer* rb, const std::string&) {
+    const auto c = orchard::lcm_adapt::decode_grid_chunk(rb->data, rb->data_size, {});
+    if (c && assembler.add(*c.value).outcome == orchard::lcm_adapt::GridAssembler::Outcome::kCompleted) {
+      last_grid = assembler.take();
+      ++grids;
+    }
   }
 };
 
@@ -52,7 +60,7 @@ TEST(OrchardMapperOnline, PublishesPoseStatusAndGrid) {
   Received rx;
   lcm.subscribe("SLAM_POSE", &Received::pose, &rx);
   lcm.subscribe("MAPPER_STATUS", &Received::status, &rx);
-  lcm.subscribe("GRID_MAP", &Received::grid, &rx);
+  lcm.subscribe("GRID_CHUNK", &Received::chunk, &rx);
 
   const std::string exe = std::string(ORCHARD_BINARY_DIR) + "/mapping/app/orchard-mapper";
   std::vector<std::string> args{exe, "online", "--lcm-url", url, "--max-frames", "3",
@@ -94,7 +102,11 @@ TEST(OrchardMapperOnline, PublishesPoseStatusAndGrid) {
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   EXPECT_GE(rx.poses, 1);
   EXPECT_GE(rx.statuses, 1);
-  EXPECT_GE(rx.grids, 1);
+  ASSERT_GE(rx.grids, 1) << "no whole grid";
+  // The map of three sweeps of a real sensor: some cells seen free, some occupied.
+  const auto& cells = rx.last_grid->grid.cells;
+  EXPECT_GT(std::count(cells.begin(), cells.end(), 0), 100);
+  EXPECT_GT(std::count_if(cells.begin(), cells.end(), [](int8_t c) { return c > 50; }), 10);
   EXPECT_GE(rx.last_status.keyframes, 1);
 }
 
