@@ -53,6 +53,7 @@ drive:
   route: inspection_loop      # inspection_loop (Fig. 16) or coverage
   first_lane: 2               # lane k lies between rows k and k+1
   lanes_apart: 2              # the loop returns two lanes over, around two rows
+  coverage_lane_step: 1       # coverage: every n-th lane (and the last); 2 halves the drive
   loop_overlap_m: 10.0
   approach_m: 2.0
   speed_mps: 1.0

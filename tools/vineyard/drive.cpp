@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "common/angles.hpp"
 
@@ -87,16 +88,19 @@ common::Path inspection_loop(const World& w, const DriveConfig& c) {
 
 common::Path coverage(const World& w, const DriveConfig& c) {
   const double y0 = w.row_y0_m(), y1 = w.row_y1_m();
-  const double radius = 0.5 * w.config.field.row_spacing_m;
   const double half_pi = 0.5 * std::numbers::pi;
   const int first = std::max(-1, c.first_lane), last = lane_count(w) - 2;
+  std::vector<int> lanes;  // every coverage_lane_step-th lane, and always the last one
+  for (int k = first; k < last; k += std::max(1, c.coverage_lane_step)) lanes.push_back(k);
+  lanes.push_back(last);
   RouteBuilder b({w.lane_x_m(first), y0 - c.approach_m}, half_pi, c.sample_step_m,
                  c.speed_mps);
   b.straight(c.approach_m, SegmentKind::kTransit);
-  for (int k = first; k <= last; ++k) {
+  for (std::size_t i = 0; i < lanes.size(); ++i) {
     b.straight(y1 - y0, SegmentKind::kRow);
-    if (k == last) break;
-    const bool north_end = (k - first) % 2 == 0;
+    if (i + 1 == lanes.size()) break;
+    const bool north_end = i % 2 == 0;
+    const double radius = 0.5 * (w.lane_x_m(lanes[i + 1]) - w.lane_x_m(lanes[i]));
     b.arc(radius, north_end ? -std::numbers::pi : std::numbers::pi, SegmentKind::kHeadlandTurn);
   }
   b.straight(c.approach_m, SegmentKind::kTransit);

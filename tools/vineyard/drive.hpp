@@ -25,6 +25,9 @@ struct DriveConfig {
   RouteKind route = RouteKind::kInspectionLoop;
   int first_lane = 2;           ///< lane index (lane k lies between rows k and k+1)
   int lanes_apart = 2;          ///< inspection loop: the return lane is this many lanes east
+  /// coverage: drive every n-th lane from first_lane, and the last lane (the LiDAR sees the
+  /// rows on both sides of a lane and the lanes beyond them: 2 halves the mapping drive)
+  int coverage_lane_step = 1;
   double loop_overlap_m = 10.0; ///< inspection loop: distance driven past the start [m]
   double approach_m = 2.0;      ///< start this far south of the rows' south ends [m]
   double speed_mps = 1.0;

@@ -78,6 +78,7 @@ void read_drive(const ConfigReader& r, DriveConfig& d) {
   }
   s.read("first_lane", d.first_lane, -1, 10000);
   s.read("lanes_apart", d.lanes_apart, 1, 100);
+  s.read("coverage_lane_step", d.coverage_lane_step, 1, 10);
   s.read("loop_overlap_m", d.loop_overlap_m, 0.0, 1000.0);
   s.read("approach_m", d.approach_m, 0.1, 100.0);
   s.read("speed_mps", d.speed_mps, 0.05, 5.0);

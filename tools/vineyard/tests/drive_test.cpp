@@ -130,3 +130,38 @@ TEST(Gnss, FixesFollowTheTrajectoryWithCentimetreNoise) {
 
 }  // namespace
 }  // namespace orchard::vineyard
+
+namespace orchard::vineyard {
+namespace {
+
+TEST(Drive, CoverageEveryOtherLaneDrivesOddLanesAndTheLastOneInAboutHalfTheLength) {
+  const World w = build_world(testing::small_world_config());
+  DriveConfig c;
+  c.route = RouteKind::kCoverage;
+  c.first_lane = -1;
+  const double all_m = make_route(w, c).length_m();
+  c.coverage_lane_step = 2;
+  const common::Path route = make_route(w, c);
+  const int lanes = static_cast<int>(w.rows.size()) + 1;  // lanes -1 .. rows - 1
+  std::vector<int> seen(static_cast<std::size_t>(lanes), 0);
+  for (const auto& s : route.samples()) {
+    if (s.kind != common::SegmentKind::kRow) continue;
+    const int k = static_cast<int>(std::lround(s.x_m / w.config.field.row_spacing_m)) - 1;
+    ++seen[static_cast<std::size_t>(k + 1)];
+  }
+  for (int k = -1; k < lanes - 1; ++k) {
+    const bool driven = (k + 1) % 2 == 0 || k == lanes - 2;
+    EXPECT_EQ(seen[static_cast<std::size_t>(k + 1)] > 100, driven) << "lane " << k;
+  }
+  // Rows dominate the length: about half the lanes, so a bit over half the route.
+  const int driven = (lanes + 1) / 2 + ((lanes - 1) % 2 == 1 ? 1 : 0);
+  EXPECT_LT(route.length_m(), all_m * (driven + 1.0) / lanes);
+  EXPECT_GT(route.length_m(), all_m * (driven - 1.0) / lanes);
+  // The path stays smooth: U-turns of radius one lane spacing, no jumps between samples.
+  for (std::size_t i = 1; i < route.size(); ++i) {
+    EXPECT_LT(std::hypot(route[i].x_m - route[i - 1].x_m, route[i].y_m - route[i - 1].y_m), 0.06);
+  }
+}
+
+}  // namespace
+}  // namespace orchard::vineyard
