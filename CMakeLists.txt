@@ -37,6 +37,7 @@ pkg_check_modules(lcm REQUIRED IMPORTED_TARGET lcm)
 pkg_check_modules(gpiod REQUIRED IMPORTED_TARGET libgpiod)
 pkg_check_modules(systemd IMPORTED_TARGET libsystemd)
 pkg_check_modules(libpng REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(sodium REQUIRED IMPORTED_TARGET libsodium)
 find_program(LCM_GEN lcm-gen REQUIRED)
 find_package(Java COMPONENTS Development)
 

@@ -2,14 +2,16 @@
 # (sizes against Limits, then lcm-gen decode inside a try, then finiteness/frames/arc length);
 # chunked path delivery (PathSender, PathAssembler); per-channel reject counters.
 add_library(orchard_lcm_adapt STATIC
-  convert.cpp decode.cpp path_chunks.cpp path_sender.cpp reject_counters.cpp wire.cpp)
+  convert.cpp decode.cpp path_chunks.cpp path_sender.cpp reject_counters.cpp signing.cpp wire.cpp)
 add_library(orchard::lcm_adapt ALIAS orchard_lcm_adapt)
 orchard_target_options(orchard_lcm_adapt)
 target_include_directories(orchard_lcm_adapt PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>")
-target_link_libraries(orchard_lcm_adapt PUBLIC orchard::lcm_types orchard::common)
+target_link_libraries(orchard_lcm_adapt PUBLIC orchard::lcm_types orchard::common
+  PRIVATE PkgConfig::sodium)
 
 orchard_add_gtest(orchard_lcm_adapt_test
   SOURCES tests/decode_test.cpp tests/convert_test.cpp tests/path_chunks_test.cpp
+          tests/signing_test.cpp
   LIBS orchard::lcm_adapt)
 
 if(ORCHARD_BUILD_BENCHMARKS)

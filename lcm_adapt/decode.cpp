@@ -6,6 +6,10 @@ namespace orchard::lcm_adapt {
 namespace {
 
 constexpr std::size_t kPathSampleWireBytes = 6 * 8 + 1;  // six doubles and the segment kind
+// datum_t (three doubles) then signature_t (link_id, timestamp_10us, hmac[32]), after `frame`
+// in path_t, path_chunk_t and grid_map_t.
+constexpr std::size_t kDatumWireBytes = 3 * 8;
+constexpr std::size_t kSignatureWireBytes = 1 + 8 + 32;
 
 bool path_samples(WireCursor& c, int32_t n) {
   return c.array(n, 8, "x_m") && c.array(n, 8, "y_m") && c.array(n, 8, "yaw_rad") &&
@@ -16,12 +20,14 @@ bool path_samples(WireCursor& c, int32_t n) {
 bool check_path(WireCursor& c, const Limits& l) {
   int32_t n = 0;
   return c.fixed(16, "utime/path_id") && c.string("frame", l.max_string_bytes) &&
+         c.fixed(kDatumWireBytes + kSignatureWireBytes, "datum/sig") &&
          c.count("num_samples", static_cast<int64_t>(l.max_path_samples), n) && path_samples(c, n);
 }
 
 bool check_chunk(WireCursor& c, const Limits& l) {
   int32_t n = 0;
   return c.fixed(16, "utime/path_id") && c.string("frame", l.max_string_bytes) &&
+         c.fixed(kDatumWireBytes + kSignatureWireBytes, "datum/sig") &&
          c.fixed(4 * 4 + 8, "chunk header") &&
          c.count("num_samples", static_cast<int64_t>(l.max_chunk_samples), n) && path_samples(c, n);
 }
@@ -36,6 +42,7 @@ bool check_request(WireCursor& c, const Limits& l) {
 bool check_grid(WireCursor& c, const Limits& l) {
   int32_t n = 0;
   return c.fixed(8, "utime") && c.string("frame", l.max_string_bytes) &&
+         c.fixed(kDatumWireBytes + kSignatureWireBytes, "datum/sig") &&
          c.fixed(3 * 8 + 2 * 4, "resolution/origin/size") &&
          c.count("num_cells", static_cast<int64_t>(l.max_grid_cells), n) && c.array(n, 1, "cells");
 }

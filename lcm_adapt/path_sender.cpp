@@ -6,25 +6,21 @@
 
 namespace orchard::lcm_adapt {
 
-PathSender::PathSender(lcm::LCM& lcm, const PathSenderConfig& config) : lcm_(lcm), config_(config) {}
+PathSender::PathSender(lcm::LCM& lcm, const PathSenderConfig& config, Signer* signer)
+    : lcm_(lcm), config_(config), signer_(signer) {}
 
 void PathSender::send(const common::Path& path, int64_t path_id, int64_t utime_us) {
-  const std::vector<orchard::path_chunk_t> chunks =
-      make_chunks(path, path_id, utime_us, config_.chunk_samples);
-  encoded_.clear();
-  encoded_.reserve(chunks.size());
-  for (const orchard::path_chunk_t& c : chunks) {
-    std::vector<unsigned char> bytes(static_cast<std::size_t>(c.getEncodedSize()));
-    c.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-    encoded_.push_back(std::move(bytes));
-  }
+  chunks_ = make_chunks(path, path_id, utime_us, config_.chunk_samples);
   path_id_ = path_id;
   republish();
 }
 
 void PathSender::publish(std::size_t index, std::size_t& in_burst) {
-  const std::vector<unsigned char>& b = encoded_[index];
-  lcm_.publish(channels::kPathChunk, b.data(), static_cast<unsigned int>(b.size()));
+  orchard::path_chunk_t& c = chunks_[index];
+  if (signer_ != nullptr) signer_->sign(channels::kPathChunk, c);
+  scratch_.resize(static_cast<std::size_t>(c.getEncodedSize()));
+  c.encode(scratch_.data(), 0, static_cast<int>(scratch_.size()));
+  lcm_.publish(channels::kPathChunk, scratch_.data(), static_cast<unsigned int>(scratch_.size()));
   if (++in_burst >= static_cast<std::size_t>(std::max(1, config_.burst_chunks))) {
     in_burst = 0;
     if (config_.burst_pause_s > 0.0) {
@@ -35,20 +31,20 @@ void PathSender::publish(std::size_t index, std::size_t& in_burst) {
 
 void PathSender::republish() {
   std::size_t in_burst = 0;
-  for (std::size_t i = 0; i < encoded_.size(); ++i) publish(i, in_burst);
+  for (std::size_t i = 0; i < chunks_.size(); ++i) publish(i, in_burst);
 }
 
 Decoded<int> PathSender::on_request(const void* buf, std::size_t len, const Limits& limits) {
   const auto req = decode_path_request(buf, len, limits);
   if (!req) return Decoded<int>::failure(req.error);
   // A request for another sender's path is not an error: it is simply not ours to answer.
-  if (req.value->path_id != path_id_ || encoded_.empty()) return Decoded<int>::success(0);
+  if (req.value->path_id != path_id_ || chunks_.empty()) return Decoded<int>::success(0);
   int n = 0;
   std::size_t in_burst = 0;
   for (const int32_t i : req.value->missing) {
-    if (i < 0 || static_cast<std::size_t>(i) >= encoded_.size()) {
+    if (i < 0 || static_cast<std::size_t>(i) >= chunks_.size()) {
       return Decoded<int>::failure("PATH_REQUEST chunk index " + std::to_string(i) + " outside [0, " +
-                                   std::to_string(encoded_.size()) + ")");
+                                   std::to_string(chunks_.size()) + ")");
     }
   }
   for (const int32_t i : req.value->missing) {
@@ -61,7 +57,7 @@ Decoded<int> PathSender::on_request(const void* buf, std::size_t len, const Limi
 
 std::size_t PathSender::bytes() const {
   std::size_t n = 0;
-  for (const auto& b : encoded_) n += b.size();
+  for (const auto& c : chunks_) n += static_cast<std::size_t>(c.getEncodedSize());
   return n;
 }
 

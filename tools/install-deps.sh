@@ -16,6 +16,7 @@ PACKAGES=(
   libnanoflann-dev
   libzstd-dev liblz4-dev libcairo2-dev fonts-dejavu-core libnlopt-cxx-dev
   libwebsocketpp-dev libboost-dev python3 python3-venv
+  libsodium-dev
 )
 log=${ORCHARD_DEPS_LOG:-/tmp/orchard-install-deps.log}
 

@@ -18,9 +18,9 @@ using test::encode;
 using test::put_be_int32;
 
 // path_t layout: fingerprint 0..7, utime 8..15, path_id 16..23, frame length at 24, "map\0"
-// at 28..31, num_samples at 32.
+// at 28..31, datum 32..55, sig 56..96 (link_id, timestamp, hmac[32]), num_samples at 97.
 constexpr std::size_t kFrameLenAt = 24;
-constexpr std::size_t kNumSamplesAt = 32;
+constexpr std::size_t kNumSamplesAt = 97;
 
 orchard::path_t straight(int n) {
   std::vector<Eigen::Vector2d> pts;
@@ -55,10 +55,11 @@ TEST(DecodePath, StringLongerThanPacket) {
 
 class HostileCount : public ::testing::TestWithParam<int32_t> {};
 
-// The probe: num_samples -1, INT_MAX, 10^8 in a 52-byte packet.
+// The probe: num_samples -1, INT_MAX, 10^8 in a 52-byte packet (117 bytes since
+// path_t carries datum and sig before num_samples).
 TEST_P(HostileCount, RefusedBeforeAllocation) {
   auto b = encode(straight(5));
-  b.resize(52);
+  b.resize(52 + 65);
   put_be_int32(b, kNumSamplesAt, GetParam());
   const auto d = decode_path(b.data(), b.size(), Limits{});
   ASSERT_FALSE(d);
@@ -140,8 +141,9 @@ TEST(DecodeGrid, HostileCellsAndRoundTrip) {
   const auto d = decode_grid_map(b.data(), b.size(), Limits{});
   ASSERT_TRUE(d) << d.error;
   EXPECT_EQ(d.value->cells, g.cells);
-  // num_cells sits after fingerprint, utime, frame "map", resolution, origin, width, height.
-  const std::size_t at = 8 + 8 + 4 + 4 + 24 + 8;
+  // num_cells sits after fingerprint, utime, frame "map", datum, sig, resolution, origin,
+  // width, height.
+  const std::size_t at = 8 + 8 + 4 + 4 + 24 + 41 + 24 + 8;
   for (int32_t n : {-1, INT_MAX, 100'000'000}) {
     auto h = b;
     put_be_int32(h, at, n);

@@ -129,8 +129,8 @@ TEST(PathAssembler, BadChecksumOrHeaderNeverInstallsAPath) {
 
 TEST(PathChunkWire, HostileChunkCountIsRefused) {
   auto b = test::encode(make_chunks(lane_path(10), 1, 0, 1000)[0]);
-  // num_samples after fingerprint, utime, path_id, frame "map", 4 int32 and the crc.
-  test::put_be_int32(b, 8 + 16 + 8 + 16 + 8, 100'000'000);
+  // num_samples after fingerprint, utime, path_id, frame "map", datum, sig, 4 int32, the crc.
+  test::put_be_int32(b, 8 + 16 + 8 + 24 + 41 + 16 + 8, 100'000'000);
   const auto d = decode_path_chunk(b.data(), b.size(), Limits{});
   ASSERT_FALSE(d);
   EXPECT_NE(d.error.find("num_samples"), std::string::npos) << d.error;
