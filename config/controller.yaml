@@ -125,4 +125,8 @@ lcm:
   url: udpm://239.255.76.67:7667?ttl=0
   status_rate_hz: 4
 
+security:                       # signed PATH, PATH_CHUNK, CONTROL_REQUEST (docs/operations.md)
+  key_file: /etc/orchard/lcm.key  # mode 0600/0400; without it every command is refused
+  window_s: 2.0                 # accepted clock skew between sender and controller, both ways
+
 log_level: info

@@ -65,7 +65,9 @@ bool check_controller_status(WireCursor& c, const Limits& l) {
          c.fixed(kFixed + kRx, "counters") && c.string("request_refused", l.max_string_bytes) &&
          c.count("num_reject_channels", static_cast<int64_t>(l.max_status_channels), n) &&
          c.strings(n, "reject_channel", l.max_string_bytes) && c.array(n, 8, "reject_count") &&
-         c.string("last_reject", l.max_string_bytes);
+         c.string("last_reject", l.max_string_bytes) && c.fixed(8 + 1, "commander") &&
+         c.string("auth_mode", l.max_string_bytes) && c.fixed(7 * 8, "auth counters") &&
+         c.string("auth_last_reject", l.max_string_bytes);
 }
 
 bool check_reject_block(WireCursor& c, const Limits& l) {

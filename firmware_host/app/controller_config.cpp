@@ -151,6 +151,8 @@ void read_config(const ConfigReader& r, AppConfig& c) {
   read_law_and_estimator(r, c);
   r.read("lcm.url", c.lcm_url);
   r.read("lcm.status_rate_hz", c.status_rate_hz, 2.0, 100.0);
+  r.read("security.key_file", c.key_file);
+  r.read("security.window_s", c.signature_window_s, 0.01, 60.0);
   r.read("log_level", c.log_level);
 }
 

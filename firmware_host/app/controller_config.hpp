@@ -32,6 +32,8 @@ struct AppConfig {
   double path_stall_timeout_s = 5.0;       ///< drop an incomplete path after this long [s]
   double commander_timeout_s = 0.0;        ///< stop if CONTROL_REQUESTs stop mid-path; 0 off [s]
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string key_file = "/etc/orchard/lcm.key";  ///< security.key_file (lcm_adapt/signing.hpp)
+  double signature_window_s = 2.0;         ///< security.window_s: accepted clock skew [s]
   double status_rate_hz = 4.0;             ///< CONTROLLER_STATUS rate (>= 2) [Hz]
   std::string log_level = "info";
 };

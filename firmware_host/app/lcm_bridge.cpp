@@ -18,6 +18,16 @@ la::Limits limits_for(const BridgeConfig& c) {
   return l;
 }
 
+lcm_adapt::Verifier verifier_for(const BridgeConfig& c) {
+  if (c.key) return lcm_adapt::Verifier(*c.key, c.verifier);
+  return lcm_adapt::Verifier::no_key(c.key_error);
+}
+
+std::string auth_mode(const BridgeConfig& c) {
+  if (c.insecure) return "insecure";
+  return c.key ? "signed" : "refusing: " + c.key_error;
+}
+
 }  // namespace
 
 LcmBridge::LcmBridge(lcm::LCM& lcm, ControlLoop& loop, const BridgeConfig& config,
@@ -31,6 +41,7 @@ LcmBridge::LcmBridge(lcm::LCM& lcm, ControlLoop& loop, const BridgeConfig& confi
       wall_(config.wall != nullptr ? *config.wall : default_wall_),
       mono_(config.mono != nullptr ? *config.mono : default_mono_),
       rejects_(config.log_every),
+      verifier_(verifier_for(config)),
       assembler_({limits_, config.stall_timeout_s}) {
   // Raw subscriptions: lcm-gen's typed handler would decode (and throw) before we could check.
   lcm_.subscribe(ch::kPath, &LcmBridge::on_path, this);
@@ -44,6 +55,17 @@ void LcmBridge::reject(const std::string& channel, const std::string& why) {
   if (rejects_.count(channel, why)) {
     log_(channel + " rejected (" + std::to_string(rejects_.on(channel)) + " so far): " + why);
   }
+}
+
+template <class Msg>
+bool LcmBridge::authentic(const std::string& channel, Msg& m) {
+  if (config_.insecure) return true;
+  const lcm_adapt::SigVerdict v = verifier_.verify(channel, m, lcm_adapt::signing_now_10us());
+  if (v.ok()) return true;
+  auth_last_reject_ = channel + ": " + v.detail;
+  if (channel == ch::kControlRequest) request_refused_ = "CONTROL_REQUEST refused: " + v.detail;
+  reject(channel, v.detail);
+  return false;
 }
 
 void LcmBridge::install(std::optional<common::Path> path, int64_t path_id, std::string error) {
@@ -72,14 +94,16 @@ void LcmBridge::install(std::optional<common::Path> path, int64_t path_id, std::
 void LcmBridge::on_path(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   auto msg = la::decode_path_msg(rbuf->data, rbuf->data_size, limits_);
   if (!msg) return reject(channel, msg.error);
+  if (!authentic(channel, *msg.value)) return;
   auto path = la::to_core(*msg.value, limits_);
   if (!path) reject(channel, path.error);
   install(std::move(path.value), msg.value->path_id, path.error);
 }
 
 void LcmBridge::on_chunk(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  const auto chunk = la::decode_path_chunk(rbuf->data, rbuf->data_size, limits_);
+  auto chunk = la::decode_path_chunk(rbuf->data, rbuf->data_size, limits_);
   if (!chunk) return reject(channel, chunk.error);
+  if (!authentic(channel, *chunk.value)) return;
   using O = la::PathAssembler::Outcome;
   const auto r = assembler_.add(*chunk.value, mono_.now_ns());
   switch (r.outcome) {
@@ -114,8 +138,9 @@ std::string LcmBridge::refuse_start(int64_t path_id) const {
 }
 
 void LcmBridge::on_request(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  const auto req = la::decode_control_request(rbuf->data, rbuf->data_size, limits_);
+  auto req = la::decode_control_request(rbuf->data, rbuf->data_size, limits_);
   if (!req) return reject(channel, req.error);
+  if (!authentic(channel, *req.value)) return;
   const orchard::control_request_t& m = *req.value;
   last_command_ns_ = mono_.now_ns();
   if (m.command == orchard::control_request_t::CMD_HEARTBEAT) return;
@@ -199,6 +224,16 @@ void LcmBridge::publish_status() {
   m.commander_age_s =
       last_command_ns_ < 0 ? -1.0 : static_cast<double>(mono_.now_ns() - last_command_ns_) * 1e-9;
   m.commander_lost = commander_lost_;
+  using S = la::SigCheck;
+  m.auth_mode = auth_mode(config_);
+  m.auth_accepted = verifier_.count_of(S::kAccepted);
+  m.auth_unsigned = verifier_.count_of(S::kUnsigned);
+  m.auth_bad_mac = verifier_.count_of(S::kBadMac);
+  m.auth_stale = verifier_.count_of(S::kStale);
+  m.auth_replayed = verifier_.count_of(S::kReplayed);
+  m.auth_unknown_link = verifier_.count_of(S::kUnknownLink);
+  m.auth_no_key = verifier_.count_of(S::kNoKey);
+  m.auth_last_reject = auth_last_reject_;
   lcm_.publish(ch::kControllerStatus, &m);
 }
 

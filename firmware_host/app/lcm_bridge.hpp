@@ -5,6 +5,8 @@
 /// loop through its triple buffer. Out: PATH_REQUEST for missing chunks, telemetry (GNSS_FIX,
 /// ROBOT_POSE, DRIVE_CMD, TRACKING per cycle; CHASSIS_STATE per feedback update) and
 /// CONTROLLER_STATUS at the status rate. Watches the commander's heartbeat when configured.
+/// PATH, PATH_CHUNK and CONTROL_REQUEST must carry a valid signature (lcm_adapt/signing.hpp)
+/// unless the bridge is insecure; refusals are counted per channel and per reason in status.
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -18,6 +20,7 @@
 #include "lcm_adapt/decode.hpp"
 #include "lcm_adapt/path_chunks.hpp"
 #include "lcm_adapt/reject_counters.hpp"
+#include "lcm_adapt/signing.hpp"
 
 namespace orchard::firmware {
 
@@ -32,6 +35,13 @@ struct BridgeConfig {
   double stall_timeout_s = 5.0;       ///< drop an incomplete path after this long [s]
   double commander_timeout_s = 0.0;   ///< stop when CONTROL_REQUESTs stop mid-path; 0 = off [s]
   int64_t log_every = 100;            ///< log the 1st rejection per channel, then 1 in N
+  /// Signatures: with `key` every PATH, PATH_CHUNK and CONTROL_REQUEST must verify; without
+  /// one (and not insecure) every one is refused, `key_error` saying why. `insecure`
+  /// (--insecure) accepts unsigned messages: the only opt-out.
+  std::optional<lcm_adapt::Key> key;
+  std::string key_error = "no key configured";
+  bool insecure = false;
+  lcm_adapt::VerifierConfig verifier;
 };
 
 class LcmBridge {
@@ -53,6 +63,9 @@ class LcmBridge {
   void on_chunk(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void on_request(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void reject(const std::string& channel, const std::string& why);
+  /// Verifies `m`'s signature (unless insecure); false (counted, logged) when refused.
+  template <class Msg>
+  bool authentic(const std::string& channel, Msg& m);
   void install(std::optional<common::Path> path, int64_t path_id, std::string error);
   /// Why START of `path_id` cannot be accepted now ("" when it can).
   std::string refuse_start(int64_t path_id) const;
@@ -70,6 +83,8 @@ class LcmBridge {
   const common::Clock& wall_;
   const common::Clock& mono_;
   lcm_adapt::RejectCounters rejects_;
+  lcm_adapt::Verifier verifier_;
+  std::string auth_last_reject_;
   lcm_adapt::PathAssembler assembler_;
   int64_t held_path_id_ = 0;          ///< last path handed to the loop
   int64_t last_request_sent_ns_ = 0;

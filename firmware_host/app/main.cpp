@@ -42,6 +42,11 @@ struct ClockOptions {
   LockstepConfig lockstep;
 };
 
+/// `--insecure`: accept unsigned commands (bench and simulation only; never in the units).
+struct SecurityOptions {
+  bool insecure = false;
+};
+
 /// Blocks until SIGINT/SIGTERM or the loop's end (a stalled clock), sending the systemd
 /// watchdog while the loop makes progress.
 void wait_for_signal(const ControlLoop& loop) {
@@ -77,7 +82,8 @@ void wait_for_signal(const ControlLoop& loop) {
 }  // namespace
 
 /// Opens the devices, starts the threads, waits for a signal, stops in order.
-static int run(const AppConfig& cfg, const ClockOptions& clock_opt) {
+static int run(const AppConfig& cfg, const ClockOptions& clock_opt,
+               const SecurityOptions& security) {
   // Signals go to sigtimedwait in main only: block them before any thread starts.
   sigset_t sigs;
   sigemptyset(&sigs);
@@ -118,6 +124,24 @@ static int run(const AppConfig& cfg, const ClockOptions& clock_opt) {
     bridge_cfg.resend_after_s = cfg.path_resend_after_s;
     bridge_cfg.stall_timeout_s = cfg.path_stall_timeout_s;
     bridge_cfg.commander_timeout_s = cfg.commander_timeout_s;
+    bridge_cfg.insecure = security.insecure;
+    bridge_cfg.verifier.window_s = cfg.signature_window_s;
+    if (security.insecure) {
+      spdlog::warn("*** --insecure: PATH, PATH_CHUNK and CONTROL_REQUEST are NOT authenticated; "
+                   "any process on the LCM group can drive this robot. Bench/simulation only. ***");
+    } else {
+      orchard::lcm_adapt::KeyLoad key = orchard::lcm_adapt::load_key_file(cfg.key_file);
+      if (key.ok()) {
+        bridge_cfg.key = key.key;
+        spdlog::info("signatures: verifying with {} (window {} s)", cfg.key_file,
+                     cfg.signature_window_s);
+      } else {
+        bridge_cfg.key_error = key.error;
+        spdlog::error("signatures: {}: refusing every PATH, PATH_CHUNK and CONTROL_REQUEST "
+                      "(status auth_mode says why); provision the key (docs/operations.md)",
+                      key.error);
+      }
+    }
     LcmBridge bridge(lcm, loop, bridge_cfg,
                      [&] {
                        const CanCounters c = can->counters();
@@ -171,6 +195,8 @@ int main(int argc, char** argv) {
   double rate_hz = 0.0;
   bool check_only = false;
   ClockOptions clock_opt;
+  SecurityOptions security;
+  std::string key_file;
   cli.add_option("-c,--config", config_path, "YAML config (see config/controller.yaml)");
   cli.add_option("--robot", description.robot,
                  "robot description (config/robot.yaml; installed /etc/orchard/robot.yaml)");
@@ -182,6 +208,12 @@ int main(int argc, char** argv) {
   cli.add_option("--rate", rate_hz, "control rate [Hz] (overrides loop.rate_hz)");
   cli.add_option("--set", overrides, "override any key: --set safety.allow_rtk_float=true, --set robot.limits.max_speed_mps=1");
   cli.add_option("--log-level", log_level, "trace, debug, info, warn, error");
+  cli.add_option("--key", key_file,
+                 "LCM signing key file, mode 0600 (overrides security.key_file; default "
+                 "/etc/orchard/lcm.key)");
+  cli.add_flag("--insecure", security.insecure,
+               "accept unsigned PATH/PATH_CHUNK/CONTROL_REQUEST: anyone on the LCM group can "
+               "then drive the robot. Bench and simulation only; never in the systemd units.");
   cli.add_flag("--check-config", check_only, "validate the configuration and exit");
   cli.add_flag("--sim-clock", clock_opt.sim_clock,
                "simulation only: run on the simulator's SIM_CLOCK in lockstep (orchard-sim "
@@ -198,6 +230,7 @@ int main(int argc, char** argv) {
   if (rate_hz > 0.0) overrides.push_back("loop.rate_hz=" + std::to_string(rate_hz));
   if (!lcm_url.empty()) overrides.push_back("lcm.url=" + lcm_url);
   if (!log_level.empty()) overrides.push_back("log_level=" + log_level);
+  if (!key_file.empty()) overrides.push_back("security.key_file=" + key_file);
   AppConfig cfg;
   try {
     cfg = load_controller_config({config_path, description}, overrides);
@@ -213,9 +246,13 @@ int main(int argc, char** argv) {
     }
   }
   if (check_only) {
+    if (!security.insecure) {
+      const auto key = orchard::lcm_adapt::load_key_file(cfg.key_file);
+      if (!key.ok()) spdlog::warn("{}: the controller would refuse every command", key.error);
+    }
     spdlog::info("configuration OK");
     return 0;
   }
 
-  return run(cfg, clock_opt);
+  return run(cfg, clock_opt, security);
 }

@@ -10,6 +10,7 @@
 #include <orchard_lcm/channels.hpp>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/un.h>
 #include <unistd.h>
 
@@ -27,6 +28,7 @@
 #include "tests/support/child.hpp"
 #include "tests/support/lcm_wait.hpp"
 #include "tests/support/test_dir.hpp"
+#include "tests/support/test_key.hpp"
 
 namespace orchard::testing {
 namespace {
@@ -67,38 +69,59 @@ orchard::path_t to_msg(const common::Path& p, int64_t id) {
   return m;
 }
 
+/// How the controller is started: with the test's key (the default), with `key_args` instead
+/// (e.g. an unusable key file, or --insecure), and whether the test signs what it sends.
+struct Security {
+  std::vector<std::string> key_args;  ///< empty: --key of the test's own key file
+  bool sign = true;
+};
+
 /// The controller process plus an LCM listener.
 class ControllerProcess {
  public:
-  ControllerProcess(const World& world, int port, const test_support::TestDir& dir)
-      : lcm_(test_support::lcm_url(port)),
+  ControllerProcess(const World& world, int port, const test_support::TestDir& dir,
+                    const Security& security = {})
+      : key_(dir),
+        sign_(security.sign),
+        lcm_(test_support::lcm_url(port)),
         status_(lcm_, ch::kControllerStatus),
         tracking_(lcm_, ch::kTracking, [this](const orchard::tracking_t& m) { on_tracking(m); }) {
     for (const char* c : {ch::kGnssFix, ch::kRobotPose, ch::kDriveCmd, ch::kChassisState,
                           ch::kControllerStatus}) {
       lcm_.count_channel(c);
     }
-    child_ = std::make_unique<test_support::Child>(
-        std::vector<std::string>{ORCHARD_CONTROLLER_EXE,
-                                 "--config", std::string(ORCHARD_SOURCE_DIR) + "/config/controller.yaml",
-                                 "--gnss-device", world.gnss_device(),
-                                 "--can", "unix:" + world.bus_path(),
-                                 "--lcm-url", lcm_.url(),
-                                 "--rate", "50",
-                                 "--set", "loop.lock_memory=false",
-                                 "--set", "log_level=warn"},
-        dir.file("controller.log"));
+    std::vector<std::string> argv{ORCHARD_CONTROLLER_EXE,
+                                  "--config", std::string(ORCHARD_SOURCE_DIR) + "/config/controller.yaml",
+                                  "--gnss-device", world.gnss_device(),
+                                  "--can", "unix:" + world.bus_path(),
+                                  "--lcm-url", lcm_.url(),
+                                  "--rate", "50",
+                                  "--set", "loop.lock_memory=false",
+                                  "--set", "log_level=warn"};
+    if (security.key_args.empty()) {
+      argv.insert(argv.end(), {"--key", key_.path()});
+    } else {
+      argv.insert(argv.end(), security.key_args.begin(), security.key_args.end());
+    }
+    child_ = std::make_unique<test_support::Child>(argv, dir.file("controller.log"));
   }
   bool started() const { return child_->started(); }
   /// SIGTERM and the exit status (128 + 9 when it had to be killed after `timeout`).
   int terminate(std::chrono::milliseconds timeout = 3000ms) { return child_->stop(timeout); }
-  void publish_path(const orchard::path_t& m) { lcm_.publish(ch::kPath, m); }
-  void request(int8_t cmd, int64_t path_id) {
+  void publish_path(const orchard::path_t& m) {
+    lcm_.publish(ch::kPath, sign_ ? key_.sign(ch::kPath, m) : m);
+  }
+  /// Publishes the request (signed unless Security::sign is false) and returns what was sent.
+  orchard::control_request_t request(int8_t cmd, int64_t path_id) {
     orchard::control_request_t r{};
     r.command = cmd;
     r.path_id = path_id;
+    if (sign_) r = key_.sign(ch::kControlRequest, r);
     lcm_.publish(ch::kControlRequest, r);
+    return r;
   }
+  /// Publishes `r` exactly as given (a replay, or a stranger's message).
+  void publish_request(const orchard::control_request_t& r) { lcm_.publish(ch::kControlRequest, r); }
   /// Waits until the status satisfies `pred` (true) or the timeout passes (false).
   bool wait_status(const std::function<bool(const orchard::controller_status_t&)>& pred,
                    std::chrono::milliseconds timeout) {
@@ -111,6 +134,7 @@ class ControllerProcess {
   }
   int64_t count(const std::string& channel) { return lcm_.count(channel); }
   int64_t tracking_count() { return tracking_.count(); }
+  test_support::TestKey& key() { return key_; }
 
  private:
   void on_tracking(const orchard::tracking_t& m) {
@@ -124,6 +148,8 @@ class ControllerProcess {
     }
   }
 
+  test_support::TestKey key_;
+  bool sign_;
   std::mutex mu_;  // before the subscriptions: their handlers take it
   double max_lat_[3] = {0, 0, 0};
 
@@ -307,6 +333,121 @@ TEST(ControllerEndToEnd, EstopFeedbackLossAndSigterm) {
   EXPECT_EQ(world.last_cmd_v(), 0.0);
   EXPECT_NE(notify.text().find("STOPPING=1"), std::string::npos) << notify.text();
   EXPECT_GE(notify.watchdogs(), 10);  // about 2 a second (WATCHDOG_USEC 1 s) over ~12 s
+}
+
+/// Reaches IDLE with GNSS and chassis feedback flowing.
+bool wait_idle(ControllerProcess& ctl) {
+  return ctl.wait_status([](const Status& s) {
+    return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
+  }, 10s);
+}
+
+int64_t rejects_on(const Status& s, const std::string& channel) {
+  for (int i = 0; i < s.num_reject_channels; ++i) {
+    if (s.reject_channel[i] == channel) return s.reject_count[i];
+  }
+  return 0;
+}
+
+// The "No authentication" finding: a stranger's START (unsigned, or signed with another
+// key, or a stale or replayed copy of a genuine one) is refused and counted with its reason;
+// only the key holder's fresh START drives.
+TEST(ControllerSignatures, OnlyAFreshSignedStartDrives) {
+  const test_support::TestDir dir;
+  World world(world_config(dir));
+  ControllerProcess ctl(world, lcm_port(2), dir);
+  ASSERT_TRUE(ctl.started());
+  ASSERT_TRUE(wait_idle(ctl)) << ctl.status().fault_text;
+  EXPECT_EQ(ctl.status().auth_mode, "signed");
+  ctl.publish_path(to_msg(u_turn_path(), 13));
+  std::this_thread::sleep_for(200ms);
+
+  orchard::control_request_t stranger{};
+  stranger.command = orchard::control_request_t::CMD_START;
+  stranger.path_id = 13;
+  ctl.publish_request(stranger);  // unsigned
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.auth_unsigned >= 1; }, 2s));
+  Status s = ctl.status();
+  EXPECT_EQ(s.state, int8_t{Status::STATE_IDLE});
+  EXPECT_NE(s.request_refused.find("unsigned"), std::string::npos) << s.request_refused;
+  EXPECT_EQ(s.auth_last_reject, "CONTROL_REQUEST: unsigned");
+  EXPECT_GE(rejects_on(s, ch::kControlRequest), 1);
+
+  const test_support::TestDir other_dir("other");
+  test_support::TestKey other(other_dir);
+  ctl.publish_request(other.sign(ch::kControlRequest, stranger));  // another key
+  lcm_adapt::Signer late(ctl.key().key(), 9);
+  orchard::control_request_t stale = stranger;
+  late.sign_at(ch::kControlRequest, stale, lcm_adapt::signing_now_10us() - 500'000);  // 5 s old
+  ctl.publish_request(stale);
+  ASSERT_TRUE(ctl.wait_status([](const Status& st) {
+    return st.auth_bad_mac >= 1 && st.auth_stale >= 1;
+  }, 2s)) << ctl.status().auth_last_reject;
+  EXPECT_EQ(ctl.status().state, int8_t{Status::STATE_IDLE});
+
+  const orchard::control_request_t genuine = ctl.request(orchard::control_request_t::CMD_START, 13);
+  ASSERT_TRUE(ctl.wait_status([](const Status& st) { return st.state == Status::STATE_FOLLOWING; }, 3s))
+      << ctl.status().request_refused;
+  EXPECT_EQ(ctl.status().request_refused, "");
+  ctl.request(orchard::control_request_t::CMD_STOP, 0);
+  ASSERT_TRUE(ctl.wait_status([](const Status& st) {
+    return st.state != Status::STATE_FOLLOWING && st.state != Status::STATE_STOPPING;
+  }, 5s)) << int(ctl.status().state);
+  const int8_t stopped_state = ctl.status().state;
+  ctl.publish_request(genuine);  // the captured START, sent again
+  ASSERT_TRUE(ctl.wait_status([](const Status& st) { return st.auth_replayed >= 1; }, 2s));
+  std::this_thread::sleep_for(300ms);
+  s = ctl.status();
+  EXPECT_EQ(s.state, stopped_state);
+  EXPECT_NE(s.auth_last_reject.find("replayed"), std::string::npos) << s.auth_last_reject;
+  EXPECT_GE(s.auth_accepted, 3);  // PATH, START, STOP
+  std::printf("signatures: accepted %lld, unsigned %lld, bad mac %lld, stale %lld, replayed %lld\n",
+              static_cast<long long>(s.auth_accepted), static_cast<long long>(s.auth_unsigned),
+              static_cast<long long>(s.auth_bad_mac), static_cast<long long>(s.auth_stale),
+              static_cast<long long>(s.auth_replayed));
+  EXPECT_EQ(ctl.terminate(), 0);
+}
+
+// A key file the controller may not trust (mode 0644): it runs, publishes status, and refuses
+// every PATH and START, saying why.
+TEST(ControllerSignatures, WithoutAUsableKeyEveryCommandIsRefused) {
+  const test_support::TestDir dir;
+  World world(world_config(dir));
+  const std::string loose = dir.file("loose.key");
+  ASSERT_EQ(lcm_adapt::write_key_file(loose), "");
+  ASSERT_EQ(::chmod(loose.c_str(), 0644), 0);
+  ControllerProcess ctl(world, lcm_port(3), dir, Security{{"--key", loose}, true});
+  ASSERT_TRUE(ctl.started());
+  ASSERT_TRUE(wait_idle(ctl)) << ctl.status().fault_text;
+  const std::string mode = ctl.status().auth_mode;
+  EXPECT_EQ(mode.rfind("refusing: key file " + loose, 0), 0u) << mode;
+  EXPECT_NE(mode.find("mode 0644"), std::string::npos) << mode;
+  ctl.publish_path(to_msg(u_turn_path(), 14));
+  std::this_thread::sleep_for(200ms);
+  ctl.request(orchard::control_request_t::CMD_START, 14);
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.auth_no_key >= 2; }, 2s));
+  std::this_thread::sleep_for(300ms);
+  const Status s = ctl.status();
+  EXPECT_EQ(s.state, int8_t{Status::STATE_IDLE});
+  EXPECT_NE(s.request_refused.find("no key"), std::string::npos) << s.request_refused;
+  EXPECT_EQ(ctl.terminate(), 0);
+}
+
+// --insecure is the one opt-out: unsigned commands drive, and status says so.
+TEST(ControllerSignatures, InsecureAcceptsUnsigned) {
+  const test_support::TestDir dir;
+  World world(world_config(dir));
+  ControllerProcess ctl(world, lcm_port(4), dir, Security{{"--insecure"}, false});
+  ASSERT_TRUE(ctl.started());
+  ASSERT_TRUE(wait_idle(ctl)) << ctl.status().fault_text;
+  EXPECT_EQ(ctl.status().auth_mode, "insecure");
+  ctl.publish_path(to_msg(u_turn_path(), 15));
+  std::this_thread::sleep_for(200ms);
+  ctl.request(orchard::control_request_t::CMD_START, 15);
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 3s))
+      << ctl.status().request_refused;
+  EXPECT_EQ(ctl.status().auth_unsigned, 0);
+  EXPECT_EQ(ctl.terminate(), 0);
 }
 
 }  // namespace
