@@ -26,6 +26,10 @@ for unit in "$dir"/*.service "$dir"/*.target; do
   if grep -nE -- "--sim-clock|--lockstep|SIM_CLOCK|--fast" "$unit"; then
     echo "$(basename "$unit") selects the simulated clock"; status=1
   fi
+  # Signatures (docs/operations.md, "Network model"): no unit may opt out of them.
+  if grep -nE -- "--insecure" "$unit"; then
+    echo "$(basename "$unit") turns message signing off (--insecure)"; status=1
+  fi
 done
 # The bridge is a network-facing viewer: no privileges, no writable system.
 for key in NoNewPrivileges=yes ProtectSystem=strict CapabilityBoundingSet= RestrictAddressFamilies= SystemCallFilter=@system-service; do
