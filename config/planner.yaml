@@ -40,3 +40,7 @@ rows:                         # row detection when no field file is given
 service:
   lcm_url: "udpm://239.255.76.67:7667?ttl=0"
   republish_period_s: 2.0
+
+security:                       # serve: GRID_MAP and PLAN_REQUEST verified, PATH_CHUNKs signed
+  key_file: /etc/orchard/lcm.key  # mode 0600/0400; without it every request is refused
+  window_s: 2.0                 # accepted clock skew, both ways [s]

@@ -14,7 +14,7 @@ install(TARGETS orchard-planner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 orchard_add_gtest(orchard_planner_app_test
   SOURCES tests/planner_config_test.cpp tests/service_test.cpp
     tests/cli_test.cpp
-  LIBS orchard::planner_app 
+  LIBS orchard::planner_app orchard::test_support_lcm
   TIMEOUT 300)
 if(TARGET orchard_planner_app_test)
   add_dependencies(orchard_planner_app_test orchard-planner)

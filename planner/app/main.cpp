@@ -24,7 +24,17 @@ std::atomic<bool> g_stop_requested{false};  // NOLINT(cppcoreguidelines-avoid-no
 extern "C" void on_stop_signal(int) { g_stop_requested.store(true); }
 
 int serve(const app::AppConfig& config, const std::string& map_path, const std::string& field_path,
-          const std::string& url) {
+          const std::string& url, bool insecure) {
+  app::ServiceSecurity security;
+  security.insecure = insecure;
+  security.verifier.window_s = config.service.signature_window_s;
+  if (!insecure) {
+    const orchard::lcm_adapt::KeyLoad key = orchard::lcm_adapt::load_key_file(config.service.key_file);
+    security.key = key.key;
+    security.key_error = key.error;
+    if (key.ok()) spdlog::info("signatures: {} (link {})", config.service.key_file,
+                               int{orchard::lcm_adapt::kLinkPlanner});
+  }
   std::vector<Row> rows;
   if (!field_path.empty()) rows = io::read_field_yaml(field_path).rows;
   app::PlannerService service(config, rows);
@@ -41,7 +51,7 @@ int serve(const app::AppConfig& config, const std::string& map_path, const std::
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
   const int rc = app::run_service(service, url.empty() ? config.service.lcm_url : url,
-                                  config.service.republish_period_s, g_stop_requested);
+                                  config.service.republish_period_s, g_stop_requested, security);
   spdlog::info("stopped");
   return rc;
 }
@@ -86,8 +96,15 @@ int main(int argc, char** argv) {
   goal->add_option("--goal", args.goal, "goal pose x,y,yaw (m, m, rad)")->required();
   rows->add_option("--out", rows_out, "field YAML to write")->required();
   srv->add_option("--lcm-url", url, "LCM URL (default from config)");
+  std::string key_file;
+  bool insecure = false;
+  srv->add_option("--key", key_file, "LCM signing key file, mode 0600 (overrides security.key_file)");
+  srv->add_flag("--insecure", insecure,
+                "accept unsigned GRID_MAP/PLAN_REQUEST and send unsigned paths (bench and "
+                "simulation only; never in the systemd units)");
   CLI11_PARSE(cli, argc, argv);
   orchard::common::setup_logging("orchard-planner", log_level);
+  if (!key_file.empty()) overrides.push_back("security.key_file=" + key_file);
   try {
     const app::AppConfig config = app::load_planner_config({config_path, description}, overrides);
     if (args.field_path.empty() && !config.field_file.empty()) args.field_path = config.field_file;
@@ -95,7 +112,7 @@ int main(int argc, char** argv) {
     if (goal->parsed()) return app::run_goal(config, args);
     if (rows->parsed()) return app::run_rows(config, args.map_path, rows_out);
     if (synth->parsed()) return app::run_synth(config, sa);
-    return serve(config, args.map_path, args.field_path, url);
+    return serve(config, args.map_path, args.field_path, url, insecure);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

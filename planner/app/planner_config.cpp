@@ -66,6 +66,8 @@ void read_planner(const ConfigReader& cfg, AppConfig& a) {
   // datum: site.yaml
   cfg.read("service.lcm_url", a.service.lcm_url);
   cfg.read("service.republish_period_s", a.service.republish_period_s, 0.0, 3600.0);
+  cfg.read("security.key_file", a.service.key_file);
+  cfg.read("security.window_s", a.service.signature_window_s, 0.01, 60.0);
 }
 
 void finish(AppConfig& a, const std::string& source) {

@@ -16,6 +16,8 @@ namespace orchard::planner::app {
 struct ServiceConfig {
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   double republish_period_s = 2.0;  ///< re-send the latest PATH this often (0: never) [s]
+  std::string key_file = "/etc/orchard/lcm.key";  ///< security.key_file (lcm_adapt/signing.hpp)
+  double signature_window_s = 2.0;  ///< security.window_s: accepted clock skew [s]
 };
 
 struct AppConfig {

@@ -53,9 +53,37 @@ std::optional<std::string> PlannerService::on_grid(const orchard::grid_map_t& ms
   return set_map(*grid.value);
 }
 
+void PlannerService::set_security(const ServiceSecurity& s) {
+  if (s.insecure) {
+    verifier_.reset();
+  } else if (s.key) {
+    verifier_.emplace(*s.key, s.verifier);
+  } else {
+    verifier_ = lcm_adapt::Verifier::no_key(s.key_error);
+  }
+}
+
+orchard::planner_status_t PlannerService::refusal(const orchard::plan_request_t& req,
+                                                  const std::string& why, int64_t utime) const {
+  orchard::planner_status_t st{};
+  st.utime = utime;
+  st.request_id = req.request_id;
+  st.have_map = have_map();
+  st.message = "PLAN_REQUEST refused: " + why;
+  rejects_.fill(st);
+  return st;
+}
+
 std::optional<std::string> PlannerService::on_grid_bytes(const void* buf, std::size_t len,
                                                          const std::string& channel) {
-  const auto grid = lcm_adapt::decode_grid_map(buf, len, limits_);
+  auto msg = lcm_adapt::decode_grid_map_msg(buf, len, limits_);
+  if (!msg) {
+    rejects_.count(channel, msg.error);
+    return msg.error;
+  }
+  orchard::grid_map_t m = std::move(*msg.value);
+  if (auto why = authenticate(channel, m)) return "refused: " + *why;
+  const auto grid = lcm_adapt::to_core(m, limits_);
   if (!grid) {
     rejects_.count(channel, grid.error);
     return grid.error;
@@ -130,13 +158,23 @@ PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& 
 }
 
 int run_service(PlannerService& service, const std::string& lcm_url, double republish_period_s,
-                const std::atomic<bool>& stop) {
+                const std::atomic<bool>& stop, const ServiceSecurity& security) {
   lcm::LCM lcm(lcm_url);
   if (!lcm.good()) {
     spdlog::error("cannot open LCM at '{}'", lcm_url);
     return 2;
   }
-  lcm_adapt::PathSender sender(lcm, {});
+  service.set_security(security);
+  std::optional<lcm_adapt::Signer> signer;
+  if (security.insecure) {
+    spdlog::warn("*** --insecure: GRID_MAP and PLAN_REQUEST are NOT authenticated and paths go "
+                 "out unsigned. Bench/simulation only. ***");
+  } else if (security.key) {
+    signer.emplace(*security.key, lcm_adapt::kLinkPlanner);
+  } else {
+    spdlog::error("signatures: {}: refusing every GRID_MAP and PLAN_REQUEST", security.key_error);
+  }
+  lcm_adapt::PathSender sender(lcm, {}, signer ? &*signer : nullptr);
   struct Handler {
     PlannerService& service;
     lcm::LCM& lcm;
@@ -156,10 +194,17 @@ int run_service(PlannerService& service, const std::string& lcm_url, double repu
       }
     }
     void request(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-      const auto msg = lcm_adapt::decode_plan_request(rbuf->data, rbuf->data_size, service.limits());
+      auto msg = lcm_adapt::decode_plan_request(rbuf->data, rbuf->data_size, service.limits());
       if (!msg) return refused(channel, msg.error);
       const int64_t now = std::chrono::duration_cast<std::chrono::microseconds>(
                               std::chrono::system_clock::now().time_since_epoch()).count();
+      if (const auto why = service.authenticate(channel, *msg.value)) {
+        const int64_t n = service.rejects().on(channel);
+        if (n == 1 || (n - 1) % 100 == 0) spdlog::warn("{} refused ({} so far): {}", channel, n, *why);
+        const orchard::planner_status_t st = service.refusal(*msg.value, *why, now);
+        lcm.publish(orchard::channels::kPlannerStatus, &st);
+        return;
+      }
       const Reply reply = service.on_request(*msg.value, now);
       // Status first: a client waiting for the status then reads the chunks that follow.
       lcm.publish(orchard::channels::kPlannerStatus, &reply.status);

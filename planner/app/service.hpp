@@ -18,11 +18,22 @@
 #include "common/path.hpp"
 #include "lcm_adapt/decode.hpp"
 #include "lcm_adapt/reject_counters.hpp"
+#include "lcm_adapt/signing.hpp"
 #include "planner/app/planner_config.hpp"
 #include "planner/core/field.hpp"
 #include "planner/core/planner.hpp"
 
 namespace orchard::planner::app {
+
+/// Signatures (lcm_adapt/signing.hpp): with `key`, GRID_MAP and PLAN_REQUEST must verify and
+/// PATH_CHUNKs go out signed as link kLinkPlanner; without one (and not insecure) both inputs
+/// are refused, `key_error` saying why; `insecure` (--insecure) accepts and sends unsigned.
+struct ServiceSecurity {
+  std::optional<lcm_adapt::Key> key;
+  std::string key_error = "no key configured";
+  bool insecure = false;
+  lcm_adapt::VerifierConfig verifier;
+};
 
 class PlannerService {
  public:
@@ -36,6 +47,21 @@ class PlannerService {
   /// GRID_MAP bytes as received (validated by lcm_adapt; refusals counted on `channel`).
   std::optional<std::string> on_grid_bytes(const void* buf, std::size_t len,
                                            const std::string& channel);
+  /// Checks GRID_MAP and PLAN_REQUEST signatures from now on (unless `s.insecure`).
+  void set_security(const ServiceSecurity& s);
+  /// Why `m` on `channel` is refused (counted), or nullopt when its signature verifies (or
+  /// the service is insecure). `m` is unchanged.
+  template <class Msg>
+  std::optional<std::string> authenticate(const std::string& channel, Msg& m) {
+    if (!verifier_) return std::nullopt;
+    const lcm_adapt::SigVerdict v = verifier_->verify(channel, m, lcm_adapt::signing_now_10us());
+    if (v.ok()) return std::nullopt;
+    rejects_.count(channel, v.detail);
+    return v.detail;
+  }
+  /// The status answering a PLAN_REQUEST refused for `why` (no plan, no path).
+  orchard::planner_status_t refusal(const orchard::plan_request_t& req, const std::string& why,
+                                    int64_t utime) const;
   /// Counts a refused message on `channel`; true when it should be logged.
   bool reject(const std::string& channel, const std::string& why) {
     return rejects_.count(channel, why);
@@ -70,10 +96,11 @@ class PlannerService {
   std::optional<std::pair<int64_t, Reply>> answered_;
   lcm_adapt::Limits limits_;
   lcm_adapt::RejectCounters rejects_;
+  std::optional<lcm_adapt::Verifier> verifier_;  ///< nullopt: insecure
 };
 
 /// Serves on `lcm_url` until `stop` becomes true; returns a process exit code.
 int run_service(PlannerService& service, const std::string& lcm_url, double republish_period_s,
-                const std::atomic<bool>& stop);
+                const std::atomic<bool>& stop, const ServiceSecurity& security);
 
 }  // namespace orchard::planner::app

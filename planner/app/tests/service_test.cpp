@@ -10,6 +10,7 @@
 #include "lcm_adapt/convert.hpp"
 #include "lcm_adapt/path_chunks.hpp"
 #include "planner/core/synthetic_vineyard.hpp"
+#include "tests/support/test_key.hpp"
 
 namespace orchard::planner::app {
 namespace {
@@ -92,21 +93,33 @@ TEST(PlannerService, BadRequestsAndMessagesAreReportedNotFatal) {
   EXPECT_TRUE(reply.status.success) << reply.status.message;
 }
 
+// Signed end to end: GRID_MAP and PLAN_REQUEST verified, every chunk (re-publications too)
+// signed as the planner's link with a fresh timestamp; an unsigned request gets a refusal.
 TEST(PlannerService, OverLcmRequestGivesPathAndStatusAndRepublishes) {
   const std::string url = "udpm://239.255.76.67:7791?ttl=0";
+  const test_support::TestDir dir;
+  test_support::TestKey key(dir);
   const auto v = make_paper_30x30_vineyard();
   PlannerService service(AppConfig{}, v.rows);
   std::atomic<bool> stop{false};
-  std::thread server([&] { run_service(service, url, 0.3, stop); });
+  ServiceSecurity security;
+  security.key = key.key();
+  std::thread server([&] { run_service(service, url, 0.3, stop, security); });
   lcm::LCM client(url);
   ASSERT_TRUE(client.good());
   struct Sink {
-    int paths = 0, statuses = 0;
+    int paths = 0, statuses = 0, unverified_chunks = 0;
     orchard::planner_status_t last;
     lcm_adapt::PathAssembler assembler{{}};
-    void path(const lcm::ReceiveBuffer* rb, const std::string&) {
-      const auto c = lcm_adapt::decode_path_chunk(rb->data, rb->data_size, {});
+    lcm_adapt::Verifier* verifier = nullptr;
+    void path(const lcm::ReceiveBuffer* rb, const std::string& channel) {
+      auto c = lcm_adapt::decode_path_chunk(rb->data, rb->data_size, {});
       if (!c) return;
+      const auto sig = verifier->verify(channel, *c.value, lcm_adapt::signing_now_10us());
+      if (!sig.ok() || c.value->sig.link_id != lcm_adapt::kLinkPlanner) {
+        ++unverified_chunks;
+        return;
+      }
       const auto r = assembler.add(*c.value, 0);
       if (r.outcome == lcm_adapt::PathAssembler::Outcome::kCompleted ||
           (r.outcome == lcm_adapt::PathAssembler::Outcome::kDuplicate && c.value->chunk_index == 0)) {
@@ -118,22 +131,55 @@ TEST(PlannerService, OverLcmRequestGivesPathAndStatusAndRepublishes) {
       last = *m;
     }
   } sink;
+  lcm_adapt::Verifier chunk_verifier(key.key(), {});
+  sink.verifier = &chunk_verifier;
   client.subscribe(orchard::channels::kPathChunk, &Sink::path, &sink);
   client.subscribe(orchard::channels::kPlannerStatus, &Sink::status, &sink);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  const orchard::grid_map_t grid = to_message(v.grid, 1);
+  const orchard::grid_map_t grid = key.sign(orchard::channels::kGridMap, to_message(v.grid, 1));
   client.publish(orchard::channels::kGridMap, &grid);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const orchard::plan_request_t req = coverage_request(77);
+  const orchard::plan_request_t stranger = coverage_request(76);  // unsigned
+  client.publish(orchard::channels::kPlanRequest, &stranger);
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (sink.statuses == 0 && std::chrono::steady_clock::now() < deadline) client.handleTimeout(100);
+  ASSERT_EQ(sink.statuses, 1);
+  EXPECT_FALSE(sink.last.success);
+  EXPECT_EQ(sink.last.request_id, 76);
+  EXPECT_EQ(sink.last.message, "PLAN_REQUEST refused: unsigned");
+  EXPECT_EQ(sink.last.last_reject, "PLAN_REQUEST: unsigned");
+  EXPECT_TRUE(sink.last.have_map);  // the signed GRID_MAP was taken
+  const orchard::plan_request_t req = key.sign(orchard::channels::kPlanRequest, coverage_request(77));
   client.publish(orchard::channels::kPlanRequest, &req);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while ((sink.statuses == 0 || sink.paths < 2) && std::chrono::steady_clock::now() < deadline) client.handleTimeout(100);
+  deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while ((sink.statuses < 2 || sink.paths < 2) && std::chrono::steady_clock::now() < deadline) client.handleTimeout(100);
+  client.publish(orchard::channels::kPlanRequest, &req);  // replayed: refused, not re-planned
+  deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (sink.statuses < 3 && std::chrono::steady_clock::now() < deadline) client.handleTimeout(100);
   stop = true;
   server.join();
-  ASSERT_EQ(sink.statuses, 1);
-  EXPECT_TRUE(sink.last.success) << sink.last.message;
-  EXPECT_EQ(sink.last.request_id, 77);
-  EXPECT_GE(sink.paths, 2);  // the reply and at least one re-publication
+  ASSERT_EQ(sink.statuses, 3);
+  EXPECT_NE(sink.last.message.find("replayed"), std::string::npos) << sink.last.message;
+  EXPECT_EQ(sink.unverified_chunks, 0);
+  EXPECT_GE(sink.paths, 2);  // the reply and at least one re-publication, each verified
+  EXPECT_EQ(service.latest_path_id(), 1);
+}
+
+// Without a key the service refuses GRID_MAP (and so never plans), saying why.
+TEST(PlannerService, WithoutAKeyGridMapIsRefused) {
+  const auto v = make_paper_30x30_vineyard();
+  PlannerService s(AppConfig{}, v.rows);
+  ServiceSecurity none;
+  none.key_error = "key file /etc/orchard/lcm.key: No such file or directory";
+  s.set_security(none);
+  orchard::grid_map_t grid = to_message(v.grid, 1);
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(grid.getEncodedSize()));
+  grid.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  const auto err = s.on_grid_bytes(bytes.data(), bytes.size(), orchard::channels::kGridMap);
+  ASSERT_TRUE(err);
+  EXPECT_NE(err->find("no key: key file /etc/orchard/lcm.key"), std::string::npos) << *err;
+  EXPECT_FALSE(s.have_map());
+  EXPECT_EQ(s.rejects().on(orchard::channels::kGridMap), 1);
 }
 
 }  // namespace
