@@ -15,6 +15,7 @@
 #include "lcm_adapt/decode.hpp"
 #include "lcm_adapt/path_chunks.hpp"
 #include "lcm_adapt/reject_counters.hpp"
+#include "lcm_adapt/signing.hpp"
 
 namespace orchard::mission {
 namespace {
@@ -35,9 +36,15 @@ struct MissionLink::Impl {
   lcm_adapt::Limits limits;
   lcm_adapt::PathAssembler assembler{{}};
   lcm_adapt::RejectCounters rejects;
+  std::unique_ptr<lcm_adapt::Signer> signer;  ///< nullptr: unsigned
 
-  explicit Impl(const std::string& url) : lcm(url) {
+  Impl(const std::string& url, const std::string& key_file) : lcm(url) {
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at " + url);
+    if (!key_file.empty()) {
+      const lcm_adapt::KeyLoad key = lcm_adapt::load_key_file(key_file);
+      if (!key.ok()) throw std::runtime_error(key.error);
+      signer = std::make_unique<lcm_adapt::Signer>(*key.key, lcm_adapt::kLinkMission);
+    }
     // Raw subscriptions: every packet is validated by lcm_adapt before use; refusals counted.
     lcm.subscribe(channels::kPlannerStatus, &Impl::on_planner, this);
     lcm.subscribe(channels::kControllerStatus, &Impl::on_controller, this);
@@ -100,11 +107,13 @@ struct MissionLink::Impl {
     req.utime = utime_now();
     req.command = command;
     req.path_id = path_id;
+    if (signer) signer->sign(channels::kControlRequest, req);
     lcm.publish(channels::kControlRequest, &req);
   }
 };
 
-MissionLink::MissionLink(const std::string& lcm_url) : impl_(std::make_unique<Impl>(lcm_url)) {}
+MissionLink::MissionLink(const std::string& lcm_url, const std::string& key_file)
+    : impl_(std::make_unique<Impl>(lcm_url, key_file)) {}
 MissionLink::~MissionLink() = default;
 
 bool MissionLink::wait_controller_ready(std::chrono::seconds timeout) {
@@ -130,6 +139,7 @@ PlanOutcome MissionLink::request_plan(const PlanRequestSpec& spec, std::chrono::
   };
   while (!answered() && Clock::now() < deadline) {
     req.utime = utime_now();
+    if (impl_->signer) impl_->signer->sign(channels::kPlanRequest, req);  // fresh each re-send
     impl_->lcm.publish(channels::kPlanRequest, &req);
     impl_->spin_until(std::min(deadline, Clock::now() + std::chrono::seconds(1)), answered);
   }

@@ -61,7 +61,10 @@ struct DriveOutcome {
 
 class MissionLink {
  public:
-  explicit MissionLink(const std::string& lcm_url);
+  /// `key_file`: signs PLAN_REQUEST and CONTROL_REQUEST as link kLinkMission with this key
+  /// (lcm_adapt/signing.hpp; throws std::runtime_error naming the file if it is unusable);
+  /// "" sends them unsigned (for an --insecure controller and planner).
+  explicit MissionLink(const std::string& lcm_url, const std::string& key_file = "");
   ~MissionLink();
 
   /// Waits until the controller publishes CONTROLLER_STATUS.

@@ -17,6 +17,7 @@
 
 #include "common/angles.hpp"
 #include "common/config.hpp"
+#include "lcm_adapt/signing.hpp"
 #include "tools/mission/mission_link.hpp"
 #include "tools/mission/mission_report.hpp"
 #include "tools/mission/process_group.hpp"
@@ -61,6 +62,7 @@ struct Context {
   ProcessGroup group;
   std::string work, logs, report;
   std::string lcm_url;
+  std::string key_file;  ///< this run's signing key (work/lcm.key, mode 0600)
 
   std::string exe(const std::string& rel) const {
     const std::string p = opt.build_dir + "/" + rel;
@@ -268,7 +270,7 @@ Services start_services(Context& ctx, const StartPose& start, const std::string&
   std::vector<std::string> controller_argv{
       ctx.exe("firmware_host/app/orchard-controller"), "--config", ctx.config("controller.yaml"), "--robot", ctx.config("robot.yaml"), "--site", ctx.config("site.yaml"),
       "--lcm-url", ctx.lcm_url, "--gnss-device", pty, "--can", can, "--rate",
-      std::to_string(opt.rate_hz)};
+      std::to_string(opt.rate_hz), "--key", ctx.key_file};
   if (opt.fast) controller_argv.push_back("--sim-clock");
   for (const std::string& kv : opt.controller_set) {
     controller_argv.insert(controller_argv.end(), {"--set", kv});
@@ -277,7 +279,7 @@ Services start_services(Context& ctx, const StartPose& start, const std::string&
   svc.planner = ctx.start_service(
       "orchard-planner", {ctx.exe("planner/app/orchard-planner"), "--config",
                           ctx.config("planner.yaml"), "--robot", ctx.config("robot.yaml"), "--site", ctx.config("site.yaml"), "serve", "--map", map + "/grid.yaml", "--field",
-                          world + "/field.yaml", "--lcm-url", ctx.lcm_url});
+                          world + "/field.yaml", "--lcm-url", ctx.lcm_url, "--key", ctx.key_file});
   return svc;
 }
 
@@ -374,11 +376,18 @@ std::string evaluate_and_report(Context& ctx, MissionFacts& facts) {
 }  // namespace
 
 int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
-  Context ctx{opt, stop, {}, "", "", "", ""};
+  Context ctx{opt, stop, {}, "", "", "", "", ""};
   ctx.report = fs::absolute(opt.out_dir).string();
   ctx.work = ctx.report + "/work";
   ctx.logs = ctx.work + "/logs";
   fs::create_directories(ctx.logs);
+  // A key of this run's own (mode 0600): the controller and planner verify with it, the
+  // mission signs its requests, the planner its paths (docs/operations.md, "Network model").
+  ctx.key_file = ctx.work + "/lcm.key";
+  fs::remove(ctx.key_file);
+  if (const std::string why = lcm_adapt::write_key_file(ctx.key_file); !why.empty()) {
+    throw std::runtime_error(why);
+  }
   const int port = 7700 + static_cast<int>(getpid() % 200);
   ctx.lcm_url = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
   if (opt.lcm_recv_buf_bytes > 0) ctx.lcm_url += "&recv_buf_size=" + std::to_string(opt.lcm_recv_buf_bytes);
@@ -395,7 +404,7 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   facts.start = lanes.start;
   const Services svc = start_services(ctx, lanes.start, facts.world_dir, facts.map_dir);
   facts.mission_log = svc.mission_log;
-  MissionLink link(ctx.lcm_url);
+  MissionLink link(ctx.lcm_url, ctx.key_file);
   if (!link.wait_controller_ready(std::chrono::seconds(20))) ctx.check_alive(svc.controller);
   ctx.check_alive(svc.planner);  // it answers PLAN_REQUEST once its map is loaded
   ctx.check_alive(svc.sim);

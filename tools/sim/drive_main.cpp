@@ -10,11 +10,13 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <memory>
 #include <optional>
 
 #include "common/logging.hpp"
 #include "lcm_adapt/decode.hpp"
 #include "lcm_adapt/path_sender.hpp"
+#include "lcm_adapt/signing.hpp"
 #include "tools/eval/path_csv.hpp"
 #include "tools/sim/test_paths.hpp"
 
@@ -66,6 +68,10 @@ int main(int argc, char** argv) {
   app.add_option("--path-id", path_id, "path_id of the PATH message");
   app.add_option("--timeout", timeout_s, "give up after this long [s]");
   app.add_option("--lcm-url", lcm_url, "LCM URL");
+  std::string key_file = orchard::lcm_adapt::kDefaultKeyFile;
+  bool insecure = false;
+  app.add_option("--key", key_file, "signing key file, mode 0600 (lcm_adapt/signing.hpp)");
+  app.add_flag("--insecure", insecure, "send unsigned (for an --insecure controller only)");
   CLI11_PARSE(app, argc, argv);
   orchard::common::setup_logging("orchard-sim-drive", "info");
   try {
@@ -74,7 +80,13 @@ int main(int argc, char** argv) {
                                                               : orchard::eval::read_path_csv(path_arg);
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) throw std::runtime_error("LCM init failed for " + lcm_url);
-    orchard::lcm_adapt::PathSender sender(lcm, {});
+    std::unique_ptr<orchard::lcm_adapt::Signer> signer;
+    if (!insecure) {
+      const orchard::lcm_adapt::KeyLoad key = orchard::lcm_adapt::load_key_file(key_file);
+      if (!key.ok()) throw std::runtime_error(key.error + " (or --insecure)");
+      signer = std::make_unique<orchard::lcm_adapt::Signer>(*key.key, orchard::lcm_adapt::kLinkDriveTool);
+    }
+    orchard::lcm_adapt::PathSender sender(lcm, {}, signer.get());
     StatusWatch watch;
     watch.sender = &sender;
     lcm.subscribe(orchard::channels::kControllerStatus, &StatusWatch::on, &watch);
@@ -98,6 +110,7 @@ int main(int argc, char** argv) {
     req.path_id = path_id;
     auto send = [&](int8_t command) {
       req.command = command;
+      if (signer) signer->sign(orchard::channels::kControlRequest, req);
       lcm.publish(orchard::channels::kControlRequest, &req);
     };
     send(orchard::control_request_t::CMD_START);

@@ -11,6 +11,10 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 sim=$build/tools/sim/orchard-sim; ctl=$build/firmware_host/app/orchard-controller
 drive=$build/tools/sim/orchard-sim-drive; eval=$build/tools/eval/orchard-eval
 mkdir -p "$out"
+# A key of this run's own (docs/operations.md, "Network model"): the controller verifies with
+# it, orchard-sim-drive signs its path and requests.
+key="$out/lcm.key"; rm -f "$key"
+(umask 077 && od -An -tx1 -N32 /dev/urandom | tr -d ' \n' > "$key" && echo >> "$key")
 port=$((7500 + $$ % 100))
 url="udpm://239.255.76.67:${port}?ttl=0"
 pids=()
@@ -33,8 +37,8 @@ for spec in $paths; do
     for _ in $(seq 100); do [ -s "$out/$tag.pty" ] && break; sleep 0.05; done
     setsid "$ctl" --config "$root/config/controller.yaml" --gnss-device "$(cat "$out/$tag.pty")" \
       --can "unix:$out/$tag.sock" --lcm-url "$url" --rate "$rate" --set loop.lock_memory=false \
-      --set log_level=warn >"$out/${tag}_controller.log" 2>&1 & pids+=($!)
-    "$drive" --path "${file:-$style}" --lcm-url "$url" || echo "   (drive exit $?)"
+      --set log_level=warn --key "$key" >"$out/${tag}_controller.log" 2>&1 & pids+=($!)
+    "$drive" --path "${file:-$style}" --lcm-url "$url" --key "$key" || echo "   (drive exit $?)"
     sleep 1
     cleanup; pids=(); sleep 0.5
     "$eval" "$out/$tag.lcmlog" --style "$style" --plots "$out/$tag" \

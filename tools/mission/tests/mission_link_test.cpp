@@ -1,5 +1,5 @@
 // The mission's LCM conversation against a planner and a controller played by the test
-// (loopback, ports 7872..7878: one per test, as ctest runs them in parallel processes; under
+// (loopback, ports 7872..7879: one per test, as ctest runs them in parallel processes; under
 // the machine-wide LCM test lock).
 #include "tools/mission/mission_link.hpp"
 
@@ -13,6 +13,8 @@
 #include <orchard/tracking_t.hpp>
 #include <orchard_lcm/channels.hpp>
 
+#include <sys/stat.h>
+
 #include <atomic>
 #include <lcm/lcm-cpp.hpp>
 #include <thread>
@@ -22,6 +24,7 @@
 #include "lcm_adapt/decode.hpp"
 #include "lcm_adapt/path_sender.hpp"
 #include "tests/support/lcm_wait.hpp"
+#include "tests/support/test_key.hpp"
 
 namespace orchard::mission {
 namespace {
@@ -222,6 +225,34 @@ TEST(MissionLink, TruthIsThinnedToFiveCentimetres) {
   EXPECT_LE(t.size(), 21u);
   EXPECT_GE(t.back().x(), 0.95);
   for (std::size_t i = 1; i < t.size(); ++i) EXPECT_GE((t[i] - t[i - 1]).norm(), 0.05 - 1e-9);
+}
+
+// With the run's key every CONTROL_REQUEST and PLAN_REQUEST the mission sends verifies as link
+// kLinkMission (each re-send with a fresh timestamp); an unusable key file is an error.
+TEST(MissionLink, SignsItsRequestsWithTheRunKey) {
+  const test_support::TestDir dir;
+  test_support::TestKey key(dir);
+  test_support::LcmListener lcm(url(7));
+  lcm_adapt::Verifier verifier(key.key(), {});
+  std::atomic<int> verified{0}, refused{0};
+  const auto check = [&](const std::string& channel, auto m) {
+    const bool ok = verifier.verify(channel, m, lcm_adapt::signing_now_10us()).ok() &&
+                    m.sig.link_id == lcm_adapt::kLinkMission;
+    ++(ok ? verified : refused);
+  };
+  test_support::Latest<orchard::control_request_t> stops(
+      lcm, ch::kControlRequest, [&](const auto& r) { check(ch::kControlRequest, r); });
+  test_support::Latest<orchard::plan_request_t> plans(
+      lcm, ch::kPlanRequest, [&](const auto& r) { check(ch::kPlanRequest, r); });
+  MissionLink link(url(7), key.path());
+  link.stop_robot();
+  link.stop_robot();
+  (void)link.request_plan({}, 2s);  // nobody answers: re-sent each second
+  for (int i = 0; i < 100 && verified < 4; ++i) std::this_thread::sleep_for(10ms);
+  EXPECT_GE(verified.load(), 4);  // two STOPs, at least two PLAN_REQUESTs
+  EXPECT_EQ(refused.load(), 0);
+  ::chmod(key.path().c_str(), 0644);
+  EXPECT_THROW(MissionLink(url(7), key.path()), std::runtime_error);
 }
 
 }  // namespace
