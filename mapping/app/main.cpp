@@ -139,6 +139,8 @@ int main(int argc, char** argv) {
   online->add_option("--out", on.out_dir, "write the final map, trajectory and grid here");
   online->add_option("--max-frames", on.max_frames, "stop after N frames");
   online->add_option("--duration", on.duration_s, "stop after this many seconds");
+  online->add_option("--key", on.key_file, "LCM signing key file, mode 0600 (GRID_MAP is signed)");
+  online->add_flag("--insecure", on.insecure, "send GRID_MAP unsigned (bench and simulation only)");
   CLI11_PARSE(cli, argc, argv);
 
   try {

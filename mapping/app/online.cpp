@@ -11,6 +11,7 @@
 #include <chrono>
 #include <deque>
 #include <map>
+#include <memory>
 
 #include "common/clock.hpp"
 #include "mapping/app/frame_convert.hpp"
@@ -21,6 +22,7 @@
 #include "lcm_adapt/convert.hpp"
 #include "lcm_adapt/decode.hpp"
 #include "lcm_adapt/reject_counters.hpp"
+#include "lcm_adapt/signing.hpp"
 
 namespace orchard::mapping::app {
 namespace {
@@ -35,8 +37,8 @@ std::int64_t now_utime() {
 
 class OnlineMapper {
  public:
-  OnlineMapper(const MapperConfig& cfg, lcm::LCM& lcm)
-      : cfg_(cfg), lcm_(lcm), slam_(cfg.slam, clock_) {
+  OnlineMapper(const MapperConfig& cfg, lcm::LCM& lcm, lcm_adapt::Signer* signer)
+      : cfg_(cfg), lcm_(lcm), signer_(signer), slam_(cfg.slam, clock_) {
     lcm_.subscribe(channels::kLidarPoints, &OnlineMapper::on_points, this);
     lcm_.subscribe(channels::kGnssFix, &OnlineMapper::on_gnss, this);
   }
@@ -98,7 +100,8 @@ class OnlineMapper {
       const auto it = scans_.find(k.stamp_s);
       grid_->add_keyframe(k.T_map_lidar, it != scans_.end() ? it->second : k.points_lidar);
     }
-    const orchard::grid_map_t msg = lcm_adapt::to_message(grid_->grid(), now_utime());
+    orchard::grid_map_t msg = lcm_adapt::to_message(grid_->grid(), now_utime());
+    if (signer_ != nullptr) signer_->sign(channels::kGridMap, msg);
     lcm_.publish(channels::kGridMap, &msg);
     return true;
   }
@@ -155,6 +158,7 @@ class OnlineMapper {
 
   const MapperConfig& cfg_;
   lcm::LCM& lcm_;
+  lcm_adapt::Signer* signer_;  ///< nullptr: GRID_MAP unsigned
   common::SteadyClock clock_;  // before slam_, which keeps a reference
   SlamPipeline slam_;
   std::unique_ptr<grid::NavigationGridBuilder> grid_ =
@@ -179,7 +183,17 @@ OnlineResult run_online(const MapperConfig& cfg, const OnlineOptions& opt,
                         const std::atomic<bool>& stop) {
   lcm::LCM lcm(cfg.online.lcm_url);
   if (!lcm.good()) throw std::runtime_error("cannot open LCM on '" + cfg.online.lcm_url + "'");
-  OnlineMapper mapper(cfg, lcm);
+  std::unique_ptr<lcm_adapt::Signer> signer;
+  if (!opt.insecure) {
+    const lcm_adapt::KeyLoad key = lcm_adapt::load_key_file(opt.key_file);
+    if (key.ok()) {
+      signer = std::make_unique<lcm_adapt::Signer>(*key.key, lcm_adapt::kLinkMapper);
+    } else {
+      spdlog::error("signatures: {}: GRID_MAP goes out unsigned and the planner will refuse it",
+                    key.error);
+    }
+  }
+  OnlineMapper mapper(cfg, lcm, signer.get());
   OnlineResult r;
   const auto start = Clock::now();
   auto next_status = start, next_grid = start + std::chrono::duration_cast<Clock::duration>(

@@ -13,6 +13,10 @@ struct OnlineOptions {
   std::string out_dir;          ///< when set, the final map, trajectories and grid go here
   long max_frames = 0;          ///< stop after this many frames (0: no limit)
   double duration_s = 0.0;      ///< stop after this long (0: no limit) [s]
+  /// GRID_MAP is signed with this key (lcm_adapt/signing.hpp, link kLinkMapper); when it is
+  /// unusable the grid goes out unsigned (the planner refuses it) and the reason is logged.
+  std::string key_file = "/etc/orchard/lcm.key";
+  bool insecure = false;        ///< send GRID_MAP unsigned without complaint (bench only)
 };
 
 struct OnlineResult {

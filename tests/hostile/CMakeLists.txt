@@ -3,6 +3,7 @@ if(TARGET orchard-controller AND TARGET orchard-planner AND TARGET orchard-mappe
   orchard_add_gtest(hostile_input_test
     SOURCES ../controller/chassis_double.cpp hostile_input_test.cpp
     LIBS orchard::lcm_adapt orchard::sim_io orchard::agilex_protocol orchard::common util
+         orchard::test_support_lcm
     TIMEOUT 120)
   target_include_directories(hostile_input_test PRIVATE "${PROJECT_SOURCE_DIR}")
   target_compile_definitions(hostile_input_test PRIVATE

@@ -25,6 +25,8 @@
 #include "lcm_adapt/path_chunks.hpp"
 #include "lcm_adapt/path_sender.hpp"
 #include "tests/controller/chassis_double.hpp"
+#include "tests/support/test_dir.hpp"
+#include "tests/support/test_key.hpp"
 
 extern char** environ;
 
@@ -57,8 +59,9 @@ common::Path straight(int n, double y = 0.0) {
   return common::Path::from_points(pts, 0.5);
 }
 
-/// The PATH probe plus NaN and non-monotonic paths: six packets, each refused.
-std::vector<Bytes> hostile_paths() {
+/// The PATH probe plus NaN and non-monotonic paths: six packets, each refused. The
+/// last two are signed with `key`: they are refused for what they carry, not for a signature.
+std::vector<Bytes> hostile_paths(test_support::TestKey& key) {
   std::vector<Bytes> out;
   Bytes good = encode(la::to_message(straight(20), 5, 0));
   Bytes b = good;
@@ -66,16 +69,16 @@ std::vector<Bytes> hostile_paths() {
   out.push_back(b);
   for (int32_t n : {-1, INT_MAX, 100'000'000}) {
     b = good;
-    b.resize(52);
-    put_be_int32(b, 32, n);  // num_samples
+    b.resize(52 + 65);       // the 52 bytes, plus datum and sig before num_samples
+    put_be_int32(b, 97, n);  // num_samples
     out.push_back(b);
   }
   orchard::path_t m = la::to_message(straight(20), 5, 0);
   m.x_m[7] = std::nan("");
-  out.push_back(encode(m));
+  out.push_back(encode(key.sign(ch::kPath, m)));
   m = la::to_message(straight(20), 5, 0);
   m.s_m[9] = 0.0;
-  out.push_back(encode(m));
+  out.push_back(encode(key.sign(ch::kPath, m)));
   return out;
 }
 
@@ -187,10 +190,12 @@ int64_t rejects_on(const Status& s, const std::string& channel) {
 
 using Status = orchard::controller_status_t;
 
-/// A controller on the test's chassis double and pseudo-terminal receiver.
+/// A controller on the test's chassis double and pseudo-terminal receiver, verifying with a
+/// key of the test's own; request() and sender() sign.
 struct ControllerRig {
   explicit ControllerRig(int port, std::vector<std::string> extra = {})
-      : bus_path("/tmp/orchard_hostile_" + std::to_string(::getpid()) + "_" + std::to_string(port) + ".sock"),
+      : key(dir),
+        bus_path("/tmp/orchard_hostile_" + std::to_string(::getpid()) + "_" + std::to_string(port) + ".sock"),
         world([&] {
           WorldConfig wc;
           wc.bus_path = bus_path;
@@ -202,7 +207,7 @@ struct ControllerRig {
                                         std::string(ORCHARD_SOURCE_DIR) + "/config/controller.yaml",
                                         "--gnss-device", world.gnss_device(), "--can", "unix:" + bus_path,
                                         "--lcm-url", url_for(port), "--set", "loop.lock_memory=false",
-                                        "--set", "log_level=warn"};
+                                        "--set", "log_level=warn", "--key", key.path()};
           a.insert(a.end(), extra.begin(), extra.end());
           return a;
         }()) {}
@@ -220,8 +225,12 @@ struct ControllerRig {
     orchard::control_request_t r{};
     r.command = cmd;
     r.path_id = id;
-    bus.send(ch::kControlRequest, r);
+    bus.send(ch::kControlRequest, key.sign(ch::kControlRequest, r));
   }
+  /// A path sender that signs each chunk as it goes out.
+  la::PathSender sender() { return la::PathSender(bus.lcm(), {}, &key.signer()); }
+  test_support::TestDir dir;
+  test_support::TestKey key;
   std::string bus_path;
   World world;
   Bus bus;
@@ -231,11 +240,11 @@ struct ControllerRig {
 TEST(HostileInput, ControllerSurvivesCountsAndStillFollows) {
   ControllerRig rig(lcm_port(0));
   ASSERT_TRUE(rig.ready());
-  const auto paths = hostile_paths();
+  const auto paths = hostile_paths(rig.key);
   for (const Bytes& b : paths) rig.bus.raw(ch::kPath, b);
   // PATH_CHUNK: chunk sample count 10^8; CONTROL_REQUEST: unknown command, and 3 bytes.
   Bytes chunk = encode(la::make_chunks(straight(10), 8, 0)[0]);
-  put_be_int32(chunk, 8 + 16 + 8 + 16 + 8, 100'000'000);
+  put_be_int32(chunk, 8 + 16 + 8 + 65 + 16 + 8, 100'000'000);  // after datum and sig
   rig.bus.raw(ch::kPathChunk, chunk);
   orchard::control_request_t bad{};
   bad.command = 99;
@@ -252,7 +261,7 @@ TEST(HostileInput, ControllerSurvivesCountsAndStillFollows) {
   std::printf("controller last reject: %s\n", rig.status().last_reject.c_str());
 
   // Still in service: a chunked path is assembled and followed.
-  la::PathSender sender(rig.bus.lcm(), {});
+  la::PathSender sender = rig.sender();
   const common::Path path = straight(120, 0.0);
   sender.send(path, 21, 0);
   ASSERT_TRUE(rig.bus.wait([&] { return rig.bus.controller->rx_path_id == 21 && rig.bus.controller->rx_path_complete; }, 5s));
@@ -271,12 +280,12 @@ TEST(PathDelivery, MillionSamplesWithLossAndResend) {
   const common::Path path = straight(1'000'000, 0.0);
   const auto chunks = la::make_chunks(path, 31, 0);
   ASSERT_EQ(chunks.size(), 1000u);
-  std::vector<Bytes> wire;
   std::size_t bytes = 0;
-  for (const auto& c : chunks) {
-    wire.push_back(encode(c));
-    bytes += wire.back().size();
-  }
+  for (const auto& c : chunks) bytes += static_cast<std::size_t>(c.getEncodedSize());
+  // Signed as sent (a re-sent chunk gets a fresh timestamp, as PathSender does).
+  const auto send_chunk = [&](std::size_t i) {
+    rig.bus.send(ch::kPathChunk, rig.key.sign(ch::kPathChunk, chunks[i]));
+  };
   // Answer PATH_REQUEST as the planner does, except for the two "lost" chunks until allowed.
   std::atomic<bool> allow_lost{false};
   rig.bus.set_path_request([&](const lcm::ReceiveBuffer* rb) {
@@ -284,13 +293,13 @@ TEST(PathDelivery, MillionSamplesWithLossAndResend) {
     if (!req || req.value->path_id != 31) return;
     for (const int32_t i : req.value->missing) {
       if ((i == 17 || i == 503) && !allow_lost) continue;
-      if (i >= 0 && i < 1000) rig.bus.raw(ch::kPathChunk, wire[static_cast<std::size_t>(i)]);
+      if (i >= 0 && i < 1000) send_chunk(static_cast<std::size_t>(i));
     }
   });
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < wire.size(); ++i) {
+  for (std::size_t i = 0; i < chunks.size(); ++i) {
     if (i == 17 || i == 503) continue;
-    rig.bus.raw(ch::kPathChunk, wire[i]);
+    send_chunk(i);
     if (i % 2 == 1) std::this_thread::sleep_for(1ms);  // PathSender's default pacing
   }
   ASSERT_TRUE(rig.bus.wait([&] {
@@ -316,9 +325,9 @@ TEST(PathDelivery, MillionSamplesWithLossAndResend) {
               bytes, dt, static_cast<long long>(s.rx_resend_requests));
   // A chunk of another path while complete starts a new one; while incomplete it is foreign.
   const auto other = la::make_chunks(straight(3000), 32, 0);
-  rig.bus.send(ch::kPathChunk, other[0]);
+  rig.bus.send(ch::kPathChunk, rig.key.sign(ch::kPathChunk, other[0]));
   const auto third = la::make_chunks(straight(3000), 33, 0);
-  rig.bus.send(ch::kPathChunk, third[1]);
+  rig.bus.send(ch::kPathChunk, rig.key.sign(ch::kPathChunk, third[1]));
   EXPECT_TRUE(rig.bus.wait([&] { return rig.bus.controller->rx_chunks_foreign >= 1; }, 3s));
   rig.bus.set_path_request(nullptr);
 }
@@ -326,7 +335,7 @@ TEST(PathDelivery, MillionSamplesWithLossAndResend) {
 TEST(Heartbeat, ControllerStopsWhenTheCommanderGoesQuiet) {
   ControllerRig rig(lcm_port(2), {"--set", "safety.commander_timeout_s=0.5"});
   ASSERT_TRUE(rig.ready());
-  la::PathSender sender(rig.bus.lcm(), {});
+  la::PathSender sender = rig.sender();
   sender.send(straight(400), 41, 0);  // 20 m
   ASSERT_TRUE(rig.bus.wait([&] { return rig.bus.controller->rx_path_complete; }, 5s));
   rig.request(orchard::control_request_t::CMD_START, 41);
@@ -346,12 +355,14 @@ TEST(Heartbeat, ControllerStopsWhenTheCommanderGoesQuiet) {
 
 TEST(HostileInput, PlannerServeSurvivesAndCounts) {
   const std::string url = url_for(lcm_port(1));
+  const test_support::TestDir dir;
+  test_support::TestKey key(dir);
   Bus bus(url);
-  Child planner({ORCHARD_PLANNER_EXE, "serve", "--lcm-url", url});
+  Child planner({ORCHARD_PLANNER_EXE, "serve", "--lcm-url", url, "--key", key.path()});
   std::this_thread::sleep_for(500ms);
   common::OccupancyGrid g(40, 40, 0.5, 0.0, 0.0, 0);
   Bytes grid = encode(la::to_message(g, 0));
-  const std::size_t num_cells_at = 8 + 8 + 8 + 24 + 8;
+  const std::size_t num_cells_at = 8 + 8 + 8 + 65 + 24 + 8;  // datum and sig after the frame
   std::vector<Bytes> hostile;
   for (int32_t n : {-1, INT_MAX, 100'000'000}) {
     Bytes b = grid;
@@ -371,14 +382,14 @@ TEST(HostileInput, PlannerServeSurvivesAndCounts) {
   req.request_id = 5;
   bool answered = false;
   for (int i = 0; i < 20 && !answered; ++i) {
-    bus.send(ch::kPlanRequest, req);
+    bus.send(ch::kPlanRequest, key.sign(ch::kPlanRequest, req));
     answered = bus.wait([&] {
       return bus.planner && bus.planner->request_id == 5 &&
              rejects_on(*bus.planner, ch::kGridMap) == static_cast<int64_t>(hostile.size()) &&
              rejects_on(*bus.planner, ch::kPlanRequest) == 1;
     }, 500ms);
   }
-  ASSERT_TRUE(answered) << (bus.planner ? bus.planner->last_reject : std::string("no status"));
+  ASSERT_TRUE(answered) << (bus.planner ? bus.planner->last_reject + " / GRID_MAP " + std::to_string(rejects_on(*bus.planner, ch::kGridMap)) + ", PLAN_REQUEST " + std::to_string(rejects_on(*bus.planner, ch::kPlanRequest)) : std::string("no status"));
   EXPECT_TRUE(planner.alive());
   EXPECT_FALSE(bus.planner->have_map);  // nothing hostile became a map
 }

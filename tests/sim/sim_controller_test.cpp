@@ -27,6 +27,7 @@
 #include "tests/support/child.hpp"
 #include "tests/support/lcm_wait.hpp"
 #include "tests/support/test_dir.hpp"
+#include "tests/support/test_key.hpp"
 #include "tools/eval/tracking_stats.hpp"
 #include "tools/sim/test_paths.hpp"
 
@@ -65,6 +66,7 @@ class Rig {
  public:
   Rig(const std::string& tag, int port, const std::vector<std::string>& events)
       : dir_(tag),
+        key_(dir_),
         lcm_(test_support::lcm_url(port)),
         status_(lcm_, ch::kControllerStatus, [this](const Status& s) { on_status(s); }),
         truth_sub_(lcm_, ch::kSimTruth, [this](const orchard::robot_pose_t& m) { on_truth(m); }) {
@@ -85,6 +87,7 @@ class Rig {
         std::vector<std::string>{ORCHARD_CONTROLLER_EXE, "--config", src + "/config/controller.yaml",
                                  "--gnss-device", pty, "--can", bus, "--lcm-url", lcm_.url(), "--rate", "50",
                                  "--set", "loop.lock_memory=false", "--set", "log_level=warn",
+                                 "--key", key_.path(),
                                  // The machine is shared by parallel builds: a starved process
                                  // must not look like a sensor fault. The default timeouts are
                                  // tested deterministically in tools/sim closed_loop_test.
@@ -120,7 +123,7 @@ class Rig {
         }, 15s)) {
       return false;
     }
-    lcm_.publish(ch::kPath, to_msg(path, 7));
+    lcm_.publish(ch::kPath, key_.sign(ch::kPath, to_msg(path, 7)));
     std::this_thread::sleep_for(200ms);
     request(orchard::control_request_t::CMD_START);
     return wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 3s);
@@ -128,7 +131,7 @@ class Rig {
   void request(int8_t cmd) {
     orchard::control_request_t r{};
     r.command = cmd;
-    lcm_.publish(ch::kControlRequest, r);
+    lcm_.publish(ch::kControlRequest, key_.sign(ch::kControlRequest, r));
   }
   bool wait_status(const std::function<bool(const Status&)>& pred, std::chrono::milliseconds timeout) {
     return status_.wait(pred, timeout);
@@ -162,6 +165,7 @@ class Rig {
   }
 
   test_support::TestDir dir_;
+  test_support::TestKey key_;
   std::mutex mu_;  // before the subscriptions: their handlers take it
   std::vector<eval::TrajectorySample> truth_;
   int64_t first_utime_ = 0;
