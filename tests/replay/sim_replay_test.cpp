@@ -25,6 +25,7 @@
 #include "tests/support/child.hpp"
 #include "tests/support/lcm_wait.hpp"
 #include "tests/support/test_dir.hpp"
+#include "lcm_adapt/signing.hpp"
 #include "tools/eval/tracking_stats.hpp"
 #include "lcm_log/event_log.hpp"
 #include "tools/replay/identify.hpp"
@@ -133,6 +134,11 @@ LiveRun drive(const fs::path& dir, const std::string& tag, const std::string& co
                                  tag},
         (dir / (tag + "_record.txt")).string(), /*ignore_sigint=*/false);
   }
+  // A key of this run's own: the controller verifies PATH and START with it.
+  const std::string key_file = (dir / (tag + "_lcm.key")).string();
+  fs::remove(key_file);
+  EXPECT_EQ(lcm_adapt::write_key_file(key_file), "");
+  lcm_adapt::Signer signer(*lcm_adapt::load_key_file(key_file).key, lcm_adapt::kLinkTest);
   const fs::path yaml = dir / (tag + "_controller.yaml");
   { std::ofstream(yaml) << controller_yaml; }
   const fs::path pty = dir / (tag + "_pty");
@@ -145,17 +151,20 @@ LiveRun drive(const fs::path& dir, const std::string& tag, const std::string& co
   Child controller({ORCHARD_CONTROLLER_EXE, "--config", yaml.string(), "--gnss-device",
                            read_text(pty.string()).substr(0, read_text(pty.string()).find('\n')),
                            "--can", "unix:" + (dir / (tag + "_can.sock")).string(), "--lcm-url",
-                           url, "--set", "loop.lock_memory=false", "--set", "log_level=warn"},
+                           url, "--set", "loop.lock_memory=false", "--set", "log_level=warn",
+                           "--key", key_file},
                           (dir / (tag + "_controller.txt")).string());
   // Wait for the controller to report, then send the path and START until it follows.
   for (int i = 0; i < 300 && state < 0; ++i) std::this_thread::sleep_for(10ms);
   std::this_thread::sleep_for(1500ms);  // RTK and chassis feedback flowing
-  const orchard::path_t msg = to_msg(test_path(), 42);
+  orchard::path_t msg = to_msg(test_path(), 42);
   for (int i = 0; i < 50 && state != orchard::controller_status_t::STATE_FOLLOWING; ++i) {
+    signer.sign(ch::kPath, msg);  // fresh timestamps each attempt
     lcm.publish(ch::kPath, msg);
     orchard::control_request_t req{};
     req.command = orchard::control_request_t::CMD_START;
     req.path_id = 42;
+    signer.sign(ch::kControlRequest, req);
     lcm.publish(ch::kControlRequest, req);
     std::this_thread::sleep_for(200ms);
   }
