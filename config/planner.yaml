@@ -44,3 +44,7 @@ map_datum:                    # a map whose datum is not site.yaml's (origins fu
   convert: true               # true: shift its origin into the site frame (refused if the rotation
                               # between the frames would move a cell by a quarter cell); false: refuse
   tolerance_m: 0.05
+
+security:                       # serve: GRID_MAP and PLAN_REQUEST verified, PATH_CHUNKs signed
+  key_file: /etc/orchard/lcm.key  # mode 0600/0400; without it every request is refused
+  window_s: 2.0                 # accepted clock skew, both ways [s]

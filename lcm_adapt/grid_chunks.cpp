@@ -1,5 +1,7 @@
 #include "lcm_adapt/grid_chunks.hpp"
 
+#include "lcm_adapt/signing.hpp"
+
 #include <orchard_lcm/channels.hpp>
 
 #include <algorithm>
@@ -216,23 +218,19 @@ std::optional<AssembledGrid> GridAssembler::take() {
 std::size_t GridSender::send(const common::OccupancyGrid& grid, int64_t utime_us,
                              const orchard::datum_t& datum) {
   grid_id_ = std::max(grid_id_ + 1, utime_us);  // unique across sender restarts
-  const auto chunks = make_grid_chunks(grid, grid_id_, utime_us, datum, config_.chunk_cells);
-  encoded_.clear();
-  encoded_.reserve(chunks.size());
-  for (const orchard::grid_chunk_t& c : chunks) {
-    std::vector<unsigned char> b(static_cast<std::size_t>(c.getEncodedSize()));
-    c.encode(b.data(), 0, static_cast<int>(b.size()));
-    encoded_.push_back(std::move(b));
-  }
+  chunks_ = make_grid_chunks(grid, grid_id_, utime_us, datum, config_.chunk_cells);
   return republish();
 }
 
 std::size_t GridSender::republish() {
   std::size_t bytes = 0, in_burst = 0;
-  for (const std::vector<unsigned char>& b : encoded_) {
-    lcm_.publish(channels::kGridChunk, b.data(), static_cast<unsigned int>(b.size()));
-    bytes += b.size();
-    ++chunks_;
+  for (orchard::grid_chunk_t& c : chunks_) {
+    if (signer_ != nullptr) signer_->sign(channels::kGridChunk, c);
+    scratch_.resize(static_cast<std::size_t>(c.getEncodedSize()));
+    c.encode(scratch_.data(), 0, static_cast<int>(scratch_.size()));
+    lcm_.publish(channels::kGridChunk, scratch_.data(), static_cast<unsigned int>(scratch_.size()));
+    bytes += scratch_.size();
+    ++sent_;
     if (++in_burst >= static_cast<std::size_t>(std::max(1, config_.burst_chunks))) {
       in_burst = 0;
       if (config_.burst_pause_s > 0.0) {

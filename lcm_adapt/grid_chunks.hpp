@@ -103,9 +103,15 @@ struct GridSenderConfig {
 /// keeps the encoded chunks of the latest grid. Re-publishing an unchanged grid keeps its grid
 /// id, so a receiver that lost chunks of one publication fills them from the next (its
 /// assembler counts the rest as duplicates): the resend without a request channel.
+class Signer;
+
 class GridSender {
  public:
-  GridSender(lcm::LCM& lcm, const GridSenderConfig& config) : lcm_(lcm), config_(config) {}
+  /// `signer` (may be nullptr: unsigned) signs every chunk as it goes out, re-publications
+  /// included, so a receiver's replay check sees strictly newer timestamps.
+  GridSender(lcm::LCM& lcm, const GridSenderConfig& config, Signer* signer = nullptr)
+      : lcm_(lcm), config_(config), signer_(signer) {}
+  void set_signer(Signer* signer) { signer_ = signer; }
   /// Keeps the grid under a new grid id and publishes it whole (blocks for about chunks /
   /// burst x pause). Returns the bytes put on the wire.
   std::size_t send(const common::OccupancyGrid& grid, int64_t utime_us,
@@ -113,15 +119,17 @@ class GridSender {
   /// Publishes every chunk of the held grid again, same grid id. Returns the bytes.
   std::size_t republish();
   int64_t grid_id() const { return grid_id_; }
-  std::size_t chunk_count() const { return encoded_.size(); }
-  std::size_t chunks_sent() const { return chunks_; }
+  std::size_t chunk_count() const { return chunks_.size(); }
+  std::size_t chunks_sent() const { return sent_; }
 
  private:
   lcm::LCM& lcm_;
   GridSenderConfig config_;
+  Signer* signer_ = nullptr;
   int64_t grid_id_ = 0;
-  std::vector<std::vector<unsigned char>> encoded_;
-  std::size_t chunks_ = 0;
+  std::vector<orchard::grid_chunk_t> chunks_;
+  std::vector<unsigned char> scratch_;
+  std::size_t sent_ = 0;
 };
 
 }  // namespace orchard::lcm_adapt

@@ -142,6 +142,8 @@ int main(int argc, char** argv) {
   online->add_flag("--sim-clock", on.sim_clock,
                    "stamp MAPPER_STATUS and GRID_CHUNK with the simulator's SIM_CLOCK time "
                    "(orchard-mission --fast; simulation on one host only, never on the robot)");
+  online->add_option("--key", on.key_file, "LCM signing key file, mode 0600 (GRID_CHUNK is signed)");
+  online->add_flag("--insecure", on.insecure, "send GRID_CHUNK unsigned (bench and simulation only)");
   CLI11_PARSE(cli, argc, argv);
 
   try {

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <deque>
 #include <map>
+#include <memory>
 
 #include "common/clock.hpp"
 #include "mapping/app/frame_convert.hpp"
@@ -23,6 +24,7 @@
 #include "lcm_adapt/grid_chunks.hpp"
 #include "lcm_adapt/reject_counters.hpp"
 #include "lcm_adapt/sim_time.hpp"
+#include "lcm_adapt/signing.hpp"
 
 namespace orchard::mapping::app {
 namespace {
@@ -31,9 +33,10 @@ using Clock = std::chrono::steady_clock;
 
 class OnlineMapper {
  public:
-  OnlineMapper(const MapperConfig& cfg, lcm::LCM& lcm, bool sim_clock)
-      : cfg_(cfg), lcm_(lcm), slam_(cfg.slam, clock_) {
+  OnlineMapper(const MapperConfig& cfg, lcm::LCM& lcm, bool sim_clock, lcm_adapt::Signer* signer)
+      : cfg_(cfg), lcm_(lcm), signer_(signer), slam_(cfg.slam, clock_) {
     if (sim_clock) time_.follow(lcm_, cfg.online.lcm_url);
+    sender_.set_signer(signer_);
     lcm_.subscribe(channels::kLidarPoints, &OnlineMapper::on_points, this);
     lcm_.subscribe(channels::kGnssFix, &OnlineMapper::on_gnss, this);
   }
@@ -160,6 +163,7 @@ class OnlineMapper {
 
   const MapperConfig& cfg_;
   lcm::LCM& lcm_;
+  lcm_adapt::Signer* signer_;  ///< nullptr: GRID_CHUNK unsigned
   common::SteadyClock clock_;  // before slam_, which keeps a reference
   SlamPipeline slam_;
   lcm_adapt::SimTime time_;  // wall clock, or SIM_CLOCK with --sim-clock
@@ -186,7 +190,17 @@ OnlineResult run_online(const MapperConfig& cfg, const OnlineOptions& opt,
                         const std::atomic<bool>& stop) {
   lcm::LCM lcm(cfg.online.lcm_url);
   if (!lcm.good()) throw std::runtime_error("cannot open LCM on '" + cfg.online.lcm_url + "'");
-  OnlineMapper mapper(cfg, lcm, opt.sim_clock);
+  std::unique_ptr<lcm_adapt::Signer> signer;
+  if (!opt.insecure) {
+    const lcm_adapt::KeyLoad key = lcm_adapt::load_key_file(opt.key_file);
+    if (key.ok()) {
+      signer = std::make_unique<lcm_adapt::Signer>(*key.key, lcm_adapt::kLinkMapper);
+    } else {
+      spdlog::error("signatures: {}: GRID_CHUNK goes out unsigned and the planner will refuse it",
+                    key.error);
+    }
+  }
+  OnlineMapper mapper(cfg, lcm, opt.sim_clock, signer.get());
   OnlineResult r;
   const auto start = Clock::now();
   auto next_status = start, next_grid = start + std::chrono::duration_cast<Clock::duration>(

@@ -14,6 +14,10 @@ struct OnlineOptions {
   long max_frames = 0;          ///< stop after this many frames (0: no limit)
   double duration_s = 0.0;      ///< stop after this long (0: no limit) [s]
   bool sim_clock = false;       ///< stamp status and grids with SIM_CLOCK time (simulation only)
+  /// GRID_CHUNK is signed with this key (lcm_adapt/signing.hpp, link kLinkMapper); when it is
+  /// unusable the grid goes out unsigned (the planner refuses it) and the reason is logged.
+  std::string key_file = "/etc/orchard/lcm.key";
+  bool insecure = false;        ///< send GRID_CHUNK unsigned without complaint (bench only)
 };
 
 struct OnlineResult {

@@ -68,6 +68,8 @@ void read_planner(const ConfigReader& cfg, AppConfig& a) {
   cfg.read("map_datum.tolerance_m", a.map_datum.tolerance_m, 0.0, 1000.0);
   cfg.read("service.lcm_url", a.service.lcm_url);
   cfg.read("service.republish_period_s", a.service.republish_period_s, 0.0, 3600.0);
+  cfg.read("security.key_file", a.service.key_file);
+  cfg.read("security.window_s", a.service.signature_window_s, 0.01, 60.0);
 }
 
 void finish(AppConfig& a, const std::string& source) {

@@ -59,9 +59,37 @@ std::optional<std::string> PlannerService::on_grid(const orchard::grid_map_t& ms
   return set_map(*grid.value);
 }
 
+void PlannerService::set_security(const ServiceSecurity& s) {
+  if (s.insecure) {
+    verifier_.reset();
+  } else if (s.key) {
+    verifier_.emplace(*s.key, s.verifier);
+  } else {
+    verifier_ = lcm_adapt::Verifier::no_key(s.key_error);
+  }
+}
+
+orchard::planner_status_t PlannerService::refusal(const orchard::plan_request_t& req,
+                                                  const std::string& why, int64_t utime) const {
+  orchard::planner_status_t st{};
+  st.utime = utime;
+  st.request_id = req.request_id;
+  st.have_map = have_map();
+  st.message = "PLAN_REQUEST refused: " + why;
+  rejects_.fill(st);
+  return st;
+}
+
 std::optional<std::string> PlannerService::on_grid_bytes(const void* buf, std::size_t len,
                                                          const std::string& channel) {
-  const auto grid = lcm_adapt::decode_grid_map(buf, len, limits_);
+  auto msg = lcm_adapt::decode_grid_map_msg(buf, len, limits_);
+  if (!msg) {
+    rejects_.count(channel, msg.error);
+    return msg.error;
+  }
+  orchard::grid_map_t m = std::move(*msg.value);
+  if (auto why = authenticate(channel, m)) return "refused: " + *why;
+  const auto grid = lcm_adapt::to_core(m, limits_);
   if (!grid) {
     rejects_.count(channel, grid.error);
     return grid.error;
@@ -72,10 +100,14 @@ std::optional<std::string> PlannerService::on_grid_bytes(const void* buf, std::s
 PlannerService::ChunkOutcome PlannerService::on_grid_chunk_bytes(const void* buf, std::size_t len,
                                                                  const std::string& channel) {
   ChunkOutcome out;
-  const auto chunk = lcm_adapt::decode_grid_chunk(buf, len, limits_);
+  auto chunk = lcm_adapt::decode_grid_chunk(buf, len, limits_);
   if (!chunk) {
     rejects_.count(channel, chunk.error);
     out.error = chunk.error;
+    return out;
+  }
+  if (auto why = authenticate(channel, *chunk.value)) {  // counted by authenticate
+    out.error = std::move(why);
     return out;
   }
   const auto r = grid_chunks_.add(*chunk.value);
@@ -159,7 +191,7 @@ PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& 
 }
 
 int run_service(PlannerService& service, const std::string& lcm_url, double republish_period_s,
-                const std::atomic<bool>& stop, bool sim_clock) {
+                const std::atomic<bool>& stop, bool sim_clock, const ServiceSecurity& security) {
   lcm::LCM lcm(lcm_url);
   if (!lcm.good()) {
     spdlog::error("cannot open LCM at '{}'", lcm_url);
@@ -167,9 +199,19 @@ int run_service(PlannerService& service, const std::string& lcm_url, double repu
   }
   lcm_adapt::SimTime time;  // the wall clock, or SIM_CLOCK (--sim-clock)
   if (sim_clock) time.follow(lcm, lcm_url);
+  service.set_security(security);
+  std::optional<lcm_adapt::Signer> signer;
+  if (security.insecure) {
+    spdlog::warn("*** --insecure: GRID_MAP and PLAN_REQUEST are NOT authenticated and paths go "
+                 "out unsigned. Bench/simulation only. ***");
+  } else if (security.key) {
+    signer.emplace(*security.key, lcm_adapt::kLinkPlanner);
+  } else {
+    spdlog::error("signatures: {}: refusing every GRID_MAP and PLAN_REQUEST", security.key_error);
+  }
   lcm_adapt::PathSenderConfig sender_cfg;
   sender_cfg.datum = service.datum();  // every path names the frame it is in
-  lcm_adapt::PathSender sender(lcm, sender_cfg);
+  lcm_adapt::PathSender sender(lcm, sender_cfg, signer ? &*signer : nullptr);
   struct Handler {
     PlannerService& service;
     lcm::LCM& lcm;
@@ -195,9 +237,16 @@ int run_service(PlannerService& service, const std::string& lcm_url, double repu
       if (r.error) refused(channel, *r.error);
     }
     void request(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-      const auto msg = lcm_adapt::decode_plan_request(rbuf->data, rbuf->data_size, service.limits());
+      auto msg = lcm_adapt::decode_plan_request(rbuf->data, rbuf->data_size, service.limits());
       if (!msg) return refused(channel, msg.error);
-      const int64_t now = time.utime_us();
+      const int64_t now = time.utime_us();  // signatures are checked on the wall clock
+      if (const auto why = service.authenticate(channel, *msg.value)) {
+        const int64_t n = service.rejects().on(channel);
+        if (n == 1 || (n - 1) % 100 == 0) spdlog::warn("{} refused ({} so far): {}", channel, n, *why);
+        const orchard::planner_status_t st = service.refusal(*msg.value, *why, now);
+        lcm.publish(orchard::channels::kPlannerStatus, &st);
+        return;
+      }
       const Reply reply = service.on_request(*msg.value, now);
       // Status first: a client waiting for the status then reads the chunks that follow.
       lcm.publish(orchard::channels::kPlannerStatus, &reply.status);
