@@ -71,6 +71,11 @@ void read_grid(const ConfigReader& r, grid::GridConfig& g) {
   r.read("grid.occupied_threshold", g.occupied_threshold, 0.0, 1.0);
   r.read("grid.free_threshold", g.free_threshold, 0.0, 1.0);
   r.read("grid.margin_m", g.margin_m, 0.0, 100.0);
+  r.read("grid.ground_seed_slope", g.ground_seed_slope, 0.0, 5.0);
+  r.read("grid.ground_percentile", g.ground_percentile, 0.0, 1.0);
+  r.read("grid.fill_enclosed_m", g.fill_enclosed_m, 0.0, 10.0);
+  r.read("grid.occupied_evidence_weight", g.occupied_evidence_weight, 1.0, 100.0);
+  r.read("grid.obstacle_dilation_m", g.obstacle_dilation_m, 0.0, 1.0);
   try {
     g.validate();
   } catch (const std::invalid_argument& e) {

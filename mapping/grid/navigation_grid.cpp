@@ -107,6 +107,10 @@ void GridConfig::validate() const {
           "free_threshold", "need 0 < free_threshold < occupied_threshold < 1");
   require(margin_m >= 0.0, "margin_m", "must be >= 0");
   require(fill_enclosed_m >= 0.0, "fill_enclosed_m", "must be >= 0");
+  require(occupied_evidence_weight >= 1.0 && occupied_evidence_weight <= 100.0,
+          "occupied_evidence_weight", "must be in [1, 100]");
+  require(obstacle_dilation_m >= 0.0 && obstacle_dilation_m <= 1.0, "obstacle_dilation_m",
+          "must be in [0, 1]");
 }
 
 struct NavigationGridBuilder::Impl {
@@ -121,10 +125,12 @@ struct NavigationGridBuilder::Impl {
 NavigationGridBuilder::NavigationGridBuilder(GridConfig cfg)
     : cfg_(cfg), impl_(std::make_unique<Impl>()) {
   cfg_.validate();
-  // As MRPT's own laser insertion: occupied evidence three times the free evidence.
+  // Occupied evidence `occupied_evidence_weight` times the free evidence (MRPT's own laser
+  // insertion: 3).
   const int l = std::max<int>(1, Grid2D::p2l(static_cast<float>(cfg_.update_certainty)));
   impl_->logodd_free = static_cast<cell_t>(l);
-  impl_->logodd_occupied = static_cast<cell_t>(std::min<int>(3 * l, Grid2D::OCCGRID_CELLTYPE_MAX));
+  impl_->logodd_occupied = static_cast<cell_t>(std::clamp<long>(
+      std::lround(cfg_.occupied_evidence_weight * l), 1, Grid2D::OCCGRID_CELLTYPE_MAX));
   impl_->thres_free = static_cast<cell_t>(Grid2D::OCCGRID_CELLTYPE_MAX - impl_->logodd_free);
   impl_->thres_occupied =
       static_cast<cell_t>(Grid2D::OCCGRID_CELLTYPE_MIN + impl_->logodd_occupied);
@@ -159,6 +165,11 @@ void ensure_bounds(Grid2D& map, bool& initialised, Bounds b, double res) {
                  static_cast<float>(std::max<double>(b.xmax, map.getXMax())),
                  static_cast<float>(std::min<double>(b.ymin, map.getYMin())),
                  static_cast<float>(std::max<double>(b.ymax, map.getYMax())), 0.5f, false);
+}
+
+/// Distance from (px, py) to the square of half size h centred at (cx, cy) (0 inside) [m].
+double square_distance(double px, double py, double cx, double cy, double h) {
+  return std::hypot(std::max(0.0, std::abs(px - cx) - h), std::max(0.0, std::abs(py - cy) - h));
 }
 
 /// Cells of the segment from cell a to cell b (Bresenham), b excluded.
@@ -222,6 +233,9 @@ void NavigationGridBuilder::add_keyframe(const Eigen::Isometry3d& T_map_sensor,
   std::vector<std::uint32_t> hit_cells;
   Grid2D& map = impl_->map;
   const int size_x = static_cast<int>(map.getSizeX());
+  const int size_y = static_cast<int>(map.getSizeY());
+  const int dilate_cells =
+      static_cast<int>(std::ceil(cfg_.obstacle_dilation_m / cfg_.resolution_m - 1e-9));
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const Eigen::Vector3d& q = pts[i];
     const double az = std::atan2(q.y() - o.y(), q.x() - o.x());
@@ -235,7 +249,20 @@ void NavigationGridBuilder::add_keyframe(const Eigen::Isometry3d& T_map_sensor,
     if (h >= cfg_.obstacle_min_height_m && h <= cfg_.obstacle_max_height_m) {
       ++stats_.obstacle_points;
       nearest_obstacle[bin] = std::min(nearest_obstacle[bin], ranges[i]);
-      hit_cells.push_back(static_cast<std::uint32_t>(map.x2idx(q.x()) + map.y2idx(q.y()) * size_x));
+      const int hx = map.x2idx(q.x()), hy = map.y2idx(q.y());
+      for (int dy = -dilate_cells; dy <= dilate_cells; ++dy) {
+        for (int dx = -dilate_cells; dx <= dilate_cells; ++dx) {
+          const int cx = hx + dx, cy = hy + dy;
+          if (cx < 0 || cy < 0 || cx >= size_x || cy >= size_y) continue;
+          if ((dx != 0 || dy != 0) &&
+              square_distance(q.x(), q.y(), map.idx2x(static_cast<std::size_t>(cx)),
+                              map.idx2y(static_cast<std::size_t>(cy)),
+                              0.5 * cfg_.resolution_m) > cfg_.obstacle_dilation_m) {
+            continue;
+          }
+          hit_cells.push_back(static_cast<std::uint32_t>(cx + cy * size_x));
+        }
+      }
     } else if (h < cfg_.obstacle_min_height_m) {
       ++stats_.ground_points;
     }

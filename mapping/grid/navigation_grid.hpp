@@ -35,6 +35,13 @@ struct GridConfig {
   double min_ray_range_m = 0.3;          ///< returns nearer than this are ignored [m]
   int ray_bins = 1440;                   ///< azimuth bins per keyframe for ray casting
   double update_certainty = 0.65;        ///< MRPT maxOccupancyUpdateCertainty (0.5..1)
+  /// Log-odds of one obstacle hit in units of one free pass (MRPT's laser insertion uses 3):
+  /// a cell stays an obstacle while hits * weight - passes exceeds the threshold, so a post
+  /// that rays of later keyframes graze is not erased by them.
+  double occupied_evidence_weight = 3.0;
+  /// Each obstacle return also marks the cells whose square lies within this distance of it:
+  /// a return lies on an obstacle's surface and the obstacle fills the cells around it [m].
+  double obstacle_dilation_m = 0.0;
   double occupied_threshold = 0.65;      ///< P(occupied) above which a cell is an obstacle
   double free_threshold = 0.35;          ///< P(occupied) below which a cell is free
   double margin_m = 2.0;                 ///< grid margin around the data [m]

@@ -139,6 +139,54 @@ TEST(NavigationGrid, LaterKeyframesClearAMovedObstacle) {
   EXPECT_EQ(b.stats().keyframes, 5);
 }
 
+/// Ground returns along +x (z = -1 in the sensor frame, the sensor 1 m up) and, when `post`,
+/// a column of returns 0.5-1.5 m up at (5.05, 0.05), the centre of a cell.
+Cloud line_scan(bool post) {
+  Cloud c;
+  for (double x = 1.0; x < 10.0; x += 0.1) c.emplace_back(static_cast<float>(x), 0.0f, -1.0f);
+  if (post) {
+    for (double z = -0.5; z <= 0.5; z += 0.1) c.emplace_back(5.05f, 0.05f, static_cast<float>(z));
+  }
+  return c;
+}
+
+// One keyframe sees a post; six later keyframes from the same place see past it (their rays
+// cross its cell). Log-odds: hits * weight - passes, in units of one pass: 3 - 6 < 0 clears
+// the cell, 10 - 6 > 0 keeps it.
+TEST(NavigationGrid, OccupiedEvidenceWeightSetsHowManyPassesClearAHit) {
+  for (const double weight : {3.0, 10.0}) {
+    GridConfig cfg;
+    cfg.occupied_evidence_weight = weight;
+    NavigationGridBuilder b(cfg);
+    const Eigen::Isometry3d T = pose_at(Scene{}, {0, 0}, 1.0);
+    b.add_keyframe(T, line_scan(true));
+    ASSERT_EQ(cell_at(b.grid(), 5.05, 0.05), kOcc);
+    for (int i = 0; i < 6; ++i) b.add_keyframe(T, line_scan(false));
+    EXPECT_EQ(cell_at(b.grid(), 5.05, 0.05) == kOcc, weight > 6.0) << "weight " << weight;
+    EXPECT_EQ(cell_at(b.grid(), 3.05, 0.05), kFree);
+  }
+}
+
+// A return marks the cells whose square lies within obstacle_dilation_m of it: for a return at
+// a cell centre and 0.06 m, the cell and its four edge neighbours (0.05 m away), not the
+// diagonal ones (0.071 m away).
+TEST(NavigationGrid, DilationMarksTheCellsWithinTheDistanceOfAReturn) {
+  for (const double d : {0.0, 0.06}) {
+    GridConfig cfg;
+    cfg.obstacle_dilation_m = d;
+    cfg.fill_enclosed_m = 0.0;
+    NavigationGridBuilder b(cfg);
+    b.add_keyframe(pose_at(Scene{}, {0, 0}, 1.0), line_scan(true));
+    const common::OccupancyGrid g = b.grid();
+    int occupied = 0;
+    for (auto v : g.cells) occupied += v == kOcc;
+    EXPECT_EQ(occupied, d > 0.0 ? 5 : 1) << "dilation " << d;
+    EXPECT_EQ(cell_at(g, 5.05, 0.15) == kOcc, d > 0.0);
+    EXPECT_EQ(cell_at(g, 4.95, 0.05) == kOcc, d > 0.0);
+    EXPECT_NE(cell_at(g, 5.15, 0.15), kOcc);
+  }
+}
+
 TEST(NavigationGrid, GrowsForKeyframesOutsideTheGrid) {
   Scene scene;
   std::mt19937 rng(3);
