@@ -49,6 +49,8 @@ void process_all(io::ScanSource& src, SlamPipeline& slam, const MapperConfig& cf
                  const OfflineOptions& opt, RunState& st) {
   ProgressBar bar(opt.progress);
   const int beams = static_cast<int>(cfg.slam.sensor.beam_altitudes_rad.size());
+  std::optional<Eigen::Isometry3d> last_pose;  // of the last frame SLAM took
+  double last_stamp_s = 0.0;
   for (;;) {
     std::optional<io::LidarFrame> f = src.next();
     drain(src, slam, cfg.use_gnss);
@@ -69,7 +71,20 @@ void process_all(io::ScanSource& src, SlamPipeline& slam, const MapperConfig& cf
     st.last_stamp_s = scan.stamp_s;
     if (f->T_map_sensor) st.truth.push_back({scan.stamp_s, *f->T_map_sensor});
     const FrameReport r = slam.process(scan);
-    if (r.ok && r.keyframe) st.keyframe_scans[scan.stamp_s] = voxel_downsample(scan.points_lidar, 0.05);
+    if (r.ok && r.keyframe) {
+      // Deskewed to the sweep start (where the pose holds) by the last frame's motion.
+      const bool deskew = last_pose && scan.time_s.size() == scan.points_lidar.size() &&
+                          scan.stamp_s > last_stamp_s;
+      st.keyframe_scans[scan.stamp_s] = voxel_downsample(
+          deskew ? deskew_points(scan.points_lidar, scan.time_s, last_pose->inverse() * r.T_map_lidar,
+                                 scan.stamp_s - last_stamp_s)
+                 : scan.points_lidar,
+          0.05);
+    }
+    if (r.ok) {
+      last_pose = r.T_map_lidar;
+      last_stamp_s = scan.stamp_s;
+    }
     if (!r.ok) spdlog::debug("frame {} skipped by SLAM: {}", f->index, r.skip_reason);
     bar.update(src.progress(), st.frames_in);
     if (opt.max_frames > 0 && st.frames_in >= opt.max_frames) break;
