@@ -214,7 +214,7 @@ TEST(ControllerEndToEnd, PathOfAnotherDatumIsRefusedUnstatedIsFollowed) {
   ASSERT_TRUE(ctl.wait_status([](const Status& s) {
     return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20;
   }, 10s)) << "state " << int(ctl.status().state) << " " << ctl.status().fault_text;
-  orchard::path_t foreign = to_msg(u_turn_path(), 21);
+  orchard::path_t foreign = lcm_adapt::to_message(u_turn_path(), 21, 0);
   foreign.datum.latitude_deg = 37.07520;  // site.yaml's is 37.07420: about 111 m south of this
   foreign.datum.longitude_deg = 117.91777;
   ctl.publish_path(foreign);
@@ -230,7 +230,7 @@ TEST(ControllerEndToEnd, PathOfAnotherDatumIsRefusedUnstatedIsFollowed) {
   EXPECT_EQ(world.last_cmd_v(), 0.0);
   ctl.request(orchard::control_request_t::CMD_RESET_FAULT, 0);
 
-  ctl.publish_path(to_msg(u_turn_path(), 22));  // datum all zero: not stated
+  ctl.publish_path(lcm_adapt::to_message(u_turn_path(), 22, 0));  // datum all zero: not stated
   std::this_thread::sleep_for(300ms);
   ctl.request(orchard::control_request_t::CMD_START, 22);
   EXPECT_TRUE(ctl.wait_status([](const Status& s) {
@@ -378,7 +378,7 @@ TEST(ControllerSignatures, OnlyAFreshSignedStartDrives) {
   ASSERT_TRUE(ctl.started());
   ASSERT_TRUE(wait_idle(ctl)) << ctl.status().fault_text;
   EXPECT_EQ(ctl.status().auth_mode, "signed");
-  ctl.publish_path(to_msg(u_turn_path(), 13));
+  ctl.publish_path(lcm_adapt::to_message(u_turn_path(), 13, 0));
   std::this_thread::sleep_for(200ms);
 
   orchard::control_request_t stranger{};
@@ -441,7 +441,7 @@ TEST(ControllerSignatures, WithoutAUsableKeyEveryCommandIsRefused) {
   const std::string mode = ctl.status().auth_mode;
   EXPECT_EQ(mode.rfind("refusing: key file " + loose, 0), 0u) << mode;
   EXPECT_NE(mode.find("mode 0644"), std::string::npos) << mode;
-  ctl.publish_path(to_msg(u_turn_path(), 14));
+  ctl.publish_path(lcm_adapt::to_message(u_turn_path(), 14, 0));
   std::this_thread::sleep_for(200ms);
   ctl.request(orchard::control_request_t::CMD_START, 14);
   ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.auth_no_key >= 2; }, 2s));
@@ -460,7 +460,7 @@ TEST(ControllerSignatures, InsecureAcceptsUnsigned) {
   ASSERT_TRUE(ctl.started());
   ASSERT_TRUE(wait_idle(ctl)) << ctl.status().fault_text;
   EXPECT_EQ(ctl.status().auth_mode, "insecure");
-  ctl.publish_path(to_msg(u_turn_path(), 15));
+  ctl.publish_path(lcm_adapt::to_message(u_turn_path(), 15, 0));
   std::this_thread::sleep_for(200ms);
   ctl.request(orchard::control_request_t::CMD_START, 15);
   ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 3s))

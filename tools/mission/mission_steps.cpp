@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <sys/un.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -248,6 +249,19 @@ void make_world_and_map(Context& ctx, const std::string& world, const std::strin
                 opt.batch_timeout_s);
 }
 
+// The simulated chassis bus's socket: in the work folder, unless that path does not fit a
+// unix socket address (sun_path, 108 bytes with its NUL: a deep --out), then in /tmp under this
+// mission's pid, said in the log.
+std::string can_socket_path(const std::string& work) {
+  const std::string in_work = work + "/can.sock";
+  constexpr std::size_t kSunPathBytes = sizeof(sockaddr_un{}.sun_path);
+  if (in_work.size() < kSunPathBytes) return in_work;
+  const std::string short_path = "/tmp/orchard-mission-" + std::to_string(getpid()) + "-can.sock";
+  std::cout << "    the chassis socket " << in_work << " is longer than a unix socket address ("
+            << kSunPathBytes - 1 << " bytes): using " << short_path << "\n";
+  return short_path;
+}
+
 struct Services {
   pid_t sim = 0, controller = 0, planner = 0;
   std::string mission_log;
@@ -259,10 +273,11 @@ Services start_services(Context& ctx, const StartPose& start, const std::string&
   const MissionOptions& opt = ctx.opt;
   banner(3, std::string("starting orchard-sim, orchard-controller, orchard-planner and lcm-logger") +
                 (opt.fast ? " (lockstep simulated time)" : ""));
-  const std::string can = "unix:" + ctx.work + "/can.sock";
+  const std::string can_path = can_socket_path(ctx.work);
+  const std::string can = "unix:" + can_path;
   const std::string pty_file = ctx.work + "/gnss_pty";
   fs::remove(pty_file);
-  fs::remove(ctx.work + "/can.sock");
+  fs::remove(can_path);
   Services svc;
   svc.mission_log = ctx.work + "/mission.lcmlog";
   ctx.start_service("lcm-logger", {"/usr/bin/lcm-logger", "-f", "--lcm-url=" + ctx.lcm_url, svc.mission_log});
