@@ -92,11 +92,18 @@ void LcmBridge::install(std::optional<common::Path> path, int64_t path_id, std::
   }
 }
 
+void LcmBridge::warn_unstated(int64_t path_id, const std::string& warning) {
+  // Once per path id: senders re-publish the same path every few seconds.
+  if (path_id == unstated_warned_path_id_) return;
+  unstated_warned_path_id_ = path_id;
+  log_(warning);
+}
+
 void LcmBridge::on_path(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   auto msg = la::decode_path_msg(rbuf->data, rbuf->data_size, limits_);
   if (!msg) return reject(channel, msg.error);
   if (!authentic(channel, *msg.value)) return;
-  if (auto w = la::unstated_datum_warning(msg.value->datum, "PATH")) log_(*w);
+  if (auto w = la::unstated_datum_warning(msg.value->datum, "PATH")) warn_unstated(msg.value->path_id, *w);
   auto path = la::to_core(*msg.value, limits_);
   if (!path) reject(channel, path.error);
   install(std::move(path.value), msg.value->path_id, path.error);
@@ -107,7 +114,9 @@ void LcmBridge::on_chunk(const lcm::ReceiveBuffer* rbuf, const std::string& chan
   if (!chunk) return reject(channel, chunk.error);
   if (!authentic(channel, *chunk.value)) return;
   if (chunk.value->chunk_index == 0) {
-    if (auto w = la::unstated_datum_warning(chunk.value->datum, "PATH_CHUNK")) log_(*w);
+    if (auto w = la::unstated_datum_warning(chunk.value->datum, "PATH_CHUNK")) {
+      warn_unstated(chunk.value->path_id, *w);
+    }
   }
   using O = la::PathAssembler::Outcome;
   const auto r = assembler_.add(*chunk.value, mono_.now_ns());

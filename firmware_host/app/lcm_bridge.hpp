@@ -61,6 +61,7 @@ class LcmBridge {
   void supervise(int64_t now_ns);
 
  private:
+  void warn_unstated(int64_t path_id, const std::string& warning);
   void on_path(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void on_chunk(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void on_request(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
@@ -88,6 +89,7 @@ class LcmBridge {
   lcm_adapt::Verifier verifier_;
   std::string auth_last_reject_;
   lcm_adapt::PathAssembler assembler_;
+  int64_t unstated_warned_path_id_ = -1;  ///< path id whose "datum not stated" was logged
   int64_t held_path_id_ = 0;          ///< last path handed to the loop
   int64_t last_request_sent_ns_ = 0;
   int64_t resend_requests_ = 0;
