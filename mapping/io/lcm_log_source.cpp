@@ -55,7 +55,7 @@ std::optional<LidarFrame> LcmLogSource::next() {
       }
       gnss_.push_back(to_gnss(*fix.value));
       ++stats_.gnss_fixes;
-      if (!datum_) datum_ = datum_of_fix(fix);
+      if (!datum_) datum_ = datum_of_fix(*fix.value);
     } else if (channel == cfg_.truth_channel) {
       const auto p = lcm_adapt::decode_robot_pose(ev->data.data(), ev->data.size(), limits);
       if (!p) {
