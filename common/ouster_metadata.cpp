@@ -231,6 +231,10 @@ OusterMetadata parse_ouster_metadata(const std::string& json_text, const std::st
   } catch (const json::parse_error& e) {
     throw OusterMetadataError(source_name + ": not valid JSON (byte " + std::to_string(e.byte) +
                               "): " + e.what());
+  } catch (const json::exception& e) {
+    // A number too large for a double (e.g. 1E99999999) is json::out_of_range, not parse_error;
+    // fuzz_ouster found it escaping as an uncaught exception.
+    throw OusterMetadataError(source_name + ": not valid JSON: " + e.what());
   }
   if (!root.is_object()) throw OusterMetadataError(source_name + ": expected a JSON object");
   const Reader r(root, source_name);

@@ -111,5 +111,20 @@ TEST(OusterMetadata, ErrorsNameFileAndKey) {
   EXPECT_THROW(read_ouster_metadata("/nonexistent/meta.json"), OusterMetadataError);
 }
 
+// fuzz_ouster: a number beyond double's range makes nlohmann throw out_of_range (406), which is
+// not a parse_error; it must still come back as OusterMetadataError naming the file.
+TEST(OusterMetadata, NumberOutOfDoubleRangeIsAMetadataError) {
+  for (const std::string text : {R"({"beam_altitude_angles": [15.33E99999999]})",
+                                 R"([[15.32999999999999999E99999999, 0]])"}) {
+    try {
+      parse_ouster_metadata(text, "huge.json");
+      ADD_FAILURE() << "accepted " << text;
+    } catch (const OusterMetadataError& e) {
+      EXPECT_NE(std::string(e.what()).find("huge.json: not valid JSON"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace orchard::common
