@@ -1,6 +1,7 @@
 // Loop closure on the synthetic vineyard: keyframes scanned at known true poses. Each candidate
 // gate (time gap, search radius, descriptor cosine) rejects what it is there for.
 #include "mapping/core/loop_closure.hpp"
+#include "mapping/core/testing/synthetic_keyframe.hpp"
 #include "mapping/core/testing/synthetic_scene.hpp"
 #include "mapping/core/voxel.hpp"
 
@@ -24,17 +25,7 @@ class LoopClosure : public ::testing::Test {
 
   Keyframe keyframe(int id, double stamp_s, const Eigen::Isometry3d& T_true,
                     const Eigen::Isometry3d& T_estimate) const {
-    const SensorModel sensor = SensorModel::uniform(32, 0.3, -0.4, 720);
-    Keyframe kf;
-    kf.id = id;
-    kf.stamp_s = stamp_s;
-    kf.T_map_lidar = T_estimate;
-    kf.points_lidar =
-        voxel_downsample(testing::simulate_scan(scene_, sensor, T_true, stamp_s).points_lidar, 0.2);
-    Eigen::Isometry3d up = Eigen::Isometry3d::Identity();
-    up.translation().z() = 1.0;  // descriptor frame: ground at z = 0
-    kf.descriptor = make_descriptor(transform_points(kf.points_lidar, up), DescriptorConfig{});
-    return kf;
+    return testing::scan_keyframe(scene_, id, stamp_s, T_true, T_estimate);
   }
 
   /// Out along the lane between rows 0 and 1 (x = 10 .. 50 every 5 m, 5 s apart), then the
