@@ -105,7 +105,7 @@ TEST(BringupChecks, CheckGnssOnAReplayedCaptureCountsWhatTheFileHolds) {
   const test_support::TestDir dir;
   const std::string link = dir.file("pty.link");
   test_support::Child sim({ORCHARD_SIM_EXE, "--gnss-capture", capture.string(), "--pty-link", link,
-                           "--capture-wait", "1.5"},
+                           "--capture-wait", "1.5", "--capture-hold", "60"},
                           dir.file("sim.log"));
   ASSERT_TRUE(sim.started());
   for (int i = 0; i < 100 && !fs::exists(link); ++i) std::this_thread::sleep_for(50ms);
@@ -118,7 +118,10 @@ TEST(BringupChecks, CheckGnssOnAReplayedCaptureCountsWhatTheFileHolds) {
                                  "--set", "safety.allow_rtk_float=true"},
                                 dir, "check_capture", out, 40s);
   const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(sim.wait(5s), 0) << read_all(dir.file("sim.log"));
+  // The sim holds its pty until stopped: a check that re-opens the device after the capture's
+  // end must still find this pty, not a pty another test's simulator was given the number of.
+  EXPECT_TRUE(sim.running()) << read_all(dir.file("sim.log"));
+  EXPECT_EQ(sim.stop(5s), 0) << read_all(dir.file("sim.log"));
   // Independent: the file parsed directly.
   firmware::NmeaStreamParser direct;
   direct.feed(read_all(capture.string()), [](const firmware::NmeaSentence&) {});

@@ -39,6 +39,7 @@ struct SimArgs {
   std::string gnss_capture;        ///< replay this raw receiver capture instead of simulating
   double capture_speed = 1.0;      ///< x recorded pace
   double capture_wait_s = 0.0;     ///< pause before the first line (a reader opens the pty)
+  double capture_hold_s = 0.5;     ///< keep the pty open this long after the last line
 };
 
 void add_options(CLI::App& app, SimArgs& a) {
@@ -72,6 +73,11 @@ void add_options(CLI::App& app, SimArgs& a) {
   app.add_option("--capture-wait", a.capture_wait_s,
                  "with --gnss-capture: wait this long before the first line [s]")
       ->check(CLI::Range(0.0, 600.0));
+  app.add_option("--capture-hold", a.capture_hold_s,
+                 "with --gnss-capture: keep the pty open this long after the last line, or until "
+                 "SIGTERM, so the reader drains it and its device number is not given to another "
+                 "pty while the reader may still re-open it [s]")
+      ->check(CLI::Range(0.0, 3600.0));
 }
 
 /// config/sim.yaml with the command line's overrides applied; throws naming the bad value.
@@ -147,7 +153,11 @@ int replay_capture(const SimArgs& a, const std::string& pty_link_file) {
     bytes += pty.write(line.bytes);
     ++sent;
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the reader drain the pty
+  // Let the reader drain the pty. Until the pty closes its number cannot be given to another
+  // pty, which a reader re-opening the device path would then read.
+  const auto hold_until = clock::now() + std::chrono::duration_cast<clock::duration>(
+                                             std::chrono::duration<double>(a.capture_hold_s));
+  while (!g_stop && clock::now() < hold_until) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   spdlog::info("replayed {} of {} lines, {} bytes ({} dropped unread)", sent, lines.size(), bytes,
                pty.bytes_dropped());
   return 0;
