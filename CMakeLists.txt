@@ -1,4 +1,10 @@
 cmake_minimum_required(VERSION 3.22)
+# RelWithDebInfo (tools/build.sh's default) keeps line tables only (-g1): a backtrace still
+# names function, file and line, and a cold build (CI, a fresh robot) compiles about a third
+# faster than with full variable info. For a gdb session with locals, configure with
+# -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g -DNDEBUG".
+set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "C flags for RelWithDebInfo")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "C++ flags for RelWithDebInfo")
 project(orchard_nav VERSION 0.1.0 LANGUAGES C CXX)
 
 # Options -------------------------------------------------------------------------------------
