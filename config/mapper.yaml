@@ -31,8 +31,17 @@ slam:
     local_map_voxel_m: 0.3
   gnss_max_time_offset_s: 0.15
   gnss_min_quality: 4    # 4 = RTK fixed
+  backend:               # keyframes, loop search, graph, local map: off the sweep thread
+    threaded: true       # false: inline at the keyframe (same output offline)
+    apply_after_frames: 2          # a keyframe's result is applied this many frames later
+    max_outstanding_keyframes: 4   # more unapplied: the keyframe waits a frame (counted)
+    thread_nice: 5                 # back-end thread below the sweep thread (Linux nice)
 
 use_gnss: true           # RTK position factors from GNSS_FIX (georeferences the map)
+
+memory:                  # budgets [MB], 0 = unbounded; over one, its clouds are re-voxelised
+  keyframe_store_mb: 0   # at twice the voxel side (said in the log and summary.json)
+  grid_scans_mb: 0
 
 grid:
   resolution_m: 0.1

@@ -1,6 +1,6 @@
 # orchard-mapper: thin executable over orchard::mapping_app (config, offline and online runs).
 add_library(orchard_mapping_app STATIC
-  mapper_config.cpp frame_convert.cpp progress.cpp trajectory_eval.cpp offline.cpp online.cpp grid_run.cpp)
+  mapper_config.cpp frame_convert.cpp progress.cpp trajectory_eval.cpp scan_store.cpp offline.cpp online.cpp grid_run.cpp)
 add_library(orchard::mapping_app ALIAS orchard_mapping_app)
 orchard_target_options(orchard_mapping_app)
 target_link_libraries(orchard_mapping_app

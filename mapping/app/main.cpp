@@ -117,6 +117,9 @@ int main(int argc, char** argv) {
                 "keep the first LiDAR frame as the map origin even when frames carry truth "
                 "poses (default: place the map by the first frame's known pose)");
   map->add_flag("-q,--quiet", quiet, "no progress bar");
+  map->add_flag("--frame-cpu-time", off.frame_cpu_time,
+                "frame and back-end times in each thread's CPU time, not wall time (a bench on "
+                "a shared machine: what the sweep thread itself spends)");
 
   CLI::App* gridcmd = cli.add_subcommand(
       "grid", "the 2D grid from frames with known poses (KITTI poses.txt, simulator truth)");

@@ -55,6 +55,10 @@ void read_slam(const ConfigReader& r, SlamConfig& c) {
   r.read("slam.graph.odom_sigma_rotation_rad", c.graph.odom_sigma_rotation_rad, 1e-7, 10.0);
   r.read("slam.gnss_max_time_offset_s", c.gnss_max_time_offset_s, 0.0, 10.0);
   r.read("slam.gnss_min_quality", c.gnss_min_quality, 0, 9);
+  r.read("slam.backend.threaded", c.backend.threaded);
+  r.read("slam.backend.apply_after_frames", c.backend.apply_after_frames, 1, 100);
+  r.read("slam.backend.max_outstanding_keyframes", c.backend.max_outstanding_keyframes, 1, 1000);
+  r.read("slam.backend.thread_nice", c.backend.thread_nice, 0, 19);
 }
 
 void read_grid(const ConfigReader& r, grid::GridConfig& g) {
@@ -127,6 +131,8 @@ static void read_mapper(const ConfigReader& r, MapperConfig& c) {
   r.read("input.kitti.frame_period_s", c.kitti.frame_period_s, 1e-3, 10.0);
   r.read("output.map_voxel_m", c.map_voxel_m, 0.0, 10.0);
   r.read("use_gnss", c.use_gnss);
+  r.read("memory.keyframe_store_mb", c.slam.backend.keyframe_memory_budget_mb, 0.0, 1e6);
+  r.read("memory.grid_scans_mb", c.grid_scans_budget_mb, 0.0, 1e6);
   r.read("online.lcm_url", c.online.lcm_url);
   r.read("online.grid_period_s", c.online.grid_period_s, 0.1, 3600.0);
   r.read("online.status_period_s", c.online.status_period_s, 0.05, 3600.0);

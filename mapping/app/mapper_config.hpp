@@ -46,6 +46,9 @@ struct MapperConfig {
   OnlineConfig online;
   bool use_gnss = true;           ///< RTK position factors from GNSS_FIX
   double map_voxel_m = 0.1;       ///< global map PCD voxel filter [m]
+  /// The keyframes' full scans held for the grid [MB] (0: unbounded): over it, every held scan
+  /// is re-voxelised at twice the voxel side, and the run says so.
+  double grid_scans_budget_mb = 0.0;
   common::Datum datum;            ///< site.yaml datum: the map frame the outputs name
   std::string source;             ///< the file it came from ("defaults" when none)
 };

@@ -13,6 +13,7 @@
 #include "common/map_server_io.hpp"
 #include "mapping/app/frame_convert.hpp"
 #include "mapping/app/progress.hpp"
+#include "mapping/app/scan_store.hpp"
 #include "mapping/app/trajectory_eval.hpp"
 #include "mapping/core/slam_pipeline.hpp"
 #include "mapping/core/voxel.hpp"
@@ -28,6 +29,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 struct RunState {
+  explicit RunState(const MapperConfig& cfg) : keyframe_scans(0.05, cfg.grid_scans_budget_mb) {}
   long frames_in = 0;
   long frames_skipped_app = 0;
   std::map<std::string, long> skipped_app;
@@ -35,7 +37,8 @@ struct RunState {
   std::vector<StampedTruth> truth;
   /// The sanitised scans of keyframes (5 cm voxels) by stamp: the grid wants every return,
   /// the core keeps its keyframe clouds filtered for matching.
-  std::map<double, PointCloud> keyframe_scans;
+  ScanStore keyframe_scans;
+  std::vector<std::string> notices;  ///< degradations (memory budgets), in order
   double first_stamp_s = 0.0, last_stamp_s = 0.0;
 };
 
@@ -77,11 +80,19 @@ void process_all(io::ScanSource& src, SlamPipeline& slam, const MapperConfig& cf
       // Deskewed to the sweep start (where the pose holds) by the last frame's motion.
       const bool deskew = last_pose && scan.time_s.size() == scan.points_lidar.size() &&
                           scan.stamp_s > last_stamp_s;
-      st.keyframe_scans[scan.stamp_s] = voxel_downsample(
+      const std::string notice = st.keyframe_scans.add(
+          scan.stamp_s,
           deskew ? deskew_points(scan.points_lidar, scan.time_s, last_pose->inverse() * r.T_map_lidar,
                                  scan.stamp_s - last_stamp_s)
-                 : scan.points_lidar,
-          0.05);
+                 : scan.points_lidar);
+      if (!notice.empty()) {
+        spdlog::warn("{}", notice);
+        st.notices.push_back(notice);
+      }
+    }
+    if (!r.notice.empty()) {
+      spdlog::warn("{}", r.notice);
+      st.notices.push_back(r.notice);
     }
     if (r.ok) {
       last_pose = r.T_map_lidar;
@@ -166,6 +177,23 @@ json summary_json(const SlamResult& res, const RunState& st, const io::ScanSourc
           {"odometry_time_ms", {{"p50", percentile(s.frame_odometry_ms, 0.5)},
                                 {"p99", percentile(s.frame_odometry_ms, 0.99)}}},
           {"keyframes", s.keyframes},
+          {"keyframes_deferred", s.keyframes_deferred},
+          {"backend", {{"threaded", cfg.slam.backend.threaded},
+                       {"apply_after_frames", cfg.slam.backend.apply_after_frames},
+                       {"work_ms", {{"p50", percentile(s.backend.work_ms, 0.5)},
+                                    {"p99", percentile(s.backend.work_ms, 0.99)}}},
+                       {"waits", s.backend_waits},
+                       {"wait_ms_total", s.backend_wait_ms}}},
+          {"memory", {{"keyframe_store_mb", s.backend.keyframe_store_mb},
+                      {"keyframe_store_peak_mb", s.backend.keyframe_store_peak_mb},
+                      {"keyframe_store_budget_mb", cfg.slam.backend.keyframe_memory_budget_mb},
+                      {"keyframe_voxel_m", s.backend.keyframe_voxel_m},
+                      {"keyframe_store_coarsenings", s.backend.coarsenings},
+                      {"grid_scans_mb", st.keyframe_scans.megabytes()},
+                      {"grid_scans_budget_mb", cfg.grid_scans_budget_mb},
+                      {"grid_scans_voxel_m", st.keyframe_scans.voxel_m()},
+                      {"grid_scans_coarsenings", st.keyframe_scans.coarsenings()},
+                      {"notices", st.notices}}},
           {"loops", {{"queries", s.loops.queries},
                      {"candidates", s.loops.candidates},
                      {"accepted", s.loops.accepted},
@@ -267,6 +295,17 @@ std::optional<Eigen::Isometry3d> first_pose_anchor(const SlamResult& res,
   return std::nullopt;
 }
 
+namespace {
+
+/// Each reading thread's own CPU time (the sweep thread's, the back end's): stateless, so any
+/// thread may read it.
+class ThreadCpuClock final : public common::Clock {
+ public:
+  int64_t now_ns() const override { return common::kernel_clock_ns(CLOCK_THREAD_CPUTIME_ID); }
+};
+
+}  // namespace
+
 json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const OfflineOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   MapperConfig cfg = cfg_in;
@@ -274,9 +313,11 @@ json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const Offli
   common::AtomicDir dir(opt.out_dir);
   OfflineOptions staged = opt;
   staged.out_dir = dir.partial().string();
-  const common::SteadyClock clock;
-  SlamPipeline slam(cfg.slam, clock);
-  RunState st;
+  const common::SteadyClock wall_clock;
+  const ThreadCpuClock cpu_clock;
+  SlamPipeline slam(cfg.slam, opt.frame_cpu_time ? static_cast<const common::Clock&>(cpu_clock)
+                                                 : static_cast<const common::Clock&>(wall_clock));
+  RunState st(cfg);
   process_all(source, slam, cfg, opt, st);
   if (st.frames_in == 0) {
     throw std::runtime_error(source.describe() + ": no usable LiDAR frame (" +
@@ -293,7 +334,8 @@ json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const Offli
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   json summary = summary_json(res, st, source, cfg, wall_s);
   summary["anchored_to_first_known_pose"] = anchor.has_value();
-  summary.update(write_products(res, cfg, staged, st.keyframe_scans, datum.source));
+  summary["frame_clock"] = opt.frame_cpu_time ? "thread_cpu" : "wall";
+  summary.update(write_products(res, cfg, staged, st.keyframe_scans.scans(), datum.source));
   if (!datum.note.empty()) summary["datum"]["note"] = datum.note;
   publish_paths(summary, dir);
   if (!st.truth.empty()) summary["trajectory_error"] = trajectory_error(res.trajectory, st.truth);

@@ -22,6 +22,9 @@ struct OfflineOptions {
   /// poses.txt, simulator), place the map by the first frame's pose, so map, trajectory and
   /// grid share the truth's frame. Later poses are never used.
   bool anchor_to_truth = true;
+  /// Stage times (frame_time_ms, backend.work_ms) in the CPU time of the thread that ran them
+  /// (CLOCK_THREAD_CPUTIME_ID), not the wall: on a shared machine, what the sweep thread spends.
+  bool frame_cpu_time = false;
 };
 
 /// Writes map.pcd, the trajectories and the grid files of a finished run into out_dir and

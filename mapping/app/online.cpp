@@ -16,6 +16,7 @@
 #include "common/clock.hpp"
 #include "mapping/app/frame_convert.hpp"
 #include "mapping/app/offline.hpp"
+#include "mapping/app/scan_store.hpp"
 #include "mapping/core/voxel.hpp"
 #include "mapping/grid/navigation_grid.hpp"
 #include "mapping/io/lcm_convert.hpp"
@@ -31,10 +32,17 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// Online, a back-end result is applied at the first frame boundary after it is ready: the
+/// sweep thread never waits for it (offline waits, for a run that repeats exactly).
+SlamConfig online_slam_config(SlamConfig c) {
+  c.backend.wait_for_results = false;
+  return c;
+}
+
 class OnlineMapper {
  public:
   OnlineMapper(const MapperConfig& cfg, lcm::LCM& lcm, bool sim_clock, lcm_adapt::Signer* signer)
-      : cfg_(cfg), lcm_(lcm), signer_(signer), slam_(cfg.slam, clock_) {
+      : cfg_(cfg), lcm_(lcm), signer_(signer), slam_(online_slam_config(cfg.slam), clock_) {
     if (sim_clock) time_.follow(lcm_, cfg.online.lcm_url);
     sender_.set_signer(signer_);
     lcm_.subscribe(channels::kLidarPoints, &OnlineMapper::on_points, this);
@@ -58,7 +66,8 @@ class OnlineMapper {
     }
     const Scan scan = to_core(f, static_cast<int>(cfg_.slam.sensor.beam_altitudes_rad.size()));
     const FrameReport rep = slam_.process(scan);
-    if (rep.ok && rep.keyframe) scans_[scan.stamp_s] = voxel_downsample(scan.points_lidar, 0.05);
+    if (rep.ok && rep.keyframe) say(scans_.add(scan.stamp_s, scan.points_lidar));
+    say(rep.notice);
     ++r.frames;
     if (!rep.ok) {
       ++skipped_;
@@ -75,12 +84,12 @@ class OnlineMapper {
     s.utime = time_.utime_us();
     s.frames = static_cast<std::int64_t>(times_ms_.size()) + skipped_;
     s.frames_skipped = skipped_ + bad_ + dropped_;
-    s.keyframes = static_cast<std::int32_t>(slam_.keyframes().size());
+    s.keyframes = static_cast<std::int32_t>(slam_.keyframe_poses().size());
     s.frame_time_p50_ms = percentile(times_ms_, 0.5);
     s.frame_time_p99_ms = percentile(times_ms_, 0.99);
     s.distance_m = distance_m_;
     s.georeferenced = cfg_.use_gnss && gnss_ > 0;
-    s.message = message;
+    s.message = last_notice_.empty() ? message : message + ": " + last_notice_;
     rejects_.fill(s);
     lcm_.publish(channels::kMapperStatus, &s);
   }
@@ -88,7 +97,7 @@ class OnlineMapper {
   /// GRID_CHUNK: a grid with new keyframes under a new grid id, else the held grid again under
   /// its id (a receiver fills the chunks it lost). True when a new grid was published.
   bool publish_grid() {
-    const std::vector<Keyframe>& kfs = slam_.keyframes();
+    const std::vector<KeyframePose> kfs = slam_.keyframe_poses();
     if (rebuild_grid_) {
       grid_ = std::make_unique<grid::NavigationGridBuilder>(cfg_.grid);
       in_grid_ = 0;
@@ -99,9 +108,9 @@ class OnlineMapper {
       return false;
     }
     for (; in_grid_ < kfs.size(); ++in_grid_) {
-      const Keyframe& k = kfs[in_grid_];
-      const auto it = scans_.find(k.stamp_s);
-      grid_->add_keyframe(k.T_map_lidar, it != scans_.end() ? it->second : k.points_lidar);
+      const KeyframePose& k = kfs[in_grid_];
+      const auto it = scans_.scans().find(k.stamp_s);  // every keyframe's scan is held (step())
+      if (it != scans_.scans().end()) grid_->add_keyframe(k.T_map_lidar, it->second);
     }
     const common::OccupancyGrid& g = grid_->grid();
     // GRID_CHUNK names the frame it is in (the site datum)
@@ -112,9 +121,14 @@ class OnlineMapper {
   }
 
   SlamPipeline& slam() { return slam_; }
-  const std::map<double, PointCloud>& keyframe_scans() const { return scans_; }
+  const std::map<double, PointCloud>& keyframe_scans() const { return scans_.scans(); }
 
  private:
+  void say(const std::string& notice) {
+    if (notice.empty()) return;
+    spdlog::warn("{}", notice);
+    last_notice_ = notice;
+  }
   // Raw subscriptions: the bytes are validated (lcm_adapt) before lcm-gen decode sees them.
   void refused(const std::string& channel, const std::string& why) {
     if (rejects_.count(channel, why)) {
@@ -171,7 +185,8 @@ class OnlineMapper {
   std::unique_ptr<grid::NavigationGridBuilder> grid_ =
       std::make_unique<grid::NavigationGridBuilder>(cfg_.grid);
   std::deque<io::LidarFrame> queue_;
-  std::map<double, PointCloud> scans_;  // full keyframe scans (5 cm voxels) for the grid
+  ScanStore scans_{0.05, cfg_.grid_scans_budget_mb};  // full keyframe scans for the grid
+  std::string last_notice_;  // the latest degradation, in MAPPER_STATUS
   std::vector<double> times_ms_;
   std::size_t in_grid_ = 0;
   bool rebuild_grid_ = false;

@@ -71,6 +71,8 @@ int SlamPipeline::Impl::add_gnss_factors() {
   std::vector<int> nodes;
   std::vector<Eigen::Vector3d> map_pts, enu_pts;
   std::vector<GnssFix> used;
+  std::vector<Keyframe>& keyframes = backend.keyframes();
+  PoseGraph& graph = backend.graph();
   for (const auto& kf : keyframes) {
     GnssFix f;
     if (!fix_at(fixes, kf.stamp_s, cfg.gnss_max_time_offset_s, &f)) continue;
@@ -93,30 +95,36 @@ int SlamPipeline::Impl::add_gnss_factors() {
 
 SlamResult SlamPipeline::finish() {
   Impl& s = *impl_;
+  s.backend.drain();  // every keyframe taken; from here the back end's state is ours
+  std::vector<Keyframe>& keyframes = s.backend.keyframes();
   SlamResult res;
   s.stats.gnss_factors = s.gnss.empty() ? 0 : s.add_gnss_factors();
   res.georeferenced = s.stats.gnss_factors > 0;
-  if (!s.keyframes.empty()) {
-    s.stats.graph = s.graph.optimize();
-    s.apply_graph();
+  s.stats.graph = s.backend.last_loop_report();
+  if (!keyframes.empty()) {
+    s.stats.graph = s.backend.graph().optimize();
+    for (auto& kf : keyframes) kf.T_map_lidar = s.backend.graph().pose(kf.id);
   }
-  s.stats.loops = s.loops.stats();
-  res.keyframes = s.keyframes;
+  s.stats.loops = s.backend.loops().stats();
+  s.stats.keyframes = s.backend.stats().keyframes;
+  s.stats.backend = s.backend.stats();
   const Eigen::Isometry3d T_lidar_base = s.cfg.T_base_lidar.inverse();
   res.trajectory.reserve(s.frames.size());
   for (const auto& f : s.frames) {
     TrajectoryPose p;
     p.stamp_s = f.stamp_s;
-    p.T_map_lidar = s.keyframes[static_cast<size_t>(f.keyframe)].T_map_lidar * f.T_kf_lidar;
+    p.T_map_lidar = keyframes[static_cast<size_t>(f.keyframe)].T_map_lidar * f.T_kf_lidar;
     p.T_map_base = p.T_map_lidar * T_lidar_base;
     res.trajectory.push_back(p);
   }
   PointCloud all;
-  for (const auto& kf : s.keyframes) {
+  for (const auto& kf : keyframes) {
     const PointCloud moved = transform_points(kf.points_lidar, kf.T_map_lidar);
     all.insert(all.end(), moved.begin(), moved.end());
   }
   res.map_points = voxel_downsample(all, s.cfg.mapping.global_map_voxel_m);
+  all = PointCloud{};
+  res.keyframes = std::move(keyframes);  // a long drive's store is not copied
   res.stats = s.stats;
   return res;
 }

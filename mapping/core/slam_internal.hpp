@@ -3,6 +3,7 @@
 
 #include "mapping/core/slam_pipeline.hpp"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -10,8 +11,22 @@ namespace orchard::mapping {
 
 struct SlamPipeline::Impl {
   Impl(SlamConfig c, const common::Clock& clk)
-      : cfg(std::move(c)), clock(&clk), odom(cfg.odometry), matcher(cfg.mapping.matcher),
-        loops(cfg.loop), graph(cfg.graph) {}
+      : cfg(std::move(c)), clock(&clk), odom(cfg.odometry), backend(back_end_params(cfg), clk) {}
+
+  static BackEndParams back_end_params(const SlamConfig& c) {
+    BackEndParams p;
+    p.backend = c.backend;
+    p.local_map_keyframes = c.mapping.local_map_keyframes;
+    p.local_map_voxel_m = c.mapping.local_map_voxel_m;
+    p.keyframe_voxel_m = c.mapping.keyframe_voxel_m;
+    p.matcher = c.mapping.matcher;
+    p.descriptor = c.descriptor;
+    p.T_base_lidar = c.T_base_lidar;
+    p.enable_loop_closure = c.enable_loop_closure;
+    p.loop = c.loop;
+    p.graph = c.graph;
+    return p;
+  }
 
   /// A processed frame, stored relative to its reference keyframe so that graph corrections
   /// carry over to the whole trajectory.
@@ -24,10 +39,15 @@ struct SlamPipeline::Impl {
   SlamConfig cfg;
   const common::Clock* clock;  ///< stage timings only (FrameReport::*_ms)
   FeatureOdometry odom;
-  NdtIcpMatcher matcher;
-  LoopDetector loops;
-  PoseGraph graph;
-  std::vector<Keyframe> keyframes;
+  /// The back end's latest local map (null until the first result is applied).
+  std::shared_ptr<const NdtIcpMatcher> matcher;
+  int matcher_keyframe = -1;  ///< the newest keyframe in it
+  BackEnd backend;
+  /// The front end's estimates (its map frame) of the last keyframe and of the keyframes whose
+  /// results are outstanding: a result's correction moves them all.
+  int last_keyframe = -1;
+  Eigen::Isometry3d T_map_last_keyframe = Eigen::Isometry3d::Identity();
+  std::map<int, Eigen::Isometry3d> outstanding_keyframes;
   std::vector<GnssFix> gnss;
   std::vector<FrameRecord> frames;
   SlamStats stats;
@@ -59,13 +79,11 @@ struct SlamPipeline::Impl {
   Motion odometry_step(const FeatureSet& features);
   /// NDT-ICP against the local map from the predicted pose; updates the velocity.
   Eigen::Isometry3d scan_to_map(const PointCloud& points, const Motion& motion, FrameReport& rep);
-  /// A new keyframe when far enough from the last: loop search, graph, local map.
+  /// A new keyframe when far enough from the last: handed to the back end.
   void keyframe_step(double stamp_s, const PointCloud& points, const Eigen::Isometry3d& T_map_curr,
                      FrameReport& rep);
-  void rebuild_local_map();
-  void add_keyframe(double stamp_s, const PointCloud& points_lidar, const Eigen::Isometry3d& T);
-  bool close_loops();
-  void apply_graph();
+  /// At a frame boundary: the back end's due results (corrections, local map) applied.
+  void apply_back_end(FrameReport& rep);
   int add_gnss_factors();
 };
 

@@ -33,6 +33,7 @@ void SlamConfig::validate() const {
   positive(loop.search_radius_m, "loop.search_radius_m");
   positive(graph.odom_sigma_translation_m, "graph.odom_sigma_translation_m");
   positive(graph.odom_sigma_rotation_rad, "graph.odom_sigma_rotation_rad");
+  backend.validate();
   if (mapping.local_map_keyframes < 1)
     throw std::invalid_argument("SlamConfig.mapping.local_map_keyframes: must be >= 1");
   if (odometry.knn < 3 || odometry.knn > 32)
@@ -47,54 +48,32 @@ SlamPipeline::SlamPipeline(SlamConfig cfg, const common::Clock& clock) {
 }
 SlamPipeline::~SlamPipeline() = default;
 const SlamConfig& SlamPipeline::config() const { return impl_->cfg; }
-const std::vector<Keyframe>& SlamPipeline::keyframes() const { return impl_->keyframes; }
+std::vector<KeyframePose> SlamPipeline::keyframe_poses() const { return impl_->backend.poses(); }
 void SlamPipeline::add_gnss(const GnssFix& fix) { impl_->gnss.push_back(fix); }
 
-void SlamPipeline::Impl::rebuild_local_map() {
-  PointCloud local;
-  const int n = static_cast<int>(keyframes.size());
-  for (int k = std::max(0, n - cfg.mapping.local_map_keyframes); k < n; ++k) {
-    const Keyframe& kf = keyframes[static_cast<size_t>(k)];
-    const PointCloud moved = transform_points(kf.points_lidar, kf.T_map_lidar);
-    local.insert(local.end(), moved.begin(), moved.end());
+void SlamPipeline::Impl::apply_back_end(FrameReport& rep) {
+  double waited_ms = 0.0;
+  std::vector<BackEndResult> due = backend.take_due(rep.frame, &waited_ms);
+  rep.backend_wait_ms = waited_ms;
+  if (waited_ms > 0.0) {
+    ++stats.backend_waits;
+    stats.backend_wait_ms += waited_ms;
   }
-  matcher.set_target(voxel_downsample(local, cfg.mapping.local_map_voxel_m));
-}
-
-void SlamPipeline::Impl::add_keyframe(double stamp_s, const PointCloud& points_lidar,
-                                      const Eigen::Isometry3d& T_map_lidar) {
-  Keyframe kf;
-  kf.id = static_cast<int>(keyframes.size());
-  kf.stamp_s = stamp_s;
-  kf.T_map_lidar = T_map_lidar;
-  kf.points_lidar = voxel_downsample(points_lidar, cfg.mapping.keyframe_voxel_m);
-  // The descriptor sees the scan levelled into the base frame (ground near z = 0).
-  kf.descriptor = make_descriptor(transform_points(kf.points_lidar, cfg.T_base_lidar),
-                                  cfg.descriptor);
-  const int node = graph.add_node(T_map_lidar);
-  if (node > 0) {
-    const Keyframe& prev = keyframes.back();
-    graph.add_odometry(node - 1, node, prev.T_map_lidar.inverse() * T_map_lidar);
+  for (BackEndResult& r : due) {
+    // The back end's estimate of the keyframe against the front end's: the correction (a
+    // loop, or none but rounding) moves the running pose and every keyframe still outstanding.
+    const auto it = outstanding_keyframes.find(r.keyframe);
+    const Eigen::Isometry3d C = r.T_map_lidar * it->second.inverse();
+    outstanding_keyframes.erase(outstanding_keyframes.begin(), std::next(it));
+    for (auto& [id, T] : outstanding_keyframes) T = orthonormalised(C * T);
+    T_map_last = orthonormalised(C * T_map_last);
+    T_map_last_keyframe = orthonormalised(C * T_map_last_keyframe);
+    matcher = std::move(r.matcher);
+    matcher_keyframe = r.keyframe;
+    rep.loop_closed = rep.loop_closed || r.loop_closed;
+    rep.loop_ms += r.work_ms;
+    if (!r.notice.empty()) rep.notice += (rep.notice.empty() ? "" : "; ") + r.notice;
   }
-  keyframes.push_back(std::move(kf));
-  ++stats.keyframes;
-}
-
-void SlamPipeline::Impl::apply_graph() {
-  for (auto& kf : keyframes) kf.T_map_lidar = graph.pose(kf.id);
-}
-
-bool SlamPipeline::Impl::close_loops() {
-  const std::vector<LoopConstraint> found = loops.detect(keyframes);
-  if (found.empty()) return false;
-  for (const auto& c : found) graph.add_loop(c.to, c.from, c.T_to_from);
-  const Eigen::Isometry3d T_old = keyframes.back().T_map_lidar;
-  stats.graph = graph.optimize();
-  apply_graph();
-  // Carry the correction of the newest keyframe over to the running pose.
-  T_map_last = keyframes.back().T_map_lidar * T_old.inverse() * T_map_last;
-  rebuild_local_map();
-  return true;
 }
 
 namespace {
@@ -143,9 +122,9 @@ SlamPipeline::Impl::Motion SlamPipeline::Impl::odometry_step(const FeatureSet& f
 Eigen::Isometry3d SlamPipeline::Impl::scan_to_map(const PointCloud& points, const Motion& motion,
                                                   FrameReport& rep) {
   Eigen::Isometry3d T_map_curr = T_map_last * motion.T_prev_curr;
-  if (cfg.mapping.enable_scan_to_map && matcher.has_target()) {
+  if (cfg.mapping.enable_scan_to_map && matcher && matcher->has_target()) {
     const RegistrationResult m =
-        matcher.align(points, T_map_curr, motion.odometry_ok && velocity_known);
+        matcher->align(points, T_map_curr, motion.odometry_ok && velocity_known);
     if (m.converged && m.fitness_m2 <= cfg.mapping.max_scan_to_map_fitness_m2 &&
         within_gate(T_map_curr, m.T_target_source)) {
       T_map_curr = orthonormalised(m.T_target_source);
@@ -162,20 +141,27 @@ Eigen::Isometry3d SlamPipeline::Impl::scan_to_map(const PointCloud& points, cons
 
 void SlamPipeline::Impl::keyframe_step(double stamp_s, const PointCloud& points,
                                        const Eigen::Isometry3d& T_map_curr, FrameReport& rep) {
-  const bool first = keyframes.empty();
-  if (!first) {
-    const Eigen::Isometry3d d = keyframes.back().T_map_lidar.inverse() * T_map_curr;
-    rep.keyframe = d.translation().norm() >= cfg.mapping.keyframe_distance_m ||
-                   angle_of(d) >= cfg.mapping.keyframe_angle_rad;
+  const bool first = last_keyframe < 0;
+  const Eigen::Isometry3d d = T_map_last_keyframe.inverse() * T_map_curr;
+  if (!first && d.translation().norm() < cfg.mapping.keyframe_distance_m &&
+      angle_of(d) < cfg.mapping.keyframe_angle_rad)
+    return;
+  if (!backend.can_submit()) {  // the back end is behind: try again next frame
+    rep.keyframe_deferred = true;
+    ++stats.keyframes_deferred;
+    return;
   }
-  if (!first && !rep.keyframe) return;
+  KeyframeJob job;
+  job.id = ++last_keyframe;
+  job.frame = rep.frame;
+  job.stamp_s = stamp_s;
+  job.T_map_lidar = T_map_curr;
+  job.T_prev_curr = first ? Eigen::Isometry3d::Identity() : d;
+  job.points_lidar = points;
+  T_map_last_keyframe = T_map_curr;
+  outstanding_keyframes[job.id] = T_map_curr;
+  backend.submit(std::move(job));
   rep.keyframe = true;
-  add_keyframe(stamp_s, points, T_map_curr);
-  const double t0 = clock->now_s();
-  const bool reoptimised = cfg.enable_loop_closure && !first && close_loops();
-  rep.loop_closed = reoptimised;
-  if (!reoptimised) rebuild_local_map();
-  rep.loop_ms = 1e3 * (clock->now_s() - t0);
 }
 
 FrameReport SlamPipeline::process(const Scan& scan) {
@@ -187,6 +173,8 @@ FrameReport SlamPipeline::process(const Scan& scan) {
   rep.stamp_s = scan.stamp_s;
   rep.input_points = static_cast<int>(scan.points_lidar.size());
   ++s.stats.frames;
+  s.apply_back_end(rep);
+  rep.local_map_keyframe = s.matcher_keyframe;
   auto skip = [&](const std::string& why) {
     rep.skip_reason = why;
     ++s.stats.frames_skipped;
@@ -214,8 +202,7 @@ FrameReport SlamPipeline::process(const Scan& scan) {
   s.T_map_last = T_map_curr;
   s.keyframe_step(scan.stamp_s, points, T_map_curr, rep);
   s.started = true;
-  const Keyframe& ref = s.keyframes.back();
-  s.frames.push_back({scan.stamp_s, ref.id, ref.T_map_lidar.inverse() * s.T_map_last});
+  s.frames.push_back({scan.stamp_s, s.last_keyframe, s.T_map_last_keyframe.inverse() * s.T_map_last});
   rep.T_map_lidar = s.T_map_last;
   rep.ok = true;
   rep.total_ms = ms_since(t0);

@@ -2,7 +2,10 @@
 /// The whole SLAM pipeline (improved LeGO-LOAM): range image, ground and clusters, features,
 /// scan-to-scan odometry with deskew, NDT-ICP scan-to-map, keyframes, loop closure, pose graph
 /// with optional RTK factors. One scan in, one pose out; finish() gives the optimised result.
+/// Keyframes, loop search, the pose graph and the local map live in the back end
+/// (back_end.hpp), by default on a thread of its own.
 
+#include "mapping/core/back_end.hpp"
 #include "mapping/core/features.hpp"
 #include "mapping/core/loop_closure.hpp"
 #include "mapping/core/odometry.hpp"
@@ -47,6 +50,7 @@ struct SlamConfig {
   bool enable_loop_closure = true;
   LoopClosureConfig loop;
   PoseGraphConfig graph;
+  BackEndConfig backend;
   double gnss_max_time_offset_s = 0.15; ///< fix used for a keyframe within this time [s]
   int gnss_min_quality = 4;             ///< GGA quality accepted (4 = RTK fixed)
   /// Throws std::invalid_argument naming the bad field.
@@ -60,17 +64,21 @@ struct FrameReport {
   bool ok = false;                      ///< false: skipped (see skip_reason)
   std::string skip_reason;              ///< "empty_scan", "too_few_features", ...
   Eigen::Isometry3d T_map_lidar = Eigen::Isometry3d::Identity();
-  bool keyframe = false;
-  bool loop_closed = false;
+  bool keyframe = false;               ///< a keyframe was handed to the back end
+  bool keyframe_deferred = false;      ///< one was due but the back end's queue was full
+  bool loop_closed = false;            ///< a back-end result applied here closed a loop
   bool scan_to_map_used = false;
+  int local_map_keyframe = -1;          ///< newest keyframe of the local map in use (-1: none)
   int input_points = 0;
   int invalid_points = 0;               ///< NaN / inf / out of range
   int edge_features = 0;
   int planar_features = 0;
   double odometry_ms = 0.0;             ///< projection + segmentation + features + odometry
   double mapping_ms = 0.0;              ///< NDT-ICP scan-to-map
-  double loop_ms = 0.0;                 ///< loop search + graph optimisation
+  double loop_ms = 0.0;                 ///< back-end work of the results applied here
+  double backend_wait_ms = 0.0;         ///< waited for a due back-end result (in total_ms)
   double total_ms = 0.0;
+  std::string notice;                   ///< a degradation the back end reports, else empty
 };
 
 struct TrajectoryPose {
@@ -86,6 +94,10 @@ struct SlamStats {
   int scan_to_map_rejected = 0;         ///< scan-to-map failed or left the gate
   std::map<std::string, int> skipped;   ///< reason -> count
   int keyframes = 0;
+  int keyframes_deferred = 0;           ///< keyframes not made: back-end queue full
+  int backend_waits = 0;                ///< frames that waited for a due back-end result
+  double backend_wait_ms = 0.0;         ///< ... in all [ms]
+  BackEndStats backend;                 ///< work per keyframe, memory budget
   LoopStats loops;
   int gnss_factors = 0;
   PoseGraphReport graph;                ///< the final optimisation
@@ -114,9 +126,11 @@ class SlamPipeline {
   FrameReport process(const Scan& scan);
   /// An RTK fix (any order relative to scans); used as position factors in finish().
   void add_gnss(const GnssFix& fix);
-  /// Keyframes so far (current estimates), e.g. for an online grid.
-  const std::vector<Keyframe>& keyframes() const;
-  /// Runs the final optimisation (with RTK factors when fixes exist) and builds the map.
+  /// Keyframes the back end has taken so far (current estimates; a copy), e.g. for an
+  /// online grid.
+  std::vector<KeyframePose> keyframe_poses() const;
+  /// Stops the back end once every keyframe is taken, runs the final optimisation (with RTK
+  /// factors when fixes exist) and builds the map. Call once, last.
   SlamResult finish();
   const SlamConfig& config() const;
 

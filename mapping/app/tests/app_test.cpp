@@ -112,6 +112,30 @@ TEST(OrchardMapper, MapsKittiFramesAndWritesEveryProduct) {
   fs::remove_all(out);
 }
 
+// The offline run is the same whether the back end runs on its own thread or inline: each
+// keyframe's result is applied at the same frame (summary.json's timings differ, not poses).
+TEST(OrchardMapper, ThreadedBackEndWritesTheSameTrajectoryAsInline) {
+  const orchard::test_support::TestDir test_dir;
+  if (!fs::exists(kData + "kitti00/000000.bin")) GTEST_SKIP() << "no KITTI frames";
+  const fs::path cfg = test_dir / "kitti.yaml";
+  std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\n"
+                        "slam:\n  mapping:\n    keyframe_distance_m: 0.3\n";
+  std::string trajectories[2];
+  for (int threaded = 0; threaded < 2; ++threaded) {
+    const fs::path out = fresh(test_dir, threaded ? "threaded" : "inline");
+    const RunResult r = run("-c " + cfg.string() + " --set slam.backend.threaded=" +
+                            (threaded ? "true" : "false") + " map --kitti " + kData +
+                            "kitti00 --out " + out.string() + " -q");
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto s = summary(out);
+    EXPECT_EQ(s["backend"]["threaded"].get<bool>(), threaded == 1);
+    EXPECT_GT(s["keyframes"].get<int>(), 1);
+    trajectories[threaded] = slurp(out / "trajectory_kitti.txt");
+  }
+  EXPECT_FALSE(trajectories[0].empty());
+  EXPECT_EQ(trajectories[0], trajectories[1]);
+}
+
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

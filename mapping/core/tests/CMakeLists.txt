@@ -8,6 +8,10 @@ orchard_add_gtest(mapping_core_test
 
 # The pipeline on the simulated vineyard (it needs tools/vineyard) is tested in tests/mapping.
 
+# The back end on its own thread (a thread per test process; no shared ports or files).
+orchard_add_gtest(mapping_back_end_test
+  SOURCES back_end_test.cpp LIBS orchard::mapping_core TIMEOUT 120)
+
 # Loop closure on a revisit against the synthetic scene's true poses (its own target: slow ICP).
 orchard_add_gtest(mapping_loop_revisit_test
   SOURCES loop_revisit_test.cpp LIBS orchard::mapping_core TIMEOUT 120)

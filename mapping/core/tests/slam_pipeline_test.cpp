@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -60,10 +61,10 @@ TEST(SlamPipeline, InvalidConfigRejectedAtConstruction) {
 /// Advances by 1 ms on every read: the stage times must be counted in this clock's ticks.
 class TickingClock final : public common::Clock {
  public:
-  int64_t now_ns() const override { return ticks_++ * 1'000'000; }
+  int64_t now_ns() const override { return ticks_.fetch_add(1) * 1'000'000; }
 
  private:
-  mutable int64_t ticks_ = 0;
+  mutable std::atomic<int64_t> ticks_{0};  // the back-end thread reads it too
 };
 
 TEST(SlamPipeline, StageTimesComeFromTheInjectedClock) {

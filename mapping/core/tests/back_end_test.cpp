@@ -1,0 +1,215 @@
+// The back end off the sweep thread: same output threaded or inline, results applied at their
+// frame, the bounded hand-off, and the keyframe store's memory budget.
+#include "mapping/core/back_end.hpp"
+#include "mapping/core/slam_pipeline.hpp"
+#include "mapping/core/testing/synthetic_scene.hpp"
+#include "mapping/core/voxel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <set>
+#include <tuple>
+
+namespace orchard::mapping {
+namespace {
+
+SlamConfig small_config() {
+  SlamConfig cfg;
+  cfg.sensor = SensorModel::uniform(32, 0.3, -0.4, 512);
+  cfg.T_base_lidar.translation() = Eigen::Vector3d(0, 0, 1.0);
+  cfg.loop.min_time_gap_s = 2.0;  // the short drive below comes back within seconds
+  cfg.loop.max_fitness_m2 = 0.3;
+  cfg.loop.min_inlier_ratio = 0.3;
+  return cfg;
+}
+
+/// Out along a lane, a turn on the spot, back again (poses of the LiDAR in the scene).
+std::vector<Eigen::Isometry3d> out_and_back() {
+  std::vector<Eigen::Isometry3d> poses;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(5.0, 4.5, 1.0);
+  for (int k = 0; k < 25; ++k) {
+    poses.push_back(T);
+    T.translation().x() += 0.15;
+  }
+  for (int k = 0; k < 20; ++k) {
+    poses.push_back(T);
+    T.linear() = Eigen::AngleAxisd(M_PI / 20, Eigen::Vector3d::UnitZ()) * T.linear();
+  }
+  for (int k = 0; k < 25; ++k) {
+    poses.push_back(T);
+    T.translation() += T.linear().col(0) * 0.15;
+  }
+  return poses;
+}
+
+struct Drive {
+  SlamResult result;
+  std::vector<FrameReport> reports;
+};
+
+Drive drive(SlamConfig cfg, const std::vector<Eigen::Isometry3d>& poses) {
+  static const auto scene = testing::vineyard_scene(4, 40.0);
+  const common::SimClock clock;
+  SlamPipeline slam(cfg, clock);
+  Drive run;
+  for (size_t k = 0; k < poses.size(); ++k) {
+    run.reports.push_back(slam.process(testing::simulate_scan(
+        scene, cfg.sensor, poses[k], 0.1 * static_cast<double>(k), 0.01,
+        100 + static_cast<unsigned>(k))));
+  }
+  run.result = slam.finish();
+  return run;
+}
+
+TEST(BackEnd, ThreadedAndInlineGiveTheSameOutput) {
+  SlamConfig threaded = small_config(), inline_cfg = small_config();
+  threaded.backend.threaded = true;
+  inline_cfg.backend.threaded = false;
+  const auto poses = out_and_back();
+  const Drive a = drive(threaded, poses), b = drive(inline_cfg, poses);
+  ASSERT_EQ(a.result.trajectory.size(), poses.size());
+  ASSERT_EQ(a.result.trajectory.size(), b.result.trajectory.size());
+  for (size_t k = 0; k < a.result.trajectory.size(); ++k) {
+    // Bit for bit: the same keyframes reach the back end in the same order and each result
+    // is applied at the same frame, whichever thread computed it.
+    ASSERT_EQ(a.result.trajectory[k].T_map_lidar.matrix(), b.result.trajectory[k].T_map_lidar.matrix())
+        << "frame " << k;
+    EXPECT_EQ(a.reports[k].keyframe, b.reports[k].keyframe) << "frame " << k;
+    EXPECT_EQ(a.reports[k].loop_closed, b.reports[k].loop_closed) << "frame " << k;
+    EXPECT_EQ(a.reports[k].scan_to_map_used, b.reports[k].scan_to_map_used) << "frame " << k;
+  }
+  ASSERT_EQ(a.result.keyframes.size(), b.result.keyframes.size());
+  EXPECT_EQ(a.result.stats.loops.accepted, b.result.stats.loops.accepted);
+  EXPECT_EQ(a.result.map_points.size(), b.result.map_points.size());
+  // Across the lane and in height the scene pins the pose (along its idealised continuous rows
+  // the slide is a known weakness, see SlamPipeline.PosesStayRotationsOverALongStraightDrive).
+  const Eigen::Isometry3d anchor = poses[0] * a.result.trajectory[0].T_map_lidar.inverse();
+  for (size_t k = 0; k < 25; ++k) {
+    const Eigen::Vector3d e = (anchor * a.result.trajectory[k].T_map_lidar).translation() -
+                              poses[k].translation();
+    EXPECT_LT(std::abs(e.y()), 0.3) << "frame " << k;
+    EXPECT_LT(std::abs(e.z()), 0.3) << "frame " << k;
+  }
+  std::cout << "keyframes " << a.result.keyframes.size() << ", loops accepted "
+            << a.result.stats.loops.accepted << ", frames matched to the map "
+            << std::count_if(a.reports.begin(), a.reports.end(),
+                             [](const FrameReport& r) { return r.scan_to_map_used; })
+            << " of " << a.reports.size() << "\n";
+}
+
+TEST(BackEnd, AResultIsAppliedAtItsDueFrame) {
+  SlamConfig cfg = small_config();
+  cfg.backend.threaded = true;
+  cfg.backend.apply_after_frames = 4;
+  cfg.enable_loop_closure = false;
+  std::vector<Eigen::Isometry3d> poses = out_and_back();
+  poses.resize(10);
+  const Drive r = drive(cfg, poses);
+  // Keyframe k's local map reaches the front end 4 frames after the frame that made it.
+  std::vector<int> made_at;
+  for (size_t k = 0; k < r.reports.size(); ++k)
+    if (r.reports[k].keyframe) made_at.push_back(static_cast<int>(k));
+  ASSERT_GE(made_at.size(), 2u);
+  ASSERT_EQ(made_at[0], 0);
+  for (size_t k = 0; k < r.reports.size(); ++k) {
+    int expect = -1;
+    for (size_t id = 0; id < made_at.size(); ++id)
+      if (made_at[id] + 4 <= static_cast<int>(k)) expect = static_cast<int>(id);
+    EXPECT_EQ(r.reports[k].local_map_keyframe, expect) << "frame " << k;
+  }
+}
+
+TEST(BackEnd, KeyframesWaitWhenTheHandOffIsFull) {
+  SlamConfig cfg = small_config();
+  cfg.backend.threaded = true;
+  cfg.backend.apply_after_frames = 5;
+  cfg.backend.max_outstanding_keyframes = 1;
+  cfg.mapping.keyframe_distance_m = 0.05;  // every 0.15 m frame wants a keyframe
+  cfg.enable_loop_closure = false;
+  std::vector<Eigen::Isometry3d> poses = out_and_back();
+  poses.resize(22);
+  const Drive r = drive(cfg, poses);
+  // One outstanding at a time, each applied 5 frames on: keyframes at 0, 5, 10, 15, 20.
+  for (size_t k = 0; k < poses.size(); ++k) {
+    EXPECT_EQ(r.reports[k].keyframe, k % 5 == 0) << "frame " << k;
+    EXPECT_EQ(r.reports[k].keyframe_deferred, k % 5 != 0) << "frame " << k;
+  }
+  EXPECT_EQ(r.result.stats.keyframes, 5);
+  EXPECT_EQ(r.result.stats.keyframes_deferred, 17);
+  EXPECT_EQ(r.result.trajectory.size(), poses.size());
+}
+
+/// Distinct voxels of side v that the points occupy (the count a centroid filter must give).
+size_t occupied_voxels(const PointCloud& pts, double v) {
+  std::set<std::tuple<long, long, long>> keys;
+  for (const auto& p : pts)
+    keys.insert({std::lround(std::floor(p.x() / v)), std::lround(std::floor(p.y() / v)),
+                 std::lround(std::floor(p.z() / v))});
+  return keys.size();
+}
+
+TEST(BackEnd, KeyframeStoreKeepsItsBudgetByCoarserVoxels) {
+  BackEndParams p;
+  p.backend.threaded = false;
+  p.backend.keyframe_memory_budget_mb = 1.0;
+  p.backend.max_coarsenings = 3;
+  p.keyframe_voxel_m = 0.1;
+  p.enable_loop_closure = false;
+  const common::SimClock clock;
+  BackEnd be(p, clock);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(0.0f, 6.0f);
+  std::vector<PointCloud> raw;
+  std::string notices;
+  double bound_mb = 0.0;
+  for (int k = 0; k < 12; ++k) {
+    KeyframeJob job;
+    job.id = k;
+    job.frame = k;
+    job.stamp_s = k;
+    job.T_prev_curr.translation() = Eigen::Vector3d(1, 0, 0);
+    for (int i = 0; i < 20000; ++i) job.points_lidar.emplace_back(u(rng), u(rng), u(rng));
+    raw.push_back(job.points_lidar);
+    be.submit(std::move(job));
+    double waited = 0;
+    for (const auto& r : be.take_due(k + 1, &waited)) notices += r.notice;
+    // After each keyframe the store is within the budget, or at its coarsest.
+    EXPECT_TRUE(be.stats().keyframe_store_mb <= 1.0 || be.stats().coarsenings == 3) << k;
+    bound_mb = std::max(bound_mb, be.stats().keyframe_store_mb);
+  }
+  be.drain();
+  const BackEndStats& s = be.stats();
+  ASSERT_GE(s.coarsenings, 1);
+  EXPECT_NE(notices.find("over its budget of 1.0 MB"), std::string::npos) << notices;
+  EXPECT_DOUBLE_EQ(s.keyframe_voxel_m, 0.1 * std::pow(2.0, s.coarsenings));
+  // Nested voxel grids: re-filtering centroids at twice the side keeps one point per voxel
+  // the raw points occupy at that side (a few may cross a face through float rounding).
+  size_t stored_bytes = 0;
+  for (size_t k = 0; k < raw.size(); ++k) {
+    const PointCloud& kept = be.keyframes()[k].points_lidar;
+    const double expect = static_cast<double>(occupied_voxels(raw[k], s.keyframe_voxel_m));
+    EXPECT_NEAR(static_cast<double>(kept.size()), expect, 0.01 * expect) << k;
+    stored_bytes += kept.capacity() * sizeof(Eigen::Vector3f);
+  }
+  EXPECT_NEAR(s.keyframe_store_mb, static_cast<double>(stored_bytes) / (1024.0 * 1024.0), 1e-9);
+}
+
+TEST(BackEnd, ConfigIsValidated) {
+  BackEndConfig c;
+  c.apply_after_frames = 0;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = {};
+  c.max_outstanding_keyframes = 0;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = {};
+  c.keyframe_memory_budget_mb = -1;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace orchard::mapping
