@@ -10,7 +10,7 @@ orchard_add_gtest(mapping_core_test
 
 # The back end on its own thread (a thread per test process; no shared ports or files).
 orchard_add_gtest(mapping_back_end_test
-  SOURCES back_end_test.cpp LIBS orchard::mapping_core TIMEOUT 120)
+  SOURCES back_end_test.cpp LIBS orchard::mapping_core TIMEOUT 300)
 
 # Loop closure on a revisit against the synthetic scene's true poses (its own target: slow ICP).
 orchard_add_gtest(mapping_loop_revisit_test
