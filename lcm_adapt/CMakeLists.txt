@@ -3,7 +3,7 @@
 # chunked path delivery (PathSender, PathAssembler) and grid delivery (GridSender,
 # GridAssembler); per-channel reject counters.
 add_library(orchard_lcm_adapt STATIC
-  convert.cpp decode.cpp grid_chunks.cpp path_chunks.cpp path_sender.cpp reject_counters.cpp
+  chunk_layout.cpp convert.cpp decode.cpp grid_chunks.cpp path_chunks.cpp path_sender.cpp reject_counters.cpp
   signing.cpp sim_time.cpp wire.cpp)
 add_library(orchard::lcm_adapt ALIAS orchard_lcm_adapt)
 orchard_target_options(orchard_lcm_adapt)
@@ -15,6 +15,7 @@ find_package(ZLIB REQUIRED)  # an independent CRC-32 for grid_chunks_test
 orchard_add_gtest(orchard_lcm_adapt_test
   SOURCES tests/decode_test.cpp tests/convert_test.cpp tests/path_chunks_test.cpp
           tests/grid_chunks_test.cpp tests/sim_time_test.cpp tests/signing_test.cpp
+          tests/chunk_layout_test.cpp tests/paced_publish_test.cpp
   LIBS orchard::lcm_adapt ZLIB::ZLIB)
 
 if(ORCHARD_BUILD_BENCHMARKS)

@@ -88,6 +88,10 @@ bool check_mapper_status(WireCursor& c, const Limits& l) {
          c.string("message", l.max_string_bytes) && check_reject_block(c, l);
 }
 
+bool check_sim_clock_ack(WireCursor& c, const Limits& l) {
+  return c.fixed(16, "utime/tick") && c.string("client", l.max_string_bytes);
+}
+
 template <class Msg>
 Decoded<Msg> refuse(const std::string& why) {
   return Decoded<Msg>::failure(std::string(Msg::getTypeName()) + ": " + why);
@@ -177,6 +181,24 @@ Decoded<orchard::planner_status_t> decode_planner_status(const void* buf, std::s
 Decoded<orchard::mapper_status_t> decode_mapper_status(const void* buf, std::size_t len,
                                                        const Limits& l) {
   return detail::decode_with<orchard::mapper_status_t>(buf, len, l, check_mapper_status);
+}
+
+Decoded<orchard::drive_cmd_t> decode_drive_cmd(const void* buf, std::size_t len, const Limits& l) {
+  return detail::decode_with<orchard::drive_cmd_t>(buf, len, l, detail::no_check);
+}
+
+Decoded<orchard::chassis_state_t> decode_chassis_state(const void* buf, std::size_t len,
+                                                       const Limits& l) {
+  return detail::decode_with<orchard::chassis_state_t>(buf, len, l, detail::no_check);
+}
+
+Decoded<orchard::sim_clock_t> decode_sim_clock(const void* buf, std::size_t len, const Limits& l) {
+  return detail::decode_with<orchard::sim_clock_t>(buf, len, l, detail::no_check);
+}
+
+Decoded<orchard::sim_clock_ack_t> decode_sim_clock_ack(const void* buf, std::size_t len,
+                                                       const Limits& l) {
+  return detail::decode_with<orchard::sim_clock_ack_t>(buf, len, l, check_sim_clock_ack);
 }
 
 }  // namespace orchard::lcm_adapt

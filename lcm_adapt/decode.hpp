@@ -19,6 +19,8 @@
 #include <orchard/planner_status_t.hpp>
 #include <orchard/point_cloud_t.hpp>
 #include <orchard/robot_pose_t.hpp>
+#include <orchard/sim_clock_ack_t.hpp>
+#include <orchard/sim_clock_t.hpp>
 #include <orchard/tracking_t.hpp>
 
 #include <climits>
@@ -115,6 +117,14 @@ Decoded<orchard::controller_status_t> decode_controller_status(const void* buf, 
 Decoded<orchard::planner_status_t> decode_planner_status(const void* buf, std::size_t len,
                                                          const Limits& limits);
 Decoded<orchard::mapper_status_t> decode_mapper_status(const void* buf, std::size_t len,
+                                                       const Limits& limits);
+Decoded<orchard::drive_cmd_t> decode_drive_cmd(const void* buf, std::size_t len,
+                                               const Limits& limits);
+Decoded<orchard::chassis_state_t> decode_chassis_state(const void* buf, std::size_t len,
+                                                       const Limits& limits);
+Decoded<orchard::sim_clock_t> decode_sim_clock(const void* buf, std::size_t len,
+                                               const Limits& limits);
+Decoded<orchard::sim_clock_ack_t> decode_sim_clock_ack(const void* buf, std::size_t len,
                                                        const Limits& limits);
 
 }  // namespace orchard::lcm_adapt

@@ -6,13 +6,13 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cstring>
 #include <span>
-#include <thread>
 
 #include "common/crc32.hpp"
+#include "lcm_adapt/chunk_layout.hpp"
 #include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/paced_publish.hpp"
 
 namespace orchard::lcm_adapt {
 namespace {
@@ -60,12 +60,10 @@ uint32_t grid_crc32(const common::OccupancyGrid& grid, const orchard::datum_t& d
 std::vector<orchard::grid_chunk_t> make_grid_chunks(const common::OccupancyGrid& grid,
                                                     int64_t grid_id, int64_t utime_us,
                                                     const orchard::datum_t& datum, int chunk_cells) {
-  const auto n = static_cast<int32_t>(grid.cells.size());
-  const int32_t per = std::max(1, chunk_cells);
-  const int32_t count = std::max<int32_t>(1, (n + per - 1) / per);
+  const ChunkLayout layout = ChunkLayout::of(static_cast<int32_t>(grid.cells.size()), chunk_cells);
   const uint32_t crc = grid_crc32(grid, datum);
-  std::vector<orchard::grid_chunk_t> out(static_cast<std::size_t>(count));
-  for (int32_t i = 0; i < count; ++i) {
+  std::vector<orchard::grid_chunk_t> out(static_cast<std::size_t>(layout.count));
+  for (int32_t i = 0; i < layout.count; ++i) {
     orchard::grid_chunk_t& m = out[static_cast<std::size_t>(i)];
     m.utime = utime_us;
     m.grid_id = grid_id;
@@ -76,13 +74,13 @@ std::vector<orchard::grid_chunk_t> make_grid_chunks(const common::OccupancyGrid&
     m.origin_y_m = grid.origin_y_m;
     m.width = grid.width;
     m.height = grid.height;
-    m.total_cells = n;
-    m.chunk_cells = per;
-    m.chunk_count = count;
+    m.total_cells = layout.total;
+    m.chunk_cells = layout.per_chunk;
+    m.chunk_count = layout.count;
     m.chunk_index = i;
     m.grid_crc32 = crc;
-    const int32_t first = i * per;
-    const int32_t k = std::max(0, std::min(per, n - first));
+    const int32_t first = layout.first(i);
+    const int32_t k = layout.size(i);
     m.num_cells = k;
     m.cells.assign(grid.cells.begin() + first, grid.cells.begin() + first + k);
   }
@@ -105,24 +103,9 @@ std::optional<std::string> GridAssembler::check_header(const orchard::grid_chunk
     return "total_cells " + std::to_string(c.total_cells) + " more than the limit " +
            std::to_string(limits_.max_grid_cells);
   }
-  if (c.chunk_cells < 1 || static_cast<std::size_t>(c.chunk_cells) > limits_.max_chunk_cells) {
-    return "chunk_cells " + std::to_string(c.chunk_cells) + " outside [1, " +
-           std::to_string(limits_.max_chunk_cells) + "]";
-  }
-  const int64_t count = (int64_t{c.total_cells} + c.chunk_cells - 1) / c.chunk_cells;
-  if (c.chunk_count != count) {
-    return "chunk_count " + std::to_string(c.chunk_count) + " should be " + std::to_string(count);
-  }
-  if (c.chunk_index < 0 || c.chunk_index >= c.chunk_count) {
-    return "chunk_index " + std::to_string(c.chunk_index) + " outside [0, " +
-           std::to_string(c.chunk_count) + ")";
-  }
-  const int64_t first = int64_t{c.chunk_index} * c.chunk_cells;
-  const int64_t expect = std::min<int64_t>(c.chunk_cells, c.total_cells - first);
-  if (c.num_cells != expect || c.cells.size() != static_cast<std::size_t>(expect)) {
-    return "chunk " + std::to_string(c.chunk_index) + " holds " + std::to_string(c.num_cells) +
-           " cells, expected " + std::to_string(expect);
-  }
+  const ChunkPosition at{c.total_cells, c.chunk_cells, c.chunk_count, c.chunk_index};
+  if (auto why = check_chunk_position(at, "chunk_cells", limits_.max_chunk_cells)) return why;
+  if (auto why = check_chunk_items(at, c.num_cells, {c.cells.size()}, "cells")) return why;
   if (c.grid_crc32 < 0 || c.grid_crc32 > 0xFFFFFFFFll) return "grid_crc32 outside 32 bits";
   return std::nullopt;
 }
@@ -223,20 +206,11 @@ std::size_t GridSender::send(const common::OccupancyGrid& grid, int64_t utime_us
 }
 
 std::size_t GridSender::republish() {
-  std::size_t bytes = 0, in_burst = 0;
+  std::size_t bytes = 0;
+  PacedPublisher out(lcm_, channels::kGridChunk, signer_, config_.pacing, scratch_);
   for (orchard::grid_chunk_t& c : chunks_) {
-    if (signer_ != nullptr) signer_->sign(channels::kGridChunk, c);
-    scratch_.resize(static_cast<std::size_t>(c.getEncodedSize()));
-    c.encode(scratch_.data(), 0, static_cast<int>(scratch_.size()));
-    lcm_.publish(channels::kGridChunk, scratch_.data(), static_cast<unsigned int>(scratch_.size()));
-    bytes += scratch_.size();
+    bytes += out.publish(c);
     ++sent_;
-    if (++in_burst >= static_cast<std::size_t>(std::max(1, config_.burst_chunks))) {
-      in_burst = 0;
-      if (config_.burst_pause_s > 0.0) {
-        std::this_thread::sleep_for(std::chrono::duration<double>(config_.burst_pause_s));
-      }
-    }
   }
   return bytes;
 }

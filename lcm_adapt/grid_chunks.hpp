@@ -17,6 +17,7 @@
 
 #include "common/grid_map.hpp"
 #include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/paced_publish.hpp"
 
 namespace orchard::lcm_adapt {
 
@@ -95,16 +96,13 @@ class GridAssembler {
 
 struct GridSenderConfig {
   int chunk_cells = kDefaultChunkCells;  ///< cells per GRID_CHUNK
-  int burst_chunks = 2;                  ///< chunks sent back to back ...
-  double burst_pause_s = 0.001;          ///< ... then this pause [s]
+  PacingConfig pacing;                   ///< chunks per burst and the pause between bursts
 };
 
 /// Publishes grids as GRID_CHUNK, paced so that a receiver's socket buffer is not overrun, and
 /// keeps the encoded chunks of the latest grid. Re-publishing an unchanged grid keeps its grid
 /// id, so a receiver that lost chunks of one publication fills them from the next (its
 /// assembler counts the rest as duplicates): the resend without a request channel.
-class Signer;
-
 class GridSender {
  public:
   /// `signer` (may be nullptr: unsigned) signs every chunk as it goes out, re-publications

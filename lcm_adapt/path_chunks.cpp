@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "common/crc32.hpp"
+#include "lcm_adapt/chunk_layout.hpp"
 #include "lcm_adapt/convert.hpp"
 
 namespace orchard::lcm_adapt {
@@ -38,24 +39,22 @@ uint32_t path_crc32(std::span<const common::PathSample> samples) {
 std::vector<orchard::path_chunk_t> make_chunks(const common::Path& path, int64_t path_id,
                                                int64_t utime_us, int chunk_samples,
                                                const std::optional<common::Datum>& datum) {
-  const auto n = static_cast<int32_t>(path.size());
-  const int32_t per = std::max(1, chunk_samples);
-  const int32_t count = std::max<int32_t>(1, (n + per - 1) / per);
+  const ChunkLayout layout = ChunkLayout::of(static_cast<int32_t>(path.size()), chunk_samples);
   const uint32_t crc = path_crc32(path.samples());
-  std::vector<orchard::path_chunk_t> out(static_cast<std::size_t>(count));
-  for (int32_t i = 0; i < count; ++i) {
+  std::vector<orchard::path_chunk_t> out(static_cast<std::size_t>(layout.count));
+  for (int32_t i = 0; i < layout.count; ++i) {
     orchard::path_chunk_t& m = out[static_cast<std::size_t>(i)];
     m.utime = utime_us;
     m.path_id = path_id;
     m.frame = "map";
     m.datum = to_message(datum);
-    m.total_samples = n;
-    m.chunk_samples = per;
-    m.chunk_count = count;
+    m.total_samples = layout.total;
+    m.chunk_samples = layout.per_chunk;
+    m.chunk_count = layout.count;
     m.chunk_index = i;
     m.path_crc32 = crc;
-    const int32_t first = i * per;
-    const int32_t k = std::max(0, std::min(per, n - first));
+    const int32_t first = layout.first(i);
+    const int32_t k = layout.size(i);
     m.num_samples = k;
     for (int32_t j = 0; j < k; ++j) {
       const common::PathSample& s = path[static_cast<std::size_t>(first + j)];
@@ -84,26 +83,16 @@ std::optional<std::string> PathAssembler::check_header(const orchard::path_chunk
     return "total_samples " + std::to_string(c.total_samples) + " outside [2, " +
            std::to_string(config_.limits.max_path_samples) + "]";
   }
-  if (c.chunk_samples < 1 || static_cast<std::size_t>(c.chunk_samples) > config_.limits.max_chunk_samples) {
-    return "chunk_samples " + std::to_string(c.chunk_samples) + " outside [1, " +
-           std::to_string(config_.limits.max_chunk_samples) + "]";
+  const ChunkPosition at{c.total_samples, c.chunk_samples, c.chunk_count, c.chunk_index};
+  if (auto why = check_chunk_position(at, "chunk_samples", config_.limits.max_chunk_samples)) {
+    return why;
   }
-  const int64_t count = (int64_t{c.total_samples} + c.chunk_samples - 1) / c.chunk_samples;
-  if (c.chunk_count != count) {
-    return "chunk_count " + std::to_string(c.chunk_count) + " should be " + std::to_string(count);
-  }
-  if (c.chunk_index < 0 || c.chunk_index >= c.chunk_count) {
-    return "chunk_index " + std::to_string(c.chunk_index) + " outside [0, " +
-           std::to_string(c.chunk_count) + ")";
-  }
-  const int64_t first = int64_t{c.chunk_index} * c.chunk_samples;
-  const int64_t expect = std::min<int64_t>(c.chunk_samples, c.total_samples - first);
-  const auto n = static_cast<std::size_t>(expect);
-  if (c.num_samples != expect || c.x_m.size() != n || c.y_m.size() != n || c.yaw_rad.size() != n ||
-      c.curvature_radpm.size() != n || c.speed_mps.size() != n || c.s_m.size() != n ||
-      c.segment_kind.size() != n) {
-    return "chunk " + std::to_string(c.chunk_index) + " holds " + std::to_string(c.num_samples) +
-           " samples, expected " + std::to_string(expect);
+  if (auto why = check_chunk_items(at, c.num_samples,
+                                   {c.x_m.size(), c.y_m.size(), c.yaw_rad.size(),
+                                    c.curvature_radpm.size(), c.speed_mps.size(), c.s_m.size(),
+                                    c.segment_kind.size()},
+                                   "samples")) {
+    return why;
   }
   if (c.path_crc32 < 0 || c.path_crc32 > 0xFFFFFFFFll) return "path_crc32 outside 32 bits";
   return std::nullopt;

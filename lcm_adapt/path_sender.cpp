@@ -2,8 +2,6 @@
 
 #include <orchard_lcm/channels.hpp>
 
-#include <thread>
-
 namespace orchard::lcm_adapt {
 
 PathSender::PathSender(lcm::LCM& lcm, const PathSenderConfig& config, Signer* signer)
@@ -15,23 +13,9 @@ void PathSender::send(const common::Path& path, int64_t path_id, int64_t utime_u
   republish();
 }
 
-void PathSender::publish(std::size_t index, std::size_t& in_burst) {
-  orchard::path_chunk_t& c = chunks_[index];
-  if (signer_ != nullptr) signer_->sign(channels::kPathChunk, c);
-  scratch_.resize(static_cast<std::size_t>(c.getEncodedSize()));
-  c.encode(scratch_.data(), 0, static_cast<int>(scratch_.size()));
-  lcm_.publish(channels::kPathChunk, scratch_.data(), static_cast<unsigned int>(scratch_.size()));
-  if (++in_burst >= static_cast<std::size_t>(std::max(1, config_.burst_chunks))) {
-    in_burst = 0;
-    if (config_.burst_pause_s > 0.0) {
-      std::this_thread::sleep_for(std::chrono::duration<double>(config_.burst_pause_s));
-    }
-  }
-}
-
 void PathSender::republish() {
-  std::size_t in_burst = 0;
-  for (std::size_t i = 0; i < chunks_.size(); ++i) publish(i, in_burst);
+  PacedPublisher out(lcm_, channels::kPathChunk, signer_, config_.pacing, scratch_);
+  for (orchard::path_chunk_t& c : chunks_) out.publish(c);
 }
 
 Decoded<int> PathSender::on_request(const void* buf, std::size_t len, const Limits& limits) {
@@ -39,16 +23,16 @@ Decoded<int> PathSender::on_request(const void* buf, std::size_t len, const Limi
   if (!req) return Decoded<int>::failure(req.error);
   // A request for another sender's path is not an error: it is simply not ours to answer.
   if (req.value->path_id != path_id_ || chunks_.empty()) return Decoded<int>::success(0);
-  int n = 0;
-  std::size_t in_burst = 0;
   for (const int32_t i : req.value->missing) {
     if (i < 0 || static_cast<std::size_t>(i) >= chunks_.size()) {
       return Decoded<int>::failure("PATH_REQUEST chunk index " + std::to_string(i) + " outside [0, " +
                                    std::to_string(chunks_.size()) + ")");
     }
   }
+  PacedPublisher out(lcm_, channels::kPathChunk, signer_, config_.pacing, scratch_);
+  int n = 0;
   for (const int32_t i : req.value->missing) {
-    publish(static_cast<std::size_t>(i), in_burst);
+    out.publish(chunks_[static_cast<std::size_t>(i)]);
     ++n;
   }
   resent_ += n;

@@ -7,7 +7,6 @@
 
 #include <lcm/lcm-cpp.hpp>
 
-#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -15,6 +14,7 @@
 
 #include "common/path.hpp"
 #include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/paced_publish.hpp"
 #include "lcm_adapt/path_chunks.hpp"
 #include "lcm_adapt/signing.hpp"
 
@@ -22,8 +22,7 @@ namespace orchard::lcm_adapt {
 
 struct PathSenderConfig {
   int chunk_samples = kDefaultChunkSamples;  ///< samples per PATH_CHUNK
-  int burst_chunks = 2;                      ///< chunks sent back to back ...
-  double burst_pause_s = 0.001;              ///< ... then this pause [s]
+  PacingConfig pacing;                       ///< chunks per burst and the pause between bursts
   std::optional<common::Datum> datum;        ///< stamped into every chunk (nullopt: not stated)
 };
 
@@ -47,8 +46,6 @@ class PathSender {
   int64_t chunks_resent() const { return resent_; }
 
  private:
-  void publish(std::size_t index, std::size_t& in_burst);
-
   lcm::LCM& lcm_;
   PathSenderConfig config_;
   Signer* signer_;

@@ -1,5 +1,7 @@
 #include "lcm_adapt/sim_time.hpp"
 
+#include "lcm_adapt/decode.hpp"
+
 #include <orchard_lcm/channels.hpp>
 
 #include <chrono>
@@ -31,13 +33,8 @@ void SimTime::follow(lcm::LCM& lcm, const std::string& lcm_url) {
   following_ = true;
   struct Handler {
     static void on(const lcm::ReceiveBuffer* rb, const std::string&, SimTime* self) {
-      orchard::sim_clock_t m{};
-      try {
-        if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0) return;
-      } catch (const std::exception&) {
-        return;  // a malformed tick moves nothing
-      }
-      self->on_tick(m);
+      const auto m = decode_sim_clock(rb->data, rb->data_size, Limits{});
+      if (m) self->on_tick(*m.value);  // a malformed tick moves nothing
     }
   };
   lcm.subscribeFunction(channels::kSimClock, &Handler::on, this);

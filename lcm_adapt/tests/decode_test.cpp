@@ -241,5 +241,53 @@ TEST(DecodeStatus, WalkersMatchTheLayouts) {
   EXPECT_FALSE(decode_mapper_status(b.data(), b.size(), Limits{}));
 }
 
+// The fixed-layout messages the replay, the simulator and the controller's sim clock read:
+// a valid packet round-trips, another type or a cut packet is an error, never an exception.
+TEST(DecodeFixed, DriveChassisAndSimClockRoundTripAndRefuseDamage) {
+  orchard::drive_cmd_t d{};
+  d.utime = 11;
+  d.cycle = 4;
+  d.v_mps = 0.5;
+  d.reason = 2;
+  auto b = encode(d);
+  const auto dd = decode_drive_cmd(b.data(), b.size(), Limits{});
+  ASSERT_TRUE(dd) << dd.error;
+  EXPECT_EQ(dd.value->cycle, 4);
+  EXPECT_EQ(dd.value->v_mps, 0.5);
+  EXPECT_FALSE(decode_drive_cmd(b.data(), b.size() - 1, Limits{}));
+  EXPECT_NE(decode_chassis_state(b.data(), b.size(), Limits{}).error.find("fingerprint"),
+            std::string::npos);
+
+  orchard::chassis_state_t c{};
+  c.odom_left_m = 3.25;
+  b = encode(c);
+  const auto dc = decode_chassis_state(b.data(), b.size(), Limits{});
+  ASSERT_TRUE(dc) << dc.error;
+  EXPECT_EQ(dc.value->odom_left_m, 3.25);
+
+  orchard::sim_clock_t t{};
+  t.tick = 9;
+  t.period_s = 0.02;
+  b = encode(t);
+  const auto dt = decode_sim_clock(b.data(), b.size(), Limits{});
+  ASSERT_TRUE(dt) << dt.error;
+  EXPECT_EQ(dt.value->tick, 9);
+  EXPECT_FALSE(decode_sim_clock(b.data(), 10, Limits{}));
+
+  orchard::sim_clock_ack_t a{};
+  a.tick = 9;
+  a.client = "orchard-controller";
+  a.can_frames = 120;
+  b = encode(a);
+  const auto da = decode_sim_clock_ack(b.data(), b.size(), Limits{});
+  ASSERT_TRUE(da) << da.error;
+  EXPECT_EQ(da.value->client, "orchard-controller");
+  EXPECT_EQ(da.value->can_frames, 120);
+  put_be_int32(b, 8 + 16, INT_MAX);  // the client string's length
+  const auto bad = decode_sim_clock_ack(b.data(), b.size(), Limits{});
+  EXPECT_FALSE(bad);
+  EXPECT_NE(bad.error.find("client"), std::string::npos) << bad.error;
+}
+
 }  // namespace
 }  // namespace orchard::lcm_adapt
