@@ -9,7 +9,7 @@ add_library(orchard::foxglove ALIAS orchard_foxglove)
 orchard_target_options(orchard_foxglove)
 target_link_libraries(orchard_foxglove
   PUBLIC orchard::common nlohmann_json::nlohmann_json
-  PRIVATE orchard::lcm_types PkgConfig::libzstd PkgConfig::liblz4)
+  PRIVATE orchard::lcm_types orchard::lcm_adapt PkgConfig::libzstd PkgConfig::liblz4)
 
 orchard_add_gtest(orchard_foxglove_test
   SOURCES tests/mcap_writer_test.cpp tests/lcm_to_foxglove_test.cpp

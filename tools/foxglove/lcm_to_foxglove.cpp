@@ -5,8 +5,10 @@
 #include <orchard/controller_status_t.hpp>
 #include <orchard/drive_cmd_t.hpp>
 #include <orchard/gnss_fix_t.hpp>
+#include <orchard/grid_chunk_t.hpp>
 #include <orchard/grid_map_t.hpp>
 #include <orchard/mapper_status_t.hpp>
+#include <orchard/path_chunk_t.hpp>
 #include <orchard/path_t.hpp>
 #include <orchard/plan_request_t.hpp>
 #include <orchard/planner_status_t.hpp>
@@ -21,6 +23,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+
+#include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/grid_chunks.hpp"
+#include "lcm_adapt/path_chunks.hpp"
 
 namespace orchard::foxglove {
 namespace {
@@ -242,7 +248,28 @@ bool decode(std::span<const uint8_t> data, T& msg, std::string& error) {
 
 }  // namespace
 
-LcmToFoxglove::LcmToFoxglove(ConverterConfig config) : config_(config) {
+struct LcmToFoxglove::Assemblers {
+  lcm_adapt::Limits limits;
+  lcm_adapt::GridAssembler grid{limits};
+  lcm_adapt::PathAssembler path{{limits, 5.0}};
+  int64_t shown_path_id = 0;  ///< the path last emitted (its re-publications are duplicates)
+  ChunkStats stats;
+};
+
+LcmToFoxglove::~LcmToFoxglove() = default;
+LcmToFoxglove::LcmToFoxglove(LcmToFoxglove&&) noexcept = default;
+LcmToFoxglove& LcmToFoxglove::operator=(LcmToFoxglove&&) noexcept = default;
+
+const std::vector<std::pair<std::string, std::string>>& LcmToFoxglove::assembled_channels() {
+  static const std::vector<std::pair<std::string, std::string>> kAssembled{
+      {ch::kGridChunk, ch::kGridMap}, {ch::kPathChunk, ch::kPath}};
+  return kAssembled;
+}
+
+const ChunkStats& LcmToFoxglove::chunk_stats() const { return assemblers_->stats; }
+
+LcmToFoxglove::LcmToFoxglove(ConverterConfig config)
+    : config_(config), assemblers_(std::make_unique<Assemblers>()) {
   topics_ = {
       {ch::kLidarPoints, point_cloud_schema(), ch::kLidarPoints},
       {ch::kGridMap, grid_schema(), ch::kGridMap},
@@ -288,6 +315,18 @@ std::optional<std::size_t> LcmToFoxglove::primary_topic(std::string_view channel
 
 ConvertResult LcmToFoxglove::convert(std::string_view channel, std::span<const uint8_t> data,
                                      int64_t log_time_us) {
+  if (channel == ch::kGridChunk || channel == ch::kPathChunk) {
+    ConvertResult r;
+    r.known_channel = true;
+    if (channel == ch::kGridChunk) {
+      convert_grid_chunk(data, log_time_us, r);
+    } else {
+      convert_path_chunk(data, log_time_us, r);
+    }
+    r.ok = r.error.empty();
+    if (!r.ok) ++assemblers_->stats.refused;
+    return r;
+  }
   if (!primary_topic(channel) || channel == "/tf") return {};
   ConvertResult r = convert_known(channel, data, log_time_us);
   r.known_channel = true;
@@ -334,6 +373,61 @@ void LcmToFoxglove::convert_tracking(std::span<const uint8_t> data, int64_t log_
   const TrackPoint last = track_.back();
   track_.assign(1, last);  // the next segment starts where this one ended
   track_segment_start_us_ = log_time_us;
+}
+
+void LcmToFoxglove::convert_grid_chunk(std::span<const uint8_t> data, int64_t log_time_us,
+                                       ConvertResult& r) {
+  Assemblers& a = *assemblers_;
+  const auto c = lcm_adapt::decode_grid_chunk(data.data(), data.size(), a.limits);
+  if (!c) {
+    r.error = c.error;
+    return;
+  }
+  ++a.stats.grid_chunks;
+  const lcm_adapt::GridAssembler::Result res = a.grid.add(*c.value);
+  using O = lcm_adapt::GridAssembler::Outcome;
+  if (res.outcome == O::kDuplicate) ++a.stats.duplicates;
+  if (res.outcome == O::kInvalid || res.outcome == O::kCorrupt) r.error = res.error;
+  if (res.outcome != O::kCompleted) return;
+  const std::optional<lcm_adapt::AssembledGrid> g = a.grid.take();
+  if (!g) return;
+  ++a.stats.grids_assembled;
+  const orchard::grid_map_t m = lcm_adapt::to_message(g->grid, g->utime_us);
+  const uint64_t ns = data_stamp_ns(g->utime_us, log_time_us);
+  push(r, index_of(ch::kGridMap), grid(ns, m), ns);
+}
+
+void LcmToFoxglove::convert_path_chunk(std::span<const uint8_t> data, int64_t log_time_us,
+                                       ConvertResult& r) {
+  Assemblers& a = *assemblers_;
+  const auto c = lcm_adapt::decode_path_chunk(data.data(), data.size(), a.limits);
+  if (!c) {
+    r.error = c.error;
+    return;
+  }
+  ++a.stats.path_chunks;
+  if (c.value->path_id == a.shown_path_id) {  // a re-publication of the path on show
+    ++a.stats.duplicates;
+    return;
+  }
+  const int64_t now_ns = log_time_us * 1000;
+  // A partial path whose chunks stopped coming must not block the next one (as the mission).
+  if (a.path.assembling() && c.value->path_id != a.path.state().path_id && a.path.stalled(now_ns)) {
+    a.path.drop();
+  }
+  const lcm_adapt::PathAssembler::Result res = a.path.add(*c.value, now_ns);
+  using O = lcm_adapt::PathAssembler::Outcome;
+  if (res.outcome == O::kDuplicate) ++a.stats.duplicates;
+  if (res.outcome == O::kForeign) ++a.stats.foreign;
+  if (res.outcome == O::kInvalid || res.outcome == O::kCorrupt) r.error = res.error;
+  if (res.outcome != O::kCompleted) return;
+  const std::optional<common::Path> p = a.path.take();
+  if (!p) return;
+  ++a.stats.paths_assembled;
+  a.shown_path_id = a.path.state().path_id;
+  const orchard::path_t m = lcm_adapt::to_message(*p, a.shown_path_id, c.value->utime);
+  const uint64_t ns = data_stamp_ns(c.value->utime, log_time_us);
+  push(r, index_of(ch::kPath), path_scene(ns, m, config_.path_line_width_m), ns);
 }
 
 ConvertResult LcmToFoxglove::convert_known(std::string_view channel,

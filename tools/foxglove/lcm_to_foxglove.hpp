@@ -6,23 +6,33 @@
 /// |-------------------------------------|------------------|-------------------------|
 /// | LIDAR_POINTS                        | LIDAR_POINTS     | foxglove.PointCloud     |
 /// | GRID_MAP                            | GRID_MAP         | foxglove.Grid           |
+/// | GRID_CHUNK (assembled, once per id) | GRID_MAP         | foxglove.Grid           |
 /// | GNSS_FIX                            | GNSS_FIX         | foxglove.LocationFix    |
 /// |                                     | GNSS_FIX/status  | orchard.gnss_fix_t      |
 /// | ROBOT_POSE, SLAM_POSE, SIM_TRUTH    | same             | foxglove.PoseInFrame    |
 /// |                                     | /tf              | foxglove.FrameTransform |
 /// | PATH                                | PATH             | foxglove.SceneUpdate    |
+/// | PATH_CHUNK (assembled, once per id) | PATH             | foxglove.SceneUpdate    |
 /// | TRACKING                            | TRACKING         | orchard.tracking_t      |
 /// |                                     | TRACKING/markers | foxglove.SceneUpdate    |
 /// | CONTROLLER_STATUS, DRIVE_CMD, ...   | same             | orchard.<type>          |
 ///
 /// Frames: "map" (ENU at the datum), "base_link" (ROBOT_POSE, RTK), "base_slam" (SLAM_POSE),
 /// "base_truth" (SIM_TRUTH); a LiDAR sweep with a known pose is placed in "map".
+///
+/// Grids and paths travel in chunks (GRID_CHUNK from orchard-mapper online, PATH_CHUNK from
+/// the planner; lcm_adapt/grid_chunks, lcm_adapt/path_chunks): the converter assembles them
+/// with the same assemblers as the planner and the controller and emits the whole grid or path
+/// once, when its last chunk arrives. A chunk adds no message of its own; re-publications of a
+/// grid or path already shown are counted as duplicates, bad or corrupt chunks as errors.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "tools/foxglove/schemas.hpp"
@@ -54,10 +64,28 @@ struct ConverterConfig {
   double path_line_width_m = 0.08;           ///< planned path line width [m]
 };
 
-/// Stateful (the driven track accumulates over TRACKING messages); one per output stream.
+/// What the chunk assemblers have seen.
+struct ChunkStats {
+  uint64_t grid_chunks = 0, grids_assembled = 0;  ///< GRID_CHUNK in, whole grids out
+  uint64_t path_chunks = 0, paths_assembled = 0;  ///< PATH_CHUNK in, whole paths out
+  uint64_t duplicates = 0;       ///< chunks of a grid or path already held (re-publications)
+  uint64_t refused = 0;          ///< invalid, corrupt or undecodable chunks
+  uint64_t foreign = 0;          ///< PATH_CHUNK of another path while one was being assembled
+};
+
+/// Stateful (the driven track accumulates over TRACKING messages, chunks over GRID_CHUNK and
+/// PATH_CHUNK); one per output stream.
 class LcmToFoxglove {
  public:
   explicit LcmToFoxglove(ConverterConfig config = {});
+  ~LcmToFoxglove();
+  LcmToFoxglove(LcmToFoxglove&&) noexcept;
+  LcmToFoxglove& operator=(LcmToFoxglove&&) noexcept;
+
+  /// LCM channels whose messages are assembled into another channel's topic: GRID_CHUNK ->
+  /// GRID_MAP, PATH_CHUNK -> PATH (the bridge routes them and latches the result).
+  static const std::vector<std::pair<std::string, std::string>>& assembled_channels();
+  const ChunkStats& chunk_stats() const;
 
   /// Every topic this converter can produce; indices are stable.
   const std::vector<TopicSpec>& topics() const { return topics_; }
@@ -78,7 +106,12 @@ class LcmToFoxglove {
   /// by lateral error) with the look-ahead point as markers.
   void convert_tracking(std::span<const uint8_t> data, int64_t log_time_us, ConvertResult& r);
 
+  void convert_grid_chunk(std::span<const uint8_t> data, int64_t log_time_us, ConvertResult& r);
+  void convert_path_chunk(std::span<const uint8_t> data, int64_t log_time_us, ConvertResult& r);
+
+  struct Assemblers;  // lcm_adapt's GridAssembler and PathAssembler (kept out of this header)
   ConverterConfig config_;
+  std::unique_ptr<Assemblers> assemblers_;
   std::vector<TopicSpec> topics_;
   std::vector<TrackPoint> track_;  ///< points of the open driven-track segment
   int64_t track_segment_start_us_ = 0;

@@ -44,6 +44,10 @@ Bridge::Bridge(const BridgeConfig& config, Sink sink, Wanted wanted)
       ids.insert(ids.end(), tf.begin(), tf.end());  // poses also feed /tf
     }
   }
+  // GRID_CHUNK and PATH_CHUNK are assembled into the GRID_MAP and PATH topics.
+  for (const auto& [chunks, whole] : foxglove::LcmToFoxglove::assembled_channels()) {
+    if (const auto it = outputs_.find(whole); it != outputs_.end()) outputs_[chunks] = it->second;
+  }
 }
 
 std::vector<WsChannel> Bridge::channels() const {
@@ -66,8 +70,10 @@ void Bridge::on_lcm(std::string_view channel, std::span<const uint8_t> data,
     return;
   }
   // The map and the path come rarely and matter to every client that connects later: always
-  // converted and latched. TRACKING always feeds the accumulated driven-track markers.
-  const bool latch = channel == ch::kGridMap || channel == ch::kPath;
+  // converted (their chunks always assembled) and latched. TRACKING always feeds the
+  // accumulated driven-track markers.
+  const bool latch = channel == ch::kGridMap || channel == ch::kPath ||
+                     channel == ch::kGridChunk || channel == ch::kPathChunk;
   const bool watched = std::any_of(outputs->second.begin(), outputs->second.end(), wanted_);
   if (!latch && !watched && channel != ch::kTracking) return;
   if (channel == ch::kLidarPoints && config_.lidar_max_rate_hz > 0.0) {

@@ -2,6 +2,8 @@
 // bad bytes are reported and never throw.
 #include "tools/foxglove/lcm_to_foxglove.hpp"
 #include "lcm_adapt/encode.hpp"
+#include "lcm_adapt/grid_chunks.hpp"
+#include "lcm_adapt/path_chunks.hpp"
 
 #include <gtest/gtest.h>
 #include <orchard/grid_map_t.hpp>
@@ -9,8 +11,10 @@
 #include <orchard/robot_pose_t.hpp>
 #include <orchard/tracking_t.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <random>
 #include <nlohmann/json.hpp>
 
 namespace orchard::foxglove {
@@ -165,6 +169,106 @@ TEST(LcmToFoxglove, BadBytesAreReportedNotThrown) {
     EXPECT_TRUE(r.messages.empty());
   }
   EXPECT_FALSE(c.convert("SOMEONE_ELSES", junk, 1).known_channel);
+}
+
+// The online mapper's grid arrives as GRID_CHUNK: the converter assembles the chunks (in any
+// order) and shows the grid once, cell for cell; re-publications of it add nothing.
+TEST(LcmToFoxglove, GridChunksAssembleIntoOneGridMessage) {
+  common::OccupancyGrid g(37, 23, 0.05, -1.5, 2.25);
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> value(-1, 100);
+  for (int8_t& cell : g.cells) cell = static_cast<int8_t>(value(rng));
+  auto chunks = lcm_adapt::make_grid_chunks(g, 42, 1'700'000'000'000'000, {}, 100);
+  ASSERT_EQ(chunks.size(), 9u);  // ceil(851 / 100)
+  std::shuffle(chunks.begin(), chunks.end(), rng);
+  LcmToFoxglove c;
+  std::vector<FoxgloveMessage> out;
+  for (std::size_t i = 0; i < chunks.size(); ++i) {
+    const ConvertResult r = c.convert("GRID_CHUNK", lcm_adapt::encode_message(chunks[i]), 1'700'000'000'000'000);
+    ASSERT_TRUE(r.known_channel);
+    ASSERT_TRUE(r.ok) << r.error;
+    if (i + 1 < chunks.size()) {
+      EXPECT_TRUE(r.messages.empty()) << "grid shown before chunk " << i;
+    }
+    out.insert(out.end(), r.messages.begin(), r.messages.end());
+  }
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(c.topics()[out[0].topic_index].topic, "GRID_MAP");
+  EXPECT_EQ(c.topics()[out[0].topic_index].schema.name, "foxglove.Grid");
+  const json j = json::parse(out[0].json);
+  EXPECT_EQ(j["column_count"], 37);
+  EXPECT_DOUBLE_EQ(j["cell_size"]["x"], 0.05);
+  EXPECT_DOUBLE_EQ(j["pose"]["position"]["x"], -1.5);
+  EXPECT_DOUBLE_EQ(j["pose"]["position"]["y"], 2.25);
+  const std::vector<uint8_t> cells = unbase64(j["data"]);
+  ASSERT_EQ(cells.size(), g.cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) ASSERT_EQ(static_cast<int8_t>(cells[i]), g.cells[i]) << i;
+  // The mapper re-publishes an unchanged grid under the same id: nothing new to show.
+  for (const auto& chunk : chunks) {
+    EXPECT_TRUE(c.convert("GRID_CHUNK", lcm_adapt::encode_message(chunk), 1).messages.empty());
+  }
+  EXPECT_EQ(c.chunk_stats().grid_chunks, 18u);
+  EXPECT_EQ(c.chunk_stats().grids_assembled, 1u);
+  EXPECT_EQ(c.chunk_stats().duplicates, 9u);
+}
+
+TEST(LcmToFoxglove, CorruptOrMissingGridChunksShowNoGrid) {
+  common::OccupancyGrid g(20, 10, 0.1, 0.0, 0.0, 0);
+  auto chunks = lcm_adapt::make_grid_chunks(g, 7, 1, {}, 50);
+  ASSERT_EQ(chunks.size(), 4u);
+  chunks[2].cells[3] = 100;  // a flipped cell: the whole-grid CRC must catch it
+  LcmToFoxglove c;
+  std::size_t shown = 0;
+  std::string error;
+  for (const auto& chunk : chunks) {
+    const ConvertResult r = c.convert("GRID_CHUNK", lcm_adapt::encode_message(chunk), 1);
+    shown += r.messages.size();
+    if (!r.ok) error = r.error;
+  }
+  EXPECT_EQ(shown, 0u);
+  EXPECT_FALSE(error.empty());
+  EXPECT_EQ(c.chunk_stats().refused, 1u);
+  // A grid missing its last chunk is never shown either.
+  const auto good = lcm_adapt::make_grid_chunks(g, 8, 1, {}, 50);
+  for (std::size_t i = 0; i + 1 < good.size(); ++i) {
+    EXPECT_TRUE(c.convert("GRID_CHUNK", lcm_adapt::encode_message(good[i]), 1).messages.empty());
+  }
+  EXPECT_EQ(c.chunk_stats().grids_assembled, 0u);
+  const std::vector<uint8_t> junk{1, 2, 3};
+  const ConvertResult bad = c.convert("GRID_CHUNK", junk, 1);
+  EXPECT_TRUE(bad.known_channel);
+  EXPECT_FALSE(bad.ok);
+}
+
+// The planner's path arrives as PATH_CHUNK: shown once as the PATH scene, every sample a point.
+TEST(LcmToFoxglove, PathChunksAssembleIntoOnePathScene) {
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < 2500; ++i) pts.emplace_back(0.05 * i, std::sin(0.002 * i));
+  const common::Path p = common::Path::from_points(pts, 1.0);
+  auto chunks = lcm_adapt::make_chunks(p, 11, 1'700'000'000'000'000, 1000);
+  ASSERT_EQ(chunks.size(), 3u);
+  std::swap(chunks[0], chunks[2]);
+  LcmToFoxglove c;
+  std::vector<FoxgloveMessage> out;
+  for (const auto& chunk : chunks) {
+    const ConvertResult r = c.convert("PATH_CHUNK", lcm_adapt::encode_message(chunk), 1'700'000'000'000'000);
+    ASSERT_TRUE(r.ok) << r.error;
+    out.insert(out.end(), r.messages.begin(), r.messages.end());
+  }
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(c.topics()[out[0].topic_index].topic, "PATH");
+  const json j = json::parse(out[0].json);
+  const json& line = j["entities"][0]["lines"][0];
+  ASSERT_EQ(line["points"].size(), p.size());
+  for (std::size_t i : {std::size_t{0}, std::size_t{1234}, p.size() - 1}) {
+    EXPECT_DOUBLE_EQ(line["points"][i]["x"], p[i].x_m);
+    EXPECT_DOUBLE_EQ(line["points"][i]["y"], p[i].y_m);
+  }
+  EXPECT_EQ(j["entities"][0]["metadata"][0]["value"], "11");
+  for (const auto& chunk : chunks) {  // the planner re-publishes until the controller holds it
+    EXPECT_TRUE(c.convert("PATH_CHUNK", lcm_adapt::encode_message(chunk), 1).messages.empty());
+  }
+  EXPECT_EQ(c.chunk_stats().paths_assembled, 1u);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // LiDAR, counts bad bytes.
 #include "tools/foxglove_bridge/bridge.hpp"
 #include "lcm_adapt/encode.hpp"
+#include "lcm_adapt/grid_chunks.hpp"
 
 #include <gtest/gtest.h>
 #include <orchard/grid_map_t.hpp>
@@ -67,6 +68,31 @@ TEST(Bridge, RateLimitsLidarAndCountsBadBytes) {
   EXPECT_EQ(b.stats().undecodable, 1u);
   EXPECT_EQ(b.stats().unknown_channel, 1u);
   EXPECT_NE(b.stats().last_error.find("TRACKING"), std::string::npos);
+}
+
+// The online mapper publishes GRID_CHUNK: the bridge assembles it and latches the whole grid on
+// the GRID_MAP topic, once, whether or not anyone watches yet.
+TEST(Bridge, AssemblesGridChunksIntoTheLatchedMap) {
+  std::vector<Sent> sent;
+  std::vector<std::string> payloads;
+  Bridge b({}, [&](uint32_t id, uint64_t, std::string json, bool l) {
+             sent.push_back({id, l});
+             payloads.push_back(std::move(json));
+           },
+           [](uint32_t) { return false; });
+  common::OccupancyGrid g(64, 40, 0.05, 1.0, 2.0, 0);
+  g.at(5, 7) = 100;
+  const auto chunks = lcm_adapt::make_grid_chunks(g, 3, 1'000'000, {}, 512);
+  ASSERT_EQ(chunks.size(), 5u);
+  for (int pass = 0; pass < 2; ++pass) {  // published, then re-published unchanged
+    for (const auto& c : chunks) b.on_lcm("GRID_CHUNK", lcm_adapt::encode_message(c), 2'000'000);
+  }
+  ASSERT_EQ(sent.size(), 1u);
+  EXPECT_EQ(sent[0].id, id_of(b.channels(), "GRID_MAP"));
+  EXPECT_TRUE(sent[0].latch);
+  EXPECT_NE(payloads[0].find("\"column_count\":64"), std::string::npos);
+  EXPECT_EQ(b.stats().unknown_channel, 0u);
+  EXPECT_EQ(b.stats().undecodable, 0u);
 }
 
 }  // namespace
