@@ -36,11 +36,13 @@ use_gnss: true           # RTK position factors from GNSS_FIX (georeferences the
 
 grid:
   resolution_m: 0.1
-  obstacle_min_height_m: 0.2   # obstacle band above the local ground [m]
+  obstacle_min_height_m: 0.3   # obstacle band above the local ground [m]: above grass (0.24 m)
   obstacle_max_height_m: 1.8
   ground_cell_m: 1.0
   ground_search_radius_m: 2.0
   ground_max_slope: 0.2
+  ground_step_slope: 0.2       # the ground grows from the robot: rise allowed per metre where seen
+  ground_unseen_slope: 0.05    # ... and per metre where hidden (a crown over the rows is no ground)
   sensor_height_m: 1.0         # fallback ground below the sensor [m]
   max_ray_range_m: 30.0
   min_ray_range_m: 0.3
@@ -48,6 +50,10 @@ grid:
   occupied_threshold: 0.65
   free_threshold: 0.35
   margin_m: 2.0
+  occupied_evidence_weight: 6.0  # one hit outweighs this many free passes
+  fill_enclosed_m: 0.8         # unknown insides enclosed within this on both sides are obstacles
+  occlusion_fill_m: 0.4        # unknown cells this far behind a wide occluder are obstacles [m]
+  occlusion_min_width_m: 0.3   # ... wider than this (a canopy, a bin; not a post or trunk) [m]
 
 output:
   map_voxel_m: 0.1       # global map PCD voxel filter [m]

@@ -76,6 +76,10 @@ void read_grid(const ConfigReader& r, grid::GridConfig& g) {
   r.read("grid.fill_enclosed_m", g.fill_enclosed_m, 0.0, 10.0);
   r.read("grid.occupied_evidence_weight", g.occupied_evidence_weight, 1.0, 100.0);
   r.read("grid.obstacle_dilation_m", g.obstacle_dilation_m, 0.0, 1.0);
+  r.read("grid.ground_step_slope", g.ground_step_slope, 0.0, 10.0);
+  r.read("grid.ground_unseen_slope", g.ground_unseen_slope, 0.0, 10.0);
+  r.read("grid.occlusion_fill_m", g.occlusion_fill_m, 0.0, 5.0);
+  r.read("grid.occlusion_min_width_m", g.occlusion_min_width_m, 0.0, 10.0);
   try {
     g.validate();
   } catch (const std::invalid_argument& e) {

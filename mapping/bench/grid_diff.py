@@ -12,7 +12,9 @@ materials of the simulator's returns that fall into it (every N-th sweep, true p
 material byte of kitti/point_info), so the recall is reported per class: posts, trunks, wires,
 foliage, others, and cells no return ever reached. Missed cells are split by what the estimate
 says there (free / unknown / outside) and by their distance to the nearest estimate obstacle;
-extra cells by their distance to the nearest true obstacle (1 cell = a dilation mismatch).
+extra cells by their distance to the nearest true obstacle (1 cell = a dilation mismatch), and
+the extra cells beyond 2 cells by the materials of the returns inside them (grass, ground, an
+obstacle's material, or no return at all: a cell filled by the builder).
 Pure Python (no numpy): a figure for studying the grid builder, not a test.
 """
 import argparse
@@ -85,10 +87,11 @@ def read_poses(path):
 
 
 def label_cells(world, truth, every):
-    """cell (x, y) -> set of material ids of returns landing in it (true poses)."""
+    """cell (x, y) -> set of material ids of returns landing in it (true poses), for obstacle
+    materials and, apart, for ground and grass (what the clutter is made of)."""
     kitti = os.path.join(world, "kitti")
     poses = read_poses(os.path.join(kitti, "poses.txt"))
-    labels = {}
+    labels, low = {}, {}
     res, ox, oy = truth["res"], truth["ox"], truth["oy"]
     for i in range(0, len(poses), every):
         name = f"{i:06d}.bin"
@@ -105,14 +108,13 @@ def label_cells(world, truth, every):
             if k >= n:
                 break
             mat = info[12 * k + 8]
-            if mat <= 1:
-                continue  # ground and grass are never obstacles
             mx = p[0] * x + p[1] * y + p[2] * z + p[3]
             my = p[4] * x + p[5] * y + p[6] * z + p[7]
             cx, cy = int(math.floor((mx - ox) / res)), int(math.floor((my - oy) / res))
             if 0 <= cx < truth["w"] and 0 <= cy < truth["h"]:
-                labels.setdefault((cx, cy), set()).add(mat)
-    return labels
+                # ground and grass are never obstacles
+                (low if mat <= 1 else labels).setdefault((cx, cy), set()).add(mat)
+    return labels, low
 
 
 def main():
@@ -155,7 +157,15 @@ def main():
                     return True
         return False
 
-    labels = label_cells(a.world, truth, a.every)
+    labels, low = label_cells(a.world, truth, a.every)
+
+    def extra_kind(cell):
+        """What returned from an extra cell: obstacle materials, else grass, ground, nothing."""
+        if cell in labels:
+            return "+".join(sorted(MATERIALS[m] for m in labels[cell]))
+        if cell in low:
+            return "+".join(sorted(MATERIALS[m] for m in low[cell]))
+        return "no return"
 
     def klass(cell):
         m = labels.get(cell)
@@ -171,6 +181,7 @@ def main():
     miss_state = {"free": 0, "unknown": 0, "outside": 0}
     miss_dist = {"1": 0, "2": 0, ">2": 0}
     extra_dist = {"1": 0, "2": 0, ">2": 0}
+    extra_far_kind = {}
     truth_occ = lambda x, y: truth["s"][y][x] == 1
     estim_occ = lambda x, y: est_occ[y][x]
     for y in range(th):
@@ -191,13 +202,18 @@ def main():
                 miss_dist["1" if near(estim_occ, x, y, 1) else "2" if near(estim_occ, x, y, 2) else ">2"] += 1
             elif e:
                 fp += 1
-                extra_dist["1" if near(truth_occ, x, y, 1) else "2" if near(truth_occ, x, y, 2) else ">2"] += 1
+                d = "1" if near(truth_occ, x, y, 1) else "2" if near(truth_occ, x, y, 2) else ">2"
+                extra_dist[d] += 1
+                if d == ">2":
+                    k = extra_kind((x, y))
+                    extra_far_kind[k] = extra_far_kind.get(k, 0) + 1
     out = {
         "iou": tp / max(1, tp + fp + fn), "precision": tp / max(1, tp + fp),
         "recall": tp / max(1, tp + fn), "tp": tp, "fp": fp, "fn": fn,
         "recall_by_class": {k: {"recall": v[0] / max(1, v[1]), "cells": v[1]} for k, v in sorted(per_class.items())},
         "missed_by_estimate_state": miss_state, "missed_by_distance_to_estimate_cells": miss_dist,
         "extra_by_distance_to_truth_cells": extra_dist,
+        "extra_beyond_2_cells_by_returns_in_them": dict(sorted(extra_far_kind.items(), key=lambda kv: -kv[1])),
     }
     print(json.dumps(out, indent=1))
     if a.json:

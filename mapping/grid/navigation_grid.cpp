@@ -11,6 +11,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace orchard::mapping::grid {
@@ -23,8 +24,13 @@ void require(bool ok, const char* field, const std::string& what) {
   if (!ok) throw std::invalid_argument(std::string("GridConfig.") + field + ": " + what);
 }
 
-/// Per-keyframe local ground: a low percentile of z per coarse cell, then a slope-limited lower
-/// envelope over the neighbours (cells under the canopy see no ground of their own).
+/// Per-keyframe local ground on coarse cells. The low level of a cell (a low percentile of its
+/// z) is ground only when the ground grown outward from the robot reaches it: from a ground
+/// cell the terrain may rise by ground_step_slope per metre to a neighbour that shows its
+/// ground, and across cells that show none (under canopy, behind a row) it keeps the level
+/// last seen, while the rise it may then show grows by ground_unseen_slope per metre. A tree
+/// crown seen over the rows, whose ground is hidden, so keeps the ground of the lane before it.
+/// Finally a slope-limited lower envelope over the neighbours (ground_max_slope).
 class LocalGround {
  public:
   LocalGround(const GridConfig& cfg, const std::vector<Eigen::Vector3d>& pts,
@@ -32,22 +38,23 @@ class LocalGround {
       : cell_(cfg.ground_cell_m), fallback_z_(fallback_z) {
     std::unordered_map<std::int64_t, std::vector<double>> zs;
     for (const Eigen::Vector3d& p : pts) zs[key(cell_of(p.x()), cell_of(p.y()))].push_back(p.z());
-    std::unordered_map<std::int64_t, double> low;
+    std::unordered_map<std::int64_t, double> level;
     for (auto& [k, v] : zs) {
       if (static_cast<int>(v.size()) < cfg.ground_min_points) continue;
       const auto nth = static_cast<std::ptrdiff_t>(cfg.ground_percentile * (v.size() - 1));
       std::nth_element(v.begin(), v.begin() + nth, v.end());
       // A low level above what the terrain can reach from the robot is an overhang, not ground.
-      const double level = v[static_cast<std::size_t>(nth)];
-      if (level <= seed(cfg, k, sensor_xy)) low[k] = level;
+      const double lv = v[static_cast<std::size_t>(nth)];
+      if (lv <= seed(cfg, k, sensor_xy)) level[k] = lv;
     }
+    const std::unordered_map<std::int64_t, double> low = grow(cfg, level, sensor_xy);
     const int r = static_cast<int>(std::ceil(cfg.ground_search_radius_m / cell_));
     for (const auto& [k, unused] : zs) {
       (void)unused;
       const int cx = static_cast<int>(k >> 32);
       const int cy = static_cast<int>(static_cast<std::int32_t>(k & 0xffffffff));
-      // The robot stands on the ground: its footprint seeds the envelope too.
-      double best = seed(cfg, k, sensor_xy);
+      const auto own = grown_.find(k);
+      double best = own != grown_.end() ? own->second : seed(cfg, k, sensor_xy);
       for (int dy = -r; dy <= r; ++dy) {
         for (int dx = -r; dx <= r; ++dx) {
           if (dx * dx + dy * dy > r * r) continue;
@@ -77,11 +84,75 @@ class LocalGround {
         std::hypot((cx + 0.5) * cell_ - sensor_xy.x(), (cy + 0.5) * cell_ - sensor_xy.y());
     return fallback_z_ + cfg.ground_seed_slope * d;
   }
+  /// Grows the ground outward from the robot's cell over the cells within the ray range, in
+  /// order of distance, each from its 8 neighbours already grown. Fills grown_ (every cell's
+  /// ground) and returns the levels accepted as ground.
+  std::unordered_map<std::int64_t, double> grow(
+      const GridConfig& cfg, const std::unordered_map<std::int64_t, double>& level,
+      const Eigen::Vector2d& sensor_xy) {
+    const int R = static_cast<int>(std::ceil(cfg.max_ray_range_m / cell_)) + 1;
+    const int n = 2 * R + 1;
+    const int sx = cell_of(sensor_xy.x()), sy = cell_of(sensor_xy.y());
+    std::vector<std::pair<int, int>> order;
+    order.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+    for (int dy = -R; dy <= R; ++dy) {
+      for (int dx = -R; dx <= R; ++dx) {
+        if (dx * dx + dy * dy <= R * R) order.emplace_back(dx, dy);
+      }
+    }
+    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
+      return a.first * a.first + a.second * a.second < b.first * b.first + b.second * b.second;
+    });
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    std::vector<double> g(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), kInf);
+    std::vector<double> unseen(g.size(), 0.0);  // metres of unseen ground since the last seen
+    const auto idx = [&](int dx, int dy) {
+      return static_cast<std::size_t>(dy + R) * static_cast<std::size_t>(n) +
+             static_cast<std::size_t>(dx + R);
+    };
+    std::unordered_map<std::int64_t, double> accepted;
+    for (const auto& [dx, dy] : order) {
+      const std::int64_t k = key(sx + dx, sy + dy);
+      const auto lv = level.find(k);
+      double base = kInf, bound = kInf, gap = kInf;
+      if (dx == 0 && dy == 0) {
+        base = fallback_z_;
+        bound = fallback_z_ + cfg.ground_step_slope * cell_;
+        gap = 0.0;
+      } else {
+        for (int ny = dy - 1; ny <= dy + 1; ++ny) {
+          for (int nx = dx - 1; nx <= dx + 1; ++nx) {
+            if ((nx == dx && ny == dy) || nx < -R || ny < -R || nx > R || ny > R) continue;
+            const std::size_t i = idx(nx, ny);
+            if (!std::isfinite(g[i])) continue;
+            const double d = std::hypot(nx - dx, ny - dy) * cell_;
+            base = std::min(base, g[i]);
+            gap = std::min(gap, unseen[i] + d);
+            bound = std::min(bound, g[i] + cfg.ground_step_slope * d +
+                                        cfg.ground_unseen_slope * unseen[i]);
+          }
+        }
+      }
+      if (!std::isfinite(base)) continue;
+      const std::size_t i = idx(dx, dy);
+      if (lv != level.end() && lv->second <= bound) {
+        g[i] = lv->second;
+        unseen[i] = 0.0;
+        accepted[k] = lv->second;
+      } else {
+        g[i] = base;  // the ground last seen, not risen
+        unseen[i] = gap;
+      }
+      grown_[k] = g[i];
+    }
+    return accepted;
+  }
   static std::int64_t key(int cx, int cy) {
     return (static_cast<std::int64_t>(cx) << 32) | static_cast<std::uint32_t>(cy);
   }
   double cell_;
   double fallback_z_;
+  std::unordered_map<std::int64_t, double> grown_;
   std::unordered_map<std::int64_t, double> ground_;
 };
 
@@ -95,6 +166,10 @@ void GridConfig::validate() const {
   require(ground_search_radius_m >= 0.0, "ground_search_radius_m", "must be >= 0");
   require(ground_max_slope >= 0.0, "ground_max_slope", "must be >= 0");
   require(ground_seed_slope >= 0.0, "ground_seed_slope", "must be >= 0");
+  require(ground_step_slope >= 0.0 && ground_step_slope <= 10.0, "ground_step_slope",
+          "must be in [0, 10]");
+  require(ground_unseen_slope >= 0.0 && ground_unseen_slope <= 10.0, "ground_unseen_slope",
+          "must be in [0, 10]");
   require(ground_percentile >= 0.0 && ground_percentile <= 1.0, "ground_percentile",
           "must be in [0, 1]");
   require(ground_min_points >= 1, "ground_min_points", "must be >= 1");
@@ -111,6 +186,10 @@ void GridConfig::validate() const {
           "occupied_evidence_weight", "must be in [1, 100]");
   require(obstacle_dilation_m >= 0.0 && obstacle_dilation_m <= 1.0, "obstacle_dilation_m",
           "must be in [0, 1]");
+  require(occlusion_fill_m >= 0.0 && occlusion_fill_m <= 5.0, "occlusion_fill_m",
+          "must be in [0, 5]");
+  require(occlusion_min_width_m >= 0.0 && occlusion_min_width_m <= 10.0, "occlusion_min_width_m",
+          "must be in [0, 10]");
 }
 
 struct NavigationGridBuilder::Impl {
@@ -120,6 +199,9 @@ struct NavigationGridBuilder::Impl {
   cell_t logodd_occupied = 3;
   cell_t thres_free = 0;
   cell_t thres_occupied = 0;
+  /// Cells behind an occluder (occlusion_fill_m), keyed by their map cell (floor(x / res),
+  /// floor(y / res)) so the MRPT grid may grow under them.
+  std::unordered_set<std::int64_t> occluded;
 };
 
 NavigationGridBuilder::NavigationGridBuilder(GridConfig cfg)
@@ -192,6 +274,51 @@ void for_cells_on_line(int x0, int y0, int x1, int y1, F&& f) {
   }
 }
 
+std::int64_t cell_key(double x, double y, double res) {
+  return (static_cast<std::int64_t>(std::floor(x / res)) << 32) |
+         static_cast<std::uint32_t>(static_cast<std::int32_t>(std::floor(y / res)));
+}
+
+/// Per azimuth bin: true when its nearest obstacle belongs to an occluder at least `min_width`
+/// wide, i.e. a run of neighbouring bins (cyclic) whose nearest obstacles step by at most
+/// `max_step` in range, with an arc length (sum of range x bin angle) of at least `min_width`.
+std::vector<char> wide_occluder_bins(const std::vector<double>& nearest, double max_step,
+                                     double min_width) {
+  const std::size_t n = nearest.size();
+  std::vector<char> wide(n, 0);
+  const double bin_rad = 2 * std::numbers::pi / static_cast<double>(n);
+  const auto linked = [&](std::size_t a, std::size_t b) {
+    return std::isfinite(nearest[a]) && std::isfinite(nearest[b]) &&
+           std::abs(nearest[a] - nearest[b]) <= max_step;
+  };
+  // Start where a run begins (the bin before is not linked), so no run wraps around the start.
+  std::size_t start = 0;
+  while (start < n && linked((start + n - 1) % n, start)) ++start;
+  if (start == n) {  // one run all around
+    for (std::size_t k = 0; k < n; ++k) wide[k] = std::isfinite(nearest[k]) ? 1 : 0;
+    return wide;
+  }
+  std::size_t i = 0;
+  while (i < n) {
+    const std::size_t first = (start + i) % n;
+    if (!std::isfinite(nearest[first])) {
+      ++i;
+      continue;
+    }
+    std::size_t len = 1;
+    double width = nearest[first] * bin_rad;
+    while (i + len < n && linked((start + i + len - 1) % n, (start + i + len) % n)) {
+      width += nearest[(start + i + len) % n] * bin_rad;
+      ++len;
+    }
+    if (width >= min_width) {
+      for (std::size_t k = 0; k < len; ++k) wide[(start + i + k) % n] = 1;
+    }
+    i += len;
+  }
+  return wide;
+}
+
 }  // namespace
 
 void NavigationGridBuilder::add_keyframe(const Eigen::Isometry3d& T_map_sensor,
@@ -230,6 +357,7 @@ void NavigationGridBuilder::add_keyframe(const Eigen::Isometry3d& T_map_sensor,
   std::vector<double> nearest_obstacle(static_cast<std::size_t>(bins),
                                        std::numeric_limits<double>::infinity());
   std::vector<double> farthest(static_cast<std::size_t>(bins), 0.0);
+  std::vector<Eigen::Vector2d> nearest_xy(static_cast<std::size_t>(bins), Eigen::Vector2d::Zero());
   std::vector<std::uint32_t> hit_cells;
   Grid2D& map = impl_->map;
   const int size_x = static_cast<int>(map.getSizeX());
@@ -248,7 +376,10 @@ void NavigationGridBuilder::add_keyframe(const Eigen::Isometry3d& T_map_sensor,
     stats_.ground_fallback_cells += fallback ? 1 : 0;
     if (h >= cfg_.obstacle_min_height_m && h <= cfg_.obstacle_max_height_m) {
       ++stats_.obstacle_points;
-      nearest_obstacle[bin] = std::min(nearest_obstacle[bin], ranges[i]);
+      if (ranges[i] < nearest_obstacle[bin]) {
+        nearest_obstacle[bin] = ranges[i];
+        nearest_xy[bin] = q.head<2>();
+      }
       const int hx = map.x2idx(q.x()), hy = map.y2idx(q.y());
       for (int dy = -dilate_cells; dy <= dilate_cells; ++dy) {
         for (int dx = -dilate_cells; dx <= dilate_cells; ++dx) {
@@ -284,6 +415,20 @@ void NavigationGridBuilder::add_keyframe(const Eigen::Isometry3d& T_map_sensor,
                                    impl_->logodd_free, impl_->thres_free, raw,
                                    static_cast<unsigned>(size_x));
     });
+  }
+  if (cfg_.occlusion_fill_m > 0.0) {
+    const std::vector<char> wide =
+        wide_occluder_bins(nearest_obstacle, cfg_.occlusion_fill_m, cfg_.occlusion_min_width_m);
+    const double step = 0.5 * cfg_.resolution_m;
+    for (std::size_t k = 0; k < wide.size(); ++k) {
+      if (!wide[k]) continue;
+      ++stats_.occlusion_rays;
+      const Eigen::Vector2d u = (nearest_xy[k] - o.head<2>()).normalized();
+      for (double t = step; t <= cfg_.occlusion_fill_m + 1e-9; t += step) {
+        const Eigen::Vector2d p = nearest_xy[k] + t * u;
+        impl_->occluded.insert(cell_key(p.x(), p.y(), cfg_.resolution_m));
+      }
+    }
   }
   std::sort(hit_cells.begin(), hit_cells.end());
   hit_cells.erase(std::unique(hit_cells.begin(), hit_cells.end()), hit_cells.end());
@@ -333,6 +478,12 @@ common::OccupancyGrid NavigationGridBuilder::grid() const {
       g.at(cx, cy) = p_occupied > cfg_.occupied_threshold ? common::OccupancyGrid::kOccupied
                      : p_occupied < cfg_.free_threshold   ? common::OccupancyGrid::kFree
                                                           : common::OccupancyGrid::kUnknown;
+      if (g.at(cx, cy) == common::OccupancyGrid::kUnknown && !impl_->occluded.empty()) {
+        const Eigen::Vector2d c = g.cell_center(cx, cy);
+        if (impl_->occluded.count(cell_key(c.x(), c.y(), cfg_.resolution_m)) > 0) {
+          g.at(cx, cy) = common::OccupancyGrid::kOccupied;
+        }
+      }
     }
   }
   fill_enclosed(g, static_cast<int>(std::floor(cfg_.fill_enclosed_m / cfg_.resolution_m + 1e-9)));

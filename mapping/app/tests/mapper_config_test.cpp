@@ -23,7 +23,7 @@ std::string write_yaml(const test_support::TestDir& dir, const std::string& name
 
 TEST(MapperConfig, ShippedConfigLoads) {
   const MapperConfig c = load_mapper_config(std::string(ORCHARD_SOURCE_DIR) + "/config/mapper.yaml");
-  EXPECT_DOUBLE_EQ(c.grid.obstacle_min_height_m, 0.2);
+  EXPECT_DOUBLE_EQ(c.grid.obstacle_min_height_m, 0.3);
   EXPECT_DOUBLE_EQ(c.grid.obstacle_max_height_m, 1.8);
   EXPECT_DOUBLE_EQ(c.grid.resolution_m, 0.1);
   EXPECT_EQ(c.slam.sensor.beam_altitudes_rad.size(), 64u);
@@ -58,6 +58,8 @@ TEST(MapperConfig, DefaultsEqualShippedFiles) {
   SAME(grid.ground_cell_m); SAME(grid.ground_search_radius_m); SAME(grid.ground_max_slope);
   SAME(grid.sensor_height_m); SAME(grid.max_ray_range_m); SAME(grid.min_ray_range_m);
   SAME(grid.ray_bins); SAME(grid.occupied_threshold); SAME(grid.free_threshold); SAME(grid.margin_m);
+  SAME(grid.ground_step_slope); SAME(grid.ground_unseen_slope); SAME(grid.occupied_evidence_weight);
+  SAME(grid.fill_enclosed_m); SAME(grid.occlusion_fill_m); SAME(grid.occlusion_min_width_m);
   SAME(ouster.lidar_port); SAME(ouster.min_column_fraction); SAME(kitti.frame_period_s);
   SAME(online.lcm_url); SAME(online.grid_period_s); SAME(online.status_period_s);
   SAME(online.max_queue); SAME(use_gnss); SAME(map_voxel_m);
