@@ -384,7 +384,11 @@ TEST(NavigationGrid, GrassTuftsStayBelowTheBandTrunksDoNot) {
                    static_cast<float>(1.05 + 0.2 * std::sin(a) * std::cos(e)),
                    static_cast<float>(-1.0 + 0.04 + 0.2 * std::sin(e)));
   }
-  for (double z = 0.0; z <= 0.7; z += 0.05) c.emplace_back(4.05f, -1.05f, static_cast<float>(z - 1.0));
+  for (double z = 0.0; z <= 0.7; z += 0.05) {  // the trunk's face, 0.08 m wide
+    for (double y = -1.09; y <= -1.01; y += 0.01) {
+      c.emplace_back(4.05f, static_cast<float>(y), static_cast<float>(z - 1.0));
+    }
+  }
   const GridConfig defaults;
   EXPECT_DOUBLE_EQ(defaults.obstacle_min_height_m, 0.3);
   NavigationGridBuilder b;
