@@ -96,7 +96,7 @@ class GridAssembler {
 
 struct GridSenderConfig {
   int chunk_cells = kDefaultChunkCells;  ///< cells per GRID_CHUNK
-  PacingConfig pacing;                   ///< chunks per burst and the pause between bursts
+  PacingConfig pacing{};                 ///< chunks per burst and the pause between bursts
 };
 
 /// Publishes grids as GRID_CHUNK, paced so that a receiver's socket buffer is not overrun, and

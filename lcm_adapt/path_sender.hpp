@@ -22,7 +22,7 @@ namespace orchard::lcm_adapt {
 
 struct PathSenderConfig {
   int chunk_samples = kDefaultChunkSamples;  ///< samples per PATH_CHUNK
-  PacingConfig pacing;                       ///< chunks per burst and the pause between bursts
+  PacingConfig pacing{};                     ///< chunks per burst and the pause between bursts
   std::optional<common::Datum> datum;        ///< stamped into every chunk (nullopt: not stated)
 };
 
