@@ -1,15 +1,12 @@
 #include "tools/mission/mission_link.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <lcm/lcm-cpp.hpp>
 #include <orchard/control_request_t.hpp>
 #include <orchard/controller_status_t.hpp>
 #include <orchard/plan_request_t.hpp>
 #include <orchard/planner_status_t.hpp>
 #include <orchard/robot_pose_t.hpp>
-#include <orchard/sim_clock_ack_t.hpp>
-#include <orchard/sim_clock_t.hpp>
 #include <orchard/tracking_t.hpp>
 #include <orchard_lcm/channels.hpp>
 #include <stdexcept>
@@ -40,15 +37,6 @@ struct MissionLink::Impl {
   lcm_adapt::PathAssembler assembler{{}};
   lcm_adapt::RejectCounters rejects;
   std::unique_ptr<lcm_adapt::Signer> signer;  ///< nullptr: unsigned
-  int64_t clock_tick = 0;          ///< newest SIM_CLOCK tick
-  int64_t clock_utime = 0;         ///< its simulated time [us]
-  int64_t clock_first_utime = 0;   ///< simulated time of the first tick seen [us]
-  int64_t gate_tick = 0;           ///< released up to here (0: never gated)
-  int64_t planned_path_id = 0;     ///< the path the planner announced
-  Clock::time_point answered_at{}; ///< when it did
-  std::optional<Clock::time_point> held_at;  ///< the controller first held it whole
-  std::size_t planned_chunks = 0, planned_bytes = 0;
-  Clock::time_point gate_sent{};
 
   Impl(const std::string& url, const std::string& key_file) : lcm(url) {
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at " + url);
@@ -63,36 +51,6 @@ struct MissionLink::Impl {
     lcm.subscribe(channels::kTracking, &Impl::on_tracking, this);
     lcm.subscribe(channels::kPathChunk, &Impl::on_chunk, this);
     lcm.subscribe(channels::kSimTruth, &Impl::on_truth, this);
-    lcm.subscribe(channels::kSimClock, &Impl::on_clock, this);
-  }
-  void on_clock(const lcm::ReceiveBuffer* rb, const std::string& ch) {
-    orchard::sim_clock_t m{};
-    try {
-      if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) != static_cast<int>(rb->data_size)) {
-        rejects.count(ch, "does not decode as sim_clock_t");
-        return;
-      }
-    } catch (const std::exception& e) {
-      rejects.count(ch, e.what());
-      return;
-    }
-    if (m.tick <= clock_tick) return;
-    if (clock_first_utime == 0) clock_first_utime = m.utime;
-    clock_tick = m.tick;
-    clock_utime = m.utime;
-  }
-  void send_gate() {
-    if (gate_tick <= 0) return;
-    orchard::sim_clock_ack_t ack{};
-    ack.utime = clock_utime;
-    ack.tick = gate_tick;
-    ack.client = kMissionClockClient;
-    ack.can_frames = 0;
-    lcm.publish(channels::kSimClockAck, &ack);
-    gate_sent = Clock::now();
-  }
-  void keep_gate() {
-    if (gate_tick > 0 && Clock::now() - gate_sent > std::chrono::milliseconds(500)) send_gate();
   }
   template <class T>
   bool keep(const lcm_adapt::Decoded<T>& d, const std::string& channel) {
@@ -112,12 +70,7 @@ struct MissionLink::Impl {
   }
   void on_controller(const lcm::ReceiveBuffer* rb, const std::string& ch) {
     auto m = lcm_adapt::decode_controller_status(rb->data, rb->data_size, limits);
-    if (!keep(m, ch)) return;
-    if (!held_at && planned_path_id != 0 && m.value->rx_path_complete &&
-        m.value->rx_path_id == planned_path_id) {
-      held_at = Clock::now();
-    }
-    controller_status = std::move(*m.value);
+    if (keep(m, ch)) controller_status = std::move(*m.value);
   }
   void on_tracking(const lcm::ReceiveBuffer* rb, const std::string& ch) {
     auto m = lcm_adapt::decode_tracking(rb->data, rb->data_size, limits);
@@ -126,10 +79,6 @@ struct MissionLink::Impl {
   void on_chunk(const lcm::ReceiveBuffer* rb, const std::string& ch) {
     const auto c = lcm_adapt::decode_path_chunk(rb->data, rb->data_size, limits);
     if (!keep(c, ch)) return;
-    if (planned_path_id != 0 && c.value->path_id == planned_path_id && !path) {
-      ++planned_chunks;  // until the mission holds it: the first delivery, not re-publications
-      planned_bytes += rb->data_size;
-    }
     if (assembler.assembling() && c.value->path_id != assembler.state().path_id &&
         assembler.idle_ns(common::SteadyClock().now_ns()) > 2'000'000'000) {
       assembler.drop();  // a stale partial path must not block the next one
@@ -150,7 +99,6 @@ struct MissionLink::Impl {
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
       if (left.count() <= 0) return false;
       lcm.handleTimeout(static_cast<int>(std::min<int64_t>(left.count(), 100)));
-      keep_gate();
     }
     return true;
   }
@@ -195,8 +143,6 @@ PlanOutcome MissionLink::request_plan(const PlanRequestSpec& spec, std::chrono::
     impl_->lcm.publish(channels::kPlanRequest, &req);
     impl_->spin_until(std::min(deadline, Clock::now() + std::chrono::seconds(1)), answered);
   }
-  const auto answered_at = Clock::now();
-  out.answer_wall_s = std::chrono::duration<double>(answered_at - (deadline - timeout)).count();
   if (!answered()) {
     out.message = "no PLANNER_STATUS answered the request within " +
                   std::to_string(timeout.count()) + " s";
@@ -217,103 +163,19 @@ PlanOutcome MissionLink::request_plan(const PlanRequestSpec& spec, std::chrono::
     out.skipped.emplace_back(st.skipped_lanes[i], st.skipped_reasons[i]);
   }
   if (!st.success) return out;
-  impl_->planned_path_id = st.path_id;
-  impl_->answered_at = answered_at;
-  if (impl_->path && impl_->path_id != st.path_id) impl_->path.reset();
   if (!impl_->spin_until(deadline, [&] { return impl_->path && impl_->path_id == st.path_id; })) {
     out.success = false;
     out.message = "planner announced path " + std::to_string(st.path_id) + " but no PATH arrived";
     return out;
   }
   out.samples = impl_->path->size();
-  out.path_wall_s = std::chrono::duration<double>(Clock::now() - answered_at).count();
-  out.path_chunks = impl_->planned_chunks;
-  out.path_bytes = impl_->planned_bytes;
   return out;
-}
-
-void MissionLink::release_clock(int64_t tick) {
-  impl_->gate_tick = std::max(impl_->gate_tick, tick);
-  impl_->send_gate();
-}
-
-int64_t MissionLink::sim_tick() const { return impl_->clock_tick; }
-
-bool MissionLink::wait_controller_holds(int64_t path_id, std::chrono::seconds timeout,
-                                        int64_t creep_up_to_tick) {
-  const auto deadline = Clock::now() + timeout;
-  auto holds = [&] {
-    return impl_->controller_status && impl_->controller_status->rx_path_complete &&
-           impl_->controller_status->rx_path_id == path_id;
-  };
-  while (!holds()) {
-    if (Clock::now() >= deadline) return false;
-    impl_->spin_until(std::min(deadline, Clock::now() + std::chrono::milliseconds(10)), holds);
-    if (!holds() && creep_up_to_tick > 0 && impl_->gate_tick < creep_up_to_tick &&
-        impl_->clock_tick >= impl_->gate_tick) {
-      impl_->gate_tick += 1;
-      impl_->send_gate();
-    }
-  }
-  return true;
-}
-
-double MissionLink::controller_delivery_s() const {
-  if (!impl_->held_at) return -1.0;
-  return std::chrono::duration<double>(*impl_->held_at - impl_->answered_at).count();
 }
 
 DriveOutcome MissionLink::drive(int64_t path_id, std::chrono::seconds timeout,
                                 const std::function<void(const DriveProgress&)>& progress,
-                                const std::function<bool()>& stop, const SimStart& sim_start) {
+                                const std::function<bool()>& stop) {
   DriveOutcome out;
-  if (sim_start.hold_tick > 0) {
-    // Lockstep: the simulator is held at hold_tick (gate = hold_tick - 1). START goes once it
-    // is held there and the controller holds the path whole; the controller's loop takes it
-    // on the next tick, whatever the wall clock did meanwhile.
-    const auto hold_deadline = Clock::now() + sim_start.timeout;
-    auto next_nudge = Clock::now() + std::chrono::seconds(1);
-    auto next_report = Clock::now();
-    bool nudged = false;
-    while (true) {
-      impl_->lcm.handleTimeout(20);
-      impl_->keep_gate();
-      const bool held = impl_->clock_tick >= impl_->gate_tick + 1;
-      const bool have_path = impl_->controller_status && impl_->controller_status->rx_path_complete &&
-                             impl_->controller_status->rx_path_id == path_id;
-      if (held && have_path) break;
-      if (stop && stop()) {
-        out.reason = "stopped by the operator";
-        return out;
-      }
-      if (Clock::now() >= hold_deadline) {
-        out.reason = "the controller did not hold path " + std::to_string(path_id) + " whole within " +
-                     std::to_string(sim_start.timeout.count()) + " s (simulator at tick " +
-                     std::to_string(impl_->clock_tick) + ")";
-        return out;
-      }
-      // Held, but the path is not in yet: let the clock on one tick a second so the
-      // controller's stall guard stays quiet (START then goes on a later tick than planned).
-      if (held && Clock::now() >= next_nudge) {
-        impl_->gate_tick += 1;
-        impl_->send_gate();
-        nudged = true;
-        next_nudge = Clock::now() + std::chrono::seconds(1);
-      }
-      if (progress && Clock::now() >= next_report) {
-        progress(out.last);
-        next_report = Clock::now() + std::chrono::seconds(1);
-      }
-    }
-    out.start_tick = impl_->clock_tick;
-    out.start_sim_s = static_cast<double>(impl_->clock_utime - impl_->clock_first_utime) * 1e-6;
-    out.start_on_planned_tick = !nudged && out.start_tick == sim_start.hold_tick;
-    impl_->send(control_request_t::CMD_START, path_id);
-    // The controller's LCM thread must have taken START before the next tick is released.
-    impl_->spin_until(Clock::now() + std::chrono::milliseconds(300), [] { return false; });
-    impl_->gate_tick = std::numeric_limits<int64_t>::max() / 4;  // open: the controller paces
-    impl_->send_gate();
-  }
   const auto start = Clock::now();
   impl_->lcm.handleTimeout(100);
   const int64_t sim_start_us = impl_->truth_utime;
@@ -325,8 +187,7 @@ DriveOutcome MissionLink::drive(int64_t path_id, std::chrono::seconds timeout,
   if (impl_->path) out.last.path_length_m = impl_->path->length_m();
   bool following_seen = false;
   auto next_report = start;
-  // Lockstep START already went on its tick; re-sent only if the controller is not following.
-  auto next_start = sim_start.hold_tick > 0 ? start + std::chrono::seconds(1) : start;
+  auto next_start = start;
   while (!timed_out()) {
     if (stop && stop()) {
       out.reason = "stopped by the operator";
@@ -341,7 +202,6 @@ DriveOutcome MissionLink::drive(int64_t path_id, std::chrono::seconds timeout,
                                                   : std::chrono::milliseconds(1000));
     }
     impl_->lcm.handleTimeout(100);
-    impl_->keep_gate();
     if (impl_->tracking) {
       // Progress is the furthest arc length reached (TRACKING resets s once FINISHED).
       out.last.s_m = std::max(out.last.s_m, impl_->tracking->s_m);

@@ -26,11 +26,6 @@ struct PlanOutcome {
   int lanes_requested = 0;
   std::vector<std::pair<int, std::string>> skipped;  ///< lanes left out, and why
   std::string turn_summary;  ///< e.g. "40 u_turn, 2 bulb, 1 detour"
-  double answer_wall_s = 0.0;   ///< PLAN_REQUEST sent -> PLANNER_STATUS answered (wall) [s]
-  double path_wall_s = 0.0;     ///< PLANNER_STATUS -> the path whole at the mission (wall) [s]
-  std::size_t path_chunks = 0;  ///< PATH_CHUNK datagrams of the path the mission received
-  std::size_t path_bytes = 0;   ///< their bytes on the wire
-  std::string smoothing_failed; ///< non-empty: the smoothed route failed so (comb route used)
 };
 
 struct PlanRequestSpec {
@@ -62,25 +57,7 @@ struct DriveOutcome {
   bool finished = false;    ///< reached FINISHED
   std::string reason;       ///< why it ended otherwise
   DriveProgress last;
-  /// Lockstep (--fast) only: the SIM_CLOCK tick START was sent on (the simulator held there),
-  /// its simulated time since the first tick, and whether it is the planned tick (false: the
-  /// controller held the path only later, so START went on a later tick; the run is then not
-  /// reproducible tick for tick).
-  int64_t start_tick = 0;
-  double start_sim_s = 0.0;
-  bool start_on_planned_tick = false;
 };
-
-/// Lockstep START: the simulator (orchard-sim --lockstep-gate orchard-mission) is held at
-/// `hold_tick` by the mission's gate; START goes once it is held there and the controller
-/// holds the path whole, then the gate opens. Two runs of one seed then start on the same tick.
-struct SimStart {
-  int64_t hold_tick = 0;     ///< 0: real time (START on the wall clock, as soon as possible)
-  std::chrono::seconds timeout{120};  ///< longest wait for the hold and the path (wall)
-};
-
-/// The mission's client name on SIM_CLOCK_ACK (orchard-sim --lockstep-gate).
-inline constexpr const char* kMissionClockClient = "orchard-mission";
 
 class MissionLink {
  public:
@@ -100,20 +77,7 @@ class MissionLink {
   /// real time, SIM_CLOCK in lockstep). `progress` is called about once a second.
   DriveOutcome drive(int64_t path_id, std::chrono::seconds timeout,
                      const std::function<void(const DriveProgress&)>& progress,
-                     const std::function<bool()>& stop, const SimStart& sim_start = {});
-  /// Lockstep: lets the simulator advance up to `tick` (SIM_CLOCK_ACK as kMissionClockClient;
-  /// re-sent every half second while the link spins, in case a datagram is lost).
-  void release_clock(int64_t tick);
-  /// Waits until CONTROLLER_STATUS says the controller holds `path_id` whole. Lockstep: the
-  /// controller publishes its status on simulated time, so with `creep_up_to_tick` > 0 the
-  /// clock is let on one tick every 10 ms of wall time meanwhile (no further than that tick).
-  bool wait_controller_holds(int64_t path_id, std::chrono::seconds timeout,
-                             int64_t creep_up_to_tick = 0);
-  /// Newest SIM_CLOCK tick seen (0: none).
-  int64_t sim_tick() const;
-  /// Wall seconds from the planner's answer to the first CONTROLLER_STATUS saying the
-  /// controller holds that path whole; < 0 while it does not.
-  double controller_delivery_s() const;
+                     const std::function<bool()>& stop);
   /// Sends CMD_STOP.
   void stop_robot();
   /// Loop timing from the latest CONTROLLER_STATUS.

@@ -110,42 +110,11 @@ std::string write_report(const std::string& out_dir, const MissionFacts& f) {
      << " lanes, " << f.plan.samples << " samples, max |kappa| " << std::setprecision(3)
      << f.plan.max_abs_curvature_radpm << " 1/m, planned in " << f.plan.planning_time_s
      << " s; " << f.plan.message << "\n";
-  if (!f.plan.smoothing_failed.empty()) {
-    md << "- The smoothed route failed (" << f.plan.smoothing_failed
-       << "): this is the unsmoothed comb route\n";
-  }
   md << "- Lanes: " << f.plan.lanes_covered << " covered of " << f.plan.lanes_requested
      << " requested, " << f.plan.skipped.size() << " skipped; turns: " << f.plan.turn_summary << "\n";
   for (const auto& [lane, why] : f.plan.skipped) md << "  - lane " << lane << " skipped: " << why << "\n";
   md << "- Start pose: (" << std::setprecision(2) << f.start.x_m << ", " << f.start.y_m
      << ") m, yaw " << f.start.yaw_rad << " rad\n";
-  if (f.drive.start_tick > 0) {
-    md << "- START on simulated time: SIM_CLOCK tick " << f.drive.start_tick << " (t = "
-       << std::setprecision(2) << f.drive.start_sim_s << " s simulated), "
-       << (f.drive.start_on_planned_tick ? "the planned tick: runs of one seed start alike"
-                                         : "later than planned (the path reached the controller late)")
-       << "\n";
-  }
-
-  if (!f.stages.empty()) {
-    md << "\n## Stages (wall time; CPU = user + system of the stage's processes)\n\n"
-       << "| stage | wall s | CPU s | note |\n|---|---|---|---|\n";
-    for (const StageTiming& st : f.stages) {
-      md << "| " << st.name << " | " << std::setprecision(1);
-      if (st.wall_s >= 0) {
-        md << st.wall_s;
-      } else {
-        md << "-";
-      }
-      md << " | ";
-      if (st.cpu_s >= 0) {
-        md << st.cpu_s;
-      } else {
-        md << "-";
-      }
-      md << " | " << st.note << " |\n";
-    }
-  }
 
   md << "\n## Tracking (the paper's Table 2 layout; truth position vs path)\n\n```\n"
      << f.eval_text << "```\n\n![tracking](tracking_lateral.png) ![xy](tracking_xy.png)\n";

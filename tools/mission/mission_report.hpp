@@ -14,15 +14,6 @@ struct StartPose {
   double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
 };
 
-/// One stage of the mission: its wall time and the CPU time of the processes it ran (user +
-/// system, from wait4 when they ended; services span several stages and are listed apart).
-struct StageTiming {
-  std::string name;
-  double wall_s = 0.0;   ///< < 0: not apart (a service living through several stages)
-  double cpu_s = -1.0;   ///< < 0: not measured apart (the stage ran in long-lived services)
-  std::string note;
-};
-
 struct MissionFacts {
   std::string lcm_url;
   StartPose start;
@@ -34,7 +25,6 @@ struct MissionFacts {
   std::string eval_text;                     ///< orchard-eval's Table 2 output
   std::string world_dir, map_dir, mission_log;
   double wall_s = 0.0;
-  std::vector<StageTiming> stages;           ///< in order; services' CPU as their own rows
   bool fast = false;                         ///< lockstep simulated time
   bool datum_known = false;                  ///< the map frame's datum (world config)
   double datum_latitude_deg = 0.0, datum_longitude_deg = 0.0, datum_height_m = 0.0;

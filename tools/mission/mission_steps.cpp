@@ -2,7 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <sys/resource.h>
 #include <sys/un.h>
 #include <unistd.h>
 
@@ -30,8 +29,6 @@ namespace orchard::mission {
 namespace {
 
 constexpr int kSteps = 7;
-/// --fast: START goes on this much simulated time after the simulator's first tick [s].
-constexpr double kStartHoldSimS = 10.0;
 
 void banner(int step, const std::string& what) {
   std::cout << "\n[" << step << "/" << kSteps << "] " << what << std::endl;
@@ -80,30 +77,14 @@ struct Context {
   }
 
   // Runs a batch tool to completion, echoing its newest log line every few seconds.
-  // Records the stage's wall and CPU time in `stages`.
-  std::vector<StageTiming>* stages = nullptr;
-  void stage(const std::string& name, double wall_s, double cpu_s, const std::string& note) {
-    if (stages) stages->push_back({name, wall_s, cpu_s, note});
-  }
-
-  // Runs a batch tool to completion, echoing its newest log line every few seconds; returns
-  // how it ended (with its CPU time) and its wall time.
-  std::pair<ChildExit, double> run_batch(const std::string& name, std::vector<std::string> argv,
-                                         double timeout_s) {
+  void run_batch(const std::string& name, std::vector<std::string> argv, double timeout_s) {
     const std::string log = logs + "/" + name + ".log";
     const pid_t pid = group.start({name, std::move(argv), log});
     const auto start = std::chrono::steady_clock::now();
     std::string shown;
     while (true) {
       if (auto e = group.wait(pid, std::chrono::milliseconds(2000))) {
-        const double wall =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (e->exit_code == 0 && e->signal == 0) {
-          std::cout << "    " << name << ": done in " << std::fixed << std::setprecision(1) << wall
-                    << " s wall, " << e->cpu_user_s + e->cpu_system_s << " s CPU ("
-                    << e->cpu_user_s << " user + " << e->cpu_system_s << " system)" << std::endl;
-          return {*e, wall};
-        }
+        if (e->exit_code == 0 && e->signal == 0) return;
         throw std::runtime_error(name + " failed (" + describe(*e) + "); last lines of " + log +
                                  ":\n" + tail(log, 15));
       }
@@ -258,18 +239,14 @@ void make_world_and_map(Context& ctx, const std::string& world, const std::strin
                          "--set", "drive.speed_mps=1.5"});
   }
   if (opt.max_scans > 0) vy.insert(vy.end(), {"--max-scans", std::to_string(opt.max_scans)});
-  const auto [vy_exit, vy_wall] = ctx.run_batch("orchard-vineyard", vy, opt.batch_timeout_s);
-  ctx.stage("mapping drive (orchard-vineyard: world, simulated OS1-64 + RTK)", vy_wall,
-            vy_exit.cpu_user_s + vy_exit.cpu_system_s, "");
+  ctx.run_batch("orchard-vineyard", vy, opt.batch_timeout_s);
 
   banner(2, "orchard-mapper: SLAM on the drive, 3D map and 2D grid");
-  const auto [map_exit, map_wall] = ctx.run_batch("orchard-mapper",
+  ctx.run_batch("orchard-mapper",
                 {ctx.exe("mapping/app/orchard-mapper"), "--config", ctx.config("mapper.yaml"), "--robot", ctx.config("robot.yaml"), "--site", ctx.config("site.yaml"),
                  "map", "--lcm-log", world + "/drive.lcmlog", "--out", map, "--truth-grid",
                  world + "/grid/truth_grid.yaml"},
                 opt.batch_timeout_s);
-  ctx.stage("SLAM and grid (orchard-mapper map)", map_wall,
-            map_exit.cpu_user_s + map_exit.cpu_system_s, "");
 }
 
 // The simulated chassis bus's socket: in the work folder, unless that path does not fit a
@@ -286,31 +263,11 @@ std::string can_socket_path(const std::string& work) {
 }
 
 struct Services {
-  pid_t logger = 0, sim = 0, controller = 0, planner = 0;
+  pid_t sim = 0, controller = 0, planner = 0;
   std::string mission_log;
-  std::string pty, can;  ///< the simulator's GNSS pty and chassis endpoint (for the controller)
 };
 
-// The controller, on the simulator's pty and CAN socket. Under --fast on SIM_CLOCK, with a
-// stall guard of 10 s instead of 2: the mission holds the clock at its START tick until the
-// controller holds the path, which the planner re-publishes every 2 s of wall time.
-void start_controller(Context& ctx, Services& svc) {
-  const MissionOptions& opt = ctx.opt;
-  std::vector<std::string> controller_argv{
-      ctx.exe("firmware_host/app/orchard-controller"), "--config", ctx.config("controller.yaml"), "--robot", ctx.config("robot.yaml"), "--site", ctx.config("site.yaml"),
-      "--lcm-url", ctx.lcm_url, "--gnss-device", svc.pty, "--can", svc.can, "--rate",
-      std::to_string(opt.rate_hz), "--key", ctx.key_file};
-  if (opt.fast) controller_argv.insert(controller_argv.end(), {"--sim-clock", "--clock-stall-timeout", "10"});
-  for (const std::string& kv : opt.controller_set) {
-    controller_argv.insert(controller_argv.end(), {"--set", kv});
-  }
-  svc.controller = ctx.start_service("orchard-controller", controller_argv);
-}
-
-// Step 3: logger, simulator, controller and planner as separate processes over LCM. Under
-// --fast the controller starts only after planning (start_controller): the simulator's clock
-// stands still until the controller acknowledges ticks, so the robot's time before START does
-// not depend on how long planning took on the wall clock.
+// Step 3: logger, simulator, controller and planner as separate processes over LCM.
 Services start_services(Context& ctx, const StartPose& start, const std::string& world,
                         const std::string& map) {
   const MissionOptions& opt = ctx.opt;
@@ -323,20 +280,24 @@ Services start_services(Context& ctx, const StartPose& start, const std::string&
   fs::remove(can_path);
   Services svc;
   svc.mission_log = ctx.work + "/mission.lcmlog";
-  svc.logger = ctx.start_service("lcm-logger", {"/usr/bin/lcm-logger", "-f", "--lcm-url=" + ctx.lcm_url, svc.mission_log});
+  ctx.start_service("lcm-logger", {"/usr/bin/lcm-logger", "-f", "--lcm-url=" + ctx.lcm_url, svc.mission_log});
   std::vector<std::string> sim_argv{
       ctx.exe("tools/sim/orchard-sim"), "--config", ctx.config("sim.yaml"), "--robot", ctx.config("robot.yaml"), "--site", ctx.config("site.yaml"), "--can", can,
       "--pty-link", pty_file, "--lcm-url", ctx.lcm_url, "--start-x", std::to_string(start.x_m),
       "--start-y", std::to_string(start.y_m), "--start-yaw-deg",
       std::to_string(common::rad_to_deg(start.yaw_rad)), "--seed", std::to_string(opt.seed)};
-  if (opt.fast) {
-    sim_argv.insert(sim_argv.end(), {"--lockstep", "--lockstep-period", std::to_string(1.0 / opt.rate_hz),
-                                     "--lockstep-gate", kMissionClockClient});
-  }
+  if (opt.fast) sim_argv.insert(sim_argv.end(), {"--lockstep", "--lockstep-period", std::to_string(1.0 / opt.rate_hz)});
   svc.sim = ctx.start_service("orchard-sim", sim_argv);
-  svc.pty = wait_for_file_text(pty_file, 20, ctx.stop);
-  svc.can = can;
-  if (!opt.fast) start_controller(ctx, svc);
+  const std::string pty = wait_for_file_text(pty_file, 20, ctx.stop);
+  std::vector<std::string> controller_argv{
+      ctx.exe("firmware_host/app/orchard-controller"), "--config", ctx.config("controller.yaml"), "--robot", ctx.config("robot.yaml"), "--site", ctx.config("site.yaml"),
+      "--lcm-url", ctx.lcm_url, "--gnss-device", pty, "--can", can, "--rate",
+      std::to_string(opt.rate_hz), "--key", ctx.key_file};
+  if (opt.fast) controller_argv.push_back("--sim-clock");
+  for (const std::string& kv : opt.controller_set) {
+    controller_argv.insert(controller_argv.end(), {"--set", kv});
+  }
+  svc.controller = ctx.start_service("orchard-controller", controller_argv);
   std::vector<std::string> planner_argv{
       ctx.exe("planner/app/orchard-planner"), "--config", ctx.config("planner.yaml"), "--robot",
       ctx.config("robot.yaml"), "--site", ctx.config("site.yaml"), "serve", "--map",
@@ -362,24 +323,8 @@ PlanOutcome plan_route(MissionLink& link, const LaneChoice& lanes, double speed_
               << " (the part of the field the mapping drive saw)" << std::endl;
   }
   req.speed_mps = speed_mps;
-  // The whole plot on a mapped grid takes minutes of wall time on a loaded 2-core machine.
-  const auto plan_timeout = std::chrono::seconds(lanes.first_lane < 0 ? 1800 : 300);
-  PlanOutcome plan = link.request_plan(req, plan_timeout);
-  if (!plan.success && plan.message.find("smoothing failed") != std::string::npos) {
-    // Found on the paper plot's mapped grid: one corner the Bezier smoothing cannot take sinks
-    // the whole smoothed route (a planner bug, reported). The mission degrades to the
-    // unsmoothed comb route rather than fail, and says so.
-    std::cout << "    the smoothed route failed (" << plan.message
-              << "): planning the unsmoothed comb route instead" << std::endl;
-    req.smooth = false;
-    const std::string why = plan.message;
-    plan = link.request_plan(req, plan_timeout);
-    plan.smoothing_failed = why;
-  }
+  PlanOutcome plan = link.request_plan(req, std::chrono::seconds(300));
   if (!plan.success) throw std::runtime_error("planning failed: " + plan.message);
-  std::cout << "    answered in " << std::fixed << std::setprecision(2) << plan.answer_wall_s
-            << " s wall; the path whole at the mission " << plan.path_wall_s << " s later ("
-            << plan.path_chunks << " PATH_CHUNK, " << plan.path_bytes << " bytes)" << std::endl;
   std::cout << "    path " << plan.path_id << ": " << std::fixed << std::setprecision(1)
             << plan.length_m << " m, " << plan.lanes_covered << " lanes, " << plan.samples
             << " samples, planned in " << std::setprecision(3) << plan.planning_time_s << " s" << std::endl;
@@ -390,8 +335,7 @@ PlanOutcome plan_route(MissionLink& link, const LaneChoice& lanes, double speed_
 }
 
 // Step 5: CMD_START and watch the controller to FINISHED (or a fault, Ctrl-C, the timeout).
-void drive_route(Context& ctx, MissionLink& link, const Services& svc, MissionFacts& facts,
-                 const SimStart& sim_start) {
+void drive_route(Context& ctx, MissionLink& link, const Services& svc, MissionFacts& facts) {
   banner(5, "driving the route (pure pursuit on simulated RTK, AgileX chassis over unix CAN)");
   const double timeout_s = ctx.opt.drive_timeout_s > 0 ? ctx.opt.drive_timeout_s
                                                        : 300.0 + 3.0 * facts.plan.length_m / ctx.opt.speed_mps;
@@ -407,13 +351,8 @@ void drive_route(Context& ctx, MissionLink& link, const Services& svc, MissionFa
                   << " m, t = " << std::setprecision(0) << p.sim_s << " s simulated, " << p.elapsed_s
                   << " s wall   " << std::flush;
       },
-      ctx.stop, sim_start);
+      ctx.stop);
   std::cout << std::endl;
-  if (facts.drive.start_tick > 0) {
-    std::cout << "    START went on SIM_CLOCK tick " << facts.drive.start_tick << " (t = " << std::fixed
-              << std::setprecision(2) << facts.drive.start_sim_s << " s simulated)"
-              << (facts.drive.start_on_planned_tick ? ", as planned" : ", later than planned") << std::endl;
-  }
   if (!facts.drive.finished) link.stop_robot();
   facts.timing = link.loop_timing();
   facts.planned_m = link.path_points();
@@ -424,13 +363,8 @@ void drive_route(Context& ctx, MissionLink& link, const Services& svc, MissionFa
 void stop_services(Context& ctx, const Services& svc) {
   banner(6, "stopping the processes");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the logger catch up
-  for (pid_t pid : {svc.planner, svc.controller, svc.sim, svc.logger}) {
-    if (pid == 0) continue;
-    const ChildExit e = ctx.group.stop(pid);
-    std::cout << "    " << ctx.group.name_of(pid) << ": " << describe(e) << ", " << std::fixed
-              << std::setprecision(1) << e.cpu_user_s + e.cpu_system_s << " s CPU" << std::endl;
-    ctx.stage("service " + ctx.group.name_of(pid) + " (stages 3-6)", -1.0, e.cpu_user_s + e.cpu_system_s,
-              "CPU over its whole life; wall: the stages above");
+  for (pid_t pid : {svc.planner, svc.controller, svc.sim}) {
+    std::cout << "    " << ctx.group.name_of(pid) << ": " << describe(ctx.group.stop(pid)) << std::endl;
   }
   ctx.group.stop_all();
 }
@@ -438,13 +372,9 @@ void stop_services(Context& ctx, const Services& svc) {
 // Step 7: Table 2 from the mission's log, and the report.
 std::string evaluate_and_report(Context& ctx, MissionFacts& facts) {
   banner(7, "evaluation and report");
-  const auto eval_t0 = std::chrono::steady_clock::now();
-  double eval_cpu = 0.0;
-  const ChildExit eval_exit =
-      ctx.run_batch("orchard-eval", {ctx.exe("tools/eval/orchard-eval"), facts.mission_log, "--style",
-                                     facts.plan.smoothing_failed.empty() ? "smooth" : "comb", "--label", "mission", "--plots", ctx.report + "/tracking"},
-                    ctx.opt.batch_timeout_s).first;
-  eval_cpu += eval_exit.cpu_user_s + eval_exit.cpu_system_s;
+  ctx.run_batch("orchard-eval", {ctx.exe("tools/eval/orchard-eval"), facts.mission_log, "--style",
+                                 "smooth", "--label", "mission", "--plots", ctx.report + "/tracking"},
+                ctx.opt.batch_timeout_s);
   facts.eval_text = tail(ctx.logs + "/orchard-eval.log", 40);
   // The same run for Foxglove, beside the report (docs/operations.md).
   std::vector<std::string> mcap{ctx.exe("tools/replay/orchard-replay"), "export-mcap",
@@ -452,10 +382,7 @@ std::string evaluate_and_report(Context& ctx, MissionFacts& facts) {
   if (fs::exists(facts.map_dir + "/grid.yaml")) {
     mcap.insert(mcap.end(), {"--map", facts.map_dir + "/grid.yaml"});
   }
-  const ChildExit mcap_exit = ctx.run_batch("orchard-replay-mcap", mcap, ctx.opt.batch_timeout_s).first;
-  eval_cpu += mcap_exit.cpu_user_s + mcap_exit.cpu_system_s;
-  ctx.stage("evaluation (orchard-eval Table 2, export-mcap)",
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - eval_t0).count(), eval_cpu, "");
+  ctx.run_batch("orchard-replay-mcap", mcap, ctx.opt.batch_timeout_s);
   try {  // the map frame's datum, for the map picture's caption
     const YAML::Node d = YAML::LoadFile(ctx.config("vineyard.yaml"))["world"]["datum"];
     if (d) {
@@ -530,80 +457,21 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   facts.world_dir = ctx.work + "/world";
   facts.map_dir = ctx.work + "/map";
 
-  ctx.stages = &facts.stages;
-  auto seconds_since = [](std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-  };
-
   make_world_and_map(ctx, facts.world_dir, facts.map_dir);
   const LaneChoice lanes = choose_lanes(facts.world_dir + "/field.yaml", facts.world_dir + "/route.csv",
                                         opt.lanes, opt.whole_field);
   facts.start = lanes.start;
-  const auto t_services = std::chrono::steady_clock::now();
-  Services svc = start_services(ctx, lanes.start, facts.world_dir, facts.map_dir);
+  const Services svc = start_services(ctx, lanes.start, facts.world_dir, facts.map_dir);
   facts.mission_log = svc.mission_log;
   MissionLink link(ctx.lcm_url, ctx.key_file);
-  if (!opt.fast && !link.wait_controller_ready(std::chrono::seconds(20))) ctx.check_alive(svc.controller);
+  if (!link.wait_controller_ready(std::chrono::seconds(20))) ctx.check_alive(svc.controller);
   ctx.check_alive(svc.planner);  // it answers PLAN_REQUEST once its map is loaded
   ctx.check_alive(svc.sim);
-  ctx.stage("start the services (logger, sim, planner" + std::string(opt.fast ? ")" : ", controller)"),
-            seconds_since(t_services), -1.0, "");
 
   facts.plan = plan_route(link, lanes, opt.speed_mps);
-  {
-    std::ostringstream note;
-    note << std::fixed << std::setprecision(3) << "the planner's own planning time " << facts.plan.planning_time_s
-         << " s; " << facts.plan.lanes_covered << " of " << facts.plan.lanes_requested << " lanes";
-    ctx.stage("planning on the mapped grid (PLAN_REQUEST -> PLANNER_STATUS)", facts.plan.answer_wall_s, -1.0, note.str());
-    std::ostringstream d;
-    d << facts.plan.samples << " samples in " << facts.plan.path_chunks << " PATH_CHUNK, "
-      << facts.plan.path_bytes << " bytes";
-    ctx.stage("path delivery to the mission (PLANNER_STATUS -> path whole)", facts.plan.path_wall_s, -1.0, d.str());
-  }
-  SimStart sim_start;
-  if (opt.fast) {
-    // START on simulated time: the controller starts now (the clock stood at tick 1 while
-    // planning), the simulator runs to the hold tick and waits there for the mission's START.
-    const auto t_ctl = std::chrono::steady_clock::now();
-    start_controller(ctx, svc);
-    sim_start.hold_tick = std::llround(kStartHoldSimS * opt.rate_hz) + 1;
-    if (!link.wait_controller_ready(std::chrono::seconds(20))) ctx.check_alive(svc.controller);
-    // The clock creeps on a tick every 10 ms (the controller reports on simulated time) until
-    // the controller holds the path (the planner re-publishes it every 2 s of wall time), then
-    // runs to the START tick at once. The robot stands still until START, so when the path
-    // arrived does not change the run; START always goes on the same tick.
-    if (!link.wait_controller_holds(facts.plan.path_id, std::chrono::seconds(8), sim_start.hold_tick - 1)) {
-      ctx.check_alive(svc.controller);
-      std::cout << "    the controller does not hold path " << facts.plan.path_id
-                << " yet: the clock runs on to the START tick anyway" << std::endl;
-    }
-    link.release_clock(sim_start.hold_tick - 1);
-    ctx.stage("start the controller (--sim-clock)", seconds_since(t_ctl), -1.0,
-              "START held for SIM_CLOCK tick " + std::to_string(sim_start.hold_tick));
-  }
-  const auto t_drive = std::chrono::steady_clock::now();
-  drive_route(ctx, link, svc, facts, sim_start);
-  if (const double held = link.controller_delivery_s(); held >= 0) {
-    ctx.stage("path delivery to the controller (PLANNER_STATUS -> CONTROLLER_STATUS holds it whole)", held, -1.0,
-              opt.fast ? "includes starting the controller after planning and the planner's 2 s re-publication" : "");
-  }
-  {
-    std::ostringstream note;
-    note << std::fixed << std::setprecision(0) << facts.drive.last.sim_s << " s simulated, "
-         << std::setprecision(1) << (facts.drive.last.elapsed_s > 0 ? facts.drive.last.sim_s / facts.drive.last.elapsed_s : 0.0)
-         << "x real time";
-    ctx.stage("drive to FINISHED", seconds_since(t_drive), -1.0, note.str());
-  }
+  drive_route(ctx, link, svc, facts);
   stop_services(ctx, svc);
   facts.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  {
-    rusage self{};
-    getrusage(RUSAGE_SELF, &self);
-    ctx.stage("orchard-mission itself (LCM, path assembly, report)", -1.0,
-              static_cast<double>(self.ru_utime.tv_sec + self.ru_stime.tv_sec) +
-                  1e-6 * static_cast<double>(self.ru_utime.tv_usec + self.ru_stime.tv_usec),
-              "until the evaluation");
-  }
   std::string md = evaluate_and_report(ctx, facts);
   ctx.group.stop_all();
   md = publish_report(ctx.report, out, md);

@@ -3,8 +3,6 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
-#include <sys/resource.h>
-#include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -103,15 +101,8 @@ ChildExit ProcessGroup::poll(pid_t pid) {
   if (!c) throw std::invalid_argument("pid " + std::to_string(pid) + " is not a child");
   if (c->exit) return *c->exit;
   int status = 0;
-  rusage usage{};
-  const pid_t r = wait4(pid, &status, WNOHANG, &usage);
-  if (r == pid) {
-    ChildExit e = from_status(status);
-    auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
-    e.cpu_user_s = seconds(usage.ru_utime);
-    e.cpu_system_s = seconds(usage.ru_stime);
-    c->exit = e;
-  }
+  const pid_t r = waitpid(pid, &status, WNOHANG);
+  if (r == pid) c->exit = from_status(status);
   return c->exit.value_or(ChildExit{});
 }
 

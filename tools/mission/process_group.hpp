@@ -31,8 +31,6 @@ struct ChildExit {
   bool exited = false;   ///< false: still running
   int exit_code = -1;    ///< when exited normally
   int signal = 0;        ///< when killed by a signal
-  double cpu_user_s = 0.0;    ///< once exited: the child's CPU time in user mode (wait4) [s]
-  double cpu_system_s = 0.0;  ///< ... and in the kernel on its behalf [s]
 };
 
 class ProcessGroup {

@@ -2,9 +2,7 @@
 /// LCM event log -> MCAP file for Foxglove (tools/foxglove: the writer and the converters).
 /// Every orchard channel keeps its name as the topic with one MCAP message per LCM event;
 /// channels the converter does not know are kept as raw LCM bytes (message encoding "lcm",
-/// no schema), so the per-channel message counts equal the log's, except for GRID_CHUNK and
-/// PATH_CHUNK: those are assembled (lcm_adapt's assemblers) and each whole grid or path is
-/// written once on GRID_MAP or PATH, when its last chunk is in (the online mapper's grid).
+/// no schema), so the per-channel message counts equal the log's.
 
 #include <cstdint>
 #include <functional>

@@ -62,22 +62,6 @@ TEST(MissionReport, FiguresOfEveryStageAreInTheText) {
   EXPECT_FALSE(fs::exists(dir / "report.md.tmp"));
 }
 
-TEST(MissionReport, StageTimesAndTheSimStartTickAreInTheText) {
-  const test_support::TestDir dir;
-  MissionFacts f = sample_facts(dir);
-  f.stages = {{"mapping drive (orchard-vineyard)", 1234.56, 2345.0, "21296 sweeps"},
-              {"drive", 225.0, -1.0, "in the services"}};
-  f.drive.start_tick = 500;
-  f.drive.start_sim_s = 9.98;
-  f.drive.start_on_planned_tick = true;
-  const std::string md = write_report(dir.path().string(), f);
-  EXPECT_NE(md.find("| mapping drive (orchard-vineyard) | 1234.6 | 2345.0 | 21296 sweeps |"),
-            std::string::npos) << md;
-  EXPECT_NE(md.find("| drive | 225.0 | - | in the services |"), std::string::npos) << md;
-  EXPECT_NE(md.find("SIM_CLOCK tick 500 (t = 9.98 s simulated), the planned tick"),
-            std::string::npos) << md;
-}
-
 TEST(MissionReport, MissingOrBadStageOutputsAreReportedNotFatal) {
   const test_support::TestDir dir;
   MissionFacts f = sample_facts(dir);

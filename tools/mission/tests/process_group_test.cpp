@@ -96,24 +96,6 @@ TEST(ProcessGroup, ChildrenDieWithAKilledRunner) {
   }
 }
 
-// The mission reports CPU seconds per stage: a child that computes is charged its CPU time, a
-// child that sleeps for longer is charged almost none (the kernel's accounting via wait4).
-TEST(ProcessGroup, ReportsTheChildsCpuTime) {
-  ProcessGroup group;
-  const pid_t busy = group.start(
-      {"busy", {"/bin/sh", "-c", "i=0; while [ $i -lt 300000 ]; do i=$((i+1)); done"}, ""});
-  const pid_t idle = group.start({"idle", {"/bin/sh", "-c", "sleep 0.5"}, ""});
-  const auto b = group.wait(busy, std::chrono::milliseconds(60000));
-  const auto i = group.wait(idle, std::chrono::milliseconds(10000));
-  ASSERT_TRUE(b && i);
-  const double busy_cpu = b->cpu_user_s + b->cpu_system_s;
-  const double idle_cpu = i->cpu_user_s + i->cpu_system_s;
-  EXPECT_GT(busy_cpu, 0.05);
-  EXPECT_LT(idle_cpu, 0.1);
-  EXPECT_GT(busy_cpu, 2.0 * idle_cpu);
-  EXPECT_EQ(group.poll(busy).cpu_user_s, b->cpu_user_s);  // kept once reaped
-}
-
 TEST(ProcessGroup, RefusesMissingExecutables) {
   ProcessGroup group;
   EXPECT_THROW(group.start({"nope", {"/nonexistent/bin"}, ""}), std::runtime_error);
