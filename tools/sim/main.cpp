@@ -63,10 +63,6 @@ void add_options(CLI::App& app, SimArgs& a) {
   app.add_option("--lockstep-period", a.lockstep_cfg.tick_period_s,
                  "simulated time per SIM_CLOCK tick, the controller's loop period [s]")
       ->check(CLI::Range(0.001, 0.1));
-  app.add_option("--lockstep-gate", a.lockstep_cfg.gate_client,
-                 "with --lockstep: also wait for this SIM_CLOCK_ACK client (orchard-mission "
-                 "--fast) before advancing past a tick; its acknowledgement of tick n releases "
-                 "every tick up to n (it holds simulated time, e.g. to send START on sim time)");
   app.add_option("--log-level", a.log_level, "trace..off");
   app.add_option("--gnss-capture", a.gnss_capture,
                  "replay a raw receiver capture (NMEA as recorded) through the pty at its recorded "
@@ -117,14 +113,13 @@ int run(const orchard::sim::SimConfig& cfg, const SimArgs& a) {
   }
   orchard::sim::SimPorts io{lcm, world, bus, pty};
   if (a.lockstep) {
-    spdlog::info("lockstep simulated time: SIM_CLOCK every {} s, waiting for orchard-controller --sim-clock{}{}",
-                 a.lockstep_cfg.tick_period_s, a.lockstep_cfg.gate_client.empty() ? "" : ", gated by ",
-                 a.lockstep_cfg.gate_client);
+    spdlog::info("lockstep simulated time: SIM_CLOCK every {} s, waiting for orchard-controller --sim-clock",
+                 a.lockstep_cfg.tick_period_s);
     const auto st = orchard::sim::run_lockstep(cfg, a.lockstep_cfg, io, g_stop);
     spdlog::info("stopped at t={:.1f}s after {} steps, {} ticks in {:.1f} s wall ({:.1f}x real time); "
-                 "{} ticks re-sent, {} with late CAN frames, {} held by the gate",
+                 "{} ticks re-sent, {} with late CAN frames",
                  world.t_s(), st.steps, st.ticks, st.wall_s, st.wall_s > 0 ? world.t_s() / st.wall_s : 0.0,
-                 st.resends, st.frames_late, st.gate_waits);
+                 st.resends, st.frames_late);
   } else {
     const auto st = orchard::sim::run_realtime(cfg, io, g_stop);
     spdlog::info("stopped at t={:.1f}s after {} steps; {} loops over 50 ms late (worst {:.0f} ms)",

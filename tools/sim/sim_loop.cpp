@@ -67,10 +67,8 @@ bool running(const SimConfig& c, const SimWorld& w, const volatile std::sig_atom
 
 // The controller's acknowledgements, as they arrive.
 struct AckListener {
-  std::string gate_client;  ///< "": every acknowledgement is the controller's
   int64_t tick = 0;
   int64_t can_frames = 0;
-  int64_t gate_tick = 0;    ///< the gate client's newest acknowledged tick
   int64_t decode_errors = 0;
   void on(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     orchard::sim_clock_ack_t m{};
@@ -80,17 +78,11 @@ struct AckListener {
       ++decode_errors;
       return;
     }
-    if (!gate_client.empty() && m.client == gate_client) {
-      gate_tick = std::max(gate_tick, m.tick);
-      return;
-    }
     if (m.tick > tick) {
       tick = m.tick;
       can_frames = m.can_frames;
     }
   }
-  /// The controller acknowledged `t` and the gate (if any) released it.
-  bool released(int64_t t) const { return tick >= t && (gate_client.empty() || gate_tick >= t); }
   static void dispatch(const lcm::ReceiveBuffer* rbuf, const std::string& ch, AckListener* self) {
     self->on(rbuf, ch);
   }
@@ -132,7 +124,6 @@ SimLoopStats run_lockstep(const SimConfig& cfg, const LockstepSimConfig& ls, Sim
   const common::SteadyClock steady;
   const int64_t t0_wall = steady.now_ns();
   AckListener acks;
-  acks.gate_client = ls.gate_client;
   io.lcm.subscribeFunction(channels::kSimClockAck, &AckListener::dispatch, &acks);
   const int steps_per_tick = std::max(1, static_cast<int>(std::lround(ls.tick_period_s / cfg.physics_step_s)));
   SimLoopStats st;
@@ -150,25 +141,18 @@ SimLoopStats run_lockstep(const SimConfig& cfg, const LockstepSimConfig& ls, Sim
   publish_tick();
   int64_t published_at = steady.now_ns();
   int64_t waiting_since = published_at;
-  int64_t gate_wait_tick = 0;
   while (running(cfg, io.world, stop)) {
     // 1. Wait for the controller to finish this tick (re-publishing it now and then).
-    if (!acks.released(tick.tick)) {
-      if (acks.tick >= tick.tick && gate_wait_tick != tick.tick) {
-        ++st.gate_waits;
-        gate_wait_tick = tick.tick;
-      }
+    if (acks.tick < tick.tick) {
       io.lcm.handleTimeout(10);
       io.bus.poll([&](const can_frame& f) { io.world.receive(f); });
       const int64_t now = steady.now_ns();
-      if (!acks.released(tick.tick) && now - published_at > static_cast<int64_t>(ls.resend_after_s * 1e9)) {
+      if (acks.tick < tick.tick && now - published_at > static_cast<int64_t>(ls.resend_after_s * 1e9)) {
         io.lcm.publish(channels::kSimClock, &tick);
         published_at = now;
         ++st.resends;
         if (now - waiting_since > 10'000'000'000) {
-          spdlog::info("lockstep: waiting for {} to acknowledge tick {} (t={:.2f}s)",
-                       acks.tick >= tick.tick ? ls.gate_client : std::string("the controller"),
-                       tick.tick, io.world.t_s());
+          spdlog::info("lockstep: waiting for the controller to acknowledge tick {} (t={:.2f}s)", tick.tick, io.world.t_s());
           waiting_since = now;
         }
       }

@@ -12,7 +12,6 @@
 
 #include <csignal>
 #include <cstdint>
-#include <string>
 
 #include "tools/sim/sim_config.hpp"
 #include "tools/sim/sim_io.hpp"
@@ -31,11 +30,6 @@ struct LockstepSimConfig {
   double tick_period_s = 0.02;       ///< simulated time per tick (the controller's period) [s]
   double resend_after_s = 0.2;       ///< re-publish an unacknowledged tick after this (wall) [s]
   double frames_timeout_s = 0.2;     ///< longest wait for the acknowledged CAN frames (wall) [s]
-  /// "": only the controller paces the clock. Otherwise a second client (orchard-mission
-  /// --fast) gates it: the simulator advances past tick n only once this client, too, has
-  /// acknowledged a tick >= n (one acknowledgement of a later tick releases every tick up to
-  /// it), so the mission can hold simulated time at a tick of its choosing (START on sim time).
-  std::string gate_client;
 };
 
 struct SimLoopStats {
@@ -45,7 +39,6 @@ struct SimLoopStats {
   int64_t ticks = 0;             ///< lockstep: ticks acknowledged
   int64_t resends = 0;           ///< lockstep: ticks published again for want of an ack
   int64_t frames_late = 0;       ///< lockstep: ticks whose CAN frames did not all arrive in time
-  int64_t gate_waits = 0;        ///< lockstep: ticks held for the gate client
   double wall_s = 0.0;           ///< wall time of the loop [s]
 };
 
