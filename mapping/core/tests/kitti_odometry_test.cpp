@@ -59,7 +59,8 @@ TEST(KittiOdometry, FullPipelineWithNdtIcp) {
   const auto scans = kitti_frames();
   if (scans.empty()) GTEST_SKIP() << "KITTI frames absent under " << testdata::data_dir();
   const common::SimClock clock;  // timings are not under test
-  SlamPipeline slam(kitti_config(), clock);
+  const SlamConfig cfg = kitti_config();
+  SlamPipeline slam(cfg, clock);
   std::vector<Eigen::Isometry3d> poses;
   int matched = 0;
   for (const auto& s : scans) {
@@ -68,7 +69,9 @@ TEST(KittiOdometry, FullPipelineWithNdtIcp) {
     matched += r.scan_to_map_used;
     poses.push_back(r.T_map_lidar);
   }
-  EXPECT_EQ(matched, 5);
+  // The first keyframe's local map is applied cfg.backend.apply_after_frames frames after the
+  // first sweep (the back end's hand-off); every sweep from then on is matched scan-to-map.
+  EXPECT_EQ(matched, static_cast<int>(scans.size()) - cfg.backend.apply_after_frames);
   expect_kitti_motion(poses);
   const SlamResult res = slam.finish();
   EXPECT_EQ(res.trajectory.size(), 6u);
