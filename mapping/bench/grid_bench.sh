@@ -34,7 +34,7 @@ done
 work="${work:-$build/gridbench}"
 mapper="$build/mapping/app/orchard-mapper"
 vineyard="$build/tools/vineyard/orchard-vineyard"
-score="$build/mapping/grid/orchard-grid-score"
+score="$build/tests/mapping/orchard-grid-score"
 for exe in "$mapper" "$vineyard" "$score"; do
   [[ -x "$exe" ]] || { echo "missing $exe: cmake --build $build --target orchard-mapper orchard-vineyard orchard-grid-score" >&2; exit 1; }
 done

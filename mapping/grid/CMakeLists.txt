@@ -21,10 +21,3 @@ if(ORCHARD_BUILD_BENCHMARKS)
     LIBS orchard::mapping_grid orchard::common mrpt::maps)
   target_include_directories(mapping_grid_test SYSTEM PRIVATE /usr/include/suitesparse)
 endif()
-
-# orchard-grid-score: a mapped grid against the vineyard world it came from (rebuilt from its
-# seed), per class and per post/trunk; a figure for mapping/bench/grid_bench.sh, not a test.
-add_executable(orchard-grid-score bench/grid_score.cpp)
-orchard_target_options(orchard-grid-score)
-target_link_libraries(orchard-grid-score PRIVATE orchard::mapping_grid orchard::vineyard_io
-  orchard::common CLI11::CLI11 nlohmann_json::nlohmann_json)

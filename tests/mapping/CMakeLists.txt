@@ -18,3 +18,10 @@ if(ORCHARD_BUILD_BENCHMARKS)
   target_compile_definitions(mapping_vineyard_eval PRIVATE
     ORCHARD_TEST_DATA_DIR="${ORCHARD_TEST_DATA_DIR}")
 endif()
+
+# orchard-grid-score: a mapped grid against the vineyard world it came from (rebuilt from its
+# seed), per class and per post/trunk; a figure for mapping/bench/grid_bench.sh, not a test.
+add_executable(orchard-grid-score grid_score.cpp)
+orchard_target_options(orchard-grid-score)
+target_link_libraries(orchard-grid-score PRIVATE orchard::mapping_grid orchard::vineyard_io
+  orchard::common CLI11::CLI11 nlohmann_json::nlohmann_json)
