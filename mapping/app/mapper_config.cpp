@@ -137,6 +137,8 @@ static void read_mapper(const ConfigReader& r, MapperConfig& c) {
   r.read("use_gnss", c.use_gnss);
   r.read("memory.keyframe_store_mb", c.slam.backend.keyframe_memory_budget_mb, 0.0, 1e6);
   r.read("memory.grid_scans_mb", c.grid_scans_budget_mb, 0.0, 1e6);
+  r.read("memory.max_points_per_voxel", c.slam.backend.store_cap.max_points_per_voxel, 0, 60000);
+  r.read("memory.point_cap_voxel_m", c.slam.backend.store_cap.voxel_m, 0.01, 100.0);
   r.read("online.lcm_url", c.online.lcm_url);
   r.read("online.grid_period_s", c.online.grid_period_s, 0.1, 3600.0);
   r.read("online.status_period_s", c.online.status_period_s, 0.05, 3600.0);

@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <stdexcept>
@@ -29,11 +30,12 @@ void BackEndConfig::validate() const {
     throw std::invalid_argument("BackEndConfig.max_coarsenings: must be in [0, 8]");
   if (thread_nice < 0 || thread_nice > 19)
     throw std::invalid_argument("BackEndConfig.thread_nice: must be in [0, 19]");
+  store_cap.validate();
 }
 
 BackEnd::BackEnd(BackEndParams params, const common::Clock& clock)
     : params_(std::move(params)), clock_(&clock), loops_(params_.loop), graph_(params_.graph),
-      voxel_m_(params_.keyframe_voxel_m) {
+      voxel_m_(params_.keyframe_voxel_m), cap_(params_.backend.store_cap) {
   params_.backend.validate();
   stats_.keyframe_voxel_m = voxel_m_;
   if (params_.backend.threaded) thread_ = std::thread([this] { run_thread(); });
@@ -183,6 +185,22 @@ std::string BackEnd::keep_within_budget() {
   return notice;
 }
 
+void BackEnd::cap_archived_keyframes() {
+  const std::size_t n = keyframes_.size();
+  const auto window = static_cast<std::size_t>(std::max(0, params_.local_map_keyframes));
+  while (capped_keyframes_ + window < n) {
+    Keyframe& kf = keyframes_[capped_keyframes_++];
+    VoxelCapResult r = cap_.admit(kf.points_lidar, kf.T_map_lidar);
+    stats_.keyframe_store_mb -= cloud_mb(kf.points_lidar);
+    kf.points_lidar = std::move(r.kept_lidar);
+    stats_.keyframe_store_mb += cloud_mb(kf.points_lidar);
+    stats_.cap_dropped_points += r.dropped;
+  }
+  stats_.cap_points = cap_.points();
+  stats_.cap_voxels = cap_.voxels();
+  stats_.cap_index_mb = cap_.index_mb();
+}
+
 std::shared_ptr<const NdtIcpMatcher> BackEnd::local_map(int* points) const {
   PointCloud local;
   const int n = static_cast<int>(keyframes_.size());
@@ -205,8 +223,10 @@ BackEndResult BackEnd::work(KeyframeJob job) {
   r.keyframe = job.id;
   r.due_frame = job.frame + params_.backend.apply_after_frames;
   r.loop_closed = params_.enable_loop_closure && keyframes_.size() > 1 && close_loops();
+  cap_archived_keyframes();
   r.notice = keep_within_budget();
-  stats_.keyframe_store_peak_mb = std::max(stats_.keyframe_store_peak_mb, stats_.keyframe_store_mb);
+  stats_.keyframe_store_peak_mb =
+      std::max(stats_.keyframe_store_peak_mb, stats_.keyframe_store_mb + stats_.cap_index_mb);
   r.matcher = local_map(&r.local_map_points);
   r.T_map_lidar = keyframes_.back().T_map_lidar;
   {

@@ -14,6 +14,7 @@
 #include "mapping/core/loop_closure.hpp"
 #include "mapping/core/pose_graph.hpp"
 #include "mapping/core/registration.hpp"
+#include "mapping/core/voxel_cap.hpp"
 
 #include "common/clock.hpp"
 
@@ -37,6 +38,10 @@ struct BackEndConfig {
   /// is re-voxelised at twice the voxel side (at most max_coarsenings times). 0: unbounded.
   double keyframe_memory_budget_mb = 0.0;
   int max_coarsenings = 4;
+  /// A keyframe leaving the local-map window keeps only the points whose map voxel is not yet
+  /// full (KISS-ICP style): the store grows with the area, not the drive. The window itself is
+  /// never capped, so scan-to-map matching sees every point of its keyframes.
+  VoxelCapConfig store_cap;
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
 };
@@ -90,6 +95,10 @@ struct BackEndStats {
   int coarsenings = 0;                  ///< times the store was re-voxelised for the budget
   double keyframe_store_mb = 0.0;       ///< stored keyframe clouds now [MB]
   double keyframe_store_peak_mb = 0.0;
+  std::int64_t cap_dropped_points = 0;  ///< points not stored: their map voxel was full
+  std::int64_t cap_points = 0;          ///< points admitted by the cap (archived keyframes)
+  std::size_t cap_voxels = 0;           ///< map voxels the cap counts
+  double cap_index_mb = 0.0;            ///< memory of those counts [MB]
   std::vector<double> work_ms;          ///< per keyframe
   std::vector<std::string> notices;
 };
@@ -130,6 +139,7 @@ class BackEnd {
   void add_keyframe(const KeyframeJob& job);
   bool close_loops();
   std::string keep_within_budget();
+  void cap_archived_keyframes();
   std::shared_ptr<const NdtIcpMatcher> local_map(int* points) const;
 
   BackEndParams params_;
@@ -141,6 +151,8 @@ class BackEnd {
   BackEndStats stats_;
   PoseGraphReport last_report_;
   double voxel_m_;
+  VoxelPointCap cap_;
+  std::size_t capped_keyframes_ = 0;  ///< keyframes [0, this) have passed the cap
   // Front-end state.
   int outstanding_ = 0;
   std::deque<int> due_frames_;   ///< of the outstanding keyframes, in order

@@ -199,6 +199,82 @@ TEST(BackEnd, KeyframeStoreKeepsItsBudgetByCoarserVoxels) {
   EXPECT_NEAR(s.keyframe_store_mb, static_cast<double>(stored_bytes) / (1024.0 * 1024.0), 1e-9);
 }
 
+/// Keyframe clouds of one fixed random world (a 40 x 6 x 3 m block), seen from poses driving
+/// along it `passes` times, back and forth; each cloud holds the world points within 8 m.
+struct LaneDrive {
+  PointCloud world;
+  std::vector<std::pair<Eigen::Isometry3d, PointCloud>> keyframes;  // T_map_lidar, points_lidar
+};
+
+LaneDrive lane_drive(int passes) {
+  LaneDrive d;
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<float> x(0.0f, 40.0f), y(-3.0f, 3.0f), z(0.0f, 3.0f);
+  for (int i = 0; i < 60000; ++i) d.world.emplace_back(x(rng), y(rng), z(rng));
+  for (int pass = 0; pass < passes; ++pass) {
+    for (int k = 0; k <= 40; ++k) {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.translation() = Eigen::Vector3d(pass % 2 == 0 ? k : 40 - k, 0.0, 1.0);
+      PointCloud seen;
+      for (const auto& p : d.world)
+        if ((p.cast<double>() - T.translation()).norm() < 8.0)
+          seen.push_back((T.inverse() * p.cast<double>()).cast<float>());
+      d.keyframes.emplace_back(T, std::move(seen));
+    }
+  }
+  return d;
+}
+
+/// The back end fed `drive` (true poses, no loops) with the given cap; its stats at the end.
+BackEndStats store_after(const LaneDrive& drive, VoxelCapConfig cap, std::vector<size_t>* sizes) {
+  BackEndParams p;
+  p.backend.threaded = false;
+  p.backend.store_cap = cap;
+  p.enable_loop_closure = false;
+  p.local_map_keyframes = 10;
+  const common::SimClock clock;
+  BackEnd be(p, clock);
+  for (size_t k = 0; k < drive.keyframes.size(); ++k) {
+    KeyframeJob job;
+    job.id = static_cast<int>(k);
+    job.frame = static_cast<int>(k);
+    job.stamp_s = static_cast<double>(k);
+    job.T_map_lidar = drive.keyframes[k].first;
+    job.T_prev_curr = k == 0 ? Eigen::Isometry3d::Identity()
+                             : drive.keyframes[k - 1].first.inverse() * drive.keyframes[k].first;
+    job.points_lidar = drive.keyframes[k].second;
+    be.submit(std::move(job));
+    double waited = 0;
+    be.take_due(static_cast<int>(k) + 2, &waited);
+  }
+  be.drain();
+  for (const auto& kf : be.keyframes()) sizes->push_back(kf.points_lidar.size());
+  return be.stats();
+}
+
+TEST(BackEnd, VoxelCapBoundsTheStoreByTheAreaNotTheDrive) {
+  const LaneDrive drive = lane_drive(4);
+  const VoxelCapConfig cap{0.5, 4};
+  std::vector<size_t> capped, uncapped;
+  const BackEndStats s = store_after(drive, cap, &capped);
+  const BackEndStats u = store_after(drive, {0.5, 0}, &uncapped);
+  // The world's own 0.5 m voxels times the cap bound every archived point (an independent
+  // count), and the window (the last 10 keyframes) is stored whole.
+  const double bound = static_cast<double>(occupied_voxels(drive.world, 0.5)) * 4;
+  size_t archived = 0, window = 0;
+  for (size_t k = 0; k < capped.size(); ++k) (k + 10 < capped.size() ? archived : window) += capped[k];
+  EXPECT_EQ(static_cast<std::int64_t>(archived), s.cap_points);
+  EXPECT_LE(static_cast<double>(s.cap_points), bound * 1.02);  // voxel faces under float rounding
+  for (size_t k = capped.size() - 10; k < capped.size(); ++k) EXPECT_EQ(capped[k], uncapped[k]);
+  // Four passes uncapped store about four times the first pass; capped, the first pass's
+  // voxels are already full.
+  size_t total_uncapped = 0;
+  for (size_t n : uncapped) total_uncapped += n;
+  EXPECT_GT(static_cast<double>(total_uncapped), 3.0 * static_cast<double>(archived + window));
+  EXPECT_GT(s.cap_dropped_points, 0);
+  EXPECT_LT(s.keyframe_store_peak_mb, u.keyframe_store_peak_mb / 3.0);
+}
+
 TEST(BackEnd, ConfigIsValidated) {
   BackEndConfig c;
   c.apply_after_frames = 0;
@@ -208,6 +284,9 @@ TEST(BackEnd, ConfigIsValidated) {
   EXPECT_THROW(c.validate(), std::invalid_argument);
   c = {};
   c.keyframe_memory_budget_mb = -1;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = {};
+  c.store_cap.voxel_m = 0;
   EXPECT_THROW(c.validate(), std::invalid_argument);
 }
 
