@@ -37,7 +37,13 @@ struct Inputs {
 void apply_sequence(const io::KittiSequenceInfo& seq, const std::string& meta_override,
                     app::MapperConfig& cfg) {
   const std::string meta = meta_override.empty() ? seq.metadata_path : meta_override;
-  if (!meta.empty()) {
+  if (meta == "nominal") {
+    // orchard-vineyard's built-in OS1-64 (no metadata file): 64 beams evenly over +-16.6 deg,
+    // the configured sensor model's own geometry.
+    cfg.slam.sensor.columns = seq.cols > 0 ? seq.cols : cfg.slam.sensor.columns;
+    spdlog::info("sensor model: the sequence's nominal OS1-64 (sensor.model {}, {} beams)",
+                 cfg.sensor.model, cfg.slam.sensor.beam_altitudes_rad.size());
+  } else if (!meta.empty()) {
     const auto m = orchard::common::read_ouster_metadata(meta);
     cfg.slam.sensor = app::make_sensor_model(cfg.sensor, m.beam_altitude_deg);
     cfg.slam.sensor.columns = seq.cols > 0 ? seq.cols : m.columns_per_frame;
@@ -176,6 +182,10 @@ int main(int argc, char** argv) {
     const app::OnlineResult r = app::run_online(cfg, on, g_stop);
     spdlog::info("online: {} frames, {} dropped, {} bad, {} poses, {} grids", r.frames,
                  r.frames_dropped, r.frames_bad, r.poses_published, r.grids_published);
+    spdlog::info("online: frame wall ms p50 {:.1f} p99 {:.1f} max {:.1f}; lag ms p50 {:.1f} "
+                 "p99 {:.1f} max {:.1f}",
+                 r.frame_ms_p50, r.frame_ms_p99, r.frame_ms_max, r.lag_ms_p50, r.lag_ms_p99,
+                 r.lag_ms_max);
     return 0;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
