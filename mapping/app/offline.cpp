@@ -40,7 +40,19 @@ struct RunState {
   ScanStore keyframe_scans;
   std::vector<std::string> notices;  ///< degradations (memory budgets), in order
   double first_stamp_s = 0.0, last_stamp_s = 0.0;
+  /// Resident memory along the drive, every 500 frames: [frames read, RSS MB, grid scans MB].
+  json rss_trace = json::array();
 };
+
+/// Resident set size of this process [MB] (/proc/self/statm), 0 where unreadable.
+double rss_mb() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0.0;
+  long pages_total = 0, pages_resident = 0;
+  const int n = std::fscanf(f, "%ld %ld", &pages_total, &pages_resident);
+  std::fclose(f);
+  return n == 2 ? static_cast<double>(pages_resident) * 4096.0 / (1024.0 * 1024.0) : 0.0;
+}
 
 void drain(io::ScanSource& src, SlamPipeline& slam, bool use_gnss) {
   for (const std::string& w : src.take_warnings()) spdlog::warn("{}", w);
@@ -100,6 +112,8 @@ void process_all(io::ScanSource& src, SlamPipeline& slam, const MapperConfig& cf
     }
     if (!r.ok) spdlog::debug("frame {} skipped by SLAM: {}", f->index, r.skip_reason);
     bar.update(src.progress(), st.frames_in);
+    if (st.frames_in % 500 == 0)
+      st.rss_trace.push_back({st.frames_in, rss_mb(), st.keyframe_scans.megabytes()});
     if (opt.max_frames > 0 && st.frames_in >= opt.max_frames) break;
   }
   bar.finish(st.frames_in);
@@ -189,11 +203,19 @@ json summary_json(const SlamResult& res, const RunState& st, const io::ScanSourc
                       {"keyframe_store_budget_mb", cfg.slam.backend.keyframe_memory_budget_mb},
                       {"keyframe_voxel_m", s.backend.keyframe_voxel_m},
                       {"keyframe_store_coarsenings", s.backend.coarsenings},
+                      {"point_cap", {{"max_points_per_voxel",
+                                      cfg.slam.backend.store_cap.max_points_per_voxel},
+                                     {"voxel_m", cfg.slam.backend.store_cap.voxel_m},
+                                     {"points", s.backend.cap_points},
+                                     {"dropped_points", s.backend.cap_dropped_points},
+                                     {"voxels", s.backend.cap_voxels},
+                                     {"index_mb", s.backend.cap_index_mb}}},
                       {"grid_scans_mb", st.keyframe_scans.megabytes()},
                       {"grid_scans_budget_mb", cfg.grid_scans_budget_mb},
                       {"grid_scans_voxel_m", st.keyframe_scans.voxel_m()},
                       {"grid_scans_coarsenings", st.keyframe_scans.coarsenings()},
-                      {"notices", st.notices}}},
+                      {"notices", st.notices},
+                      {"rss_trace_frames_rss_mb_grid_scans_mb", st.rss_trace}}},
           {"loops", {{"queries", s.loops.queries},
                      {"candidates", s.loops.candidates},
                      {"accepted", s.loops.accepted},

@@ -59,6 +59,8 @@ class OnlineMapper {
     if (queue_.empty()) return;
     io::LidarFrame f = std::move(queue_.front());
     queue_.pop_front();
+    const Clock::time_point arrived = arrivals_.front();
+    arrivals_.pop_front();
     io::sanitize(f, cfg_.slam.sensor.min_range_m, cfg_.slam.sensor.max_range_m);
     if (f.empty()) {
       ++bad_;
@@ -75,6 +77,7 @@ class OnlineMapper {
     }
     times_ms_.push_back(rep.total_ms);
     publish_pose(rep, f.utime_us);
+    lags_ms_.push_back(std::chrono::duration<double, std::milli>(Clock::now() - arrived).count());
     ++r.poses_published;
     if (rep.loop_closed) rebuild_grid_ = true;
   }
@@ -120,6 +123,16 @@ class OnlineMapper {
     return true;
   }
 
+  /// Frame wall times and lags so far, into `r`.
+  void timings(OnlineResult& r) const {
+    r.frame_ms_p50 = percentile(times_ms_, 0.5);
+    r.frame_ms_p99 = percentile(times_ms_, 0.99);
+    r.frame_ms_max = percentile(times_ms_, 1.0);
+    r.lag_ms_p50 = percentile(lags_ms_, 0.5);
+    r.lag_ms_p99 = percentile(lags_ms_, 0.99);
+    r.lag_ms_max = percentile(lags_ms_, 1.0);
+  }
+
   SlamPipeline& slam() { return slam_; }
   const std::map<double, PointCloud>& keyframe_scans() const { return scans_.scans(); }
 
@@ -140,12 +153,14 @@ class OnlineMapper {
     if (!m) return refused(channel, m.error);
     try {
       queue_.push_back(io::to_frame(*m.value));
+      arrivals_.push_back(Clock::now());
     } catch (const std::invalid_argument& e) {
       ++bad_;
       return refused(channel, e.what());
     }
     while (static_cast<int>(queue_.size()) > cfg_.online.max_queue) {
       queue_.pop_front();
+      arrivals_.pop_front();
       ++dropped_;
     }
   }
@@ -185,6 +200,8 @@ class OnlineMapper {
   std::unique_ptr<grid::NavigationGridBuilder> grid_ =
       std::make_unique<grid::NavigationGridBuilder>(cfg_.grid);
   std::deque<io::LidarFrame> queue_;
+  std::deque<Clock::time_point> arrivals_;  // of the frames in queue_
+  std::vector<double> lags_ms_;
   ScanStore scans_{0.05, cfg_.grid_scans_budget_mb};  // full keyframe scans for the grid
   std::string last_notice_;  // the latest degradation, in MAPPER_STATUS
   std::vector<double> times_ms_;
@@ -238,6 +255,7 @@ OnlineResult run_online(const MapperConfig& cfg, const OnlineOptions& opt,
     if (opt.max_frames > 0 && r.frames >= opt.max_frames) break;
     if (opt.duration_s > 0 && now - start >= period(opt.duration_s)) break;
   }
+  mapper.timings(r);
   r.grids_published += mapper.publish_grid() ? 1 : 0;
   mapper.publish_grid();  // the final grid once more (same id): a lost chunk is filled
   mapper.publish_status("stopping");

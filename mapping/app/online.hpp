@@ -26,6 +26,11 @@ struct OnlineResult {
   long frames_bad = 0;          ///< malformed or empty messages
   long poses_published = 0;
   long grids_published = 0;
+  /// Wall time of the sweep thread per processed frame (FrameReport::total_ms) [ms].
+  double frame_ms_p50 = 0.0, frame_ms_p99 = 0.0, frame_ms_max = 0.0;
+  /// From a LIDAR_POINTS message's arrival to its pose being published [ms] (queueing
+  /// included: the lag a consumer of SLAM_POSE sees on top of the sweep itself).
+  double lag_ms_p50 = 0.0, lag_ms_p99 = 0.0, lag_ms_max = 0.0;
 };
 
 /// Runs until `stop` becomes true (signal handler), or a limit is reached. Throws
