@@ -40,8 +40,14 @@ slam:
 use_gnss: true           # RTK position factors from GNSS_FIX (georeferences the map)
 
 memory:                  # budgets [MB], 0 = unbounded; over one, its clouds are re-voxelised
-  keyframe_store_mb: 0   # at twice the voxel side (said in the log and summary.json)
-  grid_scans_mb: 0
+                         # at twice the voxel side (said in the log and summary.json)
+  # Sized for the paper plot (132 x 144 m, 3,155 m coverage drive, ~3,200 keyframes): measured
+  # on the small world, 0.335 MB of grid scans and, under the point cap, a store that grows
+  # with the area (35k cap voxels, 8.5 MB for 30 x 40 m) -> ~110 MB and ~1.07 GB on the plot.
+  keyframe_store_mb: 192 # keyframe clouds (loops, final map); the plot fits without coarsening
+  grid_scans_mb: 512     # full keyframe scans for the grid (5 cm voxels); the plot coarsens once
+  max_points_per_voxel: 20  # a keyframe leaving the local-map window keeps only points whose
+  point_cap_voxel_m: 0.3    # ... map voxel holds fewer than this (0: no cap) [m]
 
 grid:
   resolution_m: 0.1

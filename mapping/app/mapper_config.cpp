@@ -117,6 +117,8 @@ SlamConfig mapper_slam_defaults() {
   SlamConfig s;
   s.loop.max_fitness_m2 = 0.3;
   s.loop.min_inlier_ratio = 0.3;
+  // Sized for the paper plot under the per-voxel cap (config/mapper.yaml says how).
+  s.backend.keyframe_memory_budget_mb = 192.0;
   return s;
 }
 

@@ -34,7 +34,8 @@ struct SensorChoice {
 };
 
 /// The mapper's SLAM defaults: the core's, with the loop acceptance measured on the vineyard
-/// (the values config/mapper.yaml ships; the core's 0.05 m^2 / 0.5 are stricter).
+/// (the values config/mapper.yaml ships; the core's 0.05 m^2 / 0.5 are stricter), and a
+/// keyframe-store budget sized for the paper plot (the core's 0 is unbounded).
 SlamConfig mapper_slam_defaults();
 
 struct MapperConfig {
@@ -47,8 +48,8 @@ struct MapperConfig {
   bool use_gnss = true;           ///< RTK position factors from GNSS_FIX
   double map_voxel_m = 0.1;       ///< global map PCD voxel filter [m]
   /// The keyframes' full scans held for the grid [MB] (0: unbounded): over it, every held scan
-  /// is re-voxelised at twice the voxel side, and the run says so.
-  double grid_scans_budget_mb = 0.0;
+  /// is re-voxelised at twice the voxel side, and the run says so. Sized for the paper plot.
+  double grid_scans_budget_mb = 512.0;
   common::Datum datum;            ///< site.yaml datum: the map frame the outputs name
   std::string source;             ///< the file it came from ("defaults" when none)
 };

@@ -63,8 +63,15 @@ TEST(MapperConfig, DefaultsEqualShippedFiles) {
   SAME(ouster.lidar_port); SAME(ouster.min_column_fraction); SAME(kitti.frame_period_s);
   SAME(online.lcm_url); SAME(online.grid_period_s); SAME(online.status_period_s);
   SAME(online.max_queue); SAME(use_gnss); SAME(map_voxel_m);
+  SAME(slam.backend.keyframe_memory_budget_mb); SAME(grid_scans_budget_mb);
+  SAME(slam.backend.store_cap.max_points_per_voxel); SAME(slam.backend.store_cap.voxel_m);
+  SAME(slam.backend.threaded); SAME(slam.backend.apply_after_frames);
+  SAME(slam.backend.max_outstanding_keyframes); SAME(slam.backend.thread_nice);
   SAME(datum.latitude_deg); SAME(datum.longitude_deg); SAME(datum.height_m);
 #undef SAME
+  EXPECT_GT(a.slam.backend.keyframe_memory_budget_mb, 0.0);  // bounded by default
+  EXPECT_GT(a.grid_scans_budget_mb, 0.0);
+  EXPECT_GT(a.slam.backend.store_cap.max_points_per_voxel, 0);
   EXPECT_EQ(a.slam.antenna_base_m, Eigen::Vector3d(-0.5, 0.0, 0.8));  // not zero
   // The robot's keys now live in robot.yaml: a mapper.yaml still carrying them says so.
   const std::string old = write_yaml(test_dir, "old", "slam:\n  antenna_base_m: [-0.5, 0, 0.8]\n");
