@@ -32,6 +32,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// Keyframes folded into the online grid per loop turn (~9 ms each on the small world): a loop
+/// closure's full rebuild is spread over frames instead of stalling one.
+constexpr std::size_t kGridKeyframesPerStep = 2;
+
 /// Online, a back-end result is applied at the first frame boundary after it is ready: the
 /// sweep thread never waits for it (offline waits, for a run that repeats exactly).
 SlamConfig online_slam_config(SlamConfig c) {
@@ -97,24 +101,41 @@ class OnlineMapper {
     lcm_.publish(channels::kMapperStatus, &s);
   }
 
-  /// GRID_CHUNK: a grid with new keyframes under a new grid id, else the held grid again under
-  /// its id (a receiver fills the chunks it lost). True when a new grid was published.
-  bool publish_grid() {
+  /// Folds at most `max_keyframes` keyframes into the grid, so that no frame waits for a whole
+  /// grid: new keyframes go into the published builder; after a loop closure a fresh builder
+  /// is filled on the side (the old grid is still sent meanwhile) and replaces it when it has
+  /// caught up.
+  void advance_grid(std::size_t max_keyframes) {
     const std::vector<KeyframePose> kfs = slam_.keyframe_poses();
     if (rebuild_grid_) {
-      grid_ = std::make_unique<grid::NavigationGridBuilder>(cfg_.grid);
-      in_grid_ = 0;
+      next_ = std::make_unique<grid::NavigationGridBuilder>(cfg_.grid);
+      in_next_ = 0;
       rebuild_grid_ = false;
     }
-    if (in_grid_ == kfs.size()) {
+    grid::NavigationGridBuilder& b = next_ ? *next_ : *grid_;
+    std::size_t& done = next_ ? in_next_ : in_grid_;
+    for (std::size_t n = 0; done < kfs.size() && n < max_keyframes; ++done, ++n) {
+      const KeyframePose& k = kfs[done];
+      const auto it = scans_.scans().find(k.stamp_s);  // every keyframe's scan is held (step())
+      if (it != scans_.scans().end()) b.add_keyframe(k.T_map_lidar, it->second);
+      if (!next_) grid_changed_ = true;
+    }
+    if (next_ && in_next_ == kfs.size()) {
+      grid_ = std::move(next_);
+      in_grid_ = in_next_;
+      grid_changed_ = true;
+    }
+  }
+
+  /// GRID_CHUNK: the grid under a new grid id when keyframes went into it since the last one,
+  /// else the held grid again under its id (a receiver fills the chunks it lost). True when a
+  /// new grid was published.
+  bool publish_grid() {
+    if (!grid_changed_) {
       sender_.republish();
       return false;
     }
-    for (; in_grid_ < kfs.size(); ++in_grid_) {
-      const KeyframePose& k = kfs[in_grid_];
-      const auto it = scans_.scans().find(k.stamp_s);  // every keyframe's scan is held (step())
-      if (it != scans_.scans().end()) grid_->add_keyframe(k.T_map_lidar, it->second);
-    }
+    grid_changed_ = false;
     const common::OccupancyGrid& g = grid_->grid();
     // GRID_CHUNK names the frame it is in (the site datum)
     const std::size_t bytes = sender_.send(g, time_.utime_us(), lcm_adapt::to_message(cfg_.datum));
@@ -205,8 +226,10 @@ class OnlineMapper {
   ScanStore scans_{0.05, cfg_.grid_scans_budget_mb};  // full keyframe scans for the grid
   std::string last_notice_;  // the latest degradation, in MAPPER_STATUS
   std::vector<double> times_ms_;
-  std::size_t in_grid_ = 0;
+  std::unique_ptr<grid::NavigationGridBuilder> next_;  // a rebuild after a loop, being filled
+  std::size_t in_grid_ = 0, in_next_ = 0;  // keyframes folded into grid_ / next_
   bool rebuild_grid_ = false;
+  bool grid_changed_ = false;  // keyframes went into grid_ since it was last sent
   long bad_ = 0, dropped_ = 0, skipped_ = 0, gnss_ = 0;
   double distance_m_ = 0.0;
   lcm_adapt::Limits limits_;
@@ -243,6 +266,7 @@ OnlineResult run_online(const MapperConfig& cfg, const OnlineOptions& opt,
   spdlog::info("online: listening on {} ({})", cfg.online.lcm_url, channels::kLidarPoints);
   while (!stop.load()) {
     mapper.step(r);
+    mapper.advance_grid(kGridKeyframesPerStep);
     const auto now = Clock::now();
     if (now >= next_status) {
       mapper.publish_status("running");
@@ -256,6 +280,7 @@ OnlineResult run_online(const MapperConfig& cfg, const OnlineOptions& opt,
     if (opt.duration_s > 0 && now - start >= period(opt.duration_s)) break;
   }
   mapper.timings(r);
+  mapper.advance_grid(static_cast<std::size_t>(-1));  // the final grid holds every keyframe
   r.grids_published += mapper.publish_grid() ? 1 : 0;
   mapper.publish_grid();  // the final grid once more (same id): a lost chunk is filled
   mapper.publish_status("stopping");
