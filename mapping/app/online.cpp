@@ -81,7 +81,8 @@ class OnlineMapper {
     }
     times_ms_.push_back(rep.total_ms);
     publish_pose(rep, f.utime_us);
-    lags_ms_.push_back(std::chrono::duration<double, std::milli>(Clock::now() - arrived).count());
+    lags_ms_.push_back(
+        std::chrono::duration<double, std::milli>(Clock::now() - arrived).count());
     ++r.poses_published;
     if (rep.loop_closed) rebuild_grid_ = true;
   }

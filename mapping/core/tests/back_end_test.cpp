@@ -226,7 +226,8 @@ LaneDrive lane_drive(int passes) {
 }
 
 /// The back end fed `drive` (true poses, no loops) with the given cap; its stats at the end.
-BackEndStats store_after(const LaneDrive& drive, VoxelCapConfig cap, std::vector<size_t>* sizes) {
+BackEndStats store_after(const LaneDrive& drive, VoxelCapConfig cap,
+                         std::vector<size_t>* sizes) {
   BackEndParams p;
   p.backend.threaded = false;
   p.backend.store_cap = cap;
@@ -240,8 +241,8 @@ BackEndStats store_after(const LaneDrive& drive, VoxelCapConfig cap, std::vector
     job.frame = static_cast<int>(k);
     job.stamp_s = static_cast<double>(k);
     job.T_map_lidar = drive.keyframes[k].first;
-    job.T_prev_curr = k == 0 ? Eigen::Isometry3d::Identity()
-                             : drive.keyframes[k - 1].first.inverse() * drive.keyframes[k].first;
+    job.T_prev_curr = Eigen::Isometry3d::Identity();
+    if (k > 0) job.T_prev_curr = drive.keyframes[k - 1].first.inverse() * drive.keyframes[k].first;
     job.points_lidar = drive.keyframes[k].second;
     be.submit(std::move(job));
     double waited = 0;
@@ -262,9 +263,10 @@ TEST(BackEnd, VoxelCapBoundsTheStoreByTheAreaNotTheDrive) {
   // count), and the window (the last 10 keyframes) is stored whole.
   const double bound = static_cast<double>(occupied_voxels(drive.world, 0.5)) * 4;
   size_t archived = 0, window = 0;
-  for (size_t k = 0; k < capped.size(); ++k) (k + 10 < capped.size() ? archived : window) += capped[k];
+  for (size_t k = 0; k < capped.size(); ++k)
+    (k + 10 < capped.size() ? archived : window) += capped[k];
   EXPECT_EQ(static_cast<std::int64_t>(archived), s.cap_points);
-  EXPECT_LE(static_cast<double>(s.cap_points), bound * 1.02);  // voxel faces under float rounding
+  EXPECT_LE(static_cast<double>(s.cap_points), bound * 1.02);  // voxel faces, float rounding
   for (size_t k = capped.size() - 10; k < capped.size(); ++k) EXPECT_EQ(capped[k], uncapped[k]);
   // Four passes uncapped store about four times the first pass; capped, the first pass's
   // voxels are already full.
