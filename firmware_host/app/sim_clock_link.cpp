@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 
+#include "lcm_adapt/decode.hpp"
 #include "lcm_adapt/sim_time.hpp"
 
 namespace orchard::firmware {
@@ -37,13 +38,12 @@ void SimClockLink::receive_loop() {
   struct Handler {
     SimClockLink& self;
     void on(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-      orchard::sim_clock_t m{};
-      try {
-        if (m.decode(rbuf->data, 0, rbuf->data_size) < 0) throw std::runtime_error("short");
-      } catch (const std::exception&) {
+      const auto d = lcm_adapt::decode_sim_clock(rbuf->data, rbuf->data_size, {});
+      if (!d) {
         self.bad_.fetch_add(1, std::memory_order_relaxed);
         return;
       }
+      const orchard::sim_clock_t& m = *d.value;
       if (m.tick <= 0 || m.utime <= 0 || m.serial_bytes < 0 || m.can_frames < 0) return;
       self.ticks_.fetch_add(1, std::memory_order_relaxed);
       self.tick_utime_[m.tick & 1].store(m.utime, std::memory_order_release);
@@ -53,7 +53,7 @@ void SimClockLink::receive_loop() {
       h->on(rbuf, ch);
     }
   } handler{*this};
-  // Raw subscription: decoding here lets a hostile size be caught and counted.
+  // Raw subscription: lcm_adapt's validated decode counts a hostile packet instead of throwing.
   lcm_.subscribeFunction(channels::kSimClock, &Handler::dispatch, &handler);
   while (!stop_.load(std::memory_order_acquire)) lcm_.handleTimeout(50);
 }

@@ -1,6 +1,7 @@
 // Hostile packets against the wire walker and decode: every one comes back as an error that
 // names the field, never as an exception, an abort or an allocation the packet cannot back.
 #include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/decode_as.hpp"
 
 #include <gtest/gtest.h>
 
@@ -73,33 +74,35 @@ TEST_P(HostileCount, RefusedBeforeAllocation) {
 INSTANTIATE_TEST_SUITE_P(Probe, HostileCount,
                          ::testing::Values(-1, INT_MAX, 100'000'000, INT_MIN, 1'000'001));
 
+/// Why decode_path refuses the bytes of `m` ("(accepted)" when it does not).
+std::string path_refusal(const orchard::path_t& m) {
+  const auto b = encode(m);
+  const auto d = decode_path(b.data(), b.size(), Limits{});
+  return d ? std::string("(accepted)") : d.error;
+}
+
 TEST(DecodePath, NanSampleIsRefused) {
   auto m = straight(10);
   m.y_m[3] = std::nan("");
-  const auto b = encode(m);
-  const auto d = decode_path(b.data(), b.size(), Limits{});
-  ASSERT_FALSE(d);
-  EXPECT_NE(d.error.find("sample 3 is not finite"), std::string::npos) << d.error;
+  const std::string why = path_refusal(m);
+  EXPECT_NE(why.find("sample 3 is not finite"), std::string::npos) << why;
 }
 
 TEST(DecodePath, NonMonotonicArcLengthIsRefused) {
   auto m = straight(10);
   m.s_m[6] = m.s_m[4];
-  const auto b = encode(m);
-  const auto d = decode_path(b.data(), b.size(), Limits{});
-  ASSERT_FALSE(d);
-  EXPECT_NE(d.error.find("arc length decreases at sample 6"), std::string::npos) << d.error;
+  const std::string why = path_refusal(m);
+  EXPECT_NE(why.find("arc length decreases at sample 6"), std::string::npos) << why;
 }
 
 TEST(DecodePath, WrongFrameAndKindAreRefused) {
   auto m = straight(4);
   m.frame = "odom";
-  auto b = encode(m);
-  EXPECT_NE(decode_path(b.data(), b.size(), Limits{}).error.find("odom"), std::string::npos);
+  EXPECT_NE(path_refusal(m).find("odom"), std::string::npos);
   m = straight(4);
   m.segment_kind[2] = 9;
-  b = encode(m);
-  EXPECT_NE(decode_path(b.data(), b.size(), Limits{}).error.find("segment kind"), std::string::npos);
+  EXPECT_NE(path_refusal(m).find("segment kind"), std::string::npos);
+  EXPECT_EQ(path_refusal(straight(4)), "(accepted)");
 }
 
 TEST(DecodePath, OtherTypeAndTruncationAreRefused) {
@@ -287,6 +290,34 @@ TEST(DecodeFixed, DriveChassisAndSimClockRoundTripAndRefuseDamage) {
   const auto bad = decode_sim_clock_ack(b.data(), b.size(), Limits{});
   EXPECT_FALSE(bad);
   EXPECT_NE(bad.error.find("client"), std::string::npos) << bad.error;
+}
+
+// decode_as<Msg> is the type's own decode_*: the same value for good bytes, the same refusal
+// (the type's extra checks included) for bad ones.
+TEST(DecodeAs, ChoosesTheTypesOwnDecode) {
+  const auto b = encode(straight(20));
+  const auto by_type = decode_as<orchard::path_t>(b.data(), b.size(), Limits{});
+  ASSERT_TRUE(by_type) << by_type.error;
+  EXPECT_EQ(by_type.value->num_samples, 20);
+  EXPECT_EQ(decode_as<orchard::path_t>(b.data(), 30, Limits{}).error,
+            decode_path_msg(b.data(), 30, Limits{}).error);
+  // path_t bytes are not a tracking_t: the fingerprint says so.
+  EXPECT_NE(decode_as<orchard::tracking_t>(b.data(), b.size(), Limits{}).error.find("fingerprint"),
+            std::string::npos);
+
+  orchard::gnss_fix_t f{};
+  f.north_m = std::nan("");
+  const auto fb = encode(f);
+  const auto g = decode_as<orchard::gnss_fix_t>(fb.data(), fb.size(), Limits{});
+  EXPECT_FALSE(g);
+  EXPECT_EQ(g.error, decode_gnss_fix(fb.data(), fb.size(), Limits{}).error);
+
+  orchard::control_request_t r{};
+  r.command = 99;
+  const auto rb = encode(r);
+  EXPECT_EQ(decode_as<orchard::control_request_t>(rb.data(), rb.size(), Limits{}).error,
+            decode_control_request(rb.data(), rb.size(), Limits{}).error);
+  EXPECT_FALSE(decode_as<orchard::control_request_t>(rb.data(), rb.size(), Limits{}));
 }
 
 }  // namespace

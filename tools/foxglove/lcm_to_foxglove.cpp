@@ -25,6 +25,7 @@
 #include <stdexcept>
 
 #include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/decode_as.hpp"
 #include "lcm_adapt/grid_chunks.hpp"
 #include "lcm_adapt/path_chunks.hpp"
 
@@ -235,15 +236,14 @@ uint64_t data_stamp_ns(int64_t utime, int64_t log_time_us) {
 
 template <class T>
 bool decode(std::span<const uint8_t> data, T& msg, std::string& error) {
-  try {
-    const int n = msg.decode(data.data(), 0, static_cast<int>(data.size()));
-    if (n == static_cast<int>(data.size())) return true;
-    error = "does not decode as " + std::string(T::getTypeName()) + " (" +
-            std::to_string(data.size()) + " bytes)";
-  } catch (const std::exception& e) {  // lcm-gen throws on hostile array sizes
-    error = "does not decode as " + std::string(T::getTypeName()) + ": " + e.what();
+  // lcm_adapt's validated decode (the one reader of outside bytes), with its default limits.
+  auto d = lcm_adapt::decode_as<T>(data.data(), data.size(), {});
+  if (!d) {
+    error = "does not decode as " + std::string(T::getTypeName()) + ": " + d.error;
+    return false;
   }
-  return false;
+  msg = std::move(*d.value);
+  return true;
 }
 
 }  // namespace

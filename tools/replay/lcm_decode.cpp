@@ -10,7 +10,6 @@
 #include <orchard/tracking_t.hpp>
 #include <orchard_lcm/channels.hpp>
 
-#include <exception>
 #include <cstdlib>
 #include <functional>
 #include <sstream>
@@ -19,6 +18,7 @@
 #include <unordered_map>
 
 #include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/decode_as.hpp"
 #include "lcm_adapt/path_chunks.hpp"
 
 namespace orchard::replay {
@@ -55,14 +55,8 @@ StatusSample to_status(double t, const orchard::controller_status_t& m) {
   return s;
 }
 
-/// Decodes `ev` as T; false when the bytes are not a T.
-template <class T>
-bool decode(const EventView& ev, T& msg) {
-  return msg.decode(ev.data.data(), 0, static_cast<int>(ev.data.size())) ==
-         static_cast<int>(ev.data.size());
-}
-
-using Handler = std::function<bool(const EventView&, RunLog&)>;
+/// Stores one event in the run; "" when it did, else why not (the decoder's reason).
+using Handler = std::function<std::string(const EventView&, RunLog&)>;
 
 /// Seconds since the log's start: the sender's own stamp (taken where the data arose, e.g.
 /// the control cycle) when it agrees with the logger's receive time within a second (same
@@ -72,54 +66,58 @@ double stamp_s(int64_t utime, const EventView& ev, int64_t t0_us) {
   return static_cast<double>((usable ? utime : ev.timestamp_us) - t0_us) * 1e-6;
 }
 
-template <class T, class F>
+/// Decodes through lcm_adapt (wire walk against the packet size, then lcm-gen, then the type's
+/// checks) and stores the message at its time stamp.
+template <class Msg, class F>
 Handler make_handler(F store) {
-  return [store](const EventView& ev, RunLog& run) {
-    T msg{};
-    try {
-      if (!decode(ev, msg)) return false;
-    } catch (const std::exception&) {  // e.g. a corrupted array length
-      return false;
-    }
-    store(stamp_s(msg.utime, ev, run.t0_us), msg, run);
-    return true;
+  return [store](const EventView& ev, RunLog& run) -> std::string {
+    const auto d = lcm_adapt::decode_as<Msg>(ev.data.data(), ev.data.size(), {});
+    if (!d) return d.error;
+    store(stamp_s(d.value->utime, ev, run.t0_us), *d.value, run);
+    return {};
   };
+}
+
+/// SIM_TRUTH and ROBOT_POSE: the same message type into two series of the run.
+Handler pose_handler(std::vector<PoseSample> RunLog::*series) {
+  return make_handler<orchard::robot_pose_t>(
+      [series](double t, const orchard::robot_pose_t& m, RunLog& r) {
+        (r.*series).push_back(to_pose(t, m));
+      });
 }
 
 std::unordered_map<std::string_view, Handler> handlers() {
   namespace ch = orchard::channels;
   std::unordered_map<std::string_view, Handler> h;
-  h[ch::kPath] = [](const EventView& ev, RunLog& r) {
+  h[ch::kPath] = [](const EventView& ev, RunLog& r) -> std::string {
     const auto msg = lcm_adapt::decode_path_msg(ev.data.data(), ev.data.size(), {});
-    if (!msg) return false;
+    if (!msg) return msg.error;
     auto path = lcm_adapt::to_core(*msg.value, {});
-    if (!path) return false;
+    if (!path) return path.error;
     r.paths[msg.value->path_id] = std::move(*path.value);
-    return true;
+    return {};
   };
   // Chunks of each path id are assembled as they come; the path is stored once complete.
   auto assembling = std::make_shared<std::map<int64_t, lcm_adapt::PathAssembler>>();
-  h[ch::kPathChunk] = [assembling](const EventView& ev, RunLog& r) {
+  h[ch::kPathChunk] = [assembling](const EventView& ev, RunLog& r) -> std::string {
     const auto c = lcm_adapt::decode_path_chunk(ev.data.data(), ev.data.size(), {});
-    if (!c) return false;
+    if (!c) return c.error;
     auto it = assembling->try_emplace(c.value->path_id, lcm_adapt::AssemblerConfig{}).first;
     const auto res = it->second.add(*c.value, 0);
     using O = lcm_adapt::PathAssembler::Outcome;
     if (res.outcome == O::kCompleted) r.paths[c.value->path_id] = *it->second.take();
-    return res.outcome != O::kInvalid && res.outcome != O::kCorrupt;
+    if (res.outcome == O::kInvalid || res.outcome == O::kCorrupt) {
+      return "path " + std::to_string(c.value->path_id) + " chunk " +
+             std::to_string(c.value->chunk_index) + ": " + res.error;
+    }
+    return {};
   };
   h[ch::kDriveCmd] = make_handler<orchard::drive_cmd_t>(
       [](double t, const orchard::drive_cmd_t& m, RunLog& r) {
         r.drive.push_back({t, m.cycle, m.v_mps, m.omega_radps, m.enabled != 0, m.reason});
       });
-  h[ch::kSimTruth] = make_handler<orchard::robot_pose_t>(
-      [](double t, const orchard::robot_pose_t& m, RunLog& r) {
-        r.truth.push_back(to_pose(t, m));
-      });
-  h[ch::kRobotPose] = make_handler<orchard::robot_pose_t>(
-      [](double t, const orchard::robot_pose_t& m, RunLog& r) {
-        r.robot_pose.push_back(to_pose(t, m));
-      });
+  h[ch::kSimTruth] = pose_handler(&RunLog::truth);
+  h[ch::kRobotPose] = pose_handler(&RunLog::robot_pose);
   h[ch::kGnssFix] = make_handler<orchard::gnss_fix_t>(
       [](double t, const orchard::gnss_fix_t& m, RunLog& r) { r.gnss.push_back(to_gnss(t, m)); });
   h[ch::kChassisState] = make_handler<orchard::chassis_state_t>(
@@ -189,13 +187,13 @@ RunLog decode_run(const EventLog& log) {
       ++run.events_per_channel[std::string(ev.channel)];
       continue;
     }
-    if (it->second(ev, run)) {
+    const std::string why = it->second(ev, run);
+    if (why.empty()) {
       ++run.events_per_channel[std::string(ev.channel)];
     } else {
       run.decode_errors.push_back("at byte " + std::to_string(ev.offset_bytes) + ": " +
-                                  std::string(ev.channel) + ": message does not decode as " +
-                                  "the channel's type (" + std::to_string(ev.data.size()) +
-                                  " bytes)");
+                                  std::string(ev.channel) + ": " + why + " (" +
+                                  std::to_string(ev.data.size()) + " bytes)");
     }
   }
   return run;

@@ -3,8 +3,13 @@
 
 #include <gtest/gtest.h>
 #include <orchard/drive_cmd_t.hpp>
+#include <orchard/gnss_fix_t.hpp>
 #include <orchard/path_t.hpp>
 #include <orchard_lcm/channels.hpp>
+
+#include <cmath>
+
+#include "lcm_adapt/encode.hpp"
 
 namespace orchard::replay {
 namespace {
@@ -24,6 +29,8 @@ TEST(Decode, MissingChannelsAreNamedAndBadMessagesCounted) {
   ASSERT_EQ(run.decode_errors.size(), 1u);
   EXPECT_NE(run.decode_errors[0].find("at byte " + std::to_string(junk_offset)),
             std::string::npos);
+  EXPECT_NE(run.decode_errors[0].find("PATH: path_t"), std::string::npos)  // lcm_adapt's reason
+      << run.decode_errors[0];
   const auto missing = missing_channels(run, Task::kIdentify);
   ASSERT_EQ(missing.size(), 1u);
   EXPECT_EQ(missing[0], "SIM_TRUTH|GNSS_FIX|CHASSIS_STATE");
@@ -51,6 +58,25 @@ TEST(Decode, PathRoundTrip) {
   EXPECT_EQ(run.tracked_path()->size(), 3u);
   EXPECT_EQ((*run.tracked_path())[2].kind, common::SegmentKind::kHeadlandTurn);
   EXPECT_DOUBLE_EQ(run.tracked_path()->length_m(), 2.0);
+}
+
+// Every channel is read through lcm_adapt's validated decode: a GNSS_FIX whose position is not
+// finite is refused with lcm_adapt's reason and kept out of the run; a good one is kept.
+TEST(Decode, ValidatedDecodeRefusesANonFiniteFix) {
+  std::vector<uint8_t> bytes;
+  orchard::gnss_fix_t f{};
+  f.utime = 1'000'000;
+  f.east_m = 3.0;
+  append_event(bytes, 0, 1'000'000, channels::kGnssFix, lcm_adapt::encode_message(f));
+  f.east_m = std::nan("");
+  append_event(bytes, 1, 1'100'000, channels::kGnssFix, lcm_adapt::encode_message(f));
+  const RunLog run = decode_run(parse_event_log(bytes));
+  ASSERT_EQ(run.gnss.size(), 1u);
+  EXPECT_DOUBLE_EQ(run.gnss[0].east_m, 3.0);
+  ASSERT_EQ(run.decode_errors.size(), 1u);
+  EXPECT_NE(run.decode_errors[0].find("GNSS_FIX: gnss_fix_t: map-frame position is not finite"),
+            std::string::npos)
+      << run.decode_errors[0];
 }
 
 }  // namespace
