@@ -1,6 +1,7 @@
 # orchard-foxglove-bridge: the robot's LCM channels live in Foxglove (subscribe-only).
-# Every key is optional; the values below are the defaults. Flags override them (--address,
-# --port, --lcm-url, --log-level). Topics and schemas: tools/foxglove_bridge/README.md.
+# Every key is optional; the values below are the defaults. `--set key=value` overrides any
+# key; the flags --address, --port, --lcm-url and --log-level are shorthands for it.
+# Topics and schemas: tools/foxglove_bridge/README.md.
 bind:
   address: 127.0.0.1        # interface address to listen on; the robot's WLAN address to let
                             # an operator's laptop in; 0.0.0.0 = every interface

@@ -156,29 +156,31 @@ void read_config(const ConfigReader& r, AppConfig& c) {
   r.read("log_level", c.log_level);
 }
 
+void apply_robot(const description::RobotDescription& robot, ControllerConfig& controller) {
+  AntennaConfig& a = controller.antenna;
+  a.primary_x_m = robot.primary_antenna_base_m.x();
+  a.primary_y_m = robot.primary_antenna_base_m.y();
+  a.heading_offset_rad = robot.heading_offset_rad();
+  SpeedControlConfig& s = controller.speed;
+  s.max_speed_mps = robot.max_speed_mps;
+  s.max_omega_radps = robot.max_yaw_rate_radps;
+  s.accel_mps2 = robot.accel_mps2;
+  s.decel_mps2 = robot.decel_mps2;
+}
+
 void apply_description(const description::Description& d, AppConfig& c) {
   c.can_endpoint = d.robot.can_endpoint;
   c.chassis_protocol = d.robot.chassis_protocol;
-  AntennaConfig& a = c.controller.antenna;
-  a.primary_x_m = d.robot.primary_antenna_base_m.x();
-  a.primary_y_m = d.robot.primary_antenna_base_m.y();
-  a.heading_offset_rad = d.robot.heading_offset_rad();
-  SpeedControlConfig& s = c.controller.speed;
-  s.max_speed_mps = d.robot.max_speed_mps;
-  s.max_omega_radps = d.robot.max_yaw_rate_radps;
-  s.accel_mps2 = d.robot.accel_mps2;
-  s.decel_mps2 = d.robot.decel_mps2;
+  apply_robot(d.robot, c.controller);
   c.datum = d.site.datum;
   c.geoid_separation_m = d.site.geoid_separation_m;
 }
 
 AppConfig load_controller_config(const description::ConfigFiles& files,
                                  const std::vector<std::string>& overrides) {
-  const description::SplitOverrides split = description::split_overrides(overrides);
   AppConfig cfg;
-  apply_description(description::load_description(files.description, overrides), cfg);
-  description::read_file_and_overrides(files.config, split.own, cfg,
-                                       [](const ConfigReader& r, AppConfig& c) { read_config(r, c); });
+  description::load_config_files(files, overrides, cfg, apply_description,
+                                 [](const ConfigReader& r, AppConfig& c) { read_config(r, c); });
   return cfg;
 }
 

@@ -42,7 +42,12 @@ struct AppConfig {
 /// common::ConfigError naming source, line and key for malformed or out-of-range values.
 void read_config(const common::ConfigReader& reader, AppConfig& cfg);
 
-/// The robot's and site's part of the controller's config (antenna, limits, bus, datum).
+/// The robot description's part of the controller core's config: the primary antenna's lever
+/// arm and heading offset, speed, yaw-rate and acceleration limits (the one copy: the replay's
+/// re-simulated controller takes it too).
+void apply_robot(const description::RobotDescription& robot, ControllerConfig& controller);
+
+/// The robot's and site's part of the controller's config (apply_robot, bus, datum).
 void apply_description(const description::Description& d, AppConfig& cfg);
 
 /// The front door: robot.yaml and site.yaml, then the controller's own file (may be empty:

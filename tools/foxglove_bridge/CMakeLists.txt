@@ -22,12 +22,12 @@ add_library(orchard_foxglove_bridge bridge.cpp)
 add_library(orchard::foxglove_bridge ALIAS orchard_foxglove_bridge)
 orchard_target_options(orchard_foxglove_bridge)
 target_link_libraries(orchard_foxglove_bridge
-  PUBLIC orchard::foxglove orchard::foxglove_ws PRIVATE orchard::lcm_types)
+  PUBLIC orchard::foxglove orchard::foxglove_ws PRIVATE orchard::description orchard::lcm_types)
 
 add_executable(orchard-foxglove-bridge main.cpp)
 orchard_target_options(orchard-foxglove-bridge)
 target_link_libraries(orchard-foxglove-bridge
-  PRIVATE orchard::foxglove_bridge orchard::lcm_types CLI11::CLI11 spdlog::spdlog)
+  PRIVATE orchard::foxglove_bridge orchard::description orchard::lcm_types CLI11::CLI11 spdlog::spdlog)
 install(TARGETS orchard-foxglove-bridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 orchard_add_gtest(orchard_foxglove_bridge_test

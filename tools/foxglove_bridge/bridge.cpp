@@ -5,25 +5,27 @@
 #include <algorithm>
 
 #include "common/config.hpp"
+#include "description/description.hpp"
 
 namespace orchard::foxglove_bridge {
 
-BridgeConfig load_bridge_config(const std::string& path) {
-  BridgeConfig c;
-  if (path.empty()) return c;
-  const common::ConfigReader r = common::ConfigReader::from_file(path);
+namespace {
+
+void read_bridge(const common::ConfigReader& r, BridgeConfig& c) {
   r.read("bind.address", c.address);
   r.read("bind.port", c.port, 1, 65535);
   r.read("lcm.url", c.lcm_url);
   r.read("limits.max_buffered_mb", c.max_buffered_mb, 0.1, 4096.0);
   r.read("limits.lidar_max_rate_hz", c.lidar_max_rate_hz, 0.0, 100.0);
   r.read("log_level", c.log_level);
-  const std::vector<std::string> unused = r.unused_keys();
-  if (!unused.empty()) {
-    std::string list;
-    for (const std::string& k : unused) list += (list.empty() ? "" : ", ") + k;
-    throw common::ConfigError(path + ": unknown key(s): " + list);
-  }
+}
+
+}  // namespace
+
+BridgeConfig load_bridge_config(const std::string& path,
+                                const std::vector<std::string>& overrides) {
+  BridgeConfig c;
+  description::read_file_and_overrides(path, overrides, c, read_bridge);
   return c;
 }
 

@@ -23,11 +23,16 @@ struct BridgeConfig {
   double max_buffered_mb = 16.0;        ///< per client before dropping [MiB]
   double lidar_max_rate_hz = 2.0;       ///< LIDAR_POINTS forwarded at most this often [Hz]
   std::string log_level = "info";
+
+  bool operator==(const BridgeConfig&) const = default;
 };
 
-/// Reads config/foxglove_bridge.yaml (empty path: defaults); throws common::ConfigError
-/// naming the file and key.
-BridgeConfig load_bridge_config(const std::string& path);
+/// The bridge's front door: config/foxglove_bridge.yaml at `path` (empty: the built-in
+/// defaults, which equal the shipped file), then the `--set key=value` overrides. The bridge
+/// takes no robot or site description, so a robot./site. key is unknown like any other. Throws
+/// common::ConfigError naming the file (or "--set"), the line and the key.
+BridgeConfig load_bridge_config(const std::string& path,
+                                const std::vector<std::string>& overrides = {});
 
 struct BridgeStats {
   uint64_t received = 0;        ///< LCM messages seen

@@ -13,6 +13,7 @@
 
 #include "common/config.hpp"
 #include "common/logging.hpp"
+#include "description/cli.hpp"
 #include "tools/foxglove_bridge/bridge.hpp"
 #include "tools/foxglove_bridge/ws_server.hpp"
 
@@ -80,25 +81,22 @@ int main(int argc, char** argv) {
       "orchard-foxglove-bridge: the robot's LCM channels live in Foxglove (Open connection -> "
       "Foxglove WebSocket -> ws://ADDRESS:PORT). Same topics and schemas as `orchard-replay "
       "export-mcap`. Subscribe-only: never publishes on LCM, accepts no client messages."};
-  std::string config_path, address, lcm_url, level;
-  int port = 0;
+  std::string config_path;
+  std::vector<std::string> overrides;
   cli.add_option("-c,--config", config_path, "YAML config (see config/foxglove_bridge.yaml)")
       ->check(CLI::ExistingFile);
-  cli.add_option("--address", address,
-                 "interface address to bind (overrides bind.address; default 127.0.0.1, "
-                 "0.0.0.0 = every interface)");
-  cli.add_option("--port", port, "TCP port (overrides bind.port; default 8765)")
-      ->check(CLI::Range(1, 65535));
-  cli.add_option("--lcm-url", lcm_url, "LCM URL (overrides lcm.url)");
-  cli.add_option("--log-level", level, "trace, debug, info, warn, error");
+  using orchard::description::add_set_alias;
+  orchard::description::add_set_option(cli, overrides,
+                                       "--set bind.port=9000, --set limits.lidar_max_rate_hz=5");
+  add_set_alias(cli, overrides, "--address", "bind.address",
+                "interface address to bind (default 127.0.0.1, 0.0.0.0 = every interface)");
+  add_set_alias(cli, overrides, "--port", "bind.port", "TCP port (default 8765)");
+  add_set_alias(cli, overrides, "--lcm-url", "lcm.url", "LCM URL");
+  add_set_alias(cli, overrides, "--log-level", "log_level", "trace, debug, info, warn, error");
   CLI11_PARSE(cli, argc, argv);
   orchard::foxglove_bridge::BridgeConfig cfg;
   try {
-    cfg = orchard::foxglove_bridge::load_bridge_config(config_path);
-    if (!address.empty()) cfg.address = address;
-    if (port != 0) cfg.port = port;
-    if (!lcm_url.empty()) cfg.lcm_url = lcm_url;
-    if (!level.empty()) cfg.log_level = level;
+    cfg = orchard::foxglove_bridge::load_bridge_config(config_path, overrides);
     orchard::common::setup_logging("orchard-foxglove-bridge", cfg.log_level);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "orchard-foxglove-bridge: configuration error: %s\n", e.what());

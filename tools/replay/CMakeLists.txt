@@ -15,7 +15,7 @@ add_library(orchard_replay lcm_decode.cpp report.cpp plots.cpp replay_config.cpp
 add_library(orchard::replay ALIAS orchard_replay)
 orchard_target_options(orchard_replay)
 target_link_libraries(orchard_replay PUBLIC orchard::replay_core orchard::lcm_log orchard::foxglove
-  orchard::common_io PRIVATE orchard::lcm_types orchard::lcm_adapt)
+  orchard::common_io PRIVATE orchard::controller_config orchard::lcm_types orchard::lcm_adapt)
 
 orchard_add_gtest(orchard_replay_test
   SOURCES tests/lcm_decode_test.cpp tests/identify_test.cpp tests/resim_test.cpp

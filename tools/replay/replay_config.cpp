@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "common/config.hpp"
+#include "firmware_host/app/controller_config.hpp"
 
 namespace orchard::replay {
 namespace {
@@ -110,14 +111,7 @@ void apply_description(const description::Description& d, ReplayConfig& c) {
   ResimConfig& rc = c.resim;
   rc.plant.track_width_m = d.robot.track_width_m;
   rc.plant.max_speed_mps = d.robot.max_speed_mps;
-  firmware::ControllerConfig& k = rc.controller;
-  k.speed.max_speed_mps = d.robot.max_speed_mps;
-  k.speed.max_omega_radps = d.robot.max_yaw_rate_radps;
-  k.speed.accel_mps2 = d.robot.accel_mps2;
-  k.speed.decel_mps2 = d.robot.decel_mps2;
-  k.antenna.primary_x_m = d.robot.primary_antenna_base_m.x();
-  k.antenna.primary_y_m = d.robot.primary_antenna_base_m.y();
-  k.antenna.heading_offset_rad = d.robot.heading_offset_rad();
+  firmware::apply_robot(d.robot, rc.controller);  // as the controller itself takes it
   rc.receiver.primary_antenna_base_m = d.robot.primary_antenna_base_m;
   rc.receiver.secondary_antenna_base_m = d.robot.secondary_antenna_base_m;
   rc.datum = d.site.datum;

@@ -85,23 +85,33 @@ TEST(ControllerConfig, ErrorsNameSourceLineAndKey) {
   } catch (const common::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("gnss.baud"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(load_config(kDefaultConfig, {"pure_pursuit.lookahed_base_m=1"}), common::ConfigError);
+  try {
+    load_config(kDefaultConfig, {"pure_pursuit.lookahed_base_m=1"});
+    FAIL() << "accepted a misspelt --set key";
+  } catch (const common::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("pure_pursuit.lookahed_base_m"), std::string::npos)
+        << e.what();
+  }
   EXPECT_THROW(load_config(kDefaultConfig, {"nonsense"}), common::ConfigError);
   EXPECT_THROW(load_config(kDefaultConfig, {"safety.min_fix_quality=fixed"}), common::ConfigError);
 }
 
-TEST(ControllerConfig, FileErrorNamesLine) {
-  const auto reader = common::ConfigReader::from_string(
-      "loop:\n  rate_hz: 50\npure_pursuit:\n  integral_gain: -1\n", "test.yaml");
+/// The ConfigError that read_config raises on `yaml` (named `source`), or "(accepted)".
+std::string read_error(const std::string& yaml, const std::string& source) {
   AppConfig c;
   try {
-    read_config(reader, c);
-    FAIL() << "expected ConfigError";
+    read_config(common::ConfigReader::from_string(yaml, source), c);
   } catch (const common::ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("test.yaml:4"), std::string::npos) << what;
-    EXPECT_NE(what.find("pure_pursuit.integral_gain"), std::string::npos) << what;
+    return e.what();
   }
+  return "(accepted)";
+}
+
+TEST(ControllerConfig, FileErrorNamesLine) {
+  const std::string what =
+      read_error("loop:\n  rate_hz: 50\npure_pursuit:\n  integral_gain: -1\n", "test.yaml");
+  EXPECT_NE(what.find("test.yaml:4"), std::string::npos) << what;
+  EXPECT_NE(what.find("pure_pursuit.integral_gain"), std::string::npos) << what;
 }
 
 // The probe: NaN in these keys passed every range check and --check-config said OK; with
@@ -121,16 +131,8 @@ TEST(ControllerConfig, NonFiniteSafetyKeysAreRefused) {
       }
     }
   }
-  const auto reader = common::ConfigReader::from_string(
-      "loop:\n  rate_hz: 50\nsafety:\n  gnss_timeout_s: .nan\n", "nan.yaml");
-  AppConfig c;
-  try {
-    read_config(reader, c);
-    FAIL() << "expected ConfigError";
-  } catch (const common::ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "nan.yaml:4: key 'safety.gnss_timeout_s': expected a finite number, got '.nan'");
-  }
+  EXPECT_EQ(read_error("loop:\n  rate_hz: 50\nsafety:\n  gnss_timeout_s: .nan\n", "nan.yaml"),
+            "nan.yaml:4: key 'safety.gnss_timeout_s': expected a finite number, got '.nan'");
 }
 
 TEST(ControllerConfig, ADirectoryIsNotAConfig) {

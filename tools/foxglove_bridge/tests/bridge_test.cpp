@@ -11,6 +11,8 @@
 
 #include <set>
 
+#include "common/config.hpp"
+
 namespace orchard::foxglove_bridge {
 namespace {
 
@@ -93,6 +95,43 @@ TEST(Bridge, AssemblesGridChunksIntoTheLatchedMap) {
   EXPECT_NE(payloads[0].find("\"column_count\":64"), std::string::npos);
   EXPECT_EQ(b.stats().unknown_channel, 0u);
   EXPECT_EQ(b.stats().undecodable, 0u);
+}
+
+/// The front door: built-in defaults equal the shipped file, --set overrides one key and leaves
+/// the rest, an unknown key (file or --set) is an error naming it.
+TEST(BridgeConfig, DefaultsEqualTheShippedFile) {
+  const BridgeConfig a = load_bridge_config("");
+  const BridgeConfig b =
+      load_bridge_config(std::string(ORCHARD_SOURCE_DIR) + "/config/foxglove_bridge.yaml");
+  EXPECT_TRUE(a == b);  // every field (a defaulted operator==: a new field is covered too)
+  EXPECT_EQ(a.port, 8765);
+}
+
+TEST(BridgeConfig, SetOverridesAKeyOverTheFile) {
+  const std::string shipped = std::string(ORCHARD_SOURCE_DIR) + "/config/foxglove_bridge.yaml";
+  const BridgeConfig c = load_bridge_config(
+      shipped, {"bind.port=9001", "limits.lidar_max_rate_hz=5", "lcm.url=memq://"});
+  EXPECT_EQ(c.port, 9001);
+  EXPECT_DOUBLE_EQ(c.lidar_max_rate_hz, 5.0);
+  EXPECT_EQ(c.lcm_url, "memq://");
+  EXPECT_EQ(c.address, load_bridge_config(shipped).address);  // untouched
+}
+
+TEST(BridgeConfig, UnknownOrOutOfRangeKeyIsAnErrorNamingIt) {
+  const auto error_of = [](const std::vector<std::string>& overrides) -> std::string {
+    try {
+      load_bridge_config("", overrides);
+    } catch (const common::ConfigError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  std::string what = error_of({"bind.prot=9001"});
+  EXPECT_NE(what.find("bind.prot"), std::string::npos) << what;
+  EXPECT_NE(what.find("--set"), std::string::npos) << what;
+  what = error_of({"bind.port=70000"});
+  EXPECT_NE(what.find("bind.port"), std::string::npos) << what;
+  EXPECT_EQ(error_of({"bind.port=70"}), "(accepted)");
 }
 
 }  // namespace

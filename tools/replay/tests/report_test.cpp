@@ -132,6 +132,14 @@ TEST(ReplayConfig, BadValuesAndUnknownKeysNameFileLineAndKey) {
   } catch (const common::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("noise_seed"), std::string::npos) << e.what();
   }
+  try {
+    load_replay_config(description::ConfigFiles{}, {"replay.resim.noise_seed=3"});
+    FAIL() << "accepted a misspelt --set key";
+  } catch (const common::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("--set"), std::string::npos) << what;
+    EXPECT_NE(what.find("noise_seed"), std::string::npos) << what;
+  }
 }
 
 }  // namespace
