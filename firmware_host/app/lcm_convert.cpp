@@ -136,9 +136,9 @@ orchard::controller_status_t to_status(const LoopStatus& s, const StatusCounters
   m.compute_max_us = s.stats.compute_max_us;
   m.gnss_sentences_ok = c.gnss_ok;
   m.gnss_sentences_bad = c.gnss_bad;
-  m.can_frames_tx = c.can_tx;
-  m.can_tx_errors = c.can_tx_errors;
-  m.can_frames_rx = c.can_rx;
+  m.can_frames_tx = c.can.frames_tx;
+  m.can_tx_errors = c.can.tx_errors;
+  m.can_frames_rx = c.can.frames_rx;
   m.estop_active = s.estop_active;
   m.rx_path_id = b.assembly.path_id;
   m.rx_path_samples = b.assembly.total_samples;

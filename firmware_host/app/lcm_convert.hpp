@@ -33,13 +33,12 @@ orchard::drive_cmd_t to_drive_cmd(const TelemetryRecord& rec);
 orchard::tracking_t to_tracking(const TelemetryRecord& rec);
 orchard::chassis_state_t to_chassis_state(const ChassisFeedback& fb, int64_t utime_us);
 
-/// Counters the status adds to the loop's own summary.
+/// Counters the status adds to the loop's own summary: the GNSS reader's sentence counts and
+/// the CAN transport's own counters (taken whole, not copied field by field).
 struct StatusCounters {
-  int64_t gnss_ok = 0;
-  int64_t gnss_bad = 0;
-  int64_t can_tx = 0;
-  int64_t can_tx_errors = 0;
-  int64_t can_rx = 0;
+  int64_t gnss_ok = 0;   ///< NMEA sentences accepted
+  int64_t gnss_bad = 0;  ///< NMEA sentences refused (checksum, malformed)
+  CanCounters can;
 };
 /// What the LCM bridge itself knows: path delivery and rejected messages.
 struct BridgeStatus {

@@ -12,6 +12,7 @@
 #endif
 
 #include "common/logging.hpp"
+#include "description/cli.hpp"
 #include "firmware_host/app/bringup_checks.hpp"
 #include "firmware_host/app/controller_config.hpp"
 #include "firmware_host/app/io_threads.hpp"
@@ -80,17 +81,64 @@ void wait_for_signal(const ControlLoop& loop) {
   }
 }
 
-}  // namespace
-
-/// Opens the devices, starts the threads, waits for a signal, stops in order.
-static int run(const AppConfig& cfg, const ClockOptions& clock_opt,
-               const SecurityOptions& security) {
-  // Signals go to sigtimedwait in main only: block them before any thread starts.
+/// Signals go to sigtimedwait in main only: block them before any thread starts.
+void block_stop_signals() {
   sigset_t sigs;
   sigemptyset(&sigs);
   sigaddset(&sigs, SIGINT);
   sigaddset(&sigs, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &sigs, nullptr);
+}
+
+/// The LCM bridge's settings from the config, and its signing key (or why it has none, then it
+/// refuses every command and says so in the status).
+BridgeConfig make_bridge_config(const AppConfig& cfg, const SecurityOptions& security,
+                                const orchard::common::Clock& wall, LockstepClock* mono) {
+  BridgeConfig b;
+  b.status_rate_hz = cfg.status_rate_hz;
+  b.path_limits = cfg.path_limits;
+  b.wall = &wall;
+  b.mono = mono;
+  b.resend_after_s = cfg.path_resend_after_s;
+  b.stall_timeout_s = cfg.path_stall_timeout_s;
+  b.commander_timeout_s = cfg.commander_timeout_s;
+  b.datum = cfg.datum;
+  b.insecure = security.insecure;
+  b.verifier.window_s = cfg.signature_window_s;
+  if (security.insecure) {
+    spdlog::warn("*** --insecure: PATH, PATH_CHUNK and CONTROL_REQUEST are NOT authenticated; "
+                 "any process on the LCM group can drive this robot. Bench/simulation only. ***");
+    return b;
+  }
+  orchard::lcm_adapt::KeyLoad key = orchard::lcm_adapt::load_key_file(cfg.key_file);
+  if (key.ok()) {
+    b.key = key.key;
+    spdlog::info("signatures: verifying with {} (window {} s)", cfg.key_file,
+                 cfg.signature_window_s);
+  } else {
+    b.key_error = key.error;
+    spdlog::error("signatures: {}: refusing every PATH, PATH_CHUNK and CONTROL_REQUEST "
+                  "(status auth_mode says why); provision the key (docs/operations.md)",
+                  key.error);
+  }
+  return b;
+}
+
+/// The exit code once the loop has stopped: 4 when it stopped because the clock stalled.
+int report_stop(const ControlLoop& loop, const ClockOptions& clock_opt) {
+  const auto s = loop.status().read();
+  spdlog::info("stopped after {} cycles ({} overruns)", loop.cycles(), s ? s->stats.overruns : 0);
+  if (s && s->fault == FaultReason::kClockStalled) {
+    spdlog::error("fault: clock stalled (no SIM_CLOCK tick for {} s): stopped",
+                  clock_opt.lockstep.stall_timeout_s);
+    return 4;
+  }
+  return 0;
+}
+
+/// Opens the devices, starts the threads, waits for a signal, stops in order.
+int run(const AppConfig& cfg, const ClockOptions& clock_opt, const SecurityOptions& security) {
+  block_stop_signals();
   if (cfg.loop.lock_memory) log_setup(lock_memory());
 
   try {
@@ -117,38 +165,10 @@ static int run(const AppConfig& cfg, const ClockOptions& clock_opt,
       spdlog::warn("clock: the simulator's SIM_CLOCK in lockstep (simulation only; stall timeout {} s)",
                    clock_opt.lockstep.stall_timeout_s);
     }
-    BridgeConfig bridge_cfg;
-    bridge_cfg.status_rate_hz = cfg.status_rate_hz;
-    bridge_cfg.path_limits = cfg.path_limits;
-    bridge_cfg.wall = &wall;
-    bridge_cfg.mono = sim_clock.get();
-    bridge_cfg.resend_after_s = cfg.path_resend_after_s;
-    bridge_cfg.stall_timeout_s = cfg.path_stall_timeout_s;
-    bridge_cfg.commander_timeout_s = cfg.commander_timeout_s;
-    bridge_cfg.datum = cfg.datum;
-    bridge_cfg.insecure = security.insecure;
-    bridge_cfg.verifier.window_s = cfg.signature_window_s;
-    if (security.insecure) {
-      spdlog::warn("*** --insecure: PATH, PATH_CHUNK and CONTROL_REQUEST are NOT authenticated; "
-                   "any process on the LCM group can drive this robot. Bench/simulation only. ***");
-    } else {
-      orchard::lcm_adapt::KeyLoad key = orchard::lcm_adapt::load_key_file(cfg.key_file);
-      if (key.ok()) {
-        bridge_cfg.key = key.key;
-        spdlog::info("signatures: verifying with {} (window {} s)", cfg.key_file,
-                     cfg.signature_window_s);
-      } else {
-        bridge_cfg.key_error = key.error;
-        spdlog::error("signatures: {}: refusing every PATH, PATH_CHUNK and CONTROL_REQUEST "
-                      "(status auth_mode says why); provision the key (docs/operations.md)",
-                      key.error);
-      }
-    }
-    LcmBridge bridge(lcm, loop, bridge_cfg,
+    LcmBridge bridge(lcm, loop, make_bridge_config(cfg, security, wall, sim_clock.get()),
                      [&] {
-                       const CanCounters c = can->counters();
                        return StatusCounters{gnss.sentences_ok(), gnss.sentences_bad(),
-                                             c.frames_tx, c.tx_errors, c.frames_rx};
+                                             can->counters()};
                      },
                      [](const std::string& line) { spdlog::info("{}", line); });
 
@@ -175,87 +195,86 @@ static int run(const AppConfig& cfg, const ClockOptions& clock_opt,
     can_thread.join();
     lcm_thread.join();
     if (clock_link) clock_link->stop();
-    const auto s = loop.status().read();
-    spdlog::info("stopped after {} cycles ({} overruns)", loop.cycles(), s ? s->stats.overruns : 0);
-    if (s && s->fault == FaultReason::kClockStalled) {
-      spdlog::error("fault: clock stalled (no SIM_CLOCK tick for {} s): stopped",
-                    clock_opt.lockstep.stall_timeout_s);
-      return 4;
-    }
+    return report_stop(loop, clock_opt);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;
   }
+}
+
+/// What the command line says besides the config overrides.
+struct CliOptions {
+  std::string config_path;
+  orchard::description::DescriptionFiles description;
+  std::vector<std::string> overrides;  ///< --set and its shorthands, in order
+  bool check_only = false;
+  ClockOptions clock;
+  SecurityOptions security;
+};
+
+void add_options(CLI::App& cli, CliOptions& o) {
+  using orchard::description::add_set_alias;
+  cli.add_option("-c,--config", o.config_path, "YAML config (see config/controller.yaml)");
+  cli.add_option("--robot", o.description.robot,
+                 "robot description (config/robot.yaml; installed /etc/orchard/robot.yaml)");
+  cli.add_option("--site", o.description.site,
+                 "site description (config/site.yaml; installed /etc/orchard/site.yaml)");
+  orchard::description::add_set_option(
+      cli, o.overrides, "--set safety.allow_rtk_float=true, --set robot.limits.max_speed_mps=1");
+  add_set_alias(cli, o.overrides, "--lcm-url", "lcm.url", "LCM URL");
+  add_set_alias(cli, o.overrides, "--gnss-device", "gnss.device", "NMEA serial device");
+  add_set_alias(cli, o.overrides, "--can,--can-endpoint", "robot.chassis.can_endpoint",
+                "CAN endpoint: can0 or unix:PATH");
+  add_set_alias(cli, o.overrides, "--rate", "loop.rate_hz", "control rate [Hz]");
+  add_set_alias(cli, o.overrides, "--log-level", "log_level", "trace, debug, info, warn, error");
+  add_set_alias(cli, o.overrides, "--key", "security.key_file",
+                "LCM signing key file, mode 0600 (default /etc/orchard/lcm.key)");
+  cli.add_flag("--insecure", o.security.insecure,
+               "accept unsigned PATH/PATH_CHUNK/CONTROL_REQUEST: anyone on the LCM group can "
+               "then drive the robot. Bench and simulation only; never in the systemd units.");
+  cli.add_flag("--check-config", o.check_only, "validate the configuration and exit");
+  cli.add_flag("--sim-clock", o.clock.sim_clock,
+               "simulation only: run on the simulator's SIM_CLOCK in lockstep (orchard-sim "
+               "--lockstep) instead of the monotonic clock; refused unless the LCM URL keeps "
+               "traffic on this host (ttl=0 or memq://). Never used on the robot.");
+  cli.add_option("--clock-stall-timeout", o.clock.lockstep.stall_timeout_s,
+                 "with --sim-clock: fault 'clock stalled' and stop after this long without a "
+                 "tick (wall) [s]")
+      ->check(CLI::Range(0.1, 60.0));
+}
+
+/// --check-config: the configuration loaded; says whether the key would let commands in.
+int check_config(const AppConfig& cfg, const SecurityOptions& security) {
+  if (!security.insecure) {
+    const auto key = orchard::lcm_adapt::load_key_file(cfg.key_file);
+    if (!key.ok()) spdlog::warn("{}: the controller would refuse every command", key.error);
+  }
+  spdlog::info("configuration OK");
   return 0;
 }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   if (const auto rc = run_bringup_check(argc, argv)) return *rc;  // check-gnss/-can/-estop
   CLI::App cli{"orchard-controller: pure pursuit on RTK-GNSS, AgileX chassis over CAN, LCM telemetry"};
-  std::string config_path, lcm_url, gnss_device, can_endpoint, log_level;
-  orchard::description::DescriptionFiles description;
-  std::vector<std::string> overrides;
-  double rate_hz = 0.0;
-  bool check_only = false;
-  ClockOptions clock_opt;
-  SecurityOptions security;
-  std::string key_file;
-  cli.add_option("-c,--config", config_path, "YAML config (see config/controller.yaml)");
-  cli.add_option("--robot", description.robot,
-                 "robot description (config/robot.yaml; installed /etc/orchard/robot.yaml)");
-  cli.add_option("--site", description.site,
-                 "site description (config/site.yaml; installed /etc/orchard/site.yaml)");
-  cli.add_option("--lcm-url", lcm_url, "LCM URL (overrides lcm.url)");
-  cli.add_option("--gnss-device", gnss_device, "NMEA serial device (overrides gnss.device)");
-  cli.add_option("--can,--can-endpoint", can_endpoint, "CAN endpoint: can0 or unix:PATH (overrides robot.chassis.can_endpoint)");
-  cli.add_option("--rate", rate_hz, "control rate [Hz] (overrides loop.rate_hz)");
-  cli.add_option("--set", overrides, "override any key: --set safety.allow_rtk_float=true, --set robot.limits.max_speed_mps=1");
-  cli.add_option("--log-level", log_level, "trace, debug, info, warn, error");
-  cli.add_option("--key", key_file,
-                 "LCM signing key file, mode 0600 (overrides security.key_file; default "
-                 "/etc/orchard/lcm.key)");
-  cli.add_flag("--insecure", security.insecure,
-               "accept unsigned PATH/PATH_CHUNK/CONTROL_REQUEST: anyone on the LCM group can "
-               "then drive the robot. Bench and simulation only; never in the systemd units.");
-  cli.add_flag("--check-config", check_only, "validate the configuration and exit");
-  cli.add_flag("--sim-clock", clock_opt.sim_clock,
-               "simulation only: run on the simulator's SIM_CLOCK in lockstep (orchard-sim "
-               "--lockstep) instead of the monotonic clock; refused unless the LCM URL keeps "
-               "traffic on this host (ttl=0 or memq://). Never used on the robot.");
-  cli.add_option("--clock-stall-timeout", clock_opt.lockstep.stall_timeout_s,
-                 "with --sim-clock: fault 'clock stalled' and stop after this long without a "
-                 "tick (wall) [s]")
-      ->check(CLI::Range(0.1, 60.0));
+  CliOptions o;
+  add_options(cli, o);
   CLI11_PARSE(cli, argc, argv);
-
-  if (!gnss_device.empty()) overrides.push_back("gnss.device=" + gnss_device);
-  if (!can_endpoint.empty()) overrides.push_back("robot.chassis.can_endpoint=" + can_endpoint);
-  if (rate_hz > 0.0) overrides.push_back("loop.rate_hz=" + std::to_string(rate_hz));
-  if (!lcm_url.empty()) overrides.push_back("lcm.url=" + lcm_url);
-  if (!log_level.empty()) overrides.push_back("log_level=" + log_level);
-  if (!key_file.empty()) overrides.push_back("security.key_file=" + key_file);
   AppConfig cfg;
   try {
-    cfg = load_controller_config({config_path, description}, overrides);
+    cfg = load_controller_config({o.config_path, o.description}, o.overrides);
     orchard::common::setup_logging("orchard-controller", cfg.log_level);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "orchard-controller: configuration error: %s\n", e.what());
     return 2;
   }
-  if (clock_opt.sim_clock) {
+  if (o.clock.sim_clock) {
     if (const auto why = sim_clock_refusal(cfg.lcm_url)) {
       std::fprintf(stderr, "orchard-controller: --sim-clock refused: %s\n", why->c_str());
       return 2;
     }
   }
-  if (check_only) {
-    if (!security.insecure) {
-      const auto key = orchard::lcm_adapt::load_key_file(cfg.key_file);
-      if (!key.ok()) spdlog::warn("{}: the controller would refuse every command", key.error);
-    }
-    spdlog::info("configuration OK");
-    return 0;
-  }
-
-  return run(cfg, clock_opt, security);
+  if (o.check_only) return check_config(cfg, o.security);
+  return run(cfg, o.clock, o.security);
 }

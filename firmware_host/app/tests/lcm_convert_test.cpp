@@ -86,7 +86,12 @@ TEST(LcmConvert, StatusCarriesFaultText) {
   b.assembly.chunks_received = 3;
   b.request_refused = "START refused";
   b.rejects = &rejects;
-  const auto m = to_status(s, {1, 2, 3, 4, 5}, b, 9);
+  CanCounters can;
+  can.frames_tx = 3;
+  can.tx_errors = 4;
+  can.frames_rx = 5;
+  can.bus_off = 6;  // the status has no field for it
+  const auto m = to_status(s, {1, 2, can}, b, 9);
   EXPECT_EQ(m.rx_path_id, 7);
   EXPECT_EQ(m.rx_path_missing_chunks, 2);
   EXPECT_FALSE(m.rx_path_complete);
@@ -98,7 +103,10 @@ TEST(LcmConvert, StatusCarriesFaultText) {
   EXPECT_EQ(m.state, int8_t{orchard::controller_status_t::STATE_FAULT});
   EXPECT_EQ(m.fault_text, "chassis feedback lost");
   EXPECT_EQ(m.cycles, 100);
+  EXPECT_EQ(m.gnss_sentences_ok, 1);
   EXPECT_EQ(m.gnss_sentences_bad, 2);
+  EXPECT_EQ(m.can_frames_tx, 3);
+  EXPECT_EQ(m.can_tx_errors, 4);
   EXPECT_EQ(m.can_frames_rx, 5);
 }
 
