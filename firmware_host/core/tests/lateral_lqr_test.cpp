@@ -8,8 +8,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <deque>
 #include <vector>
+
+#include "firmware_host/core/tests/lagged_unicycle.hpp"
 
 namespace orchard::firmware {
 namespace {
@@ -90,22 +91,15 @@ TEST(LateralLqr, SettlesAnOffsetAgainstACrossSlopeDrift) {
   for (double x = 0.0; x <= 60.0; x += 0.05) pts.emplace_back(x, 0.0);
   const common::Path path = common::Path::from_points(pts, 1.0);
   LateralLqr lqr;
-  const double v = 1.0, lag = 0.1, delay = 0.04, h = 0.002, drift = 0.02;
-  std::deque<double> pipe(static_cast<std::size_t>(delay / h), 0.0);
-  double x = 0.0, y = 0.2, yaw = 0.0, omega = 0.0, max_late = 0.0;
-  while (x < 55.0) {
-    const PurePursuitResult r = lqr.step(path, {x, y, yaw}, v, omega, 0.02);
-    const double cmd = v * r.curvature_radpm + r.omega_correction_radps;
-    for (int i = 0; i < 10; ++i) {
-      pipe.push_back(cmd);
-      const double acting = pipe.front();
-      pipe.pop_front();
-      omega += (acting - omega) * h / lag;
-      yaw += omega * h;
-      x += v * std::cos(yaw) * h;
-      y += (v * std::sin(yaw) + drift) * h;
-    }
-    if (x > 30.0) max_late = std::max(max_late, std::abs(y));
+  testing::LaggedUnicycleConfig plant_cfg;
+  plant_cfg.drift_mps = 0.02;
+  testing::LaggedUnicycle plant(plant_cfg, {0.0, 0.2, 0.0});
+  const double v = plant.v_mps();
+  double max_late = 0.0;
+  while (plant.pose().x_m < 55.0) {
+    const PurePursuitResult r = lqr.step(path, plant.pose(), v, plant.omega_radps(), 0.02);
+    plant.advance(v * r.curvature_radpm + r.omega_correction_radps, 0.02);
+    if (plant.pose().x_m > 30.0) max_late = std::max(max_late, std::abs(plant.pose().y_m));
   }
   EXPECT_LT(max_late, 0.002);  // the integral removes the drift's offset
 }

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <vector>
 
 #include "firmware_host/core/pure_pursuit.hpp"
+#include "firmware_host/core/tests/lagged_unicycle.hpp"
 
 namespace orchard::firmware {
 namespace {
@@ -25,31 +25,21 @@ struct LoopTrace {
   std::vector<double> x_m, e_m;  ///< true position along and across the path
 };
 
-/// Unicycle at constant v with omega through a pure delay and a first-order lag, plus a
-/// constant sideways drift (a cross slope: the disturbance the integral exists for).
+/// Pure pursuit at `rate_hz` on testing::LaggedUnicycle (lag 0.1 s, delay 0.04 s) starting
+/// `e0_m` off a straight, with a constant sideways drift.
 LoopTrace run(const PurePursuitConfig& cfg, double rate_hz, double e0_m, double drift_mps) {
   const Path path = straight(60.0);
   PurePursuit pp(cfg);
-  const double v = 1.0, lag_s = 0.1, delay_s = 0.04, h = 0.002;
-  const int sub = static_cast<int>(std::lround(1.0 / rate_hz / h));
-  const int delay_steps = static_cast<int>(std::lround(delay_s / h));
-  std::deque<double> pipe(static_cast<std::size_t>(delay_steps), 0.0);
-  double x = 0.0, y = e0_m, yaw = 0.0, omega = 0.0, cmd = 0.0;
+  testing::LaggedUnicycleConfig plant_cfg;
+  plant_cfg.drift_mps = drift_mps;
+  testing::LaggedUnicycle plant(plant_cfg, Se2{0.0, e0_m, 0.0});
+  const double v = plant.v_mps();
   LoopTrace tr;
-  while (x < 55.0) {
-    const PurePursuitResult r = pp.step(path, Se2{x, y, yaw}, v, 1.0 / rate_hz);
-    cmd = v * r.curvature_radpm + r.omega_correction_radps;
-    for (int i = 0; i < sub; ++i) {
-      pipe.push_back(cmd);
-      const double acting = pipe.front();
-      pipe.pop_front();
-      omega += (acting - omega) * h / lag_s;
-      yaw += omega * h;
-      x += v * std::cos(yaw) * h;
-      y += (v * std::sin(yaw) + drift_mps) * h;
-    }
-    tr.x_m.push_back(x);
-    tr.e_m.push_back(y);
+  while (plant.pose().x_m < 55.0) {
+    const PurePursuitResult r = pp.step(path, plant.pose(), v, 1.0 / rate_hz);
+    plant.advance(v * r.curvature_radpm + r.omega_correction_radps, 1.0 / rate_hz);
+    tr.x_m.push_back(plant.pose().x_m);
+    tr.e_m.push_back(plant.pose().y_m);
   }
   return tr;
 }

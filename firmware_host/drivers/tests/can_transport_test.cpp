@@ -6,6 +6,7 @@
 #include <sys/un.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <string>
@@ -40,53 +41,62 @@ std::optional<can_frame> read_some(CanTransport& t, int tries = 30) {
   return std::nullopt;
 }
 
-TEST(CanTransport, SocketpairCarriesFramesBothWays) {
-  int sv[2];
-  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, sv), 0);
-  FdCanTransport t(sv[0], "pair");
+/// A transport on one end of a socketpair(AF_UNIX, SOCK_SEQPACKET); the test is the chassis
+/// on peer().
+class CanTransportPair : public ::testing::Test {
+ protected:
+  struct Pair {
+    int fd[2] = {-1, -1};
+    Pair() {
+      if (::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, fd) != 0) fd[0] = fd[1] = -1;
+    }
+  };
+  void SetUp() override { ASSERT_GE(pair_.fd[1], 0) << "socketpair: " << std::strerror(errno); }
+  ~CanTransportPair() override {
+    if (pair_.fd[1] >= 0) ::close(pair_.fd[1]);
+  }
+  int peer() const { return pair_.fd[1]; }
+
+  Pair pair_;
+  FdCanTransport t{pair_.fd[0], "pair"};
+};
+
+TEST_F(CanTransportPair, SocketpairCarriesFramesBothWays) {
   const can_frame cmd = encode_motion_command({0.5, 0.1, 0, 0});
   ASSERT_EQ(t.try_write(cmd), CanWriteStatus::kOk);
   can_frame got{};
-  ASSERT_EQ(::recv(sv[1], &got, sizeof(got), 0), static_cast<ssize_t>(sizeof(got)));
+  ASSERT_EQ(::recv(peer(), &got, sizeof(got), 0), static_cast<ssize_t>(sizeof(got)));
   EXPECT_EQ(std::memcmp(&got, &cmd, sizeof(cmd)), 0);
 
   const can_frame fb = encode_system_state({0, 1, 24.0, 0, 3});
-  ASSERT_EQ(::send(sv[1], &fb, sizeof(fb), 0), static_cast<ssize_t>(sizeof(fb)));
+  ASSERT_EQ(::send(peer(), &fb, sizeof(fb), 0), static_cast<ssize_t>(sizeof(fb)));
   const auto r = t.read(500);
   ASSERT_TRUE(r.has_value());
   EXPECT_EQ(r->can_id, 0x211u);
   EXPECT_EQ(t.counters().frames_tx, 1);
   EXPECT_EQ(t.counters().frames_rx, 1);
-  ::close(sv[1]);
 }
 
-TEST(CanTransport, RejectsWrongSizeAndBadDlc) {
-  int sv[2];
-  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, sv), 0);
-  FdCanTransport t(sv[0], "pair");
+TEST_F(CanTransportPair, RejectsWrongSizeAndBadDlc) {
   const char junk[5] = {1, 2, 3, 4, 5};
-  ASSERT_EQ(::send(sv[1], junk, sizeof(junk), 0), 5);
+  ASSERT_EQ(::send(peer(), junk, sizeof(junk), 0), 5);
   EXPECT_FALSE(t.read(500).has_value());
   can_frame bad = encode_motion_state({});
   bad.can_dlc = 12;
-  ASSERT_EQ(::send(sv[1], &bad, sizeof(bad), 0), static_cast<ssize_t>(sizeof(bad)));
+  ASSERT_EQ(::send(peer(), &bad, sizeof(bad), 0), static_cast<ssize_t>(sizeof(bad)));
   EXPECT_FALSE(t.read(500).has_value());
   can_frame err{};
   err.can_id = CAN_ERR_FLAG | CAN_ERR_BUSOFF;
   err.can_dlc = 8;
-  ASSERT_EQ(::send(sv[1], &err, sizeof(err), 0), static_cast<ssize_t>(sizeof(err)));
+  ASSERT_EQ(::send(peer(), &err, sizeof(err), 0), static_cast<ssize_t>(sizeof(err)));
   EXPECT_FALSE(t.read(500).has_value());
   EXPECT_EQ(t.counters().rx_rejected, 2);
   EXPECT_EQ(t.counters().error_frames, 1);
   EXPECT_EQ(t.counters().bus_off, 1);
   EXPECT_EQ(t.counters().frames_rx, 0);
-  ::close(sv[1]);
 }
 
-TEST(CanTransport, WriteNeverBlocksWhenPeerStopsReading) {
-  int sv[2];
-  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, sv), 0);
-  FdCanTransport t(sv[0], "pair");
+TEST_F(CanTransportPair, WriteNeverBlocksWhenPeerStopsReading) {
   const can_frame cmd = encode_motion_command({});
   bool saw_would_block = false;
   for (int i = 0; i < 100000 && !saw_would_block; ++i) {
@@ -94,7 +104,6 @@ TEST(CanTransport, WriteNeverBlocksWhenPeerStopsReading) {
   }
   EXPECT_TRUE(saw_would_block);
   EXPECT_GT(t.counters().tx_errors, 0);
-  ::close(sv[1]);
 }
 
 TEST(CanTransport, UnixClientWaitsForBusThenReconnects) {
