@@ -10,24 +10,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tests/support/test_dir.hpp"
+
 namespace orchard::common {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(testing::TempDir()) /
-                     ("orchard_atomic_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_support::read_text;
 
 std::size_t entries(const fs::path& d) {
   std::size_t n = 0;
@@ -36,16 +25,17 @@ std::size_t entries(const fs::path& d) {
 }
 
 TEST(AtomicFile, WritesReplacesAndLeavesNoTemporary) {
-  const fs::path d = fresh_dir("file");
+  const test_support::TestDir d_dir("file");
+  const fs::path& d = d_dir.path();
   const std::string f = (d / "a.yaml").string();
   write_file_atomically(f, std::string_view("one\n"));
-  EXPECT_EQ(slurp(f), "one\n");
+  EXPECT_EQ(read_text(f), "one\n");
   struct stat st {};
   ASSERT_EQ(::stat(f.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0644u);  // not mkstemp's 0600
   ::chmod(f.c_str(), 0600);
   write_file_atomically(f, [](std::ostream& os) { os << "two\n"; });
-  EXPECT_EQ(slurp(f), "two\n");
+  EXPECT_EQ(read_text(f), "two\n");
   ASSERT_EQ(::stat(f.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0600u);  // an existing file keeps its mode
   EXPECT_EQ(entries(d), 1u);
@@ -53,7 +43,8 @@ TEST(AtomicFile, WritesReplacesAndLeavesNoTemporary) {
 }
 
 TEST(AtomicFile, AFailedWriteKeepsTheOldContent) {
-  const fs::path d = fresh_dir("fail");
+  const test_support::TestDir d_dir("fail");
+  const fs::path& d = d_dir.path();
   const std::string f = (d / "path.csv").string();
   write_file_atomically(f, std::string_view("old"));
   EXPECT_THROW(write_file_atomically(f, [](std::ostream& os) {
@@ -66,7 +57,7 @@ TEST(AtomicFile, AFailedWriteKeepsTheOldContent) {
                  throw std::runtime_error("library failed");
                }),
                std::runtime_error);
-  EXPECT_EQ(slurp(f), "old");
+  EXPECT_EQ(read_text(f), "old");
   EXPECT_EQ(entries(d), 1u);
   EXPECT_THROW(write_file_atomically((d / "no_such_dir" / "x").string(), std::string_view("x")),
                std::runtime_error);
@@ -74,7 +65,8 @@ TEST(AtomicFile, AFailedWriteKeepsTheOldContent) {
 }
 
 TEST(AtomicFile, WritersByNameGetAUniqueTemporaryEndingInTheName) {
-  const fs::path d = fresh_dir("via");
+  const test_support::TestDir d_dir("via");
+  const fs::path& d = d_dir.path();
   const std::string f = (d / "map.pcd").string();
   std::string seen1, seen2;
   write_file_atomically_via(f, [&](const std::string& tmp) {
@@ -89,13 +81,14 @@ TEST(AtomicFile, WritersByNameGetAUniqueTemporaryEndingInTheName) {
   EXPECT_EQ(fs::path(seen1).parent_path(), d);
   EXPECT_NE(seen1.find(".tmp-"), std::string::npos);
   EXPECT_EQ(seen1.substr(seen1.size() - 8), "-map.pcd");
-  EXPECT_EQ(slurp(f), "pcd2");
+  EXPECT_EQ(read_text(f), "pcd2");
   EXPECT_EQ(entries(d), 1u);
   fs::remove_all(d);
 }
 
 TEST(AtomicDir, OutIsReplacedWholeOnlyAtCommit) {
-  const fs::path d = fresh_dir("dir");
+  const test_support::TestDir d_dir("dir");
+  const fs::path& d = d_dir.path();
   const fs::path out = d / "run";
   fs::create_directories(out);
   std::ofstream(out / "from_old_run.txt") << "old";
@@ -111,11 +104,11 @@ TEST(AtomicDir, OutIsReplacedWholeOnlyAtCommit) {
     std::ofstream(dir.partial() / "kitti" / "times.txt") << "0.0\n";
     EXPECT_EQ(dir.published(dir.path("kitti")), (out / "kitti").string());
     EXPECT_EQ(dir.published("/elsewhere/x"), "/elsewhere/x");
-    EXPECT_EQ(slurp(out / "summary.json"), "old");  // untouched until commit
+    EXPECT_EQ(read_text(out / "summary.json"), "old");  // untouched until commit
     dir.commit();
   }
-  EXPECT_EQ(slurp(out / "summary.json"), "new");
-  EXPECT_EQ(slurp(out / "kitti" / "times.txt"), "0.0\n");
+  EXPECT_EQ(read_text(out / "summary.json"), "new");
+  EXPECT_EQ(read_text(out / "kitti" / "times.txt"), "0.0\n");
   EXPECT_FALSE(fs::exists(out / "from_old_run.txt"));
   EXPECT_FALSE(fs::exists(d / "run.partial"));
   EXPECT_EQ(entries(d), 1u);
@@ -124,7 +117,8 @@ TEST(AtomicDir, OutIsReplacedWholeOnlyAtCommit) {
 }
 
 TEST(AtomicDir, AnAbandonedRunLeavesTheOldFolder) {
-  const fs::path d = fresh_dir("abandon");
+  const test_support::TestDir d_dir("abandon");
+  const fs::path& d = d_dir.path();
   const fs::path out = d / "run";
   {
     AtomicDir first(out);
@@ -135,7 +129,7 @@ TEST(AtomicDir, AnAbandonedRunLeavesTheOldFolder) {
     AtomicDir second(out);  // an exception unwinds through here
     write_file_atomically(second.path("a.txt"), std::string_view("second"));
   }
-  EXPECT_EQ(slurp(out / "a.txt"), "first");
+  EXPECT_EQ(read_text(out / "a.txt"), "first");
   EXPECT_FALSE(fs::exists(d / "run.partial"));
   // SIGKILL mid-write: nothing runs, the partial folder stays, the old folder is intact and
   // the next run starts from a clean partial.
@@ -151,7 +145,7 @@ TEST(AtomicDir, AnAbandonedRunLeavesTheOldFolder) {
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);
   ASSERT_TRUE(WIFSIGNALED(status));
-  EXPECT_EQ(slurp(out / "a.txt"), "first");
+  EXPECT_EQ(read_text(out / "a.txt"), "first");
   EXPECT_FALSE(fs::exists(out / "b.txt"));
   EXPECT_TRUE(fs::exists(d / "run.partial" / "b.txt"));
   {
@@ -164,7 +158,8 @@ TEST(AtomicDir, AnAbandonedRunLeavesTheOldFolder) {
 }
 
 TEST(AtomicDir, RefusesToReplaceTheWorkingDirectoryOrAParent) {
-  const fs::path d = fresh_dir("cwd");
+  const test_support::TestDir d_dir("cwd");
+  const fs::path& d = d_dir.path();
   const fs::path before = fs::current_path();
   fs::current_path(d);
   EXPECT_THROW(AtomicDir("."), std::runtime_error);

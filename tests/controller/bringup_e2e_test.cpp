@@ -23,12 +23,6 @@ namespace {
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// Runs orchard-controller with `args`; its exit code, its output in `out`.
 int run_controller(const std::vector<std::string>& args, const test_support::TestDir& dir,
@@ -38,7 +32,7 @@ int run_controller(const std::vector<std::string>& args, const test_support::Tes
   test_support::Child child(argv, dir.file(name + ".log"));
   EXPECT_TRUE(child.started());
   const int rc = child.wait(timeout);
-  out = read_all(dir.file(name + ".log"));
+  out = test_support::read_text(dir.file(name + ".log"));
   return rc;
 }
 
@@ -56,9 +50,7 @@ const std::string kConfig = std::string(ORCHARD_SOURCE_DIR) + "/config/controlle
 
 TEST(BringupChecks, CheckGnssOnTheSimulatorsReceiverWouldRun) {
   const test_support::TestDir dir;
-  WorldConfig wc;
-  wc.bus_path = dir.file("can.sock");
-  World world(wc);
+  World world(world_config(dir));
   std::string out;
   const int rc = run_controller({"check-gnss", "-c", kConfig, "--device", world.gnss_device(),
                                  "--seconds", "2"}, dir, "check_gnss", out, 20s);
@@ -72,9 +64,7 @@ TEST(BringupChecks, CheckGnssOnTheSimulatorsReceiverWouldRun) {
 
 TEST(BringupChecks, CheckCanSeesTheChassisFeedbackAndSendsNothing) {
   const test_support::TestDir dir;
-  WorldConfig wc;
-  wc.bus_path = dir.file("can.sock");
-  World world(wc);
+  World world(world_config(dir));
   std::string out;
   const int rc = run_controller({"check-can", "-c", kConfig, "--can", "unix:" + world.bus_path(),
                                  "--seconds", "2"}, dir, "check_can", out, 20s);
@@ -109,8 +99,8 @@ TEST(BringupChecks, CheckGnssOnAReplayedCaptureCountsWhatTheFileHolds) {
                           dir.file("sim.log"));
   ASSERT_TRUE(sim.started());
   for (int i = 0; i < 100 && !fs::exists(link); ++i) std::this_thread::sleep_for(50ms);
-  ASSERT_TRUE(fs::exists(link)) << read_all(dir.file("sim.log"));
-  std::string device = read_all(link);
+  ASSERT_TRUE(fs::exists(link)) << test_support::read_text(dir.file("sim.log"));
+  std::string device = test_support::read_text(link);
   device.erase(device.find_last_not_of("\n") + 1);
   const auto t0 = std::chrono::steady_clock::now();
   std::string out;
@@ -120,11 +110,11 @@ TEST(BringupChecks, CheckGnssOnAReplayedCaptureCountsWhatTheFileHolds) {
   const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // The sim holds its pty until stopped: a check that re-opens the device after the capture's
   // end must still find this pty, not a pty another test's simulator was given the number of.
-  EXPECT_TRUE(sim.running()) << read_all(dir.file("sim.log"));
-  EXPECT_EQ(sim.stop(5s), 0) << read_all(dir.file("sim.log"));
+  EXPECT_TRUE(sim.running()) << test_support::read_text(dir.file("sim.log"));
+  EXPECT_EQ(sim.stop(5s), 0) << test_support::read_text(dir.file("sim.log"));
   // Independent: the file parsed directly.
   firmware::NmeaStreamParser direct;
-  direct.feed(read_all(capture.string()), [](const firmware::NmeaSentence&) {});
+  direct.feed(test_support::read_text(capture.string()), [](const firmware::NmeaSentence&) {});
   const auto& ok = direct.counters().ok;
   const auto counts = decoded_counts(out);
   const std::pair<const char*, firmware::NmeaType> types[] = {

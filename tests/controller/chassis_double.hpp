@@ -15,6 +15,7 @@
 #include "tools/sim/rtk_receiver.hpp"
 #include "tools/sim/sim_io.hpp"
 #include "tools/sim/vehicle_plant.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::testing {
 
@@ -26,6 +27,13 @@ struct WorldConfig {
   double gnss_rate_hz = 20.0;      ///< receiver epochs [Hz]
   common::Se2 start;               ///< initial pose
 };
+
+/// The defaults with the CAN bus in the test's own folder.
+inline WorldConfig world_config(const test_support::TestDir& dir) {
+  WorldConfig wc;
+  wc.bus_path = dir.file("can.sock");
+  return wc;
+}
 
 class World {
  public:

@@ -153,13 +153,6 @@ int lcm_port(int offset) { return 20000 + (static_cast<int>(::getpid()) % 20000)
 
 using Status = orchard::controller_status_t;
 
-/// The world's CAN bus in the test's own folder.
-WorldConfig world_config(const test_support::TestDir& dir) {
-  WorldConfig wc;
-  wc.bus_path = dir.file("can.sock");
-  return wc;
-}
-
 TEST(ControllerEndToEnd, FollowsUTurnPathToTheEnd) {
   const test_support::TestDir dir;
   World world(world_config(dir));

@@ -4,11 +4,7 @@ if(TARGET orchard-controller AND TARGET orchard-planner AND TARGET orchard-mappe
     SOURCES ../controller/chassis_double.cpp hostile_input_test.cpp
     LIBS orchard::lcm_adapt orchard::sim_io orchard::agilex_protocol orchard::common util
          orchard::test_support_lcm
+    PROGRAMS orchard-controller orchard-planner orchard-mapper
     TIMEOUT 120)
   target_include_directories(hostile_input_test PRIVATE "${PROJECT_SOURCE_DIR}")
-  target_compile_definitions(hostile_input_test PRIVATE
-    ORCHARD_CONTROLLER_EXE="$<TARGET_FILE:orchard-controller>"
-    ORCHARD_PLANNER_EXE="$<TARGET_FILE:orchard-planner>"
-    ORCHARD_MAPPER_EXE="$<TARGET_FILE:orchard-mapper>")
-  add_dependencies(hostile_input_test orchard-controller orchard-planner orchard-mapper)
 endif()

@@ -6,9 +6,6 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 #include <orchard_lcm/channels.hpp>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -22,13 +19,13 @@
 
 #include "lcm_adapt/convert.hpp"
 #include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/encode.hpp"
 #include "lcm_adapt/path_chunks.hpp"
 #include "lcm_adapt/path_sender.hpp"
 #include "tests/controller/chassis_double.hpp"
+#include "tests/support/child.hpp"
 #include "tests/support/test_dir.hpp"
 #include "tests/support/test_key.hpp"
-
-extern char** environ;
 
 namespace orchard::testing {
 namespace {
@@ -36,16 +33,14 @@ namespace {
 using namespace std::chrono_literals;
 namespace ch = orchard::channels;
 namespace la = orchard::lcm_adapt;
-using Bytes = std::vector<unsigned char>;
+using Bytes = std::vector<uint8_t>;
 
 int lcm_port(int offset) { return 24000 + (static_cast<int>(::getpid()) % 7000) * 3 + offset; }
 std::string url_for(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
 
 template <class Msg>
 Bytes encode(const Msg& m) {
-  Bytes b(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(b.data(), 0, static_cast<int>(b.size()));
-  return b;
+  return la::encode_message(m);
 }
 void put_be_int32(Bytes& b, std::size_t at, int32_t v) {
   if (at + 4 > b.size()) throw std::out_of_range("put_be_int32 past the packet");
@@ -81,27 +76,6 @@ std::vector<Bytes> hostile_paths(test_support::TestKey& key) {
   out.push_back(encode(key.sign(ch::kPath, m)));
   return out;
 }
-
-/// Runs a program; SIGKILLs it on destruction.
-class Child {
- public:
-  explicit Child(std::vector<std::string> args) {
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
-  }
-  ~Child() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-    }
-  }
-  bool alive() const { return pid_ > 0 && ::waitpid(pid_, nullptr, WNOHANG) == 0; }
-
- private:
-  pid_t pid_ = -1;
-};
 
 /// An LCM endpoint with a handling thread; keeps the latest status of each process.
 class Bus {
@@ -195,22 +169,17 @@ using Status = orchard::controller_status_t;
 struct ControllerRig {
   explicit ControllerRig(int port, std::vector<std::string> extra = {})
       : key(dir),
-        bus_path("/tmp/orchard_hostile_" + std::to_string(::getpid()) + "_" + std::to_string(port) + ".sock"),
-        world([&] {
-          WorldConfig wc;
-          wc.bus_path = bus_path;
-          return wc;
-        }()),
+        world(world_config(dir)),
         bus(url_for(port)),
         child([&] {
           std::vector<std::string> a = {ORCHARD_CONTROLLER_EXE, "--config",
                                         std::string(ORCHARD_SOURCE_DIR) + "/config/controller.yaml",
-                                        "--gnss-device", world.gnss_device(), "--can", "unix:" + bus_path,
+                                        "--gnss-device", world.gnss_device(), "--can", "unix:" + world.bus_path(),
                                         "--lcm-url", url_for(port), "--set", "loop.lock_memory=false",
                                         "--set", "log_level=warn", "--key", key.path()};
           a.insert(a.end(), extra.begin(), extra.end());
           return a;
-        }()) {}
+        }(), dir.file("controller.log")) {}
   bool ready() {
     return bus.wait([&] {
       return bus.controller && bus.controller->state == Status::STATE_IDLE &&
@@ -231,10 +200,9 @@ struct ControllerRig {
   la::PathSender sender() { return la::PathSender(bus.lcm(), {}, &key.signer()); }
   test_support::TestDir dir;
   test_support::TestKey key;
-  std::string bus_path;
   World world;
   Bus bus;
-  Child child;
+  test_support::Child child;
 };
 
 TEST(HostileInput, ControllerSurvivesCountsAndStillFollows) {
@@ -256,7 +224,7 @@ TEST(HostileInput, ControllerSurvivesCountsAndStillFollows) {
            rejects_on(*rig.bus.controller, ch::kPathChunk) == 1 &&
            rejects_on(*rig.bus.controller, ch::kControlRequest) == 2;
   }, 5s)) << "last reject: " << rig.status().last_reject;
-  EXPECT_TRUE(rig.child.alive());
+  EXPECT_TRUE(rig.child.running());
   EXPECT_GT(rig.status().cycles, cycles0);
   std::printf("controller last reject: %s\n", rig.status().last_reject.c_str());
 
@@ -358,7 +326,8 @@ TEST(HostileInput, PlannerServeSurvivesAndCounts) {
   const test_support::TestDir dir;
   test_support::TestKey key(dir);
   Bus bus(url);
-  Child planner({ORCHARD_PLANNER_EXE, "serve", "--lcm-url", url, "--key", key.path()});
+  test_support::Child planner(
+      {ORCHARD_PLANNER_EXE, "serve", "--lcm-url", url, "--key", key.path()}, dir.file("planner.log"));
   std::this_thread::sleep_for(500ms);
   common::OccupancyGrid g(40, 40, 0.5, 0.0, 0.0, 0);
   Bytes grid = encode(la::to_message(g, 0));
@@ -390,14 +359,15 @@ TEST(HostileInput, PlannerServeSurvivesAndCounts) {
     }, 500ms);
   }
   ASSERT_TRUE(answered) << (bus.planner ? bus.planner->last_reject + " / GRID_MAP " + std::to_string(rejects_on(*bus.planner, ch::kGridMap)) + ", PLAN_REQUEST " + std::to_string(rejects_on(*bus.planner, ch::kPlanRequest)) : std::string("no status"));
-  EXPECT_TRUE(planner.alive());
+  EXPECT_TRUE(planner.running());
   EXPECT_FALSE(bus.planner->have_map);  // nothing hostile became a map
 }
 
 TEST(HostileInput, MapperOnlineSurvivesAndCounts) {
   const std::string url = url_for(lcm_port(2));
+  const test_support::TestDir dir;
   Bus bus(url);
-  Child mapper({ORCHARD_MAPPER_EXE, "online", "--lcm-url", url});
+  test_support::Child mapper({ORCHARD_MAPPER_EXE, "online", "--lcm-url", url}, dir.file("mapper.log"));
   ASSERT_TRUE(bus.wait([&] { return bus.mapper.has_value(); }, 10s));
   orchard::point_cloud_t m{};
   m.sensor = "os1";
@@ -423,7 +393,7 @@ TEST(HostileInput, MapperOnlineSurvivesAndCounts) {
   ASSERT_TRUE(bus.wait([&] {
     return rejects_on(*bus.mapper, ch::kLidarPoints) == 4 && rejects_on(*bus.mapper, ch::kGnssFix) == 1;
   }, 10s)) << bus.mapper->last_reject;
-  EXPECT_TRUE(mapper.alive());
+  EXPECT_TRUE(mapper.running());
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 
 #include "firmware_host/app/bringup_checks.hpp"
 #include "firmware_host/drivers/agilex_protocol.hpp"
+#include "tests/support/test_dir.hpp"
 
 namespace orchard::firmware {
 namespace {
@@ -55,12 +56,6 @@ std::vector<fs::path> captures() {
   return out;
 }
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Real receivers' output, fed in random pieces: the counts equal NmeaStreamParser's.
 TEST(GnssCheck, CountsEqualTheStreamParserOnRealCaptures) {
@@ -68,7 +63,7 @@ TEST(GnssCheck, CountsEqualTheStreamParserOnRealCaptures) {
   if (files.empty()) GTEST_SKIP() << "no NMEA captures in " << ORCHARD_TEST_DATA_DIR;
   std::mt19937 rng(14);
   for (const fs::path& f : files) {
-    const std::string bytes = read_all(f);
+    const std::string bytes = test_support::read_text(f);
     NmeaStreamParser reference;
     reference.feed(bytes, [](const NmeaSentence&) {});
     GnssCheck check{SafetyConfig{}};
