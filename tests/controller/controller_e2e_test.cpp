@@ -147,8 +147,13 @@ class ControllerProcess {
   std::unique_ptr<test_support::Child> child_;
 };
 
-/// An LCM port of this test process alone (parallel test runs in other build dirs differ).
-int lcm_port(int offset) { return 20000 + (static_cast<int>(::getpid()) % 20000) * 2 + offset; }
+/// An LCM port of this test process alone: ctest runs every test in a process of its own, and
+/// offsets go up to 4, so processes are 5 ports apart (at 2 apart, pid p's offset 2 was pid
+/// p+1's offset 0 when two tests ran at once under -j2).
+constexpr int kPortOffsets = 5;
+int lcm_port(int offset) {
+  return 20000 + (static_cast<int>(::getpid()) % 8000) * kPortOffsets + offset;
+}
 
 
 using Status = orchard::controller_status_t;
