@@ -14,13 +14,15 @@
 
 namespace orchard::eval {
 
-/// One pose of the driven trajectory (e.g. SIM_TRUTH).
+/// One pose of the driven trajectory with its velocity (SIM_TRUTH, ROBOT_POSE, the
+/// re-simulated plant): what the evaluation and the replay both work on.
 struct TrajectorySample {
   double t_s = 0.0;
   double x_m = 0.0;     ///< map frame [m]
   double y_m = 0.0;
   double yaw_rad = 0.0;
   double v_mps = 0.0;   ///< forward speed [m/s] (stationary samples can be skipped)
+  double omega_radps = 0.0;  ///< yaw rate [rad/s] (0 where the source does not give it)
 };
 
 struct TrackingStatsConfig {

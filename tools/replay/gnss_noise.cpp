@@ -21,7 +21,7 @@ std::vector<GnssSample> epochs(const RunLog& run) {
   std::vector<GnssSample> out;
   for (const GnssSample& f : run.gnss) {
     if (f.fix_quality == 0) continue;
-    if (!out.empty() && f.east_m == out.back().east_m && f.north_m == out.back().north_m) continue;
+    if (!out.empty() && f.antenna_map_m == out.back().antenna_map_m) continue;
     out.push_back(f);
   }
   return out;
@@ -51,10 +51,10 @@ double residual_rms(const std::vector<GnssSample>& ep, const TruthSeries& tr, do
     const double yc = interpolate(tr.c, t), ys = interpolate(tr.s, t);
     a.row(2 * i) << yc, -ys;
     a.row(2 * i + 1) << ys, yc;
-    b(2 * i) = ep[i].east_m - interpolate(tr.x, t);
-    b(2 * i + 1) = ep[i].north_m - interpolate(tr.y, t);
-    if (heading_err != nullptr && ep[i].heading_valid) {
-      heading_err->push_back(common::wrap_angle(ep[i].yaw_enu_rad - std::atan2(ys, yc)));
+    b(2 * i) = ep[i].antenna_map_m.x() - interpolate(tr.x, t);
+    b(2 * i + 1) = ep[i].antenna_map_m.y() - interpolate(tr.y, t);
+    if (heading_err != nullptr && ep[i].yaw_enu_rad) {
+      heading_err->push_back(common::wrap_angle(*ep[i].yaw_enu_rad - std::atan2(ys, yc)));
     }
   }
   const Eigen::Vector2d lever = a.colPivHouseholderQr().solve(b);
@@ -94,9 +94,9 @@ double sigma_from_second_differences(const std::vector<double>& x) {
 void noise_from_receiver(const std::vector<GnssSample>& ep, GnssNoise& n) {
   std::vector<double> gst, yaw, east;
   for (const auto& f : ep) {
-    if (f.gst_valid) gst.push_back(0.5 * (f.std_east_m + f.std_north_m));
-    if (f.heading_valid) yaw.push_back(f.yaw_enu_rad);
-    east.push_back(f.east_m);
+    if (f.std_m) gst.push_back(0.5 * (f.std_m->x() + f.std_m->y()));
+    if (f.yaw_enu_rad) yaw.push_back(*f.yaw_enu_rad);
+    east.push_back(f.antenna_map_m.x());
   }
   n.sigma_position_m =
       gst.size() > ep.size() / 2 ? median(gst) : sigma_from_second_differences(east);

@@ -62,8 +62,9 @@ GroundMotion ground_motion(const RunLog& run, double half_window) {
     return g;
   }
   for (const auto& f : run.gnss) {
-    if (!f.heading_valid || f.fix_quality == 0) continue;
-    t.push_back(f.t_s), x.push_back(f.east_m), y.push_back(f.north_m), yaw.push_back(f.yaw_enu_rad);
+    if (!f.yaw_enu_rad || f.fix_quality == 0) continue;
+    t.push_back(f.t_s), x.push_back(f.antenna_map_m.x()), y.push_back(f.antenna_map_m.y());
+    yaw.push_back(*f.yaw_enu_rad);
   }
   if (t.size() < 10) return g;
   g = from_positions(t, x, y, yaw, std::max(half_window, 0.25));

@@ -30,19 +30,32 @@ common::SegmentKind to_kind(int8_t k) {
   return common::SegmentKind::kRow;
 }
 
-PoseSample to_pose(double t, const orchard::robot_pose_t& m) {
+eval::TrajectorySample to_pose(double t, const orchard::robot_pose_t& m) {
   return {t, m.x_m, m.y_m, m.yaw_rad, m.v_mps, m.omega_radps};
 }
 
 GnssSample to_gnss(double t, const orchard::gnss_fix_t& m) {
-  return {t, m.east_m, m.north_m, m.fix_quality, m.gst_valid != 0, m.std_east_m, m.std_north_m,
-          m.heading_valid != 0, m.yaw_enu_rad, m.velocity_valid != 0, m.speed_mps};
+  GnssSample g{t, {m.east_m, m.north_m}, m.fix_quality, {}, {}, {}};
+  if (m.gst_valid != 0) g.std_m = Eigen::Vector2d(m.std_east_m, m.std_north_m);
+  if (m.heading_valid != 0) g.yaw_enu_rad = m.yaw_enu_rad;
+  if (m.velocity_valid != 0) g.speed_mps = m.speed_mps;
+  return g;
 }
 
 TrackingSample to_tracking(double t, const orchard::tracking_t& m) {
-  return {t, m.cycle, m.path_id, m.s_m, m.lateral_error_m, m.heading_error_rad, m.lookahead_m,
-          m.curvature_cmd_radpm, m.integral_m_s, m.v_cmd_mps, m.omega_cmd_radps,
-          to_kind(m.segment_kind), m.x_m, m.y_m, m.yaw_rad};
+  return {t,
+          m.cycle,
+          m.path_id,
+          to_kind(m.segment_kind),
+          {m.x_m, m.y_m, m.yaw_rad},
+          m.s_m,
+          m.lateral_error_m,
+          m.heading_error_rad,
+          m.lookahead_m,
+          m.curvature_cmd_radpm,
+          m.integral_m_s,
+          m.v_cmd_mps,
+          m.omega_cmd_radps};
 }
 
 StatusSample to_status(double t, const orchard::controller_status_t& m) {
@@ -79,7 +92,7 @@ Handler make_handler(F store) {
 }
 
 /// SIM_TRUTH and ROBOT_POSE: the same message type into two series of the run.
-Handler pose_handler(std::vector<PoseSample> RunLog::*series) {
+Handler pose_handler(std::vector<eval::TrajectorySample> RunLog::*series) {
   return make_handler<orchard::robot_pose_t>(
       [series](double t, const orchard::robot_pose_t& m, RunLog& r) {
         (r.*series).push_back(to_pose(t, m));

@@ -9,8 +9,12 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "common/path.hpp"
+#include "common/se2.hpp"
 #include "firmware_host/rt/loop_stats.hpp"
+#include "tools/eval/tracking_stats.hpp"
 
 namespace orchard::replay {
 
@@ -24,29 +28,15 @@ struct DriveSample {
   int8_t reason = 0;
 };
 
-/// SIM_TRUTH or ROBOT_POSE: a planar pose with velocity.
-struct PoseSample {
-  double t_s = 0.0;
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double yaw_rad = 0.0;
-  double v_mps = 0.0;
-  double omega_radps = 0.0;
-};
-
-/// GNSS_FIX: primary antenna position in the map frame and the dual-antenna heading.
+/// GNSS_FIX: primary antenna position in the map frame; GST sigmas, the dual-antenna heading
+/// and the ground speed only where the receiver gave them.
 struct GnssSample {
   double t_s = 0.0;
-  double east_m = 0.0;
-  double north_m = 0.0;
-  int fix_quality = 0;
-  bool gst_valid = false;
-  double std_east_m = 0.0;
-  double std_north_m = 0.0;
-  bool heading_valid = false;
-  double yaw_enu_rad = 0.0;
-  bool velocity_valid = false;
-  double speed_mps = 0.0;
+  Eigen::Vector2d antenna_map_m{0.0, 0.0};  ///< east, north [m]
+  int fix_quality = 0;                      ///< GGA quality (0 no fix, 4 RTK fixed)
+  std::optional<Eigen::Vector2d> std_m;     ///< GST 1-sigma east, north [m]
+  std::optional<double> yaw_enu_rad;        ///< dual-antenna heading, ENU [rad]
+  std::optional<double> speed_mps;          ///< ground speed [m/s]
 };
 
 /// CHASSIS_STATE: motion reported by the chassis (track speeds, odometry).
@@ -63,6 +53,8 @@ struct TrackingSample {
   double t_s = 0.0;
   int64_t cycle = 0;
   int64_t path_id = 0;
+  common::SegmentKind kind = common::SegmentKind::kRow;
+  common::Se2 T_map_base{};  ///< the pose the cycle ran on
   double s_m = 0.0;
   double lateral_error_m = 0.0;
   double heading_error_rad = 0.0;
@@ -71,10 +63,6 @@ struct TrackingSample {
   double integral_m_s = 0.0;
   double v_cmd_mps = 0.0;
   double omega_cmd_radps = 0.0;
-  common::SegmentKind kind = common::SegmentKind::kRow;
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double yaw_rad = 0.0;
 };
 
 /// CONTROLLER_STATUS: state and the loop's own timing summary.
@@ -90,8 +78,8 @@ struct RunLog {
   int64_t t0_us = 0;                    ///< logger time of the first event [us]
   std::map<int64_t, common::Path> paths;  ///< PATH messages by path_id (last one wins)
   std::vector<DriveSample> drive;
-  std::vector<PoseSample> truth;        ///< SIM_TRUTH
-  std::vector<PoseSample> robot_pose;   ///< ROBOT_POSE (controller's RTK estimate)
+  std::vector<eval::TrajectorySample> truth;       ///< SIM_TRUTH
+  std::vector<eval::TrajectorySample> robot_pose;  ///< ROBOT_POSE (controller's RTK estimate)
   std::vector<GnssSample> gnss;
   std::vector<ChassisSample> chassis;
   std::vector<TrackingSample> tracking;

@@ -32,21 +32,20 @@ const char* controller_state_name(int state) {
 }
 
 std::vector<eval::TrajectorySample> trajectory_of(const RunLog& run, TrajectorySource& source) {
-  std::vector<eval::TrajectorySample> out;
-  const std::vector<PoseSample>* poses = nullptr;
   if (!run.truth.empty()) {
-    poses = &run.truth, source = TrajectorySource::kSimTruth;
-  } else if (!run.robot_pose.empty()) {
-    poses = &run.robot_pose, source = TrajectorySource::kRobotPose;
+    source = TrajectorySource::kSimTruth;
+    return run.truth;
   }
-  if (poses != nullptr) {
-    out.reserve(poses->size());
-    for (const PoseSample& p : *poses) out.push_back({p.t_s, p.x_m, p.y_m, p.yaw_rad, p.v_mps});
-    return out;
+  if (!run.robot_pose.empty()) {
+    source = TrajectorySource::kRobotPose;
+    return run.robot_pose;
   }
   source = run.tracking.empty() ? TrajectorySource::kNone : TrajectorySource::kTracking;
+  std::vector<eval::TrajectorySample> out;
+  out.reserve(run.tracking.size());
   for (const TrackingSample& t : run.tracking) {
-    out.push_back({t.t_s, t.x_m, t.y_m, t.yaw_rad, t.v_cmd_mps});
+    const common::Se2& T = t.T_map_base;
+    out.push_back({t.t_s, T.x_m, T.y_m, T.yaw_rad, t.v_cmd_mps, t.omega_cmd_radps});
   }
   return out;
 }

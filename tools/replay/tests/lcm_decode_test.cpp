@@ -67,12 +67,28 @@ TEST(Decode, ValidatedDecodeRefusesANonFiniteFix) {
   orchard::gnss_fix_t f{};
   f.utime = 1'000'000;
   f.east_m = 3.0;
+  f.north_m = -2.0;
+  f.fix_quality = 4;
+  f.gst_valid = 1;
+  f.std_east_m = 0.25f;
+  f.std_north_m = 0.5f;
+  f.heading_valid = 0;
+  f.yaw_enu_rad = 1.0;  // not valid: must not be taken
+  f.velocity_valid = 1;
+  f.speed_mps = 0.75;
   append_event(bytes, 0, 1'000'000, channels::kGnssFix, lcm_adapt::encode_message(f));
   f.east_m = std::nan("");
   append_event(bytes, 1, 1'100'000, channels::kGnssFix, lcm_adapt::encode_message(f));
   const RunLog run = decode_run(parse_event_log(bytes));
   ASSERT_EQ(run.gnss.size(), 1u);
-  EXPECT_DOUBLE_EQ(run.gnss[0].east_m, 3.0);
+  const GnssSample& g = run.gnss[0];
+  EXPECT_EQ(g.antenna_map_m, Eigen::Vector2d(3.0, -2.0));
+  EXPECT_EQ(g.fix_quality, 4);
+  ASSERT_TRUE(g.std_m.has_value());
+  EXPECT_EQ(*g.std_m, Eigen::Vector2d(0.25, 0.5));
+  EXPECT_FALSE(g.yaw_enu_rad.has_value());  // heading_valid = 0
+  ASSERT_TRUE(g.speed_mps.has_value());
+  EXPECT_DOUBLE_EQ(*g.speed_mps, 0.75);
   ASSERT_EQ(run.decode_errors.size(), 1u);
   EXPECT_NE(run.decode_errors[0].find("GNSS_FIX: gnss_fix_t: map-frame position is not finite"),
             std::string::npos)
