@@ -1,5 +1,7 @@
 #include "lcm_adapt/convert.hpp"
 
+#include <algorithm>
+
 #include "common/datum.hpp"
 
 #include <cmath>
@@ -79,9 +81,9 @@ std::optional<std::string> unstated_datum_warning(const orchard::datum_t& stated
 Decoded<common::Path> to_core(const orchard::path_t& m, const Limits& limits) {
   using R = Decoded<common::Path>;
   const auto n = static_cast<std::size_t>(m.num_samples < 0 ? 0 : m.num_samples);
-  if (m.num_samples < 0 || m.x_m.size() != n || m.y_m.size() != n || m.yaw_rad.size() != n ||
-      m.curvature_radpm.size() != n || m.speed_mps.size() != n || m.s_m.size() != n ||
-      m.segment_kind.size() != n) {
+  const auto sizes = sample_column_sizes(m);
+  const bool agree = std::all_of(sizes.begin(), sizes.end(), [n](std::size_t k) { return k == n; });
+  if (m.num_samples < 0 || !agree) {
     return R::failure("path_t " + std::to_string(m.path_id) + ": arrays disagree with num_samples " +
                       std::to_string(m.num_samples));
   }
@@ -96,10 +98,7 @@ Decoded<common::Path> to_core(const orchard::path_t& m, const Limits& limits) {
                       std::to_string(limits.max_path_samples));
   }
   std::vector<common::PathSample> samples(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    samples[i] = {m.x_m[i],      m.y_m[i], m.yaw_rad[i], m.curvature_radpm[i], m.speed_mps[i],
-                  m.s_m[i], static_cast<common::SegmentKind>(m.segment_kind[i])};
-  }
+  for (std::size_t i = 0; i < n; ++i) samples[i] = sample_at(m, i);
   if (auto why = check_samples(samples, limits)) {
     return R::failure("path_t " + std::to_string(m.path_id) + ": " + *why);
   }
@@ -113,25 +112,7 @@ orchard::path_t to_message(const common::Path& path, int64_t path_id, int64_t ut
   m.path_id = path_id;
   m.frame = "map";
   m.datum = to_message(datum);
-  const std::size_t n = path.size();
-  m.num_samples = static_cast<int32_t>(n);
-  m.x_m.resize(n);
-  m.y_m.resize(n);
-  m.yaw_rad.resize(n);
-  m.curvature_radpm.resize(n);
-  m.speed_mps.resize(n);
-  m.s_m.resize(n);
-  m.segment_kind.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const common::PathSample& s = path[i];
-    m.x_m[i] = s.x_m;
-    m.y_m[i] = s.y_m;
-    m.yaw_rad[i] = s.yaw_rad;
-    m.curvature_radpm[i] = s.curvature_radpm;
-    m.speed_mps[i] = s.speed_mps;
-    m.s_m[i] = s.s_m;
-    m.segment_kind[i] = static_cast<int8_t>(s.kind);
-  }
+  set_samples(m, path.samples());
   return m;
 }
 

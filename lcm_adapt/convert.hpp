@@ -5,8 +5,11 @@
 #include <orchard/grid_map_t.hpp>
 #include <orchard/path_t.hpp>
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,6 +37,44 @@ std::optional<std::string> check_datum(const orchard::datum_t& stated, const com
 /// The warning for a datum not stated (older senders and logs), or nullopt when stated.
 std::optional<std::string> unstated_datum_warning(const orchard::datum_t& stated,
                                                   const std::string& what);
+
+/// The sample columns path_t and path_chunk_t share (x_m, y_m, yaw_rad, curvature_radpm,
+/// speed_mps, s_m, segment_kind: one array per PathSample member), in one place for both.
+/// Their sizes, in that order.
+template <class Msg>
+std::array<std::size_t, 7> sample_column_sizes(const Msg& m) {
+  return {m.x_m.size(),       m.y_m.size(), m.yaw_rad.size(),     m.curvature_radpm.size(),
+          m.speed_mps.size(), m.s_m.size(), m.segment_kind.size()};
+}
+/// Sample i of the columns (the caller checked the sizes).
+template <class Msg>
+common::PathSample sample_at(const Msg& m, std::size_t i) {
+  return {m.x_m[i], m.y_m[i], m.yaw_rad[i], m.curvature_radpm[i], m.speed_mps[i], m.s_m[i],
+          static_cast<common::SegmentKind>(m.segment_kind[i])};
+}
+/// The columns and num_samples := `samples`.
+template <class Msg>
+void set_samples(Msg& m, std::span<const common::PathSample> samples) {
+  const std::size_t n = samples.size();
+  m.num_samples = static_cast<int32_t>(n);
+  m.x_m.resize(n);
+  m.y_m.resize(n);
+  m.yaw_rad.resize(n);
+  m.curvature_radpm.resize(n);
+  m.speed_mps.resize(n);
+  m.s_m.resize(n);
+  m.segment_kind.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const common::PathSample& s = samples[i];
+    m.x_m[i] = s.x_m;
+    m.y_m[i] = s.y_m;
+    m.yaw_rad[i] = s.yaw_rad;
+    m.curvature_radpm[i] = s.curvature_radpm;
+    m.speed_mps[i] = s.speed_mps;
+    m.s_m[i] = s.s_m;
+    m.segment_kind[i] = static_cast<int8_t>(s.kind);
+  }
+}
 
 /// path_t to a core Path (arrays equal num_samples, frame, datum against limits.own_datum,
 /// check_samples).

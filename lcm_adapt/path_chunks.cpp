@@ -53,19 +53,9 @@ std::vector<orchard::path_chunk_t> make_chunks(const common::Path& path, int64_t
     m.chunk_count = layout.count;
     m.chunk_index = i;
     m.path_crc32 = crc;
-    const int32_t first = layout.first(i);
-    const int32_t k = layout.size(i);
-    m.num_samples = k;
-    for (int32_t j = 0; j < k; ++j) {
-      const common::PathSample& s = path[static_cast<std::size_t>(first + j)];
-      m.x_m.push_back(s.x_m);
-      m.y_m.push_back(s.y_m);
-      m.yaw_rad.push_back(s.yaw_rad);
-      m.curvature_radpm.push_back(s.curvature_radpm);
-      m.speed_mps.push_back(s.speed_mps);
-      m.s_m.push_back(s.s_m);
-      m.segment_kind.push_back(static_cast<int8_t>(s.kind));
-    }
+    set_samples(m, std::span(path.samples())
+                       .subspan(static_cast<std::size_t>(layout.first(i)),
+                                static_cast<std::size_t>(layout.size(i))));
   }
   return out;
 }
@@ -131,8 +121,7 @@ PathAssembler::Result PathAssembler::add(const orchard::path_chunk_t& c, int64_t
   if (have_[idx] != 0 || state_.complete) return {Outcome::kDuplicate, {}};
   const std::size_t first = idx * static_cast<std::size_t>(chunk_samples_);
   for (std::size_t j = 0; j < static_cast<std::size_t>(c.num_samples); ++j) {
-    samples_[first + j] = {c.x_m[j],      c.y_m[j], c.yaw_rad[j], c.curvature_radpm[j],
-                           c.speed_mps[j], c.s_m[j], static_cast<common::SegmentKind>(c.segment_kind[j])};
+    samples_[first + j] = sample_at(c, j);
   }
   have_[idx] = 1;
   ++state_.chunks_received;

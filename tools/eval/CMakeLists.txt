@@ -18,7 +18,7 @@ install(TARGETS orchard-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 orchard_add_gtest(orchard_eval_test
   SOURCES tests/tracking_stats_test.cpp tests/table2_report_test.cpp tests/eval_io_test.cpp
-  LIBS orchard::eval_io orchard::lcm_types)
+  LIBS orchard::eval_io orchard::lcm_types orchard::lcm_adapt)
 if(TARGET orchard_eval_test)
   target_compile_definitions(orchard_eval_test PRIVATE ORCHARD_EVAL_EXE="$<TARGET_FILE:orchard-eval>")
   add_dependencies(orchard_eval_test orchard-eval)

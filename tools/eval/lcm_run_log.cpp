@@ -78,7 +78,8 @@ RunLog read_run_log(const std::string& file, const RunLogOptions& opt) {
         continue;
       }
       truth.push_back({ev->timestamp_us, {static_cast<double>(m.value->utime), m.value->x_m,
-                                          m.value->y_m, m.value->yaw_rad, m.value->v_mps}});
+                                          m.value->y_m, m.value->yaw_rad, m.value->v_mps,
+                                          m.value->omega_radps}});
     }
   }
   out.decode_errors = rejects.total();

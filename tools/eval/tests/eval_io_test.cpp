@@ -12,6 +12,8 @@
 #include <iterator>
 
 #include "common/image.hpp"
+#include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/encode.hpp"
 #include "tools/eval/lcm_run_log.hpp"
 #include "tools/eval/path_csv.hpp"
 #include "tools/eval/tracking_plots.hpp"
@@ -32,15 +34,28 @@ orchard::common::Path straight(double length, double y = 0.0) {
   return orchard::common::Path::from_points(pts, 1.0);
 }
 
-void write_event(lcm::LogFile& log, int64_t t, const std::string& ch, const auto& msg) {
-  std::vector<uint8_t> buf(msg.getEncodedSize());
-  msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
+void write_bytes(lcm::LogFile& log, int64_t t, const std::string& ch, std::vector<uint8_t> b) {
   lcm::LogEvent ev{};
   ev.timestamp = t;
   ev.channel = ch;
-  ev.datalen = static_cast<int32_t>(buf.size());
-  ev.data = buf.data();
+  ev.datalen = static_cast<int32_t>(b.size());
+  ev.data = b.data();
   log.writeEvent(&ev);
+}
+
+void write_event(lcm::LogFile& log, int64_t t, const std::string& ch, const auto& msg) {
+  write_bytes(log, t, ch, orchard::lcm_adapt::encode_message(msg));
+}
+
+/// The i-th SIM_TRUTH pose of the test runs: 1 m/s along y = 0.03 from t = 1 s, at 10 Hz.
+orchard::robot_pose_t truth_pose(int i) {
+  orchard::robot_pose_t t{};
+  t.utime = 1'000'000 + i * 100'000;
+  t.x_m = 0.1 * i;
+  t.y_m = 0.03;
+  t.v_mps = 1.0;
+  t.source = orchard::robot_pose_t::SOURCE_SIM_TRUTH;
+  return t;
 }
 
 }  // namespace
@@ -87,27 +102,10 @@ TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
     before.utime = 1;
     write_event(log, 1, "SIM_TRUTH", before);  // before the PATH: ignored
     const orchard::common::Path p = straight(5.0);
-    orchard::path_t m{};
-    m.path_id = 42;
-    m.num_samples = static_cast<int32_t>(p.size());
-    for (const auto& s : p.samples()) {
-      m.x_m.push_back(s.x_m);
-      m.y_m.push_back(s.y_m);
-      m.yaw_rad.push_back(s.yaw_rad);
-      m.curvature_radpm.push_back(s.curvature_radpm);
-      m.speed_mps.push_back(s.speed_mps);
-      m.s_m.push_back(s.s_m);
-      m.segment_kind.push_back(0);
-    }
+    const orchard::path_t m = orchard::lcm_adapt::to_message(p, 42, 0);
     write_event(log, 10, "PATH", m);
     for (int i = 0; i < 40; ++i) {
-      orchard::robot_pose_t t{};
-      t.utime = 1'000'000 + i * 100'000;
-      t.x_m = 0.1 * i;
-      t.y_m = 0.03;
-      t.v_mps = 1.0;
-      t.source = orchard::robot_pose_t::SOURCE_SIM_TRUTH;
-      write_event(log, 20 + i, "SIM_TRUTH", t);
+      write_event(log, 20 + i, "SIM_TRUTH", truth_pose(i));
       if (i == 10) write_event(log, 30, "PATH", m);  // the planner's periodic re-publication
     }
   }
@@ -138,54 +136,27 @@ TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
 TEST(RunLog, UndecodableMessagesAreCountedPerChannel) {
   const orchard::test_support::TestDir test_dir;
   const fs::path f = tmp(test_dir, "rejects.lcmlog");
-  const auto raw = [](lcm::LogFile& log, int64_t t, const std::string& ch, std::vector<uint8_t> b) {
-    lcm::LogEvent ev{};
-    ev.timestamp = t;
-    ev.channel = ch;
-    ev.datalen = static_cast<int32_t>(b.size());
-    ev.data = b.data();
-    log.writeEvent(&ev);
-  };
-  const auto encoded = [](const auto& msg) {
-    std::vector<uint8_t> b(static_cast<std::size_t>(msg.getEncodedSize()));
-    msg.encode(b.data(), 0, static_cast<int>(b.size()));
-    return b;
-  };
   {
     lcm::LogFile log(f, "w");
     ASSERT_TRUE(log.good());
     orchard::path_t hostile{};
     hostile.path_id = 9;
-    std::vector<uint8_t> b = encoded(hostile);  // no samples: num_samples is the last field
+    // No samples: num_samples is the last field.
+    std::vector<uint8_t> b = orchard::lcm_adapt::encode_message(hostile);
     const uint32_t claimed = 2'000'000;  // more than Limits::max_path_samples, in ~120 bytes
     for (int k = 0; k < 4; ++k) b[b.size() - 4 + k] = static_cast<uint8_t>(claimed >> (24 - 8 * k));
-    raw(log, 5, "PATH", b);
+    write_bytes(log, 5, "PATH", b);
     const orchard::common::Path p = straight(5.0);
-    orchard::path_t m{};
-    m.path_id = 42;
-    m.frame = "map";
-    m.num_samples = static_cast<int32_t>(p.size());
-    for (const auto& s : p.samples()) {
-      m.x_m.push_back(s.x_m);
-      m.y_m.push_back(s.y_m);
-      m.yaw_rad.push_back(s.yaw_rad);
-      m.curvature_radpm.push_back(s.curvature_radpm);
-      m.speed_mps.push_back(s.speed_mps);
-      m.s_m.push_back(s.s_m);
-      m.segment_kind.push_back(0);
-    }
+    const orchard::path_t m = orchard::lcm_adapt::to_message(p, 42, 0);
     write_event(log, 10, "PATH", m);
     orchard::path_t nan_path = m;
     nan_path.path_id = 43;
     nan_path.y_m[3] = std::nan("");
     write_event(log, 11, "PATH", nan_path);
     for (int i = 0; i < 10; ++i) {
-      orchard::robot_pose_t t{};
-      t.utime = 1'000'000 + i * 100'000;
-      t.x_m = 0.1 * i;
-      b = encoded(t);
+      b = orchard::lcm_adapt::encode_message(truth_pose(i));
       if (i == 4) b.resize(b.size() - 3);
-      raw(log, 20 + i, "SIM_TRUTH", b);
+      write_bytes(log, 20 + i, "SIM_TRUTH", b);
     }
   }
   const RunLog run = read_run_log(f);
@@ -207,27 +178,9 @@ std::vector<char> run_log_bytes(const fs::path& f, std::vector<std::size_t>& off
   {
     lcm::LogFile log(f, "w");
     const orchard::common::Path p = straight(5.0);
-    orchard::path_t m{};
-    m.path_id = 7;
-    m.num_samples = static_cast<int32_t>(p.size());
-    for (const auto& s : p.samples()) {
-      m.x_m.push_back(s.x_m);
-      m.y_m.push_back(s.y_m);
-      m.yaw_rad.push_back(s.yaw_rad);
-      m.curvature_radpm.push_back(s.curvature_radpm);
-      m.speed_mps.push_back(s.speed_mps);
-      m.s_m.push_back(s.s_m);
-      m.segment_kind.push_back(0);
-    }
+    const orchard::path_t m = orchard::lcm_adapt::to_message(p, 7, 0);
     write_event(log, 10, "PATH", m);
-    for (int i = 0; i < 40; ++i) {
-      orchard::robot_pose_t t{};
-      t.utime = 1'000'000 + i * 100'000;
-      t.x_m = 0.1 * i;
-      t.y_m = 0.03;
-      t.v_mps = 1.0;
-      write_event(log, 20 + i, "SIM_TRUTH", t);
-    }
+    for (int i = 0; i < 40; ++i) write_event(log, 20 + i, "SIM_TRUTH", truth_pose(i));
   }
   std::ifstream in(f, std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
