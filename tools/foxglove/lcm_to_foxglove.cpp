@@ -340,6 +340,20 @@ void push(ConvertResult& r, std::size_t topic_index, const json& j, uint64_t ns)
   r.messages.push_back({topic_index, j.dump(-1, ' ', false, json::error_handler_t::replace), ns});
 }
 
+/// Counts an assembler's answer to one chunk (GridAssembler or PathAssembler: the same
+/// outcomes, PATH_CHUNK also kForeign) into the stats and the result's error; true when the
+/// chunk completed its grid or path, which is then take()n.
+template <class AssemblerResult>
+bool chunk_completed(const AssemblerResult& res, ChunkStats& stats, ConvertResult& r) {
+  using O = decltype(res.outcome);
+  if (res.outcome == O::kDuplicate) ++stats.duplicates;
+  if constexpr (requires { O::kForeign; }) {
+    if (res.outcome == O::kForeign) ++stats.foreign;
+  }
+  if (res.outcome == O::kInvalid || res.outcome == O::kCorrupt) r.error = res.error;
+  return res.outcome == O::kCompleted;
+}
+
 }  // namespace
 
 void LcmToFoxglove::convert_tracking(std::span<const uint8_t> data, int64_t log_time_us,
@@ -384,11 +398,7 @@ void LcmToFoxglove::convert_grid_chunk(std::span<const uint8_t> data, int64_t lo
     return;
   }
   ++a.stats.grid_chunks;
-  const lcm_adapt::GridAssembler::Result res = a.grid.add(*c.value);
-  using O = lcm_adapt::GridAssembler::Outcome;
-  if (res.outcome == O::kDuplicate) ++a.stats.duplicates;
-  if (res.outcome == O::kInvalid || res.outcome == O::kCorrupt) r.error = res.error;
-  if (res.outcome != O::kCompleted) return;
+  if (!chunk_completed(a.grid.add(*c.value), a.stats, r)) return;
   const std::optional<lcm_adapt::AssembledGrid> g = a.grid.take();
   if (!g) return;
   ++a.stats.grids_assembled;
@@ -415,12 +425,7 @@ void LcmToFoxglove::convert_path_chunk(std::span<const uint8_t> data, int64_t lo
   if (a.path.assembling() && c.value->path_id != a.path.state().path_id && a.path.stalled(now_ns)) {
     a.path.drop();
   }
-  const lcm_adapt::PathAssembler::Result res = a.path.add(*c.value, now_ns);
-  using O = lcm_adapt::PathAssembler::Outcome;
-  if (res.outcome == O::kDuplicate) ++a.stats.duplicates;
-  if (res.outcome == O::kForeign) ++a.stats.foreign;
-  if (res.outcome == O::kInvalid || res.outcome == O::kCorrupt) r.error = res.error;
-  if (res.outcome != O::kCompleted) return;
+  if (!chunk_completed(a.path.add(*c.value, now_ns), a.stats, r)) return;
   const std::optional<common::Path> p = a.path.take();
   if (!p) return;
   ++a.stats.paths_assembled;

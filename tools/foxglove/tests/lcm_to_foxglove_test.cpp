@@ -271,5 +271,30 @@ TEST(LcmToFoxglove, PathChunksAssembleIntoOnePathScene) {
   EXPECT_EQ(c.chunk_stats().paths_assembled, 1u);
 }
 
+// A chunk of another path while one is half assembled is counted as foreign (not an error, not
+// shown), a chunk already held as a duplicate; the path being assembled still completes.
+TEST(LcmToFoxglove, PathChunksOfAnotherPathWhileAssemblingAreCountedForeign) {
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < 30; ++i) pts.emplace_back(0.1 * i, 0.0);
+  const common::Path p = common::Path::from_points(pts, 1.0);
+  const auto first = lcm_adapt::make_chunks(p, 5, 1, 10);
+  const auto other = lcm_adapt::make_chunks(p, 6, 1, 10);
+  ASSERT_EQ(first.size(), 3u);
+  LcmToFoxglove c;
+  std::size_t shown = 0;
+  for (const auto* chunk : {&first[0], &first[0], &other[0], &first[1], &first[2]}) {
+    const ConvertResult r = c.convert("PATH_CHUNK", lcm_adapt::encode_message(*chunk), 1);
+    EXPECT_TRUE(r.ok) << r.error;
+    shown += r.messages.size();
+  }
+  EXPECT_EQ(shown, 1u);
+  const ChunkStats& st = c.chunk_stats();
+  EXPECT_EQ(st.path_chunks, 5u);
+  EXPECT_EQ(st.duplicates, 1u);
+  EXPECT_EQ(st.foreign, 1u);
+  EXPECT_EQ(st.paths_assembled, 1u);
+  EXPECT_EQ(st.refused, 0u);
+}
+
 }  // namespace
 }  // namespace orchard::foxglove
