@@ -8,11 +8,10 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
-#include <csignal>
-#include <signal.h>
 
 #include "common/config.hpp"
 #include "common/logging.hpp"
+#include "common/stop_signals.hpp"
 #include "description/cli.hpp"
 #include "tools/foxglove_bridge/bridge.hpp"
 #include "tools/foxglove_bridge/ws_server.hpp"
@@ -102,12 +101,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "orchard-foxglove-bridge: configuration error: %s\n", e.what());
     return 2;
   }
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  std::signal(SIGPIPE, SIG_IGN);
+  orchard::common::install_stop_signals(on_signal);
   try {
     return run(cfg);
   } catch (const std::exception& e) {
