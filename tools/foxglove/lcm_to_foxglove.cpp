@@ -25,6 +25,7 @@
 #include <stdexcept>
 
 #include "lcm_adapt/convert.hpp"
+#include "lcm_adapt/decode_as.hpp"
 #include "lcm_adapt/grid_chunks.hpp"
 #include "lcm_adapt/path_chunks.hpp"
 
@@ -235,15 +236,14 @@ uint64_t data_stamp_ns(int64_t utime, int64_t log_time_us) {
 
 template <class T>
 bool decode(std::span<const uint8_t> data, T& msg, std::string& error) {
-  try {
-    const int n = msg.decode(data.data(), 0, static_cast<int>(data.size()));
-    if (n == static_cast<int>(data.size())) return true;
-    error = "does not decode as " + std::string(T::getTypeName()) + " (" +
-            std::to_string(data.size()) + " bytes)";
-  } catch (const std::exception& e) {  // lcm-gen throws on hostile array sizes
-    error = "does not decode as " + std::string(T::getTypeName()) + ": " + e.what();
+  // lcm_adapt's validated decode (the one reader of outside bytes), with its default limits.
+  auto d = lcm_adapt::decode_as<T>(data.data(), data.size(), {});
+  if (!d) {
+    error = "does not decode as " + std::string(T::getTypeName()) + ": " + d.error;
+    return false;
   }
-  return false;
+  msg = std::move(*d.value);
+  return true;
 }
 
 }  // namespace
@@ -340,6 +340,20 @@ void push(ConvertResult& r, std::size_t topic_index, const json& j, uint64_t ns)
   r.messages.push_back({topic_index, j.dump(-1, ' ', false, json::error_handler_t::replace), ns});
 }
 
+/// Counts an assembler's answer to one chunk (GridAssembler or PathAssembler: the same
+/// outcomes, PATH_CHUNK also kForeign) into the stats and the result's error; true when the
+/// chunk completed its grid or path, which is then take()n.
+template <class AssemblerResult>
+bool chunk_completed(const AssemblerResult& res, ChunkStats& stats, ConvertResult& r) {
+  using O = decltype(res.outcome);
+  if (res.outcome == O::kDuplicate) ++stats.duplicates;
+  if constexpr (requires { O::kForeign; }) {
+    if (res.outcome == O::kForeign) ++stats.foreign;
+  }
+  if (res.outcome == O::kInvalid || res.outcome == O::kCorrupt) r.error = res.error;
+  return res.outcome == O::kCompleted;
+}
+
 }  // namespace
 
 void LcmToFoxglove::convert_tracking(std::span<const uint8_t> data, int64_t log_time_us,
@@ -384,11 +398,7 @@ void LcmToFoxglove::convert_grid_chunk(std::span<const uint8_t> data, int64_t lo
     return;
   }
   ++a.stats.grid_chunks;
-  const lcm_adapt::GridAssembler::Result res = a.grid.add(*c.value);
-  using O = lcm_adapt::GridAssembler::Outcome;
-  if (res.outcome == O::kDuplicate) ++a.stats.duplicates;
-  if (res.outcome == O::kInvalid || res.outcome == O::kCorrupt) r.error = res.error;
-  if (res.outcome != O::kCompleted) return;
+  if (!chunk_completed(a.grid.add(*c.value), a.stats, r)) return;
   const std::optional<lcm_adapt::AssembledGrid> g = a.grid.take();
   if (!g) return;
   ++a.stats.grids_assembled;
@@ -415,12 +425,7 @@ void LcmToFoxglove::convert_path_chunk(std::span<const uint8_t> data, int64_t lo
   if (a.path.assembling() && c.value->path_id != a.path.state().path_id && a.path.stalled(now_ns)) {
     a.path.drop();
   }
-  const lcm_adapt::PathAssembler::Result res = a.path.add(*c.value, now_ns);
-  using O = lcm_adapt::PathAssembler::Outcome;
-  if (res.outcome == O::kDuplicate) ++a.stats.duplicates;
-  if (res.outcome == O::kForeign) ++a.stats.foreign;
-  if (res.outcome == O::kInvalid || res.outcome == O::kCorrupt) r.error = res.error;
-  if (res.outcome != O::kCompleted) return;
+  if (!chunk_completed(a.path.add(*c.value, now_ns), a.stats, r)) return;
   const std::optional<common::Path> p = a.path.take();
   if (!p) return;
   ++a.stats.paths_assembled;
