@@ -11,6 +11,7 @@ project(orchard_nav VERSION 0.1.0 LANGUAGES C CXX)
 option(ORCHARD_BUILD_TESTS "Build the unit and cross-process tests" ON)
 option(ORCHARD_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(ORCHARD_WERROR "Treat warnings as errors (CI)" OFF)
+option(ORCHARD_PCH "Precompiled headers for the standard library, Eigen and gtest (faster cold builds)" ON)
 # libFuzzer targets in tests/fuzz (clang only, a separate build folder): every target of the
 # project is built with ASan + UBSan and the fuzzer's coverage instrumentation.
 option(ORCHARD_FUZZ "Build the libFuzzer targets (clang; ASan + UBSan)" OFF)
@@ -62,6 +63,7 @@ endif()
 if(ORCHARD_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
+orchard_pch_owners()
 
 # The design card's folders -------------------------------------------------------------------
 add_subdirectory(lcm_types)
