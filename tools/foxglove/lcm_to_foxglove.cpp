@@ -358,7 +358,7 @@ bool chunk_completed(const AssemblerResult& res, ChunkStats& stats, ConvertResul
 
 void LcmToFoxglove::convert_tracking(std::span<const uint8_t> data, int64_t log_time_us,
                                      ConvertResult& r) {
-  orchard::tracking_t m;
+  orchard::tracking_t m{};  // value-initialised: a failed decode leaves no field indeterminate
   if (!decode(data, m, r.error)) return;
   const std::string channel(ch::kTracking);
   const uint64_t ns = data_stamp_ns(m.utime, log_time_us);

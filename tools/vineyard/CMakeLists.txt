@@ -16,15 +16,21 @@ target_link_libraries(orchard_vineyard_io
   PUBLIC orchard::vineyard orchard::common orchard::description
   PRIVATE orchard::lcm_types PkgConfig::lcm nlohmann_json::nlohmann_json yaml-cpp)
 
-set(ORCHARD_DEFAULT_OUSTER_METADATA
-  "${ORCHARD_TEST_DATA_DIR}/lidar/ouster/OS-1-64_sensor_config_reduced.json" CACHE FILEPATH
-  "Ouster metadata JSON the vineyard generator uses when its config names none")
+# Empty (the default): the real OS1-64 file under ORCHARD_TEST_DATA_DIR, worked out at every
+# configure, so that setting the data folder later also moves this (a cached path did not).
+set(ORCHARD_DEFAULT_OUSTER_METADATA "" CACHE FILEPATH
+  "Ouster metadata JSON the vineyard generator uses when its config names none (empty: the OS1-64 file in ORCHARD_TEST_DATA_DIR)")
+set(vineyard_default_metadata "${ORCHARD_DEFAULT_OUSTER_METADATA}")
+if(NOT vineyard_default_metadata)
+  set(vineyard_default_metadata
+      "${ORCHARD_TEST_DATA_DIR}/lidar/ouster/OS-1-64_sensor_config_reduced.json")
+endif()
 
 add_executable(orchard-vineyard main.cpp)
 orchard_target_options(orchard-vineyard)
 target_link_libraries(orchard-vineyard PRIVATE orchard::vineyard_io CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(orchard-vineyard PRIVATE
-  ORCHARD_DEFAULT_OUSTER_METADATA="${ORCHARD_DEFAULT_OUSTER_METADATA}")
+  ORCHARD_DEFAULT_OUSTER_METADATA="${vineyard_default_metadata}")
 install(TARGETS orchard-vineyard RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 orchard_add_gtest(orchard_vineyard_test
