@@ -30,6 +30,8 @@ coverage:
   max_lane_skip: 4
   lead_m: 1.5                 # straight after the start and before the first lane
   detour_margin_m: 1.0        # detours leave the lane this far before an obstacle
+  max_lane_trim_m: 8.0        # a lane blocked too near an end to detour is entered / left
+                              # where free, at most this far from that end (0: skip it)
   replan_margins_m: [0.3, 0.5]
 rows:                         # row detection when no field file is given
   occupied_threshold: 50

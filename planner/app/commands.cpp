@@ -71,7 +71,17 @@ void print_summary(const PlanResult& r, double seconds) {
     std::printf("lanes_requested: %d\nlanes_skipped: %zu\nturn_summary: %s\n", r.stats.lanes_requested,
                 r.stats.skipped.size(), turn_summary(r.stats).c_str());
     for (const LaneSkip& k : r.stats.skipped) std::printf("skipped_lane %d: %s\n", k.lane, k.reason.c_str());
+    double covered = 0.0, uncovered = 0.0;
+    for (const LaneCoverage& c : r.stats.lane_coverage) {
+      covered += c.covered_m;
+      uncovered += c.uncovered_m;
+      std::printf("lane %d: covered_m %.2f of %.2f, uncovered_m %.2f\n", c.lane, c.covered_m, c.length_m, c.uncovered_m);
+    }
+    std::printf("lanes_covered_m: %.2f\nlanes_uncovered_m: %.2f\n", covered, uncovered);
   }
+  std::printf("sharp_corners: %zu\n", r.stats.sharp_corners_m.size());
+  for (const Eigen::Vector2d& p : r.stats.sharp_corners_m) std::printf("sharp_corner: %.2f %.2f\n", p.x(), p.y());
+  if (!r.stats.smoothing_repair.empty()) std::printf("smoothing_repair: %s\n", r.stats.smoothing_repair.c_str());
 }
 
 double since(std::chrono::steady_clock::time_point t0) {

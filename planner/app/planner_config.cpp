@@ -48,6 +48,7 @@ void read_coverage(const ConfigReader& cfg, PlannerConfig& p) {
   cfg.read("coverage.max_lane_skip", p.max_lane_skip, 1, 20);
   cfg.read("coverage.lead_m", p.lead_m, 0.0, 50.0);
   cfg.read("coverage.detour_margin_m", p.detour_margin_m, 0.05, 50.0);
+  cfg.read("coverage.max_lane_trim_m", p.max_lane_trim_m, 0.0, 1000.0);
   cfg.read_list("coverage.replan_margins_m", p.replan_margins_m);
   for (double m : p.replan_margins_m) {
     if (!(m >= 0.0 && m < 10.0)) cfg.fail("coverage.replan_margins_m", "margins must be in [0, 10) m");

@@ -183,6 +183,14 @@ PlannerService::Reply PlannerService::on_request(const orchard::plan_request_t& 
   if (!r.stats.skipped.empty()) {
     st.message += ", " + std::to_string(r.stats.skipped.size()) + " of " + std::to_string(r.stats.lanes_requested) + " lanes skipped";
   }
+  if (!r.stats.smoothing_repair.empty()) st.message += "; smoothing: " + r.stats.smoothing_repair;
+  for (const LaneCoverage& c : r.stats.lane_coverage) {
+    if (c.uncovered_m > 1e-6) {
+      spdlog::info("lane {}: covered {:.2f} of {:.2f} m ({:.2f} m uncovered at its blocked ends)", c.lane,
+                   c.covered_m, c.length_m, c.uncovered_m);
+    }
+  }
+  for (const Eigen::Vector2d& p : r.stats.sharp_corners_m) spdlog::info("corner kept sharp at ({:.2f}, {:.2f})", p.x(), p.y());
   reply.path = r.path;
   latest_ = std::move(r.path);
   latest_path_id_ = st.path_id;

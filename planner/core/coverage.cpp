@@ -25,13 +25,15 @@ std::vector<Eigen::Vector2d> travel_points(const Lane& lane, bool forward) {
   return p;
 }
 
-TurnEnds ends_between(const Lane& from, bool from_forward, const Lane& to, bool to_forward) {
+// The turn from the end of one lane's route to the start of the next one's: the lane ends,
+// or where a lane blocked at its mouth is left / entered (Planner::lane_route trims it).
+TurnEnds ends_between(const Lane& from, bool from_forward, const std::vector<Waypoint>& from_route,
+                      const std::vector<Waypoint>& to_route) {
   const auto a = travel_points(from, from_forward);
-  const auto b = travel_points(to, to_forward);
   TurnEnds e;
-  e.exit_m = a.back();
+  e.exit_m = from_route.back().p_m;
   e.exit_dir = (a[a.size() - 1] - a[a.size() - 2]).normalized();
-  e.entry_m = b.front();
+  e.entry_m = to_route.front().p_m;
   return e;
 }
 
@@ -69,7 +71,27 @@ std::string turn_summary(const PlanStats& stats) {
   }
   std::string out;
   for (const auto& shape : order) out += (out.empty() ? "" : ", ") + std::to_string(counts[shape]) + " " + shape;
-  return out.empty() ? "no turns" : out;
+  if (out.empty()) out = "no turns";
+  int trimmed = 0;
+  double uncovered = 0.0;
+  for (const LaneCoverage& c : stats.lane_coverage) {
+    if (c.uncovered_m > 1e-6) {
+      ++trimmed;
+      uncovered += c.uncovered_m;
+    }
+  }
+  if (trimmed > 0) {
+    std::ostringstream os;
+    os.precision(1);
+    os << std::fixed << "; " << trimmed << " lane" << (trimmed > 1 ? "s" : "") << " trimmed to their free part ("
+       << uncovered << " m uncovered)";
+    out += os.str();
+  }
+  if (!stats.sharp_corners_m.empty()) {
+    out += "; " + std::to_string(stats.sharp_corners_m.size()) + " corner" + (stats.sharp_corners_m.size() > 1 ? "s" : "") +
+           " kept sharp (first at " + xy(stats.sharp_corners_m.front()) + ")";
+  }
+  return out;
 }
 
 bool Planner::Sequence::better_than(const Sequence& other) const {
@@ -187,7 +209,7 @@ const Planner::Route& Planner::lane_route_cached(const FieldLayout& field, int l
   auto it = lane_routes_.find(key);
   if (it == lane_routes_.end()) {
     std::size_t detours = 0;
-    it = lane_routes_.emplace(key, lane_route(travel_points(field.lanes[lane], forward), detours)).first;
+    it = lane_routes_.emplace(key, lane_route(travel_points(field.lanes[lane], forward), field.spacing_m, detours)).first;
     lane_detours_[key] = detours;
   }
   return it->second;
@@ -202,20 +224,22 @@ Planner::Sequence Planner::build_sequence(const FieldLayout& field, std::vector<
   // The first lane: the first pending lane that is drivable and reachable from the start.
   for (std::size_t j = 0; j < pending.size() && seq.visits.empty(); ++j) {
     const int lane = pending[j];
-    if (const Route& r = lane_route_cached(field, lane, forward0); !r.ok) {
+    const Route& r = lane_route_cached(field, lane, forward0);
+    if (!r.ok) {
       why[lane] = "lane blocked: " + r.reason;
       continue;
     }
     const auto pts = travel_points(field.lanes[lane], forward0);
     const Eigen::Vector2d dir0 = (pts[1] - pts[0]).normalized();
-    const double after = std::min((pts[1] - pts[0]).norm(), config_.lead_m + 3.0 * config_.smoothing.r_min_m);
-    const Route t = transit(req.start, pts.front(), dir0, pts.front() + after * dir0);
+    const Eigen::Vector2d entry = r.waypoints.front().p_m;
+    const double after = std::min((r.waypoints[1].p_m - entry).norm(), config_.lead_m + 3.0 * config_.smoothing.r_min_m);
+    const Route t = transit(req.start, entry, dir0, entry + after * dir0);
     if (!t.ok) {
       why[lane] = "transit from the start: " + t.reason;
       continue;
     }
     seq.transit = t.waypoints;
-    seq.cost_m = (pts.front() - s).norm();
+    seq.cost_m = (entry - s).norm();
     seq.visits.push_back({lane, forward0});
     pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(j));
   }
@@ -229,12 +253,14 @@ Planner::Sequence Planner::build_sequence(const FieldLayout& field, std::vector<
     int tried = 0;
     for (std::size_t j = 0; j < pending.size() && tried <= config_.max_lane_skip && !joined; ++j) {
       const int lane = pending[j];
-      if (const Route& r = lane_route_cached(field, lane, !cur.forward); !r.ok) {
+      const Route& r = lane_route_cached(field, lane, !cur.forward);
+      if (!r.ok) {
         why[lane] = "lane blocked: " + r.reason;
         continue;
       }
       ++tried;
-      Connection c = connect(ends_between(field.lanes[cur.lane], cur.forward, field.lanes[lane], !cur.forward), policy, req.smooth);
+      const Route& from = lane_routes_.at({cur.lane, cur.forward});
+      Connection c = connect(ends_between(field.lanes[cur.lane], cur.forward, from.waypoints, r.waypoints), policy, req.smooth);
       if (!c.ok) {
         why[lane] = "turn from lane " + std::to_string(cur.lane) + ": " + c.reason;
         continue;
@@ -256,10 +282,13 @@ Planner::Sequence Planner::build_sequence(const FieldLayout& field, std::vector<
 PlanResult Planner::assemble(const Sequence& seq, bool smooth) {
   std::vector<Waypoint> poly = seq.transit;
   std::size_t detours = 0;
+  std::vector<LaneCoverage> lanes;
   for (std::size_t i = 0; i < seq.visits.size(); ++i) {
     const auto key = std::make_pair(seq.visits[i].lane, seq.visits[i].forward);
     const Route& lane = lane_routes_.at(key);
     detours += lane_detours_.at(key);
+    lanes.push_back({seq.visits[i].lane, lane.lane_length_m, lane.end_s_m - lane.begin_s_m,
+                     lane.lane_length_m - (lane.end_s_m - lane.begin_s_m)});
     poly.insert(poly.end(), lane.waypoints.begin(), lane.waypoints.end());
     if (i < seq.turns.size()) {
       poly.back().kind = SegmentKind::kHeadlandTurn;
@@ -268,6 +297,7 @@ PlanResult Planner::assemble(const Sequence& seq, bool smooth) {
   }
   PlanResult out = finish(std::move(poly), smooth);
   out.stats.detours = detours;
+  out.stats.lane_coverage = std::move(lanes);
   for (const LaneVisit& v : seq.visits) out.lane_order.push_back(v.lane);
   out.stats.lanes_covered = static_cast<int>(seq.visits.size());
   for (const Connection& c : seq.turns) out.stats.turn_shapes.push_back(c.shape);

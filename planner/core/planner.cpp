@@ -44,6 +44,7 @@ void validate(const PlannerConfig& c) {
   if (c.max_lane_skip < 1) throw std::invalid_argument("PlannerConfig: max_lane_skip must be >= 1");
   if (!(c.lead_m >= 0.0)) throw std::invalid_argument("PlannerConfig: lead_m must be >= 0");
   if (!(c.detour_margin_m > 0.0)) throw std::invalid_argument("PlannerConfig: detour_margin_m must be positive");
+  if (!(c.max_lane_trim_m >= 0.0)) throw std::invalid_argument("PlannerConfig: max_lane_trim_m must be >= 0");
   if (c.astar.heuristic_weight < 1.0) throw std::invalid_argument("PlannerConfig: astar.heuristic_weight must be >= 1");
   if (c.astar.turn_penalty < 0.0) throw std::invalid_argument("PlannerConfig: astar.turn_penalty must be >= 0");
   validate(c.speed);
@@ -142,10 +143,62 @@ Planner::Route Planner::transit(const Pose2& start, const Eigen::Vector2d& entry
   return r;
 }
 
-Planner::Route Planner::lane_route(const std::vector<Eigen::Vector2d>& lane, std::size_t& detours) {
+bool Planner::passage_past(const std::vector<Eigen::Vector2d>& lane, double s_clutter, bool at_start,
+                           double spacing_m) const {
+  // Flood fill over the cells free for the inflated point robot, inside the strip between the
+  // lane's neighbouring rows (half a spacing each side) from just past the clutter to 2 m
+  // beyond the lane's end: does the lane connect to its headland past the clutter?
+  const Eigen::Vector2d end = at_start ? lane.front() : lane.back();
+  const Eigen::Vector2d dir = at_start ? (lane[1] - lane[0]).normalized()
+                                       : (lane[lane.size() - 2] - lane.back()).normalized();  // into the lane
+  double total = 0.0;
+  for (std::size_t i = 1; i < lane.size(); ++i) total += (lane[i] - lane[i - 1]).norm();
+  const double inside_m = (at_start ? s_clutter : total - s_clutter) + 0.5;  // the seed's depth
+  const double half = 0.5 * spacing_m;
+  const common::OccupancyGrid& g = map_.grid();
+  auto uv = [&](int cx, int cy) {
+    const Eigen::Vector2d p(g.origin_x_m + (cx + 0.5) * g.resolution_m, g.origin_y_m + (cy + 0.5) * g.resolution_m);
+    const Eigen::Vector2d d = p - end;
+    return Eigen::Vector2d(d.dot(dir), dir.x() * d.y() - dir.y() * d.x());
+  };
+  auto inside = [&](int cx, int cy) {
+    if (map_.is_blocked(cx, cy)) return false;
+    const Eigen::Vector2d q = uv(cx, cy);
+    return q.x() >= -2.0 && q.x() <= inside_m && std::abs(q.y()) <= half;
+  };
+  std::vector<Eigen::Vector2i> stack;
+  std::vector<uint8_t> seen(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), 0);
+  // Seeds: the free cells of the strip's cross-section at the seed's depth.
+  for (double v = -half; v <= half; v += 0.5 * g.resolution_m) {
+    const Eigen::Vector2d p = end + inside_m * dir + v * Eigen::Vector2d(-dir.y(), dir.x());
+    const auto c = g.world_to_cell(p.x(), p.y());
+    if (c && inside(c->x(), c->y()) && !seen[g.index(c->x(), c->y())]) {
+      seen[g.index(c->x(), c->y())] = 1;
+      stack.push_back(*c);
+    }
+  }
+  while (!stack.empty()) {
+    const Eigen::Vector2i c = stack.back();
+    stack.pop_back();
+    if (uv(c.x(), c.y()).x() <= 0.0) return true;  // out of the lane's end
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = c.x() + dx, ny = c.y() + dy;
+        if (!g.in_bounds(nx, ny) || seen[g.index(nx, ny)] || !inside(nx, ny)) continue;
+        seen[g.index(nx, ny)] = 1;
+        stack.push_back({nx, ny});
+      }
+    }
+  }
+  return false;
+}
+
+Planner::Route Planner::lane_route(const std::vector<Eigen::Vector2d>& lane, double spacing_m,
+                                   std::size_t& detours) {
   Route r;
   double total = 0.0;
   for (std::size_t i = 1; i < lane.size(); ++i) total += (lane[i] - lane[i - 1]).norm();
+  r.lane_length_m = total;
   const double step = 0.5 * map_.resolution_m();
   // Blocked stretches along the lane, as arc-length intervals.
   std::vector<std::pair<double, double>> blocked;
@@ -157,17 +210,53 @@ Planner::Route Planner::lane_route(const std::vector<Eigen::Vector2d>& lane, std
     if (!free && (blocked.empty() || s - blocked.back().second > 2.0 * config_.detour_margin_m + 2.0 * step)) blocked.push_back({s, s});
     if (!free) blocked.back().second = s;
   }
-  double s_cursor = 0.0;
+  // A detour must leave the lane a straight lead (3 R_min) after its start and rejoin it one
+  // before its end: the headland turns are checked from straight lane ends, and a detour
+  // meeting a lane end would meet the turn's corner at an angle nothing checked. A blocked
+  // stretch closer than that to an end (clutter at the lane mouth: end posts, anchors) trims
+  // the lane instead: it is entered or left where it is free, a detour margin from the
+  // clutter, if that is within max_lane_trim_m of the end; the turn then joins the trimmed end.
+  const double lead = 3.0 * config_.smoothing.r_min_m;
+  double s_begin = 0.0, s_end = total;
+  std::size_t first_gap = 0, last_gap = blocked.size();  // the stretches inside [s_begin, s_end]
+  // Like a detour, the trimmed lane starts a straight lead past the clutter's margin, so the
+  // turn that threads past the clutter has room to straighten.
+  while (first_gap < last_gap && blocked[first_gap].first - config_.detour_margin_m < s_begin + lead) {
+    const double trim = blocked[first_gap].second + config_.detour_margin_m + lead;
+    if (trim > config_.max_lane_trim_m) break;
+    if (!passage_past(lane, blocked[first_gap].second, true, spacing_m)) {
+      r.reason = "lane blocked near " + xy(point_at(lane, blocked[first_gap].first, seg)) + ": no way past it out of the lane";
+      return r;
+    }
+    s_begin = trim;
+    ++first_gap;
+  }
+  while (last_gap > first_gap && blocked[last_gap - 1].second + config_.detour_margin_m + lead > s_end) {
+    const double trim = blocked[last_gap - 1].first - config_.detour_margin_m - lead;
+    if (total - trim > config_.max_lane_trim_m) break;
+    if (!passage_past(lane, blocked[last_gap - 1].first, false, spacing_m)) {
+      r.reason = "lane blocked near " + xy(point_at(lane, blocked[last_gap - 1].second, seg)) + ": no way past it out of the lane";
+      return r;
+    }
+    s_end = trim;
+    --last_gap;
+  }
+  if ((s_begin > 0.0 || s_end < total) && s_end - s_begin < 2.0 * lead) {
+    r.reason = "lane blocked near " + xy(point_at(lane, blocked.empty() ? 0.0 : blocked.front().first, seg)) +
+               ": less than " + std::to_string(2.0 * lead) + " m of it is free between its ends";
+    return r;
+  }
+  r.begin_s_m = s_begin;
+  r.end_s_m = s_end;
+  double s_cursor = s_begin;
   std::size_t seg_cursor = 0;
-  r.waypoints.push_back({lane.front(), SegmentKind::kRow});
-  for (const auto& [sa, sb] : blocked) {
+  r.waypoints.push_back({point_at(lane, s_begin, seg_cursor), SegmentKind::kRow, s_begin > 0.0});
+  for (std::size_t g = first_gap; g < last_gap; ++g) {
+    const auto [sa, sb] = blocked[g];
     const double a = sa - config_.detour_margin_m, b = sb + config_.detour_margin_m;
-    // A detour must leave the lane a straight lead (3 R_min) after its start and rejoin it one
-    // before its end: the headland turns are checked from straight lane ends, and a detour
-    // meeting a lane end would meet the turn's corner at an angle nothing checked.
-    const double lead = 3.0 * config_.smoothing.r_min_m;
-    if (a < s_cursor || (s_cursor == 0.0 && a < lead) || b + lead > total) {
+    if (a < s_cursor || (s_cursor == s_begin && a < s_begin + lead) || b + lead > s_end) {
       r.reason = "lane blocked near " + xy(point_at(lane, sa, seg)) + " too close to its end to detour";
+      if (s_begin > 0.0 || s_end < total) r.reason += " (after trimming the lane to its free part)";
       return r;
     }
     std::size_t seg_a = 0, seg_b = 0, seg_q = 0;
@@ -182,7 +271,7 @@ Planner::Route Planner::lane_route(const std::vector<Eigen::Vector2d>& lane, std
     Route d;
     d.reason = "no detour";
     std::vector<Waypoint> local;
-    const double tail_s = std::min(total, b + 3.0 * config_.smoothing.r_min_m);
+    const double tail_s = std::min(s_end, b + 3.0 * config_.smoothing.r_min_m);
     std::size_t seg_tail = 0;
     for (std::size_t attempt = 0; attempt <= config_.replan_margins_m.size() && !d.ok; ++attempt) {
       const CostMap wider = attempt == 0 ? map_ : map_.with_margin(config_.replan_margins_m[attempt - 1]);
@@ -202,10 +291,15 @@ Planner::Route Planner::lane_route(const std::vector<Eigen::Vector2d>& lane, std
     }
     r.waypoints.insert(r.waypoints.end(), local.begin() + 1, local.end());
     ++detours;
-    s_cursor = std::min(total, tail_s);
+    s_cursor = tail_s;
     seg_cursor = seg_tail;
   }
-  for (std::size_t k = seg_cursor + 1; k < lane.size(); ++k) r.waypoints.push_back({lane[k], SegmentKind::kRow});
+  std::size_t seg_end = 0;
+  const Eigen::Vector2d p_end = point_at(lane, s_end, seg_end);
+  for (std::size_t k = seg_cursor + 1; k <= seg_end; ++k) {
+    if ((lane[k] - p_end).norm() > 1e-9) r.waypoints.push_back({lane[k], SegmentKind::kRow});
+  }
+  r.waypoints.push_back({p_end, SegmentKind::kRow, s_end < total});
   r.ok = true;
   return r;
 }
@@ -213,7 +307,23 @@ Planner::Route Planner::lane_route(const std::vector<Eigen::Vector2d>& lane, std
 PlanResult Planner::finish(std::vector<Waypoint> polyline, bool smooth) {
   PlanResult out;
   out.polyline = simplify_polyline(polyline);
-  const SmoothResult sm = smooth ? smooth_polyline(out.polyline, config_.smoothing) : sharp_polyline(out.polyline);
+  SmoothResult sm = smooth ? smooth_polyline(out.polyline, config_.smoothing) : sharp_polyline(out.polyline);
+  if (smooth && !sm.ok && out.polyline.size() >= 2) {
+    // One corner the smoother cannot take must not sink the route: first repair the polyline
+    // where it is too tight (vertices merged or dropped where the straight is free), else keep
+    // each such corner sharp and smooth the rest; the sharp corners are reported.
+    const std::string strict_reason = sm.reason;
+    const RepairResult rep = repair_for_smoothing(map_, out.polyline, config_.smoothing);
+    if (rep.ok) sm = smooth_polyline(rep.waypoints, config_.smoothing);
+    if (rep.ok && sm.ok) {
+      out.polyline = rep.waypoints;
+      out.stats.smoothing_repair = "polyline repaired where " + strict_reason;
+    } else {
+      sm = smooth_polyline(out.polyline, config_.smoothing, CornerFallback::kSharp);
+      out.stats.sharp_corners_m = sm.sharp_corners_m;
+      out.stats.smoothing_repair = std::to_string(sm.sharp_corners_m.size()) + " corner(s) kept sharp (first: " + strict_reason + ")";
+    }
+  }
   if (!sm.ok) {
     out.reason = "smoothing failed: " + sm.reason;
     return out;

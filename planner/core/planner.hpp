@@ -31,6 +31,9 @@ struct PlannerConfig {
   int max_lane_skip = 4;                ///< largest skip tried when lanes are too close
   double lead_m = 1.5;                  ///< straight after the start and before a lane entry [m]
   double detour_margin_m = 1.0;         ///< detours leave the lane this far before an obstacle [m]
+  /// A lane blocked too near an end to detour is entered / left where it is free, at most
+  /// this far from that end (the rest is reported uncovered) [m]; 0: such a lane is skipped.
+  double max_lane_trim_m = 8.0;
   std::vector<double> replan_margins_m = {0.3, 0.5};  ///< wider inflation tried on re-plan [m]
 };
 
@@ -60,6 +63,15 @@ struct LaneSkip {
   std::string reason;
 };
 
+/// How much of a covered lane the route drives: a lane blocked near its end is entered or
+/// left where it is free (within FieldConfig-independent PlannerConfig::max_lane_trim_m).
+struct LaneCoverage {
+  int lane = 0;
+  double length_m = 0.0;     ///< the lane's length [m]
+  double covered_m = 0.0;    ///< driven along the lane [m]
+  double uncovered_m = 0.0;  ///< trimmed off its ends [m]
+};
+
 struct PlanStats {
   double length_m = 0.0;
   int lanes_covered = 0;
@@ -71,6 +83,11 @@ struct PlanStats {
   std::vector<std::string> turn_shapes;  ///< per turn: "u_turn", "bulb", "sharp", "detour"
   std::size_t astar_expansions = 0;
   std::size_t detours = 0;
+  /// Corners of the route the smoother could not take, kept sharp (the path stops turning
+  /// there: a reversal or too little straight); empty when every corner is smoothed.
+  std::vector<Eigen::Vector2d> sharp_corners_m;
+  std::string smoothing_repair;  ///< what was repaired to smooth the route ("" when nothing)
+  std::vector<LaneCoverage> lane_coverage;  ///< per covered lane: covered and uncovered length
 };
 
 struct PlanResult {
@@ -103,6 +120,10 @@ class Planner {
     bool ok = false;
     std::string reason;
     std::vector<Waypoint> waypoints;
+    // lane routes only: the driven part [begin, end] of the lane, as arc length along it
+    double lane_length_m = 0.0;
+    double begin_s_m = 0.0;
+    double end_s_m = 0.0;
   };
   Route astar_route(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                     common::SegmentKind kind, const CostMap& map);
@@ -112,7 +133,13 @@ class Planner {
                 const Eigen::Vector2d& after);
   /// Repairs a local polyline for smoothing, smooths it and checks the footprint.
   std::optional<std::string> smoothable(std::vector<Waypoint>& local);
-  Route lane_route(const std::vector<Eigen::Vector2d>& lane, std::size_t& detours);
+  /// The lane's route: detours round obstacles inside it, its ends trimmed where clutter
+  /// blocks them (row spacing `spacing_m` bounds the strip searched for a way past).
+  Route lane_route(const std::vector<Eigen::Vector2d>& lane, double spacing_m, std::size_t& detours);
+  /// Whether free cells join the lane, past clutter at arc length s_clutter, to its start
+  /// (at_start) or end headland, within the strip between its neighbouring rows.
+  bool passage_past(const std::vector<Eigen::Vector2d>& lane, double s_clutter, bool at_start,
+                    double spacing_m) const;
   /// A way from one lane's exit to the next lane's entry (exit .. entry), or why none fits.
   struct Connection {
     bool ok = false;

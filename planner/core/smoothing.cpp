@@ -119,7 +119,8 @@ SmoothResult sharp_polyline(const std::vector<Waypoint>& polyline) {
   return r;
 }
 
-SmoothResult smooth_polyline(const std::vector<Waypoint>& polyline, const SmoothingConfig& config) {
+SmoothResult smooth_polyline(const std::vector<Waypoint>& polyline, const SmoothingConfig& config,
+                             CornerFallback fallback) {
   SmoothResult r;
   const std::vector<Waypoint> w = simplify_polyline(polyline);
   if (w.size() < 2) {
@@ -127,24 +128,44 @@ SmoothResult smooth_polyline(const std::vector<Waypoint>& polyline, const Smooth
     return r;
   }
   const std::size_t n = w.size();
-  std::vector<double> d(n, 0.0);  // tangent length per vertex (0 at the ends)
+  const bool sharpen = fallback == CornerFallback::kSharp;
+  std::vector<double> d(n, 0.0);  // tangent length per vertex (0 at the ends and sharp corners)
+  std::vector<bool> sharp(n, false);
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const Eigen::Vector2d in = (w[i].p_m - w[i - 1].p_m).normalized();
     const Eigen::Vector2d out = (w[i + 1].p_m - w[i].p_m).normalized();
     d[i] = corner_tangent_m(deflection(in, out), config);
     if (d[i] >= 1e9) {
-      r.reason = "corner at " + where(w[i].p_m) + " reverses direction";
-      return r;
+      if (!sharpen) {
+        r.reason = "corner at " + where(w[i].p_m) + " reverses direction";
+        return r;
+      }
+      d[i] = 0.0;
+      sharp[i] = true;
     }
   }
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const double len = (w[i + 1].p_m - w[i].p_m).norm();
-    if (d[i] + d[i + 1] > len + 1e-9) {
+    if (d[i] + d[i + 1] <= len + 1e-9) continue;
+    if (!sharpen) {
       r.reason = "segment " + where(w[i].p_m) + " -> " + where(w[i + 1].p_m) + " is " +
                  std::to_string(len) + " m but its corners need " + std::to_string(d[i] + d[i + 1]) +
                  " m for R_min " + std::to_string(config.r_min_m) + " m";
       return r;
     }
+    // The corner needing the longer tangent goes sharp; if the other alone still does not
+    // fit, it goes too (a corner never shrinks below its minimal G2 tangent).
+    std::size_t k = d[i] >= d[i + 1] ? i : i + 1;
+    d[k] = 0.0;
+    sharp[k] = true;
+    k = k == i ? i + 1 : i;
+    if (d[k] > len + 1e-9) {
+      d[k] = 0.0;
+      sharp[k] = true;
+    }
+  }
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    if (sharp[i]) r.sharp_corners_m.push_back(w[i].p_m);
   }
   Eigen::Vector2d cursor = w[0].p_m;
   for (std::size_t i = 0; i + 1 < n; ++i) {

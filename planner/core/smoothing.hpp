@@ -40,15 +40,28 @@ struct SmoothResult {
   bool ok = false;
   std::string reason;  ///< why the polyline cannot be smoothed within the limits
   std::vector<Primitive> primitives;
+  /// Corners left sharp (CornerFallback::kSharp): a reversal, or a corner whose segments are
+  /// too short for its G2 curve. The path stops there and leaves in the new direction.
+  std::vector<Eigen::Vector2d> sharp_corners_m;
+};
+
+/// What smooth_polyline does with a corner it cannot take within R_min.
+enum class CornerFallback {
+  kFail,   ///< the whole result fails with the corner in the reason (local checks use this)
+  kSharp,  ///< that corner alone stays a sharp polyline vertex; the rest is smoothed
 };
 
 /// Drops repeated vertices (the last one's outgoing kind is kept) and collinear vertices
 /// between segments of the same kind (never a fixed one).
 std::vector<Waypoint> simplify_polyline(const std::vector<Waypoint>& polyline);
 
-/// Replaces every corner by a G2 corner of minimal tangent length for 1/R_min; fails (with
-/// the corner's position in the reason) where two corners need more straight than there is.
-SmoothResult smooth_polyline(const std::vector<Waypoint>& polyline, const SmoothingConfig& config);
+/// Replaces every corner by a G2 corner of minimal tangent length for 1/R_min. A corner that
+/// reverses direction, or where two corners need more straight than there is, fails the
+/// result (kFail, with the corner's position in the reason) or stays sharp (kSharp: of two
+/// corners sharing a too-short segment, the one needing the longer tangent; listed in
+/// sharp_corners_m). Curvature stays within 1/R_min on every smoothed corner either way.
+SmoothResult smooth_polyline(const std::vector<Waypoint>& polyline, const SmoothingConfig& config,
+                             CornerFallback fallback = CornerFallback::kFail);
 
 /// The polyline as straight primitives with sharp corners (the paper's plain comb path).
 SmoothResult sharp_polyline(const std::vector<Waypoint>& polyline);

@@ -31,6 +31,7 @@ std::string sequence_yaml(const GeneratorConfig& c, const OusterLidar& lidar, in
      << "metadata: " << c.lidar_metadata_path << "\n"
      << "rows: " << lidar.rows() << "\ncols: " << lidar.cols() << "\n"
      << "sweep_period_s: " << lidar.sweep_period_s() << "\n"
+     << "sweep_interval_s: " << lidar.record_interval_s() << "\n"
      << "scans: " << scans << "\n"
      << "datum: {latitude_deg: " << c.world.datum.latitude_deg
      << ", longitude_deg: " << c.world.datum.longitude_deg
@@ -99,14 +100,15 @@ void write_truth_files(const fs::path& tmp, const World& world, const common::Pa
 /// Casts sweeps 0 .. total-1 along the trajectory into the sinks; sweep i + 1 is cast while
 /// sweep i is written.
 void cast_sweeps(const OusterLidar& lidar, const Scene& scene, const Trajectory& traj,
-                 int64_t total, Sinks& sinks, GenerateSummary& sum, const ProgressFn& progress) {
-  const double period = lidar.sweep_period_s();
+                 const std::vector<double>& starts_s, Sinks& sinks, GenerateSummary& sum,
+                 const ProgressFn& progress) {
+  const auto total = static_cast<int64_t>(starts_s.size());
   const Eigen::Isometry3d T_base_sensor = lidar.T_base_sensor();
   const auto pose_fn = [&](double t) { return traj.T_map_base(t) * T_base_sensor; };
   std::future<void> writing;
   for (int64_t i = 0; i < total; ++i) {
     const auto ts = Clock::now();
-    auto scan = std::make_shared<const Scan>(lidar.scan(scene, i, i * period, pose_fn));
+    auto scan = std::make_shared<const Scan>(lidar.scan(scene, i, starts_s[static_cast<std::size_t>(i)], pose_fn));
     sum.sweep_wall_s += seconds_since(ts);
     sum.returns += static_cast<int64_t>(scan->returns());
     if (writing.valid()) writing.get();
@@ -128,6 +130,7 @@ std::string summary_json(const GenerateSummary& sum, const GeneratorConfig& c) {
       {"grid_occupied_fraction", sum.grid_occupied_fraction},
       {"sweep_wall_s", sum.sweep_wall_s}, {"total_wall_s", sum.total_wall_s},
       {"scans_per_s", sum.sweep_wall_s > 0 ? sum.scans / sum.sweep_wall_s : 0.0},
+      {"record_rate_hz", c.lidar.record_rate_hz},
       {"start_utime", c.output.start_utime}, {"metadata", c.lidar_metadata_path}};
   return j.dump(2) + "\n";
 }
@@ -154,10 +157,12 @@ GenerateSummary generate(const GeneratorConfig& c, const GenerateOptions& o,
   const common::OccupancyGrid grid = make_truth_grid(world, c.grid);
   write_truth_files(tmp, world, route, traj, grid, c);
 
-  const double period = lidar.sweep_period_s();
-  int64_t total = static_cast<int64_t>(std::floor(traj.duration_s() / period + 1e-9));
-  if (o.max_scans > 0) total = std::min(total, o.max_scans);
-  if (!o.sweeps) total = 0;
+  std::vector<double> starts_s;
+  if (o.sweeps) {
+    starts_s = sweep_start_times_s(traj.duration_s(), lidar.sweep_period_s(),
+                                   lidar.record_interval_s(), o.max_scans);
+  }
+  const auto total = static_cast<int64_t>(starts_s.size());
   Sinks sinks{traj, fixes, 1.0 / c.output.truth_rate_hz, "os1-" + std::to_string(lidar.rows()),
               c.output.lcm_organised, nullptr, nullptr};
   if (c.output.kitti && total > 0) {
@@ -167,7 +172,7 @@ GenerateSummary generate(const GeneratorConfig& c, const GenerateOptions& o,
     sinks.log = std::make_unique<LcmLogWriter>((tmp / "drive.lcmlog").string(),
                                                c.output.start_utime);
   }
-  cast_sweeps(lidar, scene, traj, total, sinks, sum, progress);
+  cast_sweeps(lidar, scene, traj, starts_s, sinks, sum, progress);
   if (sinks.kitti) {
     sinks.kitti->close();
     common::write_file_atomically((tmp / "kitti" / "sequence.yaml").string(),

@@ -63,6 +63,7 @@ void read_lidar(const ConfigReader& r, const std::string& config_dir, GeneratorC
   // the mount (T_base_lidar): robot.yaml
   s.read("seed", l.seed);
   s.read("threads", l.threads, 1, 256);
+  s.read("record_rate_hz", l.record_rate_hz, 0.0, 1000.0);
   s.read("scene.low_cell_m", c.scene.low_cell_m, 0.1f, 20.0f);
   s.read("scene.tall_cell_m", c.scene.tall_cell_m, 0.1f, 50.0f);
 }

@@ -60,6 +60,22 @@ common::OusterMetadata nominal_os1_64_metadata() {
   return m;
 }
 
+std::vector<double> sweep_start_times_s(double duration_s, double sweep_period_s,
+                                        double interval_s, int64_t max_sweeps) {
+  if (!(sweep_period_s > 0.0) || !(interval_s > 0.0)) {
+    throw std::invalid_argument("sweep_start_times_s: the sweep period and interval must be positive");
+  }
+  std::vector<double> t;
+  // Sweep i starts at i * interval and must end by the end of the drive; with interval ==
+  // period this is floor(duration / period) sweeps, as the generator always made.
+  for (int64_t i = 0; max_sweeps <= 0 || i < max_sweeps; ++i) {
+    const double start = static_cast<double>(i) * interval_s;
+    if (start + sweep_period_s > duration_s + 1e-9) break;
+    t.push_back(start);
+  }
+  return t;
+}
+
 std::size_t Scan::returns() const {
   return static_cast<std::size_t>(
       std::count_if(range_m.begin(), range_m.end(), [](float r) { return r > 0.0f; }));
@@ -74,6 +90,11 @@ OusterLidar::OusterLidar(const common::OusterMetadata& meta, const LidarConfig& 
     throw std::invalid_argument("OusterLidar: metadata " + meta.source + " has no beams");
   }
   if (config.threads < 1) throw std::invalid_argument("lidar threads must be >= 1");
+  if (!(config.record_rate_hz >= 0.0) || config.record_rate_hz > frequency_hz_ * (1.0 + 1e-9)) {
+    throw std::invalid_argument("lidar.record_rate_hz must be 0 (every sweep) or in (0, " +
+                                std::to_string(frequency_hz_) + "] Hz (the sensor's rate in " +
+                                meta.source + "), got " + std::to_string(config.record_rate_hz));
+  }
   if (!(config.max_range_m > config.min_range_m) || config.min_range_m < 0) {
     throw std::invalid_argument("lidar: need 0 <= min_range_m < max_range_m");
   }

@@ -27,7 +27,18 @@ struct LidarConfig {
   Eigen::Vector3d mount_rpy_rad{0.0, 0.0, 0.0};
   uint64_t seed = 7;
   int threads = 2;                     ///< worker threads per scan
+  /// Sweeps recorded per second [Hz]; 0: every sweep (the sensor's own rate, 10 Hz for the
+  /// OS1). A lower rate records one full sweep every 1/record_rate_hz s (each sweep still
+  /// spins in the sensor's period) and skips the ones between: fewer, farther-apart sweeps
+  /// for long drives. Must not exceed the sensor's rate.
+  double record_rate_hz = 0.0;
 };
+
+/// Start times [s] of the recorded sweeps of a drive of `duration_s`: 0, interval, 2 interval,
+/// ... for every sweep that ends within the drive (a sweep lasts `sweep_period_s`), at most
+/// `max_sweeps` of them (0: no limit).
+std::vector<double> sweep_start_times_s(double duration_s, double sweep_period_s,
+                                        double interval_s, int64_t max_sweeps = 0);
 
 /// One sweep, organised rows x cols in destaggered order (index = ring * cols + column), the
 /// column of a pixel as Ouster's destagger would place it. A pixel without a return has
@@ -64,6 +75,10 @@ class OusterLidar {
   int rows() const { return rows_; }
   int cols() const { return cols_; }
   double sweep_period_s() const { return 1.0 / frequency_hz_; }
+  /// Time between the starts of recorded sweeps [s]: the sweep period, or 1/record_rate_hz.
+  double record_interval_s() const {
+    return config_.record_rate_hz > 0.0 ? 1.0 / config_.record_rate_hz : sweep_period_s();
+  }
   /// Time between columns [s].
   double column_period_s() const { return sweep_period_s() / cols_; }
   const LidarConfig& config() const { return config_; }

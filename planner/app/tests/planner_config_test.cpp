@@ -60,7 +60,7 @@ TEST(PlannerConfig, DefaultsEqualShippedFiles) {
   SAME(planner.speed.transit_speed_mps); SAME(planner.speed.lateral_accel_mps2);
   SAME(planner.speed.accel_mps2); SAME(planner.speed.decel_mps2); SAME(planner.speed.start_speed_mps);
   SAME(planner.turn_policy); SAME(planner.max_lane_skip); SAME(planner.lead_m);
-  SAME(planner.detour_margin_m); SAME(planner.replan_margins_m);
+  SAME(planner.detour_margin_m); SAME(planner.replan_margins_m); SAME(planner.max_lane_trim_m);
   SAME(rows.occupied_threshold); SAME(rows.min_row_length_m); SAME(rows.max_row_width_m);
   SAME(rows.max_row_gap_m); SAME(rows.min_bin_fraction);
   SAME(datum.latitude_deg); SAME(datum.longitude_deg); SAME(datum.height_m); SAME(field_file);

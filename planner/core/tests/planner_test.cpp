@@ -306,6 +306,76 @@ TEST(Planner, UnreachableLaneIsSkippedWithTheReason) {
   for (const auto& p : r.path.samples()) ASSERT_TRUE(planner.cost_map().footprint_free(p.x_m, p.y_m, p.yaw_rad));
 }
 
+// Clutter at a lane's mouth (a box just inside the rows' start, off the lane's centreline,
+// leaving a passage beside it): too near the end for an in-lane detour, so the lane is
+// entered / left where it is free and the turn threads past the box. The lane is covered
+// minus the blocked stretch, and that is reported; with max_lane_trim_m = 0 it is skipped.
+TEST(Planner, LaneBlockedNearItsEndIsCoveredMinusTheBlockedPart) {
+  SyntheticVineyardSpec s;
+  s.width_m = 30.0;
+  s.height_m = 40.0;
+  s.rows = 7;
+  s.first_row_x_m = 4.5;
+  s.headland_m = 8.0;
+  s.boxes.push_back({14.4, 8.6, 15.0, 9.2});  // in the lane at x = 15, 1.4 m inside its start
+  const auto v = make_synthetic_vineyard(s);
+  const PlannerConfig c = paper_config();
+  Planner planner(v.grid, c);
+  const FieldLayout f = make_field_layout(v.rows, c.field);
+  int lane15 = -1;
+  for (const Lane& l : f.lanes) lane15 = std::abs(l.points_m.front().x() - 15.0) < 0.1 ? l.index : lane15;
+  ASSERT_GE(lane15, 0);
+  const PlanResult r = planner.plan_coverage(f, {.start = {1.5, 2.0, M_PI / 2}});
+  ASSERT_TRUE(r.ok) << r.reason;
+  for (const LaneSkip& k : r.stats.skipped) ADD_FAILURE() << "lane " << k.lane << ": " << k.reason;
+  EXPECT_EQ(r.stats.lanes_covered, 8);
+  ASSERT_EQ(r.stats.lane_coverage.size(), 8u);
+  const Lane& lane = f.lanes[lane15];
+  const double lane_start_y = std::min(lane.points_m.front().y(), lane.points_m.back().y());
+  const double lane_length = std::abs(lane.points_m.back().y() - lane.points_m.front().y());
+  for (const LaneCoverage& lc : r.stats.lane_coverage) {
+    EXPECT_NEAR(lc.length_m, lane_length, 1e-6);
+    EXPECT_NEAR(lc.covered_m + lc.uncovered_m, lc.length_m, 1e-9);
+    if (lc.lane != lane15) {
+      EXPECT_NEAR(lc.uncovered_m, 0.0, 1e-9) << "lane " << lc.lane;
+      continue;
+    }
+    // The blocked stretch ends where the box's inflation (half-width + margin) leaves the
+    // centreline; the lane is entered a detour margin and a straight lead (3 R_min) beyond it.
+    const double inflation = c.cost_map.robot_half_width_m + c.cost_map.inflation_margin_m;
+    const double expected = 9.2 + inflation + c.detour_margin_m + 3.0 * c.smoothing.r_min_m - lane_start_y;
+    EXPECT_NEAR(lc.uncovered_m, expected, 0.15);
+    // Independently from the path: the row samples on the lane's centreline start there.
+    double first_y = 1e9;
+    for (const auto& p : r.path.samples()) {
+      if (p.kind == SegmentKind::kRow && std::abs(p.x_m - 15.0) < 0.02) first_y = std::min(first_y, p.y_m);
+    }
+    EXPECT_NEAR(first_y - lane_start_y, lc.uncovered_m, 0.5);
+    EXPECT_GT(first_y, 9.2 + inflation);
+  }
+  EXPECT_NE(turn_summary(r.stats).find("1 lane trimmed"), std::string::npos) << turn_summary(r.stats);
+  expect_curvature_bounded_and_continuous(r.path, c.smoothing.r_min_m);
+  // Independent collision check: dense points of the footprint against the raw grid.
+  for (std::size_t i = 0; i < r.path.size(); i += 2) {
+    const auto& p = r.path[i];
+    for (double a = -0.5; a <= 0.5; a += 0.05) {
+      for (double b = -0.35; b <= 0.35; b += 0.05) {
+        const auto cell = v.grid.world_to_cell(p.x_m + a * std::cos(p.yaw_rad) - b * std::sin(p.yaw_rad),
+                                               p.y_m + a * std::sin(p.yaw_rad) + b * std::cos(p.yaw_rad));
+        ASSERT_TRUE(cell && v.grid.at(cell->x(), cell->y()) == 0) << "sample " << i;
+      }
+    }
+  }
+  PlannerConfig strict = c;
+  strict.max_lane_trim_m = 0.0;
+  Planner no_trim(v.grid, strict);
+  const PlanResult skipped = no_trim.plan_coverage(f, {.start = {1.5, 2.0, M_PI / 2}});
+  ASSERT_TRUE(skipped.ok) << skipped.reason;
+  ASSERT_EQ(skipped.stats.skipped.size(), 1u);
+  EXPECT_EQ(skipped.stats.skipped[0].lane, lane15);
+  EXPECT_NE(skipped.stats.skipped[0].reason.find("too close to its end"), std::string::npos) << skipped.stats.skipped[0].reason;
+}
+
 TEST(Planner, BadInputsGiveClearReasons) {
   const auto v = make_paper_30x30_vineyard();
   Planner planner(v.grid, paper_config());

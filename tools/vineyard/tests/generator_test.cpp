@@ -137,6 +137,56 @@ TEST_F(GeneratorTest, RefusesToOverwriteWithoutForce) {
 namespace orchard::vineyard {
 namespace {
 
+// lidar.record_rate_hz: 2 Hz records one full 0.1 s sweep every 0.5 s; times, poses, the LCM
+// log's sweeps and their point times follow that rate, and the GNSS and truth streams do not
+// change with it.
+TEST_F(GeneratorTest, RecordRateSpacesTheSweeps) {
+  config_.lidar.record_rate_hz = 2.0;
+  const GenerateSummary s = run("slow");
+  EXPECT_EQ(s.scans, 6);
+  const fs::path out = dir_ / "slow";
+  std::ifstream times(out / "kitti/times.txt");
+  for (int i = 0; i < 6; ++i) {
+    double t = -1;
+    times >> t;
+    EXPECT_NEAR(t, 0.5 * i, 1e-9);
+  }
+  lcm::LogFile log((out / "drive.lcmlog").string(), "r");
+  ASSERT_TRUE(log.good());
+  std::map<std::string, int> count;
+  std::vector<int64_t> sweep_us;
+  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+    ++count[ev->channel];
+    if (ev->channel != "LIDAR_POINTS") continue;
+    orchard::point_cloud_t m;
+    ASSERT_GT(m.decode(ev->data, 0, ev->datalen), 0);
+    sweep_us.push_back(m.utime);
+    for (int k = 0; k < m.num_points; k += 97) EXPECT_LT(m.time_offset_s[k], 0.1f);  // one spin
+  }
+  ASSERT_EQ(sweep_us.size(), 6u);
+  for (std::size_t i = 1; i < sweep_us.size(); ++i) EXPECT_NEAR(sweep_us[i] - sweep_us[i - 1], 500000, 2);
+  EXPECT_EQ(count["GNSS_FIX"], 27);   // 10 Hz, t = 0 .. 2.6 s (the last sweep ends at 2.6 s)
+  EXPECT_EQ(count["SIM_TRUTH"], 131); // 50 Hz
+  const YAML::Node seq = YAML::LoadFile((out / "kitti/sequence.yaml").string());
+  EXPECT_DOUBLE_EQ(seq["sweep_interval_s"].as<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(seq["sweep_period_s"].as<double>(), 0.1);
+}
+
+TEST(GeneratorConfig, RecordRateIsReadAndChecked) {
+  EXPECT_DOUBLE_EQ(load_vineyard_config({}, {}, "").lidar.record_rate_hz, 0.0);  // every sweep
+  EXPECT_DOUBLE_EQ(load_vineyard_config({}, {"lidar.record_rate_hz=2"}, "").lidar.record_rate_hz, 2.0);
+  EXPECT_THROW(load_vineyard_config({}, {"lidar.record_rate_hz=-1"}, ""), common::ConfigError);
+  if (!testing::have_metadata()) GTEST_SKIP() << "shared data absent";
+  LidarConfig fast;
+  fast.record_rate_hz = 20.0;  // faster than the OS1 spins
+  try {
+    OusterLidar(common::read_ouster_metadata(testing::os1_64_metadata_path()), fast);
+    FAIL() << "a record rate above the sensor's must be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lidar.record_rate_hz"), std::string::npos) << e.what();
+  }
+}
+
 TEST(GeneratorConfig, DefaultFileIsThePapersPlotAndFullyRead) {
   const GeneratorConfig c = load_generator_config(
       std::string(ORCHARD_SOURCE_DIR) + "/config/vineyard.yaml", "/default/meta.json");
@@ -165,6 +215,7 @@ TEST(GeneratorConfig, DefaultsEqualShippedFiles) {
   SAME(lidar.mount_xyz_m); SAME(lidar.mount_rpy_rad); SAME(lidar.range_noise_sigma_m);
   SAME(lidar.max_range_m); SAME(lidar.min_range_m); SAME(lidar.dropout_probability);
   SAME(lidar.intensity_noise); SAME(lidar.seed); SAME(lidar.threads); SAME(lidar_metadata_path);
+  SAME(lidar.record_rate_hz);
   SAME(scene.low_cell_m); SAME(scene.tall_cell_m);
   SAME(drive.route); SAME(drive.first_lane); SAME(drive.lanes_apart); SAME(drive.loop_overlap_m);
   SAME(drive.approach_m); SAME(drive.speed_mps); SAME(drive.accel_mps2); SAME(drive.rate_hz);

@@ -33,6 +33,28 @@ class LidarTest : public ::testing::Test {
   common::OusterMetadata meta_;
 };
 
+// Recorded sweeps: start i * interval, every one ends within the drive, none more fits, and
+// with interval == period the count is floor(duration / period) (the generator's old rule).
+TEST(SweepStartTimes, FollowTheIntervalAndFitTheDrive) {
+  for (double duration : {0.05, 0.1, 1.0, 7.33, 123.4}) {
+    for (double interval : {0.1, 0.25, 0.5, 0.75, 1.3}) {
+      const auto t = sweep_start_times_s(duration, 0.1, interval);
+      for (std::size_t i = 0; i < t.size(); ++i) {
+        EXPECT_NEAR(t[i], static_cast<double>(i) * interval, 1e-12);
+        EXPECT_LE(t[i] + 0.1, duration + 1e-9);
+      }
+      EXPECT_GT(static_cast<double>(t.size()) * interval + 0.1, duration - 1e-9)
+          << "one more sweep would still fit: duration " << duration << ", interval " << interval;
+      if (interval == 0.1) {
+        EXPECT_EQ(static_cast<double>(t.size()), std::floor(duration / 0.1 + 1e-9)) << duration;
+      }
+      const auto capped = sweep_start_times_s(duration, 0.1, interval, 3);
+      EXPECT_EQ(capped.size(), std::min<std::size_t>(3, t.size()));
+    }
+  }
+  EXPECT_THROW(sweep_start_times_s(1.0, 0.1, 0.0), std::invalid_argument);
+}
+
 TEST_F(LidarTest, BeamAnglesEqualTheMetadata) {
   const OusterLidar lidar(meta_, exact_config());
   ASSERT_EQ(lidar.rows(), 64);
