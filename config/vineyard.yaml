@@ -48,7 +48,7 @@ lidar:
   seed: 7
   threads: 2
   record_rate_hz: 0.0         # sweeps recorded per second; 0: every sweep (the OS1's 10 Hz).
-                              # Lower: one sweep every 1/rate s (the mission's paper plot: 2)
+                              # Lower: one sweep every 1/rate s (the mission's paper plot: 5)
   scene: {low_cell_m: 1.0, tall_cell_m: 4.0}
 
 drive:

@@ -116,6 +116,15 @@ std::string write_report(const std::string& out_dir, const MissionFacts& f) {
   md << "- Start pose: (" << std::setprecision(2) << f.start.x_m << ", " << f.start.y_m
      << ") m, yaw " << f.start.yaw_rad << " rad\n";
 
+  if (!f.stages.empty()) {
+    md << "\n## Stages\n\n| stage | wall s | CPU s |\n|---|---|---|\n";
+    for (const StageTime& t : f.stages) {
+      md << "| " << t.name << " | " << std::setprecision(1) << t.wall_s << " | ";
+      if (t.cpu_s >= 0.0) md << t.cpu_s; else md << "-";
+      md << " |\n";
+    }
+  }
+
   md << "\n## Tracking (the paper's Table 2 layout; truth position vs path)\n\n```\n"
      << f.eval_text << "```\n\n![tracking](tracking_lateral.png) ![xy](tracking_xy.png)\n";
 

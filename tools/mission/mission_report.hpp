@@ -14,6 +14,13 @@ struct StartPose {
   double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
 };
 
+/// One stage of the mission and what it cost.
+struct StageTime {
+  std::string name;
+  double wall_s = 0.0;
+  double cpu_s = -1.0;  ///< user + system of the stage's own process; < 0: not measured
+};
+
 struct MissionFacts {
   std::string lcm_url;
   StartPose start;
@@ -25,6 +32,7 @@ struct MissionFacts {
   std::string eval_text;                     ///< orchard-eval's Table 2 output
   std::string world_dir, map_dir, mission_log;
   double wall_s = 0.0;
+  std::vector<StageTime> stages;             ///< in the order they ran
   bool fast = false;                         ///< lockstep simulated time
   bool datum_known = false;                  ///< the map frame's datum (world config)
   double datum_latitude_deg = 0.0, datum_longitude_deg = 0.0, datum_height_m = 0.0;

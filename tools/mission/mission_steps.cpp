@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <sys/resource.h>
 #include <sys/un.h>
 #include <unistd.h>
 
@@ -29,6 +30,8 @@ namespace orchard::mission {
 namespace {
 
 constexpr int kSteps = 7;
+// Sweeps recorded per second on the paper plot's mapping drive (--paper-plot --whole-field).
+constexpr const char* kPlotRecordRateHz = "5";
 
 void banner(int step, const std::string& what) {
   std::cout << "\n[" << step << "/" << kSteps << "] " << what << std::endl;
@@ -57,6 +60,14 @@ std::string tail(const std::string& path, int lines) {
   return os.str();
 }
 
+// CPU time (user + system) of every reaped child so far [s].
+double children_cpu_s() {
+  rusage ru{};
+  getrusage(RUSAGE_CHILDREN, &ru);
+  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
 struct Context {
   const MissionOptions& opt;
   const std::function<bool()>& stop;
@@ -76,15 +87,25 @@ struct Context {
     return opt.source_dir + "/config/" + name;
   }
 
-  // Runs a batch tool to completion, echoing its newest log line every few seconds.
+  std::vector<StageTime> stages;  ///< batch stages: wall and CPU time
+
+  // Runs a batch tool to completion, echoing its newest log line every few seconds; its wall
+  // time and CPU time (user + system of the reaped child) go to `stages`.
   void run_batch(const std::string& name, std::vector<std::string> argv, double timeout_s) {
     const std::string log = logs + "/" + name + ".log";
+    const double cpu0 = children_cpu_s();
     const pid_t pid = group.start({name, std::move(argv), log});
     const auto start = std::chrono::steady_clock::now();
     std::string shown;
     while (true) {
       if (auto e = group.wait(pid, std::chrono::milliseconds(2000))) {
-        if (e->exit_code == 0 && e->signal == 0) return;
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        stages.push_back({name, wall, children_cpu_s() - cpu0});
+        if (e->exit_code == 0 && e->signal == 0) {
+          std::cout << "    " << name << ": done in " << std::fixed << std::setprecision(1) << wall
+                    << " s wall, " << stages.back().cpu_s << " s CPU" << std::endl;
+          return;
+        }
         throw std::runtime_error(name + " failed (" + describe(*e) + "); last lines of " + log +
                                  ":\n" + tail(log, 15));
       }
@@ -232,11 +253,14 @@ void make_world_and_map(Context& ctx, const std::string& world, const std::strin
   // The whole field is planned on the map: the mapping drive then covers every lane.
   if (opt.whole_field) vy.insert(vy.end(), {"--route", "coverage"});
   // The paper's plot: every other lane from the outermost (the LiDAR sees the rows on both
-  // sides and the lanes beyond them) at 1.5 m/s: about 3,500 m and 23,000 sweeps instead of
-  // 5,573 m and 56,000.
+  // sides and the lanes beyond them) at 1.5 m/s, one sweep recorded every 0.2 s (0.3 m
+  // apart): about 3,155 m and 10,500 sweeps instead of 21,000 at the OS1's 10 Hz. Measured on
+  // the small world (README "Whole field"): orchard-mapper tracks at 0.3 m (ATE 0.025 m) and
+  // loses track at 0.375 m and beyond (ATE 0.8-1.7 m), so sparser is not an option today.
   if (opt.whole_field && !opt.small_world) {
     vy.insert(vy.end(), {"--set", "drive.first_lane=-1", "--set", "drive.coverage_lane_step=2",
-                         "--set", "drive.speed_mps=1.5"});
+                         "--set", "drive.speed_mps=1.5", "--set",
+                         std::string("lidar.record_rate_hz=") + kPlotRecordRateHz});
   }
   if (opt.max_scans > 0) vy.insert(vy.end(), {"--max-scans", std::to_string(opt.max_scans)});
   ctx.run_batch("orchard-vineyard", vy, opt.batch_timeout_s);
@@ -435,7 +459,7 @@ std::string publish_report(const std::string& partial, const std::string& out, s
 }  // namespace
 
 int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
-  Context ctx{opt, stop, {}, "", "", "", "", ""};
+  Context ctx{opt, stop, {}, "", "", "", "", "", {}};
   const std::string out = fs::absolute(opt.out_dir).lexically_normal().string();
   ctx.report = prepare_partial(opt, out);
   ctx.work = ctx.report + "/work";
@@ -461,6 +485,8 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   const LaneChoice lanes = choose_lanes(facts.world_dir + "/field.yaml", facts.world_dir + "/route.csv",
                                         opt.lanes, opt.whole_field);
   facts.start = lanes.start;
+  const double services_cpu0 = children_cpu_s();
+  const auto services_t0 = std::chrono::steady_clock::now();
   const Services svc = start_services(ctx, lanes.start, facts.world_dir, facts.map_dir);
   facts.mission_log = svc.mission_log;
   MissionLink link(ctx.lcm_url, ctx.key_file);
@@ -468,10 +494,20 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   ctx.check_alive(svc.planner);  // it answers PLAN_REQUEST once its map is loaded
   ctx.check_alive(svc.sim);
 
+  const auto t_plan = std::chrono::steady_clock::now();
   facts.plan = plan_route(link, lanes, opt.speed_mps);
+  const auto t_drive = std::chrono::steady_clock::now();
+  ctx.stages.push_back({"planning + path delivery (orchard-planner over LCM)",
+                        std::chrono::duration<double>(t_drive - t_plan).count(), -1.0});
   drive_route(ctx, link, svc, facts);
+  ctx.stages.push_back({std::string("drive (sim + controller") + (opt.fast ? ", --fast)" : ")"),
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_drive).count(), -1.0});
   stop_services(ctx, svc);
+  ctx.stages.push_back({"services from start to stop (sim, controller, planner, lcm-logger; CPU of all four)",
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - services_t0).count(),
+                        children_cpu_s() - services_cpu0});
   facts.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  facts.stages = ctx.stages;  // the evaluation's own stages come after the report is written
   std::string md = evaluate_and_report(ctx, facts);
   ctx.group.stop_all();
   md = publish_report(ctx.report, out, md);
