@@ -277,6 +277,17 @@ Planner::Route Planner::lane_route(const std::vector<Eigen::Vector2d>& lane, dou
       const CostMap wider = attempt == 0 ? map_ : map_.with_margin(config_.replan_margins_m[attempt - 1]);
       d = astar_route(pa, pb, SegmentKind::kRow, wider);
       if (!d.ok) continue;
+      // A detour passes the obstacle inside the lane. One that runs back out of the lane and
+      // round through the headland reverses on the lane (the pure pursuit cannot follow it):
+      // the lane is blocked across there.
+      double detour_m = 0.0;
+      for (std::size_t k = 1; k < d.waypoints.size(); ++k) detour_m += (d.waypoints[k].p_m - d.waypoints[k - 1].p_m).norm();
+      if (detour_m > 2.0 * (pb - pa).norm() + 4.0) {
+        d.ok = false;
+        d.reason = "blocked across: the only way past is " + std::to_string(static_cast<int>(detour_m)) +
+                   " m round, out of the lane";
+        break;
+      }
       local = {r.waypoints.back()};
       local.insert(local.end(), d.waypoints.begin(), d.waypoints.end());
       local.push_back({point_at(lane, tail_s, seg_tail), SegmentKind::kRow, true});

@@ -376,6 +376,33 @@ TEST(Planner, LaneBlockedNearItsEndIsCoveredMinusTheBlockedPart) {
   EXPECT_NE(skipped.stats.skipped[0].reason.find("too close to its end"), std::string::npos) << skipped.stats.skipped[0].reason;
 }
 
+// A lane blocked right across in its middle: the only "detour" runs back out of the lane and
+// round through the headland, which would reverse on the lane. The lane is skipped with the
+// reason, and the route has no corner the smoother had to leave sharp.
+TEST(Planner, LaneBlockedAcrossIsSkippedNotDetouredRoundTheField) {
+  SyntheticVineyardSpec s;
+  s.width_m = 30.0;
+  s.height_m = 40.0;
+  s.rows = 7;
+  s.first_row_x_m = 4.5;
+  s.headland_m = 8.0;
+  s.boxes.push_back({13.5, 19.5, 16.5, 20.5});  // across the lane at x = 15, mid-row
+  const auto v = make_synthetic_vineyard(s);
+  const PlannerConfig c = paper_config();
+  Planner planner(v.grid, c);
+  const FieldLayout f = make_field_layout(v.rows, c.field);
+  const PlanResult r = planner.plan_coverage(f, {.start = {1.5, 2.0, M_PI / 2}});
+  ASSERT_TRUE(r.ok) << r.reason;
+  ASSERT_EQ(r.stats.skipped.size(), 1u);
+  EXPECT_NE(r.stats.skipped[0].reason.find("blocked across"), std::string::npos) << r.stats.skipped[0].reason;
+  EXPECT_EQ(r.stats.lanes_covered, 7);
+  EXPECT_TRUE(r.stats.sharp_corners_m.empty());
+  // No reversal anywhere: consecutive samples never turn by more than 90 degrees.
+  for (std::size_t i = 1; i < r.path.size(); ++i) {
+    ASSERT_LT(std::abs(std::remainder(r.path[i].yaw_rad - r.path[i - 1].yaw_rad, 2 * M_PI)), M_PI / 2) << i;
+  }
+}
+
 TEST(Planner, BadInputsGiveClearReasons) {
   const auto v = make_paper_30x30_vineyard();
   Planner planner(v.grid, paper_config());
