@@ -1,15 +1,19 @@
 // Runs the orchard-planner executable on generated files.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "common/map_server_io.hpp"
 #include "planner/io/field_io.hpp"
 #include "planner/io/path_io.hpp"
 #include "planner/core/synthetic_vineyard.hpp"
+#include "tests/support/child.hpp"
 #include "tests/support/test_dir.hpp"
 
 namespace orchard::planner::app {
@@ -87,16 +91,23 @@ TEST_F(Cli, GoalAndRows) {
 }
 
 TEST_F(Cli, ServeStopsCleanlyOnSigterm) {
+  // SIGTERM once the server says it serves: sent earlier (a fixed 1 s under a loaded machine
+  // did), it lands before main installs the handler and the default action kills the process,
+  // which is not what this test is about.
   const std::string log = p("serve.txt");
-  const std::string cmd = "timeout --preserve-status -s TERM 1 " + std::string(ORCHARD_BINARY_DIR) +
-                          "/planner/app/orchard-planner serve --map " + p("grid.yaml") + " --field " + p("field.yaml") +
-                          " --lcm-url 'udpm://239.255.76.67:7796?ttl=0' > " + log + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  EXPECT_EQ(WEXITSTATUS(rc), 0) << ss.str();
-  EXPECT_NE(ss.str().find("stopped"), std::string::npos) << ss.str();
+  test_support::Child serve({std::string(ORCHARD_BINARY_DIR) + "/planner/app/orchard-planner", "serve",
+                             "--map", p("grid.yaml"), "--field", p("field.yaml"), "--lcm-url",
+                             "udpm://239.255.76.67:7796?ttl=0"},
+                            log);
+  ASSERT_TRUE(serve.started());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (test_support::read_text(log).find("serving on") == std::string::npos && serve.running() &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_NE(test_support::read_text(log).find("serving on"), std::string::npos) << test_support::read_text(log);
+  EXPECT_EQ(serve.stop(std::chrono::seconds(10), SIGTERM), 0) << test_support::read_text(log);
+  EXPECT_NE(test_support::read_text(log).find("stopped"), std::string::npos) << test_support::read_text(log);
 }
 
 TEST_F(Cli, SynthThenTwoLaneUTurnForTable2) {
