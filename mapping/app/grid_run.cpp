@@ -18,7 +18,7 @@ nlohmann::json run_grid_from_poses(io::ScanSource& src, const MapperConfig& cfg,
                                    const GridRunOptions& opt) {
   common::AtomicDir dir(opt.out_dir);  // out_dir.partial, renamed into place when complete
   grid::NavigationGridBuilder builder(cfg.grid);
-  ProgressBar bar(opt.progress);
+  ProgressBar bar(opt.progress, stderr, opt.progress_line_period_s);
   long frames = 0, with_pose = 0, used = 0;
   std::int64_t next_utime_us = 0;
   double build_s = 0.0;

@@ -17,6 +17,7 @@ struct GridRunOptions {
   std::string truth_grid_yaml;    ///< optional: IoU against this map_server grid
   int every = 10;                 ///< use every n-th frame that carries a pose
   bool progress = true;
+  double progress_line_period_s = 0.0;  ///< 0: a terminal bar; > 0: a plain line this often [s]
 };
 
 /// Writes grid.{yaml,pgm,gridmap} and grid_summary.json into out_dir; returns the summary.

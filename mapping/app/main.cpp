@@ -22,6 +22,8 @@
 #include "mapping/io/pcd_io.hpp"
 
 namespace {
+// How often a run whose stderr is not a terminal logs a progress line [s].
+constexpr double kProgressLinePeriodS = 30.0;
 
 using namespace orchard::mapping;
 
@@ -122,7 +124,7 @@ int main(int argc, char** argv) {
   map->add_flag("!--no-anchor", off.anchor_to_truth,
                 "keep the first LiDAR frame as the map origin even when frames carry truth "
                 "poses (default: place the map by the first frame's known pose)");
-  map->add_flag("-q,--quiet", quiet, "no progress bar");
+  map->add_flag("-q,--quiet", quiet, "no progress (a bar on a terminal, else a line every 30 s)");
   map->add_flag("--frame-cpu-time", off.frame_cpu_time,
                 "frame and back-end times in each thread's CPU time, not wall time (a bench on "
                 "a shared machine: what the sweep thread itself spends)");
@@ -161,14 +163,16 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     if (map->parsed()) {
-      off.progress = !quiet && isatty(STDERR_FILENO);
+      // Not a terminal (the mission's log files, the journal): a plain progress line every 30 s.
+      off.progress = !quiet;
+      off.progress_line_period_s = isatty(STDERR_FILENO) ? 0.0 : kProgressLinePeriodS;
       auto source = open_source(in, cfg);
       spdlog::info("mapping {} into {}", source->describe(), off.out_dir);
       print_summary(app::run_offline(*source, cfg, off));
       return 0;
     }
     if (gridcmd->parsed()) {
-      gopt.progress = isatty(STDERR_FILENO);
+      gopt.progress_line_period_s = isatty(STDERR_FILENO) ? 0.0 : kProgressLinePeriodS;
       auto source = open_source(gin, cfg);
       const nlohmann::json j = app::run_grid_from_poses(*source, cfg, gopt);
       std::printf("grid from %ld posed frames: %s\n", j["frames_used"].get<long>(),

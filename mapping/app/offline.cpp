@@ -64,7 +64,7 @@ void drain(io::ScanSource& src, SlamPipeline& slam, bool use_gnss) {
 /// Feeds every frame of the source to the pipeline.
 void process_all(io::ScanSource& src, SlamPipeline& slam, const MapperConfig& cfg,
                  const OfflineOptions& opt, RunState& st) {
-  ProgressBar bar(opt.progress);
+  ProgressBar bar(opt.progress, stderr, opt.progress_line_period_s);
   const int beams = static_cast<int>(cfg.slam.sensor.beam_altitudes_rad.size());
   std::optional<Eigen::Isometry3d> last_pose;  // of the last frame SLAM took
   double last_stamp_s = 0.0;

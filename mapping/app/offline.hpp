@@ -16,7 +16,8 @@ namespace orchard::mapping::app {
 struct OfflineOptions {
   std::string out_dir;            ///< written as out_dir.partial, renamed into place at the end
   std::string truth_grid_yaml;    ///< optional map_server YAML of the true grid (IoU)
-  bool progress = true;           ///< progress bar on stderr
+  bool progress = true;           ///< progress on stderr
+  double progress_line_period_s = 0.0;  ///< 0: a terminal bar; > 0: a plain line this often [s]
   long max_frames = 0;            ///< stop after this many frames (0: all)
   /// When the run is not georeferenced (no RTK) and frames carry known poses (KITTI
   /// poses.txt, simulator), place the map by the first frame's pose, so map, trajectory and

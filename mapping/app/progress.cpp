@@ -5,8 +5,12 @@
 
 namespace orchard::mapping::app {
 
-ProgressBar::ProgressBar(bool enabled, std::FILE* out)
-    : enabled_(enabled), out_(out), start_(std::chrono::steady_clock::now()), last_draw_() {}
+ProgressBar::ProgressBar(bool enabled, std::FILE* out, double line_period_s)
+    : enabled_(enabled),
+      out_(out),
+      line_period_s_(line_period_s),
+      start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
 
 std::string ProgressBar::render(double fraction, long frames, double elapsed_s,
                                 const std::string& note) {
@@ -32,10 +36,17 @@ std::string ProgressBar::render(double fraction, long frames, double elapsed_s,
 void ProgressBar::update(double fraction, long frames, const std::string& note) {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (now - last_draw_ < std::chrono::milliseconds(200)) return;
+  const bool lines = line_period_s_ > 0.0;
+  const auto period = lines ? std::chrono::duration<double>(line_period_s_)
+                            : std::chrono::duration<double>(0.2);
+  if (now - last_draw_ < period) return;
   last_draw_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  std::fprintf(out_, "\r%s\x1b[K", render(fraction, frames, elapsed, note).c_str());
+  if (lines) {
+    std::fprintf(out_, "progress: %s\n", render(fraction, frames, elapsed, note).c_str());
+  } else {
+    std::fprintf(out_, "\r%s\x1b[K", render(fraction, frames, elapsed, note).c_str());
+  }
   std::fflush(out_);
 }
 
@@ -43,7 +54,11 @@ void ProgressBar::finish(long frames) {
   if (!enabled_) return;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(out_, "\r%s\x1b[K\n", render(1.0, frames, elapsed, "").c_str());
+  if (line_period_s_ > 0.0) {
+    std::fprintf(out_, "progress: %s\n", render(1.0, frames, elapsed, "").c_str());
+  } else {
+    std::fprintf(out_, "\r%s\x1b[K\n", render(1.0, frames, elapsed, "").c_str());
+  }
   std::fflush(out_);
 }
 

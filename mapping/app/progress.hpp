@@ -1,5 +1,7 @@
 #pragma once
-/// A one-line progress bar on a terminal stream: fraction, frames per second, ETA.
+/// Progress of a long run: fraction, frames per second, ETA. On a terminal, a one-line bar
+/// redrawn in place; on anything else (the mission's log files, a systemd journal), a plain line
+/// every `line_period_s`, so a 30-minute SLAM run in a log is never silent.
 
 #include <chrono>
 #include <cstdio>
@@ -9,8 +11,9 @@ namespace orchard::mapping::app {
 
 class ProgressBar {
  public:
-  /// `enabled` false prints nothing (e.g. --quiet or not a terminal).
-  explicit ProgressBar(bool enabled, std::FILE* out = stderr);
+  /// `enabled` false prints nothing (--quiet). `line_period_s` 0: the terminal bar; > 0: a
+  /// plain line (no carriage return, no escape codes) at most this often.
+  explicit ProgressBar(bool enabled, std::FILE* out = stderr, double line_period_s = 0.0);
   /// Redraws at most every 0.2 s: `fraction` of the input done, `frames` processed so far.
   void update(double fraction, long frames, const std::string& note = "");
   /// Final line with a newline.
@@ -22,6 +25,7 @@ class ProgressBar {
  private:
   bool enabled_;
   std::FILE* out_;
+  double line_period_s_;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_draw_;
 };

@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "common/config.hpp"
 #include "mapping/app/frame_convert.hpp"
@@ -139,6 +143,36 @@ TEST(Progress, RendersRateAndEta) {
   EXPECT_NE(s.find("25.0%"), std::string::npos) << s;
   EXPECT_NE(s.find("5.0 frames/s"), std::string::npos) << s;
   EXPECT_NE(s.find("ETA 00:30"), std::string::npos) << s;
+}
+
+// Off a terminal: whole lines (a log file keeps them), no carriage return or escape codes,
+// at most one per period, and a last line at the end.
+TEST(Progress, OffATerminalWritesPlainLinesAtMostOncePerPeriod) {
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  const auto t0 = std::chrono::steady_clock::now();
+  {
+    ProgressBar lines(true, f, 0.05);
+    for (int i = 1; i <= 30; ++i) {
+      lines.update(i / 40.0, i);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    lines.finish(40);
+  }
+  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::rewind(f);
+  std::string text;
+  for (int c = std::fgetc(f); c != EOF; c = std::fgetc(f)) text.push_back(static_cast<char>(c));
+  std::fclose(f);
+  EXPECT_EQ(text.find('\r'), std::string::npos) << text;
+  EXPECT_EQ(text.find('\x1b'), std::string::npos) << text;
+  const auto n = std::count(text.begin(), text.end(), '\n');
+  // Updates over >= 300 ms with a 50 ms period: at most one line per period elapsed (however
+  // slow the machine) plus the last; at least the last and one on the way.
+  EXPECT_GE(n, 2) << text;
+  EXPECT_LE(static_cast<double>(n), elapsed_s / 0.05 + 1.0) << text << elapsed_s;
+  EXPECT_EQ(text.back(), '\n');
+  EXPECT_NE(text.rfind("progress: [##############################] 100.0% 40 frames"), std::string::npos) << text;
 }
 
 }  // namespace
