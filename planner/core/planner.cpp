@@ -143,7 +143,7 @@ Planner::Route Planner::transit(const Pose2& start, const Eigen::Vector2d& entry
   return r;
 }
 
-bool Planner::passage_past(const std::vector<Eigen::Vector2d>& lane, double s_clutter, bool at_start,
+bool Planner::passage_past(const std::vector<Eigen::Vector2d>& lane, double depth_m, bool at_start,
                            double spacing_m) const {
   // Flood fill over the cells free for the inflated point robot, inside the strip between the
   // lane's neighbouring rows (half a spacing each side) from just past the clutter to 2 m
@@ -151,9 +151,7 @@ bool Planner::passage_past(const std::vector<Eigen::Vector2d>& lane, double s_cl
   const Eigen::Vector2d end = at_start ? lane.front() : lane.back();
   const Eigen::Vector2d dir = at_start ? (lane[1] - lane[0]).normalized()
                                        : (lane[lane.size() - 2] - lane.back()).normalized();  // into the lane
-  double total = 0.0;
-  for (std::size_t i = 1; i < lane.size(); ++i) total += (lane[i] - lane[i - 1]).norm();
-  const double inside_m = (at_start ? s_clutter : total - s_clutter) + 0.5;  // the seed's depth
+  const double inside_m = depth_m + 0.5;  // the seed's depth
   const double half = 0.5 * spacing_m;
   const common::OccupancyGrid& g = map_.grid();
   auto uv = [&](int cx, int cy) {
@@ -234,7 +232,7 @@ Planner::Route Planner::lane_route(const std::vector<Eigen::Vector2d>& lane, dou
   while (last_gap > first_gap && blocked[last_gap - 1].second + config_.detour_margin_m + lead > s_end) {
     const double trim = blocked[last_gap - 1].first - config_.detour_margin_m - lead;
     if (total - trim > config_.max_lane_trim_m) break;
-    if (!passage_past(lane, blocked[last_gap - 1].first, false, spacing_m)) {
+    if (!passage_past(lane, total - blocked[last_gap - 1].first, false, spacing_m)) {
       r.reason = "lane blocked near " + xy(point_at(lane, blocked[last_gap - 1].second, seg)) + ": no way past it out of the lane";
       return r;
     }

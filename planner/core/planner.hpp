@@ -136,9 +136,9 @@ class Planner {
   /// The lane's route: detours round obstacles inside it, its ends trimmed where clutter
   /// blocks them (row spacing `spacing_m` bounds the strip searched for a way past).
   Route lane_route(const std::vector<Eigen::Vector2d>& lane, double spacing_m, std::size_t& detours);
-  /// Whether free cells join the lane, past clutter at arc length s_clutter, to its start
-  /// (at_start) or end headland, within the strip between its neighbouring rows.
-  bool passage_past(const std::vector<Eigen::Vector2d>& lane, double s_clutter, bool at_start,
+  /// Whether free cells join the lane, past clutter `depth_m` in from its start (at_start) or
+  /// end, to that end's headland, within the strip between its neighbouring rows.
+  bool passage_past(const std::vector<Eigen::Vector2d>& lane, double depth_m, bool at_start,
                     double spacing_m) const;
   /// A way from one lane's exit to the next lane's entry (exit .. entry), or why none fits.
   struct Connection {

@@ -22,6 +22,18 @@ PlannerConfig paper_config() {
 }
 
 // Fraction of each lane's straight covered by row samples within 5 cm of its centreline.
+// 7 rows in a 30 m x 40 m field, lanes at x = 3, 6, ..., 24, 8 m headlands: room for a
+// detour or a turn round a box the tests place in a lane or headland.
+SyntheticVineyardSpec seven_rows_wide_headlands() {
+  SyntheticVineyardSpec s;
+  s.width_m = 30.0;
+  s.height_m = 40.0;
+  s.rows = 7;
+  s.first_row_x_m = 4.5;
+  s.headland_m = 8.0;
+  return s;
+}
+
 void expect_every_lane_covered(const FieldLayout& f, const common::Path& p, double ext) {
   for (const Lane& lane : f.lanes) {
     const Eigen::Vector2d a = lane.points_m.front(), b = lane.points_m.back();
@@ -255,12 +267,7 @@ TEST(Planner, NoTurnFitsCoversOneLaneAndSaysWhyTheRestAreSkipped) {
 // A box in the headland where the lanes at x = 9 and 12 turn: the route goes round it (a lane
 // skip or a detour) and still covers every lane, collision-free.
 TEST(Planner, BlockedHeadlandTurnDegradesToAnotherWayRound) {
-  SyntheticVineyardSpec s;
-  s.width_m = 30.0;
-  s.height_m = 40.0;
-  s.rows = 7;
-  s.first_row_x_m = 4.5;
-  s.headland_m = 8.0;
+  SyntheticVineyardSpec s = seven_rows_wide_headlands();
   s.boxes.push_back({10.0, 33.3, 11.0, 34.3});  // top headland between the lanes at x = 9 and x = 12
   const auto v = make_synthetic_vineyard(s);
   PlannerConfig c = paper_config();
@@ -281,12 +288,7 @@ TEST(Planner, BlockedHeadlandTurnDegradesToAnotherWayRound) {
 // A lane walled off at both ends cannot be reached: it is skipped with the reason, every
 // other lane is covered.
 TEST(Planner, UnreachableLaneIsSkippedWithTheReason) {
-  SyntheticVineyardSpec s;
-  s.width_m = 30.0;
-  s.height_m = 40.0;
-  s.rows = 7;
-  s.first_row_x_m = 4.5;
-  s.headland_m = 8.0;
+  SyntheticVineyardSpec s = seven_rows_wide_headlands();
   s.boxes.push_back({13.5, 6.5, 16.5, 7.5});    // across the lane at x = 15 below the rows
   s.boxes.push_back({13.5, 32.5, 16.5, 33.5});  // and above them
   const auto v = make_synthetic_vineyard(s);
@@ -311,12 +313,7 @@ TEST(Planner, UnreachableLaneIsSkippedWithTheReason) {
 // entered / left where it is free and the turn threads past the box. The lane is covered
 // minus the blocked stretch, and that is reported; with max_lane_trim_m = 0 it is skipped.
 TEST(Planner, LaneBlockedNearItsEndIsCoveredMinusTheBlockedPart) {
-  SyntheticVineyardSpec s;
-  s.width_m = 30.0;
-  s.height_m = 40.0;
-  s.rows = 7;
-  s.first_row_x_m = 4.5;
-  s.headland_m = 8.0;
+  SyntheticVineyardSpec s = seven_rows_wide_headlands();
   s.boxes.push_back({14.4, 8.6, 15.0, 9.2});  // in the lane at x = 15, 1.4 m inside its start
   const auto v = make_synthetic_vineyard(s);
   const PlannerConfig c = paper_config();
@@ -380,12 +377,7 @@ TEST(Planner, LaneBlockedNearItsEndIsCoveredMinusTheBlockedPart) {
 // round through the headland, which would reverse on the lane. The lane is skipped with the
 // reason, and the route has no corner the smoother had to leave sharp.
 TEST(Planner, LaneBlockedAcrossIsSkippedNotDetouredRoundTheField) {
-  SyntheticVineyardSpec s;
-  s.width_m = 30.0;
-  s.height_m = 40.0;
-  s.rows = 7;
-  s.first_row_x_m = 4.5;
-  s.headland_m = 8.0;
+  SyntheticVineyardSpec s = seven_rows_wide_headlands();
   s.boxes.push_back({13.5, 19.5, 16.5, 20.5});  // across the lane at x = 15, mid-row
   const auto v = make_synthetic_vineyard(s);
   const PlannerConfig c = paper_config();
