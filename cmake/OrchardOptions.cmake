@@ -52,13 +52,13 @@ function(orchard_pch_owners)
   add_executable(orchard_pch_exe "${dir}/pch_owner_main.cpp")
   foreach(owner orchard_pch_lib orchard_pch_exe)
     orchard_base_options(${owner})
-    target_link_libraries(${owner} PRIVATE Eigen3::Eigen Threads::Threads)
+    target_link_libraries(${owner} PRIVATE Eigen3::Eigen)
     target_precompile_headers(${owner} PRIVATE "$<$<COMPILE_LANGUAGE:CXX>:${dir}/orchard_pch.hpp>")
   endforeach()
   if(ORCHARD_BUILD_TESTS)
     add_executable(orchard_pch_test "${dir}/pch_owner_test.cpp")
     orchard_base_options(orchard_pch_test)
-    target_link_libraries(orchard_pch_test PRIVATE Eigen3::Eigen Threads::Threads GTest::gtest
+    target_link_libraries(orchard_pch_test PRIVATE Eigen3::Eigen GTest::gtest
                           GTest::gtest_main)
     target_precompile_headers(orchard_pch_test PRIVATE
                               "$<$<COMPILE_LANGUAGE:CXX>:${dir}/orchard_pch_test.hpp>")
