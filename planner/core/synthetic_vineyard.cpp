@@ -37,16 +37,10 @@ SyntheticVineyard make_synthetic_vineyard(const SyntheticVineyardSpec& spec) {
 }
 
 SyntheticVineyard make_paper_30x30_vineyard() {
-  SyntheticVineyardSpec s;
-  s.width_m = 30.0;
-  s.height_m = 30.0;
-  s.resolution_m = 1.0;
-  s.rows = 9;
-  s.first_row_x_m = 3.5;
-  s.spacing_m = 3.0;
-  s.row_width_m = 0.9;  // one cell
-  s.headland_m = 5.0;
-  return make_synthetic_vineyard(s);
+  // Rows one cell (0.9 m) wide.
+  return make_synthetic_vineyard({.width_m = 30.0, .height_m = 30.0, .resolution_m = 1.0, .rows = 9,
+                                  .first_row_x_m = 3.5, .spacing_m = 3.0, .row_width_m = 0.9,
+                                  .headland_m = 5.0});
 }
 
 }  // namespace orchard::planner

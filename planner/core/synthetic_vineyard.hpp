@@ -24,7 +24,7 @@ struct SyntheticVineyardSpec {
   double headland_m = 8.0;       ///< free depth at each end (rows span [headland, height - headland]) [m]
   double post_spacing_m = 0.0;   ///< > 0: rows are posts of row_width every this many metres
   double border_m = 0.0;         ///< > 0: an occupied fence of this width around the plot [m]
-  std::vector<Eigen::Vector4d> boxes;  ///< (x0, y0, x1, y1) occupied rectangles [m]
+  std::vector<Eigen::Vector4d> boxes{};  ///< (x0, y0, x1, y1) occupied rectangles [m]
 };
 
 struct SyntheticVineyard {

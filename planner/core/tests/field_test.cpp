@@ -47,11 +47,7 @@ TEST(Field, BadRowsThrow) {
 }
 
 TEST(RowDetection, FindsSyntheticRowsSpacingAndDirection) {
-  SyntheticVineyardSpec s;
-  s.width_m = 40.0;
-  s.height_m = 50.0;
-  s.rows = 12;
-  s.first_row_x_m = 3.0;
+  SyntheticVineyardSpec s{.width_m = 40.0, .height_m = 50.0, .rows = 12, .first_row_x_m = 3.0};
   s.boxes.push_back({10.0, 20.0, 10.6, 20.6});  // an obstacle between rows: not a row
   s.boxes.push_back({4.0, 2.0, 30.0, 3.0});     // a wall across the headland bridging lanes
   s.boxes.push_back({17.8, 4.0, 18.2, 5.0});    // a bin in line with a row, 3 m off its end

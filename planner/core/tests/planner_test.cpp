@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include "planner/core/synthetic_vineyard.hpp"
 
@@ -21,19 +22,79 @@ PlannerConfig paper_config() {
   return c;
 }
 
-// Fraction of each lane's straight covered by row samples within 5 cm of its centreline.
 // 7 rows in a 30 m x 40 m field, lanes at x = 3, 6, ..., 24, 8 m headlands: room for a
 // detour or a turn round a box the tests place in a lane or headland.
 SyntheticVineyardSpec seven_rows_wide_headlands() {
-  SyntheticVineyardSpec s;
-  s.width_m = 30.0;
-  s.height_m = 40.0;
-  s.rows = 7;
-  s.first_row_x_m = 4.5;
-  s.headland_m = 8.0;
-  return s;
+  return {.width_m = 30.0, .height_m = 40.0, .rows = 7, .first_row_x_m = 4.5, .headland_m = 8.0};
 }
 
+// 9 rows 2 m apart (lanes 1.7 m wide): too close for a U-turn at R_min 0.9 m.
+SyntheticVineyardSpec nine_narrow_rows() {
+  return {.width_m = 30.0, .height_m = 40.0, .rows = 9, .first_row_x_m = 6.0, .spacing_m = 2.0,
+          .row_width_m = 0.3, .headland_m = 9.0};
+}
+
+// 5 rows in a 20 m x 30 m field with headlands of the given depth.
+SyntheticVineyardSpec five_rows_with_headlands(double headland_m) {
+  return {.width_m = 20.0, .height_m = 30.0, .rows = 5, .first_row_x_m = 4.0,
+          .headland_m = headland_m};
+}
+
+// The paper's robot, narrowed to fit the tight test fields.
+PlannerConfig narrow_robot_config() {
+  PlannerConfig c = paper_config();
+  c.cost_map.robot_half_width_m = 0.3;
+  c.cost_map.robot_length_m = 0.8;
+  c.cost_map.inflation_margin_m = 0.05;
+  return c;
+}
+
+// One coverage plan of a synthetic field: the world, the planner (and its cost map), the
+// lanes and the result.
+struct Coverage {
+  Coverage(SyntheticVineyard w, const PlannerConfig& c, const CoverageRequest& request)
+      : world(std::move(w)),
+        planner(world.grid, c),
+        field(make_field_layout(world.rows, c.field)),
+        result(planner.plan_coverage(field, request)) {}
+  SyntheticVineyard world;
+  Planner planner;
+  FieldLayout field;
+  PlanResult result;
+};
+
+// The index of the lane whose centreline starts at x (-1: none).
+int lane_at_x(const FieldLayout& f, double x) {
+  for (const Lane& l : f.lanes) {
+    if (std::abs(l.points_m.front().x() - x) < 0.1) return l.index;
+  }
+  return -1;
+}
+
+// Every sample's footprint is free in the planner's own (inflated) cost map.
+void expect_footprint_free(const Planner& planner, const common::Path& p) {
+  for (const auto& s : p.samples()) {
+    ASSERT_TRUE(planner.cost_map().footprint_free(s.x_m, s.y_m, s.yaw_rad)) << s.x_m << ", " << s.y_m;
+  }
+}
+
+// Independent collision check: dense points of a half_length x half_width rectangle round
+// every stride-th sample against the raw grid (not the planner's cost map).
+void expect_clear_of_raw_grid(const common::OccupancyGrid& grid, const common::Path& path,
+                              double half_length_m, double half_width_m, std::size_t stride) {
+  for (std::size_t i = 0; i < path.size(); i += stride) {
+    const auto& p = path[i];
+    for (double a = -half_length_m; a <= half_length_m; a += 0.05) {
+      for (double b = -half_width_m; b <= half_width_m; b += 0.05) {
+        const auto cell = grid.world_to_cell(p.x_m + a * std::cos(p.yaw_rad) - b * std::sin(p.yaw_rad),
+                                             p.y_m + a * std::sin(p.yaw_rad) + b * std::cos(p.yaw_rad));
+        ASSERT_TRUE(cell && grid.at(cell->x(), cell->y()) == 0) << "sample " << i;
+      }
+    }
+  }
+}
+
+// Fraction of each lane's straight covered by row samples within 5 cm of its centreline.
 void expect_every_lane_covered(const FieldLayout& f, const common::Path& p, double ext) {
   for (const Lane& lane : f.lanes) {
     const Eigen::Vector2d a = lane.points_m.front(), b = lane.points_m.back();
@@ -67,21 +128,19 @@ void expect_curvature_bounded_and_continuous(const common::Path& p, double r_min
 }
 
 TEST(Planner, Paper30x30EveryLaneCoveredSmoothlyAndCollisionFree) {
-  const auto v = make_paper_30x30_vineyard();
   const PlannerConfig c = paper_config();
-  Planner planner(v.grid, c);
-  const FieldLayout f = make_field_layout(v.rows, c.field);
-  ASSERT_EQ(f.lanes.size(), 10u);
-  const PlanResult r = planner.plan_coverage(f, {.start = {1.5, 1.5, 0.0}});
+  const Coverage run(make_paper_30x30_vineyard(), c, {.start = {1.5, 1.5, 0.0}});
+  ASSERT_EQ(run.field.lanes.size(), 10u);
+  const PlanResult& r = run.result;
   ASSERT_TRUE(r.ok) << r.reason;
   EXPECT_EQ(r.stats.lanes_covered, 10);
   EXPECT_EQ(r.stats.turn_mode, "u_turn");
   std::set<int> lanes(r.lane_order.begin(), r.lane_order.end());
   EXPECT_EQ(lanes.size(), 10u);
-  expect_every_lane_covered(f, r.path, c.field.lane_extension_m);
+  expect_every_lane_covered(run.field, r.path, c.field.lane_extension_m);
   expect_curvature_bounded_and_continuous(r.path, c.smoothing.r_min_m);
   EXPECT_FALSE(validate_path(r.path).has_value());
-  for (const auto& s : r.path.samples()) ASSERT_TRUE(planner.cost_map().footprint_free(s.x_m, s.y_m, s.yaw_rad));
+  expect_footprint_free(run.planner, r.path);
   // Segment kinds: rows, 9 headland turns, a transit at the start.
   int turns = 0;
   for (const auto& span : r.path.segments()) turns += span.kind == SegmentKind::kHeadlandTurn;
@@ -91,10 +150,9 @@ TEST(Planner, Paper30x30EveryLaneCoveredSmoothlyAndCollisionFree) {
 }
 
 TEST(Planner, PlainCombModeIsTheSharpBaseline) {
-  const auto v = make_paper_30x30_vineyard();
-  Planner planner(v.grid, paper_config());
-  const FieldLayout f = make_field_layout(v.rows, planner.config().field);
-  const PlanResult r = planner.plan_coverage(f, {.start = {2.0, 2.0, M_PI / 2}, .smooth = false});
+  const Coverage run(make_paper_30x30_vineyard(), paper_config(),
+                     {.start = {2.0, 2.0, M_PI / 2}, .smooth = false});
+  const PlanResult& r = run.result;
   ASSERT_TRUE(r.ok) << r.reason;
   EXPECT_EQ(r.stats.turn_mode, "sharp");
   EXPECT_EQ(r.stats.lanes_covered, 10);
@@ -108,61 +166,28 @@ TEST(Planner, PlainCombModeIsTheSharpBaseline) {
 }
 
 TEST(Planner, LaneObstacleGivesCollisionFreeDetour) {
-  SyntheticVineyardSpec s;
-  s.width_m = 24.0;
-  s.height_m = 40.0;
-  s.rows = 7;
-  s.first_row_x_m = 3.0;
-  s.headland_m = 6.0;
+  SyntheticVineyardSpec s{
+      .width_m = 24.0, .height_m = 40.0, .rows = 7, .first_row_x_m = 3.0, .headland_m = 6.0};
   s.boxes.push_back({10.2, 18.0, 10.8, 18.6});  // a 0.6 m box in the lane at x = 10.5
-  const auto v = make_synthetic_vineyard(s);
-  PlannerConfig c = paper_config();
-  c.cost_map.robot_half_width_m = 0.3;
-  c.cost_map.robot_length_m = 0.8;
-  c.cost_map.inflation_margin_m = 0.05;
+  PlannerConfig c = narrow_robot_config();
   c.smoothing.r_min_m = 0.5;
-  Planner planner(v.grid, c);
-  const FieldLayout f = make_field_layout(v.rows, c.field);
-  const PlanResult r = planner.plan_coverage(f, {.start = {1.5, 2.0, M_PI / 2}});
+  const Coverage run(make_synthetic_vineyard(s), c, {.start = {1.5, 2.0, M_PI / 2}});
+  const PlanResult& r = run.result;
   ASSERT_TRUE(r.ok) << r.reason;
   EXPECT_EQ(r.stats.detours, 1u);
   EXPECT_EQ(r.stats.lanes_covered, 8);
   expect_curvature_bounded_and_continuous(r.path, c.smoothing.r_min_m);
-  // Independent collision check: dense points of the footprint against the raw grid.
-  for (std::size_t i = 0; i < r.path.size(); i += 3) {
-    const auto& p = r.path[i];
-    for (double a = -0.4; a <= 0.4; a += 0.05) {
-      for (double b = -0.3; b <= 0.3; b += 0.05) {
-        const double x = p.x_m + a * std::cos(p.yaw_rad) - b * std::sin(p.yaw_rad);
-        const double y = p.y_m + a * std::sin(p.yaw_rad) + b * std::cos(p.yaw_rad);
-        const auto cell = v.grid.world_to_cell(x, y);
-        ASSERT_TRUE(cell && v.grid.at(cell->x(), cell->y()) == 0) << "sample " << i;
-      }
-    }
-  }
+  expect_clear_of_raw_grid(run.world.grid, r.path, 0.4, 0.3, 3);
 }
 
 class NarrowRows : public ::testing::TestWithParam<TurnPolicy> {};
 
 TEST_P(NarrowRows, SkipOrBulbWhenLanesAreTooCloseForAUTurn) {
-  SyntheticVineyardSpec s;
-  s.width_m = 30.0;
-  s.height_m = 40.0;
-  s.rows = 9;
-  s.spacing_m = 2.0;
-  s.first_row_x_m = 6.0;
-  s.row_width_m = 0.3;
-  s.headland_m = 9.0;
-  const auto v = make_synthetic_vineyard(s);
-  PlannerConfig c = paper_config();
-  c.cost_map.robot_half_width_m = 0.3;
-  c.cost_map.robot_length_m = 0.8;
-  c.cost_map.inflation_margin_m = 0.05;
+  PlannerConfig c = narrow_robot_config();
   c.turn_policy = GetParam();
   ASSERT_GT(u_turn_min_spacing_m(c.smoothing), 2.0);
-  Planner planner(v.grid, c);
-  const FieldLayout f = make_field_layout(v.rows, c.field);
-  const PlanResult r = planner.plan_coverage(f, {.start = {3.0, 3.0, M_PI / 2}});
+  const Coverage run(make_synthetic_vineyard(nine_narrow_rows()), c, {.start = {3.0, 3.0, M_PI / 2}});
+  const PlanResult& r = run.result;
   ASSERT_TRUE(r.ok) << r.reason;
   EXPECT_EQ(r.stats.lanes_covered, 10);
   if (GetParam() == TurnPolicy::kSkip) {
@@ -175,21 +200,13 @@ TEST_P(NarrowRows, SkipOrBulbWhenLanesAreTooCloseForAUTurn) {
     EXPECT_TRUE(r.stats.turn_mode == "skip2" || r.stats.turn_mode == "bulb");
   }
   expect_curvature_bounded_and_continuous(r.path, c.smoothing.r_min_m);
-  expect_every_lane_covered(f, r.path, c.field.lane_extension_m);
+  expect_every_lane_covered(run.field, r.path, c.field.lane_extension_m);
 }
 
 INSTANTIATE_TEST_SUITE_P(Policies, NarrowRows, ::testing::Values(TurnPolicy::kAuto, TurnPolicy::kSkip, TurnPolicy::kBulb));
 
 TEST(Planner, AutoPicksTheShorterOfSkipAndBulb) {
-  SyntheticVineyardSpec s;
-  s.width_m = 30.0;
-  s.height_m = 40.0;
-  s.rows = 9;
-  s.spacing_m = 2.0;
-  s.first_row_x_m = 6.0;
-  s.row_width_m = 0.3;
-  s.headland_m = 9.0;
-  const auto v = make_synthetic_vineyard(s);
+  const auto v = make_synthetic_vineyard(nine_narrow_rows());
   double len[3];
   const TurnPolicy policies[3] = {TurnPolicy::kAuto, TurnPolicy::kSkip, TurnPolicy::kBulb};
   for (int i = 0; i < 3; ++i) {
@@ -208,40 +225,25 @@ TEST(Planner, AutoPicksTheShorterOfSkipAndBulb) {
 // Headlands too shallow for a U-turn or a bulb past the lane ends: every turn becomes an A*
 // detour that starts turning before the lane end, and every lane is still covered.
 TEST(Planner, ShallowHeadlandTurnsBecomeDetours) {
-  SyntheticVineyardSpec s;
-  s.width_m = 20.0;
-  s.height_m = 30.0;
-  s.rows = 5;
-  s.first_row_x_m = 4.0;
-  s.headland_m = 1.6;
-  const auto v = make_synthetic_vineyard(s);
-  Planner planner(v.grid, paper_config());
-  const FieldLayout f = make_field_layout(v.rows, planner.config().field);
-  const PlanResult r = planner.plan_coverage(f, {.start = {2.0, 10.0, M_PI / 2}});
+  const Coverage run(make_synthetic_vineyard(five_rows_with_headlands(1.6)), paper_config(),
+                     {.start = {2.0, 10.0, M_PI / 2}});
+  const PlanResult& r = run.result;
   ASSERT_TRUE(r.ok) << r.reason;
   EXPECT_EQ(r.stats.lanes_covered, 6);
   EXPECT_TRUE(r.stats.skipped.empty());
   ASSERT_EQ(r.stats.turn_shapes.size(), 5u);
   for (const auto& shape : r.stats.turn_shapes) EXPECT_EQ(shape, "detour");
-  for (const auto& p : r.path.samples()) ASSERT_TRUE(planner.cost_map().footprint_free(p.x_m, p.y_m, p.yaw_rad));
-  expect_curvature_bounded_and_continuous(r.path, planner.config().smoothing.r_min_m);
+  expect_footprint_free(run.planner, r.path);
+  expect_curvature_bounded_and_continuous(r.path, run.planner.config().smoothing.r_min_m);
 }
 
 // Shallower still, no turn of any kind fits: one lane is covered, every other lane is
 // listed with the reason, and the route is still returned.
 TEST(Planner, NoTurnFitsCoversOneLaneAndSaysWhyTheRestAreSkipped) {
-  SyntheticVineyardSpec s;
-  s.width_m = 20.0;
-  s.height_m = 30.0;
-  s.rows = 5;
-  s.first_row_x_m = 4.0;
-  s.headland_m = 1.4;
-  const auto v = make_synthetic_vineyard(s);
   PlannerConfig c = paper_config();
   c.field.lane_extension_m = 0.3;
-  Planner planner(v.grid, c);
-  const FieldLayout f = make_field_layout(v.rows, c.field);
-  const PlanResult r = planner.plan_coverage(f, {.start = {2.0, 10.0, M_PI / 2}});
+  const Coverage run(make_synthetic_vineyard(five_rows_with_headlands(1.4)), c, {.start = {2.0, 10.0, M_PI / 2}});
+  const PlanResult& r = run.result;
   ASSERT_TRUE(r.ok) << r.reason;
   EXPECT_EQ(r.stats.lanes_covered, 1);
   EXPECT_EQ(r.stats.lanes_requested, 6);
@@ -255,10 +257,8 @@ TEST(Planner, NoTurnFitsCoversOneLaneAndSaysWhyTheRestAreSkipped) {
   EXPECT_EQ(all.size(), 6u);  // every lane is either covered or explained
   EXPECT_FALSE(validate_path(r.path).has_value());
   // Shallower again, not even the first lane's ends are drivable: a failure with reasons.
-  s.headland_m = 1.0;
-  const auto w = make_synthetic_vineyard(s);
-  Planner none(w.grid, c);
-  const PlanResult n = none.plan_coverage(make_field_layout(w.rows, c.field), {.start = {2.0, 10.0, M_PI / 2}});
+  const Coverage none(make_synthetic_vineyard(five_rows_with_headlands(1.0)), c, {.start = {2.0, 10.0, M_PI / 2}});
+  const PlanResult& n = none.result;
   EXPECT_FALSE(n.ok);
   EXPECT_NE(n.reason.find("no lane can be covered; lane 0: "), std::string::npos) << n.reason;
   EXPECT_EQ(n.stats.skipped.size(), 6u);
@@ -269,17 +269,15 @@ TEST(Planner, NoTurnFitsCoversOneLaneAndSaysWhyTheRestAreSkipped) {
 TEST(Planner, BlockedHeadlandTurnDegradesToAnotherWayRound) {
   SyntheticVineyardSpec s = seven_rows_wide_headlands();
   s.boxes.push_back({10.0, 33.3, 11.0, 34.3});  // top headland between the lanes at x = 9 and x = 12
-  const auto v = make_synthetic_vineyard(s);
-  PlannerConfig c = paper_config();
-  Planner planner(v.grid, c);
-  const FieldLayout f = make_field_layout(v.rows, c.field);
-  const PlanResult r = planner.plan_coverage(f, {.start = {1.5, 2.0, M_PI / 2}});
+  const PlannerConfig c = paper_config();
+  const Coverage run(make_synthetic_vineyard(s), c, {.start = {1.5, 2.0, M_PI / 2}});
+  const PlanResult& r = run.result;
   ASSERT_TRUE(r.ok) << r.reason;
   EXPECT_EQ(r.stats.lanes_covered, 8);
   EXPECT_TRUE(r.stats.skipped.empty());
-  expect_every_lane_covered(f, r.path, c.field.lane_extension_m);
+  expect_every_lane_covered(run.field, r.path, c.field.lane_extension_m);
   expect_curvature_bounded_and_continuous(r.path, c.smoothing.r_min_m);
-  for (const auto& p : r.path.samples()) ASSERT_TRUE(planner.cost_map().footprint_free(p.x_m, p.y_m, p.yaw_rad));
+  expect_footprint_free(run.planner, r.path);
   // Not the plain adjacent order with U-turns only.
   const bool plain = r.stats.turn_mode == "u_turn" && std::is_sorted(r.lane_order.begin(), r.lane_order.end());
   EXPECT_FALSE(plain) << r.stats.turn_mode;
@@ -291,21 +289,17 @@ TEST(Planner, UnreachableLaneIsSkippedWithTheReason) {
   SyntheticVineyardSpec s = seven_rows_wide_headlands();
   s.boxes.push_back({13.5, 6.5, 16.5, 7.5});    // across the lane at x = 15 below the rows
   s.boxes.push_back({13.5, 32.5, 16.5, 33.5});  // and above them
-  const auto v = make_synthetic_vineyard(s);
-  PlannerConfig c = paper_config();
-  Planner planner(v.grid, c);
-  const FieldLayout f = make_field_layout(v.rows, c.field);
-  const PlanResult r = planner.plan_coverage(f, {.start = {1.5, 2.0, M_PI / 2}});
+  const Coverage run(make_synthetic_vineyard(s), paper_config(), {.start = {1.5, 2.0, M_PI / 2}});
+  const PlanResult& r = run.result;
   ASSERT_TRUE(r.ok) << r.reason;
-  int walled = -1;  // the lane at x = 15
-  for (const Lane& l : f.lanes) walled = std::abs(l.points_m.front().x() - 15.0) < 0.1 ? l.index : walled;
+  const int walled = lane_at_x(run.field, 15.0);
   ASSERT_GE(walled, 0);
   ASSERT_EQ(r.stats.skipped.size(), 1u);
   EXPECT_EQ(r.stats.skipped[0].lane, walled);
   EXPECT_NE(r.stats.skipped[0].reason.find("blocked"), std::string::npos) << r.stats.skipped[0].reason;
   EXPECT_EQ(r.stats.lanes_covered, 7);
   EXPECT_EQ(std::count(r.lane_order.begin(), r.lane_order.end(), walled), 0);
-  for (const auto& p : r.path.samples()) ASSERT_TRUE(planner.cost_map().footprint_free(p.x_m, p.y_m, p.yaw_rad));
+  expect_footprint_free(run.planner, r.path);
 }
 
 // Clutter at a lane's mouth (a box just inside the rows' start, off the lane's centreline,
@@ -315,19 +309,16 @@ TEST(Planner, UnreachableLaneIsSkippedWithTheReason) {
 TEST(Planner, LaneBlockedNearItsEndIsCoveredMinusTheBlockedPart) {
   SyntheticVineyardSpec s = seven_rows_wide_headlands();
   s.boxes.push_back({14.4, 8.6, 15.0, 9.2});  // in the lane at x = 15, 1.4 m inside its start
-  const auto v = make_synthetic_vineyard(s);
   const PlannerConfig c = paper_config();
-  Planner planner(v.grid, c);
-  const FieldLayout f = make_field_layout(v.rows, c.field);
-  int lane15 = -1;
-  for (const Lane& l : f.lanes) lane15 = std::abs(l.points_m.front().x() - 15.0) < 0.1 ? l.index : lane15;
+  const Coverage run(make_synthetic_vineyard(s), c, {.start = {1.5, 2.0, M_PI / 2}});
+  const int lane15 = lane_at_x(run.field, 15.0);
   ASSERT_GE(lane15, 0);
-  const PlanResult r = planner.plan_coverage(f, {.start = {1.5, 2.0, M_PI / 2}});
+  const PlanResult& r = run.result;
   ASSERT_TRUE(r.ok) << r.reason;
   for (const LaneSkip& k : r.stats.skipped) ADD_FAILURE() << "lane " << k.lane << ": " << k.reason;
   EXPECT_EQ(r.stats.lanes_covered, 8);
   ASSERT_EQ(r.stats.lane_coverage.size(), 8u);
-  const Lane& lane = f.lanes[lane15];
+  const Lane& lane = run.field.lanes[lane15];
   const double lane_start_y = std::min(lane.points_m.front().y(), lane.points_m.back().y());
   const double lane_length = std::abs(lane.points_m.back().y() - lane.points_m.front().y());
   for (const LaneCoverage& lc : r.stats.lane_coverage) {
@@ -352,21 +343,11 @@ TEST(Planner, LaneBlockedNearItsEndIsCoveredMinusTheBlockedPart) {
   }
   EXPECT_NE(turn_summary(r.stats).find("1 lane trimmed"), std::string::npos) << turn_summary(r.stats);
   expect_curvature_bounded_and_continuous(r.path, c.smoothing.r_min_m);
-  // Independent collision check: dense points of the footprint against the raw grid.
-  for (std::size_t i = 0; i < r.path.size(); i += 2) {
-    const auto& p = r.path[i];
-    for (double a = -0.5; a <= 0.5; a += 0.05) {
-      for (double b = -0.35; b <= 0.35; b += 0.05) {
-        const auto cell = v.grid.world_to_cell(p.x_m + a * std::cos(p.yaw_rad) - b * std::sin(p.yaw_rad),
-                                               p.y_m + a * std::sin(p.yaw_rad) + b * std::cos(p.yaw_rad));
-        ASSERT_TRUE(cell && v.grid.at(cell->x(), cell->y()) == 0) << "sample " << i;
-      }
-    }
-  }
+  expect_clear_of_raw_grid(run.world.grid, r.path, 0.5, 0.35, 2);
   PlannerConfig strict = c;
   strict.max_lane_trim_m = 0.0;
-  Planner no_trim(v.grid, strict);
-  const PlanResult skipped = no_trim.plan_coverage(f, {.start = {1.5, 2.0, M_PI / 2}});
+  Planner no_trim(run.world.grid, strict);
+  const PlanResult skipped = no_trim.plan_coverage(run.field, {.start = {1.5, 2.0, M_PI / 2}});
   ASSERT_TRUE(skipped.ok) << skipped.reason;
   ASSERT_EQ(skipped.stats.skipped.size(), 1u);
   EXPECT_EQ(skipped.stats.skipped[0].lane, lane15);
@@ -379,11 +360,8 @@ TEST(Planner, LaneBlockedNearItsEndIsCoveredMinusTheBlockedPart) {
 TEST(Planner, LaneBlockedAcrossIsSkippedNotDetouredRoundTheField) {
   SyntheticVineyardSpec s = seven_rows_wide_headlands();
   s.boxes.push_back({13.5, 19.5, 16.5, 20.5});  // across the lane at x = 15, mid-row
-  const auto v = make_synthetic_vineyard(s);
-  const PlannerConfig c = paper_config();
-  Planner planner(v.grid, c);
-  const FieldLayout f = make_field_layout(v.rows, c.field);
-  const PlanResult r = planner.plan_coverage(f, {.start = {1.5, 2.0, M_PI / 2}});
+  const Coverage run(make_synthetic_vineyard(s), paper_config(), {.start = {1.5, 2.0, M_PI / 2}});
+  const PlanResult& r = run.result;
   ASSERT_TRUE(r.ok) << r.reason;
   ASSERT_EQ(r.stats.skipped.size(), 1u);
   EXPECT_NE(r.stats.skipped[0].reason.find("blocked across"), std::string::npos) << r.stats.skipped[0].reason;
