@@ -5,10 +5,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "common/config.hpp"
+#include "mapping/io/trajectory_io.hpp"
 
 namespace orchard::mapping::io {
 namespace {
@@ -52,63 +52,41 @@ std::vector<Eigen::Vector4f> read_kitti_bin(const std::string& path) {
 }
 
 std::vector<Eigen::Isometry3d> read_kitti_poses(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
   std::vector<Eigen::Isometry3d> poses;
-  std::string line;
-  for (int lineno = 1; std::getline(in, line); ++lineno) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    std::istringstream is(line);
-    Eigen::Matrix<double, 3, 4> m;
-    for (int i = 0; i < 12; ++i) {
-      if (!(is >> m(i / 4, i % 4)) || !std::isfinite(m(i / 4, i % 4))) {
-        throw std::runtime_error(path + ":" + std::to_string(lineno) +
-                                 ": expected 12 numbers (a 3x4 row-major pose)");
-      }
-    }
+  for (const std::vector<double>& v : read_number_rows(path, 12, "12 numbers (a 3x4 row-major pose)")) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.matrix().topRows<3>() = m;
+    for (int i = 0; i < 12; ++i) T.matrix()(i / 4, i % 4) = v[static_cast<std::size_t>(i)];
     poses.push_back(T);
   }
   return poses;
 }
 
 std::vector<double> read_times(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
   std::vector<double> t;
-  std::string line;
-  for (int lineno = 1; std::getline(in, line); ++lineno) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    std::istringstream is(line);
-    double v = 0.0;
-    if (!(is >> v) || !std::isfinite(v)) {
-      throw std::runtime_error(path + ":" + std::to_string(lineno) + ": expected a time [s]");
-    }
-    t.push_back(v);
-  }
+  for (const std::vector<double>& v : read_number_rows(path, 1, "a time [s]")) t.push_back(v[0]);
   return t;
 }
 
-KittiSource::KittiSource(const std::string& dir, KittiConfig cfg) : dir_(dir), cfg_(cfg) {
+KittiSource::KittiSource(const std::string& dir, KittiConfig cfg)
+    : FrameFilesSource("KITTI", dir), cfg_(cfg) {
   const fs::path root(dir);
   if (!fs::is_directory(root)) throw std::runtime_error(dir + ": not a directory");
-  bins_ = list_bins(root / "velodyne");
-  if (bins_.empty()) bins_ = list_bins(root);
-  if (bins_.empty()) {
+  files_ = list_bins(root / "velodyne");
+  if (files_.empty()) files_ = list_bins(root);
+  if (files_.empty()) {
     throw std::runtime_error(dir + ": no KITTI .bin frames (looked in velodyne/ and the folder)");
   }
   if (fs::exists(root / "times.txt")) times_s_ = read_times((root / "times.txt").string());
   if (cfg_.use_poses && fs::exists(root / "poses.txt")) {
     poses_ = read_kitti_poses((root / "poses.txt").string());
-    if (poses_.size() < bins_.size()) {
+    if (poses_.size() < files_.size()) {
       warn(dir + "/poses.txt: " + std::to_string(poses_.size()) + " poses for " +
-           std::to_string(bins_.size()) + " frames; later frames carry none");
+           std::to_string(files_.size()) + " frames; later frames carry none");
     }
   }
-  if (!times_s_.empty() && times_s_.size() < bins_.size()) {
+  if (!times_s_.empty() && times_s_.size() < files_.size()) {
     warn(dir + "/times.txt: " + std::to_string(times_s_.size()) + " times for " +
-         std::to_string(bins_.size()) + " frames; later frames are spaced by the frame period");
+         std::to_string(files_.size()) + " frames; later frames are spaced by the frame period");
   }
   if (fs::is_directory(root / "point_times")) point_times_dir_ = (root / "point_times").string();
   if (fs::is_directory(root / "point_info")) point_info_dir_ = (root / "point_info").string();
@@ -167,23 +145,21 @@ void read_point_info(const std::string& path, LidarFrame& f) {
 }  // namespace
 
 std::optional<LidarFrame> KittiSource::next() {
-  while (cursor_ < bins_.size()) {
+  while (cursor_ < files_.size()) {
     const std::size_t i = cursor_++;
     LidarFrame f;
     f.index = static_cast<std::int64_t>(i);
     f.sensor = "kitti";
-    double t = static_cast<double>(i) * cfg_.frame_period_s;
-    if (i < times_s_.size()) t = times_s_[i];
-    f.utime_us = static_cast<std::int64_t>(std::llround(t * 1e6));
+    f.utime_us = static_cast<std::int64_t>(std::llround(frame_time_s(i, cfg_.frame_period_s) * 1e6));
     try {
-      const std::vector<Eigen::Vector4f> pts = read_kitti_bin(bins_[i]);
+      const std::vector<Eigen::Vector4f> pts = read_kitti_bin(files_[i]);
       f.points_m.reserve(pts.size());
       f.intensity.reserve(pts.size());
       for (const Eigen::Vector4f& p : pts) {
         f.points_m.emplace_back(p.head<3>());
         f.intensity.push_back(p.w());
       }
-      const std::string info = point_info_dir_ + "/" + fs::path(bins_[i]).filename().string();
+      const std::string info = point_info_dir_ + "/" + fs::path(files_[i]).filename().string();
       if (!point_info_dir_.empty() && fs::exists(info)) {
         try {
           read_point_info(info, f);
@@ -196,7 +172,7 @@ std::optional<LidarFrame> KittiSource::next() {
           f.col.clear();
         }
       } else if (!point_times_dir_.empty()) {
-        const std::string tp = point_times_dir_ + "/" + fs::path(bins_[i]).filename().string();
+        const std::string tp = point_times_dir_ + "/" + fs::path(files_[i]).filename().string();
         if (fs::exists(tp)) f.time_offset_s = read_floats(tp, 1);
         if (!f.time_offset_s.empty() && f.time_offset_s.size() != f.points_m.size()) {
           warn(tp + ": " + std::to_string(f.time_offset_s.size()) + " times for " +
@@ -209,7 +185,7 @@ std::optional<LidarFrame> KittiSource::next() {
       continue;
     }
     if (f.points_m.empty()) {
-      skip("empty_scan", bins_[i] + ": no points");
+      skip("empty_scan", files_[i] + ": no points");
       continue;
     }
     if (i < poses_.size()) f.T_map_sensor = poses_[i];
@@ -217,14 +193,6 @@ std::optional<LidarFrame> KittiSource::next() {
     return f;
   }
   return std::nullopt;
-}
-
-double KittiSource::progress() const {
-  return static_cast<double>(cursor_) / static_cast<double>(bins_.size());
-}
-
-std::string KittiSource::describe() const {
-  return "KITTI " + dir_ + " (" + std::to_string(bins_.size()) + " frames)";
 }
 
 }  // namespace orchard::mapping::io

@@ -28,28 +28,21 @@ struct KittiConfig {
   bool use_poses = true;        ///< attach poses.txt rows as T_map_sensor (truth) when present
 };
 
-class KittiSource final : public ScanSource {
+class KittiSource final : public FrameFilesSource {
  public:
   /// Lists the sequence; throws std::runtime_error naming the folder when it holds no .bin
   /// files, or naming file and line when times.txt / poses.txt are malformed.
   explicit KittiSource(const std::string& dir, KittiConfig cfg = {});
 
   std::optional<LidarFrame> next() override;
-  double progress() const override;
-  std::string describe() const override;
-  std::size_t frame_count() const { return bins_.size(); }
   const KittiSequenceInfo& sequence() const { return sequence_; }
 
  private:
-  std::string dir_;
   KittiConfig cfg_;
-  std::vector<std::string> bins_;
-  std::vector<double> times_s_;
   std::vector<Eigen::Isometry3d> poses_;
   std::string point_times_dir_;
   std::string point_info_dir_;
   KittiSequenceInfo sequence_;
-  std::size_t cursor_ = 0;
 };
 
 /// Reads one KITTI .bin; throws std::runtime_error naming the file when its size is not a

@@ -153,7 +153,7 @@ std::optional<common::Datum> read_pcd_datum(const std::string& path) {
   return std::nullopt;
 }
 
-PcdSource::PcdSource(const std::string& dir, PcdConfig cfg) : dir_(dir), cfg_(cfg) {
+PcdSource::PcdSource(const std::string& dir, PcdConfig cfg) : FrameFilesSource("PCD", dir), cfg_(cfg) {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     if (e.is_regular_file() && e.path().extension() == ".pcd") files_.push_back(e.path().string());
@@ -180,20 +180,11 @@ std::optional<LidarFrame> PcdSource::next() {
       continue;
     }
     f.index = static_cast<std::int64_t>(i);
-    const double t = i < times_s_.size() ? times_s_[i] : static_cast<double>(i) * cfg_.frame_period_s;
-    f.utime_us = static_cast<std::int64_t>(std::llround(t * 1e6));
+    f.utime_us = static_cast<std::int64_t>(std::llround(frame_time_s(i, cfg_.frame_period_s) * 1e6));
     ++stats_.frames;
     return f;
   }
   return std::nullopt;
-}
-
-double PcdSource::progress() const {
-  return static_cast<double>(cursor_) / static_cast<double>(files_.size());
-}
-
-std::string PcdSource::describe() const {
-  return "PCD " + dir_ + " (" + std::to_string(files_.size()) + " frames)";
 }
 
 }  // namespace orchard::mapping::io

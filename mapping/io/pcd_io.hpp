@@ -18,20 +18,14 @@ struct PcdConfig {
 
 /// The `*.pcd` files of a folder in name order (x, y, z and, when present, intensity; other
 /// fields are ignored); an optional times.txt gives the frame times.
-class PcdSource final : public ScanSource {
+class PcdSource final : public FrameFilesSource {
  public:
   /// Throws std::runtime_error naming the folder when it has no .pcd file.
   explicit PcdSource(const std::string& dir, PcdConfig cfg = {});
   std::optional<LidarFrame> next() override;
-  double progress() const override;
-  std::string describe() const override;
 
  private:
-  std::string dir_;
   PcdConfig cfg_;
-  std::vector<std::string> files_;
-  std::vector<double> times_s_;
-  std::size_t cursor_ = 0;
 };
 
 /// Reads one PCD file; throws std::runtime_error naming the file.

@@ -65,4 +65,31 @@ class ScanSource {
   std::optional<common::Datum> datum_;
 };
 
+/// A folder of one file per frame, read in name order (KITTI .bin, PCD): the cursor over the
+/// files, their frame times, progress and the input's name.
+class FrameFilesSource : public ScanSource {
+ public:
+  double progress() const override {
+    return files_.empty() ? 1.0 : static_cast<double>(cursor_) / static_cast<double>(files_.size());
+  }
+  std::string describe() const override {
+    return kind_ + " " + dir_ + " (" + std::to_string(files_.size()) + " frames)";
+  }
+  std::size_t frame_count() const { return files_.size(); }
+
+ protected:
+  /// `kind` names the format in describe() ("KITTI", "PCD").
+  FrameFilesSource(std::string kind, std::string dir) : kind_(std::move(kind)), dir_(std::move(dir)) {}
+  /// File i's frame time: line i of the folder's times.txt when it has one, else i periods [s].
+  double frame_time_s(std::size_t i, double frame_period_s) const {
+    return i < times_s_.size() ? times_s_[i] : static_cast<double>(i) * frame_period_s;
+  }
+
+  std::string kind_;
+  std::string dir_;
+  std::vector<std::string> files_;  ///< the frames, in name order
+  std::vector<double> times_s_;     ///< times.txt, one per file (may be shorter or empty)
+  std::size_t cursor_ = 0;          ///< the next file to read
+};
+
 }  // namespace orchard::mapping::io

@@ -39,21 +39,29 @@ void write_tum_trajectory(const std::string& path, const std::vector<StampedPose
   });
 }
 
-std::vector<StampedPose> read_tum_trajectory(const std::string& path) {
+std::vector<std::vector<double>> read_number_rows(const std::string& path, int columns,
+                                                  const std::string& what) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
-  std::vector<StampedPose> out;
+  std::vector<std::vector<double>> rows;
   std::string line;
   for (int lineno = 1; std::getline(in, line); ++lineno) {
-    if (line.empty() || line[0] == '#') continue;
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
     std::istringstream is(line);
-    double v[8];
-    for (double& x : v) {
+    std::vector<double>& row = rows.emplace_back(static_cast<std::size_t>(columns));
+    for (double& x : row) {
       if (!(is >> x) || !std::isfinite(x)) {
-        throw std::runtime_error(path + ":" + std::to_string(lineno) +
-                                 ": expected 8 numbers (t tx ty tz qx qy qz qw)");
+        throw std::runtime_error(path + ":" + std::to_string(lineno) + ": expected " + what);
       }
     }
+  }
+  return rows;
+}
+
+std::vector<StampedPose> read_tum_trajectory(const std::string& path) {
+  std::vector<StampedPose> out;
+  for (const std::vector<double>& v : read_number_rows(path, 8, "8 numbers (t tx ty tz qx qy qz qw)")) {
     StampedPose p;
     p.stamp_s = v[0];
     p.T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);

@@ -30,4 +30,11 @@ std::optional<common::Datum> read_trajectory_datum(const std::string& path);
 /// Reads a TUM file (comment lines '#'); throws std::runtime_error naming file and line.
 std::vector<StampedPose> read_tum_trajectory(const std::string& path);
 
+/// The rows of a text file of numbers (KITTI poses, TUM trajectories, times.txt): the first
+/// `columns` whitespace-separated numbers of every line; blank lines and '#' comments are
+/// skipped. Throws std::runtime_error "<path>:<line>: expected <what>" when a line has fewer
+/// numbers or one is not finite, "<path>: cannot open" when it cannot be read.
+std::vector<std::vector<double>> read_number_rows(const std::string& path, int columns,
+                                                  const std::string& what);
+
 }  // namespace orchard::mapping::io

@@ -27,6 +27,18 @@ void write_bin(const fs::path& p, const std::vector<float>& v) {
   out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * 4));
 }
 
+// A KITTI-layout sequence `name` with velodyne/ and the per-point folder `per_point` (point_times
+// or point_info), whose first frame holds two points: (1, 2, 3) reflectance 0.5 and (4, 5, 6)
+// reflectance 0.25.
+fs::path two_point_sequence(const test_support::TestDir& dir, const std::string& name,
+                            const std::string& per_point) {
+  const fs::path d = fresh_dir(dir, name);
+  fs::create_directories(d / "velodyne");
+  fs::create_directories(d / per_point);
+  write_bin(d / "velodyne/000000.bin", {1, 2, 3, 0.5f, 4, 5, 6, 0.25f});
+  return d;
+}
+
 TEST(Kitti, RealSequence00FramesReadWhole) {
   const std::string dir = std::string(ORCHARD_TEST_DATA_DIR) + "/lidar/kitti00";
   if (!fs::exists(dir + "/000000.bin")) GTEST_SKIP() << "KITTI frames not found in " << dir;
@@ -53,10 +65,7 @@ TEST(Kitti, RealSequence00FramesReadWhole) {
 
 TEST(Kitti, BadFramesAreSkippedAndCounted) {
   const test_support::TestDir test_dir;
-  const fs::path d = fresh_dir(test_dir, "kitti_bad");
-  fs::create_directories(d / "velodyne");
-  fs::create_directories(d / "point_times");
-  write_bin(d / "velodyne/000000.bin", {1, 2, 3, 0.5f, 4, 5, 6, 0.25f});
+  const fs::path d = two_point_sequence(test_dir, "kitti_bad", "point_times");
   write_bin(d / "point_times/000000.bin", {0.0f, 0.05f});
   write_bin(d / "velodyne/000001.bin", {});                       // empty scan
   write_bin(d / "velodyne/000002.bin", {1, 2, 3});                // truncated point
@@ -85,10 +94,7 @@ TEST(Kitti, BadFramesAreSkippedAndCounted) {
 
 TEST(Kitti, VineyardPointInfoAndSequenceYaml) {
   const test_support::TestDir test_dir;
-  const fs::path d = fresh_dir(test_dir, "kitti_vineyard");
-  fs::create_directories(d / "velodyne");
-  fs::create_directories(d / "point_info");
-  write_bin(d / "velodyne/000000.bin", {1, 2, 3, 0.5f, 4, 5, 6, 0.25f});
+  const fs::path d = two_point_sequence(test_dir, "kitti_vineyard", "point_info");
   {
     std::ofstream out(d / "point_info/000000.bin", std::ios::binary);
     const float t[2] = {0.001f, 0.05f};
@@ -202,7 +208,33 @@ TEST(Trajectory, KittiAndTumFormats) {
   ASSERT_EQ(back.size(), 1u);
   EXPECT_NEAR(back[0].stamp_s, 12.5, 1e-6);
   EXPECT_TRUE(back[0].T.isApprox(p.T, 1e-6));
+  const auto kitti = read_kitti_poses((d / "k.txt").string());
+  ASSERT_EQ(kitti.size(), 2u);
+  EXPECT_TRUE(kitti[1].isApprox(p.T, 1e-6));
   fs::remove_all(d);
+}
+
+// The one reader of the number files (poses, trajectories, times): blank lines and '#'
+// comments are skipped, extra numbers ignored, a short line named by file and line.
+TEST(Trajectory, NumberRowsSkipCommentsAndNameTheBadLine) {
+  const test_support::TestDir test_dir;
+  const std::string path = test_dir.file("rows.txt");
+  std::ofstream(path) << "# header\n1 2\n\n   \t\n  # indented comment\n3 4 5\n";
+  const auto rows = read_number_rows(path, 2, "two numbers");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0], (std::vector<double>{1, 2}));
+  EXPECT_EQ(rows[1], (std::vector<double>{3, 4}));
+  for (const char* bad : {"1 2\n3\n", "1 2\n3 x\n"}) {
+    std::ofstream(path) << bad;
+    std::string message;
+    try {
+      (void)read_number_rows(path, 2, "two numbers");
+    } catch (const std::runtime_error& e) {
+      message = e.what();
+    }
+    EXPECT_NE(message.find("rows.txt:2: expected two numbers"), std::string::npos) << bad << message;
+  }
+  EXPECT_THROW((void)read_number_rows(test_dir.file("none.txt"), 1, "a number"), std::runtime_error);
 }
 
 }  // namespace
