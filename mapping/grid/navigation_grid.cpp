@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
@@ -22,6 +23,19 @@ using cell_t = Grid2D::cellType;
 
 void require(bool ok, const char* field, const std::string& what) {
   if (!ok) throw std::invalid_argument(std::string("GridConfig.") + field + ": " + what);
+}
+
+// The range checks write each bound once, in the check and in its message alike (NaN fails).
+void require_at_least(double v, double lo, const char* field) {
+  std::ostringstream what;
+  what << "must be >= " << lo;
+  require(v >= lo, field, what.str());
+}
+
+void require_in(double v, double lo, double hi, const char* field) {
+  std::ostringstream what;
+  what << "must be in [" << lo << ", " << hi << "]";
+  require(v >= lo && v <= hi, field, what.str());
 }
 
 /// Per-keyframe local ground on coarse cells. The low level of a cell (a low percentile of its
@@ -163,33 +177,26 @@ void GridConfig::validate() const {
   require(obstacle_min_height_m < obstacle_max_height_m, "obstacle_min_height_m",
           "must be below obstacle_max_height_m");
   require(ground_cell_m > 0.0, "ground_cell_m", "must be > 0");
-  require(ground_search_radius_m >= 0.0, "ground_search_radius_m", "must be >= 0");
-  require(ground_max_slope >= 0.0, "ground_max_slope", "must be >= 0");
-  require(ground_seed_slope >= 0.0, "ground_seed_slope", "must be >= 0");
-  require(ground_step_slope >= 0.0 && ground_step_slope <= 10.0, "ground_step_slope",
-          "must be in [0, 10]");
-  require(ground_unseen_slope >= 0.0 && ground_unseen_slope <= 10.0, "ground_unseen_slope",
-          "must be in [0, 10]");
-  require(ground_percentile >= 0.0 && ground_percentile <= 1.0, "ground_percentile",
-          "must be in [0, 1]");
-  require(ground_min_points >= 1, "ground_min_points", "must be >= 1");
+  require_at_least(ground_search_radius_m, 0.0, "ground_search_radius_m");
+  require_at_least(ground_max_slope, 0.0, "ground_max_slope");
+  require_at_least(ground_seed_slope, 0.0, "ground_seed_slope");
+  require_in(ground_step_slope, 0.0, 10.0, "ground_step_slope");
+  require_in(ground_unseen_slope, 0.0, 10.0, "ground_unseen_slope");
+  require_in(ground_percentile, 0.0, 1.0, "ground_percentile");
+  require_at_least(ground_min_points, 1, "ground_min_points");
   require(max_ray_range_m > min_ray_range_m && min_ray_range_m >= 0.0, "max_ray_range_m",
           "must exceed min_ray_range_m >= 0");
-  require(ray_bins >= 8, "ray_bins", "must be >= 8");
+  require_at_least(ray_bins, 8, "ray_bins");
   require(update_certainty > 0.5 && update_certainty < 1.0, "update_certainty",
           "must be in (0.5, 1)");
   require(free_threshold < occupied_threshold && free_threshold > 0.0 && occupied_threshold < 1.0,
           "free_threshold", "need 0 < free_threshold < occupied_threshold < 1");
-  require(margin_m >= 0.0, "margin_m", "must be >= 0");
-  require(fill_enclosed_m >= 0.0, "fill_enclosed_m", "must be >= 0");
-  require(occupied_evidence_weight >= 1.0 && occupied_evidence_weight <= 100.0,
-          "occupied_evidence_weight", "must be in [1, 100]");
-  require(obstacle_dilation_m >= 0.0 && obstacle_dilation_m <= 1.0, "obstacle_dilation_m",
-          "must be in [0, 1]");
-  require(occlusion_fill_m >= 0.0 && occlusion_fill_m <= 5.0, "occlusion_fill_m",
-          "must be in [0, 5]");
-  require(occlusion_min_width_m >= 0.0 && occlusion_min_width_m <= 10.0, "occlusion_min_width_m",
-          "must be in [0, 10]");
+  require_at_least(margin_m, 0.0, "margin_m");
+  require_at_least(fill_enclosed_m, 0.0, "fill_enclosed_m");
+  require_in(occupied_evidence_weight, 1.0, 100.0, "occupied_evidence_weight");
+  require_in(obstacle_dilation_m, 0.0, 1.0, "obstacle_dilation_m");
+  require_in(occlusion_fill_m, 0.0, 5.0, "occlusion_fill_m");
+  require_in(occlusion_min_width_m, 0.0, 10.0, "occlusion_min_width_m");
 }
 
 struct NavigationGridBuilder::Impl {

@@ -20,6 +20,16 @@ const std::uint8_t* column_ptr(const OusterPacketFormat& fmt, const std::uint8_t
   return packet + fmt.packet_header_bytes + fmt.column_bytes() * static_cast<std::size_t>(c);
 }
 
+// The framing of the firmware 2.x single-return profiles (RNG19_RFL8_SIG16_NIR16 and
+// RNG15_RFL8_NIR8 alike): a 32-byte packet header and footer, a 12-byte column header
+// (timestamp, measurement id, status), no column footer. Only the pixel differs.
+void set_profile_framing(OusterPacketFormat& f) {
+  f.packet_header_bytes = 32;
+  f.column_header_bytes = 12;
+  f.column_footer_bytes = 0;
+  f.packet_footer_bytes = 32;
+}
+
 }  // namespace
 
 std::string OusterPacketFormat::describe() const {
@@ -46,19 +56,13 @@ OusterPacketFormat packet_format(const common::OusterMetadata& meta) {
       // 4-byte status word (0xffffffff when the column is valid).
       break;
     case common::OusterUdpProfile::kRng19Rfl8Sig16Nir16:
-      f.packet_header_bytes = 32;
-      f.column_header_bytes = 12;
+      set_profile_framing(f);
       f.pixel_bytes = 12;
-      f.column_footer_bytes = 0;
-      f.packet_footer_bytes = 32;
       f.range_mask = 0x7ffff;
       break;
     case common::OusterUdpProfile::kRng15Rfl8Nir8:
-      f.packet_header_bytes = 32;
-      f.column_header_bytes = 12;
+      set_profile_framing(f);
       f.pixel_bytes = 4;
-      f.column_footer_bytes = 0;
-      f.packet_footer_bytes = 32;
       f.range_mask = 0x7fff;
       f.range_unit_mm = 8.0;  // low-data-rate profile counts range in 8 mm steps
       break;
