@@ -50,6 +50,24 @@ nlohmann::json summary(const fs::path& out) {
   return nlohmann::json::parse(in);
 }
 
+// The KITTI car's mapper config (HDL-64E, 1.73 m sensor height) and robot.yaml (its LiDAR
+// 1.73 m above the base), written into `dir`: the arguments that name them.
+std::string kitti_car_args(const orchard::test_support::TestDir& dir) {
+  const fs::path cfg = dir / "kitti.yaml";
+  std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\n"
+                        "grid:\n  sensor_height_m: 1.73\n";
+  const fs::path robot = dir / "kitti_robot.yaml";
+  std::ofstream(robot) << "frames:\n  T_base_lidar:\n    xyz_m: [0, 0, 1.73]\n";
+  return "-c " + cfg.string() + " --robot " + robot.string();
+}
+
+int count_lines(const fs::path& p) {
+  std::ifstream in(p);
+  int lines = 0;
+  for (std::string l; std::getline(in, l);) ++lines;
+  return lines;
+}
+
 TEST(OrchardMapper, HelpListsTheInputs) {
   const RunResult r = run("map --help");
   EXPECT_EQ(r.code, 0);
@@ -79,16 +97,10 @@ TEST(OrchardMapper, MapsKittiFramesAndWritesEveryProduct) {
   const orchard::test_support::TestDir test_dir;
   if (!fs::exists(kData + "kitti00/000000.bin")) GTEST_SKIP() << "no KITTI frames";
   const fs::path out = fresh(test_dir, "kitti");
-  const fs::path cfg = test_dir / "kitti.yaml";
-  std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\n"
-                        "grid:\n  sensor_height_m: 1.73\n";
-  const fs::path robot = test_dir / "kitti_robot.yaml";  // the KITTI car's LiDAR height
-  std::ofstream(robot) << "frames:\n  T_base_lidar:\n    xyz_m: [0, 0, 1.73]\n";
   const fs::path site = test_dir / "site.yaml";  // the outputs name this datum
   std::ofstream(site) << "datum: {latitude_deg: 48.1, longitude_deg: 11.5, height_m: 520.25}\n";
-  const RunResult r = run("-c " + cfg.string() + " --robot " + robot.string() + " --site " +
-                          site.string() + " map --kitti " + kData + "kitti00 --out " +
-                          out.string() + " -q");
+  const RunResult r = run(kitti_car_args(test_dir) + " --site " + site.string() + " map --kitti " +
+                          kData + "kitti00 --out " + out.string() + " -q");
   ASSERT_EQ(r.code, 0) << r.output;
   const auto s = summary(out);
   EXPECT_EQ(s["frames"], 6);
@@ -104,10 +116,7 @@ TEST(OrchardMapper, MapsKittiFramesAndWritesEveryProduct) {
   EXPECT_GT(s["keyframes"].get<int>(), 0);
   EXPECT_GT(s["frame_time_ms"]["p50"].get<double>(), 0.0);
   EXPECT_GT(s["map_points"].get<long>(), 1000);
-  std::ifstream k(out / "trajectory_kitti.txt");
-  int lines = 0;
-  for (std::string l; std::getline(k, l);) ++lines;
-  EXPECT_EQ(lines, s["frames_processed"].get<int>());
+  EXPECT_EQ(count_lines(out / "trajectory_kitti.txt"), s["frames_processed"].get<int>());
   EXPECT_GT(s["grid"]["obstacle_points"].get<long>(), 0);
   fs::remove_all(out);
 }
@@ -154,13 +163,8 @@ TEST(OrchardMapper, AKilledRunNeverLeavesAFolderMixingTwoRuns) {
   const orchard::test_support::TestDir test_dir;
   if (!fs::exists(kData + "kitti00/000000.bin")) GTEST_SKIP() << "no KITTI frames";
   const fs::path out = fresh(test_dir, "killed");
-  const fs::path cfg = test_dir / "killed.yaml";
-  std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\n"
-                        "grid:\n  sensor_height_m: 1.73\n";
-  const fs::path robot = test_dir / "kitti_robot.yaml";  // the KITTI car's LiDAR height
-  std::ofstream(robot) << "frames:\n  T_base_lidar:\n    xyz_m: [0, 0, 1.73]\n";
-  const std::string args = "-c " + cfg.string() + " --robot " + robot.string() + " map --kitti " + kData + "kitti00 --out " +
-                             out.string() + " -q --max-frames ";
+  const std::string args = kitti_car_args(test_dir) + " map --kitti " + kData + "kitti00 --out " +
+                           out.string() + " -q --max-frames ";
   ASSERT_EQ(run(args + "3").code, 0);
   const std::string summary_a = slurp(out / "summary.json");
   const std::string trajectory_a = slurp(out / "trajectory_kitti.txt");
@@ -188,14 +192,10 @@ TEST(OrchardMapper, AKilledRunNeverLeavesAFolderMixingTwoRuns) {
   ASSERT_TRUE(b_finished);
   const auto s = summary(out);
   EXPECT_EQ(s["frames"], 6);
-  std::ifstream k(out / "trajectory_kitti.txt");
-  int lines = 0;
-  for (std::string l; std::getline(k, l);) ++lines;
-  EXPECT_EQ(lines, s["frames_processed"].get<int>());
+  EXPECT_EQ(count_lines(out / "trajectory_kitti.txt"), s["frames_processed"].get<int>());
   EXPECT_EQ(s["outputs"]["map"], (out / "map.pcd").string());  // final names, not .partial
   EXPECT_FALSE(fs::exists(out.string() + ".partial"));
   fs::remove_all(out);
-  fs::remove(cfg);
 }
 
 TEST(OrchardMapper, TruncatedPcapStillMapsThePartialFrame) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include "common/config.hpp"
 #include "mapping/app/frame_convert.hpp"
@@ -38,7 +39,6 @@ TEST(MapperConfig, ShippedConfigLoads) {
 /// shipped mapper.yaml + robot.yaml + site.yaml. (The lever arm was once zero built in while
 /// mapper.yaml said (-0.5, 0, 0.8): a 0.95 m trajectory error without --config.)
 TEST(MapperConfig, DefaultsEqualShippedFiles) {
-  const test_support::TestDir test_dir;
   const std::string dir = std::string(ORCHARD_SOURCE_DIR) + "/config/";
   const MapperConfig a = default_mapper_config();
   const MapperConfig b = load_mapper_config(description::ConfigFiles{
@@ -77,43 +77,38 @@ TEST(MapperConfig, DefaultsEqualShippedFiles) {
   EXPECT_GT(a.grid_scans_budget_mb, 0.0);
   EXPECT_GT(a.slam.backend.store_cap.max_points_per_voxel, 0);
   EXPECT_EQ(a.slam.antenna_base_m, Eigen::Vector3d(-0.5, 0.0, 0.8));  // not zero
-  // The robot's keys now live in robot.yaml: a mapper.yaml still carrying them says so.
-  const std::string old = write_yaml(test_dir, "old", "slam:\n  antenna_base_m: [-0.5, 0, 0.8]\n");
-  try {
-    load_mapper_config(old);
-    FAIL();
-  } catch (const common::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("moved to robot.yaml"), std::string::npos) << e.what();
-  }
   const MapperConfig set = load_mapper_config(description::ConfigFiles{}, {"robot.frames.primary_antenna_base_m=[0.1, 0.2, 1.5]",
                                                    "grid.resolution_m=0.05"});
   EXPECT_EQ(set.slam.antenna_base_m, Eigen::Vector3d(0.1, 0.2, 1.5));
   EXPECT_DOUBLE_EQ(set.grid.resolution_m, 0.05);
 }
 
+// Every bad mapper.yaml is a ConfigError naming the file and what the case lists.
 TEST(MapperConfig, ErrorsNameFileLineAndKey) {
   const test_support::TestDir test_dir;
-  const std::string p = write_yaml(test_dir, "bad", "grid:\n  resolution_m: -1\n");
-  try {
-    load_mapper_config(p);
-    FAIL();
-  } catch (const common::ConfigError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find(p), std::string::npos) << m;
-    EXPECT_NE(m.find(":2"), std::string::npos) << m;
-    EXPECT_NE(m.find("grid.resolution_m"), std::string::npos) << m;
+  struct Case {
+    std::string name, yaml;
+    std::vector<std::string> said;
+  };
+  const Case cases[] = {
+      {"bad", "grid:\n  resolution_m: -1\n", {":2", "grid.resolution_m"}},
+      {"typo", "grid:\n  resolutoin_m: 0.2\n", {"resolutoin_m"}},
+      {"model", "sensor:\n  model: velodyne\n", {}},
+      {"band", "grid:\n  obstacle_min_height_m: 2.0\n", {}},
+      // The robot's keys now live in robot.yaml: a mapper.yaml still carrying them says so.
+      {"old", "slam:\n  antenna_base_m: [-0.5, 0, 0.8]\n", {"moved to robot.yaml"}},
+  };
+  for (const Case& c : cases) {
+    const std::string path = write_yaml(test_dir, c.name, c.yaml);
+    try {
+      load_mapper_config(path);
+      ADD_FAILURE() << c.name << ": loaded";
+    } catch (const common::ConfigError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(path), std::string::npos) << m;
+      for (const std::string& s : c.said) EXPECT_NE(m.find(s), std::string::npos) << c.name << ": " << m;
+    }
   }
-  const std::string typo = write_yaml(test_dir, "typo", "grid:\n  resolutoin_m: 0.2\n");
-  try {
-    load_mapper_config(typo);
-    FAIL();
-  } catch (const common::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("resolutoin_m"), std::string::npos) << e.what();
-  }
-  const std::string model = write_yaml(test_dir, "model", "sensor:\n  model: velodyne\n");
-  EXPECT_THROW(load_mapper_config(model), common::ConfigError);
-  const std::string band = write_yaml(test_dir, "band", "grid:\n  obstacle_min_height_m: 2.0\n");
-  EXPECT_THROW(load_mapper_config(band), common::ConfigError);
 }
 
 TEST(MapperConfig, SensorFromMetadataAltitudes) {

@@ -18,23 +18,34 @@ namespace {
 namespace fs = std::filesystem;
 
 template <class Msg>
-void write_event(lcm::LogFile& log, const std::string& channel, const Msg& msg, std::int64_t t) {
+std::vector<std::uint8_t> encoded(const Msg& msg) {
   std::vector<std::uint8_t> buf(static_cast<std::size_t>(msg.getEncodedSize()));
   msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
-  lcm::LogEvent ev{};
-  ev.timestamp = t;
-  ev.channel = channel;
-  ev.datalen = static_cast<std::int32_t>(buf.size());
-  ev.data = buf.data();
-  log.writeEvent(&ev);
+  return buf;
 }
 
-void write_raw(lcm::LogFile& log, const std::string& channel, std::vector<std::uint8_t> bytes) {
+void write_raw(lcm::LogFile& log, const std::string& channel, std::vector<std::uint8_t> bytes,
+               std::int64_t t = 0) {
   lcm::LogEvent ev{};
+  ev.timestamp = t;
   ev.channel = channel;
   ev.datalen = static_cast<std::int32_t>(bytes.size());
   ev.data = bytes.data();
   log.writeEvent(&ev);
+}
+
+template <class Msg>
+void write_event(lcm::LogFile& log, const std::string& channel, const Msg& msg, std::int64_t t) {
+  write_raw(log, channel, encoded(msg), t);
+}
+
+/// A log `name` in the test's folder, its events written by `write(log)`; closed on return.
+template <class Write>
+std::string write_log(const test_support::TestDir& dir, const std::string& name, Write write) {
+  const std::string path = dir.file(name);
+  lcm::LogFile log(path, "w");
+  write(log);
+  return path;
 }
 
 LidarFrame small_frame(std::int64_t id) {
@@ -53,9 +64,7 @@ LidarFrame small_frame(std::int64_t id) {
 
 TEST(LcmLogSource, ReadsLidarGnssAndTruthAndSkipsBadMessages) {
   const test_support::TestDir test_dir;
-  const std::string path = test_dir.file("test.lcmlog");
-  {
-    lcm::LogFile log(path, "w");
+  const std::string path = write_log(test_dir, "test.lcmlog", [](lcm::LogFile& log) {
     orchard::gnss_fix_t fix{};
     fix.utime = 5;
     fix.east_m = 10;
@@ -75,7 +84,7 @@ TEST(LcmLogSource, ReadsLidarGnssAndTruthAndSkipsBadMessages) {
     orchard::point_cloud_t empty = to_message(LidarFrame{});
     write_event(log, "LIDAR_POINTS", empty, 12);
     write_event(log, "LIDAR_POINTS", to_message(small_frame(2)), 20);
-  }
+  });
   LcmLogSource src(path);
   auto f1 = src.next();
   ASSERT_TRUE(f1);
@@ -98,14 +107,12 @@ TEST(LcmLogSource, ReadsLidarGnssAndTruthAndSkipsBadMessages) {
   ASSERT_EQ(src.truth().size(), 1u);
   EXPECT_DOUBLE_EQ(src.truth()[0].x_m, 7.0);
   EXPECT_DOUBLE_EQ(src.progress(), 1.0);
-  fs::remove(path);
 }
 
 /// `msg` encoded, with the big-endian int32 at byte `at` (counted from the end) replaced.
 template <class Msg>
 std::vector<std::uint8_t> with_count_from_end(const Msg& msg, std::size_t at, std::int32_t count) {
-  std::vector<std::uint8_t> buf(static_cast<std::size_t>(msg.getEncodedSize()));
-  msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  std::vector<std::uint8_t> buf = encoded(msg);
   const auto u = static_cast<std::uint32_t>(count);
   for (int k = 0; k < 4; ++k) buf[buf.size() - at + k] = static_cast<std::uint8_t>(u >> (24 - 8 * k));
   return buf;
@@ -116,25 +123,21 @@ std::vector<std::uint8_t> with_count_from_end(const Msg& msg, std::size_t at, st
 // too, and every refusal is counted on its channel and summed up in a warning at the end.
 TEST(LcmLogSource, RejectsAreCountedPerChannelWithTheAdaptersReason) {
   const test_support::TestDir test_dir;
-  const std::string path = test_dir.file("rejects.lcmlog");
-  {
-    lcm::LogFile log(path, "w");
+  const std::string path = write_log(test_dir, "rejects.lcmlog", [](lcm::LogFile& log) {
     orchard::gnss_fix_t nan_fix{};
     nan_fix.east_m = std::numeric_limits<double>::quiet_NaN();
     write_event(log, "GNSS_FIX", nan_fix, 1);
     orchard::gnss_fix_t fix{};
     fix.east_m = 3;
     write_event(log, "GNSS_FIX", fix, 2);
-    orchard::robot_pose_t truth{};
-    std::vector<std::uint8_t> cut(static_cast<std::size_t>(truth.getEncodedSize()));
-    truth.encode(cut.data(), 0, static_cast<int>(cut.size()));
+    std::vector<std::uint8_t> cut = encoded(orchard::robot_pose_t{});
     cut.resize(cut.size() / 2);
     write_raw(log, "SIM_TRUTH", cut);
     // num_points := INT_MAX in a message of no points (the count precedes the empty arrays and
     // the 57 bytes of pose_valid, pose_xyz_m, pose_quat_wxyz).
     write_raw(log, "LIDAR_POINTS", with_count_from_end(to_message(LidarFrame{}), 57 + 4, 0x7fffffff));
     write_event(log, "LIDAR_POINTS", to_message(small_frame(1)), 10);
-  }
+  });
   LcmLogSource src(path);
   const auto f = src.next();
   ASSERT_TRUE(f);
@@ -162,12 +165,9 @@ TEST(LcmLogSource, RejectsAreCountedPerChannelWithTheAdaptersReason) {
 
 TEST(LcmLogSource, LogWithoutLidarIsAClearError) {
   const test_support::TestDir test_dir;
-  const std::string path = test_dir.file("nolidar.lcmlog");
-  {
-    lcm::LogFile log(path, "w");
-    orchard::gnss_fix_t fix{};
-    write_event(log, "GNSS_FIX", fix, 1);
-  }
+  const std::string path = write_log(test_dir, "nolidar.lcmlog", [](lcm::LogFile& log) {
+    write_event(log, "GNSS_FIX", orchard::gnss_fix_t{}, 1);
+  });
   LcmLogSource src(path);
   try {
     (void)src.next();
@@ -177,22 +177,19 @@ TEST(LcmLogSource, LogWithoutLidarIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("GNSS_FIX (1)"), std::string::npos) << e.what();
   }
   EXPECT_THROW(LcmLogSource("/nonexistent/x.lcmlog"), std::runtime_error);
-  fs::remove(path);
 }
 
 // The probe: a corrupted event header segfaulted `orchard-mapper --lcm-log` inside
 // liblcm (calloc(INT_MIN)); a truncated tail must be a warning, not a crash.
 TEST(LcmLogSource, DamagedLogIsAWarningNamingTheByteAndTheRestIsMapped) {
   const test_support::TestDir test_dir;
-  const std::string path = test_dir.file("damaged.lcmlog");
   std::vector<std::size_t> offsets;
-  {
-    lcm::LogFile log(path, "w");
+  const std::string path = write_log(test_dir, "damaged.lcmlog", [&](lcm::LogFile& log) {
     for (int i = 0; i < 5; ++i) {
       offsets.push_back(static_cast<std::size_t>(std::ftell(log.getFilePtr())));
       write_event(log, "LIDAR_POINTS", to_message(small_frame(i)), 100 + i);
     }
-  }
+  });
   {
     std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
     f.seekp(static_cast<std::streamoff>(offsets[1] + 24));
@@ -216,7 +213,6 @@ TEST(LcmLogSource, DamagedLogIsAWarningNamingTheByteAndTheRestIsMapped) {
             std::string::npos) << warnings[1];
   EXPECT_EQ(src.stats().skipped.at("log_damage"), 2);
   EXPECT_DOUBLE_EQ(src.progress(), 1.0);
-  fs::remove(path);
 }
 
 TEST(LcmConvert, MalformedPointCloudIsRejected) {

@@ -41,11 +41,22 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-TEST(OusterPcap, Os1_64RealFrameHasTheDocumentedReturns) {
-  SKIP_WITHOUT_DATA();
-  OusterPcapSource src(kPcap64, kMeta64);
-  std::optional<OusterFrame> f = src.next_frame();
-  ASSERT_TRUE(f.has_value());
+// The first frame of a real capture (skipped without the captures).
+class OusterRealFrame : public ::testing::Test {
+ protected:
+  void SetUp() override { SKIP_WITHOUT_DATA(); }
+  /// Opens the capture with its metadata and decodes the first frame (fatal when there is none).
+  void open(const std::string& pcap, const std::string& meta) {
+    src.emplace(pcap, meta);
+    f = src->next_frame();
+    ASSERT_TRUE(f.has_value());
+  }
+  std::optional<OusterPcapSource> src;
+  std::optional<OusterFrame> f;
+};
+
+TEST_F(OusterRealFrame, Os1_64HasTheDocumentedReturns) {
+  ASSERT_NO_FATAL_FAILURE(open(kPcap64, kMeta64));
   EXPECT_EQ(f->rows, 64);
   EXPECT_EQ(f->cols, 1024);
   EXPECT_EQ(f->range_mm.size(), 65536u);
@@ -57,21 +68,18 @@ TEST(OusterPcap, Os1_64RealFrameHasTheDocumentedReturns) {
     if (r > 0) ranges.push_back(r * 1e-3);
   }
   EXPECT_NEAR(median(ranges), 2.1, 0.15);
-  EXPECT_FALSE(src.next_frame().has_value());
-  EXPECT_TRUE(src.reader().error().empty());
-  EXPECT_EQ(src.assembler().stats().packets, 64);  // the IMU packets on 7503 are ignored
+  EXPECT_FALSE(src->next_frame().has_value());
+  EXPECT_TRUE(src->reader().error().empty());
+  EXPECT_EQ(src->assembler().stats().packets, 64);  // the IMU packets on 7503 are ignored
 }
 
-TEST(OusterPcap, Os1_64PointsLieAtTheirRangeFromTheBeamOrigin) {
-  SKIP_WITHOUT_DATA();
-  OusterPcapSource src(kPcap64, kMeta64);
-  std::optional<OusterFrame> f = src.next_frame();
-  ASSERT_TRUE(f.has_value());
-  const LidarFrame scan = src.assembler().to_scan(*f);
+TEST_F(OusterRealFrame, Os1_64PointsLieAtTheirRangeFromTheBeamOrigin) {
+  ASSERT_NO_FATAL_FAILURE(open(kPcap64, kMeta64));
+  const LidarFrame scan = src->assembler().to_scan(*f);
   ASSERT_EQ(scan.size(), 16749u);
   EXPECT_EQ(scan.rows, 64);
   EXPECT_EQ(scan.cols, 1024);
-  const common::OusterMetadata& meta = src.assembler().metadata();
+  const common::OusterMetadata& meta = src->assembler().metadata();
   const Eigen::Isometry3d T = meta.T_sensor_lidar();
   // Each point sits on its beam's cone: the altitude angle seen from the lidar origin matches
   // the beam's (to within the beam-origin offset over a ~2 m range).
@@ -92,28 +100,25 @@ TEST(OusterPcap, Os1_64PointsLieAtTheirRangeFromTheBeamOrigin) {
   EXPECT_LT(*tmax, 0.101f);
 }
 
-TEST(OusterPcap, Os1_32UsesTheMetadataPixelShift) {
-  SKIP_WITHOUT_DATA();
-  OusterPcapSource src(kPcap32, kMeta32);
-  std::optional<OusterFrame> f = src.next_frame();
-  ASSERT_TRUE(f.has_value());
+TEST_F(OusterRealFrame, Os1_32UsesTheMetadataPixelShift) {
+  ASSERT_NO_FATAL_FAILURE(open(kPcap32, kMeta32));
   EXPECT_EQ(f->rows, 32);
   EXPECT_TRUE(f->complete());
   EXPECT_EQ(f->returning_pixels(), 27310);
-  const LidarFrame scan = src.assembler().to_scan(*f);
-  const std::vector<int>& shift = src.assembler().metadata().pixel_shift_by_row;
+  const common::OusterMetadata& meta = src->assembler().metadata();
+  const LidarFrame scan = src->assembler().to_scan(*f);
+  const std::vector<int>& shift = meta.pixel_shift_by_row;
   ASSERT_EQ(shift.size(), 32u);
   // Every point's destaggered column is its measurement column plus the row's shift: the
   // measurement column follows from the azimuth of the point in the lidar frame.
-  const Eigen::Isometry3d T_lidar_sensor = src.assembler().metadata().T_sensor_lidar().inverse();
+  const Eigen::Isometry3d T_lidar_sensor = meta.T_sensor_lidar().inverse();
   int agree = 0;
   int total = 0;
   for (std::size_t i = 0; i < scan.size(); i += 11) {
     const Eigen::Vector3d p = T_lidar_sensor * scan.points_m[i].cast<double>();
     if (std::hypot(p.x(), p.y()) < 1.0) continue;  // near points: offset dominates the angle
     const int u = scan.ring[i];
-    const double az = std::atan2(p.y(), p.x()) +
-                      src.assembler().metadata().azimuth_rad(u);  // remove the beam offset
+    const double az = std::atan2(p.y(), p.x()) + meta.azimuth_rad(u);  // remove the beam offset
     double frac = 1.0 - az / (2 * std::numbers::pi);
     frac -= std::floor(frac);
     const int v = static_cast<int>(std::lround(frac * 1024)) % 1024;
