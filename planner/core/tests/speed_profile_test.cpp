@@ -14,12 +14,8 @@ TEST(SpeedProfile, RespectsLateralAccelerationAccelerationAndStops) {
     s[i].curvature_radpm = (i > 150 && i < 250) ? 1.0 : 0.0;
     s[i].kind = (i > 150 && i < 250) ? common::SegmentKind::kHeadlandTurn : common::SegmentKind::kRow;
   }
-  SpeedProfileConfig c;
-  c.cruise_speed_mps = 1.0;
-  c.turn_speed_mps = 0.8;
-  c.lateral_accel_mps2 = 0.25;
-  c.accel_mps2 = 0.5;
-  c.decel_mps2 = 0.4;
+  const SpeedProfileConfig c{.cruise_speed_mps = 1.0, .turn_speed_mps = 0.8, .lateral_accel_mps2 = 0.25,
+                             .accel_mps2 = 0.5, .decel_mps2 = 0.4};
   apply_speed_profile(s, c);
   EXPECT_DOUBLE_EQ(s.back().speed_mps, 0.0);
   EXPECT_LE(s.front().speed_mps, c.start_speed_mps);

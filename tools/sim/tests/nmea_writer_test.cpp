@@ -33,18 +33,9 @@ double ddmm_to_deg(const std::string& v, int deg_digits) {
 }
 
 RtkEpoch sample_epoch() {
-  RtkEpoch e;
-  e.quality = 4;
-  e.position = {37.0742012345, 117.9177765432, 12.3456};
-  e.std_east_m = e.std_north_m = 0.01;
-  e.std_up_m = 0.02;
-  e.heading_deg = 271.25;
-  e.speed_mps = 1.0;
-  e.course_deg = 270.5;
-  e.satellites = 24;
-  e.hdop = 0.7;
-  e.age_s = 1.0;
-  return e;
+  return {.quality = 4, .position = {37.0742012345, 117.9177765432, 12.3456}, .std_east_m = 0.01,
+          .std_north_m = 0.01, .std_up_m = 0.02, .heading_deg = 271.25, .speed_mps = 1.0,
+          .course_deg = 270.5, .satellites = 24, .hdop = 0.7, .age_s = 1.0};
 }
 
 }  // namespace
