@@ -3,20 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <utility>
 
 #include "common/config.hpp"
 
 namespace orchard::planner::app {
 namespace {
-
-std::string error_of(const std::string& text) {
-  try {
-    parse_app_config(text, "planner.yaml");
-  } catch (const common::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(PlannerConfig, ShippedConfigLoadsAndMatchesDefaults) {
   const std::string path = std::string(ORCHARD_SOURCE_DIR) + "/config/planner.yaml";
@@ -33,12 +26,24 @@ TEST(PlannerConfig, ReadsValuesAndRejectsBadOnes) {
   const AppConfig c = parse_app_config("smoothing:\n  ds_m: 0.1\ncoverage:\n  turn_policy: bulb\n", "p.yaml");
   EXPECT_DOUBLE_EQ(c.planner.smoothing.ds_m, 0.1);
   EXPECT_EQ(c.planner.turn_policy, TurnPolicy::kBulb);
-  EXPECT_NE(error_of("smoothing:\n  ds_m: -1\n").find("planner.yaml:2"), std::string::npos);
-  EXPECT_NE(error_of("smoothing:\n  ds_m: -1\n").find("smoothing.ds_m"), std::string::npos);
-  EXPECT_NE(error_of("robot:\n  half_width_m: 0.3\n").find("moved to robot.yaml"), std::string::npos);
-  EXPECT_NE(error_of("coverage:\n  turn_policy: spiral\n").find("turn_policy"), std::string::npos);
-  EXPECT_NE(error_of("smoothing:\n  rmin: 1\n").find("unknown key"), std::string::npos);
-  EXPECT_NE(error_of("speed:\n  accel_mps2: fast\n").find("number"), std::string::npos);
+  // Each bad planner.yaml and what its ConfigError must say.
+  const std::pair<std::string, std::string> bad[] = {
+      {"smoothing:\n  ds_m: -1\n", "planner.yaml:2"},
+      {"smoothing:\n  ds_m: -1\n", "smoothing.ds_m"},
+      {"robot:\n  half_width_m: 0.3\n", "moved to robot.yaml"},
+      {"coverage:\n  turn_policy: spiral\n", "turn_policy"},
+      {"smoothing:\n  rmin: 1\n", "unknown key"},
+      {"speed:\n  accel_mps2: fast\n", "number"},
+  };
+  for (const auto& [yaml, said] : bad) {
+    std::string message = "(loaded)";
+    try {
+      (void)parse_app_config(yaml, "planner.yaml");
+    } catch (const common::ConfigError& e) {
+      message = e.what();
+    }
+    EXPECT_NE(message.find(said), std::string::npos) << yaml << message;
+  }
 }
 
 /// Built-in defaults equal the shipped files (planner.yaml + robot.yaml + site.yaml), every
