@@ -61,10 +61,8 @@ TEST(Plot, DrawsSeriesInsideTheFrameAtTheRightPlace) {
   PlotConfig c;
   c.width_px = 400;
   c.height_px = 300;
-  c.x_min = 0.0;
-  c.x_max = 10.0;
-  c.y_min = 0.0;
-  c.y_max = 10.0;
+  c.x_min = c.y_min = 0.0;  // both axes 0..10
+  c.x_max = c.y_max = 10.0;
   c.title = "t";
   c.x_label = "x [m]";
   c.y_label = "y [m]";
