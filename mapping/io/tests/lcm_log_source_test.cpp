@@ -10,6 +10,7 @@
 
 #include "mapping/io/lcm_convert.hpp"
 #include "mapping/io/lcm_log_source.hpp"
+#include "error_of.hpp"
 #include "tests/support/test_dir.hpp"
 
 namespace orchard::mapping::io {
@@ -157,10 +158,10 @@ TEST(LcmLogSource, RejectsAreCountedPerChannelWithTheAdaptersReason) {
     return std::any_of(warnings.begin(), warnings.end(),
                        [&](const std::string& w) { return w.find(text) != std::string::npos; });
   };
-  EXPECT_TRUE(said("not finite")) << testing::PrintToString(warnings);
-  EXPECT_TRUE(said("event 3 at byte")) << testing::PrintToString(warnings);
+  EXPECT_TRUE(said("not finite")) << ::testing::PrintToString(warnings);
+  EXPECT_TRUE(said("event 3 at byte")) << ::testing::PrintToString(warnings);
   EXPECT_TRUE(said("3 message(s) did not decode and were skipped: GNSS_FIX 1 LIDAR_POINTS 1 SIM_TRUTH 1"))
-      << testing::PrintToString(warnings);
+      << ::testing::PrintToString(warnings);
 }
 
 TEST(LcmLogSource, LogWithoutLidarIsAClearError) {
@@ -169,13 +170,9 @@ TEST(LcmLogSource, LogWithoutLidarIsAClearError) {
     write_event(log, "GNSS_FIX", orchard::gnss_fix_t{}, 1);
   });
   LcmLogSource src(path);
-  try {
-    (void)src.next();
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("no LIDAR_POINTS"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("GNSS_FIX (1)"), std::string::npos) << e.what();
-  }
+  const std::string m = testing::runtime_error_of([&] { (void)src.next(); });
+  EXPECT_NE(m.find("no LIDAR_POINTS"), std::string::npos) << m;
+  EXPECT_NE(m.find("GNSS_FIX (1)"), std::string::npos) << m;
   EXPECT_THROW(LcmLogSource("/nonexistent/x.lcmlog"), std::runtime_error);
 }
 

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "mapping/io/ouster_pcap_source.hpp"
+#include "error_of.hpp"
 #include "pcap_writer.hpp"
 #include "tests/support/test_dir.hpp"
 
@@ -164,13 +165,9 @@ TEST(OusterPcap, TruncatedCaptureGivesAPartialFrameAndAnError) {
 TEST(OusterPcap, MetadataOfAnotherSensorIsAClearError) {
   SKIP_WITHOUT_DATA();
   OusterPcapSource src(kPcap64, kMeta32);  // 32-beam metadata, 64-beam packets
-  try {
-    (void)src.next();
-    FAIL() << "expected a mismatch error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("does not match"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("12608"), std::string::npos) << e.what();
-  }
+  const std::string m = testing::runtime_error_of([&] { (void)src.next(); });
+  EXPECT_NE(m.find("does not match"), std::string::npos) << m;
+  EXPECT_NE(m.find("12608"), std::string::npos) << m;
 }
 
 TEST(OusterPcap, NotAPcapIsAClearError) {

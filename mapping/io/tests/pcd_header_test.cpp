@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "error_of.hpp"
 #include "mapping/io/pcd_io.hpp"
 #include "tests/support/test_dir.hpp"
 
@@ -159,13 +160,8 @@ TEST(PcdHeader, ReadPcdRefusesHostileHeadersBeforePclSeesThem) {
   for (const std::string& f : files) {
     const std::string path = dir.file("h" + std::to_string(i++) + ".pcd");
     std::ofstream(path, std::ios::binary) << f;
-    try {
-      (void)read_pcd(path);
-      ADD_FAILURE() << "accepted " << path;
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find(path + ": not a readable PCD file: "), std::string::npos)
-          << e.what();
-    }
+    const std::string m = testing::runtime_error_of([&] { (void)read_pcd(path); });
+    EXPECT_NE(m.find(path + ": not a readable PCD file: "), std::string::npos) << m;
   }
   // The same reader still reads the specification's file (its rgb field is not intensity).
   std::ofstream(dir.file("spec.pcd"), std::ios::binary) << kSpecAscii;
