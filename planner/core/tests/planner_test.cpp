@@ -78,8 +78,8 @@ void expect_footprint_free(const Planner& planner, const common::Path& p) {
   }
 }
 
-// Independent collision check: dense points of a half_length x half_width rectangle round
-// every stride-th sample against the raw grid (not the planner's cost map).
+// Independent collision check: points 5 cm apart over the rectangle +-half_length_m along and
+// +-half_width_m across every stride-th sample, against the raw grid (not the cost map).
 void expect_clear_of_raw_grid(const common::OccupancyGrid& grid, const common::Path& path,
                               double half_length_m, double half_width_m, std::size_t stride) {
   for (std::size_t i = 0; i < path.size(); i += stride) {
