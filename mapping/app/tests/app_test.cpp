@@ -45,13 +45,8 @@ std::string slurp(const fs::path& p);
 
 fs::path fresh(const orchard::test_support::TestDir& dir, const std::string& name) { return dir / name; }
 
-nlohmann::json summary(const fs::path& out) {
-  std::ifstream in(out / "summary.json");
-  return nlohmann::json::parse(in);
-}
-
-// The KITTI car's mapper config (HDL-64E, 1.73 m sensor height) and robot.yaml (its LiDAR
-// 1.73 m above the base), written into `dir`: the arguments that name them.
+/// The KITTI car for the mapper: HDL-64E at 1,800 columns, its LiDAR (and the grid's sensor
+/// height) 1.73 m up; "-c CONFIG --robot ROBOT" of files written in `dir`.
 std::string kitti_car_args(const orchard::test_support::TestDir& dir) {
   const fs::path cfg = dir / "kitti.yaml";
   std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\n"
@@ -61,11 +56,9 @@ std::string kitti_car_args(const orchard::test_support::TestDir& dir) {
   return "-c " + cfg.string() + " --robot " + robot.string();
 }
 
-int count_lines(const fs::path& p) {
-  std::ifstream in(p);
-  int lines = 0;
-  for (std::string l; std::getline(in, l);) ++lines;
-  return lines;
+nlohmann::json summary(const fs::path& out) {
+  std::ifstream in(out / "summary.json");
+  return nlohmann::json::parse(in);
 }
 
 TEST(OrchardMapper, HelpListsTheInputs) {
@@ -99,8 +92,9 @@ TEST(OrchardMapper, MapsKittiFramesAndWritesEveryProduct) {
   const fs::path out = fresh(test_dir, "kitti");
   const fs::path site = test_dir / "site.yaml";  // the outputs name this datum
   std::ofstream(site) << "datum: {latitude_deg: 48.1, longitude_deg: 11.5, height_m: 520.25}\n";
-  const RunResult r = run(kitti_car_args(test_dir) + " --site " + site.string() + " map --kitti " +
-                          kData + "kitti00 --out " + out.string() + " -q");
+  const RunResult r = run(kitti_car_args(test_dir) + " --site " +
+                          site.string() + " map --kitti " + kData + "kitti00 --out " +
+                          out.string() + " -q");
   ASSERT_EQ(r.code, 0) << r.output;
   const auto s = summary(out);
   EXPECT_EQ(s["frames"], 6);
@@ -116,7 +110,10 @@ TEST(OrchardMapper, MapsKittiFramesAndWritesEveryProduct) {
   EXPECT_GT(s["keyframes"].get<int>(), 0);
   EXPECT_GT(s["frame_time_ms"]["p50"].get<double>(), 0.0);
   EXPECT_GT(s["map_points"].get<long>(), 1000);
-  EXPECT_EQ(count_lines(out / "trajectory_kitti.txt"), s["frames_processed"].get<int>());
+  std::ifstream k(out / "trajectory_kitti.txt");
+  int lines = 0;
+  for (std::string l; std::getline(k, l);) ++lines;
+  EXPECT_EQ(lines, s["frames_processed"].get<int>());
   EXPECT_GT(s["grid"]["obstacle_points"].get<long>(), 0);
   fs::remove_all(out);
 }
@@ -192,7 +189,10 @@ TEST(OrchardMapper, AKilledRunNeverLeavesAFolderMixingTwoRuns) {
   ASSERT_TRUE(b_finished);
   const auto s = summary(out);
   EXPECT_EQ(s["frames"], 6);
-  EXPECT_EQ(count_lines(out / "trajectory_kitti.txt"), s["frames_processed"].get<int>());
+  std::ifstream k(out / "trajectory_kitti.txt");
+  int lines = 0;
+  for (std::string l; std::getline(k, l);) ++lines;
+  EXPECT_EQ(lines, s["frames_processed"].get<int>());
   EXPECT_EQ(s["outputs"]["map"], (out / "map.pcd").string());  // final names, not .partial
   EXPECT_FALSE(fs::exists(out.string() + ".partial"));
   fs::remove_all(out);
