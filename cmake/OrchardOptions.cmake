@@ -96,14 +96,29 @@ function(orchard_add_gtest name)
                        LABELS "${ARG_LABELS}")
 endfunction()
 
-# orchard_add_benchmark(<name> SOURCES ... LIBS ...): a Google Benchmark binary (not a test).
+# orchard_add_program(<name> SOURCES ... LIBS ... [INSTALL]): an executable of the project with
+# its compile options, linking LIBS privately; INSTALL puts it in the install tree's bin folder.
+function(orchard_add_program name)
+  cmake_parse_arguments(ARG "INSTALL" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  orchard_target_options(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  if(ARG_INSTALL)
+    install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+endfunction()
+
+# orchard_add_benchmark(<name> SOURCES ... LIBS ... [OWN_MAIN]): a benchmark binary (not a
+# test), built with ORCHARD_BUILD_BENCHMARKS, the shared data folder as a compile definition. A
+# Google Benchmark binary by default; OWN_MAIN: a program of its own that prints its figures.
 function(orchard_add_benchmark name)
   if(NOT ORCHARD_BUILD_BENCHMARKS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  orchard_target_options(${name})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
+  cmake_parse_arguments(ARG "OWN_MAIN" "" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_OWN_MAIN)
+    list(APPEND ARG_LIBS benchmark::benchmark)
+  endif()
+  orchard_add_program(${name} SOURCES ${ARG_SOURCES} LIBS ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE ORCHARD_TEST_DATA_DIR="${ORCHARD_TEST_DATA_DIR}")
 endfunction()

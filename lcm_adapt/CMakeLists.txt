@@ -18,11 +18,7 @@ orchard_add_gtest(orchard_lcm_adapt_test
           tests/chunk_layout_test.cpp tests/paced_publish_test.cpp
   LIBS orchard::lcm_adapt ZLIB::ZLIB)
 
-if(ORCHARD_BUILD_BENCHMARKS)
-  add_executable(orchard_path_delivery_bench bench/path_delivery_bench.cpp)
-  orchard_target_options(orchard_path_delivery_bench)
-  target_link_libraries(orchard_path_delivery_bench PRIVATE orchard::lcm_adapt Threads::Threads)
-  add_executable(orchard_signing_bench bench/signing_bench.cpp)
-  orchard_target_options(orchard_signing_bench)
-  target_link_libraries(orchard_signing_bench PRIVATE orchard::lcm_adapt)
-endif()
+orchard_add_benchmark(orchard_path_delivery_bench OWN_MAIN SOURCES bench/path_delivery_bench.cpp
+  LIBS orchard::lcm_adapt Threads::Threads)
+orchard_add_benchmark(orchard_signing_bench OWN_MAIN SOURCES bench/signing_bench.cpp
+  LIBS orchard::lcm_adapt)

@@ -16,11 +16,7 @@ orchard_add_gtest(firmware_sensor_inputs_test
   SOURCES tests/sensor_inputs_test.cpp LIBS orchard::firmware_rt)
 
 orchard_add_benchmark(firmware_cycle_bench SOURCES bench/cycle_bench.cpp LIBS orchard::firmware_rt)
-if(ORCHARD_BUILD_BENCHMARKS)
-  add_executable(firmware_jitter_bench bench/jitter_bench.cpp)
-  orchard_target_options(firmware_jitter_bench)
-  target_link_libraries(firmware_jitter_bench PRIVATE orchard::firmware_rt CLI11::CLI11)
-  add_executable(firmware_mode_bench bench/mode_bench.cpp)
-  orchard_target_options(firmware_mode_bench)
-  target_link_libraries(firmware_mode_bench PRIVATE orchard::firmware_core CLI11::CLI11)
-endif()
+orchard_add_benchmark(firmware_jitter_bench OWN_MAIN SOURCES bench/jitter_bench.cpp
+  LIBS orchard::firmware_rt CLI11::CLI11)
+orchard_add_benchmark(firmware_mode_bench OWN_MAIN SOURCES bench/mode_bench.cpp
+  LIBS orchard::firmware_core CLI11::CLI11)

@@ -11,15 +11,10 @@ orchard_target_options(orchard_eval_io)
 target_link_libraries(orchard_eval_io PUBLIC orchard::eval orchard::common
   PRIVATE orchard::lcm_types orchard::lcm_log orchard::lcm_adapt)
 
-add_executable(orchard-eval main.cpp)
-orchard_target_options(orchard-eval)
-target_link_libraries(orchard-eval PRIVATE orchard::eval_io CLI11::CLI11 spdlog::spdlog)
-install(TARGETS orchard-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+orchard_add_program(orchard-eval INSTALL SOURCES main.cpp
+  LIBS orchard::eval_io CLI11::CLI11 spdlog::spdlog)
 
 orchard_add_gtest(orchard_eval_test
   SOURCES tests/tracking_stats_test.cpp tests/table2_report_test.cpp tests/eval_io_test.cpp
-  LIBS orchard::eval_io orchard::lcm_types orchard::lcm_adapt)
-if(TARGET orchard_eval_test)
-  target_compile_definitions(orchard_eval_test PRIVATE ORCHARD_EVAL_EXE="$<TARGET_FILE:orchard-eval>")
-  add_dependencies(orchard_eval_test orchard-eval)
-endif()
+  LIBS orchard::eval_io orchard::lcm_types orchard::lcm_adapt
+  PROGRAMS orchard-eval)

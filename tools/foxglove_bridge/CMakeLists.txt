@@ -24,11 +24,8 @@ orchard_target_options(orchard_foxglove_bridge)
 target_link_libraries(orchard_foxglove_bridge
   PUBLIC orchard::foxglove orchard::foxglove_ws PRIVATE orchard::description orchard::lcm_types)
 
-add_executable(orchard-foxglove-bridge main.cpp)
-orchard_target_options(orchard-foxglove-bridge)
-target_link_libraries(orchard-foxglove-bridge
-  PRIVATE orchard::foxglove_bridge orchard::description orchard::lcm_types CLI11::CLI11 spdlog::spdlog)
-install(TARGETS orchard-foxglove-bridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+orchard_add_program(orchard-foxglove-bridge INSTALL SOURCES main.cpp
+  LIBS orchard::foxglove_bridge orchard::description orchard::lcm_types CLI11::CLI11 spdlog::spdlog)
 
 orchard_add_gtest(orchard_foxglove_bridge_test
   SOURCES tests/ws_protocol_test.cpp tests/bridge_test.cpp

@@ -24,11 +24,9 @@ orchard_add_gtest(orchard_replay_test
   LIBS orchard::replay orchard::replay_core orchard::sim orchard::lcm_types orchard::lcm_adapt
        orchard::controller_config)
 
-add_executable(orchard-replay app/main.cpp app/commands.cpp app/export_mcap_command.cpp)
-orchard_target_options(orchard-replay)
-target_link_libraries(orchard-replay
-  PRIVATE orchard::replay orchard::controller_config CLI11::CLI11 spdlog::spdlog)
-install(TARGETS orchard-replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+orchard_add_program(orchard-replay INSTALL
+  SOURCES app/main.cpp app/commands.cpp app/export_mcap_command.cpp
+  LIBS orchard::replay orchard::controller_config CLI11::CLI11 spdlog::spdlog)
 install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/../record.sh DESTINATION ${CMAKE_INSTALL_BINDIR}
         RENAME orchard-record)
 
@@ -36,9 +34,6 @@ orchard_add_benchmark(orchard_replay_bench
   SOURCES bench/replay_bench.cpp tests/synthetic_run.cpp
   LIBS orchard::replay orchard::replay_core orchard::lcm_types orchard::lcm_adapt)
 
-if(ORCHARD_BUILD_BENCHMARKS)
-  add_executable(orchard_tuner_compare bench/tuner_compare.cpp tests/synthetic_run.cpp)
-  orchard_target_options(orchard_tuner_compare)
-  target_link_libraries(orchard_tuner_compare PRIVATE orchard::replay orchard::replay_core
-                        orchard::lcm_types orchard::lcm_adapt)
-endif()
+orchard_add_benchmark(orchard_tuner_compare OWN_MAIN
+  SOURCES bench/tuner_compare.cpp tests/synthetic_run.cpp
+  LIBS orchard::replay orchard::replay_core orchard::lcm_types orchard::lcm_adapt)
