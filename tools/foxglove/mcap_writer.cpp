@@ -26,6 +26,13 @@ void str(std::vector<uint8_t>& b, const std::string& s) {
   u32(b, static_cast<uint32_t>(s.size()));
   b.insert(b.end(), s.begin(), s.end());
 }
+void channel_map(std::vector<uint8_t>& b, const std::map<uint16_t, uint64_t>& m) {
+  u32(b, static_cast<uint32_t>(m.size() * (sizeof(uint16_t) + sizeof(uint64_t))));
+  for (const auto& [channel, value] : m) {
+    u16(b, channel);
+    u64(b, value);
+  }
+}
 void record(std::vector<uint8_t>& b, Opcode op, const std::vector<uint8_t>& content) {
   u8(b, static_cast<uint8_t>(op));
   u64(b, content.size());
@@ -301,11 +308,7 @@ Bytes McapWriter::statistics_record() const {
   u32(c, stats_.chunk_count);
   u64(c, stats_.message_start_time_ns);
   u64(c, stats_.message_end_time_ns);
-  u32(c, static_cast<uint32_t>(stats_.channel_message_counts.size() * 10));
-  for (const auto& [ch, n] : stats_.channel_message_counts) {
-    u16(c, ch);
-    u64(c, n);
-  }
+  channel_map(c, stats_.channel_message_counts);
   Bytes r;
   record(r, Opcode::kStatistics, c);
   return r;
@@ -317,11 +320,7 @@ Bytes McapWriter::chunk_index_record(const ChunkIndexRec& ci) const {
   u64(c, ci.end_ns);
   u64(c, ci.chunk_offset);
   u64(c, ci.chunk_length);
-  u32(c, static_cast<uint32_t>(ci.message_index_offsets.size() * 10));
-  for (const auto& [ch, off] : ci.message_index_offsets) {
-    u16(c, ch);
-    u64(c, off);
-  }
+  channel_map(c, ci.message_index_offsets);
   u64(c, ci.message_index_length);
   str(c, compression_name(config_.compression));
   u64(c, ci.compressed_size);

@@ -134,6 +134,9 @@ void u16(std::vector<uint8_t>& b, uint16_t v);
 void u32(std::vector<uint8_t>& b, uint32_t v);
 void u64(std::vector<uint8_t>& b, uint64_t v);
 void str(std::vector<uint8_t>& b, const std::string& s);  ///< uint32 length + bytes
+/// MCAP's Map<uint16, uint64> (channel id -> count or offset): uint32 byte length, then the
+/// pairs in key order.
+void channel_map(std::vector<uint8_t>& b, const std::map<uint16_t, uint64_t>& m);
 /// opcode, uint64 content length, content.
 void record(std::vector<uint8_t>& b, Opcode op, const std::vector<uint8_t>& content);
 }  // namespace mcap_bytes
