@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <utility>
 
 namespace orchard::common {
 namespace {
@@ -13,16 +15,19 @@ std::string data_file(const std::string& name) {
   return std::string(ORCHARD_TEST_DATA_DIR) + "/lidar/ouster/" + name;
 }
 
-nlohmann::json load_json(const std::string& path) {
+/// A sensor's metadata file of the shared data as we read it, beside the same file as plain
+/// JSON (the reference); nullopt when the shared data is absent.
+std::optional<std::pair<OusterMetadata, nlohmann::json>> read_shared(const std::string& name) {
+  const std::string path = data_file(name);
+  if (!std::filesystem::exists(path)) return std::nullopt;
   std::ifstream in(path);
-  return nlohmann::json::parse(in);
+  return std::pair{read_ouster_metadata(path), nlohmann::json::parse(in)};
 }
 
 TEST(OusterMetadata, Os164LegacyLayoutTakesSdkDefaults) {
-  const std::string path = data_file("OS-1-64_sensor_config_reduced.json");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
-  const OusterMetadata m = read_ouster_metadata(path);
-  const nlohmann::json j = load_json(path);
+  const auto file = read_shared("OS-1-64_sensor_config_reduced.json");
+  if (!file) GTEST_SKIP() << "shared data absent: " << data_file("");
+  const auto& [m, j] = *file;
   ASSERT_EQ(m.beam_altitude_deg.size(), 64u);
   for (std::size_t i = 0; i < 64; ++i) {
     EXPECT_DOUBLE_EQ(m.beam_altitude_deg[i], j["beam_altitude_angles"][i].get<double>());
@@ -47,10 +52,9 @@ TEST(OusterMetadata, Os164LegacyLayoutTakesSdkDefaults) {
 }
 
 TEST(OusterMetadata, Os132V2LayoutReadsDataFormat) {
-  const std::string path = data_file("OS-1-32-G_v2.1.1_1024x10.json");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
-  const OusterMetadata m = read_ouster_metadata(path);
-  const nlohmann::json j = load_json(path);
+  const auto file = read_shared("OS-1-32-G_v2.1.1_1024x10.json");
+  if (!file) GTEST_SKIP() << "shared data absent: " << data_file("");
+  const auto& [m, j] = *file;
   ASSERT_EQ(m.beam_altitude_deg.size(), 32u);
   EXPECT_EQ(m.prod_line, "OS-1-32-G");
   EXPECT_EQ(m.pixels_per_column, 32);

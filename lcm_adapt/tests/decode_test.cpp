@@ -8,6 +8,8 @@
 #include <climits>
 #include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "lcm_adapt/convert.hpp"
 #include "wire_bytes.hpp"
@@ -23,6 +25,14 @@ using test::put_be_int32;
 constexpr std::size_t kFrameLenAt = 24;
 constexpr std::size_t kNumSamplesAt = 32 + 65;  // after frame "map", datum_t and signature_t
 
+/// m's bytes (lcm-gen encode) decoded again by lcm_adapt's decode of its type (decode_as is the
+/// type's own decode_*: DecodeAs.ChoosesTheTypesOwnDecode).
+template <class Msg>
+Decoded<Msg> decode_encoded(const Msg& m) {
+  const auto b = encode(m);
+  return decode_as<Msg>(b.data(), b.size(), Limits{});
+}
+
 orchard::path_t straight(int n) {
   std::vector<Eigen::Vector2d> pts;
   for (int i = 0; i < n; ++i) pts.emplace_back(0.05 * i, 0.0);
@@ -37,21 +47,22 @@ TEST(DecodePath, ValidPacketDecodes) {
   EXPECT_NEAR(d.value->length_m(), 49 * 0.05, 1e-9);
 }
 
-TEST(DecodePath, StringLengthZeroIsAnErrorNotLengthError) {
-  auto b = encode(straight(5));
-  put_be_int32(b, kFrameLenAt, 0);
-  const auto d = decode_path(b.data(), b.size(), Limits{});
-  ASSERT_FALSE(d);
-  EXPECT_NE(d.error.find("frame"), std::string::npos) << d.error;
-  EXPECT_NE(d.error.find("string length 0"), std::string::npos) << d.error;
-}
-
-TEST(DecodePath, StringLongerThanPacket) {
-  auto b = encode(straight(5));
-  put_be_int32(b, kFrameLenAt, 4000);
-  const auto d = decode_path(b.data(), b.size(), Limits{});
-  ASSERT_FALSE(d);
-  EXPECT_NE(d.error.find("overruns"), std::string::npos) << d.error;
+// The frame string's length word made hostile: length 0 is an error naming the string (not a
+// length error), a string longer than the packet one that says it overruns.
+TEST(DecodePath, HostileFrameLengthIsRefusedWithItsReason) {
+  const struct {
+    int32_t length;
+    std::vector<std::string> reasons;
+  } cases[] = {{0, {"frame", "string length 0"}}, {4000, {"overruns"}}};
+  for (const auto& c : cases) {
+    auto b = encode(straight(5));
+    put_be_int32(b, kFrameLenAt, c.length);
+    const auto d = decode_path(b.data(), b.size(), Limits{});
+    ASSERT_FALSE(d) << "frame length " << c.length;
+    for (const std::string& why : c.reasons) {
+      EXPECT_NE(d.error.find(why), std::string::npos) << d.error;
+    }
+  }
 }
 
 class HostileCount : public ::testing::TestWithParam<int32_t> {};
@@ -153,14 +164,16 @@ TEST(DecodeGrid, HostileCellsAndRoundTrip) {
     ASSERT_FALSE(r);
     EXPECT_NE(r.error.find("num_cells"), std::string::npos) << r.error;
   }
+  const auto refused = [](const orchard::grid_map_t& m) {
+    const auto bytes = encode(m);
+    return !decode_grid_map(bytes.data(), bytes.size(), Limits{});
+  };
   auto w = to_message(g, 5);
   w.width = 21;  // disagrees with num_cells
-  b = encode(w);
-  EXPECT_FALSE(decode_grid_map(b.data(), b.size(), Limits{}));
+  EXPECT_TRUE(refused(w));
   w = to_message(g, 5);
   w.resolution_m = std::nan("");
-  b = encode(w);
-  EXPECT_FALSE(decode_grid_map(b.data(), b.size(), Limits{}));
+  EXPECT_TRUE(refused(w));
 }
 
 TEST(DecodeCloud, HostileCount) {
@@ -183,27 +196,20 @@ TEST(DecodeCloud, HostileCount) {
 TEST(DecodeRequests, CommandsModesAndFiniteness) {
   orchard::control_request_t r{};
   r.command = orchard::control_request_t::CMD_START;
-  auto b = encode(r);
-  EXPECT_TRUE(decode_control_request(b.data(), b.size(), Limits{}));
+  EXPECT_TRUE(decode_encoded(r));
   r.command = 42;
-  b = encode(r);
-  EXPECT_NE(decode_control_request(b.data(), b.size(), Limits{}).error.find("unknown command"),
-            std::string::npos);
+  EXPECT_NE(decode_encoded(r).error.find("unknown command"), std::string::npos);
   orchard::plan_request_t p{};
   p.mode = orchard::plan_request_t::MODE_COVERAGE;
-  b = encode(p);
-  EXPECT_TRUE(decode_plan_request(b.data(), b.size(), Limits{}));
+  EXPECT_TRUE(decode_encoded(p));
   p.start_x_m = INFINITY;
-  b = encode(p);
-  EXPECT_FALSE(decode_plan_request(b.data(), b.size(), Limits{}));
+  EXPECT_FALSE(decode_encoded(p));
   p.start_x_m = 0;
   p.mode = 9;
-  b = encode(p);
-  EXPECT_FALSE(decode_plan_request(b.data(), b.size(), Limits{}));
+  EXPECT_FALSE(decode_encoded(p));
   orchard::gnss_fix_t f{};
   f.east_m = std::nan("");
-  b = encode(f);
-  EXPECT_FALSE(decode_gnss_fix(b.data(), b.size(), Limits{}));
+  EXPECT_FALSE(decode_encoded(f));
 }
 
 // The status walkers know the layouts: a real message passes, each string made hostile fails.
@@ -226,9 +232,9 @@ TEST(DecodeStatus, WalkersMatchTheLayouts) {
   orchard::planner_status_t p{};
   p.message = "ok";
   p.last_reject = "";
+  const auto dp = decode_encoded(p);
+  ASSERT_TRUE(dp) << dp.error;
   b = encode(p);
-  ASSERT_TRUE(decode_planner_status(b.data(), b.size(), Limits{}))
-      << decode_planner_status(b.data(), b.size(), Limits{}).error;
   b.resize(b.size() - 1);
   EXPECT_FALSE(decode_planner_status(b.data(), b.size(), Limits{}));
 
@@ -237,9 +243,9 @@ TEST(DecodeStatus, WalkersMatchTheLayouts) {
   m.num_reject_channels = 1;
   m.reject_channel = {"LIDAR_POINTS"};
   m.reject_count = {4};
+  const auto dm = decode_encoded(m);
+  ASSERT_TRUE(dm) << dm.error;
   b = encode(m);
-  ASSERT_TRUE(decode_mapper_status(b.data(), b.size(), Limits{}))
-      << decode_mapper_status(b.data(), b.size(), Limits{}).error;
   put_be_int32(b, b.size() - 1 - 4 - 8 - 17 - 4, INT_MAX);  // num_reject_channels
   EXPECT_FALSE(decode_mapper_status(b.data(), b.size(), Limits{}));
 }
@@ -263,8 +269,7 @@ TEST(DecodeFixed, DriveChassisAndSimClockRoundTripAndRefuseDamage) {
 
   orchard::chassis_state_t c{};
   c.odom_left_m = 3.25;
-  b = encode(c);
-  const auto dc = decode_chassis_state(b.data(), b.size(), Limits{});
+  const auto dc = decode_encoded(c);
   ASSERT_TRUE(dc) << dc.error;
   EXPECT_EQ(dc.value->odom_left_m, 3.25);
 

@@ -138,17 +138,26 @@ TEST(Controller, PauseResumeStop) {
   EXPECT_EQ(h.out.state, ControllerState::kIdle);
 }
 
-TEST(Controller, EstopLatchedUntilReleasedAndReset) {
+/// The two e-stop sources: the GPIO line, and the chassis reporting its own e-stop (vehicle
+/// state 1); the controller latches either the same way.
+struct EstopSource {
+  const char* name;
+  void (*press)(Harness&, bool pressed);
+};
+
+class ControllerEstop : public ::testing::TestWithParam<EstopSource> {};
+
+TEST_P(ControllerEstop, LatchedUntilReleasedAndReset) {
   Harness h;
   cruise(h);
-  h.in.estop_line = true;
+  GetParam().press(h, true);
   h.step();
   EXPECT_EQ(h.out.state, ControllerState::kEstop);
   EXPECT_EQ(h.out.v_mps, 0.0);  // immediate zero
   EXPECT_EQ(h.out.omega_radps, 0.0);
   h.step(Request::kResetEstop);  // still pressed: stays
   EXPECT_EQ(h.out.state, ControllerState::kEstop);
-  h.in.estop_line = false;
+  GetParam().press(h, false);
   h.run(5);
   EXPECT_EQ(h.out.state, ControllerState::kEstop);  // released but not reset
   h.step(Request::kStart, 7);
@@ -157,17 +166,26 @@ TEST(Controller, EstopLatchedUntilReleasedAndReset) {
   EXPECT_EQ(h.out.state, ControllerState::kIdle);
 }
 
-TEST(Controller, ChassisReportedEstopIsEstop) {
+TEST_P(ControllerEstop, OverridesFault) {
   Harness h;
   cruise(h);
-  h.in.chassis_vehicle_state = 1;
+  h.in.can_write_failures = 10;
+  h.step();
+  EXPECT_EQ(h.out.state, ControllerState::kFault);
+  GetParam().press(h, true);
   h.step();
   EXPECT_EQ(h.out.state, ControllerState::kEstop);
   EXPECT_EQ(h.out.v_mps, 0.0);
-  h.in.chassis_vehicle_state = 0;
-  h.step(Request::kResetEstop);
-  EXPECT_EQ(h.out.state, ControllerState::kIdle);
 }
+
+const EstopSource kEstopSources[] = {
+    {"Line", [](Harness& h, bool pressed) { h.in.estop_line = pressed; }},
+    {"ChassisReported",
+     [](Harness& h, bool pressed) { h.in.chassis_vehicle_state = pressed ? 1 : 0; }},
+};
+
+INSTANTIATE_TEST_SUITE_P(Sources, ControllerEstop, ::testing::ValuesIn(kEstopSources),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 struct FaultCase {
   const char* name;
@@ -361,18 +379,6 @@ TEST(Controller, IdleDoesNotFaultBeforeChassisAppears) {
   h.run(40);  // seen, then lost: a fault even in IDLE
   EXPECT_EQ(h.out.state, ControllerState::kFault);
   EXPECT_EQ(h.out.fault, FaultReason::kChassisFeedbackLost);
-}
-
-TEST(Controller, EstopOverridesFault) {
-  Harness h;
-  cruise(h);
-  h.in.can_write_failures = 10;
-  h.step();
-  EXPECT_EQ(h.out.state, ControllerState::kFault);
-  h.in.estop_line = true;
-  h.step();
-  EXPECT_EQ(h.out.state, ControllerState::kEstop);
-  EXPECT_EQ(h.out.v_mps, 0.0);
 }
 
 }  // namespace

@@ -459,32 +459,25 @@ TEST(NmeaDialects, IssueExamplesParse) {
 
 /// Tolerance stops where the data stops being sound.
 TEST(NmeaDialects, StrictWhereUnsound) {
-  // Fields up to the quality are required.
-  EXPECT_EQ(parse_nmea_line(with_checksum("GPGGA,130711,5012.7908,N,00806.8796,W")).error,
-            NmeaError::kMalformed);
-  EXPECT_EQ(parse_nmea_line(with_checksum("GPRMC,130711.00,A,5012.7908,N,00806.8796")).error,
-            NmeaError::kMalformed);
-  // A latitude without a hemisphere, or a bad quality, stays an error even with nothing after.
-  EXPECT_EQ(parse_nmea_line(with_checksum("GPGGA,130711,5012.7908,,00806.8796,W,2")).error,
-            NmeaError::kMalformed);
-  EXPECT_EQ(parse_nmea_line(with_checksum("GPGGA,130711,5012.7908,N,00806.8796,W,X")).error,
-            NmeaError::kMalformed);
-  EXPECT_EQ(parse_nmea_line(with_checksum("GPGGA,130711,5012.7908,N,00806.8796,W,12")).error,
-            NmeaError::kMalformed);
-  // A present field that is not a number is not "empty".
-  EXPECT_EQ(parse_nmea_line(with_checksum("GPGGA,130711,5012.7908,N,00806.8796,W,4,1x")).error,
-            NmeaError::kMalformed);
-  EXPECT_EQ(parse_nmea_line(with_checksum("GPGGA,130711,5012.7908,N,00806.8796,W,4,12,0.8,25.x,M"))
-                .error,
-            NmeaError::kMalformed);
-  // Altitude in feet is not metres.
-  EXPECT_EQ(parse_nmea_line(with_checksum("GPGGA,130711,5012.7908,N,00806.8796,W,4,12,0.8,25,F"))
-                .error,
-            NmeaError::kMalformed);
-  EXPECT_EQ(parse_nmea_line(with_checksum("GNGNS,130711,5012.7908,N,00806.8796,W,QQ")).error,
-            NmeaError::kMalformed);
-  EXPECT_EQ(parse_nmea_line(with_checksum("GPRMC,130711,Z,5012.7908,N,00806.8796,W")).error,
-            NmeaError::kMalformed);
+  const char* const malformed[] = {
+      // Fields up to the quality are required.
+      "GPGGA,130711,5012.7908,N,00806.8796,W",
+      "GPRMC,130711.00,A,5012.7908,N,00806.8796",
+      // A latitude without a hemisphere, or a bad quality, stays an error even with nothing after.
+      "GPGGA,130711,5012.7908,,00806.8796,W,2",
+      "GPGGA,130711,5012.7908,N,00806.8796,W,X",
+      "GPGGA,130711,5012.7908,N,00806.8796,W,12",
+      // A present field that is not a number is not "empty".
+      "GPGGA,130711,5012.7908,N,00806.8796,W,4,1x",
+      "GPGGA,130711,5012.7908,N,00806.8796,W,4,12,0.8,25.x,M",
+      // Altitude in feet is not metres.
+      "GPGGA,130711,5012.7908,N,00806.8796,W,4,12,0.8,25,F",
+      "GNGNS,130711,5012.7908,N,00806.8796,W,QQ",
+      "GPRMC,130711,Z,5012.7908,N,00806.8796,W",
+  };
+  for (const char* body : malformed) {
+    EXPECT_EQ(parse_nmea_line(with_checksum(body)).error, NmeaError::kMalformed) << body;
+  }
   // The shortest sound forms decode.
   const auto gga = parse_nmea_line(with_checksum("GPGGA,130711,5012.7908,N,00806.8796,W,4"));
   ASSERT_TRUE(gga.sentence);

@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <stdexcept>
 
 #include "common/image.hpp"
 #include "lcm_adapt/convert.hpp"
@@ -45,6 +47,13 @@ void write_bytes(lcm::LogFile& log, int64_t t, const std::string& ch, std::vecto
 
 void write_event(lcm::LogFile& log, int64_t t, const std::string& ch, const auto& msg) {
   write_bytes(log, t, ch, orchard::lcm_adapt::encode_message(msg));
+}
+
+/// Writes the LCM log `f` with liblcm's writer: `events` fills it.
+void write_log(const fs::path& f, const std::function<void(lcm::LogFile&)>& events) {
+  lcm::LogFile log(f, "w");
+  if (!log.good()) throw std::runtime_error("cannot write " + f.string());
+  events(log);
 }
 
 /// The i-th SIM_TRUTH pose of the test runs: 1 m/s along y = 0.03 from t = 1 s, at 10 Hz.
@@ -95,20 +104,17 @@ TEST(PathCsv, RoundTripAndErrorsNameTheLine) {
 TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
   const orchard::test_support::TestDir test_dir;
   const fs::path f = tmp(test_dir, "run.lcmlog");
-  {
-    lcm::LogFile log(f, "w");
-    ASSERT_TRUE(log.good());
+  write_log(f, [](lcm::LogFile& log) {
     orchard::robot_pose_t before{};
     before.utime = 1;
     write_event(log, 1, "SIM_TRUTH", before);  // before the PATH: ignored
-    const orchard::common::Path p = straight(5.0);
-    const orchard::path_t m = orchard::lcm_adapt::to_message(p, 42, 0);
+    const orchard::path_t m = orchard::lcm_adapt::to_message(straight(5.0), 42, 0);
     write_event(log, 10, "PATH", m);
     for (int i = 0; i < 40; ++i) {
       write_event(log, 20 + i, "SIM_TRUTH", truth_pose(i));
       if (i == 10) write_event(log, 30, "PATH", m);  // the planner's periodic re-publication
     }
-  }
+  });
   const RunLog run = read_run_log(f);
   EXPECT_EQ(run.path_id, 42);
   EXPECT_EQ(run.truth.size(), 40u);
@@ -136,9 +142,7 @@ TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
 TEST(RunLog, UndecodableMessagesAreCountedPerChannel) {
   const orchard::test_support::TestDir test_dir;
   const fs::path f = tmp(test_dir, "rejects.lcmlog");
-  {
-    lcm::LogFile log(f, "w");
-    ASSERT_TRUE(log.good());
+  write_log(f, [](lcm::LogFile& log) {
     orchard::path_t hostile{};
     hostile.path_id = 9;
     // No samples: num_samples is the last field.
@@ -146,8 +150,7 @@ TEST(RunLog, UndecodableMessagesAreCountedPerChannel) {
     const uint32_t claimed = 2'000'000;  // more than Limits::max_path_samples, in ~120 bytes
     for (int k = 0; k < 4; ++k) b[b.size() - 4 + k] = static_cast<uint8_t>(claimed >> (24 - 8 * k));
     write_bytes(log, 5, "PATH", b);
-    const orchard::common::Path p = straight(5.0);
-    const orchard::path_t m = orchard::lcm_adapt::to_message(p, 42, 0);
+    const orchard::path_t m = orchard::lcm_adapt::to_message(straight(5.0), 42, 0);
     write_event(log, 10, "PATH", m);
     orchard::path_t nan_path = m;
     nan_path.path_id = 43;
@@ -158,7 +161,7 @@ TEST(RunLog, UndecodableMessagesAreCountedPerChannel) {
       if (i == 4) b.resize(b.size() - 3);
       write_bytes(log, 20 + i, "SIM_TRUTH", b);
     }
-  }
+  });
   const RunLog run = read_run_log(f);
   EXPECT_EQ(run.path_id, 42);
   EXPECT_EQ(run.paths_seen, 1);
@@ -175,13 +178,10 @@ namespace {
 /// A small run log (PATH then 40 SIM_TRUTH) written by liblcm's writer; returns the bytes and
 /// the byte offset of every event.
 std::vector<char> run_log_bytes(const fs::path& f, std::vector<std::size_t>& offsets) {
-  {
-    lcm::LogFile log(f, "w");
-    const orchard::common::Path p = straight(5.0);
-    const orchard::path_t m = orchard::lcm_adapt::to_message(p, 7, 0);
-    write_event(log, 10, "PATH", m);
+  write_log(f, [](lcm::LogFile& log) {
+    write_event(log, 10, "PATH", orchard::lcm_adapt::to_message(straight(5.0), 7, 0));
     for (int i = 0; i < 40; ++i) write_event(log, 20 + i, "SIM_TRUTH", truth_pose(i));
-  }
+  });
   std::ifstream in(f, std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (std::size_t pos = 0; pos + 28 <= bytes.size();) {  // walk the well-formed log
