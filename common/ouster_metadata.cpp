@@ -7,6 +7,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "common/enum_names.hpp"
+
 namespace orchard::common {
 namespace {
 
@@ -191,11 +193,11 @@ void parse_format(const Reader& r, OusterMetadata& m) {
 }  // namespace
 
 OusterUdpProfile parse_udp_profile(const std::string& name) {
-  if (name == "LEGACY") return OusterUdpProfile::kLegacy;
-  if (name == "RNG19_RFL8_SIG16_NIR16") return OusterUdpProfile::kRng19Rfl8Sig16Nir16;
-  if (name == "RNG15_RFL8_NIR8") return OusterUdpProfile::kRng15Rfl8Nir8;
-  if (name == "RNG19_RFL8_SIG16_NIR16_DUAL") return OusterUdpProfile::kRng19Rfl8Sig16Nir16Dual;
-  throw std::invalid_argument("unknown udp_profile_lidar '" + name + "'");
+  using P = OusterUdpProfile;
+  const auto p = value_named(name, {P::kLegacy, P::kRng19Rfl8Sig16Nir16, P::kRng15Rfl8Nir8,
+                                    P::kRng19Rfl8Sig16Nir16Dual});
+  if (!p) throw std::invalid_argument("unknown udp_profile_lidar '" + name + "'");
+  return *p;
 }
 
 std::string to_string(OusterUdpProfile profile) {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/angles.hpp"
+#include "common/enum_names.hpp"
 
 namespace orchard::common {
 namespace {
@@ -34,10 +35,7 @@ const char* to_string(SegmentKind kind) {
 }
 
 std::optional<SegmentKind> segment_kind_from_string(const std::string& name) {
-  if (name == "row") return SegmentKind::kRow;
-  if (name == "headland_turn") return SegmentKind::kHeadlandTurn;
-  if (name == "transit") return SegmentKind::kTransit;
-  return std::nullopt;
+  return value_named(name, {SegmentKind::kRow, SegmentKind::kHeadlandTurn, SegmentKind::kTransit});
 }
 
 double PathProjection::heading_error_rad(double robot_yaw_rad) const {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/enum_names.hpp"
+
 namespace orchard::firmware {
 
 const char* to_string(ControllerState state) {
@@ -27,9 +29,7 @@ const char* to_string(TrackingLaw law) {
 }
 
 std::optional<TrackingLaw> tracking_law_from_string(const std::string& name) {
-  if (name == "pure_pursuit") return TrackingLaw::kPurePursuit;
-  if (name == "lqr") return TrackingLaw::kLateralLqr;
-  return std::nullopt;
+  return common::value_named(name, {TrackingLaw::kPurePursuit, TrackingLaw::kLateralLqr});
 }
 
 ControllerConfig paper_controller_config(ControllerConfig base) {
