@@ -197,6 +197,16 @@ Verifier Verifier::no_key(std::string why) {
   return v;
 }
 
+Verifier verifier_for(const LinkSecurity& s) {
+  if (s.key) return Verifier(*s.key, s.verifier);
+  return Verifier::no_key(s.key_error);
+}
+
+std::string auth_mode(const LinkSecurity& s) {
+  if (s.insecure) return "insecure";
+  return s.key ? "signed" : "refusing: " + s.key_error;
+}
+
 bool Verifier::is_zero(const void* p, std::size_t n) {
   return sodium_is_zero(static_cast<const unsigned char*>(p), n) == 1;
 }

@@ -193,4 +193,20 @@ class Verifier {
   std::array<int64_t, kSigCheckCount> counts_{};
 };
 
+/// A receiver's signature settings (the controller's LCM bridge, the planner service): with
+/// `key` every signed input must verify; without one (and not insecure) every one is refused,
+/// `key_error` saying why. `insecure` (--insecure) accepts unsigned messages: the only opt-out.
+struct LinkSecurity {
+  std::optional<Key> key;
+  std::string key_error = "no key configured";
+  bool insecure = false;
+  VerifierConfig verifier;
+};
+
+/// The verifier `s` asks for: under its key, else one that refuses everything saying
+/// `key_error` (with `insecure` the receiver checks nothing and needs none).
+Verifier verifier_for(const LinkSecurity& s);
+/// "insecure", "signed", or "refusing: <key_error>" (CONTROLLER_STATUS.auth_mode).
+std::string auth_mode(const LinkSecurity& s);
+
 }  // namespace orchard::lcm_adapt

@@ -19,16 +19,6 @@ la::Limits limits_for(const BridgeConfig& c) {
   return l;
 }
 
-lcm_adapt::Verifier verifier_for(const BridgeConfig& c) {
-  if (c.key) return lcm_adapt::Verifier(*c.key, c.verifier);
-  return lcm_adapt::Verifier::no_key(c.key_error);
-}
-
-std::string auth_mode(const BridgeConfig& c) {
-  if (c.insecure) return "insecure";
-  return c.key ? "signed" : "refusing: " + c.key_error;
-}
-
 }  // namespace
 
 LcmBridge::LcmBridge(lcm::LCM& lcm, ControlLoop& loop, const BridgeConfig& config,
@@ -42,7 +32,7 @@ LcmBridge::LcmBridge(lcm::LCM& lcm, ControlLoop& loop, const BridgeConfig& confi
       wall_(config.wall != nullptr ? *config.wall : default_wall_),
       mono_(config.mono != nullptr ? *config.mono : default_mono_),
       rejects_(config.log_every),
-      verifier_(verifier_for(config)),
+      verifier_(lcm_adapt::verifier_for(config.security)),
       assembler_({limits_, config.stall_timeout_s}) {
   // Raw subscriptions: lcm-gen's typed handler would decode (and throw) before we could check.
   lcm_.subscribe(ch::kPath, &LcmBridge::on_path, this);
@@ -60,7 +50,7 @@ void LcmBridge::reject(const std::string& channel, const std::string& why) {
 
 template <class Msg>
 bool LcmBridge::authentic(const std::string& channel, Msg& m) {
-  if (config_.insecure) return true;
+  if (config_.security.insecure) return true;
   const lcm_adapt::SigVerdict v = verifier_.verify(channel, m, lcm_adapt::signing_now_10us());
   if (v.ok()) return true;
   auth_last_reject_ = channel + ": " + v.detail;
@@ -239,7 +229,7 @@ void LcmBridge::publish_status() {
       last_command_ns_ < 0 ? -1.0 : static_cast<double>(mono_.now_ns() - last_command_ns_) * 1e-9;
   m.commander_lost = commander_lost_;
   using S = la::SigCheck;
-  m.auth_mode = auth_mode(config_);
+  m.auth_mode = lcm_adapt::auth_mode(config_.security);
   m.auth_accepted = verifier_.count_of(S::kAccepted);
   m.auth_unsigned = verifier_.count_of(S::kUnsigned);
   m.auth_bad_mac = verifier_.count_of(S::kBadMac);

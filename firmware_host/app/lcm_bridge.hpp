@@ -37,13 +37,8 @@ struct BridgeConfig {
   int64_t log_every = 100;            ///< log the 1st rejection per channel, then 1 in N
   /// The controller's site datum: paths stating another are refused (nullopt: no check).
   std::optional<common::Datum> datum;
-  /// Signatures: with `key` every PATH, PATH_CHUNK and CONTROL_REQUEST must verify; without
-  /// one (and not insecure) every one is refused, `key_error` saying why. `insecure`
-  /// (--insecure) accepts unsigned messages: the only opt-out.
-  std::optional<lcm_adapt::Key> key;
-  std::string key_error = "no key configured";
-  bool insecure = false;
-  lcm_adapt::VerifierConfig verifier;
+  /// Signatures of PATH, PATH_CHUNK and CONTROL_REQUEST.
+  lcm_adapt::LinkSecurity security;
 };
 
 class LcmBridge {

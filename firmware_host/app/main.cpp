@@ -103,8 +103,8 @@ BridgeConfig make_bridge_config(const AppConfig& cfg, const SecurityOptions& sec
   b.stall_timeout_s = cfg.path_stall_timeout_s;
   b.commander_timeout_s = cfg.commander_timeout_s;
   b.datum = cfg.datum;
-  b.insecure = security.insecure;
-  b.verifier.window_s = cfg.signature_window_s;
+  b.security.insecure = security.insecure;
+  b.security.verifier.window_s = cfg.signature_window_s;
   if (security.insecure) {
     spdlog::warn("*** --insecure: PATH, PATH_CHUNK and CONTROL_REQUEST are NOT authenticated; "
                  "any process on the LCM group can drive this robot. Bench/simulation only. ***");
@@ -112,11 +112,11 @@ BridgeConfig make_bridge_config(const AppConfig& cfg, const SecurityOptions& sec
   }
   orchard::lcm_adapt::KeyLoad key = orchard::lcm_adapt::load_key_file(cfg.key_file);
   if (key.ok()) {
-    b.key = key.key;
+    b.security.key = key.key;
     spdlog::info("signatures: verifying with {} (window {} s)", cfg.key_file,
                  cfg.signature_window_s);
   } else {
-    b.key_error = key.error;
+    b.security.key_error = key.error;
     spdlog::error("signatures: {}: refusing every PATH, PATH_CHUNK and CONTROL_REQUEST "
                   "(status auth_mode says why); provision the key (docs/operations.md)",
                   key.error);

@@ -204,6 +204,28 @@ TEST_F(VerifyTest, NoKeyRefusesEverything) {
   EXPECT_FALSE(none.has_key());
 }
 
+// A receiver's settings choose its verifier and the auth mode it reports.
+TEST_F(VerifyTest, LinkSecurityChoosesTheVerifierAndNamesTheMode) {
+  LinkSecurity with_key;
+  with_key.key = key;
+  Verifier by_key = verifier_for(with_key);
+  auto r = start();
+  EXPECT_TRUE(by_key.verify("CONTROL_REQUEST", r, kNow).ok());
+  EXPECT_EQ(auth_mode(with_key), "signed");
+
+  LinkSecurity without;
+  without.key_error = "key file /nope: No such file or directory";
+  Verifier refusing = verifier_for(without);
+  auto r2 = start(kNow + 1);
+  const auto v = refusing.verify("CONTROL_REQUEST", r2, kNow);
+  EXPECT_EQ(v.check, SigCheck::kNoKey);
+  EXPECT_NE(v.detail.find("/nope"), std::string::npos);
+  EXPECT_EQ(auth_mode(without), "refusing: key file /nope: No such file or directory");
+
+  without.insecure = true;
+  EXPECT_EQ(auth_mode(without), "insecure");
+}
+
 // Every single-byte change of a signed 300-sample path chunk on the wire is refused: the decode
 // fails or the signature does not verify, unless the byte is one the decoder does not carry
 // (a string's NUL terminator): then the decoded message is the signed one, byte for byte.

@@ -29,12 +29,7 @@ namespace orchard::planner::app {
 /// Signatures (lcm_adapt/signing.hpp): with `key`, GRID_MAP and PLAN_REQUEST must verify and
 /// PATH_CHUNKs go out signed as link kLinkPlanner; without one (and not insecure) both inputs
 /// are refused, `key_error` saying why; `insecure` (--insecure) accepts and sends unsigned.
-struct ServiceSecurity {
-  std::optional<lcm_adapt::Key> key;
-  std::string key_error = "no key configured";
-  bool insecure = false;
-  lcm_adapt::VerifierConfig verifier;
-};
+using ServiceSecurity = lcm_adapt::LinkSecurity;
 
 class PlannerService {
  public:
