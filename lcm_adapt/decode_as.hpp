@@ -5,6 +5,7 @@
 #include <cstddef>
 
 #include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/grid_chunks.hpp"
 
 namespace orchard::lcm_adapt {
 
@@ -14,6 +15,7 @@ inline auto decoder_of(const orchard::path_t*) { return &decode_path_msg; }
 inline auto decoder_of(const orchard::path_chunk_t*) { return &decode_path_chunk; }
 inline auto decoder_of(const orchard::path_request_t*) { return &decode_path_request; }
 inline auto decoder_of(const orchard::grid_map_t*) { return &decode_grid_map_msg; }
+inline auto decoder_of(const orchard::grid_chunk_t*) { return &decode_grid_chunk; }
 inline auto decoder_of(const orchard::point_cloud_t*) { return &decode_point_cloud; }
 inline auto decoder_of(const orchard::control_request_t*) { return &decode_control_request; }
 inline auto decoder_of(const orchard::plan_request_t*) { return &decode_plan_request; }

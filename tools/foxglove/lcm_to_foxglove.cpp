@@ -235,9 +235,10 @@ uint64_t data_stamp_ns(int64_t utime, int64_t log_time_us) {
 }
 
 template <class T>
-bool decode(std::span<const uint8_t> data, T& msg, std::string& error) {
-  // lcm_adapt's validated decode (the one reader of outside bytes), with its default limits.
-  auto d = lcm_adapt::decode_as<T>(data.data(), data.size(), {});
+bool decode(std::span<const uint8_t> data, T& msg, std::string& error,
+            const lcm_adapt::Limits& limits = {}) {
+  // lcm_adapt's validated decode (the one reader of outside bytes).
+  auto d = lcm_adapt::decode_as<T>(data.data(), data.size(), limits);
   if (!d) {
     error = "does not decode as " + std::string(T::getTypeName()) + ": " + d.error;
     return false;
@@ -392,13 +393,10 @@ void LcmToFoxglove::convert_tracking(std::span<const uint8_t> data, int64_t log_
 void LcmToFoxglove::convert_grid_chunk(std::span<const uint8_t> data, int64_t log_time_us,
                                        ConvertResult& r) {
   Assemblers& a = *assemblers_;
-  const auto c = lcm_adapt::decode_grid_chunk(data.data(), data.size(), a.limits);
-  if (!c) {
-    r.error = c.error;
-    return;
-  }
+  orchard::grid_chunk_t c{};
+  if (!decode(data, c, r.error, a.limits)) return;
   ++a.stats.grid_chunks;
-  if (!chunk_completed(a.grid.add(*c.value), a.stats, r)) return;
+  if (!chunk_completed(a.grid.add(c), a.stats, r)) return;
   const std::optional<lcm_adapt::AssembledGrid> g = a.grid.take();
   if (!g) return;
   ++a.stats.grids_assembled;
@@ -410,28 +408,25 @@ void LcmToFoxglove::convert_grid_chunk(std::span<const uint8_t> data, int64_t lo
 void LcmToFoxglove::convert_path_chunk(std::span<const uint8_t> data, int64_t log_time_us,
                                        ConvertResult& r) {
   Assemblers& a = *assemblers_;
-  const auto c = lcm_adapt::decode_path_chunk(data.data(), data.size(), a.limits);
-  if (!c) {
-    r.error = c.error;
-    return;
-  }
+  orchard::path_chunk_t c{};
+  if (!decode(data, c, r.error, a.limits)) return;
   ++a.stats.path_chunks;
-  if (c.value->path_id == a.shown_path_id) {  // a re-publication of the path on show
+  if (c.path_id == a.shown_path_id) {  // a re-publication of the path on show
     ++a.stats.duplicates;
     return;
   }
   const int64_t now_ns = log_time_us * 1000;
   // A partial path whose chunks stopped coming must not block the next one (as the mission).
-  if (a.path.assembling() && c.value->path_id != a.path.state().path_id && a.path.stalled(now_ns)) {
+  if (a.path.assembling() && c.path_id != a.path.state().path_id && a.path.stalled(now_ns)) {
     a.path.drop();
   }
-  if (!chunk_completed(a.path.add(*c.value, now_ns), a.stats, r)) return;
+  if (!chunk_completed(a.path.add(c, now_ns), a.stats, r)) return;
   const std::optional<common::Path> p = a.path.take();
   if (!p) return;
   ++a.stats.paths_assembled;
   a.shown_path_id = a.path.state().path_id;
-  const orchard::path_t m = lcm_adapt::to_message(*p, a.shown_path_id, c.value->utime);
-  const uint64_t ns = data_stamp_ns(c.value->utime, log_time_us);
+  const orchard::path_t m = lcm_adapt::to_message(*p, a.shown_path_id, c.utime);
+  const uint64_t ns = data_stamp_ns(c.utime, log_time_us);
   push(r, index_of(ch::kPath), path_scene(ns, m, config_.path_line_width_m), ns);
 }
 
@@ -441,51 +436,45 @@ ConvertResult LcmToFoxglove::convert_known(std::string_view channel,
   auto add = [&](std::string_view topic, const json& j, uint64_t ns) {
     push(r, index_of(topic), j, ns);
   };
-  auto simple = [&]<class T>(T msg) {
+  // Decodes a T and hands it to `show` with its data time (the message's own stamp).
+  auto stamped = [&]<class T>(T msg, auto show) {
     if (!decode(data, msg, r.error)) return;
-    add(channel, to_json(msg), data_stamp_ns(msg.utime, log_time_us));
+    show(data_stamp_ns(msg.utime, log_time_us), msg);
+  };
+  auto simple = [&]<class T>(T msg) {
+    stamped(msg, [&](uint64_t ns, const T& m) { add(channel, to_json(m), ns); });
   };
   if (channel == ch::kLidarPoints) {
-    orchard::point_cloud_t m;
-    if (decode(data, m, r.error)) {
-      const uint64_t ns = data_stamp_ns(m.utime, log_time_us);
+    stamped(orchard::point_cloud_t{}, [&](uint64_t ns, const orchard::point_cloud_t& m) {
       add(channel, point_cloud(ns, m), ns);
-    }
+    });
   } else if (channel == ch::kGridMap) {
-    orchard::grid_map_t m;
-    if (decode(data, m, r.error)) {
+    stamped(orchard::grid_map_t{}, [&](uint64_t ns, const orchard::grid_map_t& m) {
       if (m.width < 0 || m.height < 0 ||
           int64_t{m.width} * m.height != static_cast<int64_t>(m.cells.size())) {
         r.error = "grid_map_t: " + std::to_string(m.width) + " x " + std::to_string(m.height) +
                   " cells but " + std::to_string(m.cells.size()) + " values";
       } else {
-        const uint64_t ns = data_stamp_ns(m.utime, log_time_us);
         add(channel, grid(ns, m), ns);
       }
-    }
+    });
   } else if (channel == ch::kGnssFix) {
-    orchard::gnss_fix_t m;
-    if (decode(data, m, r.error)) {
-      const uint64_t ns = data_stamp_ns(m.utime, log_time_us);
+    stamped(orchard::gnss_fix_t{}, [&](uint64_t ns, const orchard::gnss_fix_t& m) {
       add(channel, location_fix(ns, m), ns);
       add(std::string(channel) + "/status", to_json(m), ns);
-    }
+    });
   } else if (channel == ch::kRobotPose || channel == ch::kSlamPose || channel == ch::kSimTruth) {
-    orchard::robot_pose_t m;
-    if (decode(data, m, r.error)) {
-      const uint64_t ns = data_stamp_ns(m.utime, log_time_us);
-      const char* child = channel == ch::kRobotPose ? "base_link"
-                          : channel == ch::kSlamPose ? "base_slam"
-                                                     : "base_truth";
+    const char* child = channel == ch::kRobotPose ? "base_link"
+                        : channel == ch::kSlamPose ? "base_slam"
+                                                   : "base_truth";
+    stamped(orchard::robot_pose_t{}, [&](uint64_t ns, const orchard::robot_pose_t& m) {
       add(channel, pose_in_frame(ns, m), ns);
       add("/tf", frame_transform(ns, m, child), ns);
-    }
+    });
   } else if (channel == ch::kPath) {
-    orchard::path_t m;
-    if (decode(data, m, r.error)) {
-      const uint64_t ns = data_stamp_ns(m.utime, log_time_us);
+    stamped(orchard::path_t{}, [&](uint64_t ns, const orchard::path_t& m) {
       add(channel, path_scene(ns, m, config_.path_line_width_m), ns);
-    }
+    });
   } else if (channel == ch::kTracking) {
     convert_tracking(data, log_time_us, r);
   } else if (channel == ch::kControllerStatus) {
