@@ -1,7 +1,10 @@
 #include "tools/replay/score.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+
+#include "firmware_host/core/controller.hpp"
 
 namespace orchard::replay {
 namespace {
@@ -25,10 +28,16 @@ const char* to_string(TrajectorySource s) {
   return "none";
 }
 
-const char* controller_state_name(int state) {
-  static constexpr const char* kNames[] = {"IDLE",  "FOLLOWING", "PAUSED",  "FINISHED",
-                                           "ESTOP", "FAULT",     "STOPPING"};
-  return state >= 0 && state < 7 ? kNames[state] : "UNKNOWN";
+std::string controller_state_name(int state) {
+  using firmware::ControllerState;
+  if (state < static_cast<int>(ControllerState::kIdle) ||
+      state > static_cast<int>(ControllerState::kStopping)) {
+    return "UNKNOWN";
+  }
+  std::string name = firmware::to_string(static_cast<ControllerState>(state));
+  std::transform(name.begin(), name.end(), name.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return name;
 }
 
 std::vector<eval::TrajectorySample> trajectory_of(const RunLog& run, TrajectorySource& source) {

@@ -44,7 +44,8 @@ LoopTiming loop_timing(const RunLog& run);
 /// Scores the run against its tracked path (stats.ok false with a message if it cannot).
 RunScore score_run(const RunLog& run, const eval::TrackingStatsConfig& config = {});
 
-/// Name of a controller_status_t STATE_* value.
-const char* controller_state_name(int state);
+/// Name of a controller_status_t STATE_* value: the controller's own (firmware::to_string of
+/// the state) in capitals, "IDLE" .. "STOPPING"; "UNKNOWN" for a value it does not have.
+std::string controller_state_name(int state);
 
 }  // namespace orchard::replay

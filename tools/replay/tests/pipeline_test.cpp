@@ -89,6 +89,17 @@ TEST_F(Pipeline, IdentificationRecoversLagAndSlipOfTheClosedLoopRun) {
   EXPECT_LT(id.gnss.latency_s, 0.045);
 }
 
+// The state names are the controller's own, in capitals; a value it does not have is UNKNOWN.
+TEST(ControllerStateName, TheControllersNamesInCapitals) {
+  EXPECT_EQ(controller_state_name(0), "IDLE");
+  EXPECT_EQ(controller_state_name(1), "FOLLOWING");
+  EXPECT_EQ(controller_state_name(4), "ESTOP");
+  EXPECT_EQ(controller_state_name(5), "FAULT");
+  EXPECT_EQ(controller_state_name(6), "STOPPING");
+  EXPECT_EQ(controller_state_name(7), "UNKNOWN");
+  EXPECT_EQ(controller_state_name(-1), "UNKNOWN");
+}
+
 TEST(InferGains, RegulatedLookaheadIsLeftOutOfTheFit) {
   // Paper gains with the curvature regulation on: Ld is shortened before the U-turn.
   const common::Path path = sim::make_smooth_path();
