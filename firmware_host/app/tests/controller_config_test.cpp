@@ -4,16 +4,16 @@
 
 #include <string>
 
+#include "tests/support/shipped_config.hpp"
+
 namespace orchard::firmware {
 namespace {
 
-const std::string kDefaultConfig = std::string(ORCHARD_SOURCE_DIR) + "/config/controller.yaml";
-const description::DescriptionFiles kShippedDescription{
-    std::string(ORCHARD_SOURCE_DIR) + "/config/robot.yaml",
-    std::string(ORCHARD_SOURCE_DIR) + "/config/site.yaml"};
+const description::ConfigFiles kShipped = test_support::shipped_config("controller.yaml");
+const std::string& kDefaultConfig = kShipped.config;
 
 AppConfig load_config(const std::string& path, const std::vector<std::string>& overrides) {
-  return load_controller_config({path, kShippedDescription}, overrides);
+  return load_controller_config({path, kShipped.description}, overrides);
 }
 
 TEST(ControllerConfig, ShippedFileLoadsWithPaperGains) {

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <variant>
 
 namespace orchard::firmware {
 namespace {
@@ -21,6 +22,17 @@ can_frame raw(canid_t id, std::array<uint8_t, 8> data, uint8_t dlc = 8) {
   f.can_dlc = dlc;
   for (int i = 0; i < 8; ++i) f.data[i] = data[i];
   return f;
+}
+
+/// The feedback frame `id` with `data` decoded as a T (an added failure, and T{}, if it is not).
+template <class T>
+T feedback_as(canid_t id, std::array<uint8_t, 8> data) {
+  const DecodeResult r = decode_feedback(raw(id, data));
+  if (!r.ok() || !std::holds_alternative<T>(*r.feedback)) {
+    ADD_FAILURE() << "frame 0x" << std::hex << id << " does not decode as the expected type";
+    return T{};
+  }
+  return std::get<T>(*r.feedback);
 }
 
 TEST(AgilexProtocol, MotionCommandBytesHandComputed) {
@@ -53,9 +65,7 @@ TEST(AgilexProtocol, ControlModeAndErrorClear) {
 
 TEST(AgilexProtocol, SystemStateDecodeHandComputed) {
   // e-stop, CAN mode, 25.6 V = 256 dV = 0x0100, error bits 0x0203, counter 7.
-  const DecodeResult r = decode_feedback(raw(0x211, {0x01, 0x01, 0x01, 0x00, 0x02, 0x03, 0, 7}));
-  ASSERT_TRUE(r.ok());
-  const auto& s = std::get<SystemState>(*r.feedback);
+  const auto s = feedback_as<SystemState>(0x211, {0x01, 0x01, 0x01, 0x00, 0x02, 0x03, 0, 7});
   EXPECT_EQ(s.vehicle_state, 1);
   EXPECT_EQ(s.control_mode, 1);
   EXPECT_DOUBLE_EQ(s.battery_v, 25.6);
@@ -67,28 +77,21 @@ TEST(AgilexProtocol, SystemStateDecodeHandComputed) {
 
 TEST(AgilexProtocol, MotionStateDecodeHandComputed) {
   // -1.2 m/s = -1200 = 0xFB50; 0.25 rad/s = 250 = 0x00FA.
-  const DecodeResult r = decode_feedback(raw(0x221, {0xFB, 0x50, 0x00, 0xFA, 0, 0, 0, 0}));
-  ASSERT_TRUE(r.ok());
-  const auto& m = std::get<MotionState>(*r.feedback);
+  const auto m = feedback_as<MotionState>(0x221, {0xFB, 0x50, 0x00, 0xFA, 0, 0, 0, 0});
   EXPECT_DOUBLE_EQ(m.linear_mps, -1.2);
   EXPECT_DOUBLE_EQ(m.angular_radps, 0.25);
 }
 
 TEST(AgilexProtocol, OdometryDecodeHandComputed) {
   // left 70000 mm = 0x00011170, right -1 mm = 0xFFFFFFFF.
-  const DecodeResult r =
-      decode_feedback(raw(0x311, {0x00, 0x01, 0x11, 0x70, 0xFF, 0xFF, 0xFF, 0xFF}));
-  ASSERT_TRUE(r.ok());
-  const auto& o = std::get<Odometry>(*r.feedback);
+  const auto o = feedback_as<Odometry>(0x311, {0x00, 0x01, 0x11, 0x70, 0xFF, 0xFF, 0xFF, 0xFF});
   EXPECT_DOUBLE_EQ(o.left_m, 70.0);
   EXPECT_DOUBLE_EQ(o.right_m, -0.001);
 }
 
 TEST(AgilexProtocol, ActuatorDecodeHandComputed) {
   // actuator 3 (0x254): 1500 rpm = 0x05DC, 12.5 A = 125 = 0x007D, pulses 0x01020304.
-  const DecodeResult r = decode_feedback(raw(0x254, {0x05, 0xDC, 0x00, 0x7D, 1, 2, 3, 4}));
-  ASSERT_TRUE(r.ok());
-  const auto& a = std::get<ActuatorState>(*r.feedback);
+  const auto a = feedback_as<ActuatorState>(0x254, {0x05, 0xDC, 0x00, 0x7D, 1, 2, 3, 4});
   EXPECT_EQ(a.index, 3);
   EXPECT_EQ(a.speed_rpm, 1500);
   EXPECT_DOUBLE_EQ(a.current_a, 12.5);

@@ -11,6 +11,7 @@
 #include "firmware_host/app/controller_config.hpp"
 #include "tools/replay/replay_config.hpp"
 #include "tools/sim/test_paths.hpp"
+#include "tests/support/shipped_config.hpp"
 #include "tests/support/test_dir.hpp"
 
 namespace orchard::replay {
@@ -74,10 +75,8 @@ TEST(ReplayConfig, ShippedFileLoads) {
 /// and the re-simulation's antenna is the controller's (replay.yaml once said 0.0, the
 /// controller -0.5).
 TEST(ReplayConfig, DefaultsEqualShippedFilesEveryField) {
-  const std::string dir = std::string(ORCHARD_SOURCE_DIR) + "/config/";
   const ReplayConfig a = load_replay_config(description::ConfigFiles{}, {});
-  const ReplayConfig b = load_replay_config(
-      description::ConfigFiles{dir + "replay.yaml", {dir + "robot.yaml", dir + "site.yaml"}}, {});
+  const ReplayConfig b = load_replay_config(test_support::shipped_config("replay.yaml"), {});
 #define SAME(field) EXPECT_EQ(a.field, b.field) << #field
   SAME(identify.resample_dt_s); SAME(identify.max_delay_s); SAME(identify.max_lag_s);
   SAME(identify.min_speed_mps); SAME(identify.max_align_offset_s); SAME(identify.max_evaluations);
@@ -102,8 +101,8 @@ TEST(ReplayConfig, DefaultsEqualShippedFilesEveryField) {
   SAME(baseline.lookahead_base_m); SAME(baseline.lookahead_gain_s); SAME(baseline.integral_gain);
   SAME(baseline.lateral_accel_max_mps2); SAME(baseline.lookahead_curvature_ratio);
 #undef SAME
-  const firmware::AppConfig controller = firmware::load_controller_config(
-      {dir + "controller.yaml", {dir + "robot.yaml", dir + "site.yaml"}}, {});
+  const firmware::AppConfig controller =
+      firmware::load_controller_config(test_support::shipped_config("controller.yaml"), {});
   EXPECT_EQ(b.resim.controller.antenna.primary_x_m, controller.controller.antenna.primary_x_m);
   EXPECT_EQ(b.resim.controller.antenna.primary_x_m, -0.5);
   const ReplayConfig set = load_replay_config(description::ConfigFiles{},
