@@ -173,4 +173,22 @@ Decoded<common::OccupancyGrid> decode_grid_map(const void* buf, std::size_t len,
   return to_core(*msg.value, limits);
 }
 
+void set_loop_stats(orchard::controller_status_t& msg, const firmware::LoopStatsSummary& stats) {
+  msg.cycles = stats.cycles;
+  msg.overruns = stats.overruns;
+  msg.rate_hz = stats.rate_hz;
+  msg.jitter_p50_us = stats.jitter_p50_us;
+  msg.jitter_p99_us = stats.jitter_p99_us;
+  msg.jitter_max_us = stats.jitter_max_us;
+  msg.compute_p50_us = stats.compute_p50_us;
+  msg.compute_p99_us = stats.compute_p99_us;
+  msg.compute_max_us = stats.compute_max_us;
+}
+
+firmware::LoopStatsSummary loop_stats_of(const orchard::controller_status_t& msg) {
+  return {msg.cycles,         msg.overruns,       msg.rate_hz,
+          msg.jitter_p50_us,  msg.jitter_p99_us,  msg.jitter_max_us,
+          msg.compute_p50_us, msg.compute_p99_us, msg.compute_max_us};
+}
+
 }  // namespace orchard::lcm_adapt

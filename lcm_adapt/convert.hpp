@@ -2,6 +2,7 @@
 /// The one converter per message between LCM types and core values (path_t, grid_map_t),
 /// plus the raw-bytes front doors decode_path / decode_grid_map that subscribers call.
 
+#include <orchard/controller_status_t.hpp>
 #include <orchard/grid_map_t.hpp>
 #include <orchard/path_t.hpp>
 
@@ -15,6 +16,7 @@
 
 #include "common/grid_map.hpp"
 #include "common/path.hpp"
+#include "firmware_host/rt/loop_stats.hpp"
 #include "lcm_adapt/decode.hpp"
 
 namespace orchard::lcm_adapt {
@@ -93,5 +95,10 @@ orchard::grid_map_t to_message(const common::OccupancyGrid& grid, int64_t utime_
 /// GRID_MAP bytes to an OccupancyGrid.
 Decoded<common::OccupancyGrid> decode_grid_map(const void* buf, std::size_t len,
                                                const Limits& limits);
+
+/// The controller loop's timing summary as CONTROLLER_STATUS carries it (cycles, overruns, rate,
+/// jitter and compute p50/p99/max), both ways: the controller writes it, replay and mission read.
+void set_loop_stats(orchard::controller_status_t& msg, const firmware::LoopStatsSummary& stats);
+firmware::LoopStatsSummary loop_stats_of(const orchard::controller_status_t& msg);
 
 }  // namespace orchard::lcm_adapt

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/angles.hpp"
+#include "lcm_adapt/convert.hpp"
 
 namespace orchard::firmware {
 
@@ -125,15 +126,7 @@ orchard::controller_status_t to_status(const LoopStatus& s, const StatusCounters
   m.state = static_cast<int8_t>(s.state);
   m.fault_text = to_string(s.fault);
   m.path_id = s.path_id;
-  m.cycles = s.stats.cycles;
-  m.overruns = s.stats.overruns;
-  m.rate_hz = s.stats.rate_hz;
-  m.jitter_p50_us = s.stats.jitter_p50_us;
-  m.jitter_p99_us = s.stats.jitter_p99_us;
-  m.jitter_max_us = s.stats.jitter_max_us;
-  m.compute_p50_us = s.stats.compute_p50_us;
-  m.compute_p99_us = s.stats.compute_p99_us;
-  m.compute_max_us = s.stats.compute_max_us;
+  lcm_adapt::set_loop_stats(m, s.stats);
   m.gnss_sentences_ok = c.gnss_ok;
   m.gnss_sentences_bad = c.gnss_bad;
   m.can_frames_tx = c.can.frames_tx;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace orchard::lcm_adapt {
 namespace {
@@ -116,6 +117,27 @@ TEST(ConvertDatum, GridCarriesItsDatum) {
   EXPECT_EQ(back.value->datum->latitude_deg, kSite.latitude_deg);
   g.datum.reset();
   EXPECT_FALSE(to_core(to_message(g, 5), Limits{}).value->datum.has_value());
+}
+
+// Every field of the loop summary lands in its own CONTROLLER_STATUS field and comes back:
+// distinct values catch a swapped pair.
+TEST(ConvertLoopStats, EveryFieldToItsOwnAndBack) {
+  const firmware::LoopStatsSummary s{1001, 3, 50.5, 11.0, 12.0, 13.0, 21.0, 22.0, 23.0};
+  // rate, jitter p50/p99/max, compute p50/p99/max of the summary or of the message.
+  const auto timing = [](const auto& x) {
+    return std::vector<double>{x.rate_hz,        x.jitter_p50_us,  x.jitter_p99_us, x.jitter_max_us,
+                               x.compute_p50_us, x.compute_p99_us, x.compute_max_us};
+  };
+  const std::vector<double> expected{50.5, 11.0, 12.0, 13.0, 21.0, 22.0, 23.0};
+  orchard::controller_status_t m{};
+  set_loop_stats(m, s);
+  EXPECT_EQ(m.cycles, 1001);
+  EXPECT_EQ(m.overruns, 3);
+  EXPECT_EQ(timing(m), expected);
+  const firmware::LoopStatsSummary back = loop_stats_of(m);
+  EXPECT_EQ(back.cycles, 1001);
+  EXPECT_EQ(back.overruns, 3);
+  EXPECT_EQ(timing(back), expected);
 }
 
 }  // namespace

@@ -63,8 +63,7 @@ StatusSample to_status(double t, const orchard::controller_status_t& m) {
   s.t_s = t;
   s.state = m.state;
   s.fault_text = m.fault_text;
-  s.loop = {m.cycles, m.overruns, m.rate_hz, m.jitter_p50_us, m.jitter_p99_us, m.jitter_max_us,
-            m.compute_p50_us, m.compute_p99_us, m.compute_max_us};
+  s.loop = lcm_adapt::loop_stats_of(m);
   return s;
 }
 
