@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -49,5 +50,21 @@ std::optional<std::string> check_chunk_position(const ChunkPosition& c, std::str
 std::optional<std::string> check_chunk_items(const ChunkPosition& c, int64_t declared,
                                              std::initializer_list<std::size_t> array_sizes,
                                              std::string_view item_name);
+
+/// The whole-message CRCs (path_crc32, grid_crc32) run over little-endian records, independent
+/// of the host's byte order and of LCM's big-endian encoding. put_le writes the low `bytes`
+/// bytes of `u` at `out`; put_le_doubles writes each value's IEEE-754 bits, 8 bytes each, one
+/// after another.
+inline void put_le(uint64_t u, int bytes, unsigned char* out) {
+  for (int i = 0; i < bytes; ++i) out[i] = static_cast<unsigned char>(u >> (8 * i));
+}
+inline void put_le_doubles(unsigned char* out, std::initializer_list<double> values) {
+  for (const double v : values) {
+    uint64_t u = 0;
+    std::memcpy(&u, &v, sizeof u);
+    put_le(u, 8, out);
+    out += 8;
+  }
+}
 
 }  // namespace orchard::lcm_adapt

@@ -17,15 +17,6 @@
 namespace orchard::lcm_adapt {
 namespace {
 
-void put_le(uint64_t u, int bytes, unsigned char* out) {
-  for (int i = 0; i < bytes; ++i) out[i] = static_cast<unsigned char>(u >> (8 * i));
-}
-void put_le_double(double v, unsigned char* out) {
-  uint64_t u = 0;
-  std::memcpy(&u, &v, 8);
-  put_le(u, 8, out);
-}
-
 // Bytes before num_cells after the frame string: datum (3 doubles), sig (int8, int64, 32 x
 // int8), resolution/origin (3 doubles), width .. chunk_index (6 int32), grid_crc32 (int64).
 constexpr std::size_t kDatumBytes = 3 * 8;
@@ -43,12 +34,8 @@ bool check_chunk_wire(WireCursor& c, const Limits& l) {
 
 uint32_t grid_crc32(const common::OccupancyGrid& grid, const orchard::datum_t& datum) {
   std::array<unsigned char, 6 * 8 + 2 * 4> head{};
-  put_le_double(grid.resolution_m, &head[0]);
-  put_le_double(grid.origin_x_m, &head[8]);
-  put_le_double(grid.origin_y_m, &head[16]);
-  put_le_double(datum.latitude_deg, &head[24]);
-  put_le_double(datum.longitude_deg, &head[32]);
-  put_le_double(datum.height_m, &head[40]);
+  put_le_doubles(&head[0], {grid.resolution_m, grid.origin_x_m, grid.origin_y_m,
+                           datum.latitude_deg, datum.longitude_deg, datum.height_m});
   put_le(static_cast<uint32_t>(grid.width), 4, &head[48]);
   put_le(static_cast<uint32_t>(grid.height), 4, &head[52]);
   const uint32_t crc = common::crc32(head);

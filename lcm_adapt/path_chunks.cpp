@@ -10,26 +10,12 @@
 #include "lcm_adapt/convert.hpp"
 
 namespace orchard::lcm_adapt {
-namespace {
-
-void put_le_double(double v, unsigned char* out) {
-  uint64_t u = 0;
-  std::memcpy(&u, &v, 8);
-  for (int i = 0; i < 8; ++i) out[i] = static_cast<unsigned char>(u >> (8 * i));
-}
-
-}  // namespace
 
 uint32_t path_crc32(std::span<const common::PathSample> samples) {
   uint32_t crc = 0;
   std::array<unsigned char, 49> rec{};
   for (const common::PathSample& s : samples) {
-    put_le_double(s.x_m, &rec[0]);
-    put_le_double(s.y_m, &rec[8]);
-    put_le_double(s.yaw_rad, &rec[16]);
-    put_le_double(s.curvature_radpm, &rec[24]);
-    put_le_double(s.speed_mps, &rec[32]);
-    put_le_double(s.s_m, &rec[40]);
+    put_le_doubles(&rec[0], {s.x_m, s.y_m, s.yaw_rad, s.curvature_radpm, s.speed_mps, s.s_m});
     rec[48] = static_cast<unsigned char>(static_cast<int8_t>(s.kind));
     crc = common::crc32(rec, crc);
   }

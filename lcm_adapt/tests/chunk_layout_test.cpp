@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <vector>
 
 namespace orchard::lcm_adapt {
@@ -69,6 +70,17 @@ TEST(ChunkPosition, ItemsMustMatchInCountAndInEveryArray) {
             "chunk 2 holds 3 samples, expected 2");
   EXPECT_EQ(check_chunk_items(last, 2, {2, 1, 2}, "samples").value_or(""),
             "chunk 2 holds 2 samples, expected 2");
+}
+
+// The CRC records' bytes by hand: IEEE-754 1.0 = 0x3FF0000000000000, -2.5 = 0xC004000000000000,
+// least significant byte first.
+TEST(CrcRecordBytes, LittleEndianByHand) {
+  std::array<unsigned char, 20> b{};
+  put_le_doubles(&b[0], {1.0, -2.5});
+  put_le(0x01020304u, 4, &b[16]);
+  EXPECT_EQ(b, (std::array<unsigned char, 20>{0, 0, 0, 0, 0, 0, 0xF0, 0x3F,
+                                              0, 0, 0, 0, 0, 0, 0x04, 0xC0,
+                                              0x04, 0x03, 0x02, 0x01}));
 }
 
 }  // namespace
