@@ -1,4 +1,5 @@
 #include "common/config.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/test_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -8,19 +9,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 
 namespace orchard::common {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::error_of;
 
 const char* kYaml =
     "rate_hz: 50\n"
@@ -55,34 +48,34 @@ TEST(Config, ReadsValuesAndKeepsDefaultsForAbsentKeys) {
 TEST(Config, WrongTypeNamesFileLineKeyAndExpectation) {
   const auto cfg = ConfigReader::from_string(kYaml, "controller.yaml");
   double kv = 0.0;
-  EXPECT_EQ(error_of([&] { cfg.read("pure_pursuit.gain_kv", kv); }),
+  EXPECT_EQ(error_of<ConfigError>([&] { cfg.read("pure_pursuit.gain_kv", kv); }),
             "controller.yaml:4: key 'pure_pursuit.gain_kv': expected a number, got 'fast'");
   int i = 0;
-  EXPECT_EQ(error_of([&] { cfg.read("pure_pursuit.lookahead_base_m", i); }),
+  EXPECT_EQ(error_of<ConfigError>([&] { cfg.read("pure_pursuit.lookahead_base_m", i); }),
             "controller.yaml:3: key 'pure_pursuit.lookahead_base_m': expected an integer, got '1.0'");
-  EXPECT_EQ(error_of([&] { cfg.read("pure_pursuit", kv); }),
+  EXPECT_EQ(error_of<ConfigError>([&] { cfg.read("pure_pursuit", kv); }),
             "controller.yaml:3: key 'pure_pursuit': expected a number, got a map");
 }
 
 TEST(Config, MissingRequiredAndOutOfRange) {
   const auto cfg = ConfigReader::from_string(kYaml, "controller.yaml");
-  EXPECT_EQ(error_of([&] { cfg.require<double>("datum.latitude_deg"); }),
+  EXPECT_EQ(error_of<ConfigError>([&] { cfg.require<double>("datum.latitude_deg"); }),
             "controller.yaml: key 'datum.latitude_deg' is missing (expected a number)");
   int rate = 0;
-  EXPECT_EQ(error_of([&] { cfg.read("rate_hz", rate, 1, 20); }),
+  EXPECT_EQ(error_of<ConfigError>([&] { cfg.read("rate_hz", rate, 1, 20); }),
             "controller.yaml:1: key 'rate_hz': value 50 is outside [1, 20]");
-  EXPECT_EQ(error_of([&] { cfg.section("rows"); }),
+  EXPECT_EQ(error_of<ConfigError>([&] { cfg.section("rows"); }),
             "controller.yaml:7: key 'rows': expected a map of keys");
 }
 
 TEST(Config, SyntaxErrorsAndUnreadableFiles) {
-  EXPECT_EQ(error_of([] { ConfigReader::from_file("/nonexistent/controller.yaml"); }),
+  EXPECT_EQ(error_of<ConfigError>([] { ConfigReader::from_file("/nonexistent/controller.yaml"); }),
             "/nonexistent/controller.yaml: cannot open config file: No such file or directory");
-  const std::string msg =
-      error_of([] { ConfigReader::from_string("a: 1\nb: [1, 2\nc: 3\n", "bad.yaml"); });
+  const std::string msg = error_of<ConfigError>(
+      [] { ConfigReader::from_string("a: 1\nb: [1, 2\nc: 3\n", "bad.yaml"); });
   EXPECT_EQ(msg.rfind("bad.yaml:", 0), 0u) << msg;
   EXPECT_NE(msg.find("YAML syntax error"), std::string::npos) << msg;
-  EXPECT_EQ(error_of([] { ConfigReader::from_string("- 1\n- 2\n", "list.yaml"); }),
+  EXPECT_EQ(error_of<ConfigError>([] { ConfigReader::from_string("- 1\n- 2\n", "list.yaml"); }),
             "list.yaml:1: expected a map of keys at the top level");
 }
 
@@ -123,15 +116,15 @@ TEST(Config, NonFiniteNumbersAreRefusedForEveryKeyWithFileLineAndKey) {
     float f = 1.0f;
     const std::string expected =
         std::string("c.yaml:3: key 'loop.timeout_s': expected a finite number, got '") + spelling + "'";
-    EXPECT_EQ(error_of([&] { cfg.read("loop.timeout_s", v); }), expected);
-    EXPECT_EQ(error_of([&] { cfg.read("loop.timeout_s", v, 0.0, 10.0); }), expected);
-    EXPECT_EQ(error_of([&] { cfg.read("loop.timeout_s", f); }), expected);
-    EXPECT_EQ(error_of([&] { cfg.require<double>("loop.timeout_s"); }), expected);
-    EXPECT_EQ(error_of([&] { cfg.section("loop").read("timeout_s", v); }), expected);
+    EXPECT_EQ(error_of<ConfigError>([&] { cfg.read("loop.timeout_s", v); }), expected);
+    EXPECT_EQ(error_of<ConfigError>([&] { cfg.read("loop.timeout_s", v, 0.0, 10.0); }), expected);
+    EXPECT_EQ(error_of<ConfigError>([&] { cfg.read("loop.timeout_s", f); }), expected);
+    EXPECT_EQ(error_of<ConfigError>([&] { cfg.require<double>("loop.timeout_s"); }), expected);
+    EXPECT_EQ(error_of<ConfigError>([&] { cfg.section("loop").read("timeout_s", v); }), expected);
     std::vector<double> list;
-    EXPECT_EQ(error_of([&] { cfg.read_list("list", list); }),
+    EXPECT_EQ(error_of<ConfigError>([&] { cfg.read_list("list", list); }),
               std::string("c.yaml:4: key 'list[1]': expected a finite number, got '") + spelling + "'");
-    EXPECT_EQ(error_of([&] { cfg.children("rows")[0].require<double>("w"); }),
+    EXPECT_EQ(error_of<ConfigError>([&] { cfg.children("rows")[0].require<double>("w"); }),
               std::string("c.yaml:6: key 'rows[0].w': expected a finite number, got '") + spelling + "'");
     EXPECT_DOUBLE_EQ(v, 1.0);  // the default is untouched
     std::string text;
@@ -140,21 +133,22 @@ TEST(Config, NonFiniteNumbersAreRefusedForEveryKeyWithFileLineAndKey) {
   }
   double huge = 0.0;
   const auto overflow = ConfigReader::from_string("x: 1e999\n", "o.yaml");
-  EXPECT_EQ(error_of([&] { overflow.read("x", huge); }), "o.yaml:1: key 'x': expected a number, got '1e999'");
+  EXPECT_EQ(error_of<ConfigError>([&] { overflow.read("x", huge); }),
+            "o.yaml:1: key 'x': expected a number, got '1e999'");
 }
 
 TEST(Config, ADirectoryOrUnreadablePathIsAnError) {
   const std::string dir = testing::TempDir() + "/orchard_config_dir_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
-  EXPECT_EQ(error_of([&] { ConfigReader::from_file(dir); }),
+  EXPECT_EQ(error_of<ConfigError>([&] { ConfigReader::from_file(dir); }),
             dir + ": cannot read config file: it is a directory");
   const std::string file = dir + "/plain.yaml";
   std::ofstream(file) << "a: 1\n";
-  EXPECT_EQ(error_of([&] { ConfigReader::from_file(file + "/below_a_file.yaml"); }),
+  EXPECT_EQ(error_of<ConfigError>([&] { ConfigReader::from_file(file + "/below_a_file.yaml"); }),
             file + "/below_a_file.yaml: cannot open config file: Not a directory");
   if (::geteuid() != 0) {  // root reads a mode-000 file anyway
     std::filesystem::permissions(file, std::filesystem::perms::none);
-    EXPECT_EQ(error_of([&] { ConfigReader::from_file(file); }),
+    EXPECT_EQ(error_of<ConfigError>([&] { ConfigReader::from_file(file); }),
               file + ": cannot open config file: Permission denied");
   }
   std::filesystem::remove_all(dir);
@@ -164,7 +158,8 @@ TEST(Config, RejectUnknownKeysListsEveryOneWithFileAndLine) {
   const auto cfg = ConfigReader::from_string(kYaml, "controller.yaml");
   int rate = 0;
   cfg.read("rate_hz", rate);
-  EXPECT_NE(error_of([&] { cfg.reject_unknown_keys(); }).find("typo_key"), std::string::npos);
+  EXPECT_NE(error_of<ConfigError>([&] { cfg.reject_unknown_keys(); }).find("typo_key"),
+            std::string::npos);
   double d = 0;
   bool b = false;
   cfg.read("pure_pursuit.lookahead_base_m", d);
@@ -172,13 +167,13 @@ TEST(Config, RejectUnknownKeysListsEveryOneWithFileAndLine) {
   std::string name;
   cfg.children("rows")[0].read("name", name);
   cfg.children("rows")[0].read("spacing_m", d);
-  EXPECT_EQ(error_of([&] { cfg.reject_unknown_keys(); }),
+  EXPECT_EQ(error_of<ConfigError>([&] { cfg.reject_unknown_keys(); }),
             "controller.yaml:4: pure_pursuit.gain_kv; controller.yaml:9: typo_key: unknown keys "
             "(misspelt?)");
   std::string kv;
   cfg.read("pure_pursuit.gain_kv", kv);
   cfg.read("typo_key", rate);
-  EXPECT_EQ(error_of([&] { cfg.reject_unknown_keys(); }), "");
+  EXPECT_EQ(error_of<ConfigError>([&] { cfg.reject_unknown_keys(); }), "(no error)");
 }
 
 TEST(Config, ReadsFromFile) {

@@ -8,6 +8,8 @@
 #include <optional>
 #include <utility>
 
+#include "tests/support/error_of.hpp"
+
 namespace orchard::common {
 namespace {
 
@@ -91,12 +93,8 @@ TEST(OusterMetadata, NestedLayoutIsRead) {
 
 TEST(OusterMetadata, ErrorsNameFileAndKey) {
   auto message = [](const std::string& text) {
-    try {
-      parse_ouster_metadata(text, "bad.json");
-    } catch (const OusterMetadataError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return test_support::error_of<OusterMetadataError>(
+        [&] { parse_ouster_metadata(text, "bad.json"); });
   };
   EXPECT_NE(message(R"({"beam_azimuth_angles": [0]})").find("bad.json: key 'beam_altitude_angles'"),
             std::string::npos);
@@ -120,13 +118,9 @@ TEST(OusterMetadata, ErrorsNameFileAndKey) {
 TEST(OusterMetadata, NumberOutOfDoubleRangeIsAMetadataError) {
   for (const std::string text : {R"({"beam_altitude_angles": [15.33E99999999]})",
                                  R"([[15.32999999999999999E99999999, 0]])"}) {
-    try {
-      parse_ouster_metadata(text, "huge.json");
-      ADD_FAILURE() << "accepted " << text;
-    } catch (const OusterMetadataError& e) {
-      EXPECT_NE(std::string(e.what()).find("huge.json: not valid JSON"), std::string::npos)
-          << e.what();
-    }
+    const std::string what = test_support::error_of<OusterMetadataError>(
+        [&] { parse_ouster_metadata(text, "huge.json"); });
+    EXPECT_NE(what.find("huge.json: not valid JSON"), std::string::npos) << what;
   }
 }
 

@@ -4,8 +4,8 @@
 #   orchard::test_support_lcm  an LCM listener thread, the latest message of a channel and waits
 #                              for it with a timeout (cross-process tests); TestKey, a signing
 #                              key file of the test's own and its signer.
-#   tests/support/shipped_config.hpp (header only): the shipped config/ files as a front door's
-#                              ConfigFiles.
+#   tests/support/shipped_config.hpp, error_of.hpp (header only): the shipped config/ files as a
+#                              front door's ConfigFiles; the message of the error a call throws.
 add_library(orchard_test_support test_dir.cpp child.cpp)
 add_library(orchard::test_support ALIAS orchard_test_support)
 orchard_target_options(orchard_test_support)
@@ -20,5 +20,5 @@ target_link_libraries(orchard_test_support_lcm PUBLIC orchard::test_support PkgC
 
 orchard_add_gtest(orchard_test_support_test
   SOURCES tests/test_dir_test.cpp tests/child_test.cpp tests/lcm_wait_test.cpp
-          tests/shipped_config_test.cpp
+          tests/shipped_config_test.cpp tests/error_of_test.cpp
   LIBS orchard::test_support_lcm orchard::lcm_types)

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
+#include "tests/support/error_of.hpp"
 #include "tests/support/shipped_config.hpp"
 
 namespace orchard::firmware {
@@ -11,6 +13,12 @@ namespace {
 
 const description::ConfigFiles kShipped = test_support::shipped_config("controller.yaml");
 const std::string& kDefaultConfig = kShipped.config;
+
+/// The message of the ConfigError `f` throws, or "(no error)".
+template <class F>
+std::string config_error(F&& f) {
+  return test_support::error_of<common::ConfigError>(std::forward<F>(f));
+}
 
 AppConfig load_config(const std::string& path, const std::vector<std::string>& overrides) {
   return load_controller_config({path, kShipped.description}, overrides);
@@ -49,12 +57,9 @@ TEST(ControllerConfig, ThePapersControllerIsSelectable) {
       load_config(kDefaultConfig, {"control_law=pure_pursuit", "estimator.enabled=false"});
   EXPECT_EQ(c.controller.law, TrackingLaw::kPurePursuit);
   EXPECT_FALSE(c.controller.estimator_enabled);
-  try {
-    load_config(kDefaultConfig, {"control_law=stanley"});
-    FAIL() << "expected ConfigError";
-  } catch (const common::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("control_law"), std::string::npos) << e.what();
-  }
+  const std::string what =
+      config_error([] { load_config(kDefaultConfig, {"control_law=stanley"}); });
+  EXPECT_NE(what.find("control_law"), std::string::npos) << what;
 }
 
 TEST(ControllerConfig, OverridesApply) {
@@ -71,40 +76,23 @@ TEST(ControllerConfig, OverridesApply) {
 }
 
 TEST(ControllerConfig, ErrorsNameSourceLineAndKey) {
-  try {
-    load_config(kDefaultConfig, {"loop.rate_hz=5000"});
-    FAIL() << "expected ConfigError";
-  } catch (const common::ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("--set"), std::string::npos) << what;
-    EXPECT_NE(what.find("loop.rate_hz"), std::string::npos) << what;
-  }
-  try {
-    load_config(kDefaultConfig, {"gnss.baud=12345"});
-    FAIL() << "expected ConfigError";
-  } catch (const common::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("gnss.baud"), std::string::npos) << e.what();
-  }
-  try {
-    load_config(kDefaultConfig, {"pure_pursuit.lookahed_base_m=1"});
-    FAIL() << "accepted a misspelt --set key";
-  } catch (const common::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("pure_pursuit.lookahed_base_m"), std::string::npos)
-        << e.what();
-  }
+  const std::string rate =
+      config_error([] { load_config(kDefaultConfig, {"loop.rate_hz=5000"}); });
+  EXPECT_NE(rate.find("--set"), std::string::npos) << rate;
+  EXPECT_NE(rate.find("loop.rate_hz"), std::string::npos) << rate;
+  const std::string baud = config_error([] { load_config(kDefaultConfig, {"gnss.baud=12345"}); });
+  EXPECT_NE(baud.find("gnss.baud"), std::string::npos) << baud;
+  const std::string misspelt =  // a misspelt --set key
+      config_error([] { load_config(kDefaultConfig, {"pure_pursuit.lookahed_base_m=1"}); });
+  EXPECT_NE(misspelt.find("pure_pursuit.lookahed_base_m"), std::string::npos) << misspelt;
   EXPECT_THROW(load_config(kDefaultConfig, {"nonsense"}), common::ConfigError);
   EXPECT_THROW(load_config(kDefaultConfig, {"safety.min_fix_quality=fixed"}), common::ConfigError);
 }
 
-/// The ConfigError that read_config raises on `yaml` (named `source`), or "(accepted)".
+/// The ConfigError that read_config raises on `yaml` (named `source`), or "(no error)".
 std::string read_error(const std::string& yaml, const std::string& source) {
   AppConfig c;
-  try {
-    read_config(common::ConfigReader::from_string(yaml, source), c);
-  } catch (const common::ConfigError& e) {
-    return e.what();
-  }
-  return "(accepted)";
+  return config_error([&] { read_config(common::ConfigReader::from_string(yaml, source), c); });
 }
 
 TEST(ControllerConfig, FileErrorNamesLine) {
@@ -121,14 +109,10 @@ TEST(ControllerConfig, NonFiniteSafetyKeysAreRefused) {
   for (const char* key : {"safety.gnss_timeout_s", "safety.heading_timeout_s",
                           "safety.max_lateral_error_m", "loop.rate_hz"}) {
     for (const char* value : {".nan", ".inf", "-.inf"}) {
-      try {
-        load_config(kDefaultConfig, {std::string(key) + "=" + value});
-        FAIL() << key << "=" << value << " accepted";
-      } catch (const common::ConfigError& e) {
-        const std::string what = e.what();
-        EXPECT_NE(what.find(std::string("key '") + key + "': expected a finite number"),
-                  std::string::npos) << what;
-      }
+      const std::string what =
+          config_error([&] { load_config(kDefaultConfig, {std::string(key) + "=" + value}); });
+      EXPECT_NE(what.find(std::string("key '") + key + "': expected a finite number"),
+                std::string::npos) << what;
     }
   }
   EXPECT_EQ(read_error("loop:\n  rate_hz: 50\nsafety:\n  gnss_timeout_s: .nan\n", "nan.yaml"),

@@ -11,6 +11,7 @@
 #include "firmware_host/app/controller_config.hpp"
 #include "tools/replay/replay_config.hpp"
 #include "tools/sim/test_paths.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/shipped_config.hpp"
 #include "tests/support/test_dir.hpp"
 
@@ -115,30 +116,18 @@ TEST(ReplayConfig, BadValuesAndUnknownKeysNameFileLineAndKey) {
   const test_support::TestDir test_dir;
   const fs::path file = temp_dir(test_dir) / "bad.yaml";
   std::ofstream(file) << "replay:\n  sweep:\n    lookahead_base_m: [1.0, -2]\n";
-  try {
-    load_replay_config(file.string());
-    FAIL() << "accepted a negative look-ahead";
-  } catch (const common::ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("bad.yaml"), std::string::npos) << what;
-    EXPECT_NE(what.find("sweep.lookahead_base_m"), std::string::npos) << what;
-    EXPECT_NE(what.find(":3"), std::string::npos) << what;
-  }
+  const auto error = [](auto load) { return test_support::error_of<common::ConfigError>(load); };
+  const std::string negative = error([&] { load_replay_config(file.string()); });
+  EXPECT_NE(negative.find("bad.yaml"), std::string::npos) << negative;
+  EXPECT_NE(negative.find("sweep.lookahead_base_m"), std::string::npos) << negative;
+  EXPECT_NE(negative.find(":3"), std::string::npos) << negative;
   std::ofstream(file) << "replay:\n  resim:\n    noise_seed: 3\n";
-  try {
-    load_replay_config(file.string());
-    FAIL() << "accepted a misspelt key";
-  } catch (const common::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("noise_seed"), std::string::npos) << e.what();
-  }
-  try {
-    load_replay_config(description::ConfigFiles{}, {"replay.resim.noise_seed=3"});
-    FAIL() << "accepted a misspelt --set key";
-  } catch (const common::ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("--set"), std::string::npos) << what;
-    EXPECT_NE(what.find("noise_seed"), std::string::npos) << what;
-  }
+  const std::string misspelt = error([&] { load_replay_config(file.string()); });
+  EXPECT_NE(misspelt.find("noise_seed"), std::string::npos) << misspelt;
+  const std::string set_key = error(  // a misspelt --set key
+      [] { load_replay_config(description::ConfigFiles{}, {"replay.resim.noise_seed=3"}); });
+  EXPECT_NE(set_key.find("--set"), std::string::npos) << set_key;
+  EXPECT_NE(set_key.find("noise_seed"), std::string::npos) << set_key;
 }
 
 }  // namespace
