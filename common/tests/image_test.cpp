@@ -1,4 +1,5 @@
 #include "common/image.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/test_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -32,12 +33,8 @@ TEST(Image, UnwritableAndCorruptFilesGiveErrorsNamingThePath) {
   EXPECT_THROW(write_png("/nonexistent/dir/x.png", img), std::runtime_error);
   const std::string path = test_dir.file("corrupt.png");
   { std::ofstream(path) << "not a png"; }
-  try {
-    read_png(path);
-    FAIL() << "corrupt PNG accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
-  }
+  const std::string what = test_support::error_of<std::runtime_error>([&] { read_png(path); });
+  EXPECT_NE(what.find(path), std::string::npos) << what;
   std::remove(path.c_str());
 }
 

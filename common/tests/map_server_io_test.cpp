@@ -1,4 +1,5 @@
 #include "common/map_server_io.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/test_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -23,12 +24,7 @@ class MapServerIo : public ::testing::Test {
     std::ofstream(file(name), std::ios::binary) << text;
   }
   static std::string error_of(const std::string& yaml) {
-    try {
-      read_map_server(yaml);
-    } catch (const MapIoError& e) {
-      return e.what();
-    }
-    return "";
+    return test_support::error_of<MapIoError>([&] { read_map_server(yaml); });
   }
   const test_support::TestDir test_dir_;  ///< this test's own folder (tests run in parallel)
   const fs::path dir_ = test_dir_.path();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "description/description.hpp"
+#include "tests/support/error_of.hpp"
 
 namespace orchard::description {
 namespace {
@@ -38,12 +39,9 @@ TEST(Cli, ShorthandsBecomeSetOverridesAfterTheSetOnes) {
 
 TEST(Cli, ShorthandValueIsCheckedWhereTheKeyIs) {
   const auto o = parse({"--speed", "fast"});
-  try {
-    load_description({}, o);
-    FAIL() << "accepted a speed of 'fast'";
-  } catch (const common::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("limits.max_speed_mps"), std::string::npos) << e.what();
-  }
+  const std::string what =
+      test_support::error_of<common::ConfigError>([&] { load_description({}, o); });
+  EXPECT_NE(what.find("limits.max_speed_mps"), std::string::npos) << what;
 }
 
 TEST(Cli, HelpNamesTheKeyBehindEveryShorthand) {

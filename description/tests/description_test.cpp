@@ -7,6 +7,8 @@
 #include <string>
 #include <unistd.h>
 
+#include "tests/support/error_of.hpp"
+
 namespace orchard::description {
 namespace {
 
@@ -74,12 +76,7 @@ TEST(Description, OverridesGoToTheirDescription) {
 }
 
 std::string error_of(const DescriptionFiles& files, const std::vector<std::string>& set = {}) {
-  try {
-    load_description(files, set);
-  } catch (const common::ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return test_support::error_of<common::ConfigError>([&] { load_description(files, set); });
 }
 
 TEST(Description, ErrorsNameFileLineAndKey) {
@@ -111,13 +108,9 @@ TEST(Description, ErrorsNameFileLineAndKey) {
 TEST(Description, MovedKeysSayWhere) {
   const common::ConfigReader r =
       common::ConfigReader::from_string("antenna:\n  primary_x_m: -0.5\n", "controller.yaml");
-  try {
-    reject_unknown(r);
-    FAIL() << "no error";
-  } catch (const common::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("moved to robot.yaml"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("controller.yaml:2"), std::string::npos) << e.what();
-  }
+  const std::string what = test_support::error_of<common::ConfigError>([&] { reject_unknown(r); });
+  EXPECT_NE(what.find("moved to robot.yaml"), std::string::npos) << what;
+  EXPECT_NE(what.find("controller.yaml:2"), std::string::npos) << what;
 }
 
 TEST(Description, DatumHelpers) {
