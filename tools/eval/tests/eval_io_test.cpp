@@ -19,6 +19,7 @@
 #include "tools/eval/lcm_run_log.hpp"
 #include "tools/eval/path_csv.hpp"
 #include "tools/eval/tracking_plots.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/test_dir.hpp"
 
 using namespace orchard::eval;
@@ -83,12 +84,9 @@ TEST(PathCsv, RoundTripAndErrorsNameTheLine) {
     std::ofstream out(f);
     out << "s,x,y,yaw,kappa,v,segment\n0,0,0,0,0,1,row\n0.1,0.1,zz,0,0,1,row\n";
   }
-  try {
-    read_path_csv(f);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(":3: column 'y'"), std::string::npos) << e.what();
-  }
+  const std::string what =
+      orchard::test_support::error_of<std::runtime_error>([&] { read_path_csv(f); });
+  EXPECT_NE(what.find(":3: column 'y'"), std::string::npos) << what;
   {
     std::ofstream out(f);  // the planner's header
     out << "s_m,x_m,y_m,yaw_rad,curvature_radpm,speed_mps,segment\n0,7.5,7.2,1.57,0,0.2,row\n"
