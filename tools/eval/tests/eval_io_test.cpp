@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <stdexcept>
 
 #include "common/image.hpp"
 #include "lcm_adapt/convert.hpp"
@@ -17,6 +19,7 @@
 #include "tools/eval/lcm_run_log.hpp"
 #include "tools/eval/path_csv.hpp"
 #include "tools/eval/tracking_plots.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/test_dir.hpp"
 
 using namespace orchard::eval;
@@ -47,6 +50,13 @@ void write_event(lcm::LogFile& log, int64_t t, const std::string& ch, const auto
   write_bytes(log, t, ch, orchard::lcm_adapt::encode_message(msg));
 }
 
+/// Writes the LCM log `f` with liblcm's writer: `events` fills it.
+void write_log(const fs::path& f, const std::function<void(lcm::LogFile&)>& events) {
+  lcm::LogFile log(f, "w");
+  if (!log.good()) throw std::runtime_error("cannot write " + f.string());
+  events(log);
+}
+
 /// The i-th SIM_TRUTH pose of the test runs: 1 m/s along y = 0.03 from t = 1 s, at 10 Hz.
 orchard::robot_pose_t truth_pose(int i) {
   orchard::robot_pose_t t{};
@@ -74,12 +84,9 @@ TEST(PathCsv, RoundTripAndErrorsNameTheLine) {
     std::ofstream out(f);
     out << "s,x,y,yaw,kappa,v,segment\n0,0,0,0,0,1,row\n0.1,0.1,zz,0,0,1,row\n";
   }
-  try {
-    read_path_csv(f);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(":3: column 'y'"), std::string::npos) << e.what();
-  }
+  const std::string what =
+      orchard::test_support::error_of<std::runtime_error>([&] { read_path_csv(f); });
+  EXPECT_NE(what.find(":3: column 'y'"), std::string::npos) << what;
   {
     std::ofstream out(f);  // the planner's header
     out << "s_m,x_m,y_m,yaw_rad,curvature_radpm,speed_mps,segment\n0,7.5,7.2,1.57,0,0.2,row\n"
@@ -95,20 +102,17 @@ TEST(PathCsv, RoundTripAndErrorsNameTheLine) {
 TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
   const orchard::test_support::TestDir test_dir;
   const fs::path f = tmp(test_dir, "run.lcmlog");
-  {
-    lcm::LogFile log(f, "w");
-    ASSERT_TRUE(log.good());
+  write_log(f, [](lcm::LogFile& log) {
     orchard::robot_pose_t before{};
     before.utime = 1;
     write_event(log, 1, "SIM_TRUTH", before);  // before the PATH: ignored
-    const orchard::common::Path p = straight(5.0);
-    const orchard::path_t m = orchard::lcm_adapt::to_message(p, 42, 0);
+    const orchard::path_t m = orchard::lcm_adapt::to_message(straight(5.0), 42, 0);
     write_event(log, 10, "PATH", m);
     for (int i = 0; i < 40; ++i) {
       write_event(log, 20 + i, "SIM_TRUTH", truth_pose(i));
       if (i == 10) write_event(log, 30, "PATH", m);  // the planner's periodic re-publication
     }
-  }
+  });
   const RunLog run = read_run_log(f);
   EXPECT_EQ(run.path_id, 42);
   EXPECT_EQ(run.truth.size(), 40u);
@@ -136,9 +140,7 @@ TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
 TEST(RunLog, UndecodableMessagesAreCountedPerChannel) {
   const orchard::test_support::TestDir test_dir;
   const fs::path f = tmp(test_dir, "rejects.lcmlog");
-  {
-    lcm::LogFile log(f, "w");
-    ASSERT_TRUE(log.good());
+  write_log(f, [](lcm::LogFile& log) {
     orchard::path_t hostile{};
     hostile.path_id = 9;
     // No samples: num_samples is the last field.
@@ -146,8 +148,7 @@ TEST(RunLog, UndecodableMessagesAreCountedPerChannel) {
     const uint32_t claimed = 2'000'000;  // more than Limits::max_path_samples, in ~120 bytes
     for (int k = 0; k < 4; ++k) b[b.size() - 4 + k] = static_cast<uint8_t>(claimed >> (24 - 8 * k));
     write_bytes(log, 5, "PATH", b);
-    const orchard::common::Path p = straight(5.0);
-    const orchard::path_t m = orchard::lcm_adapt::to_message(p, 42, 0);
+    const orchard::path_t m = orchard::lcm_adapt::to_message(straight(5.0), 42, 0);
     write_event(log, 10, "PATH", m);
     orchard::path_t nan_path = m;
     nan_path.path_id = 43;
@@ -158,7 +159,7 @@ TEST(RunLog, UndecodableMessagesAreCountedPerChannel) {
       if (i == 4) b.resize(b.size() - 3);
       write_bytes(log, 20 + i, "SIM_TRUTH", b);
     }
-  }
+  });
   const RunLog run = read_run_log(f);
   EXPECT_EQ(run.path_id, 42);
   EXPECT_EQ(run.paths_seen, 1);
@@ -175,13 +176,10 @@ namespace {
 /// A small run log (PATH then 40 SIM_TRUTH) written by liblcm's writer; returns the bytes and
 /// the byte offset of every event.
 std::vector<char> run_log_bytes(const fs::path& f, std::vector<std::size_t>& offsets) {
-  {
-    lcm::LogFile log(f, "w");
-    const orchard::common::Path p = straight(5.0);
-    const orchard::path_t m = orchard::lcm_adapt::to_message(p, 7, 0);
-    write_event(log, 10, "PATH", m);
+  write_log(f, [](lcm::LogFile& log) {
+    write_event(log, 10, "PATH", orchard::lcm_adapt::to_message(straight(5.0), 7, 0));
     for (int i = 0; i < 40; ++i) write_event(log, 20 + i, "SIM_TRUTH", truth_pose(i));
-  }
+  });
   std::ifstream in(f, std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (std::size_t pos = 0; pos + 28 <= bytes.size();) {  // walk the well-formed log
