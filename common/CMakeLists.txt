@@ -7,12 +7,12 @@ target_include_directories(orchard_common_core PUBLIC "$<BUILD_INTERFACE:${PROJE
 target_link_libraries(orchard_common_core PUBLIC Eigen3::Eigen PRIVATE GeographicLib::GeographicLib)
 
 # orchard::common_io: the edges: the atomic file writer, config (YAML + `--set`), logging set-up,
-# PNG raster and Cairo plots, map_server files, Ouster metadata files, stop signals. For apps and adapters,
+# PNG raster and Cairo plots, map_server files, Ouster metadata files, path CSV files, stop signals. For apps and adapters,
 # never for a core.
 pkg_check_modules(cairo REQUIRED IMPORTED_TARGET cairo)
 add_library(orchard_common_io
-  atomic_file.cpp config.cpp image.cpp logging.cpp map_server_io.cpp ouster_metadata.cpp plot.cpp
-  stop_signals.cpp)
+  atomic_file.cpp config.cpp image.cpp logging.cpp map_server_io.cpp ouster_metadata.cpp path_csv.cpp
+  plot.cpp stop_signals.cpp)
 add_library(orchard::common_io ALIAS orchard_common_io)
 orchard_target_options(orchard_common_io)
 target_link_libraries(orchard_common_io

@@ -6,5 +6,5 @@ orchard_add_gtest(orchard_common_test
   LIBS orchard::common_core GeographicLib::GeographicLib ZLIB::ZLIB)
 orchard_add_gtest(orchard_common_io_test
   SOURCES atomic_file_test.cpp config_test.cpp image_test.cpp plot_test.cpp map_server_io_test.cpp
-          ouster_metadata_test.cpp logging_test.cpp stop_signals_test.cpp
+          ouster_metadata_test.cpp logging_test.cpp stop_signals_test.cpp path_csv_test.cpp
   LIBS orchard::common_io nlohmann_json::nlohmann_json spdlog::spdlog)

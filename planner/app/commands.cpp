@@ -7,6 +7,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/map_server_io.hpp"
+#include "common/path_csv.hpp"
 #include "planner/app/map_datum.hpp"
 #include "planner/core/row_detection.hpp"
 #include "planner/core/synthetic_vineyard.hpp"
@@ -52,7 +53,7 @@ std::optional<common::OccupancyGrid> load_site_grid(const AppConfig& config, con
 void write_outputs(const AppConfig& config, const std::string& dir, const common::OccupancyGrid& grid,
                    const PlanResult& r, const std::vector<Row>& rows) {
   common::AtomicDir out(dir);  // DIR.partial, renamed into place when complete
-  io::write_path_csv(out.path("path.csv"), r.path);
+  common::write_path_csv(out.path("path.csv"), r.path);
   io::write_path_geojson(out.path("path.geojson"), r.path, config.datum);
   io::write_plan_png(out.path("plan.png"), grid, r.path, rows,
                      {.title = "orchard-planner " + r.stats.turn_mode});

@@ -1,5 +1,5 @@
 # orchard::planner_io: grid files (map_server via common, MRPT .gridmap), field YAML, Moving AI
-# benchmark files, path CSV/GeoJSON/PNG.
+# benchmark files, path GeoJSON/PNG (the path CSV is common's).
 find_package(mrpt-maps REQUIRED)
 add_library(orchard_planner_io
   field_io.cpp grid_io.cpp movingai.cpp mrpt_grid.cpp path_io.cpp)

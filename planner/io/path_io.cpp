@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -15,7 +14,6 @@
 namespace orchard::planner::io {
 namespace {
 
-
 common::Rgb colour_of(common::SegmentKind k) {
   switch (k) {
     case common::SegmentKind::kHeadlandTurn: return {240, 140, 0};
@@ -25,42 +23,6 @@ common::Rgb colour_of(common::SegmentKind k) {
 }
 
 }  // namespace
-
-void write_path_csv(const std::string& path, const common::Path& p) {
-  std::ostringstream os;
-  os << "s_m,x_m,y_m,yaw_rad,curvature_radpm,speed_mps,segment\n" << std::setprecision(10);
-  for (const auto& s : p.samples()) {
-    os << s.s_m << ',' << s.x_m << ',' << s.y_m << ',' << s.yaw_rad << ',' << s.curvature_radpm
-       << ',' << s.speed_mps << ',' << common::to_string(s.kind) << '\n';
-  }
-  common::write_file_atomically(path, os.str());
-}
-
-common::Path read_path_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open path CSV");
-  std::string line;
-  std::getline(in, line);
-  if (line.rfind("s_m,x_m,y_m", 0) != 0) throw std::runtime_error(path + ":1: not a path CSV header");
-  std::vector<common::PathSample> samples;
-  int n = 1;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.empty()) continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream is(line);
-    common::PathSample s;
-    std::string kind;
-    if (!(is >> s.s_m >> s.x_m >> s.y_m >> s.yaw_rad >> s.curvature_radpm >> s.speed_mps >> kind)) {
-      throw std::runtime_error(path + ":" + std::to_string(n) + ": expected 7 columns");
-    }
-    const auto k = common::segment_kind_from_string(kind);
-    if (!k) throw std::runtime_error(path + ":" + std::to_string(n) + ": unknown segment '" + kind + "'");
-    s.kind = *k;
-    samples.push_back(s);
-  }
-  return common::Path(std::move(samples));
-}
 
 void write_path_geojson(const std::string& path, const common::Path& p, const common::Datum& datum) {
   const common::LocalEnu enu(datum);

@@ -1,7 +1,7 @@
 #pragma once
-/// Path files: CSV (s, x, y, yaw, kappa, v, segment), GeoJSON (latitude/longitude through the
-/// datum, one LineString per segment run) and a PNG of the map with the path coloured by kind.
-/// Every writer goes through a temporary file renamed into place.
+/// Path files: GeoJSON (latitude/longitude through the datum, one LineString per segment run)
+/// and a PNG of the map with the path coloured by kind, each through a temporary file renamed
+/// into place. The path CSV is common/path_csv.hpp (the simulator and evaluator read it too).
 
 #include <string>
 #include <vector>
@@ -12,12 +12,6 @@
 #include "planner/core/field.hpp"
 
 namespace orchard::planner::io {
-
-/// Header "s_m,x_m,y_m,yaw_rad,curvature_radpm,speed_mps,segment"; segment names from
-/// common::to_string. Throws std::runtime_error.
-void write_path_csv(const std::string& path, const common::Path& p);
-/// Reads what write_path_csv writes; throws std::runtime_error naming file and line.
-common::Path read_path_csv(const std::string& path);
 
 /// A GeoJSON FeatureCollection: one LineString per segment run with its kind and arc-length
 /// range; coordinates [longitude, latitude] (degrees) through the datum.

@@ -1,11 +1,11 @@
-# orchard::eval: the Table 2 statistics (pure); orchard::eval_io: the report, path CSV, PNG
-# plots and LCM log reading; orchard-eval: LCM log -> Table 2 + plots.
+# orchard::eval: the Table 2 statistics (pure); orchard::eval_io: the report, PNG plots and
+# LCM log reading (path CSV files are common/path_csv.hpp); orchard-eval: LCM log -> Table 2 + plots.
 add_library(orchard_eval tracking_stats.cpp table2_report.cpp)
 add_library(orchard::eval ALIAS orchard_eval)
 orchard_target_options(orchard_eval)
 target_link_libraries(orchard_eval PUBLIC orchard::common_core)
 
-add_library(orchard_eval_io path_csv.cpp tracking_plots.cpp lcm_run_log.cpp)
+add_library(orchard_eval_io tracking_plots.cpp lcm_run_log.cpp)
 add_library(orchard::eval_io ALIAS orchard_eval_io)
 orchard_target_options(orchard_eval_io)
 target_link_libraries(orchard_eval_io PUBLIC orchard::eval orchard::common

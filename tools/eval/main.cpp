@@ -7,8 +7,8 @@
 #include <string>
 
 #include "common/logging.hpp"
+#include "common/path_csv.hpp"
 #include "tools/eval/lcm_run_log.hpp"
-#include "tools/eval/path_csv.hpp"
 #include "tools/eval/table2_report.hpp"
 #include "tools/eval/tracking_plots.hpp"
 
@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
     opt.truth_after_path = path_csv.empty();
     orchard::eval::RunLog run = orchard::eval::read_run_log(log_file, opt);
     for (const std::string& e : run.log_errors) spdlog::warn("{}", e);
-    if (!path_csv.empty()) run.path = orchard::eval::read_path_csv(path_csv);
+    if (!path_csv.empty()) run.path = orchard::common::read_path_csv(path_csv);
     if (run.path.size() < 2) throw std::runtime_error(log_file + ": no PATH in the log (give --path-csv)");
     if (run.truth.empty()) throw std::runtime_error(log_file + ": no SIM_TRUTH in the log");
     orchard::eval::TrackingStatsConfig cfg;

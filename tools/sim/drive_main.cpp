@@ -17,7 +17,7 @@
 #include "lcm_adapt/decode.hpp"
 #include "lcm_adapt/path_sender.hpp"
 #include "lcm_adapt/signing.hpp"
-#include "tools/eval/path_csv.hpp"
+#include "common/path_csv.hpp"
 #include "tools/sim/test_paths.hpp"
 
 namespace {
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
   try {
     const orchard::common::Path path = path_arg == "comb"     ? orchard::sim::make_comb_path(rows)
                                        : path_arg == "smooth" ? orchard::sim::make_smooth_path(rows)
-                                                              : orchard::eval::read_path_csv(path_arg);
+                                                              : orchard::common::read_path_csv(path_arg);
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) throw std::runtime_error("LCM init failed for " + lcm_url);
     std::unique_ptr<orchard::lcm_adapt::Signer> signer;

@@ -13,7 +13,7 @@
 #include "common/config.hpp"
 #include "common/atomic_file.hpp"
 #include "common/logging.hpp"
-#include "tools/eval/path_csv.hpp"
+#include "common/path_csv.hpp"
 #include "tools/eval/table2_report.hpp"
 #include "tools/eval/tracking_plots.hpp"
 #include "tools/sim/closed_loop.hpp"
@@ -62,7 +62,7 @@ int run_matrix(Options& o, const orchard::sim::ClosedLoopConfig& base) {
 
 orchard::common::Path path_for(const Options& o, const std::string& style) {
   const std::string& csv = style == "comb" ? o.comb_csv : o.smooth_csv;
-  if (!csv.empty()) return orchard::eval::read_path_csv(csv);
+  if (!csv.empty()) return orchard::common::read_path_csv(csv);
   return style == "comb" ? orchard::sim::make_comb_path(o.rows) : orchard::sim::make_smooth_path(o.rows);
 }
 
@@ -170,7 +170,7 @@ int run_table2(const Options& o, const orchard::sim::ClosedLoopConfig& base) {
   std::vector<std::string> summaries;
   for (const std::string& style : o.styles) {
     const orchard::common::Path path = path_for(o, style);
-    if (!o.out_dir.empty()) orchard::eval::write_path_csv(o.out_dir + "/path_" + style + ".csv", path);
+    if (!o.out_dir.empty()) orchard::common::write_path_csv(o.out_dir + "/path_" + style + ".csv", path);
     for (double rate : o.rates) {
       orchard::sim::SeedSummary sum;
       for (int k = 0; k < o.seeds; ++k) runs.push_back(run_one(o, base, path, style, rate, k, sum));

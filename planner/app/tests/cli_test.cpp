@@ -10,8 +10,8 @@
 #include <thread>
 
 #include "common/map_server_io.hpp"
+#include "common/path_csv.hpp"
 #include "planner/io/field_io.hpp"
-#include "planner/io/path_io.hpp"
 #include "planner/core/synthetic_vineyard.hpp"
 #include "tests/support/child.hpp"
 #include "tests/support/test_dir.hpp"
@@ -56,7 +56,7 @@ TEST_F(Cli, PlanWritesCsvGeoJsonPngAndSummary) {
   EXPECT_NE(out.find("max_abs_curvature_radpm"), std::string::npos);
   EXPECT_NE(out.find("planning_time_s"), std::string::npos);
   for (const char* f : {"out/path.csv", "out/path.geojson", "out/plan.png"}) EXPECT_TRUE(fs::exists(p(f))) << f;
-  const common::Path path = io::read_path_csv(p("out/path.csv"));
+  const common::Path path = common::read_path_csv(p("out/path.csv"));
   EXPECT_GT(path.size(), 1000u);
   // Rows detected from the grid when no field is given; the plain comb mode.
   ASSERT_EQ(run("plan --map " + p("grid.yaml") + " --start 1.5,1.5,0 --comb --out " + p("comb"), &out), 0) << out;
@@ -120,7 +120,7 @@ TEST_F(Cli, SynthThenTwoLaneUTurnForTable2) {
                 " --first-lane 1 --last-lane 2 --out " + p("t2/plan"), &out), 0) << out;
   EXPECT_NE(out.find("lanes_covered: 2"), std::string::npos) << out;
   EXPECT_NE(out.find("turns: u_turn"), std::string::npos) << out;
-  const common::Path path = io::read_path_csv(p("t2/plan/path.csv"));
+  const common::Path path = common::read_path_csv(p("t2/plan/path.csv"));
   int turns = 0;
   for (const auto& span : path.segments()) turns += span.kind == common::SegmentKind::kHeadlandTurn;
   EXPECT_EQ(turns, 1);

@@ -34,34 +34,6 @@ class PathIo : public ::testing::Test {
   common::Path path_;
 };
 
-TEST_F(PathIo, CsvRoundTrip) {
-  const std::string f = (dir_ / "path.csv").string();
-  write_path_csv(f, path_);
-  EXPECT_FALSE(fs::exists(f + ".tmp"));
-  std::ifstream in(f);
-  std::string header;
-  std::getline(in, header);
-  EXPECT_EQ(header, "s_m,x_m,y_m,yaw_rad,curvature_radpm,speed_mps,segment");
-  const common::Path back = read_path_csv(f);
-  ASSERT_EQ(back.size(), path_.size());
-  for (std::size_t i = 0; i < back.size(); i += 7) {
-    EXPECT_NEAR(back[i].x_m, path_[i].x_m, 1e-7);
-    EXPECT_NEAR(back[i].curvature_radpm, path_[i].curvature_radpm, 1e-7);
-    EXPECT_EQ(back[i].kind, path_[i].kind);
-  }
-}
-
-TEST_F(PathIo, CsvErrorsNameTheLine) {
-  const std::string f = (dir_ / "bad.csv").string();
-  std::ofstream(f) << "s_m,x_m,y_m,yaw_rad,curvature_radpm,speed_mps,segment\n0,0,0,0,0,1,row\n0.05,0,0,0,0,1,flying\n";
-  try {
-    read_path_csv(f);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
-  }
-}
-
 TEST_F(PathIo, GeoJsonThroughDatum) {
   const std::string f = (dir_ / "path.geojson").string();
   const common::Datum datum;
@@ -103,7 +75,8 @@ TEST_F(PathIo, PngShowsMapAndColouredPath) {
 }
 
 TEST_F(PathIo, UnwritableTargetThrowsAndLeavesNothing) {
-  EXPECT_THROW(write_path_csv((dir_ / "missing_dir" / "p.csv").string(), path_), std::runtime_error);
+  EXPECT_THROW(write_path_geojson((dir_ / "missing_dir" / "p.geojson").string(), path_, common::Datum{}),
+               std::runtime_error);
   EXPECT_FALSE(fs::exists(dir_ / "missing_dir"));
 }
 

@@ -17,9 +17,7 @@
 #include "lcm_adapt/convert.hpp"
 #include "lcm_adapt/encode.hpp"
 #include "tools/eval/lcm_run_log.hpp"
-#include "tools/eval/path_csv.hpp"
 #include "tools/eval/tracking_plots.hpp"
-#include "tests/support/error_of.hpp"
 #include "tests/support/test_dir.hpp"
 
 using namespace orchard::eval;
@@ -69,35 +67,6 @@ orchard::robot_pose_t truth_pose(int i) {
 }
 
 }  // namespace
-
-TEST(PathCsv, RoundTripAndErrorsNameTheLine) {
-  const orchard::test_support::TestDir test_dir;
-  const fs::path f = tmp(test_dir, "path.csv");
-  orchard::common::Path p = straight(3.0);
-  p.mutable_samples()[5].kind = orchard::common::SegmentKind::kHeadlandTurn;
-  write_path_csv(f, p);
-  const orchard::common::Path q = read_path_csv(f);
-  ASSERT_EQ(q.size(), p.size());
-  EXPECT_NEAR(q[7].x_m, p[7].x_m, 1e-4);
-  EXPECT_EQ(q[5].kind, orchard::common::SegmentKind::kHeadlandTurn);
-  {
-    std::ofstream out(f);
-    out << "s,x,y,yaw,kappa,v,segment\n0,0,0,0,0,1,row\n0.1,0.1,zz,0,0,1,row\n";
-  }
-  const std::string what =
-      orchard::test_support::error_of<std::runtime_error>([&] { read_path_csv(f); });
-  EXPECT_NE(what.find(":3: column 'y'"), std::string::npos) << what;
-  {
-    std::ofstream out(f);  // the planner's header
-    out << "s_m,x_m,y_m,yaw_rad,curvature_radpm,speed_mps,segment\n0,7.5,7.2,1.57,0,0.2,row\n"
-        << "0.05,7.5,7.25,1.57,0,0.3,headland_turn\n";
-  }
-  const orchard::common::Path r = read_path_csv(f);
-  ASSERT_EQ(r.size(), 2u);
-  EXPECT_DOUBLE_EQ(r[1].speed_mps, 0.3);
-  EXPECT_EQ(r[1].kind, orchard::common::SegmentKind::kHeadlandTurn);
-  fs::remove(f);
-}
 
 TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
   const orchard::test_support::TestDir test_dir;
