@@ -1,22 +1,19 @@
 #pragma once
-/// What a mapping io reader's error says: the message of the std::runtime_error a call throws.
+/// runtime_error_of: test_support::error_of<std::runtime_error> under its old name, left only for
+/// lcm_log_source_test.cpp (another engineer's file this round); the other mapping io tests call
+/// test_support::error_of. Delete this header when that test does too.
 
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "tests/support/error_of.hpp"
+
 namespace orchard::mapping::io::testing {
 
-/// Calls `f()`; the what() of the std::runtime_error it throws, or "(no error)" when it
-/// returns (so a test looking for a phrase in it fails, and prints why).
 template <class F>
 std::string runtime_error_of(F&& f) {
-  try {
-    std::forward<F>(f)();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test_support::error_of<std::runtime_error>(std::forward<F>(f));
 }
 
 }  // namespace orchard::mapping::io::testing

@@ -5,18 +5,19 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <stdexcept>
 
 #include "mapping/io/kitti_source.hpp"
 #include "mapping/io/pcd_io.hpp"
 #include "mapping/io/trajectory_io.hpp"
-#include "error_of.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/test_dir.hpp"
 
 namespace orchard::mapping::io {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::runtime_error_of;
+using test_support::error_of;
 
 fs::path fresh_dir(const test_support::TestDir& dir, const std::string& name) {
   const fs::path d = dir / name;
@@ -138,7 +139,7 @@ TEST(Kitti, MalformedTimesNameTheLine) {
   const fs::path d = fresh_dir(test_dir, "kitti_times");
   write_bin(d / "000000.bin", {1, 2, 3, 0});
   std::ofstream(d / "times.txt") << "0.0\nabc\n";
-  const std::string m = runtime_error_of([&] { KittiSource src(d.string()); });
+  const std::string m = error_of<std::runtime_error>([&] { KittiSource src(d.string()); });
   EXPECT_NE(m.find("times.txt:2"), std::string::npos) << m;
   EXPECT_THROW(KittiSource(fresh_dir(test_dir, "kitti_empty").string()), std::runtime_error);
   fs::remove_all(d);
@@ -178,7 +179,7 @@ TEST(Pcd, AnInconsistentLayoutIsAnErrorNotAnOverflow) {
   std::ofstream(d / "size0.pcd") << "VERSION 0.7\nFIELDS x y z intensity\nSIZE 4 0 0 0\n"
                                     "TYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 3\nHEIGHT 1\nPOINTS 3\n"
                                     "DATA ascii\n1 2 3 0.5\n4 5 6 0.1\n-1 0 0.2 1\n";
-  const std::string m = runtime_error_of([&] { (void)read_pcd((d / "size0.pcd").string()); });
+  const std::string m = error_of<std::runtime_error>([&] { (void)read_pcd((d / "size0.pcd").string()); });
   EXPECT_NE(m.find("size0.pcd"), std::string::npos) << m;
   fs::remove_all(d);
 }
@@ -220,7 +221,7 @@ TEST(Trajectory, NumberRowsSkipCommentsAndNameTheBadLine) {
   EXPECT_EQ(rows[1], (std::vector<double>{3, 4}));
   for (const char* bad : {"1 2\n3\n", "1 2\n3 x\n"}) {
     std::ofstream(path) << bad;
-    const std::string m = runtime_error_of([&] { (void)read_number_rows(path, 2, "two numbers"); });
+    const std::string m = error_of<std::runtime_error>([&] { (void)read_number_rows(path, 2, "two numbers"); });
     EXPECT_NE(m.find("rows.txt:2: expected two numbers"), std::string::npos) << bad << m;
   }
   EXPECT_THROW((void)read_number_rows(test_dir.file("none.txt"), 1, "a number"), std::runtime_error);

@@ -8,16 +8,18 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <stdexcept>
 
 #include "mapping/io/ouster_pcap_source.hpp"
-#include "error_of.hpp"
 #include "pcap_writer.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/test_dir.hpp"
 
 namespace orchard::mapping::io {
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::error_of;
 using testing::Bytes;
 using testing::PcapWriter;
 using testing::put_le;
@@ -165,7 +167,7 @@ TEST(OusterPcap, TruncatedCaptureGivesAPartialFrameAndAnError) {
 TEST(OusterPcap, MetadataOfAnotherSensorIsAClearError) {
   SKIP_WITHOUT_DATA();
   OusterPcapSource src(kPcap64, kMeta32);  // 32-beam metadata, 64-beam packets
-  const std::string m = testing::runtime_error_of([&] { (void)src.next(); });
+  const std::string m = error_of<std::runtime_error>([&] { (void)src.next(); });
   EXPECT_NE(m.find("does not match"), std::string::npos) << m;
   EXPECT_NE(m.find("12608"), std::string::npos) << m;
 }

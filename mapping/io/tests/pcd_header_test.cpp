@@ -6,15 +6,17 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 
-#include "error_of.hpp"
 #include "mapping/io/pcd_io.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/test_dir.hpp"
 
 namespace orchard::mapping::io {
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::error_of;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -160,7 +162,7 @@ TEST(PcdHeader, ReadPcdRefusesHostileHeadersBeforePclSeesThem) {
   for (const std::string& f : files) {
     const std::string path = dir.file("h" + std::to_string(i++) + ".pcd");
     std::ofstream(path, std::ios::binary) << f;
-    const std::string m = testing::runtime_error_of([&] { (void)read_pcd(path); });
+    const std::string m = error_of<std::runtime_error>([&] { (void)read_pcd(path); });
     EXPECT_NE(m.find(path + ": not a readable PCD file: "), std::string::npos) << m;
   }
   // The same reader still reads the specification's file (its rgb field is not intensity).
