@@ -62,10 +62,8 @@ std::optional<std::string> PlannerService::on_grid(const orchard::grid_map_t& ms
 void PlannerService::set_security(const ServiceSecurity& s) {
   if (s.insecure) {
     verifier_.reset();
-  } else if (s.key) {
-    verifier_.emplace(*s.key, s.verifier);
   } else {
-    verifier_ = lcm_adapt::Verifier::no_key(s.key_error);
+    verifier_ = lcm_adapt::verifier_for(s);  // as the controller's bridge builds its own
   }
 }
 
