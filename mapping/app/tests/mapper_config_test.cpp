@@ -12,6 +12,7 @@
 #include "mapping/app/frame_convert.hpp"
 #include "mapping/app/mapper_config.hpp"
 #include "mapping/app/progress.hpp"
+#include "tests/support/shipped_config.hpp"
 #include "tests/support/test_dir.hpp"
 
 namespace orchard::mapping::app {
@@ -39,10 +40,8 @@ TEST(MapperConfig, ShippedConfigLoads) {
 /// shipped mapper.yaml + robot.yaml + site.yaml. (The lever arm was once zero built in while
 /// mapper.yaml said (-0.5, 0, 0.8): a 0.95 m trajectory error without --config.)
 TEST(MapperConfig, DefaultsEqualShippedFiles) {
-  const std::string dir = std::string(ORCHARD_SOURCE_DIR) + "/config/";
   const MapperConfig a = default_mapper_config();
-  const MapperConfig b = load_mapper_config(description::ConfigFiles{
-      dir + "mapper.yaml", {dir + "robot.yaml", dir + "site.yaml"}});
+  const MapperConfig b = load_mapper_config(test_support::shipped_config("mapper.yaml"));
 #define SAME(field) EXPECT_EQ(a.field, b.field) << #field
   SAME(sensor.model); SAME(sensor.columns); SAME(sensor.beams); SAME(sensor.fov_up_deg);
   SAME(sensor.fov_down_deg); SAME(sensor.min_range_m); SAME(sensor.max_range_m);

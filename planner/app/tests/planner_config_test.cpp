@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "common/config.hpp"
+#include "tests/support/shipped_config.hpp"
 
 namespace orchard::planner::app {
 namespace {
@@ -49,10 +50,8 @@ TEST(PlannerConfig, ReadsValuesAndRejectsBadOnes) {
 /// Built-in defaults equal the shipped files (planner.yaml + robot.yaml + site.yaml), every
 /// field the files set.
 TEST(PlannerConfig, DefaultsEqualShippedFiles) {
-  const std::string dir = std::string(ORCHARD_SOURCE_DIR) + "/config/";
   const AppConfig a = load_planner_config(description::ConfigFiles{}, {});
-  const AppConfig b = load_planner_config(
-      description::ConfigFiles{dir + "planner.yaml", {dir + "robot.yaml", dir + "site.yaml"}}, {});
+  const AppConfig b = load_planner_config(test_support::shipped_config("planner.yaml"), {});
 #define SAME(field) EXPECT_EQ(a.field, b.field) << #field
   SAME(planner.cost_map.robot_half_width_m); SAME(planner.cost_map.robot_length_m);
   SAME(planner.cost_map.occupied_threshold); SAME(planner.cost_map.unknown_is_obstacle);

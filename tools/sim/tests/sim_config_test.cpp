@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include "tests/support/shipped_config.hpp"
+
 using orchard::common::ConfigError;
 using orchard::common::ConfigReader;
 using orchard::sim::load_sim_config;
@@ -25,10 +27,9 @@ TEST(SimConfig, TheShippedDefaultsLoadAndMatchTheStructs) {
 
 /// Built-in defaults equal the shipped files, every field: sim.yaml + robot.yaml + site.yaml.
 TEST(SimConfig, DefaultsEqualShippedFilesEveryField) {
-  const std::string dir = std::string(ORCHARD_SOURCE_DIR) + "/config/";
   const orchard::sim::SimConfig a = load_sim_config(orchard::description::ConfigFiles{}, {});
-  const orchard::sim::SimConfig b = load_sim_config(
-      orchard::description::ConfigFiles{dir + "sim.yaml", {dir + "robot.yaml", dir + "site.yaml"}}, {});
+  const orchard::sim::SimConfig b =
+      load_sim_config(orchard::test_support::shipped_config("sim.yaml"), {});
 #define SAME(field) EXPECT_EQ(a.field, b.field) << #field
   SAME(datum.latitude_deg); SAME(datum.longitude_deg); SAME(datum.height_m);
   SAME(plant.track_width_m); SAME(plant.max_speed_mps); SAME(plant.max_yaw_rate_radps);

@@ -13,6 +13,7 @@
 #include "common/config.hpp"
 #include "common/map_server_io.hpp"
 #include "tools/vineyard/outputs.hpp"
+#include "tests/support/shipped_config.hpp"
 #include "tests/support/test_dir.hpp"
 #include "tools/vineyard/tests/test_util.hpp"
 
@@ -202,10 +203,9 @@ TEST(GeneratorConfig, DefaultFileIsThePapersPlotAndFullyRead) {
 /// Built-in defaults equal the shipped files (vineyard.yaml + robot.yaml + site.yaml), field by
 /// field for what the descriptions give and for the drive, GNSS, grid and output sections.
 TEST(GeneratorConfig, DefaultsEqualShippedFiles) {
-  const std::string dir = std::string(ORCHARD_SOURCE_DIR) + "/config/";
   const GeneratorConfig a = load_vineyard_config({}, {}, "/m.json");
-  const GeneratorConfig b = load_vineyard_config(
-      {dir + "vineyard.yaml", {dir + "robot.yaml", dir + "site.yaml"}}, {}, "/m.json");
+  const GeneratorConfig b =
+      load_vineyard_config(test_support::shipped_config("vineyard.yaml"), {}, "/m.json");
 #define SAME(field) EXPECT_EQ(a.field, b.field) << #field
   SAME(world.seed); SAME(world.datum.latitude_deg); SAME(world.datum.longitude_deg);
   SAME(world.datum.height_m); SAME(world.field.width_m); SAME(world.field.length_m);
