@@ -2,7 +2,10 @@
 // serve and orchard-mapper online each receive the probe's packets (string length 0,
 // num_samples -1 / INT_MAX / 10^8 in a 52-byte packet, NaN samples, non-monotonic arc length,
 // unknown commands) on their channels, keep running, count every one per channel in their
-// status message, and still do their job afterwards. Ports: 24000 + pid-derived offset.
+// status message, and still do their job afterwards. Ports: 24000 + pid-derived offset, below
+// the kernel's ephemeral range (32768-60999): up to 45000, a UDP socket the kernel had put on
+// the port (any process's LCM send socket) can fail LCM's receive bind ("bind: Address already
+// in use", seen once in a loaded run).
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 #include <orchard_lcm/channels.hpp>
@@ -26,6 +29,7 @@
 #include "tests/support/child.hpp"
 #include "tests/support/test_dir.hpp"
 #include "tests/support/test_key.hpp"
+#include "tests/support/wait.hpp"
 
 namespace orchard::testing {
 namespace {
@@ -35,7 +39,7 @@ namespace ch = orchard::channels;
 namespace la = orchard::lcm_adapt;
 using Bytes = std::vector<uint8_t>;
 
-int lcm_port(int offset) { return 24000 + (static_cast<int>(::getpid()) % 7000) * 3 + offset; }
+int lcm_port(int offset) { return 24000 + (static_cast<int>(::getpid()) % 1500) * 3 + offset; }
 std::string url_for(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
 
 template <class Msg>
@@ -184,7 +188,7 @@ struct ControllerRig {
     return bus.wait([&] {
       return bus.controller && bus.controller->state == Status::STATE_IDLE &&
              bus.controller->gnss_sentences_ok > 20 && bus.controller->can_frames_rx > 20;
-    }, 10s);
+    }, 30s);
   }
   Status status() {
     std::lock_guard<std::mutex> lock(bus.mu_);
@@ -328,7 +332,10 @@ TEST(HostileInput, PlannerServeSurvivesAndCounts) {
   Bus bus(url);
   test_support::Child planner(
       {ORCHARD_PLANNER_EXE, "serve", "--lcm-url", url, "--key", key.path()}, dir.file("planner.log"));
-  std::this_thread::sleep_for(500ms);
+  // The hostile grids go out once: "serving on" is logged after the planner has subscribed, so
+  // from then on its socket queues them. (A fixed 500 ms lost them under a loaded ctest -j2.)
+  ASSERT_TRUE(test_support::wait_for_log_text(planner, dir.file("planner.log"), "serving on", 60s))
+      << test_support::read_text(dir.file("planner.log"));
   common::OccupancyGrid g(40, 40, 0.5, 0.0, 0.0, 0);
   Bytes grid = encode(la::to_message(g, 0));
   const std::size_t num_cells_at = 8 + 8 + 8 + 65 + 24 + 8;  // 65: datum_t, signature_t
@@ -368,7 +375,7 @@ TEST(HostileInput, MapperOnlineSurvivesAndCounts) {
   const test_support::TestDir dir;
   Bus bus(url);
   test_support::Child mapper({ORCHARD_MAPPER_EXE, "online", "--lcm-url", url}, dir.file("mapper.log"));
-  ASSERT_TRUE(bus.wait([&] { return bus.mapper.has_value(); }, 10s));
+  ASSERT_TRUE(bus.wait([&] { return bus.mapper.has_value(); }, 30s));
   orchard::point_cloud_t m{};
   m.sensor = "os1";
   m.num_points = 2;

@@ -9,6 +9,7 @@ add_library(orchard::test_support ALIAS orchard_test_support)
 orchard_target_options(orchard_test_support)
 target_include_directories(orchard_test_support PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>")
 target_link_libraries(orchard_test_support PUBLIC orchard::process_group GTest::gtest)
+target_sources(orchard_test_support PRIVATE wait.cpp)  # waits on a condition or a log line
 
 add_library(orchard_test_support_lcm lcm_wait.cpp test_key.cpp)
 add_library(orchard::test_support_lcm ALIAS orchard_test_support_lcm)
