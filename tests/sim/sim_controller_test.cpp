@@ -29,6 +29,7 @@
 #include "tests/support/lcm_wait.hpp"
 #include "tests/support/test_dir.hpp"
 #include "tests/support/test_key.hpp"
+#include "tests/support/wait.hpp"
 #include "tools/eval/tracking_stats.hpp"
 #include "tools/sim/test_paths.hpp"
 
@@ -63,15 +64,17 @@ class Rig {
       sim_args.push_back(e);
     }
     sim_ = std::make_unique<test_support::Child>(sim_args, dir_.file("sim.log"));
-    for (int i = 0; i < 500 && !std::filesystem::exists(dir_ / "pty"); ++i) std::this_thread::sleep_for(10ms);
+    // The simulator writes the pty's path (atomically) once it has opened it.
+    test_support::wait_until([&] { return std::filesystem::exists(dir_ / "pty") || !sim_->running(); }, 60s);
     std::string pty;
     std::ifstream(dir_ / "pty") >> pty;
     if (pty.empty()) return;
     ctl_ = std::make_unique<test_support::Child>(
         std::vector<std::string>{ORCHARD_CONTROLLER_EXE, "--config", src + "/config/controller.yaml",
                                  "--gnss-device", pty, "--can", bus, "--lcm-url", lcm_.url(), "--rate", "50",
-                                 "--set", "loop.lock_memory=false", "--set", "log_level=warn",
-                                 "--key", key_.path(),
+                                 "--set", "loop.lock_memory=false",
+                                 // info: start() waits for its "PATH 7 accepted" line.
+                                 "--set", "log_level=info", "--key", key_.path(),
                                  // The machine is shared by parallel builds: a starved process
                                  // must not look like a sensor fault. The default timeouts are
                                  // tested deterministically in tools/sim closed_loop_test.
@@ -100,17 +103,20 @@ class Rig {
     return out;
   }
 
-  /// Waits until IDLE with GNSS and chassis flowing, publishes the path and starts it.
+  /// Waits until IDLE with GNSS and chassis flowing, publishes the path, waits until the
+  /// controller has accepted it (a START before that faults: no path) and starts it.
   bool start(const common::Path& path) {
     if (!wait_status([](const Status& s) {
           return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
-        }, 15s)) {
+        }, 30s)) {
       return false;
     }
     lcm_.publish(ch::kPath, key_.sign(ch::kPath, lcm_adapt::to_message(path, 7, 0)));
-    std::this_thread::sleep_for(200ms);
+    if (!test_support::wait_for_log_text(*ctl_, dir_ / "controller.log", "PATH 7 accepted", 30s)) {
+      return false;
+    }
     request(orchard::control_request_t::CMD_START);
-    return wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 3s);
+    return wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 10s);
   }
   void request(int8_t cmd) {
     orchard::control_request_t r{};
@@ -135,6 +141,11 @@ class Rig {
   double sim_time() {
     std::lock_guard<std::mutex> lock(mu_);
     return truth_.empty() ? 0.0 : truth_.back().t_s;
+  }
+  /// Waits until the truth heard reaches simulated time `t_s`: the test's timings are on the
+  /// simulator's clock, which a loaded machine slows against the wall clock.
+  bool wait_sim_time(double t_s, std::chrono::milliseconds timeout = 60s) {
+    return test_support::wait_until([&] { return sim_time() >= t_s; }, timeout);
   }
 
  private:
@@ -191,7 +202,8 @@ TEST(SimController, FollowsThePathToTheEndAndStops) {
   ASSERT_TRUE(rig.start(path)) << rig.logs();
   ASSERT_TRUE(rig.wait_status([](const Status& s) { return s.state != Status::STATE_FOLLOWING; }, 60s));
   EXPECT_EQ(rig.status().state, int8_t{Status::STATE_FINISHED}) << rig.status().fault_text;
-  std::this_thread::sleep_for(1s);
+  // Stays stopped for 1 s of simulated time after FINISHED.
+  ASSERT_TRUE(rig.wait_sim_time(rig.state_time(Status::STATE_FINISHED) + 1.0)) << rig.logs();
   const auto tr = rig.truth();
   ASSERT_FALSE(tr.empty());
   EXPECT_NEAR(tr.back().v_mps, 0.0, 0.02);  // stopped, and stays stopped
@@ -216,12 +228,12 @@ TEST(SimController, EstopMidPathStopsTheRobot) {
   ASSERT_TRUE(rig.wait_status([](const Status& s) { return s.state == Status::STATE_ESTOP; }, 15s))
       << "state " << int(rig.status().state) << "\n" << rig.logs();
   EXPECT_TRUE(rig.status().estop_active);
-  std::this_thread::sleep_for(500ms);
+  ASSERT_TRUE(rig.wait_sim_time(9.5)) << rig.logs();  // the truth past 9.3 s is in
   const auto tr = rig.truth();
   EXPECT_GT(max_speed_before(tr, 9.0), 0.5);  // it was driving
   EXPECT_LT(std::abs(speed_at(tr, 9.3)), 0.02);  // and stopped at once
   // Released at 12 s: a reset brings it back to IDLE, standing.
-  while (rig.sim_time() < 12.3) std::this_thread::sleep_for(50ms);
+  ASSERT_TRUE(rig.wait_sim_time(12.3)) << rig.logs();
   rig.request(orchard::control_request_t::CMD_RESET_ESTOP);
   EXPECT_TRUE(rig.wait_status([](const Status& s) { return s.state == Status::STATE_IDLE; }, 3s));
   EXPECT_LT(std::abs(rig.truth().back().v_mps), 0.02);
@@ -240,9 +252,9 @@ void drive_into_fault(Rig& rig, const std::string& cause) {
 TEST(SimController, RtkLossGivesAControlledStop) {
   Rig rig("rtk", lcm_port(2), {"rtk_silence@9+60"});
   ASSERT_NO_FATAL_FAILURE(drive_into_fault(rig, "gnss"));
-  std::this_thread::sleep_for(3000ms);
-  const auto tr = rig.truth();
   const double t_fault = rig.state_time(Status::STATE_FAULT);
+  ASSERT_TRUE(rig.wait_sim_time(t_fault + 3.0)) << rig.logs();  // the truth past t_fault + 2.5 s
+  const auto tr = rig.truth();
   EXPECT_GT(t_fault, 9.0);
   EXPECT_GT(max_speed_before(tr, 9.0), 0.5);
   // Controlled: still rolling just after the fault (a ramp, not a brake), then stopped.
@@ -254,7 +266,8 @@ TEST(SimController, RtkLossGivesAControlledStop) {
 TEST(SimController, ChassisLinkLossGivesAFault) {
   Rig rig("link", lcm_port(3), {"chassis_link_loss@9+30"});
   ASSERT_NO_FATAL_FAILURE(drive_into_fault(rig, "chassis"));
-  std::this_thread::sleep_for(2500ms);
+  // 2.5 s of simulated time after the fault: the chassis's 500 ms timeout and its stop.
+  ASSERT_TRUE(rig.wait_sim_time(rig.state_time(Status::STATE_FAULT) + 2.5)) << rig.logs();
   const auto tr = rig.truth();
   EXPECT_GT(max_speed_before(tr, 9.0), 0.5);
   EXPECT_LT(std::abs(tr.back().v_mps), 0.02);  // the chassis's own 500 ms timeout stopped it
