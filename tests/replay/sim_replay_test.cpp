@@ -10,9 +10,12 @@
 #include <orchard/robot_pose_t.hpp>
 #include <orchard_lcm/channels.hpp>
 #include <signal.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -26,6 +29,7 @@
 #include "tests/support/child.hpp"
 #include "tests/support/lcm_wait.hpp"
 #include "tests/support/test_dir.hpp"
+#include "tests/support/wait.hpp"
 #include "lcm_adapt/signing.hpp"
 #include "tools/eval/tracking_stats.hpp"
 #include "lcm_log/event_log.hpp"
@@ -41,11 +45,17 @@ namespace {
 using test_support::Child;
 using test_support::read_text;
 using test_support::run_command;
+using test_support::wait_until;
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 namespace ch = orchard::channels;
 const std::string kSrc = ORCHARD_SOURCE_DIR;
+
+/// A port of this process's own (runs in several build trees share the machine; a fixed port
+/// let two runs' simulators drive each other's controllers): 28500 + pid-derived offset, apart
+/// from the hostile tests' 24000-28499 and below the ephemeral range (32768-60999).
+int replay_port(int index) { return 28500 + static_cast<int>(::getpid() % 2000) * 2 + index; }
 
 common::Path test_path() {
   sim::TwoRowConfig c;
@@ -85,6 +95,29 @@ std::string controller_yaml_with(const replay::GainSet& g) {
   return text;
 }
 
+/// The recorder's log of run `tag` in `dir` ("" before lcm-logger has created it).
+std::string recorded_log(const fs::path& dir, const std::string& tag) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() == ".lcm" && name.find(tag) != std::string::npos) return e.path().string();
+  }
+  return "";
+}
+
+/// The newest SIM_TRUTH stamp in the recorder's log so far [us] (lcm-logger flushes every
+/// 100 ms; a cut-off last event is left out); -1 when it holds none yet.
+int64_t last_recorded_truth_us(const fs::path& dir, const std::string& tag) {
+  const std::string file = recorded_log(dir, tag);
+  if (file.empty()) return -1;
+  int64_t last = -1;
+  for (const auto& e : replay::read_event_log(file).events) {
+    if (e.channel != ch::kSimTruth) continue;
+    orchard::robot_pose_t p;
+    if (p.decode(e.data.data(), 0, static_cast<int>(e.data.size())) >= 0) last = std::max(last, p.utime);
+  }
+  return last;
+}
+
 /// One live run: simulator + controller (+ recorder), the path driven to FINISHED.
 struct LiveRun {
   std::vector<eval::TrajectorySample> truth;  ///< SIM_TRUTH as heard live
@@ -99,11 +132,13 @@ LiveRun drive(const fs::path& dir, const std::string& tag, const std::string& co
   std::mutex m;
   std::atomic<int> state{-1};
   std::string fault;
+  int64_t last_truth_us = -1;  // under m
   test_support::LcmListener lcm(test_support::lcm_url(port));
   const std::string url = lcm.url();
   test_support::Latest<orchard::robot_pose_t> truth(lcm, ch::kSimTruth, [&](const auto& p) {
     std::lock_guard<std::mutex> lock(m);
     run.truth.push_back({p.utime * 1e-6, p.x_m, p.y_m, p.yaw_rad, p.v_mps});
+    last_truth_us = p.utime;
   });
   test_support::Latest<orchard::controller_status_t> status(
       lcm, ch::kControllerStatus, [&](const auto& s) {
@@ -131,49 +166,64 @@ LiveRun drive(const fs::path& dir, const std::string& tag, const std::string& co
                           pty.string(), "--lcm-url", url, "--seed", std::to_string(seed),
                           "--log-level", "warn"},
                          (dir / (tag + "_sim.txt")).string());
-  for (int i = 0; i < 500 && !fs::exists(pty); ++i) std::this_thread::sleep_for(10ms);
+  // The simulator writes the pty's path (atomically) once it has opened it.
+  wait_until([&] { return fs::exists(pty) || !simulator.running(); }, 60s);
+  const fs::path controller_log = dir / (tag + "_controller.txt");
   Child controller({ORCHARD_CONTROLLER_EXE, "--config", yaml.string(), "--gnss-device",
                            read_text(pty.string()).substr(0, read_text(pty.string()).find('\n')),
                            "--can", "unix:" + (dir / (tag + "_can.sock")).string(), "--lcm-url",
-                           url, "--set", "loop.lock_memory=false", "--set", "log_level=warn",
-                           "--key", key_file},
-                          (dir / (tag + "_controller.txt")).string());
-  // Wait for the controller to report, then send the path and START until it follows.
-  for (int i = 0; i < 300 && state < 0; ++i) std::this_thread::sleep_for(10ms);
-  std::this_thread::sleep_for(1500ms);  // RTK and chassis feedback flowing
+                           url, "--set", "loop.lock_memory=false",
+                           // info: the "PATH 42 accepted" line waited for below
+                           "--set", "log_level=info", "--key", key_file},
+                          controller_log.string());
+  using S = orchard::controller_status_t;
+  // IDLE with RTK and chassis feedback flowing (a START before that faults: no fix).
+  EXPECT_TRUE(status.wait([](const S& s) {
+    return s.state == S::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
+  }, 60s)) << "controller not ready: " << read_text(controller_log.string());
+  // The recorder is subscribed once it has logged the simulator's truth: the log must hold
+  // the whole run, from before START.
+  if (record) {
+    EXPECT_TRUE(wait_until([&] { return last_recorded_truth_us(dir, tag) >= 0; }, 60s))
+        << "the recorder logged no SIM_TRUTH: " << read_text((dir / (tag + "_record.txt")).string());
+  }
+  // The path, until the controller has accepted it (a START before that faults), then START.
   orchard::path_t msg = lcm_adapt::to_message(test_path(), 42, 0);
-  for (int i = 0; i < 50 && state != orchard::controller_status_t::STATE_FOLLOWING; ++i) {
+  bool accepted = false;
+  for (int i = 0; i < 6 && !accepted; ++i) {
     signer.sign(ch::kPath, msg);  // fresh timestamps each attempt
     lcm.publish(ch::kPath, msg);
-    orchard::control_request_t req{};
-    req.command = orchard::control_request_t::CMD_START;
-    req.path_id = 42;
-    signer.sign(ch::kControlRequest, req);
-    lcm.publish(ch::kControlRequest, req);
-    std::this_thread::sleep_for(200ms);
+    accepted = test_support::wait_for_log_text(controller, controller_log, "PATH 42 accepted", 10s);
   }
-  for (int i = 0; i < 900 && state != orchard::controller_status_t::STATE_FINISHED &&
-                  state != orchard::controller_status_t::STATE_FAULT;
-       ++i) {
-    std::this_thread::sleep_for(100ms);
-  }
-  run.finished = state == orchard::controller_status_t::STATE_FINISHED;
+  EXPECT_TRUE(accepted) << read_text(controller_log.string());
+  orchard::control_request_t req{};
+  req.command = orchard::control_request_t::CMD_START;
+  req.path_id = 42;
+  signer.sign(ch::kControlRequest, req);
+  lcm.publish(ch::kControlRequest, req);
+  status.wait([](const S& s) { return s.state == S::STATE_FINISHED || s.state == S::STATE_FAULT; },
+              180s);
+  run.finished = state == S::STATE_FINISHED;
   {
     std::lock_guard<std::mutex> lock(m);
     run.end_state = replay::controller_state_name(state) + std::string(" ") + fault;
   }
-  std::this_thread::sleep_for(700ms);
+  // The live truth until the robot stands (slower samples are not evaluated), and the
+  // recorder's log up to that sample: live and replayed statistics cover the same samples.
+  int64_t standing_us = -1;
+  EXPECT_TRUE(wait_until([&] {
+    std::lock_guard<std::mutex> lock(m);
+    if (!run.truth.empty() && std::abs(run.truth.back().v_mps) < 0.05) standing_us = last_truth_us;
+    return standing_us >= 0;
+  }, 30s)) << "the robot did not stop";
+  if (record) {
+    EXPECT_TRUE(wait_until([&] { return last_recorded_truth_us(dir, tag) >= standing_us; }, 30s))
+        << "the recorder's log ends before the robot stood";
+  }
   if (recorder) recorder->stop(std::chrono::milliseconds(3000), SIGINT);
   controller.stop();
   simulator.stop();
-  if (record) {
-    for (const auto& e : fs::directory_iterator(dir)) {
-      const std::string name = e.path().filename().string();
-      if (e.path().extension() == ".lcm" && name.find(tag) != std::string::npos) {
-        run.log_file = e.path().string();
-      }
-    }
-  }
+  if (record) run.log_file = recorded_log(dir, tag);
   return run;
 }
 
@@ -261,7 +311,7 @@ void TunedGainsImproveInReSimulationAndInAFreshSimulatorRun(const fs::path& dir,
   };
   EXPECT_LT(objective_of("1"), 0.8 * objective_of("baseline"));
   // A fresh simulator run (another seed) with the tuned gains.
-  const LiveRun fresh = drive(dir, "tuned", controller_yaml_with(tuned), 7844, 5, false);
+  const LiveRun fresh = drive(dir, "tuned", controller_yaml_with(tuned), replay_port(1), 5, false);
   ASSERT_TRUE(fresh.finished) << fresh.end_state;
   const replay::ObjectiveWeights w;
   const double j_poor = replay::objective(eval::evaluate_tracking(test_path(), poor.truth),
@@ -309,7 +359,7 @@ void LogWithoutTheNeededChannelsSaysWhichAreMissing(const fs::path& dir,
 TEST(SimReplay, RecordReplayIdentifyTuneAndBadInputs) {
   const test_support::TestDir test_dir;
   const fs::path dir = test_dir.path();
-  const LiveRun poor = drive(dir, "poor", controller_yaml_with(kPoor), 7843, 3, true);
+  const LiveRun poor = drive(dir, "poor", controller_yaml_with(kPoor), replay_port(0), 3, true);
   {
     SCOPED_TRACE("replay of the simulator's log gives the live run's statistics");
     ReplayGivesTheLiveRunsTrackingStatistics(dir, poor);
