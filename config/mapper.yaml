@@ -30,7 +30,11 @@ slam:
     keyframe_voxel_m: 0.1
     local_map_voxel_m: 0.3
   gnss_max_time_offset_s: 0.15
-  gnss_min_quality: 4    # 4 = RTK fixed
+  gnss_min_quality: 4    # worst GGA quality used: 4 RTK fixed only; 5 adds RTK float
+  gnss_seed:             # each sweep's registration guess from the RTK poses around it
+    enabled: true        # false (or use_gnss: false, or no fix near): constant velocity
+    max_time_offset_s: 0.15  # fixes within this of the sweep are interpolated (else nearest)
+    min_quality: 4       # worst GGA quality (as above), with a valid dual-antenna heading
   backend:               # keyframes, loop search, graph, local map: off the sweep thread
     threaded: true       # false: inline at the keyframe (same output offline)
     apply_after_frames: 2          # a keyframe's result is applied this many frames later

@@ -24,6 +24,8 @@ GnssFix to_core(const io::GnssSample& g) {
   f.p_enu_m = g.p_enu_m;
   f.std_enu_m = g.std_enu_m;
   f.fix_quality = g.fix_quality;
+  f.heading_valid = g.heading_valid;
+  f.yaw_enu_rad = g.yaw_enu_rad;
   return f;
 }
 

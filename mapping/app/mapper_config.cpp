@@ -55,6 +55,9 @@ void read_slam(const ConfigReader& r, SlamConfig& c) {
   r.read("slam.graph.odom_sigma_rotation_rad", c.graph.odom_sigma_rotation_rad, 1e-7, 10.0);
   r.read("slam.gnss_max_time_offset_s", c.gnss_max_time_offset_s, 0.0, 10.0);
   r.read("slam.gnss_min_quality", c.gnss_min_quality, 0, 9);
+  r.read("slam.gnss_seed.enabled", c.gnss_seed.enabled);
+  r.read("slam.gnss_seed.max_time_offset_s", c.gnss_seed.max_time_offset_s, 0.0, 10.0);
+  r.read("slam.gnss_seed.min_quality", c.gnss_seed.min_quality, 0, 9);
   r.read("slam.backend.threaded", c.backend.threaded);
   r.read("slam.backend.apply_after_frames", c.backend.apply_after_frames, 1, 100);
   r.read("slam.backend.max_outstanding_keyframes", c.backend.max_outstanding_keyframes, 1, 1000);
@@ -125,6 +128,7 @@ SlamConfig mapper_slam_defaults() {
 void apply_description(const description::Description& d, MapperConfig& c) {
   c.slam.T_base_lidar = d.robot.T_base_lidar.isometry();
   c.slam.antenna_base_m = d.robot.primary_antenna_base_m;
+  c.slam.heading_offset_rad = d.robot.heading_offset_rad();
   c.datum = d.site.datum;
 }
 

@@ -20,6 +20,14 @@ PointCloud deskew_points(const PointCloud& points, const std::vector<float>& tim
   return out;
 }
 
+Eigen::Isometry3d scale_motion(const Eigen::Isometry3d& T, double s) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() =
+      Eigen::Quaterniond::Identity().slerp(s, Eigen::Quaterniond(T.linear())).toRotationMatrix();
+  out.translation() = s * T.translation();
+  return out;
+}
+
 Scan deskew(const Scan& scan, const Eigen::Isometry3d& T_start_end, double period_s) {
   Scan out = scan;
   out.points_lidar = deskew_points(scan.points_lidar, scan.time_s, T_start_end, period_s);

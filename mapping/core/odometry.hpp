@@ -71,6 +71,10 @@ class FeatureOdometry {
 PointCloud deskew_points(const PointCloud& points, const std::vector<float>& time_s,
                          const Eigen::Isometry3d& T_start_end, double period_s);
 
+/// The fraction `s` of a motion at constant velocity (the deskew model): rotation slerped from
+/// identity by s, translation scaled by s.
+Eigen::Isometry3d scale_motion(const Eigen::Isometry3d& T, double s);
+
 /// Moves every point to the sensor pose at the start of the sweep, assuming constant velocity:
 /// the sensor moved by T_start_end over `period_s`; point i was measured at time_s[i]. Returns
 /// the input unchanged when the scan has no per-point times.

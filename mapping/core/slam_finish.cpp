@@ -1,3 +1,4 @@
+#include "mapping/core/gnss_seed.hpp"
 #include "mapping/core/slam_internal.hpp"
 #include "mapping/core/voxel.hpp"
 
@@ -6,32 +7,6 @@
 
 namespace orchard::mapping {
 namespace {
-
-/// The fix at `t`, linearly interpolated between the two bracketing fixes (sorted by time)
-/// when both lie within `max_offset_s`; nearest fix otherwise, if within the offset.
-bool fix_at(const std::vector<GnssFix>& fixes, double t, double max_offset_s, GnssFix* out) {
-  auto it = std::lower_bound(fixes.begin(), fixes.end(), t,
-                             [](const GnssFix& f, double v) { return f.stamp_s < v; });
-  const GnssFix* after = it != fixes.end() ? &*it : nullptr;
-  const GnssFix* before = it != fixes.begin() ? &*(it - 1) : nullptr;
-  if (before && after && t - before->stamp_s <= max_offset_s &&
-      after->stamp_s - t <= max_offset_s && after->stamp_s > before->stamp_s) {
-    const double s = (t - before->stamp_s) / (after->stamp_s - before->stamp_s);
-    *out = *before;
-    out->stamp_s = t;
-    out->p_enu_m = (1 - s) * before->p_enu_m + s * after->p_enu_m;
-    out->std_enu_m = before->std_enu_m.cwiseMax(after->std_enu_m);
-    return true;
-  }
-  const GnssFix* best = nullptr;
-  if (before && t - before->stamp_s <= max_offset_s) best = before;
-  if (after && after->stamp_s - t <= max_offset_s &&
-      (!best || after->stamp_s - t < t - best->stamp_s))
-    best = after;
-  if (!best) return false;
-  *out = *best;
-  return true;
-}
 
 /// Yaw + translation taking map-frame points onto ENU points (the map frame is levelled, so
 /// four degrees of freedom suffice and a straight drive is not degenerate).
@@ -63,7 +38,8 @@ Eigen::Isometry3d align_yaw_translation(const std::vector<Eigen::Vector3d>& map_
 int SlamPipeline::Impl::add_gnss_factors() {
   std::vector<GnssFix> fixes;
   for (const auto& f : gnss)
-    if (f.fix_quality >= cfg.gnss_min_quality && f.p_enu_m.allFinite() && f.std_enu_m.allFinite())
+    if (gga_quality_at_least(f.fix_quality, cfg.gnss_min_quality) && f.p_enu_m.allFinite() &&
+        f.std_enu_m.allFinite())
       fixes.push_back(f);
   std::sort(fixes.begin(), fixes.end(),
             [](const GnssFix& a, const GnssFix& b) { return a.stamp_s < b.stamp_s; });
@@ -74,12 +50,13 @@ int SlamPipeline::Impl::add_gnss_factors() {
   std::vector<Keyframe>& keyframes = backend.keyframes();
   PoseGraph& graph = backend.graph();
   for (const auto& kf : keyframes) {
-    GnssFix f;
-    if (!fix_at(fixes, kf.stamp_s, cfg.gnss_max_time_offset_s, &f)) continue;
+    const std::optional<GnssFix> f =
+        interpolate_fix(fixes, kf.stamp_s, cfg.gnss_max_time_offset_s);
+    if (!f) continue;
     nodes.push_back(kf.id);
     map_pts.push_back(kf.T_map_lidar * lever_lidar);
-    enu_pts.push_back(f.p_enu_m);
-    used.push_back(f);
+    enu_pts.push_back(f->p_enu_m);
+    used.push_back(*f);
   }
   if (nodes.size() < 2) return 0;
   // Bring the whole graph into ENU first so the optimiser starts near the answer.

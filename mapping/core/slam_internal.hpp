@@ -4,6 +4,7 @@
 #include "mapping/core/slam_pipeline.hpp"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,11 @@ namespace orchard::mapping {
 
 struct SlamPipeline::Impl {
   Impl(SlamConfig c, const common::Clock& clk)
-      : cfg(std::move(c)), clock(&clk), odom(cfg.odometry), backend(back_end_params(cfg), clk) {}
+      : cfg(std::move(c)),
+        clock(&clk),
+        odom(cfg.odometry),
+        backend(back_end_params(cfg), clk),
+        seed_track(cfg.gnss_seed, GnssMount{cfg.antenna_base_m, cfg.heading_offset_rad}) {}
 
   static BackEndParams back_end_params(const SlamConfig& c) {
     BackEndParams p;
@@ -49,6 +54,11 @@ struct SlamPipeline::Impl {
   Eigen::Isometry3d T_map_last_keyframe = Eigen::Isometry3d::Identity();
   std::map<int, Eigen::Isometry3d> outstanding_keyframes;
   std::vector<GnssFix> gnss;
+  GnssTrack seed_track;  ///< accepted fixes near the sweeps (the registration's seed)
+  /// The last processed frame: its stamp and its RTK base pose when the fixes gave one.
+  double stamp_last_s = 0.0;
+  std::optional<Eigen::Isometry3d> T_enu_base_last;
+  std::optional<Eigen::Isometry3d> T_enu_base_current;  ///< of the frame being processed
   std::vector<FrameRecord> frames;
   SlamStats stats;
   Eigen::Isometry3d T_map_last = Eigen::Isometry3d::Identity();
@@ -72,11 +82,15 @@ struct SlamPipeline::Impl {
   struct Motion {
     Eigen::Isometry3d T_prev_curr = Eigen::Isometry3d::Identity();  ///< odometry or prediction
     bool odometry_ok = false;  ///< odometry converged within the gate
+    bool seeded = false;       ///< the prediction was the RTK motion
   };
+  /// The prediction for this sweep: the RTK motion since the last frame when both have a base
+  /// pose from the fixes, else constant velocity (counted either way).
+  Motion predict(double stamp_s, FrameReport& rep);
   /// Range image, segmentation, features; a skip reason when the scan is unusable.
   std::string front_end(const Scan& scan, FrontEnd& out, FrameReport& rep) const;
-  /// Feature odometry against the previous scan, gated by the constant-velocity prediction.
-  Motion odometry_step(const FeatureSet& features);
+  /// Feature odometry against the previous scan from the prediction, gated by it.
+  Motion odometry_step(const FeatureSet& features, Motion prediction);
   /// NDT-ICP against the local map from the predicted pose; updates the velocity.
   Eigen::Isometry3d scan_to_map(const PointCloud& points, const Motion& motion, FrameReport& rep);
   /// A new keyframe when far enough from the last: handed to the back end.

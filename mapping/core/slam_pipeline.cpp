@@ -11,6 +11,9 @@ namespace {
 
 double angle_of(const Eigen::Isometry3d& T) { return Eigen::AngleAxisd(T.linear()).angle(); }
 
+/// Fixes older than this before the newest sweep are no seed any more [s].
+constexpr double kGnssKeepS = 10.0;
+
 /// Projects the rotation back onto SO(3). Isometry3d::inverse() takes R^T for R^-1, so a pose
 /// that is fed back every scan (velocity = T_last^-1 T_curr) amplifies any rounding away from
 /// orthonormality (about 2.4x per scan when nothing else renormalises).
@@ -34,6 +37,7 @@ void SlamConfig::validate() const {
   positive(graph.odom_sigma_translation_m, "graph.odom_sigma_translation_m");
   positive(graph.odom_sigma_rotation_rad, "graph.odom_sigma_rotation_rad");
   backend.validate();
+  gnss_seed.validate();
   if (mapping.local_map_keyframes < 1)
     throw std::invalid_argument("SlamConfig.mapping.local_map_keyframes: must be >= 1");
   if (odometry.knn < 3 || odometry.knn > 32)
@@ -49,7 +53,10 @@ SlamPipeline::SlamPipeline(SlamConfig cfg, const common::Clock& clock) {
 SlamPipeline::~SlamPipeline() = default;
 const SlamConfig& SlamPipeline::config() const { return impl_->cfg; }
 std::vector<KeyframePose> SlamPipeline::keyframe_poses() const { return impl_->backend.poses(); }
-void SlamPipeline::add_gnss(const GnssFix& fix) { impl_->gnss.push_back(fix); }
+void SlamPipeline::add_gnss(const GnssFix& fix) {
+  impl_->gnss.push_back(fix);
+  impl_->seed_track.add(fix);
+}
 
 void SlamPipeline::Impl::apply_back_end(FrameReport& rep) {
   double waited_ms = 0.0;
@@ -104,18 +111,36 @@ std::string SlamPipeline::Impl::front_end(const Scan& scan, FrontEnd& out, Frame
   return {};
 }
 
-SlamPipeline::Impl::Motion SlamPipeline::Impl::odometry_step(const FeatureSet& features) {
+SlamPipeline::Impl::Motion SlamPipeline::Impl::predict(double stamp_s, FrameReport& rep) {
+  std::optional<Eigen::Isometry3d> T_enu_base = seed_track.base_pose(stamp_s);
+  Motion m;
+  m.T_prev_curr = velocity;
+  if (started && T_enu_base && T_enu_base_last) {
+    m.T_prev_curr = orthonormalised(lidar_motion(*T_enu_base_last, *T_enu_base, cfg.T_base_lidar));
+    m.seeded = true;
+    ++stats.seeded_from_gnss;
+  } else if (started) {
+    ++stats.seeded_constant_velocity;
+  }
+  rep.seeded_from_gnss = m.seeded;
+  T_enu_base_current = T_enu_base;
+  return m;
+}
+
+SlamPipeline::Impl::Motion SlamPipeline::Impl::odometry_step(const FeatureSet& features,
+                                                             Motion prediction) {
   // Odometry runs on the raw (distorted) features of consecutive scans: under constant velocity
   // both are distorted alike, and deskewing them with the running estimate would feed its
   // error back (an undamped oscillation). The estimate then deskews the cloud for the map.
-  const OdometryResult odo = odom.process(features, velocity);
-  // The gate needs a measured velocity: the first match (vehicle possibly already moving) is
-  // only checked for failure.
-  Motion m;
+  const OdometryResult odo = odom.process(features, prediction.T_prev_curr);
+  // The gate needs a measured prediction (RTK, or a measured velocity): the first match
+  // (vehicle possibly already moving) is only checked for failure.
+  const bool gated = prediction.seeded || velocity_known;
+  Motion m = prediction;
   m.odometry_ok = odo.failure.empty() && odo.T_prev_curr.matrix().allFinite() &&
-                  (!velocity_known || within_gate(velocity, odo.T_prev_curr));
+                  (!gated || within_gate(prediction.T_prev_curr, odo.T_prev_curr));
   if (started && !m.odometry_ok) ++stats.odometry_rejected;
-  m.T_prev_curr = m.odometry_ok ? odo.T_prev_curr : velocity;
+  if (m.odometry_ok) m.T_prev_curr = odo.T_prev_curr;
   return m;
 }
 
@@ -123,8 +148,8 @@ Eigen::Isometry3d SlamPipeline::Impl::scan_to_map(const PointCloud& points, cons
                                                   FrameReport& rep) {
   Eigen::Isometry3d T_map_curr = T_map_last * motion.T_prev_curr;
   if (cfg.mapping.enable_scan_to_map && matcher && matcher->has_target()) {
-    const RegistrationResult m =
-        matcher->align(points, T_map_curr, motion.odometry_ok && velocity_known);
+    const RegistrationResult m = matcher->align(
+        points, T_map_curr, motion.odometry_ok && (velocity_known || motion.seeded));
     if (m.converged && m.fitness_m2 <= cfg.mapping.max_scan_to_map_fitness_m2 &&
         within_gate(T_map_curr, m.T_target_source)) {
       T_map_curr = orthonormalised(m.T_target_source);
@@ -185,14 +210,20 @@ FrameReport SlamPipeline::process(const Scan& scan) {
   if (std::string why = input_problem(scan, s.cfg.sensor); !why.empty()) return skip(why);
   Impl::FrontEnd fe;
   if (std::string why = s.front_end(scan, fe, rep); !why.empty()) return skip(why);
-  const Impl::Motion motion = s.odometry_step(fe.features);
+  const Impl::Motion motion = s.odometry_step(fe.features, s.predict(scan.stamp_s, rep));
   rep.odometry_ms = ms_since(t0);
 
+  // The sweep's own motion: the motion since the last frame at constant velocity over one
+  // revolution (sweeps recorded sparser than the sensor spins are further apart than that).
   const bool do_deskew = s.cfg.deskew && s.started && !fe.cloud.time_s.empty();
-  const PointCloud points = do_deskew ? deskew_points(fe.cloud.points, fe.cloud.time_s,
-                                                      motion.T_prev_curr,
-                                                      s.cfg.sensor.scan_period_s)
-                                      : fe.cloud.points;
+  const double gap_s = scan.stamp_s - s.stamp_last_s;
+  const double period_s = s.cfg.sensor.scan_period_s;
+  const PointCloud points =
+      do_deskew ? deskew_points(fe.cloud.points, fe.cloud.time_s,
+                                gap_s > period_s ? scale_motion(motion.T_prev_curr, period_s / gap_s)
+                                                 : motion.T_prev_curr,
+                                period_s)
+                : fe.cloud.points;
   Eigen::Isometry3d T_map_curr = s.cfg.T_base_lidar;
   if (s.started) {
     const double t1 = s.clock->now_s();
@@ -200,6 +231,9 @@ FrameReport SlamPipeline::process(const Scan& scan) {
     rep.mapping_ms = ms_since(t1);
   }
   s.T_map_last = T_map_curr;
+  s.stamp_last_s = scan.stamp_s;
+  s.T_enu_base_last = s.T_enu_base_current;
+  s.seed_track.forget_before(scan.stamp_s - kGnssKeepS);
   s.keyframe_step(scan.stamp_s, points, T_map_curr, rep);
   s.started = true;
   s.frames.push_back({scan.stamp_s, s.last_keyframe, s.T_map_last_keyframe.inverse() * s.T_map_last});

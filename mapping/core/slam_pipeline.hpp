@@ -7,6 +7,7 @@
 
 #include "mapping/core/back_end.hpp"
 #include "mapping/core/features.hpp"
+#include "mapping/core/gnss_seed.hpp"
 #include "mapping/core/loop_closure.hpp"
 #include "mapping/core/odometry.hpp"
 #include "mapping/core/pose_graph.hpp"
@@ -41,6 +42,7 @@ struct SlamConfig {
   SensorModel sensor = SensorModel::kitti_hdl64e();
   Eigen::Isometry3d T_base_lidar = Eigen::Isometry3d::Identity();  ///< LiDAR on the robot
   Eigen::Vector3d antenna_base_m = Eigen::Vector3d::Zero();  ///< RTK antenna lever arm [m]
+  double heading_offset_rad = 0.0;      ///< antenna baseline minus chassis axis (CCW) [rad]
   bool deskew = true;                   ///< uses Scan::time_s when present
   SegmentationConfig segmentation;
   FeatureConfig features;
@@ -52,7 +54,10 @@ struct SlamConfig {
   PoseGraphConfig graph;
   BackEndConfig backend;
   double gnss_max_time_offset_s = 0.15; ///< fix used for a keyframe within this time [s]
-  int gnss_min_quality = 4;             ///< GGA quality accepted (4 = RTK fixed)
+  int gnss_min_quality = 4;             ///< worst GGA quality used (4 = RTK fixed only; 5 + float)
+  /// Each sweep's initial guess (odometry, scan-to-map) from the RTK poses around it, where
+  /// fixes are near; constant velocity otherwise (and without fixes: LiDAR only).
+  GnssSeedConfig gnss_seed;
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
 };
@@ -68,6 +73,7 @@ struct FrameReport {
   bool keyframe_deferred = false;      ///< one was due but the back end's queue was full
   bool loop_closed = false;            ///< a back-end result applied here closed a loop
   bool scan_to_map_used = false;
+  bool seeded_from_gnss = false;        ///< the guess was the RTK motion (else constant velocity)
   int local_map_keyframe = -1;          ///< newest keyframe of the local map in use (-1: none)
   int input_points = 0;
   int invalid_points = 0;               ///< NaN / inf / out of range
@@ -92,6 +98,8 @@ struct SlamStats {
   int frames_skipped = 0;
   int odometry_rejected = 0;            ///< odometry failed or left the gate: prediction used
   int scan_to_map_rejected = 0;         ///< scan-to-map failed or left the gate
+  int seeded_from_gnss = 0;             ///< frames whose guess was the RTK motion
+  int seeded_constant_velocity = 0;     ///< frames (after the first) guessed at constant velocity
   std::map<std::string, int> skipped;   ///< reason -> count
   int keyframes = 0;
   int keyframes_deferred = 0;           ///< keyframes not made: back-end queue full

@@ -29,6 +29,8 @@ struct GnssFix {
   Eigen::Vector3d p_enu_m = Eigen::Vector3d::Zero();  ///< antenna position, local ENU [m]
   Eigen::Vector3d std_enu_m{0.02, 0.02, 0.04};        ///< 1-sigma east, north, up (GST) [m]
   int fix_quality = 4;                  ///< GGA quality: 4 RTK fixed, 5 RTK float, ...
+  bool heading_valid = false;           ///< dual-antenna heading present
+  double yaw_enu_rad = 0.0;             ///< antenna baseline as ENU yaw (CCW from east) [rad]
 };
 
 /// Geometry of a spinning multi-beam LiDAR: the range image has one row per beam.

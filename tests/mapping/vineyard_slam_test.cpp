@@ -26,7 +26,8 @@ struct Drive {
   double length_m = 0;
 };
 
-Drive simulate(int frames) {
+/// `frames` sweeps, one every `period_s` (each a full 0.1 s revolution), at `speed_mps`.
+Drive simulate(int frames, double period_s = 0.1, double speed_mps = 1.0) {
   Drive d;
   ov::WorldConfig wc;
   wc.field.width_m = 24;
@@ -34,6 +35,7 @@ Drive simulate(int frames) {
   const ov::World world = ov::build_world(wc);
   const auto scene = std::make_unique<ov::Scene>(world);
   ov::DriveConfig dc;
+  dc.speed_mps = speed_mps;
   const ov::Trajectory traj = ov::drive_route(world, ov::make_route(world, dc), dc);
   const auto meta = common::read_ouster_metadata(testdata::data_dir() +
                                                  "/lidar/ouster/OS-1-64_sensor_config_reduced.json");
@@ -48,14 +50,15 @@ Drive simulate(int frames) {
   d.cfg.antenna_base_m = gc.primary_antenna_m;
   auto pose = [&](double t) { return traj.T_map_base(t) * lidar.T_base_sensor(); };
   for (int k = 0; k < frames; ++k) {
-    const double t = 0.1 * k;
+    const double t = period_s * k;
     d.scans.push_back(testing::to_core(lidar.scan(*scene, k, t, pose)));
     d.truth.push_back(traj.T_map_base(t));
   }
-  d.length_m = traj.at(0.1 * (frames - 1)).s_m;
+  d.length_m = traj.at(period_s * (frames - 1)).s_m;
   for (const auto& f : ov::simulate_gnss(traj, common::LocalEnu(wc.datum), gc)) {
-    if (f.t_s > 0.1 * frames) break;
-    d.fixes.push_back({f.t_s, f.p_map_m, {f.std_east_m, f.std_north_m, f.std_up_m}, f.fix_quality});
+    if (f.t_s > period_s * frames) break;
+    d.fixes.push_back({f.t_s, f.p_map_m, {f.std_east_m, f.std_north_m, f.std_up_m}, f.fix_quality,
+                       true, f.yaw_enu_rad});
   }
   return d;
 }
@@ -92,6 +95,42 @@ TEST(VineyardSlam, LaneDriveDriftAndRtkGeoreferencing) {
       EXPECT_LT(end_err / d.length_m, 0.01) << "drift over " << d.length_m << " m";
     }
   }
+}
+
+// Sweeps 1.5 m apart (1 Hz at 1.5 m/s: the constant-velocity guess loses track beyond ~0.3 m):
+// each registration seeded from the RTK poses around its sweep, fixes arriving as in a log
+// (every fix stamped up to the end of a sweep before it). The trajectory, georeferenced, stays
+// within 5 cm RMS of the simulator's truth, and every frame after the first was RTK-seeded.
+TEST(VineyardSlam, SparseSweepsTrackWithRtkSeeding) {
+  if (!testdata::exists(testdata::data_dir() + "/lidar/ouster/OS-1-64_sensor_config_reduced.json"))
+    GTEST_SKIP() << "Ouster metadata absent under " << testdata::data_dir();
+  const double period_s = 1.0;
+  const Drive d = simulate(36, period_s, 1.5);
+  ASSERT_GT(d.length_m, 45.0);  // up the lane and into the headland turn
+  const common::SimClock clock;
+  SlamPipeline slam(d.cfg, clock);
+  size_t next_fix = 0;
+  for (size_t k = 0; k < d.scans.size(); ++k) {
+    for (; next_fix < d.fixes.size() && d.fixes[next_fix].stamp_s <= period_s * k + 0.1; ++next_fix)
+      slam.add_gnss(d.fixes[next_fix]);
+    const FrameReport rep = slam.process(d.scans[k]);
+    ASSERT_TRUE(rep.ok) << k;
+    EXPECT_EQ(rep.seeded_from_gnss, k > 0) << k;
+  }
+  const SlamResult res = slam.finish();
+  ASSERT_EQ(res.trajectory.size(), d.truth.size());
+  EXPECT_TRUE(res.georeferenced);
+  EXPECT_EQ(res.stats.seeded_from_gnss, static_cast<int>(d.scans.size()) - 1);
+  EXPECT_EQ(res.stats.seeded_constant_velocity, 0);
+  double sq = 0, worst = 0;
+  for (size_t i = 0; i < d.truth.size(); ++i) {
+    const double e = (res.trajectory[i].T_map_base.translation() - d.truth[i].translation()).norm();
+    sq += e * e;
+    worst = std::max(worst, e);
+  }
+  const double rmse = std::sqrt(sq / static_cast<double>(d.truth.size()));
+  EXPECT_LT(rmse, 0.05) << "RTK-seeded RMSE at " << 1.5 * period_s << " m between sweeps";
+  EXPECT_LT(worst, 0.15);
 }
 
 }  // namespace

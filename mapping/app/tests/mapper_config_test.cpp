@@ -56,7 +56,9 @@ TEST(MapperConfig, DefaultsEqualShippedFiles) {
   SAME(slam.segmentation.min_cluster_points); SAME(slam.segmentation.sensor_mount_angle_rad);
   SAME(slam.features.edge_threshold); SAME(slam.features.planar_threshold);
   SAME(slam.graph.odom_sigma_translation_m); SAME(slam.graph.odom_sigma_rotation_rad);
-  SAME(slam.gnss_max_time_offset_s); SAME(slam.gnss_min_quality);
+  SAME(slam.gnss_max_time_offset_s); SAME(slam.gnss_min_quality); SAME(slam.heading_offset_rad);
+  SAME(slam.gnss_seed.enabled); SAME(slam.gnss_seed.max_time_offset_s);
+  SAME(slam.gnss_seed.min_quality);
   SAME(slam.sensor.beam_altitudes_rad); SAME(slam.sensor.columns);
   SAME(grid.resolution_m); SAME(grid.obstacle_min_height_m); SAME(grid.obstacle_max_height_m);
   SAME(grid.ground_cell_m); SAME(grid.ground_search_radius_m); SAME(grid.ground_max_slope);
@@ -114,6 +116,15 @@ TEST(MapperConfig, ErrorsNameFileLineAndKey) {
   EXPECT_THROW(load_mapper_config(model), common::ConfigError);
   const std::string band = write_yaml(test_dir, "band", "grid:\n  obstacle_min_height_m: 2.0\n");
   EXPECT_THROW(load_mapper_config(band), common::ConfigError);
+  const std::string seed =
+      write_yaml(test_dir, "seed", "slam:\n  gnss_seed:\n    max_time_offset_s: 11\n");
+  try {
+    load_mapper_config(seed);
+    FAIL();
+  } catch (const common::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("slam.gnss_seed.max_time_offset_s"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(MapperConfig, SensorFromMetadataAltitudes) {
