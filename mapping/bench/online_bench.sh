@@ -19,25 +19,20 @@ cpu=0
 player_cpu=1
 port=7791
 sets=()
+source "$here/mapping/bench/bench_common.sh"
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    --build) build="$2"; shift 2 ;;
-    --work) work="$2"; shift 2 ;;
     --seed) seed="$2"; shift 2 ;;
     --cpu) cpu="$2"; shift 2 ;;
     --player-cpu) player_cpu="$2"; shift 2 ;;
     --port) port="$2"; shift 2 ;;
-    --set) sets+=(--set "$2"); shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
-    *) echo "unknown argument $1 (see --help)" >&2; exit 2 ;;
+    *) bench_option "$0" "$@"; shift "$bench_shift" ;;
   esac
 done
 work="${work:-$build/onlinebench}"
 mapper="$build/mapping/app/orchard-mapper"
 vineyard="$build/tools/vineyard/orchard-vineyard"
-for exe in "$mapper" "$vineyard"; do
-  [[ -x "$exe" ]] || { echo "missing $exe: cmake --build $build --target orchard-mapper orchard-vineyard" >&2; exit 1; }
-done
+bench_need "$mapper" "$vineyard"
 command -v lcm-logplayer > /dev/null || { echo "lcm-logplayer not found (liblcm-bin)" >&2; exit 1; }
 mkdir -p "$work"
 world="$work/world_seed$seed"
