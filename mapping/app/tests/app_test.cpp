@@ -45,6 +45,17 @@ std::string slurp(const fs::path& p);
 
 fs::path fresh(const orchard::test_support::TestDir& dir, const std::string& name) { return dir / name; }
 
+/// The KITTI car for the mapper: HDL-64E at 1,800 columns, its LiDAR (and the grid's sensor
+/// height) 1.73 m up; "-c CONFIG --robot ROBOT" of files written in `dir`.
+std::string kitti_car_args(const orchard::test_support::TestDir& dir) {
+  const fs::path cfg = dir / "kitti.yaml";
+  std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\n"
+                        "grid:\n  sensor_height_m: 1.73\n";
+  const fs::path robot = dir / "kitti_robot.yaml";
+  std::ofstream(robot) << "frames:\n  T_base_lidar:\n    xyz_m: [0, 0, 1.73]\n";
+  return "-c " + cfg.string() + " --robot " + robot.string();
+}
+
 nlohmann::json summary(const fs::path& out) {
   std::ifstream in(out / "summary.json");
   return nlohmann::json::parse(in);
@@ -79,14 +90,9 @@ TEST(OrchardMapper, MapsKittiFramesAndWritesEveryProduct) {
   const orchard::test_support::TestDir test_dir;
   if (!fs::exists(kData + "kitti00/000000.bin")) GTEST_SKIP() << "no KITTI frames";
   const fs::path out = fresh(test_dir, "kitti");
-  const fs::path cfg = test_dir / "kitti.yaml";
-  std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\n"
-                        "grid:\n  sensor_height_m: 1.73\n";
-  const fs::path robot = test_dir / "kitti_robot.yaml";  // the KITTI car's LiDAR height
-  std::ofstream(robot) << "frames:\n  T_base_lidar:\n    xyz_m: [0, 0, 1.73]\n";
   const fs::path site = test_dir / "site.yaml";  // the outputs name this datum
   std::ofstream(site) << "datum: {latitude_deg: 48.1, longitude_deg: 11.5, height_m: 520.25}\n";
-  const RunResult r = run("-c " + cfg.string() + " --robot " + robot.string() + " --site " +
+  const RunResult r = run(kitti_car_args(test_dir) + " --site " +
                           site.string() + " map --kitti " + kData + "kitti00 --out " +
                           out.string() + " -q");
   ASSERT_EQ(r.code, 0) << r.output;
@@ -154,13 +160,8 @@ TEST(OrchardMapper, AKilledRunNeverLeavesAFolderMixingTwoRuns) {
   const orchard::test_support::TestDir test_dir;
   if (!fs::exists(kData + "kitti00/000000.bin")) GTEST_SKIP() << "no KITTI frames";
   const fs::path out = fresh(test_dir, "killed");
-  const fs::path cfg = test_dir / "killed.yaml";
-  std::ofstream(cfg) << "sensor:\n  model: kitti-hdl64e\n  columns: 1800\n"
-                        "grid:\n  sensor_height_m: 1.73\n";
-  const fs::path robot = test_dir / "kitti_robot.yaml";  // the KITTI car's LiDAR height
-  std::ofstream(robot) << "frames:\n  T_base_lidar:\n    xyz_m: [0, 0, 1.73]\n";
-  const std::string args = "-c " + cfg.string() + " --robot " + robot.string() + " map --kitti " + kData + "kitti00 --out " +
-                             out.string() + " -q --max-frames ";
+  const std::string args = kitti_car_args(test_dir) + " map --kitti " + kData + "kitti00 --out " +
+                           out.string() + " -q --max-frames ";
   ASSERT_EQ(run(args + "3").code, 0);
   const std::string summary_a = slurp(out / "summary.json");
   const std::string trajectory_a = slurp(out / "trajectory_kitti.txt");
@@ -195,7 +196,6 @@ TEST(OrchardMapper, AKilledRunNeverLeavesAFolderMixingTwoRuns) {
   EXPECT_EQ(s["outputs"]["map"], (out / "map.pcd").string());  // final names, not .partial
   EXPECT_FALSE(fs::exists(out.string() + ".partial"));
   fs::remove_all(out);
-  fs::remove(cfg);
 }
 
 TEST(OrchardMapper, TruncatedPcapStillMapsThePartialFrame) {

@@ -9,6 +9,8 @@
 #include "mapping/core/testing/synthetic_scene.hpp"
 #include "mapping/core/voxel.hpp"
 
+#include <vector>
+
 namespace orchard::mapping::testing {
 
 /// A LiDAR pose 1 m above the ground at (x, y) with heading yaw [m, m, rad].
@@ -36,5 +38,20 @@ inline Keyframe scan_keyframe(const Scene& scene, int id, double stamp_s,
   kf.descriptor = make_descriptor(transform_points(kf.points_lidar, up), DescriptorConfig{});
   return kf;
 }
+
+/// What the loop-closure fixtures share: the 6-row, 60 m synthetic vineyard, keyframes scanned
+/// in it, and the true pose of every keyframe made (by id).
+class VineyardKeyframes {
+ protected:
+  VineyardKeyframes() : scene_(vineyard_scene(6, 60.0)) {}
+
+  Keyframe keyframe(int id, double stamp_s, const Eigen::Isometry3d& T_true,
+                    const Eigen::Isometry3d& T_estimate) const {
+    return scan_keyframe(scene_, id, stamp_s, T_true, T_estimate);
+  }
+
+  Scene scene_;
+  std::vector<Eigen::Isometry3d> true_;
+};
 
 }  // namespace orchard::mapping::testing

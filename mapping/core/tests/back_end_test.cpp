@@ -2,6 +2,7 @@
 // frame, the bounded hand-off, and the keyframe store's memory budget.
 #include "mapping/core/back_end.hpp"
 #include "mapping/core/slam_pipeline.hpp"
+#include "mapping/core/testing/slam_config.hpp"
 #include "mapping/core/testing/synthetic_scene.hpp"
 #include "mapping/core/voxel.hpp"
 
@@ -18,9 +19,7 @@ namespace orchard::mapping {
 namespace {
 
 SlamConfig small_config() {
-  SlamConfig cfg;
-  cfg.sensor = SensorModel::uniform(32, 0.3, -0.4, 512);
-  cfg.T_base_lidar.translation() = Eigen::Vector3d(0, 0, 1.0);
+  SlamConfig cfg = testing::synthetic_slam_config();
   cfg.loop.min_time_gap_s = 2.0;  // the short drive below comes back within seconds
   cfg.loop.max_fitness_m2 = 0.3;
   cfg.loop.min_inlier_ratio = 0.3;

@@ -15,13 +15,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 GnssFix fix(double t, Eigen::Vector3d p, double yaw, int quality = 4, bool heading = true) {
-  GnssFix f;
-  f.stamp_s = t;
-  f.p_enu_m = p;
-  f.yaw_enu_rad = yaw;
-  f.fix_quality = quality;
-  f.heading_valid = heading;
-  return f;
+  return {t, p, {0.02, 0.02, 0.04}, quality, heading, yaw};
 }
 
 Eigen::Isometry3d planar(double x, double y, double z, double yaw) {

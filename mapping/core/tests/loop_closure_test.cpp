@@ -19,15 +19,8 @@ Eigen::Isometry3d pose(double x, double y, double yaw) {
   return T;
 }
 
-class LoopClosure : public ::testing::Test {
+class LoopClosure : public ::testing::Test, protected testing::VineyardKeyframes {
  protected:
-  LoopClosure() : scene_(testing::vineyard_scene(6, 60.0)) {}
-
-  Keyframe keyframe(int id, double stamp_s, const Eigen::Isometry3d& T_true,
-                    const Eigen::Isometry3d& T_estimate) const {
-    return testing::scan_keyframe(scene_, id, stamp_s, T_true, T_estimate);
-  }
-
   /// Out along the lane between rows 0 and 1 (x = 10 .. 50 every 5 m, 5 s apart), then the
   /// current keyframe back near the first at `stamp_s`, its estimate off by `drift`.
   std::vector<Keyframe> drive(double stamp_s, const Eigen::Isometry3d& drift) {
@@ -43,8 +36,6 @@ class LoopClosure : public ::testing::Test {
     return kfs;
   }
 
-  testing::Scene scene_;
-  std::vector<Eigen::Isometry3d> true_;
 };
 
 

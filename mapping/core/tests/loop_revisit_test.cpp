@@ -25,15 +25,8 @@ double yaw_of(const Eigen::Isometry3d& T) {
 const LoopClosureConfig kRevisitConfig{
     .max_fitness_m2 = 0.1, .submap_voxel_m = 0.2, .source_voxel_m = 0.2};
 
-class LoopRevisit : public ::testing::Test {
+class LoopRevisit : public ::testing::Test, protected testing::VineyardKeyframes {
  protected:
-  LoopRevisit() : scene_(testing::vineyard_scene(6, 60.0)) {}
-
-  Keyframe keyframe(int id, double stamp_s, const Eigen::Isometry3d& T_true,
-                    const Eigen::Isometry3d& T_estimate) const {
-    return testing::scan_keyframe(scene_, id, stamp_s, T_true, T_estimate);
-  }
-
   /// Out along the lane between rows 0 and 1 (x = 10 .. 50 every 5 m, 5 s apart, estimates
   /// true), then 40 s later back past x = 25: the current keyframe scanned at `T_true`, its
   /// estimate `T_estimate` (the odometry's drift).
@@ -60,8 +53,6 @@ class LoopRevisit : public ::testing::Test {
     return drive_out_and_back(T_true, T_true * drift);
   }
 
-  testing::Scene scene_;
-  std::vector<Eigen::Isometry3d> true_;  ///< true pose of every keyframe, by id
 };
 
 std::string rejections(const LoopDetector& d) {

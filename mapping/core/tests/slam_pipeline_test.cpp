@@ -1,4 +1,5 @@
 #include "mapping/core/slam_pipeline.hpp"
+#include "mapping/core/testing/slam_config.hpp"
 #include "mapping/core/testing/synthetic_scene.hpp"
 
 #include <gtest/gtest.h>
@@ -11,16 +12,9 @@
 namespace orchard::mapping {
 namespace {
 
-SlamConfig os1_config() {
-  SlamConfig cfg;
-  cfg.sensor = SensorModel::uniform(32, 0.3, -0.4, 512);
-  cfg.T_base_lidar.translation() = Eigen::Vector3d(0, 0, 1.0);
-  return cfg;
-}
-
 TEST(SlamPipeline, BadInputIsSkippedAndCounted) {
   const common::SimClock clock;  // timings are not under test
-  SlamPipeline slam(os1_config(), clock);
+  SlamPipeline slam(testing::synthetic_slam_config(), clock);
   Scan empty;
   EXPECT_EQ(slam.process(empty).skip_reason, "empty_scan");
   Scan nan_scan;
@@ -47,13 +41,13 @@ TEST(SlamPipeline, BadInputIsSkippedAndCounted) {
 
 TEST(SlamPipeline, InvalidConfigRejectedAtConstruction) {
   const common::SimClock clock;
-  SlamConfig cfg = os1_config();
+  SlamConfig cfg = testing::synthetic_slam_config();
   cfg.sensor.beam_altitudes_rad = {0.1};
   EXPECT_THROW(SlamPipeline(cfg, clock), std::invalid_argument);
-  cfg = os1_config();
+  cfg = testing::synthetic_slam_config();
   cfg.mapping.keyframe_distance_m = 0.0;
   EXPECT_THROW(SlamPipeline(cfg, clock), std::invalid_argument);
-  cfg = os1_config();
+  cfg = testing::synthetic_slam_config();
   cfg.odometry.knn = 40;
   EXPECT_THROW(SlamPipeline(cfg, clock), std::invalid_argument);
 }
@@ -69,7 +63,7 @@ class TickingClock final : public common::Clock {
 
 TEST(SlamPipeline, StageTimesComeFromTheInjectedClock) {
   const auto scene = testing::vineyard_scene(4, 40.0);
-  const SlamConfig cfg = os1_config();
+  const SlamConfig cfg = testing::synthetic_slam_config();
   const common::SimClock frozen;
   const TickingClock ticking;
   SlamPipeline still(cfg, frozen), moving(cfg, ticking);
@@ -90,7 +84,7 @@ TEST(SlamPipeline, PosesStayRotationsOverALongStraightDrive) {
   // A pose fed back every scan (velocity = T_last^-1 T_curr with Isometry's transpose inverse)
   // amplifies rounding off SO(3) geometrically; 60 scans are enough to see it explode.
   const auto scene = testing::vineyard_scene(4, 40.0);
-  const SlamConfig cfg = os1_config();
+  const SlamConfig cfg = testing::synthetic_slam_config();
   const common::SimClock clock;
   SlamPipeline slam(cfg, clock);
   for (int k = 0; k < 60; ++k) {
@@ -115,7 +109,7 @@ TEST(SlamPipeline, SyntheticLaneRtkFactorsRemoveAlongRowDrift) {
   // an antenna 0.5 m behind / 1.3 m above the base (2 cm noise) must georeference the
   // trajectory in ENU to within 5 cm.
   const auto scene = testing::vineyard_scene(4, 40.0);
-  SlamConfig cfg = os1_config();
+  SlamConfig cfg = testing::synthetic_slam_config();
   cfg.antenna_base_m = Eigen::Vector3d(-0.5, 0.0, 1.3);
   const common::SimClock clock;  // timings are not under test
   SlamPipeline slam(cfg, clock);
