@@ -16,6 +16,7 @@
 #include "lcm_adapt/path_chunks.hpp"
 #include "lcm_adapt/reject_counters.hpp"
 #include "lcm_adapt/signing.hpp"
+#include "lcm_adapt/sim_time.hpp"
 
 namespace orchard::mission {
 namespace {
@@ -37,9 +38,11 @@ struct MissionLink::Impl {
   lcm_adapt::PathAssembler assembler{{}};
   lcm_adapt::RejectCounters rejects;
   std::unique_ptr<lcm_adapt::Signer> signer;  ///< nullptr: unsigned
+  lcm_adapt::SimTime sim_time;  ///< the drive's clock: SIM_CLOCK when following it, else wall
 
-  Impl(const std::string& url, const std::string& key_file) : lcm(url) {
+  Impl(const std::string& url, const std::string& key_file, bool sim_clock) : lcm(url) {
     if (!lcm.good()) throw std::runtime_error("cannot open LCM at " + url);
+    if (sim_clock) sim_time.follow(lcm, url);
     if (!key_file.empty()) {
       const lcm_adapt::KeyLoad key = lcm_adapt::load_key_file(key_file);
       if (!key.ok()) throw std::runtime_error(key.error);
@@ -102,9 +105,12 @@ struct MissionLink::Impl {
     }
     return true;
   }
+  // The drive's clock [us]: the newest SIM_CLOCK tick when following it (0 before the first),
+  // else the wall clock.
+  int64_t drive_utime() const { return sim_time.utime_us(); }
   void send(int8_t command, int64_t path_id) {
     control_request_t req{};
-    req.utime = utime_now();
+    req.utime = sim_time.following() && sim_time.ticks() > 0 ? sim_time.utime_us() : utime_now();
     req.command = command;
     req.path_id = path_id;
     if (signer) signer->sign(channels::kControlRequest, req);
@@ -112,8 +118,8 @@ struct MissionLink::Impl {
   }
 };
 
-MissionLink::MissionLink(const std::string& lcm_url, const std::string& key_file)
-    : impl_(std::make_unique<Impl>(lcm_url, key_file)) {}
+MissionLink::MissionLink(const std::string& lcm_url, const std::string& key_file, bool sim_clock)
+    : impl_(std::make_unique<Impl>(lcm_url, key_file, sim_clock)) {}
 MissionLink::~MissionLink() = default;
 
 bool MissionLink::wait_controller_ready(std::chrono::seconds timeout) {
@@ -176,51 +182,79 @@ DriveOutcome MissionLink::drive(int64_t path_id, std::chrono::seconds timeout,
                                 const std::function<void(const DriveProgress&)>& progress,
                                 const std::function<bool()>& stop) {
   DriveOutcome out;
+  Impl& m = *impl_;
   const auto start = Clock::now();
-  impl_->lcm.handleTimeout(100);
-  const int64_t sim_start_us = impl_->truth_utime;
-  // Simulated time bounds the drive; the wall clock only while no SIM_TRUTH arrives.
-  auto timed_out = [&] {
-    if (impl_->truth_utime > 0 && sim_start_us > 0) return out.last.sim_s >= static_cast<double>(timeout.count());
-    return Clock::now() >= start + timeout;
-  };
-  if (impl_->path) out.last.path_length_m = impl_->path->length_m();
-  bool following_seen = false;
-  auto next_report = start;
-  auto next_start = start;
-  while (!timed_out()) {
+  m.lcm.handleTimeout(100);
+  // On SIM_CLOCK the drive's clock starts with the first tick (the simulator is up by now).
+  while (m.sim_time.following() && m.sim_time.ticks() == 0 && Clock::now() < start + timeout) {
     if (stop && stop()) {
       out.reason = "stopped by the operator";
       return out;
     }
-    // CMD_START until the controller says it is following (a lost datagram must not hang us).
-    // Once following, a heartbeat at 5 Hz (the controller's safety.commander_timeout_s).
-    if (Clock::now() >= next_start) {
-      impl_->send(following_seen ? control_request_t::CMD_HEARTBEAT : control_request_t::CMD_START,
-                  path_id);
-      next_start = Clock::now() + (following_seen ? std::chrono::milliseconds(200)
-                                                  : std::chrono::milliseconds(1000));
+    m.lcm.handleTimeout(100);
+  }
+  if (m.sim_time.following() && m.sim_time.ticks() == 0) {
+    out.reason = "no SIM_CLOCK tick within " + std::to_string(timeout.count()) + " s";
+    return out;
+  }
+  const int64_t t0_us = m.drive_utime();
+  const int64_t timeout_us = static_cast<int64_t>(timeout.count()) * 1'000'000;
+  const int64_t sim_start_us = m.truth_utime;
+  if (m.path) out.last.path_length_m = m.path->length_m();
+  constexpr int64_t kStartAnswerUs = 300'000, kStartRetryUs = 1'000'000, kHeartbeatUs = 200'000;
+  bool following_seen = false;
+  int64_t last_start_us = -1, next_heartbeat_us = 0;
+  auto next_report = start;
+  while (m.drive_utime() - t0_us < timeout_us) {
+    if (stop && stop()) {
+      out.reason = "stopped by the operator";
+      return out;
     }
-    impl_->lcm.handleTimeout(100);
-    if (impl_->tracking) {
+    const int64_t now_us = m.drive_utime();
+    const controller_status_t* st = m.controller_status ? &*m.controller_status : nullptr;
+    if (!following_seen) {
+      // START again only when the controller answered (a status stamped after it) without
+      // following: the datagram was lost or START was refused (e.g. the path not yet whole).
+      const bool unanswered = last_start_us >= 0 && st != nullptr &&
+                              st->utime >= last_start_us + kStartAnswerUs &&
+                              st->state != controller_status_t::STATE_FOLLOWING;
+      const bool silent = last_start_us >= 0 && now_us - last_start_us >= 5 * kStartRetryUs;
+      if (last_start_us < 0 || ((unanswered || silent) && now_us - last_start_us >= kStartRetryUs)) {
+        m.send(control_request_t::CMD_START, path_id);
+        last_start_us = now_us;
+        ++out.starts_sent;
+      }
+    } else if (now_us >= next_heartbeat_us) {
+      m.send(control_request_t::CMD_HEARTBEAT, path_id);
+      next_heartbeat_us = now_us + kHeartbeatUs;
+      ++out.heartbeats_sent;
+    }
+    // Returns at each message (SIM_CLOCK ticks, TRACKING): the loop follows simulated time.
+    m.lcm.handleTimeout(following_seen || m.sim_time.following() ? 20 : 100);
+    if (m.tracking) {
       // Progress is the furthest arc length reached (TRACKING resets s once FINISHED).
-      out.last.s_m = std::max(out.last.s_m, impl_->tracking->s_m);
-      out.last.lateral_error_m = impl_->tracking->lateral_error_m;
+      out.last.s_m = std::max(out.last.s_m, m.tracking->s_m);
+      out.last.lateral_error_m = m.tracking->lateral_error_m;
     }
     out.last.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
-    if (sim_start_us > 0) out.last.sim_s = static_cast<double>(impl_->truth_utime - sim_start_us) * 1e-6;
-    if (impl_->controller_status) {
-      const controller_status_t& st = *impl_->controller_status;
-      out.last.state = st.state;
-      out.last.fault_text = st.fault_text;
-      if (st.state == controller_status_t::STATE_FOLLOWING) following_seen = true;
-      if (following_seen && st.state == controller_status_t::STATE_FINISHED) {
+    if (sim_start_us > 0) out.last.sim_s = static_cast<double>(m.truth_utime - sim_start_us) * 1e-6;
+    if (m.controller_status) {
+      const controller_status_t& cs = *m.controller_status;
+      out.last.state = cs.state;
+      out.last.fault_text = cs.fault_text;
+      if (cs.state == controller_status_t::STATE_FOLLOWING && !following_seen) {
+        following_seen = true;
+        out.following_utime = cs.utime;
+        next_heartbeat_us = m.drive_utime();
+      }
+      if (following_seen && cs.state == controller_status_t::STATE_FINISHED) {
         out.finished = true;
+        out.finished_utime = cs.utime;
         return out;
       }
-      if (st.state == controller_status_t::STATE_FAULT || st.state == controller_status_t::STATE_ESTOP) {
-        out.reason = std::string(st.state == controller_status_t::STATE_FAULT ? "fault: " : "e-stop: ") +
-                     st.fault_text;
+      if (cs.state == controller_status_t::STATE_FAULT || cs.state == controller_status_t::STATE_ESTOP) {
+        out.reason = std::string(cs.state == controller_status_t::STATE_FAULT ? "fault: " : "e-stop: ") +
+                     cs.fault_text;
         return out;
       }
     }

@@ -57,6 +57,17 @@ struct DriveOutcome {
   bool finished = false;    ///< reached FINISHED
   std::string reason;       ///< why it ended otherwise
   DriveProgress last;
+  /// The controller's own clock (CONTROLLER_STATUS stamps: SIM_CLOCK under --fast, the wall
+  /// clock in real time) at its first FOLLOWING and its FINISHED status [us]; 0 if not seen.
+  int64_t following_utime = 0, finished_utime = 0;
+  int starts_sent = 0;      ///< CMD_STARTs sent (more than one: a START was lost or refused)
+  int64_t heartbeats_sent = 0;
+  /// Seconds from the first FOLLOWING to FINISHED on the controller's clock (-1: not both seen).
+  double controller_drive_s() const {
+    return following_utime > 0 && finished_utime >= following_utime
+               ? static_cast<double>(finished_utime - following_utime) * 1e-6
+               : -1.0;
+  }
 };
 
 class MissionLink {
@@ -64,7 +75,12 @@ class MissionLink {
   /// `key_file`: signs PLAN_REQUEST and CONTROL_REQUEST as link kLinkMission with this key
   /// (lcm_adapt/signing.hpp; throws std::runtime_error naming the file if it is unusable);
   /// "" sends them unsigned (for an --insecure controller and planner).
-  explicit MissionLink(const std::string& lcm_url, const std::string& key_file = "");
+  /// `sim_clock`: the drive runs on the simulator's SIM_CLOCK (orchard-mission --fast): START,
+  /// its re-sends, the heartbeat and the drive's timeout are paced in simulated time and the
+  /// requests stamped with it (refused, std::invalid_argument, on a URL that may leave the
+  /// host); otherwise on the wall clock.
+  explicit MissionLink(const std::string& lcm_url, const std::string& key_file = "",
+                       bool sim_clock = false);
   ~MissionLink();
 
   /// Waits until the controller publishes CONTROLLER_STATUS.
@@ -73,8 +89,11 @@ class MissionLink {
   /// the PATH with the announced id.
   PlanOutcome request_plan(const PlanRequestSpec& spec, std::chrono::seconds timeout);
   /// Sends CMD_START for the path and watches until FINISHED, a fault/e-stop, `stop()`
-  /// returning true, or the timeout of simulated time (SIM_TRUTH stamps: the wall clock in
-  /// real time, SIM_CLOCK in lockstep). `progress` is called about once a second.
+  /// returning true, or `timeout` on the drive's clock (SIM_CLOCK with `sim_clock`, else the
+  /// wall). START is sent again only when a CONTROLLER_STATUS stamped 0.3 s or more after it
+  /// still shows the robot not following (lost or refused), at most once a second of the
+  /// drive's clock; once following, CMD_HEARTBEAT every 0.2 s of it. Nothing here holds the
+  /// simulated clock. `progress` is called about once a second of wall time.
   DriveOutcome drive(int64_t path_id, std::chrono::seconds timeout,
                      const std::function<void(const DriveProgress&)>& progress,
                      const std::function<bool()>& stop);

@@ -105,6 +105,15 @@ std::string write_report(const std::string& out_dir, const MissionFacts& f) {
      << f.drive.last.elapsed_s << " s wall ("
      << std::setprecision(1) << (f.drive.last.elapsed_s > 0 ? f.drive.last.sim_s / f.drive.last.elapsed_s : 0.0)
      << "x real time; " << (f.fast ? "lockstep simulated time, --fast" : "real time") << ")\n";
+  md << "- START to FINISHED on the controller's clock (" << (f.fast ? "SIM_CLOCK" : "wall")
+     << "): ";
+  if (f.drive.controller_drive_s() >= 0.0) {
+    md << std::setprecision(1) << f.drive.controller_drive_s() << " s";
+  } else {
+    md << "not both seen";
+  }
+  md << "; START sent " << f.drive.starts_sent << "x, " << f.drive.heartbeats_sent
+     << " heartbeats (every 0.2 s of " << (f.fast ? "simulated" : "wall") << " time)\n";
   md << "- Plan: " << (f.plan.success ? "ok" : "failed") << ", path " << f.plan.path_id << ", "
      << std::setprecision(1) << f.plan.length_m << " m, " << f.plan.lanes_covered
      << " lanes, " << f.plan.samples << " samples, max |kappa| " << std::setprecision(3)

@@ -30,8 +30,11 @@ namespace orchard::mission {
 namespace {
 
 constexpr int kSteps = 7;
-// Sweeps recorded per second on the paper plot's mapping drive (--paper-plot --whole-field).
-constexpr const char* kPlotRecordRateHz = "5";
+// Sweeps recorded per second on the paper plot's mapping drive (--paper-plot --whole-field):
+// one every 3 m at 1.5 m/s. orchard-mapper seeds each sweep's registration from the RTK fix in
+// the log, so it keeps track at this spacing (small world: ATE 0.020 m, grid IoU 0.832 at 3 m;
+// on a constant-velocity guess it lost track beyond 0.3 m).
+constexpr const char* kPlotRecordRateHz = "0.5";
 
 void banner(int step, const std::string& what) {
   std::cout << "\n[" << step << "/" << kSteps << "] " << what << std::endl;
@@ -252,13 +255,13 @@ void make_world_and_map(Context& ctx, const std::string& world, const std::strin
   if (opt.small_world) vy.push_back("--small");
   // The whole field is planned on the map: the mapping drive then covers every lane.
   if (opt.whole_field) vy.insert(vy.end(), {"--route", "coverage"});
-  // The paper's plot: every other lane from the outermost (the LiDAR sees the rows on both
-  // sides and the lanes beyond them) at 1.5 m/s, one sweep recorded every 0.2 s (0.3 m
-  // apart): about 3,155 m and 10,500 sweeps instead of 21,000 at the OS1's 10 Hz. Measured on
-  // the small world (README "Whole field"): orchard-mapper tracks at 0.3 m (ATE 0.025 m) and
-  // loses track at 0.375 m and beyond (ATE 0.8-1.7 m), so sparser is not an option today.
+  // The paper's plot: every lane from the outermost at 1.5 m/s, so every lane is observed
+  // from inside (driving every other lane left long stretches of the lanes between unknown,
+  // and the planner skipped 23 of 45), one sweep recorded per kPlotRecordRateHz. Measured
+  // (README "Whole field"): 5,971 m, 4,037 s of drive; at 1 Hz 4,038 sweeps, 4.9 GB of log,
+  // 137 s CPU (34 ms per recorded sweep, as at 5 Hz: sweeps not recorded are not cast).
   if (opt.whole_field && !opt.small_world) {
-    vy.insert(vy.end(), {"--set", "drive.first_lane=-1", "--set", "drive.coverage_lane_step=2",
+    vy.insert(vy.end(), {"--set", "drive.first_lane=-1", "--set", "drive.coverage_lane_step=1",
                          "--set", "drive.speed_mps=1.5", "--set",
                          std::string("lidar.record_rate_hz=") + kPlotRecordRateHz});
   }
@@ -489,7 +492,7 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   const auto services_t0 = std::chrono::steady_clock::now();
   const Services svc = start_services(ctx, lanes.start, facts.world_dir, facts.map_dir);
   facts.mission_log = svc.mission_log;
-  MissionLink link(ctx.lcm_url, ctx.key_file);
+  MissionLink link(ctx.lcm_url, ctx.key_file, opt.fast);  // --fast: the drive on SIM_CLOCK
   if (!link.wait_controller_ready(std::chrono::seconds(20))) ctx.check_alive(svc.controller);
   ctx.check_alive(svc.planner);  // it answers PLAN_REQUEST once its map is loaded
   ctx.check_alive(svc.sim);

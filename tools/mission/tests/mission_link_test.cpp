@@ -1,5 +1,5 @@
 // The mission's LCM conversation against a planner and a controller played by the test
-// (loopback, ports 7872..7879: one per test, as ctest runs them in parallel processes; under
+// (loopback, ports 7872..7881: one per test, as ctest runs them in parallel processes; under
 // the machine-wide LCM test lock).
 #include "tools/mission/mission_link.hpp"
 
@@ -10,12 +10,14 @@
 #include <orchard/plan_request_t.hpp>
 #include <orchard/planner_status_t.hpp>
 #include <orchard/robot_pose_t.hpp>
+#include <orchard/sim_clock_t.hpp>
 #include <orchard/tracking_t.hpp>
 #include <orchard_lcm/channels.hpp>
 
 #include <sys/stat.h>
 
 #include <atomic>
+#include <cstdio>
 #include <lcm/lcm-cpp.hpp>
 #include <thread>
 #include <vector>
@@ -253,6 +255,106 @@ TEST(MissionLink, SignsItsRequestsWithTheRunKey) {
   EXPECT_EQ(refused.load(), 0);
   ::chmod(key.path().c_str(), 0644);
   EXPECT_THROW(MissionLink(url(7), key.path()), std::runtime_error);
+}
+
+/// A simulator and an orchard-controller --sim-clock in one: SIM_CLOCK ticks of 20 ms every
+/// `wall_per_tick` (simulated time runs 20 ms / wall_per_tick times faster than the wall, from
+/// an epoch far from the wall clock's); CONTROLLER_STATUS every 0.25 s simulated, stamped on
+/// that clock. CMD_START for path 77 (after `ignore_starts` of them were dropped) makes it
+/// follow; it reports FINISHED `drive_s` simulated seconds later. Heartbeats and their stamps
+/// are recorded.
+struct FakeSimAndController {
+  static constexpr int64_t kEpochUs = 1'500'000'000'000'000;  // 2017: not the wall clock
+  FakeSimAndController(const std::string& url, std::chrono::microseconds wall_per_tick,
+                       double drive_s, int ignore_starts = 0)
+      : lcm(url),
+        requests(lcm, ch::kControlRequest, [this, ignore_starts](const orchard::control_request_t& r) {
+          if (r.command == orchard::control_request_t::CMD_START && r.path_id == 77) {
+            if (++starts > ignore_starts && follow_from_us < 0) follow_from_us = now_us.load();
+          }
+          if (r.command == orchard::control_request_t::CMD_HEARTBEAT) {
+            ++heartbeats;
+            if (r.utime < kEpochUs || r.utime > now_us.load()) ++heartbeats_off_clock;
+          }
+        }) {
+    thread = std::thread([this, wall_per_tick, drive_s] {
+      orchard::sim_clock_t tick{};
+      tick.period_s = 0.02;
+      for (int64_t k = 1; !quit; ++k) {
+        tick.tick = k;
+        tick.utime = kEpochUs + k * 20'000;
+        now_us = tick.utime;
+        lcm.publish(ch::kSimClock, tick);
+        if (k % 12 == 0) {  // 0.24 s
+          Status st{};
+          st.utime = tick.utime;
+          const int64_t f = follow_from_us.load();
+          st.state = f < 0 ? Status::STATE_IDLE
+                           : (tick.utime - f >= static_cast<int64_t>(drive_s * 1e6) ? Status::STATE_FINISHED
+                                                                                   : Status::STATE_FOLLOWING);
+          lcm.publish(ch::kControllerStatus, st);
+        }
+        std::this_thread::sleep_for(wall_per_tick);
+      }
+    });
+  }
+  ~FakeSimAndController() {
+    quit = true;
+    thread.join();
+  }
+  double sim_s() const { return static_cast<double>(now_us.load() - kEpochUs) * 1e-6; }
+  test_support::LcmListener lcm;
+  std::atomic<int64_t> now_us{kEpochUs}, follow_from_us{-1};
+  std::atomic<int> starts{0}, heartbeats{0}, heartbeats_off_clock{0};
+  std::atomic<bool> quit{false};
+  test_support::Latest<orchard::control_request_t> requests;
+  std::thread thread;
+};
+
+// --fast: the drive is paced on SIM_CLOCK, not the wall. Simulated time runs ~10x the wall
+// here, so a heartbeat every 0.2 s of wall time would give ~10 over the 20 s simulated drive;
+// on the simulated clock it is ~100, each stamped with simulated time.
+TEST(MissionLink, DriveOnTheSimClockIsPacedInSimulatedTime) {
+  FakeSimAndController world(url(8), 2000us, 20.0);
+  MissionLink link(url(8), "", /*sim_clock=*/true);
+  const DriveOutcome out = link.drive(77, 120s, {}, {});
+  ASSERT_TRUE(out.finished) << out.reason;
+  EXPECT_EQ(out.starts_sent, 1);
+  EXPECT_EQ(world.starts.load(), 1);
+  // FOLLOWING and FINISHED are stamped on the controller's (simulated) clock, 0.24 s apart at
+  // the status period: 20 s of simulated drive, whatever the wall took.
+  EXPECT_NEAR(out.controller_drive_s(), 20.0, 0.3);
+  EXPECT_GE(out.heartbeats_sent, 50);
+  EXPECT_LE(out.heartbeats_sent, 101);
+  EXPECT_GE(world.heartbeats.load(), 45);  // loopback multicast: a few may be lost
+  EXPECT_EQ(world.heartbeats_off_clock.load(), 0);
+  std::printf("sim-clock drive: %.1f s simulated on the controller's clock in %.1f s wall, %lld "
+              "heartbeats sent, %d received\n",
+              out.controller_drive_s(), out.last.elapsed_s,
+              static_cast<long long>(out.heartbeats_sent), world.heartbeats.load());
+  EXPECT_THROW(MissionLink("udpm://239.255.76.67:7881?ttl=1", "", true), std::invalid_argument);
+}
+
+// A lost START is sent again once a status stamped after it still says IDLE; the timeout is
+// simulated seconds (at ~10x, 3 s of wall would be ~30 s simulated).
+TEST(MissionLink, LostStartIsResentAndTheTimeoutIsSimulated) {
+  {
+    FakeSimAndController world(url(9), 2000us, 2.0, /*ignore_starts=*/1);
+    MissionLink link(url(9), "", true);
+    const DriveOutcome out = link.drive(77, 120s, {}, {});
+    ASSERT_TRUE(out.finished) << out.reason;
+    EXPECT_EQ(out.starts_sent, 2);
+  }
+  FakeSimAndController never(url(9), 2000us, 1e9, /*ignore_starts=*/1000000);
+  MissionLink link(url(9), "", true);
+  const double t0 = never.sim_s();
+  const DriveOutcome late = link.drive(77, 3s, {}, {});
+  const double ran = never.sim_s() - t0;
+  EXPECT_EQ(late.reason, "timed out after 3 s");
+  EXPECT_GE(ran, 3.0);
+  EXPECT_LT(ran, 8.0) << "the drive's timeout ran on the wall clock";
+  EXPECT_GE(late.starts_sent, 2);  // unanswered STARTs re-sent, at most one a simulated second
+  EXPECT_LE(late.starts_sent, 4);
 }
 
 }  // namespace
