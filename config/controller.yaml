@@ -17,7 +17,8 @@ estop:
 
 loop:
   rate_hz: 50                   # 10 .. 500; holds 100 and 200
-  rt_priority: 80               # SCHED_FIFO where permitted (warning otherwise)
+  rt_priority: 80               # SCHED_FIFO where permitted (warning otherwise); the GNSS and
+                                # CAN input threads run at rt_priority - 10
   cpu: -1                       # pin the loop thread to a CPU; -1 = no pinning
   lock_memory: true             # mlockall where permitted (warning otherwise)
   shutdown_timeout_s: 1.0       # on SIGTERM: command zero, wait for the chassis to stop

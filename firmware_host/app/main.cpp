@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <csignal>
@@ -80,6 +81,9 @@ void wait_for_signal(const ControlLoop& loop) {
     }
   }
 }
+
+/// SCHED_FIFO priority of the GNSS and CAN input threads: 10 below the loop's (at least 1).
+int input_thread_priority(int loop_priority) { return std::max(1, loop_priority - 10); }
 
 /// Signals go to sigtimedwait in main only: block them before any thread starts.
 void block_stop_signals() {
@@ -179,8 +183,18 @@ int run(const AppConfig& cfg, const ClockOptions& clock_opt, const SecurityOptio
       prefault_stack();
       loop.run(stop_loop);
     });
-    std::thread gnss_thread([&] { gnss.run(stop_io); });
-    std::thread can_thread([&] { chassis.run(stop_io); });
+    // The input threads feed the loop's freshness checks: where the loop runs SCHED_FIFO they
+    // run SCHED_FIFO just below it, or ordinary load could starve them while the loop runs on,
+    // and the loop would fault (chassis feedback lost, CAN write failed) on data that did arrive.
+    const int io_priority = input_thread_priority(cfg.loop.rt_priority);
+    std::thread gnss_thread([&] {
+      log_setup(set_fifo_priority(io_priority));
+      gnss.run(stop_io);
+    });
+    std::thread can_thread([&] {
+      log_setup(set_fifo_priority(io_priority));
+      chassis.run(stop_io);
+    });
     std::thread lcm_thread([&] { bridge.run(stop_io); });
     spdlog::info("running at {} Hz: GNSS {} @ {} baud, CAN {}, e-stop {}, LCM {}", cfg.loop.rate_hz,
                  cfg.gnss.device, cfg.gnss.baud, can->describe(), estop->describe(), cfg.lcm_url);

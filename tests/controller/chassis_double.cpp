@@ -1,5 +1,8 @@
 #include "tests/controller/chassis_double.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <chrono>
 
 #include "common/clock.hpp"
@@ -61,6 +64,13 @@ double World::last_cmd_v() const {
 }
 
 void World::loop() {
+  // The double plays hardware, which load never stalls: where the controller's loop gets
+  // SCHED_FIFO (tests run as root), so does this thread (above the controller's input threads,
+  // below its loop). Otherwise a burst of load stalled it while the loop ran on, and the
+  // controller faulted in IDLE (CAN write failed / chassis feedback lost) before the test began.
+  sched_param sp{};
+  sp.sched_priority = 75;
+  (void)pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);  // refused: ordinary priority
   // The simulated time is the wall time since start, stepped every 2 ms.
   common::SteadyClock clock;
   const int64_t t0_ns = clock.now_ns();

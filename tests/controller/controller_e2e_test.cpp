@@ -21,6 +21,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "common/path.hpp"
@@ -112,6 +113,16 @@ class ControllerProcess {
     return status_.wait(pred, timeout);
   }
   orchard::controller_status_t status() { return status_.value(); }
+  /// Readiness: the first CONTROLLER_STATUS (devices open, loop and bridge running). How long
+  /// a process takes to start on a loaded machine is not what these tests check.
+  bool wait_ready(std::chrono::milliseconds timeout = 60s) { return status_.wait(timeout); }
+  /// The latest status in a line, for failure messages.
+  std::string describe() {
+    const auto s = status_.get();
+    if (!s) return "no CONTROLLER_STATUS";
+    return "state " + std::to_string(s->state) + " fault '" + s->fault_text + "', gnss ok " +
+           std::to_string(s->gnss_sentences_ok) + ", can rx " + std::to_string(s->can_frames_rx);
+  }
   double max_abs_lateral(common::SegmentKind kind) {
     std::lock_guard<std::mutex> lock(mu_);
     return max_lat_[static_cast<int>(kind)];
@@ -158,15 +169,20 @@ int lcm_port(int offset) {
 
 using Status = orchard::controller_status_t;
 
+/// Once ready, reaches IDLE with GNSS and chassis feedback flowing within 10 s.
+bool wait_idle(ControllerProcess& ctl) {
+  return ctl.wait_ready() && ctl.wait_status([](const Status& s) {
+    return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
+  }, 10s);
+}
+
 TEST(ControllerEndToEnd, FollowsUTurnPathToTheEnd) {
   const test_support::TestDir dir;
   World world(world_config(dir));
   ControllerProcess ctl(world, lcm_port(0), dir);
   ASSERT_TRUE(ctl.started());
   // Up and idle before any PATH arrives, with GNSS and chassis feedback flowing.
-  ASSERT_TRUE(ctl.wait_status([](const Status& s) {
-    return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
-  }, 10s)) << "state " << int(ctl.status().state) << " " << ctl.status().fault_text;
+  ASSERT_TRUE(wait_idle(ctl)) << ctl.describe();
   EXPECT_TRUE(world.command_mode());  // 0x421 CAN command mode was sent
 
   // Telemetry channels flow while idle: every cycle (50 Hz), status >= 2 Hz, chassis state.
@@ -299,14 +315,13 @@ TEST(ControllerEndToEnd, EstopFeedbackLossAndSigterm) {
   ::unsetenv("NOTIFY_SOCKET");
   ::unsetenv("WATCHDOG_USEC");
   ASSERT_TRUE(ctl.started());
-  ASSERT_TRUE(ctl.wait_status([](const Status& s) {
-    return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
-  }, 10s));
+  ASSERT_TRUE(wait_idle(ctl)) << ctl.describe();
   EXPECT_NE(notify.text().find("READY=1"), std::string::npos) << notify.text();
   ctl.publish_path(lcm_adapt::to_message(u_turn_path(), 12, 0));
   std::this_thread::sleep_for(200ms);
   ctl.request(orchard::control_request_t::CMD_START, 12);
-  ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 3s));
+  ASSERT_TRUE(ctl.wait_status([](const Status& s) { return s.state == Status::STATE_FOLLOWING; }, 3s))
+      << ctl.describe();
   std::this_thread::sleep_for(2s);
   EXPECT_GT(world.last_cmd_v(), 0.3);
 
@@ -352,13 +367,6 @@ TEST(ControllerEndToEnd, EstopFeedbackLossAndSigterm) {
   EXPECT_GE(notify.watchdogs(), 10);  // about 2 a second (WATCHDOG_USEC 1 s) over ~12 s
 }
 
-/// Reaches IDLE with GNSS and chassis feedback flowing.
-bool wait_idle(ControllerProcess& ctl) {
-  return ctl.wait_status([](const Status& s) {
-    return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
-  }, 10s);
-}
-
 int64_t rejects_on(const Status& s, const std::string& channel) {
   for (int i = 0; i < s.num_reject_channels; ++i) {
     if (s.reject_channel[i] == channel) return s.reject_count[i];
@@ -374,7 +382,7 @@ TEST(ControllerSignatures, OnlyAFreshSignedStartDrives) {
   World world(world_config(dir));
   ControllerProcess ctl(world, lcm_port(2), dir);
   ASSERT_TRUE(ctl.started());
-  ASSERT_TRUE(wait_idle(ctl)) << ctl.status().fault_text;
+  ASSERT_TRUE(wait_idle(ctl)) << ctl.describe();
   EXPECT_EQ(ctl.status().auth_mode, "signed");
   ctl.publish_path(lcm_adapt::to_message(u_turn_path(), 13, 0));
   std::this_thread::sleep_for(200ms);
@@ -435,7 +443,7 @@ TEST(ControllerSignatures, WithoutAUsableKeyEveryCommandIsRefused) {
   ASSERT_EQ(::chmod(loose.c_str(), 0644), 0);
   ControllerProcess ctl(world, lcm_port(3), dir, Security{{"--key", loose}, true});
   ASSERT_TRUE(ctl.started());
-  ASSERT_TRUE(wait_idle(ctl)) << ctl.status().fault_text;
+  ASSERT_TRUE(wait_idle(ctl)) << ctl.describe();
   const std::string mode = ctl.status().auth_mode;
   EXPECT_EQ(mode.rfind("refusing: key file " + loose, 0), 0u) << mode;
   EXPECT_NE(mode.find("mode 0644"), std::string::npos) << mode;
@@ -456,7 +464,7 @@ TEST(ControllerSignatures, InsecureAcceptsUnsigned) {
   World world(world_config(dir));
   ControllerProcess ctl(world, lcm_port(4), dir, Security{{"--insecure"}, false});
   ASSERT_TRUE(ctl.started());
-  ASSERT_TRUE(wait_idle(ctl)) << ctl.status().fault_text;
+  ASSERT_TRUE(wait_idle(ctl)) << ctl.describe();
   EXPECT_EQ(ctl.status().auth_mode, "insecure");
   ctl.publish_path(lcm_adapt::to_message(u_turn_path(), 15, 0));
   std::this_thread::sleep_for(200ms);
