@@ -2,15 +2,7 @@
 #   mission_e2e_test.sh ORCHARD_MISSION SOURCE_DIR BUILD_DIR JAVA_CLASSPATH
 set -uo pipefail
 mission=$1 src=$2 build=$3 classpath=${4:-}
-out=$(mktemp -d /tmp/orchard_mission_e2e.XXXXXX)
-cleanup() {
-  pkill -TERM -f "$out" 2>/dev/null
-  sleep 0.5
-  pkill -KILL -f "$out" 2>/dev/null
-  rm -rf "$out"
-}
-trap cleanup EXIT
-rep=$out/report  # the mission writes $rep.partial and renames it to $rep when complete
+. "$(dirname "$0")/mission_common.sh" e2e
 fail() { echo "FAIL: $*"; exit 1; }
 
 # Relaxed GNSS timeouts: the simulated receiver shares 2 cores with the whole mission here; the

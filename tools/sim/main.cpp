@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   orchard::common::setup_logging("orchard-sim", args.log_level);
   std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  std::signal(SIGTERM, on_signal);  // both modes below stop on them
   if (!args.gnss_capture.empty()) {
     try {
       return replay_capture(args, args.pty_link);
@@ -188,8 +188,6 @@ int main(int argc, char** argv) {
     spdlog::error("{}", e.what());
     return 2;
   }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   try {
     return run(cfg, args);
   } catch (const std::exception& e) {

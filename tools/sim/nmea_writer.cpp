@@ -28,21 +28,18 @@ Utc utc_fields(int64_t utc_us) {
           fmt("%02d%02d%02d", tm.tm_mday, tm.tm_mon + 1, tm.tm_year % 100)};
 }
 
-// ddmm.mmmmmmm,N / dddmm.mmmmmmm,E (7 decimals of a minute: 0.2 mm).
-std::string lat_field(double deg) {
+// Degrees and minutes with 7 decimals of a minute (0.2 mm) and the hemisphere letter; a minute
+// that would print as 60.0000000 carries into the degrees; `deg_digits` 2 (latitude) or 3.
+std::string degrees_minutes(double deg, int deg_digits, char positive, char negative) {
   const double a = std::abs(deg);
   int d = static_cast<int>(a);
   double m = (a - d) * 60.0;
   if (m >= 59.99999995) { m = 0.0; ++d; }
-  return fmt("%02d%010.7f,%c", d, m, deg >= 0 ? 'N' : 'S');
+  return fmt("%0*d%010.7f,%c", deg_digits, d, m, deg >= 0 ? positive : negative);
 }
-std::string lon_field(double deg) {
-  const double a = std::abs(deg);
-  int d = static_cast<int>(a);
-  double m = (a - d) * 60.0;
-  if (m >= 59.99999995) { m = 0.0; ++d; }
-  return fmt("%03d%010.7f,%c", d, m, deg >= 0 ? 'E' : 'W');
-}
+// ddmm.mmmmmmm,N / dddmm.mmmmmmm,E
+std::string lat_field(double deg) { return degrees_minutes(deg, 2, 'N', 'S'); }
+std::string lon_field(double deg) { return degrees_minutes(deg, 3, 'E', 'W'); }
 
 // NMEA 2.3+ mode indicator: R RTK fixed, F RTK float, N not valid.
 char mode_char(int quality) { return quality == 4 ? 'R' : quality == 5 ? 'F' : 'N'; }

@@ -64,6 +64,22 @@ TEST(NmeaWriter, ChecksumAgreesWithARealReceiverCapture) {
   EXPECT_GT(checked, 10);
 }
 
+// South and west, and a minute that would round to 60.0000000: it carries into the degrees
+// (as a receiver prints it), for latitude (2 degree digits) and longitude (3) alike.
+TEST(NmeaWriter, SouthWestAndTheMinuteCarry) {
+  RtkEpoch e = sample_epoch();
+  e.position = {-33.9999999999, -5.9999999999, 0.0};
+  const auto gga = fields(nmea_sentences(e, 1'765'540'800'000'000, NmeaOptions{"GN", 0.0, 7})[0]);
+  EXPECT_EQ(gga[2], "3400.0000000");
+  EXPECT_EQ(gga[3], "S");
+  EXPECT_EQ(gga[4], "00600.0000000");
+  EXPECT_EQ(gga[5], "W");
+  e.position = {-0.5, -179.25, 0.0};
+  const auto g2 = fields(nmea_sentences(e, 1'765'540'800'000'000, NmeaOptions{"GN", 0.0, 7})[0]);
+  EXPECT_EQ(g2[2], "0030.0000000");
+  EXPECT_EQ(g2[4], "17915.0000000");
+}
+
 TEST(NmeaWriter, FixedEpochSentencesDecodeBack) {
   const int64_t utc_us = 1'765'540'800'000'000 + 45'670'000;  // 2025-12-12 12:00:45.67 UTC
   const auto s = nmea_sentences(sample_epoch(), utc_us, NmeaOptions{"GN", -10.0, 7});
