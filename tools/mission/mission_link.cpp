@@ -4,6 +4,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <orchard/control_request_t.hpp>
 #include <orchard/controller_status_t.hpp>
+#include <orchard/path_request_t.hpp>
 #include <orchard/plan_request_t.hpp>
 #include <orchard/planner_status_t.hpp>
 #include <orchard/robot_pose_t.hpp>
@@ -169,7 +170,21 @@ PlanOutcome MissionLink::request_plan(const PlanRequestSpec& spec, std::chrono::
     out.skipped.emplace_back(st.skipped_lanes[i], st.skipped_reasons[i]);
   }
   if (!st.success) return out;
-  if (!impl_->spin_until(deadline, [&] { return impl_->path && impl_->path_id == st.path_id; })) {
+  // Chunks lost on the way (a large path on a loaded host) are asked for again on PATH_REQUEST,
+  // as the controller does: the planner stops re-publishing once the controller holds the path.
+  auto have_path = [&] { return impl_->path && impl_->path_id == st.path_id; };
+  Impl& m = *impl_;
+  while (!have_path() && Clock::now() < deadline) {
+    m.spin_until(std::min(deadline, Clock::now() + std::chrono::milliseconds(500)), have_path);
+    const int64_t now_ns = common::SteadyClock().now_ns();
+    if (!have_path() && m.assembler.assembling() && m.assembler.state().path_id == st.path_id &&
+        m.assembler.idle_ns(now_ns) >= 300'000'000) {
+      const orchard::path_request_t pr = m.assembler.request(utime_now());
+      m.lcm.publish(channels::kPathRequest, &pr);
+      ++out.path_requests;
+    }
+  }
+  if (!have_path()) {
     out.success = false;
     out.message = "planner announced path " + std::to_string(st.path_id) + " but no PATH arrived";
     return out;

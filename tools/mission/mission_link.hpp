@@ -26,6 +26,7 @@ struct PlanOutcome {
   int lanes_requested = 0;
   std::vector<std::pair<int, std::string>> skipped;  ///< lanes left out, and why
   std::string turn_summary;  ///< e.g. "40 u_turn, 2 bulb, 1 detour"
+  int path_requests = 0;     ///< PATH_REQUESTs sent for chunks lost on the way
 };
 
 struct PlanRequestSpec {
@@ -86,7 +87,7 @@ class MissionLink {
   /// Waits until the controller publishes CONTROLLER_STATUS.
   bool wait_controller_ready(std::chrono::seconds timeout);
   /// Sends PLAN_REQUEST (re-sent every second until answered) and waits for the status and
-  /// the PATH with the announced id.
+  /// the PATH with the announced id, asking for lost chunks on PATH_REQUEST.
   PlanOutcome request_plan(const PlanRequestSpec& spec, std::chrono::seconds timeout);
   /// Sends CMD_START for the path and watches until FINISHED, a fault/e-stop, `stop()`
   /// returning true, or `timeout` on the drive's clock (SIM_CLOCK with `sim_clock`, else the

@@ -354,7 +354,9 @@ PlanOutcome plan_route(MissionLink& link, const LaneChoice& lanes, double speed_
   if (!plan.success) throw std::runtime_error("planning failed: " + plan.message);
   std::cout << "    path " << plan.path_id << ": " << std::fixed << std::setprecision(1)
             << plan.length_m << " m, " << plan.lanes_covered << " lanes, " << plan.samples
-            << " samples, planned in " << std::setprecision(3) << plan.planning_time_s << " s" << std::endl;
+            << " samples, planned in " << std::setprecision(3) << plan.planning_time_s << " s"
+            << (plan.path_requests > 0 ? ", " + std::to_string(plan.path_requests) + " PATH_REQUESTs for lost chunks" : "")
+            << std::endl;
   std::cout << "    lanes covered " << plan.lanes_covered << " of " << plan.lanes_requested
             << ", skipped " << plan.skipped.size() << "; turns: " << plan.turn_summary << std::endl;
   for (const auto& [lane, why] : plan.skipped) std::cout << "    lane " << lane << " skipped: " << why << std::endl;

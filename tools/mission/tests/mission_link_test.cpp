@@ -1,5 +1,5 @@
 // The mission's LCM conversation against a planner and a controller played by the test
-// (loopback, ports 7872..7881: one per test, as ctest runs them in parallel processes; under
+// (loopback, ports 7872..7882: one per test, as ctest runs them in parallel processes; under
 // the machine-wide LCM test lock).
 #include "tools/mission/mission_link.hpp"
 
@@ -24,6 +24,7 @@
 
 #include "common/path.hpp"
 #include "lcm_adapt/decode.hpp"
+#include "lcm_adapt/path_chunks.hpp"
 #include "lcm_adapt/path_sender.hpp"
 #include "tests/support/lcm_wait.hpp"
 #include "tests/support/test_key.hpp"
@@ -131,6 +132,50 @@ TEST(MissionLink, AnnouncedPathThatNeverComesIsAFailure) {
   const PlanOutcome out = link.request_plan({}, 2s);
   EXPECT_FALSE(out.success);
   EXPECT_EQ(out.message, "planner announced path 77 but no PATH arrived");
+}
+
+/// A planner on a lossy link: of path 78's three chunks the first send loses chunk 1; a
+/// PATH_REQUEST gets the chunks it names.
+struct LossyPlanner {
+  explicit LossyPlanner(const std::string& url)
+      : lcm(url),
+        chunks(lcm_adapt::make_chunks(straight_path(2500), 78, 1, 1000)),
+        requests(lcm, ch::kPlanRequest, [this](const orchard::plan_request_t& r) {
+          orchard::planner_status_t st{};
+          st.utime = r.utime;
+          st.request_id = r.request_id;
+          st.path_id = 78;
+          st.success = true;
+          lcm.publish(ch::kPlannerStatus, st);
+          for (const auto& c : chunks) {
+            if (c.chunk_index != 1) lcm.publish(ch::kPathChunk, c);
+          }
+        }),
+        resends(lcm, ch::kPathRequest, [this](const orchard::path_request_t& r) {
+          ++path_requests;
+          if (r.path_id != 78) return;
+          for (const int32_t i : r.missing) lcm.publish(ch::kPathChunk, chunks.at(static_cast<std::size_t>(i)));
+        }) {}
+  test_support::LcmListener lcm;
+  std::vector<orchard::path_chunk_t> chunks;
+  std::atomic<int> path_requests{0};
+  test_support::Latest<orchard::plan_request_t> requests;
+  test_support::Latest<orchard::path_request_t> resends;
+};
+
+// The planner stops re-publishing once the controller holds the path, so the mission asks for
+// what it lost itself (it waited for the whole timeout, then failed, on the paper plot's path).
+TEST(MissionLink, LostPathChunksAreAskedForOnPathRequest) {
+  LossyPlanner planner(url(10));
+  MissionLink link(url(10));
+  const PlanOutcome out = link.request_plan({}, 10s);
+  ASSERT_TRUE(out.success) << out.message;
+  EXPECT_EQ(out.samples, 2500u);
+  EXPECT_GE(out.path_requests, 1);
+  EXPECT_GE(planner.path_requests.load(), 1);
+  const auto pts = link.path_points();
+  ASSERT_EQ(pts.size(), 2500u);
+  EXPECT_DOUBLE_EQ(pts[1500].x(), 750.0);  // from the chunk that was lost
 }
 
 /// orchard-controller as the mission sees it: CMD_START for path 77 makes it follow, TRACKING
