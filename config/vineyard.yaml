@@ -48,7 +48,8 @@ lidar:
   seed: 7
   threads: 2
   record_rate_hz: 0.0         # sweeps recorded per second; 0: every sweep (the OS1's 10 Hz).
-                              # Lower: one sweep every 1/rate s (the mission's paper plot: 5)
+                              # Lower: one sweep every 1/rate s (the mission's paper plot:
+                              # 0.5, 3 m apart; orchard-mapper seeds registration from RTK)
   scene: {low_cell_m: 1.0, tall_cell_m: 4.0}
 
 drive:
@@ -56,6 +57,7 @@ drive:
   first_lane: 2               # lane k lies between rows k and k+1
   lanes_apart: 2              # the loop returns two lanes over, around two rows
   coverage_lane_step: 1       # coverage: every n-th lane (and the last); 2 halves the drive
+                              # but leaves the lanes between partly unseen (the planner skips them)
   loop_overlap_m: 10.0
   approach_m: 2.0
   speed_mps: 1.0
