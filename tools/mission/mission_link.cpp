@@ -128,7 +128,8 @@ bool MissionLink::wait_controller_ready(std::chrono::seconds timeout) {
                            [&] { return impl_->controller_status.has_value(); });
 }
 
-PlanOutcome MissionLink::request_plan(const PlanRequestSpec& spec, std::chrono::seconds timeout) {
+PlanOutcome MissionLink::request_plan(const PlanRequestSpec& spec, std::chrono::seconds timeout,
+                                      const std::function<bool()>& stop) {
   plan_request_t req{};
   req.request_id = utime_now();
   req.mode = plan_request_t::MODE_COVERAGE;
@@ -144,11 +145,17 @@ PlanOutcome MissionLink::request_plan(const PlanRequestSpec& spec, std::chrono::
   auto answered = [&] {
     return impl_->planner_status && impl_->planner_status->request_id == req.request_id;
   };
-  while (!answered() && Clock::now() < deadline) {
+  auto stopped = [&] { return stop && stop(); };
+  auto answered_or_stopped = [&] { return answered() || stopped(); };
+  while (!answered() && !stopped() && Clock::now() < deadline) {
     req.utime = utime_now();
     if (impl_->signer) impl_->signer->sign(channels::kPlanRequest, req);  // fresh each re-send
     impl_->lcm.publish(channels::kPlanRequest, &req);
-    impl_->spin_until(std::min(deadline, Clock::now() + std::chrono::seconds(1)), answered);
+    impl_->spin_until(std::min(deadline, Clock::now() + std::chrono::seconds(1)), answered_or_stopped);
+  }
+  if (stopped()) {
+    out.message = "stopped by the operator";
+    return out;
   }
   if (!answered()) {
     out.message = "no PLANNER_STATUS answered the request within " +
@@ -173,9 +180,10 @@ PlanOutcome MissionLink::request_plan(const PlanRequestSpec& spec, std::chrono::
   // Chunks lost on the way (a large path on a loaded host) are asked for again on PATH_REQUEST,
   // as the controller does: the planner stops re-publishing once the controller holds the path.
   auto have_path = [&] { return impl_->path && impl_->path_id == st.path_id; };
+  auto have_path_or_stopped = [&] { return have_path() || stopped(); };
   Impl& m = *impl_;
-  while (!have_path() && Clock::now() < deadline) {
-    m.spin_until(std::min(deadline, Clock::now() + std::chrono::milliseconds(500)), have_path);
+  while (!have_path() && !stopped() && Clock::now() < deadline) {
+    m.spin_until(std::min(deadline, Clock::now() + std::chrono::milliseconds(500)), have_path_or_stopped);
     const int64_t now_ns = common::SteadyClock().now_ns();
     if (!have_path() && m.assembler.assembling() && m.assembler.state().path_id == st.path_id &&
         m.assembler.idle_ns(now_ns) >= 300'000'000) {
@@ -183,6 +191,11 @@ PlanOutcome MissionLink::request_plan(const PlanRequestSpec& spec, std::chrono::
       m.lcm.publish(channels::kPathRequest, &pr);
       ++out.path_requests;
     }
+  }
+  if (!have_path() && stopped()) {
+    out.success = false;
+    out.message = "stopped by the operator";
+    return out;
   }
   if (!have_path()) {
     out.success = false;

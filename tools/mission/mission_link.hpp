@@ -87,8 +87,10 @@ class MissionLink {
   /// Waits until the controller publishes CONTROLLER_STATUS.
   bool wait_controller_ready(std::chrono::seconds timeout);
   /// Sends PLAN_REQUEST (re-sent every second until answered) and waits for the status and
-  /// the PATH with the announced id, asking for lost chunks on PATH_REQUEST.
-  PlanOutcome request_plan(const PlanRequestSpec& spec, std::chrono::seconds timeout);
+  /// the PATH with the announced id, asking for lost chunks on PATH_REQUEST. Gives up when
+  /// `stop()` returns true (polled about every 100 ms; Ctrl-C while the planner works).
+  PlanOutcome request_plan(const PlanRequestSpec& spec, std::chrono::seconds timeout,
+                           const std::function<bool()>& stop = {});
   /// Sends CMD_START for the path and watches until FINISHED, a fault/e-stop, `stop()`
   /// returning true, or `timeout` on the drive's clock (SIM_CLOCK with `sim_clock`, else the
   /// wall). START is sent again only when a CONTROLLER_STATUS stamped 0.3 s or more after it

@@ -335,7 +335,8 @@ Services start_services(Context& ctx, const StartPose& start, const std::string&
 }
 
 // Step 4: the coverage route on the mapped grid, from the planner over LCM.
-PlanOutcome plan_route(MissionLink& link, const LaneChoice& lanes, double speed_mps) {
+PlanOutcome plan_route(MissionLink& link, const LaneChoice& lanes, double speed_mps,
+                       const std::function<bool()>& stop) {
   banner(4, "planning the coverage route on the mapped grid");
   PlanRequestSpec req;
   req.start_x_m = lanes.start.x_m;
@@ -350,7 +351,7 @@ PlanOutcome plan_route(MissionLink& link, const LaneChoice& lanes, double speed_
               << " (the part of the field the mapping drive saw)" << std::endl;
   }
   req.speed_mps = speed_mps;
-  PlanOutcome plan = link.request_plan(req, std::chrono::seconds(300));
+  PlanOutcome plan = link.request_plan(req, std::chrono::seconds(300), stop);
   if (!plan.success) throw std::runtime_error("planning failed: " + plan.message);
   std::cout << "    path " << plan.path_id << ": " << std::fixed << std::setprecision(1)
             << plan.length_m << " m, " << plan.lanes_covered << " lanes, " << plan.samples
@@ -500,7 +501,7 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   ctx.check_alive(svc.sim);
 
   const auto t_plan = std::chrono::steady_clock::now();
-  facts.plan = plan_route(link, lanes, opt.speed_mps);
+  facts.plan = plan_route(link, lanes, opt.speed_mps, ctx.stop);
   const auto t_drive = std::chrono::steady_clock::now();
   ctx.stages.push_back({"planning + path delivery (orchard-planner over LCM)",
                         std::chrono::duration<double>(t_drive - t_plan).count(), -1.0});

@@ -124,6 +124,11 @@ TEST(MissionLink, SilentPlannerTimesOutWithAReason) {
   const PlanOutcome out = link.request_plan({}, 1s);
   EXPECT_FALSE(out.success);
   EXPECT_EQ(out.message, "no PLANNER_STATUS answered the request within 1 s");
+  // Ctrl-C while waiting for the planner ends the wait, not the 300 s timeout.
+  int polls = 0;
+  const PlanOutcome stopped = link.request_plan({}, 300s, [&] { return ++polls > 3; });
+  EXPECT_FALSE(stopped.success);
+  EXPECT_EQ(stopped.message, "stopped by the operator");
 }
 
 TEST(MissionLink, AnnouncedPathThatNeverComesIsAFailure) {
