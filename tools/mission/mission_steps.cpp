@@ -30,8 +30,11 @@ namespace orchard::mission {
 namespace {
 
 constexpr int kSteps = 7;
-// Sweeps recorded per second on the paper plot's mapping drive (--paper-plot --whole-field).
-constexpr const char* kPlotRecordRateHz = "5";
+// Sweeps recorded per second on the paper plot's mapping drive (--paper-plot --whole-field):
+// one every 3 m at 1.5 m/s. orchard-mapper seeds each sweep's registration from the RTK fix in
+// the log, so it keeps track at this spacing (small world: ATE 0.020 m, grid IoU 0.832 at 3 m;
+// on a constant-velocity guess it lost track beyond 0.3 m).
+constexpr const char* kPlotRecordRateHz = "0.5";
 
 void banner(int step, const std::string& what) {
   std::cout << "\n[" << step << "/" << kSteps << "] " << what << std::endl;
@@ -252,13 +255,13 @@ void make_world_and_map(Context& ctx, const std::string& world, const std::strin
   if (opt.small_world) vy.push_back("--small");
   // The whole field is planned on the map: the mapping drive then covers every lane.
   if (opt.whole_field) vy.insert(vy.end(), {"--route", "coverage"});
-  // The paper's plot: every other lane from the outermost (the LiDAR sees the rows on both
-  // sides and the lanes beyond them) at 1.5 m/s, one sweep recorded every 0.2 s (0.3 m
-  // apart): about 3,155 m and 10,500 sweeps instead of 21,000 at the OS1's 10 Hz. Measured on
-  // the small world (README "Whole field"): orchard-mapper tracks at 0.3 m (ATE 0.025 m) and
-  // loses track at 0.375 m and beyond (ATE 0.8-1.7 m), so sparser is not an option today.
+  // The paper's plot: every lane from the outermost at 1.5 m/s, so every lane is observed
+  // from inside (driving every other lane left long stretches of the lanes between unknown,
+  // and the planner skipped 23 of 45), one sweep recorded per kPlotRecordRateHz. Measured
+  // (README "Whole field"): 5,971 m, 4,037 s of drive; at 1 Hz 4,038 sweeps, 4.9 GB of log,
+  // 137 s CPU (34 ms per recorded sweep, as at 5 Hz: sweeps not recorded are not cast).
   if (opt.whole_field && !opt.small_world) {
-    vy.insert(vy.end(), {"--set", "drive.first_lane=-1", "--set", "drive.coverage_lane_step=2",
+    vy.insert(vy.end(), {"--set", "drive.first_lane=-1", "--set", "drive.coverage_lane_step=1",
                          "--set", "drive.speed_mps=1.5", "--set",
                          std::string("lidar.record_rate_hz=") + kPlotRecordRateHz});
   }
@@ -332,7 +335,8 @@ Services start_services(Context& ctx, const StartPose& start, const std::string&
 }
 
 // Step 4: the coverage route on the mapped grid, from the planner over LCM.
-PlanOutcome plan_route(MissionLink& link, const LaneChoice& lanes, double speed_mps) {
+PlanOutcome plan_route(MissionLink& link, const LaneChoice& lanes, double speed_mps,
+                       const std::function<bool()>& stop) {
   banner(4, "planning the coverage route on the mapped grid");
   PlanRequestSpec req;
   req.start_x_m = lanes.start.x_m;
@@ -347,11 +351,13 @@ PlanOutcome plan_route(MissionLink& link, const LaneChoice& lanes, double speed_
               << " (the part of the field the mapping drive saw)" << std::endl;
   }
   req.speed_mps = speed_mps;
-  PlanOutcome plan = link.request_plan(req, std::chrono::seconds(300));
+  PlanOutcome plan = link.request_plan(req, std::chrono::seconds(300), stop);
   if (!plan.success) throw std::runtime_error("planning failed: " + plan.message);
   std::cout << "    path " << plan.path_id << ": " << std::fixed << std::setprecision(1)
             << plan.length_m << " m, " << plan.lanes_covered << " lanes, " << plan.samples
-            << " samples, planned in " << std::setprecision(3) << plan.planning_time_s << " s" << std::endl;
+            << " samples, planned in " << std::setprecision(3) << plan.planning_time_s << " s"
+            << (plan.path_requests > 0 ? ", " + std::to_string(plan.path_requests) + " PATH_REQUESTs for lost chunks" : "")
+            << std::endl;
   std::cout << "    lanes covered " << plan.lanes_covered << " of " << plan.lanes_requested
             << ", skipped " << plan.skipped.size() << "; turns: " << plan.turn_summary << std::endl;
   for (const auto& [lane, why] : plan.skipped) std::cout << "    lane " << lane << " skipped: " << why << std::endl;
@@ -489,13 +495,13 @@ int run_mission(const MissionOptions& opt, const std::function<bool()>& stop) {
   const auto services_t0 = std::chrono::steady_clock::now();
   const Services svc = start_services(ctx, lanes.start, facts.world_dir, facts.map_dir);
   facts.mission_log = svc.mission_log;
-  MissionLink link(ctx.lcm_url, ctx.key_file);
+  MissionLink link(ctx.lcm_url, ctx.key_file, opt.fast);  // --fast: the drive on SIM_CLOCK
   if (!link.wait_controller_ready(std::chrono::seconds(20))) ctx.check_alive(svc.controller);
   ctx.check_alive(svc.planner);  // it answers PLAN_REQUEST once its map is loaded
   ctx.check_alive(svc.sim);
 
   const auto t_plan = std::chrono::steady_clock::now();
-  facts.plan = plan_route(link, lanes, opt.speed_mps);
+  facts.plan = plan_route(link, lanes, opt.speed_mps, ctx.stop);
   const auto t_drive = std::chrono::steady_clock::now();
   ctx.stages.push_back({"planning + path delivery (orchard-planner over LCM)",
                         std::chrono::duration<double>(t_drive - t_plan).count(), -1.0});
