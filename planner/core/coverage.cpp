@@ -13,6 +13,7 @@
 
 #include "planner/core/line_of_sight.hpp"
 #include "planner/core/planner.hpp"
+#include "planner/core/reasons.hpp"
 
 namespace orchard::planner {
 namespace {
@@ -35,13 +36,6 @@ TurnEnds ends_between(const Lane& from, bool from_forward, const std::vector<Way
   e.exit_dir = (a[a.size() - 1] - a[a.size() - 2]).normalized();
   e.entry_m = to_route.front().p_m;
   return e;
-}
-
-std::string xy(const Eigen::Vector2d& p) {
-  std::ostringstream os;
-  os.precision(2);
-  os << std::fixed << "(" << p.x() << ", " << p.y() << ")";
-  return os.str();
 }
 
 // "u_turn" when every turn is one, "mixed" when shapes differ, "none" without turns.
@@ -317,12 +311,8 @@ PlanResult Planner::plan_coverage(const FieldLayout& field, const CoverageReques
     return out;
   }
   const Eigen::Vector2d s(req.start.x_m, req.start.y_m);
-  if (!map_.grid().contains(s.x(), s.y())) {
-    out.reason = "start " + xy(s) + " lies outside the map";
-    return out;
-  }
-  if (!map_.is_free_m(s)) {
-    out.reason = "start " + xy(s) + " lies inside an obstacle or its inflation";
+  if (auto why = why_not_free(map_, "start", s)) {
+    out.reason = *why;
     return out;
   }
   std::vector<LaneSkip> outside;

@@ -2,23 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "planner/core/line_of_sight.hpp"
 #include "planner/core/polyline_repair.hpp"
+#include "planner/core/reasons.hpp"
 
 namespace orchard::planner {
 namespace {
 
 using common::SegmentKind;
-
-std::string xy(const Eigen::Vector2d& p) {
-  std::ostringstream os;
-  os.precision(2);
-  os << std::fixed << "(" << p.x() << ", " << p.y() << ")";
-  return os.str();
-}
 
 // Point at arc length s along a polyline, and the index of the segment it lies on.
 Eigen::Vector2d point_at(const std::vector<Eigen::Vector2d>& pts, double s, std::size_t& seg) {
@@ -96,12 +89,8 @@ Planner::Route Planner::transit(const Pose2& start, const Eigen::Vector2d& entry
                                 const Eigen::Vector2d& entry_dir, const Eigen::Vector2d& after) {
   Route r;
   const Eigen::Vector2d s(start.x_m, start.y_m);
-  if (!map_.grid().contains(s.x(), s.y())) {
-    r.reason = "start " + xy(s) + " lies outside the map";
-    return r;
-  }
-  if (!map_.is_free_m(s)) {
-    r.reason = "start " + xy(s) + " lies inside an obstacle or its inflation";
+  if (auto why = why_not_free(map_, "start", s)) {
+    r.reason = *why;
     return r;
   }
   const Eigen::Vector2d to_entry = entry - s;
@@ -370,12 +359,8 @@ PlanResult Planner::plan_goal(const GoalRequest& req) {
   expansions_ = 0;
   PlanResult out;
   const Eigen::Vector2d g(req.goal.x_m, req.goal.y_m);
-  if (!map_.grid().contains(g.x(), g.y())) {
-    out.reason = "goal " + xy(g) + " lies outside the map";
-    return out;
-  }
-  if (!map_.is_free_m(g)) {
-    out.reason = "goal " + xy(g) + " lies inside an obstacle or its inflation";
+  if (auto why = why_not_free(map_, "goal", g)) {
+    out.reason = *why;
     return out;
   }
   const Eigen::Vector2d goal_dir(std::cos(req.goal.yaw_rad), std::sin(req.goal.yaw_rad));

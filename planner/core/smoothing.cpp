@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+
+#include "planner/core/reasons.hpp"
 
 namespace orchard::planner {
 namespace {
@@ -37,13 +38,6 @@ Primitive curve(const CubicBezier& c, SegmentKind kind) {
   p.kind = kind;
   p.length_m = c.length();
   return p;
-}
-
-std::string where(const Eigen::Vector2d& p) {
-  std::ostringstream os;
-  os.precision(2);
-  os << std::fixed << "(" << p.x() << ", " << p.y() << ")";
-  return os.str();
 }
 
 // Samples one Bezier primitive at local arc lengths s0, s0+ds, ... < length.
@@ -137,7 +131,7 @@ SmoothResult smooth_polyline(const std::vector<Waypoint>& polyline, const Smooth
     d[i] = corner_tangent_m(deflection(in, out), config);
     if (d[i] >= 1e9) {
       if (!sharpen) {
-        r.reason = "corner at " + where(w[i].p_m) + " reverses direction";
+        r.reason = "corner at " + xy(w[i].p_m) + " reverses direction";
         return r;
       }
       d[i] = 0.0;
@@ -148,7 +142,7 @@ SmoothResult smooth_polyline(const std::vector<Waypoint>& polyline, const Smooth
     const double len = (w[i + 1].p_m - w[i].p_m).norm();
     if (d[i] + d[i + 1] <= len + 1e-9) continue;
     if (!sharpen) {
-      r.reason = "segment " + where(w[i].p_m) + " -> " + where(w[i + 1].p_m) + " is " +
+      r.reason = "segment " + xy(w[i].p_m) + " -> " + xy(w[i + 1].p_m) + " is " +
                  std::to_string(len) + " m but its corners need " + std::to_string(d[i] + d[i + 1]) +
                  " m for R_min " + std::to_string(config.r_min_m) + " m";
       return r;
