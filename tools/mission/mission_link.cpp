@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "common/clock.hpp"
+#include "lcm_adapt/convert.hpp"
 #include "lcm_adapt/decode.hpp"
 #include "lcm_adapt/path_chunks.hpp"
 #include "lcm_adapt/reject_counters.hpp"
@@ -297,20 +298,9 @@ DriveOutcome MissionLink::drive(int64_t path_id, std::chrono::seconds timeout,
 
 void MissionLink::stop_robot() { impl_->send(control_request_t::CMD_STOP, 0); }
 
-LoopTiming MissionLink::loop_timing() const {
-  LoopTiming t;
-  if (!impl_->controller_status) return t;
-  const controller_status_t& s = *impl_->controller_status;
-  t.rate_hz = s.rate_hz;
-  t.cycles = s.cycles;
-  t.overruns = s.overruns;
-  t.jitter_p50_us = s.jitter_p50_us;
-  t.jitter_p99_us = s.jitter_p99_us;
-  t.jitter_max_us = s.jitter_max_us;
-  t.compute_p50_us = s.compute_p50_us;
-  t.compute_p99_us = s.compute_p99_us;
-  t.compute_max_us = s.compute_max_us;
-  return t;
+firmware::LoopStatsSummary MissionLink::loop_timing() const {
+  if (!impl_->controller_status) return {};
+  return lcm_adapt::loop_stats_of(*impl_->controller_status);
 }
 
 std::vector<Eigen::Vector2d> MissionLink::path_points() const {

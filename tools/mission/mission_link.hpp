@@ -12,6 +12,8 @@
 #include <string>
 #include <utility>
 
+#include "firmware_host/rt/loop_stats.hpp"
+
 namespace orchard::mission {
 
 struct PlanOutcome {
@@ -45,13 +47,6 @@ struct DriveProgress {
   double path_length_m = 0.0;
   double elapsed_s = 0.0;    ///< wall time since the start [s]
   double sim_s = 0.0;        ///< simulated time since the start (SIM_TRUTH stamps) [s]
-};
-
-struct LoopTiming {
-  double rate_hz = 0.0;
-  int64_t cycles = 0, overruns = 0;
-  double jitter_p50_us = 0.0, jitter_p99_us = 0.0, jitter_max_us = 0.0;
-  double compute_p50_us = 0.0, compute_p99_us = 0.0, compute_max_us = 0.0;
 };
 
 struct DriveOutcome {
@@ -103,7 +98,7 @@ class MissionLink {
   /// Sends CMD_STOP.
   void stop_robot();
   /// Loop timing from the latest CONTROLLER_STATUS.
-  LoopTiming loop_timing() const;
+  firmware::LoopStatsSummary loop_timing() const;
   /// Samples of the latest PATH [m].
   std::vector<Eigen::Vector2d> path_points() const;
   /// True positions from SIM_TRUTH, thinned to about one per 5 cm [m].

@@ -26,7 +26,7 @@ struct MissionFacts {
   StartPose start;
   PlanOutcome plan;
   DriveOutcome drive;
-  LoopTiming timing;                         ///< last CONTROLLER_STATUS
+  firmware::LoopStatsSummary timing;         ///< last CONTROLLER_STATUS
   std::vector<Eigen::Vector2d> planned_m;    ///< PATH samples
   std::vector<Eigen::Vector2d> driven_m;     ///< SIM_TRUTH positions
   std::string eval_text;                     ///< orchard-eval's Table 2 output

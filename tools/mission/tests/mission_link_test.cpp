@@ -197,6 +197,10 @@ struct FakeController {
       while (!quit) {
         Status st{};
         st.state = Status::STATE_IDLE;
+        st.rate_hz = 50.0;
+        st.cycles = 6000;
+        st.jitter_p99_us = 42.5;
+        st.compute_max_us = 310.0;
         if (started) {
           s += 1.0;
           st.state = s >= end_s ? end_state : Status::STATE_FOLLOWING;
@@ -233,6 +237,12 @@ TEST(MissionLink, DriveStartsThePathAndEndsAtFinished) {
   // Progress is the furthest arc length, not the reset one of the last TRACKING.
   EXPECT_GE(out.last.s_m, 9.0);
   EXPECT_GE(reports, 1);
+  // The loop timing is the last CONTROLLER_STATUS's.
+  const firmware::LoopStatsSummary timing = link.loop_timing();
+  EXPECT_EQ(timing.rate_hz, 50.0);
+  EXPECT_EQ(timing.cycles, 6000);
+  EXPECT_EQ(timing.jitter_p99_us, 42.5);
+  EXPECT_EQ(timing.compute_max_us, 310.0);
 }
 
 TEST(MissionLink, FaultEndsTheDriveWithItsText) {
