@@ -40,6 +40,12 @@ slam:
     apply_after_frames: 2          # a keyframe's result is applied this many frames later
     max_outstanding_keyframes: 4   # more unapplied: the keyframe waits a frame (counted)
     thread_nice: 5                 # back-end thread below the sweep thread (Linux nice)
+    # A loop that moves the keyframe less than both of these adds its edges without optimising
+    # the graph now (the next larger loop, the max_deferred_loops-th, or the finish does);
+    # 0 and 0: optimise on every loop.
+    optimise_min_correction_m: 0.05
+    optimise_min_correction_rad: 0.01
+    max_deferred_loops: 25
 
 use_gnss: true           # RTK position factors from GNSS_FIX (georeferences the map)
 

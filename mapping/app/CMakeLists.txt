@@ -16,6 +16,7 @@ install(TARGETS orchard-mapper RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(ORCHARD_BUILD_TESTS)
   orchard_add_gtest(mapping_app_test
     SOURCES tests/mapper_config_test.cpp tests/app_test.cpp tests/online_test.cpp
+            tests/scan_store_test.cpp
     LIBS orchard::mapping_app
     TIMEOUT 300)
   add_dependencies(mapping_app_test orchard-mapper)

@@ -62,6 +62,10 @@ void read_slam(const ConfigReader& r, SlamConfig& c) {
   r.read("slam.backend.apply_after_frames", c.backend.apply_after_frames, 1, 100);
   r.read("slam.backend.max_outstanding_keyframes", c.backend.max_outstanding_keyframes, 1, 1000);
   r.read("slam.backend.thread_nice", c.backend.thread_nice, 0, 19);
+  r.read("slam.backend.optimise_min_correction_m", c.backend.optimise_min_correction_m, 0.0, 100.0);
+  r.read("slam.backend.optimise_min_correction_rad", c.backend.optimise_min_correction_rad, 0.0,
+         3.2);
+  r.read("slam.backend.max_deferred_loops", c.backend.max_deferred_loops, 0, 100000);
 }
 
 void read_grid(const ConfigReader& r, grid::GridConfig& g) {

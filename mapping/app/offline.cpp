@@ -120,15 +120,15 @@ void process_all(io::ScanSource& src, SlamPipeline& slam, const MapperConfig& cf
 }
 
 json grid_outputs(const SlamResult& res, const MapperConfig& cfg, const OfflineOptions& opt,
-                  const std::map<double, PointCloud>& scans) {
+                  const ScanStore* scans) {
   const auto t0 = std::chrono::steady_clock::now();
   grid::NavigationGridBuilder builder(cfg.grid);
   int raw = 0;
+  PointCloud full;
   for (const Keyframe& k : res.keyframes) {
-    const auto it = scans.lower_bound(k.stamp_s - 1e-4);
-    const bool found = it != scans.end() && std::abs(it->first - k.stamp_s) < 1e-4;
+    const bool found = scans != nullptr && scans->find(k.stamp_s, 1e-4, &full);
     raw += found ? 1 : 0;
-    builder.add_keyframe(k.T_map_lidar, found ? it->second : k.points_lidar);
+    builder.add_keyframe(k.T_map_lidar, found ? full : k.points_lidar);
   }
   const io::GridFiles files = io::write_grid_files(builder, opt.out_dir, "grid", cfg.datum);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -200,6 +200,8 @@ json summary_json(const SlamResult& res, const RunState& st, const io::ScanSourc
                        {"apply_after_frames", cfg.slam.backend.apply_after_frames},
                        {"work_ms", {{"p50", percentile(s.backend.work_ms, 0.5)},
                                     {"p99", percentile(s.backend.work_ms, 0.99)}}},
+                       {"loop_optimisations", s.backend.loop_optimisations},
+                       {"loops_deferred", s.backend.loops_deferred},
                        {"waits", s.backend_waits},
                        {"wait_ms_total", s.backend_wait_ms}}},
           {"memory", {{"keyframe_store_mb", s.backend.keyframe_store_mb},
@@ -218,6 +220,7 @@ json summary_json(const SlamResult& res, const RunState& st, const io::ScanSourc
                       {"grid_scans_budget_mb", cfg.grid_scans_budget_mb},
                       {"grid_scans_voxel_m", st.keyframe_scans.voxel_m()},
                       {"grid_scans_coarsenings", st.keyframe_scans.coarsenings()},
+                      {"grid_scans_points_out_of_range", st.keyframe_scans.dropped_out_of_range()},
                       {"notices", st.notices},
                       {"rss_trace_frames_rss_mb_grid_scans_mb", st.rss_trace}}},
           {"loops", {{"queries", s.loops.queries},
@@ -278,7 +281,7 @@ DatumChoice choose_datum(const std::optional<common::Datum>& from_input, const c
 }
 
 json write_products(const SlamResult& res, const MapperConfig& cfg, const OfflineOptions& opt,
-                    const std::map<double, PointCloud>& keyframe_scans,
+                    const ScanStore* keyframe_scans,
                     const std::string& datum_source) {
   fs::create_directories(opt.out_dir);
   const fs::path out(opt.out_dir);
@@ -361,7 +364,7 @@ json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const Offli
   json summary = summary_json(res, st, source, cfg, wall_s);
   summary["anchored_to_first_known_pose"] = anchor.has_value();
   summary["frame_clock"] = opt.frame_cpu_time ? "thread_cpu" : "wall";
-  summary.update(write_products(res, cfg, staged, st.keyframe_scans.scans(), datum.source));
+  summary.update(write_products(res, cfg, staged, &st.keyframe_scans, datum.source));
   if (!datum.note.empty()) summary["datum"]["note"] = datum.note;
   publish_paths(summary, dir);
   if (!st.truth.empty()) summary["trajectory_error"] = trajectory_error(res.trajectory, st.truth);

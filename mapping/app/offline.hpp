@@ -13,6 +13,8 @@
 
 namespace orchard::mapping::app {
 
+class ScanStore;
+
 struct OfflineOptions {
   std::string out_dir;            ///< written as out_dir.partial, renamed into place at the end
   std::string truth_grid_yaml;    ///< optional map_server YAML of the true grid (IoU)
@@ -30,13 +32,13 @@ struct OfflineOptions {
 
 /// Writes map.pcd, the trajectories and the grid files of a finished run into out_dir and
 /// returns their description {"grid": ..., "outputs": ...} (with the IoU when a truth grid is
-/// given). The grid uses `keyframe_scans` (full scans by keyframe stamp) where present, else
+/// given). The grid uses `keyframe_scans` (full scans by keyframe stamp) where given and held, else
 /// the keyframes' own (filtered) clouds.
 /// Every file names cfg.datum (grid.yaml `datum`, a PCD header comment, a TUM header comment,
 /// a `.datum` sidecar for KITTI) and the result gets {"datum": {..., "source": datum_source}}.
 nlohmann::json write_products(const SlamResult& result, const MapperConfig& cfg,
                               const OfflineOptions& options,
-                              const std::map<double, PointCloud>& keyframe_scans = {},
+                              const ScanStore* keyframe_scans = nullptr,
                               const std::string& datum_source = "site.yaml");
 
 /// The datum a run's outputs are in: the input's own (an LCM log's GNSS_FIX were computed in

@@ -115,10 +115,11 @@ class OnlineMapper {
     }
     grid::NavigationGridBuilder& b = next_ ? *next_ : *grid_;
     std::size_t& done = next_ ? in_next_ : in_grid_;
+    PointCloud full;
     for (std::size_t n = 0; done < kfs.size() && n < max_keyframes; ++done, ++n) {
       const KeyframePose& k = kfs[done];
-      const auto it = scans_.scans().find(k.stamp_s);  // every keyframe's scan is held (step())
-      if (it != scans_.scans().end()) b.add_keyframe(k.T_map_lidar, it->second);
+      if (scans_.find(k.stamp_s, 0.0, &full))  // every keyframe's scan is held (step())
+        b.add_keyframe(k.T_map_lidar, full);
       if (!next_) grid_changed_ = true;
     }
     if (next_ && in_next_ == kfs.size()) {
@@ -156,7 +157,7 @@ class OnlineMapper {
   }
 
   SlamPipeline& slam() { return slam_; }
-  const std::map<double, PointCloud>& keyframe_scans() const { return scans_.scans(); }
+  const ScanStore& keyframe_scans() const { return scans_; }
 
  private:
   void say(const std::string& notice) {
@@ -290,7 +291,7 @@ OnlineResult run_online(const MapperConfig& cfg, const OnlineOptions& opt,
     OfflineOptions o;
     o.out_dir = dir.partial().string();
     const SlamResult res = mapper.slam().finish();
-    nlohmann::json j = write_products(res, cfg, o, mapper.keyframe_scans());
+    nlohmann::json j = write_products(res, cfg, o, &mapper.keyframe_scans());
     dir.commit();
     publish_paths(j, dir);
     spdlog::info("online: wrote {}", j["outputs"]["map"].get<std::string>());

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -30,6 +31,12 @@ void BackEndConfig::validate() const {
     throw std::invalid_argument("BackEndConfig.max_coarsenings: must be in [0, 8]");
   if (thread_nice < 0 || thread_nice > 19)
     throw std::invalid_argument("BackEndConfig.thread_nice: must be in [0, 19]");
+  if (!(optimise_min_correction_m >= 0) || !std::isfinite(optimise_min_correction_m))
+    throw std::invalid_argument("BackEndConfig.optimise_min_correction_m: must be >= 0");
+  if (!(optimise_min_correction_rad >= 0) || !std::isfinite(optimise_min_correction_rad))
+    throw std::invalid_argument("BackEndConfig.optimise_min_correction_rad: must be >= 0");
+  if (max_deferred_loops < 0)
+    throw std::invalid_argument("BackEndConfig.max_deferred_loops: must be >= 0");
   store_cap.validate();
 }
 
@@ -142,7 +149,19 @@ void BackEnd::add_keyframe(const KeyframeJob& job) {
 bool BackEnd::close_loops() {
   const std::vector<LoopConstraint> found = loops_.detect(keyframes_);
   if (found.empty()) return false;
-  for (const auto& c : found) graph_.add_loop(c.to, c.from, c.T_to_from);
+  bool moves = false;
+  for (const auto& c : found) {
+    graph_.add_loop(c.to, c.from, c.T_to_from);
+    moves = moves || c.correction_m >= params_.backend.optimise_min_correction_m ||
+            c.correction_rad >= params_.backend.optimise_min_correction_rad;
+  }
+  if (!moves && deferred_loops_ < params_.backend.max_deferred_loops) {
+    ++deferred_loops_;
+    ++stats_.loops_deferred;
+    return false;
+  }
+  deferred_loops_ = 0;
+  ++stats_.loop_optimisations;
   last_report_ = graph_.optimize();
   for (auto& kf : keyframes_) kf.T_map_lidar = graph_.pose(kf.id);
   return true;

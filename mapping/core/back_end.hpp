@@ -34,6 +34,15 @@ struct BackEndConfig {
   bool wait_for_results = true;         ///< deterministic: a late result is waited for
   int max_outstanding_keyframes = 4;    ///< submitted, result not yet applied; more: deferred
   int thread_nice = 5;                  ///< added niceness of the back-end thread (Linux)
+  /// A loop that moves the current keyframe by less than both of these (translation and
+  /// rotation of the loop's measurement against the graph's estimate) adds its edges to the
+  /// graph without optimising it now; the next loop that moves more, the max_deferred_loops-th
+  /// deferred loop, or the finish optimises them with the rest. Beside a lane already mapped
+  /// (and with RTK-seeded sweeps) nearly every keyframe closes a loop of a few centimetres,
+  /// and optimising the whole graph for each was the back end's cost. 0 and 0: every loop.
+  double optimise_min_correction_m = 0.05;   ///< [m]
+  double optimise_min_correction_rad = 0.01; ///< [rad]
+  int max_deferred_loops = 25;
   /// Keyframe clouds held for loops and the final map [MB]; when exceeded, every stored cloud
   /// is re-voxelised at twice the voxel side (at most max_coarsenings times). 0: unbounded.
   double keyframe_memory_budget_mb = 0.0;
@@ -76,7 +85,7 @@ struct BackEndResult {
   int keyframe = 0;
   int due_frame = 0;          ///< applied at the start of this frame (or later)
   Eigen::Isometry3d T_map_lidar = Eigen::Isometry3d::Identity();  ///< back end's estimate
-  bool loop_closed = false;
+  bool loop_closed = false;   ///< a loop was closed and the graph optimised (poses moved)
   std::shared_ptr<const NdtIcpMatcher> matcher;  ///< the local map around the keyframe
   int local_map_points = 0;
   double work_ms = 0.0;       ///< back-end time for this keyframe (the injected clock)
@@ -95,6 +104,8 @@ struct BackEndStats {
   int coarsenings = 0;                  ///< times the store was re-voxelised for the budget
   double keyframe_store_mb = 0.0;       ///< stored keyframe clouds now [MB]
   double keyframe_store_peak_mb = 0.0;
+  int loop_optimisations = 0;           ///< graph optimisations on a loop (not the finish's)
+  int loops_deferred = 0;               ///< loops whose edges waited for a later optimisation
   std::int64_t cap_dropped_points = 0;  ///< points not stored: their map voxel was full
   std::int64_t cap_points = 0;          ///< points admitted by the cap (archived keyframes)
   std::size_t cap_voxels = 0;           ///< map voxels the cap counts
@@ -153,6 +164,7 @@ class BackEnd {
   double voxel_m_;
   VoxelPointCap cap_;
   std::size_t capped_keyframes_ = 0;  ///< keyframes [0, this) have passed the cap
+  int deferred_loops_ = 0;            ///< loops added since the last optimisation
   // Front-end state.
   int outstanding_ = 0;
   std::deque<int> due_frames_;   ///< of the outstanding keyframes, in order

@@ -75,7 +75,9 @@ std::vector<LoopConstraint> LoopDetector::detect(const std::vector<Keyframe>& kf
     for (int j = c + 1; j <= cur.id; ++j)
       travelled += (kfs[static_cast<size_t>(j)].T_map_lidar.translation() -
                     kfs[static_cast<size_t>(j - 1)].T_map_lidar.translation()).norm();
-    const double correction = (guess.inverse() * r.T_target_source).translation().norm();
+    const Eigen::Isometry3d moved = guess.inverse() * r.T_target_source;
+    const double correction = moved.translation().norm();
+    const double correction_rad = Eigen::AngleAxisd(moved.linear()).angle();
     std::string reason;
     if (!r.converged) reason = "icp_" + r.failure;
     else if (r.fitness_m2 > cfg_.max_fitness_m2) reason = "fitness";
@@ -87,7 +89,7 @@ std::vector<LoopConstraint> LoopDetector::detect(const std::vector<Keyframe>& kf
       continue;
     }
     const double sim = cfg_.mode == LoopMode::kPlain ? 0.0 : cands[k].first;
-    out.push_back({cur.id, c, r.T_target_source, r.fitness_m2, sim});
+    out.push_back({cur.id, c, r.T_target_source, r.fitness_m2, sim, correction, correction_rad});
     // The paper's extra constraints: the current frame against the candidate's previous frames.
     for (int j = 1; j <= cfg_.previous_frames && c - j >= 0; ++j) {
       const Keyframe& prev = kfs[static_cast<size_t>(c - j)];
@@ -96,7 +98,8 @@ std::vector<LoopConstraint> LoopDetector::detect(const std::vector<Keyframe>& kf
       const RegistrationResult rj = icp_svd(source, single, g, cfg_.icp);
       if (rj.converged && rj.fitness_m2 <= cfg_.max_fitness_m2 &&
           rj.inlier_ratio >= cfg_.min_inlier_ratio)
-        out.push_back({cur.id, c - j, rj.T_target_source, rj.fitness_m2, sim});
+        out.push_back({cur.id, c - j, rj.T_target_source, rj.fitness_m2, sim, correction,
+                       correction_rad});
     }
     ++stats_.accepted;
     return out;

@@ -52,6 +52,10 @@ struct LoopConstraint {
   Eigen::Isometry3d T_to_from = Eigen::Isometry3d::Identity();
   double fitness_m2 = 0.0;
   double similarity = 0.0;  ///< descriptor cosine (improved mode), else 0
+  /// How far the loop moves the current keyframe against the graph's estimate: the
+  /// translation [m] and rotation angle [rad] of (estimated T_to_from)^-1 * T_to_from.
+  double correction_m = 0.0;
+  double correction_rad = 0.0;
 };
 
 struct LoopStats {

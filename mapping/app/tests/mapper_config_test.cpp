@@ -72,6 +72,8 @@ TEST(MapperConfig, DefaultsEqualShippedFiles) {
   SAME(slam.backend.store_cap.max_points_per_voxel); SAME(slam.backend.store_cap.voxel_m);
   SAME(slam.backend.threaded); SAME(slam.backend.apply_after_frames);
   SAME(slam.backend.max_outstanding_keyframes); SAME(slam.backend.thread_nice);
+  SAME(slam.backend.optimise_min_correction_m); SAME(slam.backend.optimise_min_correction_rad);
+  SAME(slam.backend.max_deferred_loops);
   SAME(datum.latitude_deg); SAME(datum.longitude_deg); SAME(datum.height_m);
 #undef SAME
   EXPECT_GT(a.slam.backend.keyframe_memory_budget_mb, 0.0);  // bounded by default

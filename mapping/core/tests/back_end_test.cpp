@@ -3,6 +3,7 @@
 #include "mapping/core/back_end.hpp"
 #include "mapping/core/slam_pipeline.hpp"
 #include "mapping/core/testing/slam_config.hpp"
+#include "mapping/core/testing/synthetic_keyframe.hpp"
 #include "mapping/core/testing/synthetic_scene.hpp"
 #include "mapping/core/voxel.hpp"
 
@@ -289,6 +290,123 @@ TEST(BackEnd, ConfigIsValidated) {
   c = {};
   c.store_cap.voxel_m = 0;
   EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = {};
+  c.optimise_min_correction_m = std::nan("");
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = {};
+  c.optimise_min_correction_rad = -0.1;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = {};
+  c.max_deferred_loops = -1;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
+/// Keyframes driven straight through the back end: out along the lane between rows 0 and 1
+/// (x = 10 .. 50 every 5 m, 5 s apart), then 40 s later back over the same stretch at the same
+/// heading, every keyframe scanned at its true pose and handed over with the true motion.
+struct LaneRevisit : testing::VineyardKeyframes {
+  struct Run {
+    BackEndStats stats;
+    int accepted = 0;
+    std::vector<Eigen::Isometry3d> final_poses;  ///< after the finish's optimisation
+    std::vector<Eigen::Isometry3d> truth;
+  };
+
+  /// `drift_y_m`: the odometry's error across the lane on the way back (added to the motion
+  /// handed over at the first keyframe back).
+  Run run(const BackEndConfig& backend, double drift_y_m = 0.0) const {
+    BackEndParams p;
+    p.backend = backend;
+    p.backend.threaded = false;
+    p.T_base_lidar.translation().z() = 1.0;  // the descriptor's ground at z = 0
+    p.loop.max_fitness_m2 = 0.1;             // the detector's gates for 32-beam scans
+    p.loop.submap_voxel_m = 0.2;
+    p.loop.source_voxel_m = 0.2;
+    std::vector<std::pair<double, Eigen::Isometry3d>> drive;  // (stamp, true pose)
+    for (int i = 0; i <= 8; ++i) drive.emplace_back(5.0 * i, testing::lidar_pose(10.0 + 5.0 * i, 1.5, 0.0));
+    for (int i = 0; i <= 7; ++i)
+      drive.emplace_back(80.0 + 5.0 * i, testing::lidar_pose(47.0 - 5.0 * i, 1.6, 0.02));
+    const common::SimClock clock;
+    BackEnd be(p, clock);
+    for (std::size_t k = 0; k < drive.size(); ++k) {
+      KeyframeJob job;
+      job.id = static_cast<int>(k);
+      job.frame = static_cast<int>(k);
+      job.stamp_s = drive[k].first;
+      job.T_map_lidar = drive[k].second;
+      if (k > 0) job.T_prev_curr = drive[k - 1].second.inverse() * drive[k].second;
+      if (k == 9) job.T_prev_curr.translation().y() += drift_y_m;
+      job.points_lidar =
+          keyframe(job.id, job.stamp_s, drive[k].second, drive[k].second).points_lidar;
+      be.submit(std::move(job));
+      double waited_ms = 0.0;
+      (void)be.take_due(static_cast<int>(k) + p.backend.apply_after_frames, &waited_ms);
+    }
+    be.drain();
+    be.graph().optimize();  // as the pipeline's finish does
+    Run r;
+    r.truth.assign(drive.size(), Eigen::Isometry3d::Identity());
+    for (std::size_t k = 0; k < drive.size(); ++k) r.truth[k] = drive[k].second;
+    r.stats = be.stats();
+    r.accepted = be.loops().stats().accepted;
+    for (int n = 0; n < be.graph().size(); ++n) r.final_poses.push_back(be.graph().pose(n));
+    return r;
+  }
+};
+
+// Loops too small to move the graph wait for a later optimisation: every loop's edges still
+// reach the graph, so the finish (which optimises them all) lands where optimising on each
+// loop does; only the number of optimisations differs.
+TEST(BackEnd, SmallLoopsAreDeferredToOneOptimisation) {
+  const LaneRevisit lane;
+  BackEndConfig every, deferred, batched;
+  every.optimise_min_correction_m = 0.0;
+  every.optimise_min_correction_rad = 0.0;
+  deferred.optimise_min_correction_m = 1e3;  // no loop here is this large
+  deferred.optimise_min_correction_rad = 1e3;
+  deferred.max_deferred_loops = 1000;
+  batched = deferred;
+  batched.max_deferred_loops = 2;  // the third loop in a row optimises
+  const LaneRevisit::Run a = lane.run(every), b = lane.run(deferred), c = lane.run(batched);
+  ASSERT_GE(a.accepted, 3) << "the drive closes too few loops to tell";
+  EXPECT_EQ(a.stats.loop_optimisations, a.accepted);
+  EXPECT_EQ(a.stats.loops_deferred, 0);
+  // Optimising moves the estimates later loops are searched from: each run counts its own.
+  ASSERT_GE(b.accepted, 3);
+  EXPECT_EQ(b.stats.loop_optimisations, 0);
+  EXPECT_EQ(b.stats.loops_deferred, b.accepted);
+  EXPECT_EQ(c.stats.loop_optimisations, c.accepted / 3);
+  EXPECT_EQ(c.stats.loops_deferred, c.accepted - c.accepted / 3);
+  ASSERT_EQ(a.final_poses.size(), b.final_poses.size());
+  double worst_m = 0.0;
+  for (std::size_t k = 0; k < a.final_poses.size(); ++k)
+    worst_m = std::max(worst_m,
+                       (a.final_poses[k].translation() - b.final_poses[k].translation()).norm());
+  EXPECT_LT(worst_m, 0.02) << "deferring the loops moved the result";
+  std::cout << "loops accepted " << a.accepted << "/" << b.accepted << "/" << c.accepted
+            << ", optimisations every/deferred/batched " << a.stats.loop_optimisations << "/"
+            << b.stats.loop_optimisations << "/" << c.stats.loop_optimisations
+            << ", largest final pose difference " << worst_m << " m\n";
+}
+
+// With the shipped thresholds a loop that corrects drift is optimised at once (the local map
+// the sweeps match against moves back), and the small loops after it wait.
+TEST(BackEnd, ALoopThatCorrectsDriftIsOptimisedAtOnce) {
+  const LaneRevisit lane;
+  const LaneRevisit::Run r = lane.run(BackEndConfig{}, 0.25);
+  ASSERT_GE(r.accepted, 3);
+  EXPECT_GE(r.stats.loop_optimisations, 1);
+  EXPECT_GE(r.stats.loops_deferred, 1);
+  EXPECT_EQ(r.stats.loop_optimisations + r.stats.loops_deferred, r.accepted);
+  // The way back ends up across the lane where it truly was (the drift was 0.25 m).
+  double worst_y_m = 0.0;
+  for (std::size_t k = 9; k < r.final_poses.size(); ++k)
+    worst_y_m = std::max(worst_y_m, std::abs(r.final_poses[k].translation().y() -
+                                             r.truth[k].translation().y()));
+  EXPECT_LT(worst_y_m, 0.1);
+  std::cout << "loops " << r.accepted << ": optimised " << r.stats.loop_optimisations
+            << ", deferred " << r.stats.loops_deferred << "; worst across-lane error back "
+            << worst_y_m << " m\n";
 }
 
 }  // namespace
