@@ -24,7 +24,7 @@ PointCloud voxel_points(int n, unsigned seed) {
   return out;
 }
 
-TEST(ScanStore, UnpackedPointsAreWithinHalfAQuantumOfTheVoxelCentroids) {
+TEST(ScanStore, PacksSixBytesAPointWithinHalfAQuantum) {
   ScanStore store(0.05, 0.0);
   const PointCloud in = voxel_points(2000, 3);
   store.add(12.5, in);
@@ -41,14 +41,7 @@ TEST(ScanStore, UnpackedPointsAreWithinHalfAQuantumOfTheVoxelCentroids) {
   }
   EXPECT_EQ(matched, static_cast<int>(out.size()));
   EXPECT_EQ(store.dropped_out_of_range(), 0);
-}
-
-TEST(ScanStore, HoldsSixBytesAPoint) {
-  ScanStore store(0.05, 0.0);
-  const PointCloud in = voxel_points(10000, 4);
-  store.add(1.0, in);
-  PointCloud out;
-  ASSERT_TRUE(store.find(1.0, 0.0, &out));
+  // Six bytes a point held (three int16), half of an Eigen::Vector3f cloud.
   EXPECT_NEAR(store.megabytes() * 1024.0 * 1024.0, 6.0 * static_cast<double>(out.size()), 1.0);
 }
 
