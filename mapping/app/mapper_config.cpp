@@ -58,6 +58,9 @@ void read_slam(const ConfigReader& r, SlamConfig& c) {
   r.read("slam.gnss_seed.enabled", c.gnss_seed.enabled);
   r.read("slam.gnss_seed.max_time_offset_s", c.gnss_seed.max_time_offset_s, 0.0, 10.0);
   r.read("slam.gnss_seed.min_quality", c.gnss_seed.min_quality, 0, 9);
+  r.read("slam.ground_tilt.enabled", c.ground_tilt.enabled);
+  r.read("slam.ground_tilt.max_range_m", c.ground_tilt.max_range_m, 1.0, 200.0);
+  r.read("slam.ground_tilt.sigma_rad", c.ground_tilt.sigma_rad, 1e-5, 1.0);
   r.read("slam.backend.threaded", c.backend.threaded);
   r.read("slam.backend.apply_after_frames", c.backend.apply_after_frames, 1, 100);
   r.read("slam.backend.max_outstanding_keyframes", c.backend.max_outstanding_keyframes, 1, 1000);

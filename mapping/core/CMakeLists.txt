@@ -7,7 +7,7 @@ add_library(orchard_mapping_core
   sensor_model.cpp range_image.cpp segmentation.cpp features.cpp voxel.cpp
   svd_alignment.cpp point_index.cpp ndt_icp.cpp odometry.cpp deskew.cpp
   descriptor.cpp loop_closure.cpp pose_graph.cpp back_end.cpp slam_pipeline.cpp slam_finish.cpp
-  voxel_cap.cpp gnss_seed.cpp)
+  voxel_cap.cpp gnss_seed.cpp ground_tilt.cpp)
 add_library(orchard::mapping_core ALIAS orchard_mapping_core)
 orchard_target_options(orchard_mapping_core)
 target_include_directories(orchard_mapping_core PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>")

@@ -136,12 +136,15 @@ void BackEnd::add_keyframe(const KeyframeJob& job) {
   kf.T_map_lidar = keyframes_.empty() ? job.T_map_lidar
                                       : keyframes_.back().T_map_lidar * job.T_prev_curr;
   kf.points_lidar = voxel_downsample(job.points_lidar, voxel_m_);
+  if (params_.ground_tilt.enabled)
+    kf.ground = sample_ground(job.points_lidar, params_.T_base_lidar, params_.ground_tilt);
   // The descriptor sees the scan levelled into the base frame (ground near z = 0).
   kf.descriptor = make_descriptor(transform_points(kf.points_lidar, params_.T_base_lidar),
                                   params_.descriptor);
   const int node = graph_.add_node(kf.T_map_lidar);
   if (node > 0) graph_.add_odometry(node - 1, node, job.T_prev_curr);
   stats_.keyframe_store_mb += cloud_mb(kf.points_lidar);
+  stats_.ground_samples_mb += static_cast<double>(kf.ground.cells.capacity() * sizeof(kf.ground.cells[0])) / (1024.0 * 1024.0);
   keyframes_.push_back(std::move(kf));
   ++stats_.keyframes;
 }

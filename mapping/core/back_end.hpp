@@ -11,6 +11,7 @@
 /// so the output is the same whether the back end runs threaded or inline (offline `map`);
 /// without it (online) a result is applied at the first frame boundary after it is ready.
 
+#include "mapping/core/ground_tilt.hpp"
 #include "mapping/core/loop_closure.hpp"
 #include "mapping/core/pose_graph.hpp"
 #include "mapping/core/registration.hpp"
@@ -67,6 +68,7 @@ struct BackEndParams {
   bool enable_loop_closure = true;
   LoopClosureConfig loop;
   PoseGraphConfig graph;
+  GroundTiltConfig ground_tilt;  ///< enabled: each keyframe keeps its scan's ground heights
 };
 
 /// A keyframe handed over by the front end.
@@ -104,6 +106,7 @@ struct BackEndStats {
   int coarsenings = 0;                  ///< times the store was re-voxelised for the budget
   double keyframe_store_mb = 0.0;       ///< stored keyframe clouds now [MB]
   double keyframe_store_peak_mb = 0.0;
+  double ground_samples_mb = 0.0;       ///< the keyframes' ground heights (tilt check) [MB]
   int loop_optimisations = 0;           ///< graph optimisations on a loop (not the finish's)
   int loops_deferred = 0;               ///< loops whose edges waited for a later optimisation
   std::int64_t cap_dropped_points = 0;  ///< points not stored: their map voxel was full

@@ -4,6 +4,7 @@
 /// and inlier gates; constraints to the candidate and its previous frames.
 
 #include "mapping/core/descriptor.hpp"
+#include "mapping/core/ground_tilt.hpp"
 #include "mapping/core/registration.hpp"
 
 #include <map>
@@ -19,6 +20,7 @@ struct Keyframe {
   Eigen::Isometry3d T_map_lidar = Eigen::Isometry3d::Identity();  ///< current estimate
   PointCloud points_lidar;             ///< deskewed, filtered, voxelised scan (LiDAR frame) [m]
   PlaceDescriptor descriptor;
+  GroundSamples ground;                ///< its full scan's ground heights (tilt check), or empty
 };
 
 enum class LoopMode {

@@ -44,6 +44,11 @@ struct PoseGraph::Impl {
     Eigen::Vector3d p_enu, std_enu, lever;
   };
   std::vector<Position> positions;
+  struct Attitude {
+    int node;
+    Eigen::Matrix3d R, info;
+  };
+  std::vector<Attitude> attitudes;
   int nodes = 0;
   int loops = 0;
 };
@@ -83,6 +88,15 @@ void PoseGraph::add_position(int node, const Eigen::Vector3d& p_enu_m,
   impl_->positions.push_back({node, p_enu_m, std_enu_m, lever});
 }
 
+void PoseGraph::add_attitude(int node, const Eigen::Matrix3d& R_map_lidar,
+                             const Eigen::Matrix3d& info_lidar) {
+  if (node < 0 || node >= impl_->nodes)
+    throw std::invalid_argument("PoseGraph::add_attitude: unknown node");
+  if (!R_map_lidar.allFinite() || !info_lidar.allFinite())
+    throw std::invalid_argument("PoseGraph::add_attitude: not finite");
+  impl_->attitudes.push_back({node, R_map_lidar, info_lidar});
+}
+
 void PoseGraph::set_pose(int node, const Eigen::Isometry3d& T) {
   impl_->graph.nodes[static_cast<mrpt::graphs::TNodeID>(node)] = to_mrpt(T);
 }
@@ -94,6 +108,7 @@ Eigen::Isometry3d PoseGraph::pose(int node) const {
 int PoseGraph::size() const { return impl_->nodes; }
 int PoseGraph::loop_edges() const { return impl_->loops; }
 int PoseGraph::position_factors() const { return static_cast<int>(impl_->positions.size()); }
+int PoseGraph::attitude_factors() const { return static_cast<int>(impl_->attitudes.size()); }
 
 PoseGraphReport PoseGraph::optimize() {
   PoseGraphReport rep;
@@ -121,6 +136,18 @@ PoseGraphReport PoseGraph::optimize() {
         for (int i = 0; i < 3; ++i)
           e.cov_inv(i, i) = 1.0 / std::max(1e-6, pf.std_enu[i] * pf.std_enu[i]);
         work.insertEdge(kAnchor, static_cast<mrpt::graphs::TNodeID>(pf.node), e);
+      }
+      // Attitude factors: the measured rotation at the current translation; the error is the
+      // pseudo-log of (measurement^-1 * node), rotation part in the node's (LiDAR) frame.
+      for (const auto& af : impl_->attitudes) {
+        Eigen::Isometry3d meas = pose(af.node);
+        meas.linear() = af.R;
+        mrpt::poses::CPose3DPDFGaussianInf e;
+        e.mean = to_mrpt(meas);
+        e.cov_inv.setZero();
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) e.cov_inv(3 + r, 3 + c) = af.info(r, c);
+        work.insertEdge(kAnchor, static_cast<mrpt::graphs::TNodeID>(af.node), e);
       }
     } else {
       work.root = 0;

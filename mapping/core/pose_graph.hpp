@@ -45,12 +45,17 @@ class PoseGraph {
   /// measured at p_enu_m with 1-sigma std_enu_m.
   void add_position(int node, const Eigen::Vector3d& p_enu_m, const Eigen::Vector3d& std_enu_m,
                     const Eigen::Vector3d& lever_lidar_m);
+  /// Attitude factor (with position factors only: it ties the node to the ENU anchor): the
+  /// node's rotation was measured as R_map_lidar, with information `info_lidar` on the rotation
+  /// error in the node's LiDAR frame (3x3, [1/rad^2]; zero rows leave an axis free).
+  void add_attitude(int node, const Eigen::Matrix3d& R_map_lidar, const Eigen::Matrix3d& info_lidar);
   void set_pose(int node, const Eigen::Isometry3d& T_map_lidar);
   PoseGraphReport optimize();
   Eigen::Isometry3d pose(int node) const;
   int size() const;
   int loop_edges() const;
   int position_factors() const;
+  int attitude_factors() const;
 
  private:
   struct Impl;

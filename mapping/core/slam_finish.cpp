@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 namespace orchard::mapping {
 namespace {
@@ -70,6 +72,65 @@ int SlamPipeline::Impl::add_gnss_factors() {
   return static_cast<int>(nodes.size());
 }
 
+int SlamPipeline::Impl::add_tilt_factors() {
+  std::vector<Keyframe>& kfs = backend.keyframes();
+  const GroundTiltConfig& tc = cfg.ground_tilt;
+  const Eigen::Isometry3d T_lidar_base = cfg.T_base_lidar.inverse();
+  // The ground: every keyframe's base origin (on the ground under the tracks, RTK-pinned), in
+  // buckets of the tilt range for the neighbour search.
+  std::vector<Eigen::Vector3d> ground;
+  ground.reserve(kfs.size());
+  for (const auto& kf : kfs) ground.push_back((kf.T_map_lidar * T_lidar_base).translation());
+  const double R = tc.max_range_m;
+  const auto bucket = [R](double v) { return static_cast<std::int64_t>(std::floor(v / R)); };
+  const auto key = [](std::int64_t bx, std::int64_t by) { return bx * 1'000'003 + by; };
+  std::unordered_map<std::int64_t, std::vector<int>> buckets;
+  for (std::size_t i = 0; i < ground.size(); ++i)
+    buckets[key(bucket(ground[i].x()), bucket(ground[i].y()))].push_back(static_cast<int>(i));
+  const Eigen::Matrix3d R_base_lidar = cfg.T_base_lidar.linear();
+  Eigen::Matrix3d info_base = Eigen::Matrix3d::Zero();  // roll and pitch of the base; yaw free
+  info_base(0, 0) = info_base(1, 1) = 1.0 / (tc.sigma_rad * tc.sigma_rad);
+  const Eigen::Matrix3d info_lidar = R_base_lidar.transpose() * info_base * R_base_lidar;
+  int added = 0;
+  double sum = 0.0;
+  std::vector<Eigen::Vector3d> near;
+  for (std::size_t k = 0; k < kfs.size(); ++k) {
+    const Keyframe& kf = kfs[k];
+    if (kf.ground.cells.empty()) {
+      ++stats.tilt_refused["no ground heights"];
+      continue;
+    }
+    near.clear();
+    const std::int64_t bx = bucket(ground[k].x()), by = bucket(ground[k].y());
+    for (std::int64_t dy = -1; dy <= 1; ++dy)
+      for (std::int64_t dx = -1; dx <= 1; ++dx) {
+        const auto it = buckets.find(key(bx + dx, by + dy));
+        if (it == buckets.end()) continue;
+        for (const int j : it->second)
+          if (static_cast<std::size_t>(j) != k && (ground[static_cast<std::size_t>(j)] - ground[k]).head<2>().norm() <= R)
+            near.push_back(ground[static_cast<std::size_t>(j)]);
+      }
+    const Eigen::Isometry3d T_map_base = kf.T_map_lidar * T_lidar_base;
+    const TiltEstimate t = estimate_tilt(kf.ground, T_map_base, near, tc);
+    if (!t.ok) {
+      ++stats.tilt_refused[t.why];
+      continue;
+    }
+    const double angle = t.delta_rad.norm();
+    const Eigen::Matrix3d level =
+        angle > 0 ? Eigen::AngleAxisd(angle, Eigen::Vector3d(t.delta_rad.x(), t.delta_rad.y(), 0.0) / angle)
+                        .toRotationMatrix()
+                  : Eigen::Matrix3d::Identity();
+    backend.graph().add_attitude(kf.id, T_map_base.linear() * level * R_base_lidar, info_lidar);
+    ++added;
+    sum += angle;
+    stats.tilt_correction_max_rad = std::max(stats.tilt_correction_max_rad, angle);
+  }
+  stats.tilt_factors = added;
+  stats.tilt_correction_mean_rad = added > 0 ? sum / added : 0.0;
+  return added;
+}
+
 SlamResult SlamPipeline::finish() {
   Impl& s = *impl_;
   s.backend.drain();  // every keyframe taken; from here the back end's state is ours
@@ -81,6 +142,11 @@ SlamResult SlamPipeline::finish() {
   if (!keyframes.empty()) {
     s.stats.graph = s.backend.graph().optimize();
     for (auto& kf : keyframes) kf.T_map_lidar = s.backend.graph().pose(kf.id);
+    // Levelled onto the ground around each keyframe (measured on the georeferenced poses).
+    if (res.georeferenced && s.cfg.ground_tilt.enabled && s.add_tilt_factors() > 0) {
+      s.stats.graph = s.backend.graph().optimize();
+      for (auto& kf : keyframes) kf.T_map_lidar = s.backend.graph().pose(kf.id);
+    }
   }
   s.stats.loops = s.backend.loops().stats();
   s.stats.keyframes = s.backend.stats().keyframes;

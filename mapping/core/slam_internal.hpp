@@ -30,6 +30,7 @@ struct SlamPipeline::Impl {
     p.enable_loop_closure = c.enable_loop_closure;
     p.loop = c.loop;
     p.graph = c.graph;
+    p.ground_tilt = c.ground_tilt;
     return p;
   }
 
@@ -99,6 +100,8 @@ struct SlamPipeline::Impl {
   /// At a frame boundary: the back end's due results (corrections, local map) applied.
   void apply_back_end(FrameReport& rep);
   int add_gnss_factors();
+  /// Attitude factors levelling each keyframe onto the ground at the keyframes around it.
+  int add_tilt_factors();
 };
 
 }  // namespace orchard::mapping

@@ -38,6 +38,7 @@ void SlamConfig::validate() const {
   positive(graph.odom_sigma_rotation_rad, "graph.odom_sigma_rotation_rad");
   backend.validate();
   gnss_seed.validate();
+  ground_tilt.validate();
   if (mapping.local_map_keyframes < 1)
     throw std::invalid_argument("SlamConfig.mapping.local_map_keyframes: must be >= 1");
   if (odometry.knn < 3 || odometry.knn > 32)

@@ -58,6 +58,9 @@ struct SlamConfig {
   /// Each sweep's initial guess (odometry, scan-to-map) from the RTK poses around it, where
   /// fixes are near; constant velocity otherwise (and without fixes: LiDAR only).
   GnssSeedConfig gnss_seed;
+  /// With RTK, the finish levels each keyframe onto the ground at the keyframes around it
+  /// (attitude factors; ground_tilt.hpp): nothing else observes roll.
+  GroundTiltConfig ground_tilt;
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
 };
@@ -108,6 +111,10 @@ struct SlamStats {
   BackEndStats backend;                 ///< work per keyframe, memory budget
   LoopStats loops;
   int gnss_factors = 0;
+  int tilt_factors = 0;                 ///< keyframes levelled onto the ground around them
+  double tilt_correction_mean_rad = 0.0;  ///< mean |correction| of those [rad]
+  double tilt_correction_max_rad = 0.0;
+  std::map<std::string, int> tilt_refused;  ///< reason -> keyframes without a tilt factor
   PoseGraphReport graph;                ///< the final optimisation
   std::vector<double> frame_total_ms;   ///< per processed frame
   std::vector<double> frame_odometry_ms;

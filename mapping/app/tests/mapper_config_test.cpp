@@ -57,7 +57,8 @@ TEST(MapperConfig, DefaultsEqualShippedFiles) {
   SAME(slam.graph.odom_sigma_translation_m); SAME(slam.graph.odom_sigma_rotation_rad);
   SAME(slam.gnss_max_time_offset_s); SAME(slam.gnss_min_quality); SAME(slam.heading_offset_rad);
   SAME(slam.gnss_seed.enabled); SAME(slam.gnss_seed.max_time_offset_s);
-  SAME(slam.gnss_seed.min_quality);
+  SAME(slam.gnss_seed.min_quality); SAME(slam.ground_tilt.enabled);
+  SAME(slam.ground_tilt.max_range_m); SAME(slam.ground_tilt.sigma_rad);
   SAME(slam.sensor.beam_altitudes_rad); SAME(slam.sensor.columns);
   SAME(grid.resolution_m); SAME(grid.obstacle_min_height_m); SAME(grid.obstacle_max_height_m);
   SAME(grid.ground_cell_m); SAME(grid.ground_search_radius_m); SAME(grid.ground_max_slope);

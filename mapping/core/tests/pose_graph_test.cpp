@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <random>
 
 namespace orchard::mapping {
@@ -86,6 +87,60 @@ TEST(PoseGraph, PositionFactorsWithLeverArmGeoreference) {
     EXPECT_LT(yaw_err, 0.01) << i;
   }
   EXPECT_THROW(g.add_position(99, lever, lever, lever), std::invalid_argument);
+}
+
+// A chain georeferenced by RTK with a roll error in its odometry: position factors leave roll
+// almost free, so it stays; attitude factors (the ground-tilt measurement) remove it and leave
+// yaw and position to the other edges.
+TEST(PoseGraph, AttitudeFactorsLevelTheChainAndLeaveYawFree) {
+  std::vector<Eigen::Isometry3d> truth;
+  for (int i = 0; i < 15; ++i) truth.push_back(pose2d(2.0 * i, 0.0, 0.0));
+  const Eigen::Vector3d lever(-0.5, 0.0, 0.8);
+  const double roll_step = 0.002;  // odometry rolls 0.11 deg a step: 1.6 deg at the end
+  const auto build = [&](bool attitudes) {
+    PoseGraph g;
+    Eigen::Isometry3d T = truth[0];
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      g.add_node(T);
+      if (i + 1 < truth.size()) {
+        Eigen::Isometry3d step = truth[i].inverse() * truth[i + 1];
+        step.linear() = step.linear() * Eigen::AngleAxisd(roll_step, Eigen::Vector3d::UnitX()).toRotationMatrix();
+        T = T * step;
+      }
+    }
+    for (std::size_t i = 1; i < truth.size(); ++i) {
+      Eigen::Isometry3d step = truth[i - 1].inverse() * truth[i];
+      step.linear() = step.linear() * Eigen::AngleAxisd(roll_step, Eigen::Vector3d::UnitX()).toRotationMatrix();
+      g.add_odometry(static_cast<int>(i) - 1, static_cast<int>(i), step);
+    }
+    for (std::size_t i = 0; i < truth.size(); ++i)
+      g.add_position(static_cast<int>(i), truth[i] * lever, Eigen::Vector3d(0.01, 0.01, 0.02), lever);
+    Eigen::Matrix3d info = Eigen::Matrix3d::Zero();
+    info(0, 0) = info(1, 1) = 1.0 / (0.0035 * 0.0035);
+    if (attitudes)
+      for (std::size_t i = 0; i < truth.size(); ++i)
+        g.add_attitude(static_cast<int>(i), truth[i].linear(), info);
+    EXPECT_TRUE(g.optimize().ok);
+    double worst_tilt = 0.0, worst_yaw = 0.0;
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      const Eigen::Matrix3d R = g.pose(static_cast<int>(i)).linear();
+      worst_tilt = std::max(worst_tilt, std::acos(std::min(1.0, R.col(2).dot(truth[i].linear().col(2)))));
+      worst_yaw = std::max(worst_yaw, std::abs(std::atan2(R(1, 0), R(0, 0))));
+    }
+    EXPECT_EQ(g.attitude_factors(), attitudes ? 15 : 0);
+    return std::pair{worst_tilt, worst_yaw};
+  };
+  const auto [tilt_without, yaw_without] = build(false);
+  const auto [tilt_with, yaw_with] = build(true);
+  EXPECT_GT(tilt_without, 0.01);  // the drifted roll stays without them
+  EXPECT_LT(tilt_with, 0.002);
+  EXPECT_LT(yaw_with, 0.01);
+  std::cout << "worst tilt without / with attitude factors " << tilt_without << " / " << tilt_with
+            << " rad; worst yaw with " << yaw_with << " rad (without " << yaw_without << ")\n";
+  PoseGraph g;
+  g.add_node(truth[0]);
+  EXPECT_THROW(g.add_attitude(3, Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()),
+               std::invalid_argument);
 }
 
 }  // namespace
