@@ -144,9 +144,12 @@ PoseGraphReport PoseGraph::optimize() {
         meas.linear() = af.R;
         mrpt::poses::CPose3DPDFGaussianInf e;
         e.mean = to_mrpt(meas);
+        // A floor of (1 km)^-2 and (1000 rad)^-2 on the free axes: MRPT's chi2 needs a
+        // non-singular information matrix; this weak a pull moves nothing.
         e.cov_inv.setZero();
+        for (int i = 0; i < 6; ++i) e.cov_inv(i, i) = 1e-6;
         for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c) e.cov_inv(3 + r, 3 + c) = af.info(r, c);
+          for (int c = 0; c < 3; ++c) e.cov_inv(3 + r, 3 + c) += af.info(r, c);
         work.insertEdge(kAnchor, static_cast<mrpt::graphs::TNodeID>(af.node), e);
       }
     } else {

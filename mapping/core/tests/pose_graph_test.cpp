@@ -120,7 +120,11 @@ TEST(PoseGraph, AttitudeFactorsLevelTheChainAndLeaveYawFree) {
     if (attitudes)
       for (std::size_t i = 0; i < truth.size(); ++i)
         g.add_attitude(static_cast<int>(i), truth[i].linear(), info);
-    EXPECT_TRUE(g.optimize().ok);
+    const PoseGraphReport rep = g.optimize();
+    EXPECT_TRUE(rep.ok);
+    EXPECT_TRUE(std::isfinite(rep.initial_error) && std::isfinite(rep.final_error))
+        << rep.initial_error << " -> " << rep.final_error;
+    EXPECT_LE(rep.final_error, rep.initial_error);
     double worst_tilt = 0.0, worst_yaw = 0.0;
     for (std::size_t i = 0; i < truth.size(); ++i) {
       const Eigen::Matrix3d R = g.pose(static_cast<int>(i)).linear();
