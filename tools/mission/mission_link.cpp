@@ -303,6 +303,8 @@ firmware::LoopStatsSummary MissionLink::loop_timing() const {
   return lcm_adapt::loop_stats_of(*impl_->controller_status);
 }
 
+std::optional<common::Path> MissionLink::path() const { return impl_->path; }
+
 std::vector<Eigen::Vector2d> MissionLink::path_points() const {
   std::vector<Eigen::Vector2d> out;
   if (!impl_->path) return out;

@@ -12,6 +12,7 @@
 #include <string>
 #include <utility>
 
+#include "common/path.hpp"
 #include "firmware_host/rt/loop_stats.hpp"
 
 namespace orchard::mission {
@@ -101,6 +102,8 @@ class MissionLink {
   firmware::LoopStatsSummary loop_timing() const;
   /// Samples of the latest PATH [m].
   std::vector<Eigen::Vector2d> path_points() const;
+  /// The latest path as assembled and CRC-checked (what the controller was given), if any.
+  std::optional<common::Path> path() const;
   /// True positions from SIM_TRUTH, thinned to about one per 5 cm [m].
   const std::vector<Eigen::Vector2d>& truth_points() const;
 

@@ -31,6 +31,9 @@ struct MissionFacts {
   std::vector<Eigen::Vector2d> driven_m;     ///< SIM_TRUTH positions
   std::string eval_text;                     ///< orchard-eval's Table 2 output
   std::string world_dir, map_dir, mission_log;
+  /// The path the mission delivered, written for orchard-eval (empty: none held), so Table 2
+  /// does not hang on lcm-logger having caught the path in a burst of traffic.
+  std::string path_csv;
   double wall_s = 0.0;
   std::vector<StageTime> stages;             ///< in the order they ran
   bool fast = false;                         ///< lockstep simulated time

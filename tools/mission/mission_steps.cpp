@@ -19,6 +19,7 @@
 
 #include "common/angles.hpp"
 #include "common/config.hpp"
+#include "common/path_csv.hpp"
 #include "lcm_adapt/signing.hpp"
 #include "tools/mission/mission_link.hpp"
 #include "tools/mission/mission_report.hpp"
@@ -386,6 +387,10 @@ void drive_route(Context& ctx, MissionLink& link, const Services& svc, MissionFa
   if (!facts.drive.finished) link.stop_robot();
   facts.timing = link.loop_timing();
   facts.planned_m = link.path_points();
+  if (const std::optional<common::Path> path = link.path()) {
+    facts.path_csv = ctx.work + "/path.csv";
+    common::write_path_csv(facts.path_csv, *path);
+  }
   facts.driven_m = link.truth_points();
 }
 
@@ -402,9 +407,10 @@ void stop_services(Context& ctx, const Services& svc) {
 // Step 7: Table 2 from the mission's log, and the report.
 std::string evaluate_and_report(Context& ctx, MissionFacts& facts) {
   banner(7, "evaluation and report");
-  ctx.run_batch("orchard-eval", {ctx.exe("tools/eval/orchard-eval"), facts.mission_log, "--style",
-                                 "smooth", "--label", "mission", "--plots", ctx.report + "/tracking"},
-                ctx.opt.batch_timeout_s);
+  std::vector<std::string> eval{ctx.exe("tools/eval/orchard-eval"), facts.mission_log, "--style",
+                                "smooth", "--label", "mission", "--plots", ctx.report + "/tracking"};
+  if (!facts.path_csv.empty()) eval.insert(eval.end(), {"--path-csv", facts.path_csv});
+  ctx.run_batch("orchard-eval", eval, ctx.opt.batch_timeout_s);
   facts.eval_text = tail(ctx.logs + "/orchard-eval.log", 40);
   // The same run for Foxglove, beside the report (docs/operations.md).
   std::vector<std::string> mcap{ctx.exe("tools/replay/orchard-replay"), "export-mcap",

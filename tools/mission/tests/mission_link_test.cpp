@@ -117,6 +117,10 @@ TEST(MissionLink, PlanRequestGetsStatusAndPath) {
   const auto pts = link.path_points();
   ASSERT_EQ(pts.size(), 5u);
   EXPECT_DOUBLE_EQ(pts[4].x(), 2.0);
+  const std::optional<orchard::common::Path> path = link.path();
+  ASSERT_TRUE(path.has_value());
+  ASSERT_EQ(path->samples().size(), 5u);
+  EXPECT_DOUBLE_EQ(path->samples()[4].x_m, 2.0);
 }
 
 TEST(MissionLink, SilentPlannerTimesOutWithAReason) {
