@@ -2,6 +2,9 @@
 // AgileX chassis double and LCM (a port of its own). The controller follows a path with a
 // U-turn to the end; e-stop, feedback loss and SIGTERM behave as specified.
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
 #include <lcm/lcm-cpp.hpp>
 #include <orchard/control_request_t.hpp>
 #include <orchard/controller_status_t.hpp>
@@ -88,7 +91,14 @@ class ControllerProcess {
     } else {
       argv.insert(argv.end(), security.key_args.begin(), security.key_args.end());
     }
-    child_ = std::make_unique<test_support::Child>(argv, dir.file("controller.log"));
+    log_path_ = dir.file("controller.log");
+    child_ = std::make_unique<test_support::Child>(argv, log_path_);
+  }
+  /// The last lines of the controller's log (why it did not come up).
+  std::string log_tail() const {
+    std::ifstream in(log_path_);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return text.size() > 1500 ? text.substr(text.size() - 1500) : text;
   }
   bool started() const { return child_->started(); }
   /// SIGTERM and the exit status (128 + 9 when it had to be killed after `timeout`).
@@ -119,7 +129,7 @@ class ControllerProcess {
   /// The latest status in a line, for failure messages.
   std::string describe() {
     const auto s = status_.get();
-    if (!s) return "no CONTROLLER_STATUS";
+    if (!s) return "no CONTROLLER_STATUS; controller log: " + log_tail();
     return "state " + std::to_string(s->state) + " fault '" + s->fault_text + "', gnss ok " +
            std::to_string(s->gnss_sentences_ok) + ", can rx " + std::to_string(s->can_frames_rx);
   }
@@ -156,14 +166,18 @@ class ControllerProcess {
   test_support::Latest<orchard::controller_status_t> status_;
   test_support::Latest<orchard::tracking_t> tracking_;
   std::unique_ptr<test_support::Child> child_;
+  std::string log_path_;
 };
 
 /// An LCM port of this test process alone: ctest runs every test in a process of its own, and
 /// offsets go up to 4, so processes are 5 ports apart (at 2 apart, pid p's offset 2 was pid
-/// p+1's offset 0 when two tests ran at once under -j2).
+/// p+1's offset 0 when two tests ran at once under -j2). 8000-11999: below the kernel's
+/// ephemeral range (32768-60999, where the old 20000-59999 mostly fell: a port some socket
+/// already holds fails the controller's LCM bind, and the test waits 60 s for a status that
+/// never comes) and clear of the other tests' ranges.
 constexpr int kPortOffsets = 5;
 int lcm_port(int offset) {
-  return 20000 + (static_cast<int>(::getpid()) % 8000) * kPortOffsets + offset;
+  return 8000 + (static_cast<int>(::getpid()) % 800) * kPortOffsets + offset;
 }
 
 
