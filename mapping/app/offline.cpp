@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "common/angles.hpp"
 #include "common/clock.hpp"
 #include "common/datum.hpp"
 #include "common/map_server_io.hpp"
@@ -193,8 +194,8 @@ json summary_json(const SlamResult& res, const RunState& st, const io::ScanSourc
           {"keyframes", s.keyframes},
           {"keyframes_deferred", s.keyframes_deferred},
           {"ground_tilt", {{"factors", s.tilt_factors},
-                           {"correction_mean_deg", s.tilt_correction_mean_rad * 180.0 / M_PI},
-                           {"correction_max_deg", s.tilt_correction_max_rad * 180.0 / M_PI},
+                           {"correction_mean_deg", common::rad_to_deg(s.tilt_correction_mean_rad)},
+                           {"correction_max_deg", common::rad_to_deg(s.tilt_correction_max_rad)},
                            {"refused", s.tilt_refused},
                            {"ground_heights_mb", s.backend.ground_samples_mb}}},
           {"seed", {{"from_gnss", s.seeded_from_gnss},
