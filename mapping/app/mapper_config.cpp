@@ -150,6 +150,7 @@ static void read_mapper(const ConfigReader& r, MapperConfig& c) {
   r.read("use_gnss", c.use_gnss);
   r.read("memory.keyframe_store_mb", c.slam.backend.keyframe_memory_budget_mb, 0.0, 1e6);
   r.read("memory.grid_scans_mb", c.grid_scans_budget_mb, 0.0, 1e6);
+  r.read("memory.grid_scans_voxel_m", c.grid_scans_voxel_m, 0.005, 1.0);
   r.read("memory.max_points_per_voxel", c.slam.backend.store_cap.max_points_per_voxel, 0, 60000);
   r.read("memory.point_cap_voxel_m", c.slam.backend.store_cap.voxel_m, 0.01, 100.0);
   r.read("online.lcm_url", c.online.lcm_url);

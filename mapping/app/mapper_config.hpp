@@ -50,6 +50,9 @@ struct MapperConfig {
   /// The keyframes' full scans held for the grid [MB] (0: unbounded): over it, every held scan
   /// is re-voxelised at twice the voxel side, and the run says so. Sized for the paper plot.
   double grid_scans_budget_mb = 512.0;
+  /// Their first voxel side [m]. Coarser voxels lose sparse foliage: on the small worlds with
+  /// RTK, obstacle IoU 0.810 at 0.03 m against 0.777 at 0.05 m (0.813 from the raw sweeps).
+  double grid_scans_voxel_m = 0.03;
   common::Datum datum;            ///< site.yaml datum: the map frame the outputs name
   std::string source;             ///< the file it came from ("defaults" when none)
 };

@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 struct RunState {
-  explicit RunState(const MapperConfig& cfg) : keyframe_scans(0.05, cfg.grid_scans_budget_mb) {}
+  explicit RunState(const MapperConfig& cfg) : keyframe_scans(cfg.grid_scans_voxel_m, cfg.grid_scans_budget_mb) {}
   long frames_in = 0;
   long frames_skipped_app = 0;
   std::map<std::string, long> skipped_app;

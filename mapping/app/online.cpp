@@ -225,7 +225,7 @@ class OnlineMapper {
   std::deque<io::LidarFrame> queue_;
   std::deque<Clock::time_point> arrivals_;  // of the frames in queue_
   std::vector<double> lags_ms_;
-  ScanStore scans_{0.05, cfg_.grid_scans_budget_mb};  // full keyframe scans for the grid
+  ScanStore scans_{cfg_.grid_scans_voxel_m, cfg_.grid_scans_budget_mb};  // full keyframe scans for the grid
   std::string last_notice_;  // the latest degradation, in MAPPER_STATUS
   std::vector<double> times_ms_;
   std::unique_ptr<grid::NavigationGridBuilder> next_;  // a rebuild after a loop, being filled

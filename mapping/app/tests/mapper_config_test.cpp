@@ -70,6 +70,7 @@ TEST(MapperConfig, DefaultsEqualShippedFiles) {
   SAME(online.lcm_url); SAME(online.grid_period_s); SAME(online.status_period_s);
   SAME(online.max_queue); SAME(use_gnss); SAME(map_voxel_m);
   SAME(slam.backend.keyframe_memory_budget_mb); SAME(grid_scans_budget_mb);
+  SAME(grid_scans_voxel_m);
   SAME(slam.backend.store_cap.max_points_per_voxel); SAME(slam.backend.store_cap.voxel_m);
   SAME(slam.backend.threaded); SAME(slam.backend.apply_after_frames);
   SAME(slam.backend.max_outstanding_keyframes); SAME(slam.backend.thread_nice);
