@@ -160,13 +160,17 @@ SlamResult SlamPipeline::finish() {
     p.T_map_base = p.T_map_lidar * T_lidar_base;
     res.trajectory.push_back(p);
   }
-  PointCloud all;
-  for (const auto& kf : keyframes) {
-    const PointCloud moved = transform_points(kf.points_lidar, kf.T_map_lidar);
-    all.insert(all.end(), moved.begin(), moved.end());
+  // Voxelised keyframe by keyframe: the drive's points are never all held at once.
+  if (s.cfg.mapping.global_map_voxel_m > 0.0) {
+    VoxelCentroids map(s.cfg.mapping.global_map_voxel_m);
+    for (const auto& kf : keyframes) map.add(kf.points_lidar, kf.T_map_lidar);
+    res.map_points = map.take();
+  } else {
+    for (const auto& kf : keyframes) {
+      const PointCloud moved = transform_points(kf.points_lidar, kf.T_map_lidar);
+      res.map_points.insert(res.map_points.end(), moved.begin(), moved.end());
+    }
   }
-  res.map_points = voxel_downsample(all, s.cfg.mapping.global_map_voxel_m);
-  all = PointCloud{};
   res.keyframes = std::move(keyframes);  // a long drive's store is not copied
   res.stats = s.stats;
   return res;
