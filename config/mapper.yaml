@@ -36,7 +36,7 @@ slam:
     max_time_offset_s: 0.15  # fixes within this of the sweep are interpolated (else nearest)
     min_quality: 4       # worst GGA quality (as above), with a valid dual-antenna heading
   ground_tilt:           # with RTK: each keyframe levelled onto the ground at the keyframes
-    enabled: true        # around it (nothing else observes roll; no IMU)
+    enabled: true        # around it (nothing else observes roll; no IMU); off with use_gnss: false
     max_range_m: 15.0    # neighbours' ground points used out to this range [m]
     sigma_rad: 0.0035    # attitude factor 1-sigma per tilt axis (0.2 deg)
   backend:               # keyframes, loop search, graph, local map: off the sweep thread

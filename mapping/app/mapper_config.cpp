@@ -157,6 +157,8 @@ static void read_mapper(const ConfigReader& r, MapperConfig& c) {
   r.read("online.grid_period_s", c.online.grid_period_s, 0.1, 3600.0);
   r.read("online.status_period_s", c.online.status_period_s, 0.05, 3600.0);
   r.read("online.max_queue", c.online.max_queue, 1, 1000);
+  // The tilt factors need RTK-pinned neighbours: without GNSS no keyframe samples its ground.
+  if (!c.use_gnss) c.slam.ground_tilt.enabled = false;
 }
 
 MapperConfig load_mapper_config(const description::ConfigFiles& files,

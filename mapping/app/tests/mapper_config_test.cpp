@@ -86,6 +86,9 @@ TEST(MapperConfig, DefaultsEqualShippedFiles) {
                                                    "grid.resolution_m=0.05"});
   EXPECT_EQ(set.slam.antenna_base_m, Eigen::Vector3d(0.1, 0.2, 1.5));
   EXPECT_DOUBLE_EQ(set.grid.resolution_m, 0.05);
+  // Without GNSS nothing pins the neighbours the tilt is measured against: no ground sampled.
+  EXPECT_TRUE(set.slam.ground_tilt.enabled);
+  EXPECT_FALSE(load_mapper_config(description::ConfigFiles{}, {"use_gnss=false"}).slam.ground_tilt.enabled);
 }
 
 // A bad mapper.yaml is a ConfigError naming the file and what the case lists.
