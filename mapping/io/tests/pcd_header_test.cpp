@@ -99,38 +99,49 @@ struct Hostile {
 // the data buffer wrongly.
 TEST(PcdHeader, HostileHeadersAreRefusedNamingTheLine) {
   const std::string& s = kSpecAscii;
-  const std::vector<Hostile> cases{
-      {"SIZE longer than FIELDS", with_line(s, "SIZE 4 4 4 4", "SIZE 4 4 4 4 4 4 4 4"), "line 4: SIZE has 8 values for 4"},
-      {"COUNT shorter", with_line(s, "COUNT 1 1 1 1", "COUNT 1"), "line 6: COUNT has 1 values"},
-      {"TYPE before SIZE", with_line(s, "SIZE 4 4 4 4\nTYPE F F F F", "TYPE F F F F\nSIZE 4 4 4 4"), "line 4: TYPE before SIZE"},
-      {"SIZE twice", with_line(s, "TYPE F F F F", "SIZE 4 4 4 4"), "line 5: SIZE repeated or out of order"},
-      {"POINTS negative", with_line(s, "POINTS 3", "POINTS -1"), "line 10: POINTS is not"},
-      {"POINTS past the limit", with_line(s, "POINTS 3", "POINTS 4294967299"), "POINTS is not"},
+  // The specification's example with one line replaced.
+  struct Edit {
+    const char* what;
+    std::string from, to;
+    const char* error;
+  };
+  const std::vector<Edit> edits{
+      {"SIZE longer than FIELDS", "SIZE 4 4 4 4", "SIZE 4 4 4 4 4 4 4 4", "line 4: SIZE has 8 values for 4"},
+      {"COUNT shorter", "COUNT 1 1 1 1", "COUNT 1", "line 6: COUNT has 1 values"},
+      {"TYPE before SIZE", "SIZE 4 4 4 4\nTYPE F F F F", "TYPE F F F F\nSIZE 4 4 4 4", "line 4: TYPE before SIZE"},
+      {"SIZE twice", "TYPE F F F F", "SIZE 4 4 4 4", "line 5: SIZE repeated or out of order"},
+      {"POINTS negative", "POINTS 3", "POINTS -1", "line 10: POINTS is not"},
+      {"POINTS past the limit", "POINTS 3", "POINTS 4294967299", "POINTS is not"},
+      {"POINTS is not WIDTH x HEIGHT", "POINTS 3", "POINTS 2", "POINTS 2 is not"},
+      {"SIZE 0", "SIZE 4 4 4 4", "SIZE 4 0 0 0", "SIZE '0' of field 'y'"},
+      {"SIZE 3", "SIZE 4 4 4 4", "SIZE 4 4 4 3", "is not 1, 2, 4 or 8"},
+      {"a float of two bytes", "SIZE 4 4 4 4", "SIZE 4 4 4 2", "field 'rgb' is F of 2 bytes"},
+      {"TYPE X", "TYPE F F F F", "TYPE F F F X", "TYPE 'X'"},
+      {"COUNT 0", "COUNT 1 1 1 1", "COUNT 1 1 1 0", "COUNT '0'"},
+      {"COUNT too large", "COUNT 1 1 1 1", "COUNT 1 1 1 100000", "COUNT '100000'"},
+      {"a point too large", "COUNT 1 1 1 1", "COUNT 1 1 1 16384", "a point of 65548 bytes"},
+      {"COUNT as a non-number", "COUNT 1 1 1 1", "COUNT 1 1 1 1x", "COUNT '1x'"},
+      {"a field twice", "FIELDS x y z rgb", "FIELDS x y z x", "field 'x' appears twice"},
+      {"a keyword PCL matches by prefix", "FIELDS", "FIELDSX", "unknown header keyword 'FIELDSX'"},
+      {"no FIELDS", "FIELDS x y z rgb\n", "", "SIZE before FIELDS"},
+      {"a NUL byte", "WIDTH 3", std::string("WIDTH 3\0", 8), "line 7: a control or non-ASCII byte"},
+      {"a blank line (PCL stops reading the header there)", "HEIGHT 1\n", "HEIGHT 1\n \r\n", "line 9: a blank line"},
+      {"VIEWPOINT with NaN", "VIEWPOINT 0 0 0 1 0 0 0", "VIEWPOINT 0 0 nan 1 0 0 0", "VIEWPOINT is not 7 finite"},
+      {"DATA of another kind", "DATA ascii", "DATA binaryx", "DATA is not"},
+  };
+  std::vector<Hostile> cases;
+  for (const Edit& e : edits) cases.push_back({e.what, with_line(s, e.from, e.to), e.error});
+  // ... and with more than one line changed, or damaged after the header.
+  cases.insert(cases.end(), {
       {"WIDTH x HEIGHT overflows 32 bits", with_line(with_line(s, "WIDTH 3", "WIDTH 65536"), "HEIGHT 1", "HEIGHT 65536"), "POINTS 3 is not WIDTH x HEIGHT = 65536 x 65536"},
-      {"POINTS is not WIDTH x HEIGHT", with_line(s, "POINTS 3", "POINTS 2"), "POINTS 2 is not"},
-      {"SIZE 0", with_line(s, "SIZE 4 4 4 4", "SIZE 4 0 0 0"), "SIZE '0' of field 'y'"},
-      {"SIZE 3", with_line(s, "SIZE 4 4 4 4", "SIZE 4 4 4 3"), "is not 1, 2, 4 or 8"},
-      {"a float of two bytes", with_line(s, "SIZE 4 4 4 4", "SIZE 4 4 4 2"), "field 'rgb' is F of 2 bytes"},
-      {"TYPE X", with_line(s, "TYPE F F F F", "TYPE F F F X"), "TYPE 'X'"},
-      {"COUNT 0", with_line(s, "COUNT 1 1 1 1", "COUNT 1 1 1 0"), "COUNT '0'"},
-      {"COUNT too large", with_line(s, "COUNT 1 1 1 1", "COUNT 1 1 1 100000"), "COUNT '100000'"},
-      {"a point too large", with_line(s, "COUNT 1 1 1 1", "COUNT 1 1 1 16384"), "a point of 65548 bytes"},
-      {"COUNT as a non-number", with_line(s, "COUNT 1 1 1 1", "COUNT 1 1 1 1x"), "COUNT '1x'"},
-      {"a field twice", with_line(s, "FIELDS x y z rgb", "FIELDS x y z x"), "field 'x' appears twice"},
-      {"a keyword PCL matches by prefix", with_line(s, "FIELDS", "FIELDSX"), "unknown header keyword 'FIELDSX'"},
-      {"no FIELDS", with_line(s, "FIELDS x y z rgb\n", ""), "SIZE before FIELDS"},
-      {"a NUL byte", with_line(s, "WIDTH 3", std::string("WIDTH 3\0", 8)), "line 7: a control or non-ASCII byte"},
-      {"a blank line (PCL stops reading the header there)", with_line(s, "HEIGHT 1\n", "HEIGHT 1\n \r\n"), "line 9: a blank line"},
-      {"VIEWPOINT with NaN", with_line(s, "VIEWPOINT 0 0 0 1 0 0 0", "VIEWPOINT 0 0 nan 1 0 0 0"), "VIEWPOINT is not 7 finite"},
       {"no DATA", s.substr(0, s.find("DATA")), "ends before its DATA line"},
-      {"DATA of another kind", with_line(s, "DATA ascii", "DATA binaryx"), "DATA is not"},
       {"HEIGHT 0", with_line(with_line(s, "HEIGHT 1", "HEIGHT 0"), "POINTS 3", "POINTS 0"), "HEIGHT 0"},
       {"binary data too short", kSpecHeader + "DATA binary\n" + std::string(47, '\0'), "data: 47 bytes of binary data for 3 points of 16 bytes"},
       {"data PCL parses as COLUMNS (fuzz_pcd: a SEGV in PCDReader::read)", kSpecHeader + "DATA ascii\nCOLUMNS1\n1 2 3 4\n1 2 3 4\n1 2 3 4\n", "data: its first line reads as a COLUMNS header line"},
       {"data PCL parses as FIELDS after an empty line", kSpecHeader + "DATA ascii\n\n \vFIELDS x\n1 2 3 4\n1 2 3 4\n1 2 3 4\n", "reads as a FIELDS header line"},
       {"binary data PCL parses as a comment", kSpecHeader + "DATA binary\n#" + std::string(47, '\0'), "data: its first line reads as a comment"},
       {"ASCII data too short", kSpecHeader + "DATA ascii\n1 2 3 4\n", "data: 8 bytes of ASCII data cannot hold 12 values"},
-  };
+  });
   for (const Hostile& h : cases) {
     const PcdHeaderCheck c = check(h.file);
     EXPECT_FALSE(c) << h.what;
