@@ -26,36 +26,24 @@ double lag(double y, double u, double tau_s, double dt_s) {
 }  // namespace
 
 SurfaceConfig surface_preset(const std::string& name) {
-  SurfaceConfig s;
-  s.name = name;
-  if (name == "ideal") {
-    s.icr_expansion_base = 1.0;
-    s.icr_expansion_per_radps = 0.0;
-    s.sideslip_gain_s = 0.0;
-    s.longitudinal_slip = 0.0;
-    s.roughness_yaw_rate_sigma_radps = 0.0;
-    s.roughness_lateral_sigma_mps = 0.0;
-  } else if (name == "concrete") {
-    s.icr_expansion_base = 1.02;
-    s.icr_expansion_per_radps = 0.10;
-    s.sideslip_gain_s = 0.01;
-    s.longitudinal_slip = 0.005;
-    s.roughness_yaw_rate_sigma_radps = 0.003;
-    s.roughness_lateral_sigma_mps = 0.001;
-  } else if (name == "grass") {
-    // the defaults of SurfaceConfig
-  } else if (name == "loose_soil") {
-    s.icr_expansion_base = 1.15;
-    s.icr_expansion_per_radps = 0.60;
-    s.sideslip_gain_s = 0.05;
-    s.longitudinal_slip = 0.04;
-    s.roughness_yaw_rate_sigma_radps = 0.03;
-    s.roughness_lateral_sigma_mps = 0.015;
-  } else {
-    throw std::invalid_argument("unknown surface '" + name +
-                                "' (expected ideal, concrete, grass or loose_soil)");
+  // Grass is SurfaceConfig's defaults; every surface keeps the default roughness_correlation_s.
+  const SurfaceConfig presets[] = {
+      {.name = "ideal", .icr_expansion_base = 1.0, .icr_expansion_per_radps = 0.0,
+       .sideslip_gain_s = 0.0, .longitudinal_slip = 0.0,
+       .roughness_yaw_rate_sigma_radps = 0.0, .roughness_lateral_sigma_mps = 0.0},
+      {.name = "concrete", .icr_expansion_base = 1.02, .icr_expansion_per_radps = 0.10,
+       .sideslip_gain_s = 0.01, .longitudinal_slip = 0.005,
+       .roughness_yaw_rate_sigma_radps = 0.003, .roughness_lateral_sigma_mps = 0.001},
+      {.name = "grass"},
+      {.name = "loose_soil", .icr_expansion_base = 1.15, .icr_expansion_per_radps = 0.60,
+       .sideslip_gain_s = 0.05, .longitudinal_slip = 0.04,
+       .roughness_yaw_rate_sigma_radps = 0.03, .roughness_lateral_sigma_mps = 0.015},
+  };
+  for (const SurfaceConfig& s : presets) {
+    if (s.name == name) return s;
   }
-  return s;
+  throw std::invalid_argument("unknown surface '" + name +
+                              "' (expected ideal, concrete, grass or loose_soil)");
 }
 
 void validate(const VehiclePlantConfig& c) {
