@@ -156,10 +156,21 @@ int StateEstimator::rewind_to(int64_t t_ns, Vec& x, Mat& P) {
   return -1;
 }
 
-int StateEstimator::rewind_for_update(int64_t t_ns, int64_t last_epoch_ns, Vec& x, Mat& P) {
-  const int index = t_ns > last_epoch_ns ? rewind_to(t_ns, x, P) : -1;
-  if (index < 0) ++counters_.stale_measurements;
-  return index;
+std::optional<StateEstimator::Rewound> StateEstimator::rewind_for_update(int64_t t_ns,
+                                                                        int64_t last_epoch_ns) {
+  Rewound r;
+  r.index = t_ns > last_epoch_ns ? rewind_to(t_ns, r.x, r.P) : -1;
+  if (r.index < 0) {
+    ++counters_.stale_measurements;
+    return std::nullopt;
+  }
+  return r;
+}
+
+bool StateEstimator::keep_for_initialisation(int64_t t_ns, int64_t& last_epoch_ns) {
+  last_epoch_ns = t_ns;
+  if (have_init_position_ && have_init_heading_) initialise(t_ns);
+  return true;
 }
 
 void StateEstimator::replay_from(int index, int64_t t_ns, const Vec& x, const Mat& P) {
@@ -266,14 +277,11 @@ bool StateEstimator::update_position(const PositionMeasurement& m) {
     init_east_m_ = m.east_m;
     init_north_m_ = m.north_m;
     init_sigma_m_ = sigma;
-    last_position_epoch_ns_ = t;
-    if (have_init_heading_) initialise(t);
-    return true;
+    return keep_for_initialisation(t, last_position_epoch_ns_);
   }
-  Vec x;
-  Mat P;
-  const int index = rewind_for_update(t, last_position_epoch_ns_, x, P);
-  if (index < 0) return false;
+  std::optional<Rewound> at = rewind_for_update(t, last_position_epoch_ns_);
+  if (!at) return false;
+  auto& [index, x, P] = *at;
   set_rtk_sigma(x, P, sigma);
   const double c = std::cos(x[kYaw]), s = std::sin(x[kYaw]);
   const double lx = antenna_.primary_x_m, ly = antenna_.primary_y_m;
@@ -320,14 +328,11 @@ bool StateEstimator::update_heading(const HeadingMeasurement& m) {
   if (!valid_) {
     have_init_heading_ = true;
     init_yaw_rad_ = yaw_meas;
-    last_heading_epoch_ns_ = t;
-    if (have_init_position_) initialise(t);
-    return true;
+    return keep_for_initialisation(t, last_heading_epoch_ns_);
   }
-  Vec x;
-  Mat P;
-  const int index = rewind_for_update(t, last_heading_epoch_ns_, x, P);
-  if (index < 0) return false;
+  std::optional<Rewound> at = rewind_for_update(t, last_heading_epoch_ns_);
+  if (!at) return false;
+  auto& [index, x, P] = *at;
   last_heading_epoch_ns_ = t;
   const double r = config_.heading_sigma_rad * config_.heading_sigma_rad;
   const double y = common::wrap_angle(yaw_meas - x[kYaw]);

@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include "common/se2.hpp"
 #include "firmware_host/core/antenna.hpp"
@@ -163,9 +164,18 @@ class StateEstimator {
   int64_t epoch_mono_ns(int64_t receive_ns, int64_t epoch_utime_us);
   /// Rewinds to time t (restores the state there); returns the history index used or -1.
   int rewind_to(int64_t t_ns, Vec& x, Mat& P);
-  /// The state at a measurement's epoch t_ns for its update: the history index, or -1 (counted
-  /// stale) when t_ns is not newer than the last such measurement's or older than the history.
-  int rewind_for_update(int64_t t_ns, int64_t last_epoch_ns, Vec& x, Mat& P);
+  /// The state (x, P) at a measurement's epoch, restored from history node `index`.
+  struct Rewound {
+    int index = 0;
+    Vec x = Vec::Zero();
+    Mat P = Mat::Zero();
+  };
+  /// The state at a measurement's epoch t_ns for its update, or nullopt (counted stale) when
+  /// t_ns is not newer than the last such measurement's or older than the history.
+  std::optional<Rewound> rewind_for_update(int64_t t_ns, int64_t last_epoch_ns);
+  /// Before initialisation: keeps a measurement's epoch t_ns as the last of its kind and
+  /// initialises once a position and a heading have both come. Returns true (accepted).
+  bool keep_for_initialisation(int64_t t_ns, int64_t& last_epoch_ns);
   /// Re-propagates from history node `index` (whose state was just corrected at t_ns).
   void replay_from(int index, int64_t t_ns, const Vec& x, const Mat& P);
   double rtk_sigma_m(const PositionMeasurement& m) const;
