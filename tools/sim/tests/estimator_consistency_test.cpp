@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -95,6 +96,31 @@ std::pair<double, double> chi2_mean_bounds(double dof, double n) {
   return {dof - half, dof + half};
 }
 
+// Distance of the estimated position from the truth [m].
+double position_error_m(const EstimateSample& s) {
+  return std::hypot(s.estimate.T_map_base.x_m - s.truth.x_m,
+                    s.estimate.T_map_base.y_m - s.truth.y_m);
+}
+
+// The smallest and largest of one of the estimate's sigmas over the samples with
+// from_s < t < to_s (min infinite, max 0 when there are none).
+struct SigmaRange {
+  double min = std::numeric_limits<double>::infinity();
+  double max = 0.0;
+};
+
+SigmaRange sigma_over(const ClosedLoopResult& r, double orchard::firmware::StateEstimate::*sigma,
+                      double from_s, double to_s) {
+  SigmaRange range;
+  for (const auto& s : r.estimates) {
+    if (s.t_s > from_s && s.t_s < to_s) {
+      range.min = std::min(range.min, s.estimate.*sigma);
+      range.max = std::max(range.max, s.estimate.*sigma);
+    }
+  }
+  return range;
+}
+
 }  // namespace
 
 TEST(EstimatorConsistency, PositionNeesWithinChiSquareBoundsHeadingNotOverconfident) {
@@ -118,15 +144,13 @@ TEST(EstimatorConsistency, RtkDropoutRidesOnTheOdometryWithAGrowingSigma) {
   c.sim.events = {parse_event("rtk_silence@8+1.5")};
   const ClosedLoopResult r = run_closed_loop(c, two_rows());
   EXPECT_EQ(r.final_state, ControllerState::kFinished);  // 1.5 s < the 2 s backstop
-  double sigma_before = 0.0, sigma_end = 0.0, sigma_after = 1.0;
+  const auto sigma = &orchard::firmware::StateEstimate::position_sigma_m;
+  const double sigma_before = sigma_over(r, sigma, 7.5, 7.9).max;
+  const double sigma_end = sigma_over(r, sigma, 9.4, 9.55).max;
+  const double sigma_after = sigma_over(r, sigma, 10.5, 11.0).min;
   for (const auto& s : r.estimates) {
-    if (s.t_s > 7.5 && s.t_s < 7.9) sigma_before = std::max(sigma_before, s.estimate.position_sigma_m);
-    if (s.t_s > 9.4 && s.t_s < 9.55) sigma_end = std::max(sigma_end, s.estimate.position_sigma_m);
-    if (s.t_s > 10.5 && s.t_s < 11.0) sigma_after = std::min(sigma_after, s.estimate.position_sigma_m);
     if (s.t_s > 8.0 && s.t_s < 9.5) {  // dead reckoning: the truth stays inside 4 sigma
-      const double err = std::hypot(s.estimate.T_map_base.x_m - s.truth.x_m,
-                                    s.estimate.T_map_base.y_m - s.truth.y_m);
-      EXPECT_LT(err, 4.0 * s.estimate.position_sigma_m) << s.t_s;
+      EXPECT_LT(position_error_m(s), 4.0 * s.estimate.position_sigma_m) << s.t_s;
     }
   }
   EXPECT_GT(sigma_end, sigma_before * 1.2);
@@ -139,14 +163,12 @@ TEST(EstimatorConsistency, FloatEpisodeRaisesTheSigmaAndFixedBringsItBack) {
   c.sim.events = {parse_event("rtk_float@8+4")};
   const ClosedLoopResult r = run_closed_loop(c, two_rows());
   EXPECT_EQ(r.final_state, ControllerState::kFinished);
-  double during = 0.0, after = 1.0;
+  const auto sigma = &orchard::firmware::StateEstimate::position_sigma_m;
+  const double during = sigma_over(r, sigma, 9.0, 12.0).max;
+  const double after = sigma_over(r, sigma, 13.0, 15.0).min;
   for (const auto& s : r.estimates) {
-    if (s.t_s > 9.0 && s.t_s < 12.0) during = std::max(during, s.estimate.position_sigma_m);
-    if (s.t_s > 13.0 && s.t_s < 15.0) after = std::min(after, s.estimate.position_sigma_m);
-    const double err = std::hypot(s.estimate.T_map_base.x_m - s.truth.x_m,
-                                  s.estimate.T_map_base.y_m - s.truth.y_m);
     if (s.t_s > 3.0) {
-      EXPECT_LT(err, 4.0 * s.estimate.position_sigma_m + 0.005) << s.t_s;
+      EXPECT_LT(position_error_m(s), 4.0 * s.estimate.position_sigma_m + 0.005) << s.t_s;
     }
   }
   EXPECT_GT(during, 0.03);   // float: decimetre corrections, odometry holds it below that
@@ -162,10 +184,10 @@ TEST(EstimatorConsistency, HeadingLossGrowsTheHeadingSigmaThenTheLimitStops) {
   c.sim.events = {parse_event("heading_loss@8+1.2")};
   const ClosedLoopResult r = run_closed_loop(c, two_rows());
   EXPECT_EQ(r.final_state, ControllerState::kFinished);
-  double before = 0.0, during = 0.0;
+  const auto sigma = &orchard::firmware::StateEstimate::heading_sigma_rad;
+  const double before = sigma_over(r, sigma, 7.0, 7.9).max;
+  const double during = sigma_over(r, sigma, 8.6, 9.2).max;
   for (const auto& s : r.estimates) {
-    if (s.t_s > 7.0 && s.t_s < 7.9) before = std::max(before, s.estimate.heading_sigma_rad);
-    if (s.t_s > 8.6 && s.t_s < 9.2) during = std::max(during, s.estimate.heading_sigma_rad);
     if (s.t_s > 8.0 && s.t_s < 9.2) {
       const double err = std::abs(orchard::common::angle_diff(s.estimate.T_map_base.yaw_rad,
                                                               s.truth.yaw_rad));
@@ -193,8 +215,7 @@ TEST(EstimatorConsistency, LatencyIsCompensatedFromTheEpochTime) {
     int n = 0;
     for (const auto& s : r.estimates) {
       if (s.t_s < 3.0 || s.truth_v_mps < 0.5) continue;
-      sum += std::pow(s.estimate.T_map_base.x_m - s.truth.x_m, 2) +
-             std::pow(s.estimate.T_map_base.y_m - s.truth.y_m, 2);
+      sum += std::pow(position_error_m(s), 2);
       ++n;
     }
     return std::sqrt(sum / n);
