@@ -56,13 +56,28 @@ void read_list_checked(const ConfigReader& r, const std::string& key, std::vecto
   }
 }
 
+// The pure-pursuit gains a sweep lists (sweep.KEY) and a baseline gives (baseline.KEY), each
+// with the range orchard-controller accepts for it.
+struct Gain {
+  const char* key;
+  std::vector<double> SweepGrid::*grid;
+  double GainSet::*baseline;
+  double min, max;
+};
+constexpr Gain kGains[] = {
+    {"lookahead_base_m", &SweepGrid::lookahead_base_m, &GainSet::lookahead_base_m, 0.05, 20.0},
+    {"lookahead_gain_s", &SweepGrid::lookahead_gain_s, &GainSet::lookahead_gain_s, 0.0, 20.0},
+    {"integral_gain", &SweepGrid::integral_gain, &GainSet::integral_gain, 0.0, 20.0},
+    {"lateral_accel_max_mps2", &SweepGrid::lateral_accel_max_mps2,
+     &GainSet::lateral_accel_max_mps2, 0.01, 20.0},
+    {"lookahead_curvature_ratio", &SweepGrid::lookahead_curvature_ratio,
+     &GainSet::lookahead_curvature_ratio, 0.0, 10.0},
+};
+
 void read_sweep(const ConfigReader& r, ReplayConfig& c) {
-  read_list_checked(r, "sweep.lookahead_base_m", c.grid.lookahead_base_m, 0.05, 20.0);
-  read_list_checked(r, "sweep.lookahead_gain_s", c.grid.lookahead_gain_s, 0.0, 20.0);
-  read_list_checked(r, "sweep.integral_gain", c.grid.integral_gain, 0.0, 20.0);
-  read_list_checked(r, "sweep.lateral_accel_max_mps2", c.grid.lateral_accel_max_mps2, 0.01, 20.0);
-  read_list_checked(r, "sweep.lookahead_curvature_ratio", c.grid.lookahead_curvature_ratio, 0.0,
-                    10.0);
+  for (const Gain& g : kGains) {
+    read_list_checked(r, std::string("sweep.") + g.key, c.grid.*g.grid, g.min, g.max);
+  }
   // The new modes: swept only when listed.
   std::vector<std::string> laws;
   r.read_list("sweep.control_law", laws);
@@ -91,11 +106,9 @@ void read_sweep(const ConfigReader& r, ReplayConfig& c) {
     throw common::ConfigError(r.source() + ": replay.sweep.refine_method: " + e.what());
   }
   r.read("baseline.from_log", c.baseline_from_log);
-  r.read("baseline.lookahead_base_m", c.baseline.lookahead_base_m, 0.05, 20.0);
-  r.read("baseline.lookahead_gain_s", c.baseline.lookahead_gain_s, 0.0, 20.0);
-  r.read("baseline.integral_gain", c.baseline.integral_gain, 0.0, 20.0);
-  r.read("baseline.lateral_accel_max_mps2", c.baseline.lateral_accel_max_mps2, 0.01, 20.0);
-  r.read("baseline.lookahead_curvature_ratio", c.baseline.lookahead_curvature_ratio, 0.0, 10.0);
+  for (const Gain& g : kGains) {
+    r.read(std::string("baseline.") + g.key, c.baseline.*g.baseline, g.min, g.max);
+  }
 }
 
 void read_replay(const ConfigReader& root, ReplayConfig& c) {
