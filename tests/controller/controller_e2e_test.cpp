@@ -183,9 +183,10 @@ int lcm_port(int offset) {
 
 using Status = orchard::controller_status_t;
 
-/// Once ready, reaches IDLE with GNSS and chassis feedback flowing within 10 s.
+/// Started and, once ready, reaches IDLE with GNSS and chassis feedback flowing within 10 s.
+/// (When it does not, ctl.describe() says why, with the controller log's tail.)
 bool wait_idle(ControllerProcess& ctl) {
-  return ctl.wait_ready() && ctl.wait_status([](const Status& s) {
+  return ctl.started() && ctl.wait_ready() && ctl.wait_status([](const Status& s) {
     return s.state == Status::STATE_IDLE && s.gnss_sentences_ok > 20 && s.can_frames_rx > 20;
   }, 10s);
 }
@@ -194,7 +195,6 @@ TEST(ControllerEndToEnd, FollowsUTurnPathToTheEnd) {
   const test_support::TestDir dir;
   World world(world_config(dir));
   ControllerProcess ctl(world, lcm_port(0), dir);
-  ASSERT_TRUE(ctl.started());
   // Up and idle before any PATH arrives, with GNSS and chassis feedback flowing.
   ASSERT_TRUE(wait_idle(ctl)) << ctl.describe();
   EXPECT_TRUE(world.command_mode());  // 0x421 CAN command mode was sent
@@ -328,7 +328,6 @@ TEST(ControllerEndToEnd, EstopFeedbackLossAndSigterm) {
   ControllerProcess ctl(world, lcm_port(1), dir);
   ::unsetenv("NOTIFY_SOCKET");
   ::unsetenv("WATCHDOG_USEC");
-  ASSERT_TRUE(ctl.started());
   ASSERT_TRUE(wait_idle(ctl)) << ctl.describe();
   EXPECT_NE(notify.text().find("READY=1"), std::string::npos) << notify.text();
   ctl.publish_path(lcm_adapt::to_message(u_turn_path(), 12, 0));
@@ -395,7 +394,6 @@ TEST(ControllerSignatures, OnlyAFreshSignedStartDrives) {
   const test_support::TestDir dir;
   World world(world_config(dir));
   ControllerProcess ctl(world, lcm_port(2), dir);
-  ASSERT_TRUE(ctl.started());
   ASSERT_TRUE(wait_idle(ctl)) << ctl.describe();
   EXPECT_EQ(ctl.status().auth_mode, "signed");
   ctl.publish_path(lcm_adapt::to_message(u_turn_path(), 13, 0));
@@ -456,7 +454,6 @@ TEST(ControllerSignatures, WithoutAUsableKeyEveryCommandIsRefused) {
   ASSERT_EQ(lcm_adapt::write_key_file(loose), "");
   ASSERT_EQ(::chmod(loose.c_str(), 0644), 0);
   ControllerProcess ctl(world, lcm_port(3), dir, Security{{"--key", loose}, true});
-  ASSERT_TRUE(ctl.started());
   ASSERT_TRUE(wait_idle(ctl)) << ctl.describe();
   const std::string mode = ctl.status().auth_mode;
   EXPECT_EQ(mode.rfind("refusing: key file " + loose, 0), 0u) << mode;
@@ -477,7 +474,6 @@ TEST(ControllerSignatures, InsecureAcceptsUnsigned) {
   const test_support::TestDir dir;
   World world(world_config(dir));
   ControllerProcess ctl(world, lcm_port(4), dir, Security{{"--insecure"}, false});
-  ASSERT_TRUE(ctl.started());
   ASSERT_TRUE(wait_idle(ctl)) << ctl.describe();
   EXPECT_EQ(ctl.status().auth_mode, "insecure");
   ctl.publish_path(lcm_adapt::to_message(u_turn_path(), 15, 0));
