@@ -25,10 +25,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path tmp(const orchard::test_support::TestDir& dir, const std::string& name) {
-  return dir / name;
-}
-
 orchard::common::Path straight(double length, double y = 0.0) {
   std::vector<Eigen::Vector2d> pts;
   for (int i = 0; i <= static_cast<int>(length * 10); ++i) pts.emplace_back(0.1 * i, y);
@@ -48,11 +44,12 @@ void write_event(lcm::LogFile& log, int64_t t, const std::string& ch, const auto
   write_bytes(log, t, ch, orchard::lcm_adapt::encode_message(msg));
 }
 
-/// Writes the LCM log `f` with liblcm's writer: `events` fills it.
-void write_log(const fs::path& f, const std::function<void(lcm::LogFile&)>& events) {
+/// Writes the LCM log `f` with liblcm's writer (`events` fills it) and returns `f`.
+fs::path write_log(const fs::path& f, const std::function<void(lcm::LogFile&)>& events) {
   lcm::LogFile log(f, "w");
   if (!log.good()) throw std::runtime_error("cannot write " + f.string());
   events(log);
+  return f;
 }
 
 /// The i-th SIM_TRUTH pose of the test runs: 1 m/s along y = 0.03 from t = 1 s, at 10 Hz.
@@ -70,8 +67,7 @@ orchard::robot_pose_t truth_pose(int i) {
 
 TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
   const orchard::test_support::TestDir test_dir;
-  const fs::path f = tmp(test_dir, "run.lcmlog");
-  write_log(f, [](lcm::LogFile& log) {
+  const fs::path f = write_log(test_dir / "run.lcmlog", [](lcm::LogFile& log) {
     orchard::robot_pose_t before{};
     before.utime = 1;
     write_event(log, 1, "SIM_TRUTH", before);  // before the PATH: ignored
@@ -92,7 +88,7 @@ TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
   EXPECT_NEAR(run.truth[3].x_m, 0.3, 1e-12);
   EXPECT_NEAR(st.row.mean_abs_lateral_m, 0.03, 1e-9);
 
-  const fs::path png = tmp(test_dir, "lat.png"), xy = tmp(test_dir, "xy.png");
+  const fs::path png = test_dir / "lat.png", xy = test_dir / "xy.png";
   plot_lateral_deviation(png, st, "test");
   plot_trajectory(xy, run.path, run.truth, "test");
   EXPECT_EQ(orchard::common::read_png(png).width(), 900);
@@ -108,8 +104,7 @@ TEST(RunLog, ReadsPathAndTruthFromAnLcmLog) {
 // sample and a cut SIM_TRUTH are skipped, and the good PATH and poses are still read.
 TEST(RunLog, UndecodableMessagesAreCountedPerChannel) {
   const orchard::test_support::TestDir test_dir;
-  const fs::path f = tmp(test_dir, "rejects.lcmlog");
-  write_log(f, [](lcm::LogFile& log) {
+  const fs::path f = write_log(test_dir / "rejects.lcmlog", [](lcm::LogFile& log) {
     orchard::path_t hostile{};
     hostile.path_id = 9;
     // No samples: num_samples is the last field.
@@ -179,7 +174,7 @@ int eval_exit_code(const fs::path& log, const std::string& extra = "") {
 // a truncated log gave exit 0 and half a score with no warning.
 TEST(RunLog, ACorruptedHeaderIsReportedWithItsByteAndTheRestIsRead) {
   const orchard::test_support::TestDir test_dir;
-  const fs::path f = tmp(test_dir, "corrupt.lcmlog");
+  const fs::path f = test_dir / "corrupt.lcmlog";
   std::vector<std::size_t> offsets;
   std::vector<char> bytes = run_log_bytes(f, offsets);
   ASSERT_EQ(offsets.size(), 41u);
@@ -201,7 +196,7 @@ TEST(RunLog, ACorruptedHeaderIsReportedWithItsByteAndTheRestIsRead) {
 
 TEST(RunLog, ATruncatedLogIsFlaggedAndEvalExitsNonZero) {
   const orchard::test_support::TestDir test_dir;
-  const fs::path f = tmp(test_dir, "truncated.lcmlog");
+  const fs::path f = test_dir / "truncated.lcmlog";
   std::vector<std::size_t> offsets;
   std::vector<char> bytes = run_log_bytes(f, offsets);
   EXPECT_EQ(eval_exit_code(f), 0);  // the intact log scores cleanly
