@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -96,6 +97,15 @@ std::pair<double, double> chi2_mean_bounds(double dof, double n) {
   return {dof - half, dof + half};
 }
 
+// Runs the two rows with one `event` (parse_event's KIND@START+DURATION) set in `c`; the run
+// is to reach the end.
+ClosedLoopResult run_to_the_end_with(ClosedLoopConfig& c, const std::string& event) {
+  c.sim.events = {parse_event(event)};
+  ClosedLoopResult r = run_closed_loop(c, two_rows());
+  EXPECT_EQ(r.final_state, ControllerState::kFinished) << event;
+  return r;
+}
+
 // Distance of the estimated position from the truth [m].
 double position_error_m(const EstimateSample& s) {
   return std::hypot(s.estimate.T_map_base.x_m - s.truth.x_m,
@@ -141,9 +151,7 @@ TEST(EstimatorConsistency, PositionNeesWithinChiSquareBoundsHeadingNotOverconfid
 TEST(EstimatorConsistency, RtkDropoutRidesOnTheOdometryWithAGrowingSigma) {
   ClosedLoopConfig c = base(5);
   c.estimate_rate_hz = 50.0;
-  c.sim.events = {parse_event("rtk_silence@8+1.5")};
-  const ClosedLoopResult r = run_closed_loop(c, two_rows());
-  EXPECT_EQ(r.final_state, ControllerState::kFinished);  // 1.5 s < the 2 s backstop
+  const ClosedLoopResult r = run_to_the_end_with(c, "rtk_silence@8+1.5");  // < the 2 s backstop
   const auto sigma = &orchard::firmware::StateEstimate::position_sigma_m;
   const double sigma_before = sigma_over(r, sigma, 7.5, 7.9).max;
   const double sigma_end = sigma_over(r, sigma, 9.4, 9.55).max;
@@ -160,9 +168,7 @@ TEST(EstimatorConsistency, RtkDropoutRidesOnTheOdometryWithAGrowingSigma) {
 TEST(EstimatorConsistency, FloatEpisodeRaisesTheSigmaAndFixedBringsItBack) {
   ClosedLoopConfig c = base(6);
   c.controller.safety.allow_rtk_float = true;
-  c.sim.events = {parse_event("rtk_float@8+4")};
-  const ClosedLoopResult r = run_closed_loop(c, two_rows());
-  EXPECT_EQ(r.final_state, ControllerState::kFinished);
+  const ClosedLoopResult r = run_to_the_end_with(c, "rtk_float@8+4");
   const auto sigma = &orchard::firmware::StateEstimate::position_sigma_m;
   const double during = sigma_over(r, sigma, 9.0, 12.0).max;
   const double after = sigma_over(r, sigma, 13.0, 15.0).min;
@@ -181,9 +187,7 @@ TEST(EstimatorConsistency, FloatEpisodeRaisesTheSigmaAndFixedBringsItBack) {
 
 TEST(EstimatorConsistency, HeadingLossGrowsTheHeadingSigmaThenTheLimitStops) {
   ClosedLoopConfig c = base(7);
-  c.sim.events = {parse_event("heading_loss@8+1.2")};
-  const ClosedLoopResult r = run_closed_loop(c, two_rows());
-  EXPECT_EQ(r.final_state, ControllerState::kFinished);
+  const ClosedLoopResult r = run_to_the_end_with(c, "heading_loss@8+1.2");
   const auto sigma = &orchard::firmware::StateEstimate::heading_sigma_rad;
   const double before = sigma_over(r, sigma, 7.0, 7.9).max;
   const double during = sigma_over(r, sigma, 8.6, 9.2).max;
