@@ -11,12 +11,16 @@ namespace {
 using common::ConfigReader;
 
 void read_surface(const ConfigReader& r, SurfaceConfig& s) {
-  std::string preset = s.name;
-  r.read("preset", preset);
-  try {
-    s = surface_preset(preset);
-  } catch (const std::invalid_argument& e) {
-    r.fail("preset", e.what());
+  // A preset named here replaces the surface; then its own keys. A pass without "preset" (the
+  // --set pass after sim.yaml) keeps what the earlier pass set.
+  if (r.has("preset")) {
+    std::string preset = s.name;
+    r.read("preset", preset);
+    try {
+      s = surface_preset(preset);
+    } catch (const std::invalid_argument& e) {
+      r.fail("preset", e.what());
+    }
   }
   r.read("icr_expansion_base", s.icr_expansion_base, 1.0, 5.0);
   r.read("icr_expansion_per_radps", s.icr_expansion_per_radps, 0.0, 10.0);

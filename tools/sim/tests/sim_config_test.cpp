@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+
+#include "tests/support/test_dir.hpp"
 
 #include "tests/support/shipped_config.hpp"
 
@@ -91,4 +94,21 @@ TEST(SimConfig, ErrorsNameFileLineAndKey) {
   EXPECT_THROW(load_sim_config(ConfigReader::from_string("can_endpoint: can0", "e")), ConfigError);
   EXPECT_THROW(load_sim_config(ConfigReader::from_string("plant: {surface: {preset: ice}}", "e")),
                ConfigError);
+}
+
+// sim.yaml's surface keys survive a --set of another surface key (the --set pass reads the
+// surface again; it must not re-apply the preset over what sim.yaml set).
+TEST(SimConfig, ASetKeepsTheSurfaceKeysOfSimYaml) {
+  const orchard::test_support::TestDir dir("sim_config");
+  std::ofstream(dir / "sim.yaml") << "plant: {surface: {preset: loose_soil, longitudinal_slip: 0.1}}\n";
+  orchard::description::ConfigFiles files;
+  files.config = dir.file("sim.yaml");
+  const auto c = load_sim_config(files, {"plant.surface.sideslip_gain_s=0.2"});
+  EXPECT_EQ(c.plant.surface.name, "loose_soil");
+  EXPECT_DOUBLE_EQ(c.plant.surface.longitudinal_slip, 0.1);
+  EXPECT_DOUBLE_EQ(c.plant.surface.sideslip_gain_s, 0.2);
+  // A preset given by --set still replaces the surface.
+  const auto p = load_sim_config(files, {"plant.surface.preset=concrete"});
+  EXPECT_EQ(p.plant.surface.name, "concrete");
+  EXPECT_DOUBLE_EQ(p.plant.surface.icr_expansion_base, 1.02);
 }
