@@ -2,6 +2,10 @@
 
 #include <spdlog/spdlog.h>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -53,6 +57,19 @@ double rss_mb() {
   const int n = std::fscanf(f, "%ld %ld", &pages_total, &pages_resident);
   std::fclose(f);
   return n == 2 ? static_cast<double>(pages_resident) * 4096.0 / (1024.0 * 1024.0) : 0.0;
+}
+
+/// The process's peak resident set so far [MB] (VmHWM in /proc/self/status), 0 where unreadable.
+double peak_rss_mb() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return 0.0;
+  char line[256];
+  long kb = 0;
+  while (std::fgets(line, sizeof line, f)) {
+    if (std::sscanf(line, "VmHWM: %ld kB", &kb) == 1) break;
+  }
+  std::fclose(f);
+  return static_cast<double>(kb) / 1024.0;
 }
 
 void drain(io::ScanSource& src, SlamPipeline& slam, bool use_gnss) {
@@ -243,7 +260,6 @@ json summary_json(const SlamResult& res, const RunState& st, const io::ScanSourc
           {"gnss_fixes", src.stats().gnss_fixes},
           {"gnss_factors", s.gnss_factors},
           {"georeferenced", res.georeferenced},
-          {"map_points", res.map_points.size()},
           {"wall_time_s", wall_s},
           {"data_duration_s", data_s},
           {"realtime_factor", wall_s > 0 ? data_s / wall_s : 0.0}};
@@ -286,22 +302,31 @@ DatumChoice choose_datum(const std::optional<common::Datum>& from_input, const c
   return c;
 }
 
-json write_products(const SlamResult& res, const MapperConfig& cfg, const OfflineOptions& opt,
-                    const ScanStore* keyframe_scans,
+json write_products(SlamResult& res, const MapperConfig& cfg, const OfflineOptions& opt,
+                    ScanStore* keyframe_scans,
                     const std::string& datum_source) {
   fs::create_directories(opt.out_dir);
   const fs::path out(opt.out_dir);
   const std::optional<common::Datum> datum = cfg.datum;
+  json j;
+  // The grid first, then its scans freed, then the map's voxels: the two peaks apart.
+  j["grid"] = grid_outputs(res, cfg, opt, keyframe_scans);
+  if (keyframe_scans != nullptr) {
+    keyframe_scans->release();
+#ifdef __GLIBC__
+    malloc_trim(0);  // the scans' pages back to the system (freed heap memory stays resident)
+#endif
+  }
+  if (res.map_points.empty()) res.map_points = global_map(res.keyframes, cfg.map_voxel_m);
+  j["map_points"] = res.map_points.size();
   io::write_pcd((out / "map.pcd").string(), res.map_points, {}, datum);
   io::write_kitti_trajectory((out / "trajectory_kitti.txt").string(), poses_of(res, false), datum);
   io::write_tum_trajectory((out / "trajectory_tum.txt").string(), poses_of(res, false), datum);
   io::write_tum_trajectory((out / "trajectory_base_tum.txt").string(), poses_of(res, true), datum);
-  json j;
   j["datum"] = {{"latitude_deg", cfg.datum.latitude_deg},
                 {"longitude_deg", cfg.datum.longitude_deg},
                 {"height_m", cfg.datum.height_m},
                 {"source", datum_source}};
-  j["grid"] = grid_outputs(res, cfg, opt, keyframe_scans);
   j["outputs"] = {{"map", (out / "map.pcd").string()},
                   {"trajectory_kitti", (out / "trajectory_kitti.txt").string()},
                   {"trajectory_tum", (out / "trajectory_tum.txt").string()},
@@ -358,7 +383,10 @@ json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const Offli
     throw std::runtime_error(source.describe() + ": no usable LiDAR frame (" +
                              std::to_string(source.stats().frames_skipped) + " skipped)");
   }
-  SlamResult res = slam.finish();
+  // Where the peak memory is reached: the peak so far after each stage.
+  json peak = {{"mapping", peak_rss_mb()}};
+  SlamResult res = slam.finish(SlamPipeline::MapCloud::kLeaveToCaller);  // write_products builds it
+  peak["finish"] = peak_rss_mb();
   if (res.trajectory.empty()) throw std::runtime_error(nothing_mapped(source, st, res.stats));
   const DatumChoice datum = choose_datum(source.stated_datum(), cfg.datum);
   if (datum.disagrees) spdlog::warn("{}", datum.note);
@@ -371,6 +399,8 @@ json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const Offli
   summary["anchored_to_first_known_pose"] = anchor.has_value();
   summary["frame_clock"] = opt.frame_cpu_time ? "thread_cpu" : "wall";
   summary.update(write_products(res, cfg, staged, &st.keyframe_scans, datum.source));
+  peak["products"] = peak_rss_mb();
+  summary["memory"]["peak_rss_mb_after"] = peak;
   if (!datum.note.empty()) summary["datum"]["note"] = datum.note;
   publish_paths(summary, dir);
   if (!st.truth.empty()) summary["trajectory_error"] = trajectory_error(res.trajectory, st.truth);

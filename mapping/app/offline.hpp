@@ -31,14 +31,17 @@ struct OfflineOptions {
 };
 
 /// Writes map.pcd, the trajectories and the grid files of a finished run into out_dir and
-/// returns their description {"grid": ..., "outputs": ...} (with the IoU when a truth grid is
-/// given). The grid uses `keyframe_scans` (full scans by keyframe stamp) where given and held, else
-/// the keyframes' own (filtered) clouds.
+/// returns their description {"grid": ..., "outputs": ..., "map_points": n} (with the IoU when a
+/// truth grid is given). The grid uses `keyframe_scans` (full scans by keyframe stamp) where
+/// given and held, else the keyframes' own (filtered) clouds; the scans are released once the
+/// grid is built. Then the map cloud: `result.map_points` as it is when not empty, else built
+/// from the keyframes at `output.map_voxel_m` (global_map) into it, so that the grid's scans and
+/// the map's voxels are never held at once.
 /// Every file names cfg.datum (grid.yaml `datum`, a PCD header comment, a TUM header comment,
 /// a `.datum` sidecar for KITTI) and the result gets {"datum": {..., "source": datum_source}}.
-nlohmann::json write_products(const SlamResult& result, const MapperConfig& cfg,
+nlohmann::json write_products(SlamResult& result, const MapperConfig& cfg,
                               const OfflineOptions& options,
-                              const ScanStore* keyframe_scans = nullptr,
+                              ScanStore* keyframe_scans = nullptr,
                               const std::string& datum_source = "site.yaml");
 
 /// The datum a run's outputs are in: the input's own (an LCM log's GNSS_FIX were computed in

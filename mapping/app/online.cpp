@@ -157,7 +157,7 @@ class OnlineMapper {
   }
 
   SlamPipeline& slam() { return slam_; }
-  const ScanStore& keyframe_scans() const { return scans_; }
+  ScanStore& keyframe_scans() { return scans_; }
 
  private:
   void say(const std::string& notice) {
@@ -290,7 +290,7 @@ OnlineResult run_online(const MapperConfig& cfg, const OnlineOptions& opt,
     common::AtomicDir dir(opt.out_dir);  // out_dir.partial, renamed into place when complete
     OfflineOptions o;
     o.out_dir = dir.partial().string();
-    const SlamResult res = mapper.slam().finish();
+    SlamResult res = mapper.slam().finish(SlamPipeline::MapCloud::kLeaveToCaller);
     nlohmann::json j = write_products(res, cfg, o, &mapper.keyframe_scans());
     dir.commit();
     publish_paths(j, dir);

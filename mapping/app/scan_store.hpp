@@ -35,6 +35,11 @@ class ScanStore {
   /// (LiDAR frame [m]); false (out untouched) when none is held.
   bool find(double stamp_s, double tolerance_s, PointCloud* out) const;
   std::size_t size() const { return scans_.size(); }
+  /// Frees every scan held (the counters stay): once the grid is built.
+  void release() {
+    scans_.clear();
+    bytes_ = 0.0;
+  }
   double megabytes() const { return bytes_ / (1024.0 * 1024.0); }
   double peak_megabytes() const { return peak_bytes_ / (1024.0 * 1024.0); }
   double voxel_m() const { return voxel_m_; }

@@ -131,7 +131,22 @@ int SlamPipeline::Impl::add_tilt_factors() {
   return added;
 }
 
-SlamResult SlamPipeline::finish() {
+PointCloud global_map(const std::vector<Keyframe>& keyframes, double voxel_m) {
+  PointCloud out;
+  if (voxel_m > 0.0) {
+    VoxelCentroids map(voxel_m);
+    for (const auto& kf : keyframes) map.add(kf.points_lidar, kf.T_map_lidar);
+    out = map.take();
+  } else {
+    for (const auto& kf : keyframes) {
+      const PointCloud moved = transform_points(kf.points_lidar, kf.T_map_lidar);
+      out.insert(out.end(), moved.begin(), moved.end());
+    }
+  }
+  return out;
+}
+
+SlamResult SlamPipeline::finish(MapCloud map) {
   Impl& s = *impl_;
   s.backend.drain();  // every keyframe taken; from here the back end's state is ours
   std::vector<Keyframe>& keyframes = s.backend.keyframes();
@@ -160,17 +175,7 @@ SlamResult SlamPipeline::finish() {
     p.T_map_base = p.T_map_lidar * T_lidar_base;
     res.trajectory.push_back(p);
   }
-  // Voxelised keyframe by keyframe: the drive's points are never all held at once.
-  if (s.cfg.mapping.global_map_voxel_m > 0.0) {
-    VoxelCentroids map(s.cfg.mapping.global_map_voxel_m);
-    for (const auto& kf : keyframes) map.add(kf.points_lidar, kf.T_map_lidar);
-    res.map_points = map.take();
-  } else {
-    for (const auto& kf : keyframes) {
-      const PointCloud moved = transform_points(kf.points_lidar, kf.T_map_lidar);
-      res.map_points.insert(res.map_points.end(), moved.begin(), moved.end());
-    }
-  }
+  if (map == MapCloud::kBuild) res.map_points = global_map(keyframes, s.cfg.mapping.global_map_voxel_m);
   res.keyframes = std::move(keyframes);  // a long drive's store is not copied
   res.stats = s.stats;
   return res;

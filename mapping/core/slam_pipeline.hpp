@@ -128,6 +128,10 @@ struct SlamResult {
   SlamStats stats;
 };
 
+/// The keyframes' clouds in the map frame, one centroid per `voxel_m` voxel (voxel_m <= 0:
+/// every point), voxelised keyframe by keyframe: the drive's points are never all held at once.
+PointCloud global_map(const std::vector<Keyframe>& keyframes, double voxel_m);
+
 class SlamPipeline {
  public:
   /// `clock` times the stages (FrameReport::*_ms, SlamStats::frame_*_ms); it must outlive the
@@ -144,9 +148,13 @@ class SlamPipeline {
   /// Keyframes the back end has taken so far (current estimates; a copy), e.g. for an
   /// online grid.
   std::vector<KeyframePose> keyframe_poses() const;
+  /// What finish() does about the global map cloud.
+  enum class MapCloud { kBuild, kLeaveToCaller };
   /// Stops the back end once every keyframe is taken, runs the final optimisation (with RTK
-  /// factors when fixes exist) and builds the map. Call once, last.
-  SlamResult finish();
+  /// factors when fixes exist) and builds the map (or leaves map_points empty for the caller
+  /// to build with global_map(), e.g. after it has freed what it held for the grid). Call once,
+  /// last.
+  SlamResult finish(MapCloud map = MapCloud::kBuild);
   const SlamConfig& config() const;
 
  private:
