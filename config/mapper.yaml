@@ -59,7 +59,7 @@ memory:                  # budgets [MB], 0 = unbounded; over one, its clouds are
   # on the small world, 0.335 MB of grid scans and, under the point cap, a store that grows
   # with the area (35k cap voxels, 8.5 MB for 30 x 40 m) -> ~110 MB and ~1.07 GB on the plot.
   keyframe_store_mb: 192 # keyframe clouds (loops, final map); the plot fits without coarsening
-  grid_scans_mb: 512     # full keyframe scans for the grid; the whole plot holds ~450 MB
+  grid_scans_mb: 512     # full keyframe scans for the grid; the whole plot holds 467 MB
   grid_scans_voxel_m: 0.03  # their voxel side [m]; 0.05 loses sparse foliage (IoU 0.78 vs 0.81)
   max_points_per_voxel: 20  # a keyframe leaving the local-map window keeps only points whose
   point_cap_voxel_m: 0.3    # ... map voxel holds fewer than this (0: no cap) [m]

@@ -8,13 +8,20 @@ namespace orchard::mapping {
 namespace {
 
 /// LeGO-LOAM's angle beta between the beam to the nearer return and the line joining the two
-/// returns: large beta means the two returns lie on one surface.
-bool same_surface(float ra, float rb, double alpha_rad, double min_beta_rad) {
-  const double d1 = std::max(ra, rb);
-  const double d2 = std::min(ra, rb);
-  const double beta = std::atan2(d2 * std::sin(alpha_rad), d1 - d2 * std::cos(alpha_rad));
-  return beta > min_beta_rad;
-}
+/// returns, beta = atan2(d2 sin(alpha), d1 - d2 cos(alpha)): large beta means the two returns
+/// lie on one surface. Tested per neighbour of every pixel, so without the trigonometry: the
+/// beams' angle's sine and cosine come precomputed, and as d2 sin(alpha) > 0, beta > min_beta
+/// (< 90 deg) is x <= 0 or y > x tan(min_beta).
+struct SurfaceTest {
+  double min_beta_rad, tan_min_beta;
+  bool operator()(float ra, float rb, double sin_alpha, double cos_alpha) const {
+    const double d1 = std::max(ra, rb);
+    const double d2 = std::min(ra, rb);
+    const double y = d2 * sin_alpha, x = d1 - d2 * cos_alpha;
+    if (min_beta_rad >= 0.5 * M_PI) return std::atan2(y, x) > min_beta_rad;
+    return x <= 0.0 || y > x * tan_min_beta;
+  }
+};
 
 }  // namespace
 
@@ -57,6 +64,16 @@ Segmentation segment(const RangeImage& img, const SegmentationConfig& cfg) {
     }
   }
   const double alpha_h = img.column_step_rad();
+  const double sin_h = std::sin(alpha_h), cos_h = std::cos(alpha_h);
+  // The angle between rows r and r + 1, as its sine and cosine.
+  std::vector<double> sin_v(static_cast<size_t>(std::max(0, img.rows - 1)));
+  std::vector<double> cos_v(sin_v.size());
+  for (size_t r = 0; r < sin_v.size(); ++r) {
+    const double a = std::abs(img.row_altitude_rad[r + 1] - img.row_altitude_rad[r]);
+    sin_v[r] = std::sin(a);
+    cos_v[r] = std::cos(a);
+  }
+  const SurfaceTest same_surface{cfg.segment_angle_rad, std::tan(cfg.segment_angle_rad)};
   std::vector<int> queue;
   queue.reserve(pixels);
   std::vector<std::uint8_t> row_hit(static_cast<size_t>(img.rows), 0);
@@ -81,12 +98,10 @@ Segmentation segment(const RangeImage& img, const SegmentationConfig& cfg) {
           if (rc[0] < 0 || rc[0] >= img.rows) continue;
           const auto kn = static_cast<size_t>(img.index(rc[0], rc[1]));
           if (!img.valid(rc[0], rc[1]) || ground[kn] || seg.cluster_id[kn] >= 0) continue;
-          const double alpha =
-              rc[0] == r ? alpha_h
-                         : std::abs(img.row_altitude_rad[static_cast<size_t>(rc[0])] -
-                                    img.row_altitude_rad[static_cast<size_t>(r)]);
-          if (!same_surface(img.range_m[static_cast<size_t>(k)], img.range_m[kn], alpha,
-                            cfg.segment_angle_rad))
+          const auto pair = static_cast<size_t>(std::min(rc[0], r));  // rows pair, pair + 1
+          const bool along_row = rc[0] == r;
+          if (!same_surface(img.range_m[static_cast<size_t>(k)], img.range_m[kn],
+                            along_row ? sin_h : sin_v[pair], along_row ? cos_h : cos_v[pair]))
             continue;
           seg.cluster_id[kn] = id;
           queue.push_back(static_cast<int>(kn));
