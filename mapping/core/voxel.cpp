@@ -24,42 +24,53 @@ std::uint64_t mix(std::uint64_t k) {
 
 }  // namespace
 
-VoxelCentroids::VoxelCentroids(double voxel_m) : inv_voxel_(1.0 / voxel_m), slots_(1024, 0) {
+VoxelCentroids::VoxelCentroids(double voxel_m)
+    : inv_voxel_(1.0 / voxel_m), keys_(1024, kEmpty), at_(1024, 0) {
   if (!(voxel_m > 0.0) || !std::isfinite(voxel_m)) {
     throw std::invalid_argument("VoxelCentroids: voxel_m must be finite and > 0");
   }
 }
 
 void VoxelCentroids::grow() {
-  std::vector<std::uint32_t> bigger(slots_.size() * 2, 0);
-  const std::size_t mask = bigger.size() - 1;
-  for (std::size_t i = 0; i < voxels_.size(); ++i) {
-    std::size_t s = mix(voxels_[i].key) & mask;
-    while (bigger[s] != 0) s = (s + 1) & mask;
-    bigger[s] = static_cast<std::uint32_t>(i + 1);
+  std::vector<std::uint64_t> keys(keys_.size() * 2, kEmpty);
+  std::vector<std::uint32_t> at(keys.size(), 0);
+  const std::size_t mask = keys.size() - 1;
+  for (std::size_t s = 0; s < keys_.size(); ++s) {
+    if (keys_[s] == kEmpty) continue;
+    std::size_t t = mix(keys_[s]) & mask;
+    while (keys[t] != kEmpty) t = (t + 1) & mask;
+    keys[t] = keys_[s];
+    at[t] = at_[s];
   }
-  slots_ = std::move(bigger);
+  keys_ = std::move(keys);
+  at_ = std::move(at);
 }
 
 void VoxelCentroids::add_point(const Eigen::Vector3f& p) {
   if (!p.allFinite()) return;
   const std::uint64_t key = (axis_key(p.x(), inv_voxel_) << 42) |
                             (axis_key(p.y(), inv_voxel_) << 21) | axis_key(p.z(), inv_voxel_);
-  const std::size_t mask = slots_.size() - 1;
+  const std::size_t mask = keys_.size() - 1;
   std::size_t s = mix(key) & mask;
-  while (slots_[s] != 0) {
-    Voxel& v = voxels_[slots_[s] - 1];
-    if (v.key == key) {
+  while (keys_[s] != kEmpty) {
+    if (keys_[s] == key) {
+      Voxel& v = voxel(at_[s]);
       v.sum += p.cast<double>();
       ++v.n;
       return;
     }
     s = (s + 1) & mask;
   }
-  if (voxels_.size() >= 0xFFFFFFFEu) throw std::length_error("VoxelCentroids: over 2^32 voxels");
-  voxels_.push_back({key, p.cast<double>(), 1});
-  slots_[s] = static_cast<std::uint32_t>(voxels_.size());
-  if (2 * voxels_.size() > slots_.size()) grow();
+  if (size_ >= 0xFFFFFFFFu) throw std::length_error("VoxelCentroids: over 2^32 voxels");
+  const auto i = static_cast<std::uint32_t>(size_);
+  if ((i >> kBlockBits) == blocks_.size()) {
+    blocks_.emplace_back(new Voxel[std::size_t{1} << kBlockBits]);  // default-initialised: not zeroed
+  }
+  voxel(i) = {p.cast<double>(), 1};
+  ++size_;
+  keys_[s] = key;
+  at_[s] = i;
+  if (2 * size_ > keys_.size()) grow();
 }
 
 void VoxelCentroids::add(const PointCloud& points, const Eigen::Isometry3d& T) {
@@ -70,15 +81,22 @@ void VoxelCentroids::add(const PointCloud& points, const Eigen::Isometry3d& T) {
 }
 
 std::size_t VoxelCentroids::bytes() const {
-  return voxels_.size() * sizeof(Voxel) + slots_.capacity() * sizeof(std::uint32_t);
+  return blocks_.size() * (sizeof(Voxel) << kBlockBits) +
+         keys_.capacity() * (sizeof(std::uint64_t) + sizeof(std::uint32_t));
 }
 
 PointCloud VoxelCentroids::take() {
   PointCloud out;
-  out.reserve(voxels_.size());
-  for (const Voxel& v : voxels_) out.push_back((v.sum / static_cast<double>(v.n)).cast<float>());
-  voxels_ = {};
-  slots_.assign(1024, 0);
+  out.reserve(size_);
+  for (std::uint32_t i = 0; i < size_; ++i) {
+    const Voxel& v = voxel(i);
+    out.push_back((v.sum / static_cast<double>(v.n)).cast<float>());
+  }
+  blocks_.clear();
+  blocks_.shrink_to_fit();
+  size_ = 0;
+  keys_.assign(1024, kEmpty);
+  at_.assign(1024, 0);
   return out;
 }
 
