@@ -95,8 +95,8 @@ PointCloud VoxelCentroids::take() {
   blocks_.clear();
   blocks_.shrink_to_fit();
   size_ = 0;
-  keys_.assign(1024, kEmpty);
-  at_.assign(1024, 0);
+  keys_ = std::vector<std::uint64_t>(1024, kEmpty);  // a fresh index: assign keeps the capacity
+  at_ = std::vector<std::uint32_t>(1024, 0);
   return out;
 }
 

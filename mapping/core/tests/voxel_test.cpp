@@ -82,7 +82,8 @@ TEST(VoxelCentroids, CloudByCloudEqualsTheReferenceOverTheConcatenation) {
   }
   // The one-cloud form is the same accumulator.
   EXPECT_EQ(voxel_downsample(concatenated, voxel_m), got);
-  EXPECT_EQ(acc.size(), 0u);  // taken
+  EXPECT_EQ(acc.size(), 0u);  // taken, and its memory with it: as small as a new one
+  EXPECT_EQ(acc.bytes(), VoxelCentroids(voxel_m).bytes());
 }
 
 TEST(VoxelCentroids, CentroidsLieInTheirVoxelAndNonFinitePointsArePassedOver) {
