@@ -6,6 +6,8 @@
 #include <malloc.h>
 #endif
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -59,17 +61,11 @@ double rss_mb() {
   return n == 2 ? static_cast<double>(pages_resident) * 4096.0 / (1024.0 * 1024.0) : 0.0;
 }
 
-/// The process's peak resident set so far [MB] (VmHWM in /proc/self/status), 0 where unreadable.
+/// The process's peak resident set so far [MB] (getrusage's ru_maxrss, kB on Linux), 0 where
+/// unreadable.
 double peak_rss_mb() {
-  std::FILE* f = std::fopen("/proc/self/status", "r");
-  if (!f) return 0.0;
-  char line[256];
-  long kb = 0;
-  while (std::fgets(line, sizeof line, f)) {
-    if (std::sscanf(line, "VmHWM: %ld kB", &kb) == 1) break;
-  }
-  std::fclose(f);
-  return static_cast<double>(kb) / 1024.0;
+  rusage u{};
+  return getrusage(RUSAGE_SELF, &u) == 0 ? static_cast<double>(u.ru_maxrss) / 1024.0 : 0.0;
 }
 
 void drain(io::ScanSource& src, SlamPipeline& slam, bool use_gnss) {
@@ -369,7 +365,6 @@ class ThreadCpuClock final : public common::Clock {
 json run_offline(io::ScanSource& source, const MapperConfig& cfg_in, const OfflineOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   MapperConfig cfg = cfg_in;
-  cfg.slam.mapping.global_map_voxel_m = cfg.map_voxel_m;
   common::AtomicDir dir(opt.out_dir);
   OfflineOptions staged = opt;
   staged.out_dir = dir.partial().string();
